@@ -1,0 +1,187 @@
+/**
+ * 3×3 and 4×4 matrices as the lecture prints them: flat, row-major, readonly.
+ * `m[3*i + j]` (Mat3) or `m[4*i + j]` (Mat4) is row i, column j, 0-based (the
+ * lecture's m_ij is 1-based, so its m21 is `m[3*1 + 0]`). Matrices act on
+ * column vectors: v' = M v. (three.js's `Matrix4.elements` are column-major;
+ * only `src/scene/` converts.)
+ *
+ * Products and transposes assume valid input; checkRotation and the
+ * constructors from user data check it.
+ *
+ * @module
+ */
+
+import type { Vec3 } from './quaternion';
+import { requireFinite, requireMatrix } from './validate';
+
+/** A 3×3 matrix, 9 numbers row by row. */
+export type Mat3 = readonly number[];
+/** A 4×4 matrix, 16 numbers row by row. */
+export type Mat4 = readonly number[];
+
+/**
+ * How far a matrix may be from a rotation and still count as one, in both
+ * the largest entry of MMᵀ − I and |det M − 1|. 1e-5 accepts a rotation
+ * written out with 6 decimals (the URL's precision: each entry off by at most
+ * 5e-7, which moves MMᵀ by at most ~3e-6), and rejects anything a student
+ * could tell apart from a rotation by eye.
+ */
+export const ROTATION_TOLERANCE = 1e-5;
+
+/** The 3×3 identity. */
+export const IDENTITY3: Mat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+/** The 4×4 identity. */
+export const IDENTITY4: Mat4 = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+
+/**
+ * Rotation by `a` radians about x (right-handed: y towards z), as the
+ * lecture's R_x. Assumes a finite angle.
+ */
+export function rotationX(a: number): Mat3 {
+  const c = Math.cos(a), s = Math.sin(a);
+  return [1, 0, 0, 0, c, -s, 0, s, c];
+}
+
+/** Rotation by `a` radians about y (z towards x), as the lecture's R_y. Assumes a finite angle. */
+export function rotationY(a: number): Mat3 {
+  const c = Math.cos(a), s = Math.sin(a);
+  return [c, 0, s, 0, 1, 0, -s, 0, c];
+}
+
+/** Rotation by `a` radians about z (x towards y), as the lecture's R_z. Assumes a finite angle. */
+export function rotationZ(a: number): Mat3 {
+  const c = Math.cos(a), s = Math.sin(a);
+  return [c, -s, 0, s, c, 0, 0, 0, 1];
+}
+
+/** The product of two square row-major matrices of side n. */
+function multiplySquare(a: readonly number[], b: readonly number[], n: number): number[] {
+  const out = new Array<number>(n * n);
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j < n; j++) {
+      let s = 0;
+      for (let k = 0; k < n; k++) s += a[n * i + k]! * b[n * k + j]!;
+      out[n * i + j] = s;
+    }
+  }
+  return out;
+}
+
+/** The product AB (apply B first, then A). Assumes two Mat3. */
+export function multiplyMat3(a: Mat3, b: Mat3): Mat3 {
+  return multiplySquare(a, b, 3);
+}
+
+/** The product AB (apply B first, then A). Assumes two Mat4. */
+export function multiplyMat4(a: Mat4, b: Mat4): Mat4 {
+  return multiplySquare(a, b, 4);
+}
+
+/** Mᵀ; for a rotation, its inverse. Assumes a Mat3. */
+export function transposeMat3(m: Mat3): Mat3 {
+  return [m[0]!, m[3]!, m[6]!, m[1]!, m[4]!, m[7]!, m[2]!, m[5]!, m[8]!];
+}
+
+/** det M, by the rule of Sarrus; +1 for a rotation, −1 for a reflection. Assumes a Mat3. */
+export function determinantMat3(m: Mat3): number {
+  const [a, b, c, d, e, f, g, h, i] = m as readonly [number, number, number, number, number, number, number, number, number];
+  return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+}
+
+/** M v, v as a column. Assumes a Mat3. */
+export function applyMat3(m: Mat3, v: Vec3): Vec3 {
+  return {
+    x: m[0]! * v.x + m[1]! * v.y + m[2]! * v.z,
+    y: m[3]! * v.x + m[4]! * v.y + m[5]! * v.z,
+    z: m[6]! * v.x + m[7]! * v.y + m[8]! * v.z,
+  };
+}
+
+/** The upper-left 3×3 block of a Mat4, unchecked. */
+function upper3(m: Mat4): Mat3 {
+  return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
+}
+
+/**
+ * The upper-left 3×3 block of a Mat4 (its rotation part when it has no
+ * translation or projection).
+ * @throws RangeError unless m is 16 finite numbers
+ */
+export function mat3FromMat4(m: Mat4): Mat3 {
+  requireMatrix('mat3FromMat4', m, [16]);
+  return upper3(m);
+}
+
+/**
+ * The Mat4 with m as its upper-left block and (0, 0, 0, 1) as last row and
+ * column: the same linear map on (v, 1).
+ * @throws RangeError unless m is 9 finite numbers
+ */
+export function mat4FromMat3(m: Mat3): Mat4 {
+  requireMatrix('mat4FromMat3', m, [9]);
+  return [m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1];
+}
+
+/** What checkRotation finds. */
+export interface RotationCheck {
+  /** true when both errors are within the tolerance: m is (close enough to) a rotation. */
+  readonly ok: boolean;
+  /**
+   * The largest |entry| of MMᵀ − I over the upper 3×3 (0 for an orthonormal
+   * matrix); for a Mat4, also the largest deviation of the last row and
+   * column from (0, 0, 0, 1). NaN never occurs: non-finite input throws.
+   */
+  readonly orthonormalError: number;
+  /** det of the upper 3×3: +1 for a rotation, −1 for a reflection, anything for a typo. */
+  readonly determinant: number;
+}
+
+/** checkRotation without the input checks. */
+function measureRotation(m: Mat3 | Mat4, tolerance: number): RotationCheck {
+  const n = m.length === 16 ? 4 : 3;
+  let orthonormalError = 0;
+  for (let i = 0; i < 3; i++) {
+    for (let j = i; j < 3; j++) {
+      let s = 0;
+      for (let k = 0; k < 3; k++) s += m[n * i + k]! * m[n * j + k]!;
+      orthonormalError = Math.max(orthonormalError, Math.abs(s - (i === j ? 1 : 0)));
+    }
+  }
+  if (n === 4) {
+    for (let k = 0; k < 3; k++) {
+      orthonormalError = Math.max(orthonormalError, Math.abs(m[4 * k + 3]!), Math.abs(m[12 + k]!));
+    }
+    orthonormalError = Math.max(orthonormalError, Math.abs(m[15]! - 1));
+  }
+  const determinant = determinantMat3(n === 4 ? upper3(m) : m);
+  const ok = orthonormalError <= tolerance && Math.abs(determinant - 1) <= tolerance;
+  return { ok, orthonormalError, determinant };
+}
+
+/**
+ * How far a (typed) Mat3 or Mat4 is from a rotation: a rotation has
+ * orthonormal rows (MMᵀ = I) and determinant +1.
+ * @param tolerance  the largest error still accepted (default ROTATION_TOLERANCE)
+ * @throws RangeError unless m is 9 or 16 finite numbers, or tolerance is not finite
+ */
+export function checkRotation(m: Mat3 | Mat4, tolerance: number = ROTATION_TOLERANCE): RotationCheck {
+  requireMatrix('checkRotation', m, [9, 16]);
+  requireFinite('checkRotation', 'tolerance', tolerance);
+  return measureRotation(m, tolerance);
+}
+
+/**
+ * The check of every function that needs a rotation matrix: throws unless m
+ * is a Mat3 or Mat4 within ROTATION_TOLERANCE of a rotation.
+ * @param where  the public function asking, for the message
+ * @throws RangeError naming the wrong length, a non-finite entry, or how far m is from a rotation
+ */
+export function requireRotation(where: string, m: Mat3 | Mat4): void {
+  requireMatrix(where, m, [9, 16]);
+  const { ok, orthonormalError, determinant } = measureRotation(m, ROTATION_TOLERANCE);
+  if (!ok) {
+    throw new RangeError(
+      `${where}: not a rotation matrix (largest entry of MMᵀ − I is ${orthonormalError.toExponential(2)}, determinant ${determinant.toPrecision(6)}; a rotation has 0 and 1)`,
+    );
+  }
+}

@@ -1,0 +1,469 @@
+/**
+ * Quaternions, as the lecture writes them: q = q_x i + q_y j + q_z k + q_w =
+ * (q_v, q_w), components `x, y, z, w` with w last.
+ *
+ * Values are plain immutable objects. Every function returns a new value and
+ * none normalizes behind the caller's back: `quat(1, 2, 3, 4)` keeps its norm
+ * √30. A unit quaternion (sin(θ/2)·u, cos(θ/2)) is the rotation by θ radians
+ * about the unit axis u; q and −q are the same rotation.
+ *
+ * Functions marked "assumes valid input" skip all checks so that they stay
+ * cheap enough for per-frame use; the others throw a `RangeError` on bad input.
+ *
+ * @module
+ */
+
+import type { Mat3, Mat4 } from './matrix';
+import { requireRotation } from './matrix';
+import { QUAT_FIELDS, VEC3_FIELDS, requireFinite, requireFiniteFields, showVec } from './validate';
+
+/** A quaternion (x, y, z, w) = x i + y j + z k + w. */
+export interface Quat {
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+  readonly w: number;
+}
+
+/** A 3D vector; also the imaginary part q_v of a quaternion. */
+export interface Vec3 {
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+}
+
+/**
+ * Above this value of p·q (cos φ) slerp switches to normalized lerp.
+ *
+ * slerp's φ comes from the stable 2·atan2(|p − q|, |p + q|), so the lecture's
+ * formula is accurate down to tiny φ; the fallback only has to catch φ → 0,
+ * where sin φ vanishes. At 1 − 1e-12, φ < 1.5e-6 rad and nlerp's angle differs
+ * from slerp's by under 0.02·φ³ < 1e-19 rad: below what a double can show.
+ * (three.js switches already at 0.9995, where nlerp is off by ~5e-7 rad.)
+ */
+export const SLERP_LINEAR_THRESHOLD = 1 - 1e-12;
+
+/** The identity rotation (0, 0, 0, 1). */
+export const IDENTITY: Quat = { x: 0, y: 0, z: 0, w: 1 };
+
+/**
+ * Makes the quaternion x i + y j + z k + w, storing exactly what it is given.
+ * @throws RangeError when a component is NaN or ±Infinity
+ */
+export function quat(x: number, y: number, z: number, w: number): Quat {
+  const q = { x, y, z, w };
+  requireFiniteFields('quat', 'q', q, QUAT_FIELDS);
+  return q;
+}
+
+/**
+ * The Hamilton product pq, lecture eq. (11.8). As rotations, pq applies q
+ * first, then p (r(q v q*)r* = (rq) v (rq)*). Assumes valid input.
+ */
+export function multiply(p: Quat, q: Quat): Quat {
+  return {
+    x: p.x * q.w + p.y * q.z - p.z * q.y + p.w * q.x,
+    y: -p.x * q.z + p.y * q.w + p.z * q.x + p.w * q.y,
+    z: p.x * q.y - p.y * q.x + p.z * q.w + p.w * q.z,
+    w: -p.x * q.x - p.y * q.y - p.z * q.z + p.w * q.w,
+  };
+}
+
+/** The conjugate q* = (−q_v, q_w). (pq)* = q* p*. Assumes valid input. */
+export function conjugate(q: Quat): Quat {
+  return { x: -q.x, y: -q.y, z: -q.z, w: q.w };
+}
+
+/** The magnitude ‖q‖ = √(q_x² + q_y² + q_z² + q_w²). Assumes valid input. */
+export function norm(q: Quat): number {
+  return Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+}
+
+/** The 4D dot product p·q = cos φ for unit p, q (the lecture's slerp angle). Assumes valid input. */
+export function dot(p: Quat, q: Quat): number {
+  return p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w;
+}
+
+/** −q: the same rotation as q, on the opposite side of the 4D sphere. Assumes valid input. */
+export function negate(q: Quat): Quat {
+  return { x: -q.x, y: -q.y, z: -q.z, w: -q.w };
+}
+
+/** Scales q by s. */
+function scale(q: Quat, s: number): Quat {
+  return { x: q.x * s, y: q.y * s, z: q.z * s, w: q.w * s };
+}
+
+/** ‖q‖², or a RangeError when q is zero or not finite (the divisor of normalize and inverse). */
+function nonZeroNormSquared(where: string, q: Quat): number {
+  requireFiniteFields(where, 'q', q, QUAT_FIELDS);
+  const n2 = dot(q, q);
+  if (!(n2 > 0) || !Number.isFinite(n2)) {
+    throw new RangeError(`${where}: the quaternion (${q.x}, ${q.y}, ${q.z}, ${q.w}) has ${n2 > 0 ? 'an overflowing' : 'zero'} norm`);
+  }
+  return n2;
+}
+
+/**
+ * q / ‖q‖, the unit quaternion in the direction of q.
+ * @throws RangeError when q is zero or has a non-finite component
+ */
+export function normalize(q: Quat): Quat {
+  return scale(q, 1 / Math.sqrt(nonZeroNormSquared('normalize', q)));
+}
+
+/**
+ * The inverse q⁻¹ = q* / ‖q‖², so that q q⁻¹ = q⁻¹ q = 1. Equals q* for a unit q.
+ * @throws RangeError when q is zero or has a non-finite component
+ */
+export function inverse(q: Quat): Quat {
+  return scale(conjugate(q), 1 / nonZeroNormSquared('inverse', q));
+}
+
+/**
+ * The rotation by `angle` radians about `axis`: (sin(θ/2)·u, cos(θ/2)) with
+ * u = axis / |axis| (lecture, "3D rotation through quaternions"). The axis
+ * need not be unit; the angle may be any finite number (θ and θ + 4π give the
+ * same quaternion, θ + 2π gives −q).
+ * @throws RangeError when the axis is zero or anything is not finite
+ */
+export function fromAxisAngle(axis: Vec3, angle: number): Quat {
+  requireFiniteFields('fromAxisAngle', 'axis', axis, VEC3_FIELDS);
+  requireFinite('fromAxisAngle', 'angle', angle);
+  const len = Math.hypot(axis.x, axis.y, axis.z);
+  if (len === 0) throw new RangeError(`fromAxisAngle: the axis ${showVec(axis)} has zero length, so it names no direction`);
+  const s = Math.sin(angle / 2) / len;
+  return { x: axis.x * s, y: axis.y * s, z: axis.z * s, w: Math.cos(angle / 2) };
+}
+
+/**
+ * The axis and angle of the rotation q: q ∝ (sin(θ/2)·u, cos(θ/2)) with u a
+ * unit vector and θ in [0, 2π] (θ > π when q_w < 0; use angleBetween for the
+ * shortest angle). Depends only on the direction of q, so q need not be unit.
+ * Identity (q_v = 0) gives axis (1, 0, 0) and angle 0 (or 2π for q_w < 0).
+ * @throws RangeError when q is zero or not finite
+ */
+export function toAxisAngle(q: Quat): { axis: Vec3; angle: number } {
+  nonZeroNormSquared('toAxisAngle', q);
+  const s = Math.hypot(q.x, q.y, q.z);
+  // atan2 stays accurate at both ends, where acos(q_w) and asin(|q_v|) lose digits.
+  const angle = 2 * Math.atan2(s, q.w);
+  if (s === 0) return { axis: { x: 1, y: 0, z: 0 }, angle };
+  return { axis: { x: q.x / s, y: q.y / s, z: q.z / s }, angle };
+}
+
+/**
+ * The imaginary part of q (v, 0) q*: v rotated by q. Expanded as
+ * (q_w² − |q_v|²) v + 2 (q_v·v) q_v + 2 q_w (q_v × v), which is q v q* for
+ * every q (a non-unit q also scales v by ‖q‖²). Assumes valid input.
+ */
+export function rotateVector(q: Quat, v: Vec3): Vec3 {
+  const { x, y, z, w } = q;
+  const s = w * w - (x * x + y * y + z * z);
+  const d = 2 * (x * v.x + y * v.y + z * v.z);
+  const w2 = 2 * w;
+  return {
+    x: s * v.x + d * x + w2 * (y * v.z - z * v.y),
+    y: s * v.y + d * y + w2 * (z * v.x - x * v.z),
+    z: s * v.z + d * z + w2 * (x * v.y - y * v.x),
+  };
+}
+
+/** Options of slerp, nlerp and lerp. */
+export interface InterpolationOptions {
+  /**
+   * true (default): when p·q < 0, interpolate towards −q instead, the same
+   * rotation on p's side of the 4D sphere, so the path is the shorter arc.
+   * false: go to q as given, the long way round when p·q < 0.
+   */
+  readonly shortest?: boolean;
+}
+
+/** What slerpDetails reports: the result and every quantity of the lecture's proof. */
+export interface SlerpDetails {
+  /** The interpolated unit quaternion s = l1·p + l2·q' (eq. 11.23). */
+  readonly result: Quat;
+  /** φ in [0, π]: the angle between p and q' on the 4D unit sphere, cos φ = p·q'. */
+  readonly phi: number;
+  /** sin(φ(1 − t)) / sin φ (eq. 11.24); 1 − t in the linear fallback. */
+  readonly l1: number;
+  /** sin(φt) / sin φ (eq. 11.25); t in the linear fallback. */
+  readonly l2: number;
+  /** true when q' = −q was used (shortest arc and p·q < 0). */
+  readonly flipped: boolean;
+  /** true when p·q' > SLERP_LINEAR_THRESHOLD and the result is normalized lerp. */
+  readonly linearFallback: boolean;
+  /**
+   * true when q' = −p exactly (only on the long way): every great circle
+   * through p and −p is a half-circle, so l1·p + l2·q' cannot describe the arc.
+   * The result then follows the circle through p and perpendicular(p):
+   * cos(πt)·p + sin(πt)·perpendicular(p); l1 and l2 are reported as cos(πt)
+   * and sin(πt), the coefficients of p and perpendicular(p).
+   */
+  readonly antipodal: boolean;
+}
+
+/**
+ * A deterministic unit quaternion orthogonal to the unit quaternion p on the
+ * 4D sphere: k·p = (−p_y, p_x, p_w, −p_z), the rotation p followed by a half
+ * turn about z. Used where a great circle through p is needed and nothing else
+ * picks one (p and −p). Assumes valid input.
+ */
+export function perpendicular(p: Quat): Quat {
+  return { x: -p.y, y: p.x, z: p.w, w: -p.z };
+}
+
+/**
+ * Spherical linear interpolation with everything the proof view shows:
+ * s = sin(φ(1−t))/sin φ · p + sin(φt)/sin φ · q (eqs. 11.22–11.25).
+ *
+ * p and q are unit quaternions (assumed, not checked). t may be any real:
+ * outside [0, 1] the point keeps moving along the same great circle at the
+ * same speed. t = 0 returns p exactly. φ is computed as
+ * 2·atan2(|p − q'|, |p + q'|), which is accurate for every φ, so the result
+ * stays smooth as p → q; for p·q' > SLERP_LINEAR_THRESHOLD it falls back to
+ * normalized lerp (then l1 = 1 − t, l2 = t).
+ */
+export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): SlerpDetails {
+  const shortest = opts?.shortest ?? true;
+  const c = dot(p, q);
+  const flipped = shortest && c < 0;
+  const sign = flipped ? -1 : 1;
+  const qx = sign * q.x, qy = sign * q.y, qz = sign * q.z, qw = sign * q.w;
+  const cosPhi = sign * c;
+  const dx = p.x - qx, dy = p.y - qy, dz = p.z - qz, dw = p.w - qw;
+  const ax = p.x + qx, ay = p.y + qy, az = p.z + qz, aw = p.w + qw;
+  // |p − q'| = 2 sin(φ/2), |p + q'| = 2 cos(φ/2) for unit p, q'.
+  const chord = Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw);
+  const sum = Math.sqrt(ax * ax + ay * ay + az * az + aw * aw);
+  const phi = 2 * Math.atan2(chord, sum);
+
+  if (cosPhi > SLERP_LINEAR_THRESHOLD) {
+    const l1 = 1 - t, l2 = t;
+    const r = { x: l1 * p.x + l2 * qx, y: l1 * p.y + l2 * qy, z: l1 * p.z + l2 * qz, w: l1 * p.w + l2 * qw };
+    const result = t === 0 ? copy(p) : scale(r, 1 / norm(r));
+    return { result, phi, l1, l2, flipped, linearFallback: true, antipodal: false };
+  }
+  if (sum === 0) {
+    const e2 = perpendicular(p);
+    const l1 = Math.cos(Math.PI * t), l2 = Math.sin(Math.PI * t);
+    const result = t === 0 ? copy(p) : combine(p, l1, e2, l2);
+    return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: true };
+  }
+  const sinPhi = Math.sin(phi);
+  const l1 = Math.sin(phi * (1 - t)) / sinPhi;
+  const l2 = Math.sin(phi * t) / sinPhi;
+  const result = t === 0 ? copy(p) : { x: l1 * p.x + l2 * qx, y: l1 * p.y + l2 * qy, z: l1 * p.z + l2 * qz, w: l1 * p.w + l2 * qw };
+  return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: false };
+}
+
+function copy(p: Quat): Quat {
+  return { x: p.x, y: p.y, z: p.z, w: p.w };
+}
+
+/** a·p + b·q. */
+function combine(p: Quat, a: number, q: Quat, b: number): Quat {
+  return { x: a * p.x + b * q.x, y: a * p.y + b * q.y, z: a * p.z + b * q.z, w: a * p.w + b * q.w };
+}
+
+/**
+ * Spherical linear interpolation from p (t = 0) to q (t = 1), eq. (11.22):
+ * constant angular speed along the great circle through p and q. The result
+ * of slerpDetails, without the details; see there for t, the hemisphere rule
+ * and the fallback. Assumes unit p, q (not checked).
+ */
+export function slerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): Quat {
+  return slerpDetails(p, q, t, opts).result;
+}
+
+/**
+ * Linear interpolation (1 − t)·p + t·q' in 4D, not normalized: the chord
+ * under slerp's arc (q' = −q when the shortest rule flips, as in slerp).
+ * Assumes valid input.
+ */
+export function lerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): Quat {
+  const sign = (opts?.shortest ?? true) && dot(p, q) < 0 ? -t : t;
+  return combine(p, 1 - t, q, sign);
+}
+
+/**
+ * Normalized lerp: lerp projected back onto the unit sphere. Same path as
+ * slerp, but not at constant speed. Throws only when the chord passes
+ * through 0 (p = −q the long way, at t = ½).
+ */
+export function nlerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): Quat {
+  const r = lerp(p, q, t, opts);
+  const n2 = dot(r, r);
+  if (!(n2 > 0)) throw new RangeError('nlerp: the chord passes through zero (p = −q, t = ½), which has no direction');
+  return scale(r, 1 / Math.sqrt(n2));
+}
+
+/**
+ * The rotation angle, in [0, π] radians, that takes orientation p to
+ * orientation q: 2·acos(|p·q|), computed as 4·atan2(|p − q'|, |p + q'|) with
+ * q' = ±q on p's side, which keeps its digits near 0 and π. For unit inputs
+ * (not checked).
+ */
+export function angleBetween(p: Quat, q: Quat): number {
+  const s = dot(p, q) < 0 ? -1 : 1;
+  const dx = p.x - s * q.x, dy = p.y - s * q.y, dz = p.z - s * q.z, dw = p.w - s * q.w;
+  const ax = p.x + s * q.x, ay = p.y + s * q.y, az = p.z + s * q.z, aw = p.w + s * q.w;
+  return 4 * Math.atan2(Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw), Math.sqrt(ax * ax + ay * ay + az * az + aw * aw));
+}
+
+/**
+ * The quaternion exponential. For a pure quaternion (v, 0) = θ/2·u:
+ * exp = (sin|v|·v/|v|, cos|v|), the rotation by 2|v| about v. A full
+ * quaternion (v, w) gives e^w times that. Inverts log. Input is assumed finite.
+ */
+export function exp(v: Vec3 | Quat): Quat {
+  const theta = Math.hypot(v.x, v.y, v.z);
+  // sin(θ)/θ, with its Taylor series where the division would lose digits.
+  const sinc = theta < 1e-4 ? 1 - (theta * theta) / 6 : Math.sin(theta) / theta;
+  const e = 'w' in v ? Math.exp(v.w) : 1;
+  return { x: e * sinc * v.x, y: e * sinc * v.y, z: e * sinc * v.z, w: e * Math.cos(theta) };
+}
+
+/**
+ * The principal quaternion logarithm: (u·atan2(|q_v|, q_w), ln‖q‖). For a
+ * unit q = (sin(θ/2)·u, cos(θ/2)) that is the pure quaternion (θ/2·u, 0),
+ * θ in [0, 2π]. For q_v = 0 the vector part is 0 (q > 0) or π·(1, 0, 0) (q < 0).
+ * @throws RangeError when q is zero or not finite
+ */
+export function log(q: Quat): Quat {
+  const n2 = nonZeroNormSquared('log', q);
+  const s = Math.hypot(q.x, q.y, q.z);
+  const half = Math.atan2(s, q.w);
+  const w = Math.log(n2) / 2;
+  if (s === 0) return { x: half, y: 0, z: 0, w };
+  const k = half / s;
+  return { x: q.x * k, y: q.y * k, z: q.z * k, w };
+}
+
+/**
+ * q raised to the real power s: exp(s·log q). For a unit q about u by θ this
+ * is the rotation about u by s·θ, with θ in [0, 2π] as toAxisAngle gives it
+ * (so for q_w < 0 it takes the long way; negate q first for the short one).
+ * @throws RangeError when q is zero or anything is not finite
+ */
+export function pow(q: Quat, s: number): Quat {
+  requireFinite('pow', 's', s);
+  return exp(scale(log(q), s));
+}
+
+/**
+ * The lecture's 4×4 rotation matrix of a unit quaternion (the slide "Quaternion
+ * and Matrix"), row-major: m[4i + j] is row i, column j, and M·(v, 1) rotates
+ * v as q v q* does. Uses the unit form 1 − 2(q_y² + q_z²) etc., so q must be
+ * unit (not checked).
+ */
+export function toMatrix4(q: Quat): Mat4 {
+  const { x, y, z, w } = q;
+  const x2 = x + x, y2 = y + y, z2 = z + z;
+  const xx = x * x2, yy = y * y2, zz = z * z2;
+  const xy = x * y2, xz = x * z2, yz = y * z2;
+  const wx = w * x2, wy = w * y2, wz = w * z2;
+  return [
+    1 - (yy + zz), xy - wz, xz + wy, 0,
+    xy + wz, 1 - (xx + zz), yz - wx, 0,
+    xz - wy, yz + wx, 1 - (xx + yy), 0,
+    0, 0, 0, 1,
+  ];
+}
+
+/** The component fromRotationMatrix takes the square root of. */
+export type RotationMatrixBranch = 'w' | 'x' | 'y' | 'z';
+
+/** Rows 0–2, columns 0–2 of a Mat3 (stride 3) or Mat4 (stride 4). */
+function entry(m: readonly number[], stride: number, i: number, j: number): number {
+  return m[stride * i + j]!;
+}
+
+/**
+ * Which component the robust matrix → quaternion method takes the root of:
+ * the largest of 4q_w² = 1 + tr, 4q_x² = 1 + 2m₀₀ − tr, 4q_y² = 1 + 2m₁₁ − tr,
+ * 4q_z² = 1 + 2m₂₂ − tr, i.e. the largest of tr, m₀₀, m₁₁, m₂₂ (ties go to
+ * the earlier of w, x, y, z). The lecture's trace method is the 'w' branch;
+ * it fails near 180°, where q_w → 0 and it divides by it. Input is assumed
+ * to be a Mat3 or Mat4 (not checked).
+ */
+export function rotationMatrixBranch(m: Mat3 | Mat4): RotationMatrixBranch {
+  const n = m.length === 16 ? 4 : 3;
+  const m00 = entry(m, n, 0, 0), m11 = entry(m, n, 1, 1), m22 = entry(m, n, 2, 2);
+  const tr = m00 + m11 + m22;
+  if (tr >= m00 && tr >= m11 && tr >= m22) return 'w';
+  if (m00 >= m11 && m00 >= m22) return 'x';
+  return m11 >= m22 ? 'y' : 'z';
+}
+
+/**
+ * The unit quaternion, with q_w ≥ 0, of a rotation matrix (Mat3, or Mat4 with
+ * no translation), inverting toMatrix4. The lecture's method: tr = 4q_w² − 1
+ * and m₁₀ − m₀₁ = 4q_w q_z (its m21 − m12), and likewise for q_x, q_y; but
+ * taking the root of whichever of q_w, q_x, q_y, q_z is largest
+ * (rotationMatrixBranch), so no division is by a small number and 180°
+ * rotations come out right. A matrix within ROTATION_TOLERANCE of a rotation
+ * is accepted and its quaternion normalized.
+ * @throws RangeError when m is not 9 or 16 finite numbers, or not a rotation
+ */
+export function fromRotationMatrix(m: Mat3 | Mat4): Quat {
+  requireRotation('fromRotationMatrix', m);
+  const n = m.length === 16 ? 4 : 3;
+  const m00 = entry(m, n, 0, 0), m01 = entry(m, n, 0, 1), m02 = entry(m, n, 0, 2);
+  const m10 = entry(m, n, 1, 0), m11 = entry(m, n, 1, 1), m12 = entry(m, n, 1, 2);
+  const m20 = entry(m, n, 2, 0), m21 = entry(m, n, 2, 1), m22 = entry(m, n, 2, 2);
+  let x: number, y: number, z: number, w: number;
+  switch (rotationMatrixBranch(m)) {
+    case 'w': {
+      const s = 2 * Math.sqrt(1 + m00 + m11 + m22); // 4q_w
+      w = s / 4; x = (m21 - m12) / s; y = (m02 - m20) / s; z = (m10 - m01) / s;
+      break;
+    }
+    case 'x': {
+      const s = 2 * Math.sqrt(1 + m00 - m11 - m22); // 4q_x
+      x = s / 4; w = (m21 - m12) / s; y = (m01 + m10) / s; z = (m02 + m20) / s;
+      break;
+    }
+    case 'y': {
+      const s = 2 * Math.sqrt(1 - m00 + m11 - m22); // 4q_y
+      y = s / 4; w = (m02 - m20) / s; x = (m01 + m10) / s; z = (m12 + m21) / s;
+      break;
+    }
+    case 'z': {
+      const s = 2 * Math.sqrt(1 - m00 - m11 + m22); // 4q_z
+      z = s / 4; w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s;
+      break;
+    }
+  }
+  // Normalizing costs little and makes a nearly-orthonormal typed matrix give a unit quaternion.
+  const k = (w < 0 ? -1 : 1) / Math.sqrt(x * x + y * y + z * z + w * w);
+  return { x: x * k, y: y * k, z: z * k, w: w * k };
+}
+
+/**
+ * M_q of eq. (11.27): the 4×4 matrix with pq = M_q · p, acting on the column
+ * (p_x, p_y, p_z, p_w). Row-major Mat4. Assumes valid input.
+ */
+export function rightMultiplyMatrix(q: Quat): Mat4 {
+  const { x, y, z, w } = q;
+  return [
+    w, z, -y, x,
+    -z, w, x, y,
+    y, -x, w, z,
+    -x, -y, -z, w,
+  ];
+}
+
+/**
+ * N_p of eq. (11.28): the 4×4 matrix with pq = N_p · q, acting on the column
+ * (q_x, q_y, q_z, q_w). Row-major Mat4. Assumes valid input.
+ */
+export function leftMultiplyMatrix(p: Quat): Mat4 {
+  const { x, y, z, w } = p;
+  return [
+    w, -z, y, x,
+    z, w, -x, y,
+    -y, x, w, z,
+    -x, -y, -z, w,
+  ];
+}
