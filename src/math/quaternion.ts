@@ -94,14 +94,28 @@ function scale(q: Quat, s: number): Quat {
   return { x: q.x * s, y: q.y * s, z: q.z * s, w: q.w * s };
 }
 
-/** ‖q‖², or a RangeError when q is zero or not finite (the divisor of normalize and inverse). */
-function nonZeroNormSquared(where: string, q: Quat): number {
+/**
+ * The length of v and its unit direction (null for v = 0). Scaling by the
+ * largest component first keeps subnormal and huge vectors exact, where
+ * v / hypot(v) would come out visibly non-unit.
+ */
+function direction(v: Vec3): { length: number; unit: Vec3 | null } {
+  const m = Math.max(Math.abs(v.x), Math.abs(v.y), Math.abs(v.z));
+  if (m === 0) return { length: 0, unit: null };
+  const x = v.x / m, y = v.y / m, z = v.z / m;
+  const n = Math.sqrt(x * x + y * y + z * z);
+  return { length: m * n, unit: { x: x / n, y: y / n, z: z / n } };
+}
+
+/**
+ * ‖q‖, scaled so that it neither underflows nor overflows; a RangeError when
+ * q is zero or not finite (the divisor of normalize, inverse and log).
+ */
+function nonZeroNorm(where: string, q: Quat): number {
   requireFiniteFields(where, 'q', q, QUAT_FIELDS);
-  const n2 = dot(q, q);
-  if (!(n2 > 0) || !Number.isFinite(n2)) {
-    throw new RangeError(`${where}: the quaternion (${q.x}, ${q.y}, ${q.z}, ${q.w}) has ${n2 > 0 ? 'an overflowing' : 'zero'} norm`);
-  }
-  return n2;
+  const m = Math.max(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z), Math.abs(q.w));
+  if (m === 0) throw new RangeError(`${where}: the quaternion is zero, which has no direction and no inverse`);
+  return m * norm(scale(q, 1 / m));
 }
 
 /**
@@ -109,7 +123,7 @@ function nonZeroNormSquared(where: string, q: Quat): number {
  * @throws RangeError when q is zero or has a non-finite component
  */
 export function normalize(q: Quat): Quat {
-  return scale(q, 1 / Math.sqrt(nonZeroNormSquared('normalize', q)));
+  return scale(q, 1 / nonZeroNorm('normalize', q));
 }
 
 /**
@@ -117,7 +131,9 @@ export function normalize(q: Quat): Quat {
  * @throws RangeError when q is zero or has a non-finite component
  */
 export function inverse(q: Quat): Quat {
-  return scale(conjugate(q), 1 / nonZeroNormSquared('inverse', q));
+  const n = nonZeroNorm('inverse', q);
+  // Two divisions by ‖q‖ rather than one by ‖q‖², which can underflow.
+  return scale(scale(conjugate(q), 1 / n), 1 / n);
 }
 
 /**
@@ -130,10 +146,10 @@ export function inverse(q: Quat): Quat {
 export function fromAxisAngle(axis: Vec3, angle: number): Quat {
   requireFiniteFields('fromAxisAngle', 'axis', axis, VEC3_FIELDS);
   requireFinite('fromAxisAngle', 'angle', angle);
-  const len = Math.hypot(axis.x, axis.y, axis.z);
-  if (len === 0) throw new RangeError(`fromAxisAngle: the axis ${showVec(axis)} has zero length, so it names no direction`);
-  const s = Math.sin(angle / 2) / len;
-  return { x: axis.x * s, y: axis.y * s, z: axis.z * s, w: Math.cos(angle / 2) };
+  const u = direction(axis).unit;
+  if (u === null) throw new RangeError(`fromAxisAngle: the axis ${showVec(axis)} has zero length, so it names no direction`);
+  const s = Math.sin(angle / 2);
+  return { x: u.x * s, y: u.y * s, z: u.z * s, w: Math.cos(angle / 2) };
 }
 
 /**
@@ -144,12 +160,11 @@ export function fromAxisAngle(axis: Vec3, angle: number): Quat {
  * @throws RangeError when q is zero or not finite
  */
 export function toAxisAngle(q: Quat): { axis: Vec3; angle: number } {
-  nonZeroNormSquared('toAxisAngle', q);
-  const s = Math.hypot(q.x, q.y, q.z);
+  nonZeroNorm('toAxisAngle', q);
+  const { length, unit } = direction(q);
   // atan2 stays accurate at both ends, where acos(q_w) and asin(|q_v|) lose digits.
-  const angle = 2 * Math.atan2(s, q.w);
-  if (s === 0) return { axis: { x: 1, y: 0, z: 0 }, angle };
-  return { axis: { x: q.x / s, y: q.y / s, z: q.z / s }, angle };
+  const angle = 2 * Math.atan2(length, q.w);
+  return { axis: unit ?? { x: 1, y: 0, z: 0 }, angle };
 }
 
 /**
@@ -195,10 +210,10 @@ export interface SlerpDetails {
   readonly linearFallback: boolean;
   /**
    * true when q' = −p exactly (only on the long way): every great circle
-   * through p and −p is a half-circle, so l1·p + l2·q' cannot describe the arc.
-   * The result then follows the circle through p and perpendicular(p):
-   * cos(πt)·p + sin(πt)·perpendicular(p); l1 and l2 are reported as cos(πt)
-   * and sin(πt), the coefficients of p and perpendicular(p).
+   * through p and −p is a half-circle, so l1·p + l2·q' cannot describe the arc
+   * (sin φ = 0). The result then follows the circle through p and
+   * perpendicular(p): cos(πt)·p + sin(πt)·perpendicular(p), and l1, l2 are
+   * reported as cos(πt) and sin(πt), the coefficients of p and perpendicular(p).
    */
   readonly antipodal: boolean;
 }
@@ -222,7 +237,9 @@ export function perpendicular(p: Quat): Quat {
  * same speed. t = 0 returns p exactly. φ is computed as
  * 2·atan2(|p − q'|, |p + q'|), which is accurate for every φ, so the result
  * stays smooth as p → q; for p·q' > SLERP_LINEAR_THRESHOLD it falls back to
- * normalized lerp (then l1 = 1 − t, l2 = t).
+ * normalized lerp (then l1 = 1 − t, l2 = t). On the long way past φ = 90°
+ * the result is computed in the equivalent form cos(tφ)·p + sin(tφ)·e2,
+ * which stays unit as q' → −p where l1 and l2 blow up (see `antipodal`).
  */
 export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): SlerpDetails {
   const shortest = opts?.shortest ?? true;
@@ -244,17 +261,26 @@ export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOp
     const result = t === 0 ? copy(p) : scale(r, 1 / norm(r));
     return { result, phi, l1, l2, flipped, linearFallback: true, antipodal: false };
   }
-  if (sum === 0) {
-    const e2 = perpendicular(p);
-    const l1 = Math.cos(Math.PI * t), l2 = Math.sin(Math.PI * t);
-    const result = t === 0 ? copy(p) : combine(p, l1, e2, l2);
-    return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: true };
-  }
   const sinPhi = Math.sin(phi);
   const l1 = Math.sin(phi * (1 - t)) / sinPhi;
   const l2 = Math.sin(phi * t) / sinPhi;
-  const result = t === 0 ? copy(p) : { x: l1 * p.x + l2 * qx, y: l1 * p.y + l2 * qy, z: l1 * p.z + l2 * qz, w: l1 * p.w + l2 * qw };
-  return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: false };
+  if (cosPhi >= 0) {
+    const result = t === 0 ? copy(p) : { x: l1 * p.x + l2 * qx, y: l1 * p.y + l2 * qy, z: l1 * p.z + l2 * qz, w: l1 * p.w + l2 * qw };
+    return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: false };
+  }
+  // Past 90° (only on the long way) l1 and l2 grow like 1/sin φ and cancel as
+  // φ → π; the same point, written as cos(tφ)·p + sin(tφ)·e2 with e2 the unit
+  // part of q' orthogonal to p, keeps its unit length. e2 is taken from
+  // p + q' (exact in floating point when q' ≈ −p) rather than q' − cos φ·p.
+  const ap = ax * p.x + ay * p.y + az * p.z + aw * p.w;
+  const resid = { x: ax - ap * p.x, y: ay - ap * p.y, z: az - ap * p.z, w: aw - ap * p.w };
+  const m = Math.max(Math.abs(resid.x), Math.abs(resid.y), Math.abs(resid.z), Math.abs(resid.w));
+  const antipodal = m === 0;
+  const e2 = antipodal ? perpendicular(p) : scale(resid, 1 / (m * norm(scale(resid, 1 / m))));
+  const c1 = Math.cos(phi * t), c2 = Math.sin(phi * t);
+  const result = t === 0 ? copy(p) : combine(p, c1, e2, c2);
+  if (antipodal) return { result, phi, l1: c1, l2: c2, flipped, linearFallback: false, antipodal };
+  return { result, phi, l1, l2, flipped, linearFallback: false, antipodal };
 }
 
 function copy(p: Quat): Quat {
@@ -331,13 +357,11 @@ export function exp(v: Vec3 | Quat): Quat {
  * @throws RangeError when q is zero or not finite
  */
 export function log(q: Quat): Quat {
-  const n2 = nonZeroNormSquared('log', q);
-  const s = Math.hypot(q.x, q.y, q.z);
-  const half = Math.atan2(s, q.w);
-  const w = Math.log(n2) / 2;
-  if (s === 0) return { x: half, y: 0, z: 0, w };
-  const k = half / s;
-  return { x: q.x * k, y: q.y * k, z: q.z * k, w };
+  const n = nonZeroNorm('log', q);
+  const { length, unit } = direction(q);
+  const half = Math.atan2(length, q.w);
+  const u = unit ?? { x: 1, y: 0, z: 0 };
+  return { x: u.x * half, y: u.y * half, z: u.z * half, w: Math.log(n) };
 }
 
 /**
