@@ -229,6 +229,30 @@ export function perpendicular(p: Quat): Quat {
 }
 
 /**
+ * The unit quaternion e2 orthogonal to p in the plane of p and q, on q's
+ * side: (q − (p·q)p) / |q − (p·q)p|, so that the great circle from p through
+ * q is cos θ·p + sin θ·e2. When q = ±p, where no plane is given,
+ * perpendicular(p). p is assumed unit, both finite.
+ */
+export function towards(p: Quat, q: Quat): Quat {
+  return orthogonalDirection(p, q) ?? perpendicular(p);
+}
+
+/** towards without the fallback: null when q = ±p. */
+function orthogonalDirection(p: Quat, q: Quat): Quat | null {
+  // q − (p·q)p equals v − (v·p)p for v = q ∓ p; the smaller of the two is exact
+  // in floating point when q is near ±p, so the direction keeps its digits.
+  const s = dot(p, q) >= 0 ? -1 : 1;
+  const vx = q.x + s * p.x, vy = q.y + s * p.y, vz = q.z + s * p.z, vw = q.w + s * p.w;
+  const vp = vx * p.x + vy * p.y + vz * p.z + vw * p.w;
+  const r = { x: vx - vp * p.x, y: vy - vp * p.y, z: vz - vp * p.z, w: vw - vp * p.w };
+  const m = Math.max(Math.abs(r.x), Math.abs(r.y), Math.abs(r.z), Math.abs(r.w));
+  if (m === 0) return null;
+  const r1 = scale(r, 1 / m);
+  return scale(r1, 1 / norm(r1));
+}
+
+/**
  * Spherical linear interpolation with everything the proof view shows:
  * s = sin(φ(1−t))/sin φ · p + sin(φt)/sin φ · q (eqs. 11.22–11.25).
  *
@@ -269,14 +293,10 @@ export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOp
     return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: false };
   }
   // Past 90° (only on the long way) l1 and l2 grow like 1/sin φ and cancel as
-  // φ → π; the same point, written as cos(tφ)·p + sin(tφ)·e2 with e2 the unit
-  // part of q' orthogonal to p, keeps its unit length. e2 is taken from
-  // p + q' (exact in floating point when q' ≈ −p) rather than q' − cos φ·p.
-  const ap = ax * p.x + ay * p.y + az * p.z + aw * p.w;
-  const resid = { x: ax - ap * p.x, y: ay - ap * p.y, z: az - ap * p.z, w: aw - ap * p.w };
-  const m = Math.max(Math.abs(resid.x), Math.abs(resid.y), Math.abs(resid.z), Math.abs(resid.w));
-  const antipodal = m === 0;
-  const e2 = antipodal ? perpendicular(p) : scale(resid, 1 / (m * norm(scale(resid, 1 / m))));
+  // φ → π; the same point, written as cos(tφ)·p + sin(tφ)·e2, keeps unit length.
+  const along = orthogonalDirection(p, { x: qx, y: qy, z: qz, w: qw });
+  const antipodal = along === null;
+  const e2 = along ?? perpendicular(p);
   const c1 = Math.cos(phi * t), c2 = Math.sin(phi * t);
   const result = t === 0 ? copy(p) : combine(p, c1, e2, c2);
   if (antipodal) return { result, phi, l1: c1, l2: c2, flipped, linearFallback: false, antipodal };
