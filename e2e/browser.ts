@@ -1,0 +1,25 @@
+/**
+ * Which Chromium the tests drive: CHROMIUM_PATH when set, else Debian's
+ * /usr/bin/chromium when present, else Playwright's own (after
+ * `npx playwright install chromium` on a laptop).
+ */
+import { existsSync } from 'node:fs';
+import type { LaunchOptions } from '@playwright/test';
+
+export const PREVIEW_PORT = 4173;
+export const BASE_URL = `http://127.0.0.1:${PREVIEW_PORT}/`;
+
+export function chromiumLaunchOptions(): LaunchOptions {
+  const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+  return {
+    ...(executablePath ? { executablePath } : {}),
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+  };
+}
+
+export const webServer = {
+  command: `npx vite preview --port ${PREVIEW_PORT} --strictPort --host 127.0.0.1`,
+  url: BASE_URL,
+  reuseExistingServer: !process.env.CI,
+  timeout: 60_000,
+};

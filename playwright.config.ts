@@ -1,0 +1,23 @@
+import { defineConfig, devices } from '@playwright/test';
+import { BASE_URL, chromiumLaunchOptions, webServer } from './e2e/browser';
+
+// Runs against `vite preview` of the production build (`npm run build` first; `npm test` does both).
+export default defineConfig({
+  testDir: 'e2e',
+  testMatch: '**/*.spec.ts',
+  fullyParallel: true,
+  workers: 2,
+  retries: 0,
+  timeout: 60_000,
+  expect: { timeout: 10_000 },
+  reporter: process.env.CI ? [['list']] : [['list']],
+  use: {
+    ...devices['Desktop Chrome'],
+    baseURL: BASE_URL,
+    viewport: { width: 800, height: 600 },
+    deviceScaleFactor: 1,
+    launchOptions: chromiumLaunchOptions(),
+    trace: 'off',
+  },
+  webServer,
+});

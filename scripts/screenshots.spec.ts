@@ -1,0 +1,51 @@
+/**
+ * `npm run screenshots`: saves PNGs of the home page and every chapter —
+ * desktop, a 390×844 phone, Korean, and embed mode — into screenshots/,
+ * refreshes the table-of-contents thumbnails in public/thumbs/, and the
+ * README's picture in docs/screenshot.png.
+ */
+import { mkdirSync } from 'node:fs';
+import { test, type Page } from '@playwright/test';
+
+const SHOTS = 'screenshots';
+mkdirSync(SHOTS, { recursive: true });
+mkdirSync('public/thumbs', { recursive: true });
+
+/** Each chapter at a view worth showing (the lecture's own example where it has one). */
+const CHAPTER_VIEWS: Record<string, string> = {
+  euler: '#/euler?order=xyz&x=45&y=60&z=-45',
+};
+
+async function settle(page: Page) {
+  await page.waitForLoadState('networkidle');
+  await page.waitForSelector('.chapter[data-state], .toc');
+  // Two animation frames so the on-demand render has drawn.
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+}
+
+async function shoot(page: Page, url: string, file: string, size: { width: number; height: number }, fullPage = false) {
+  await page.setViewportSize(size);
+  await page.goto(url);
+  await settle(page);
+  await page.screenshot({ path: file, fullPage });
+}
+
+test('home page', async ({ page }) => {
+  await shoot(page, './#/?lang=en', `${SHOTS}/home-desktop-en.png`, { width: 1280, height: 800 });
+  await shoot(page, './#/?lang=ko', `${SHOTS}/home-phone-ko.png`, { width: 390, height: 844 }, true);
+});
+
+for (const [id, hash] of Object.entries(CHAPTER_VIEWS)) {
+  test(`chapter ${id}`, async ({ page }) => {
+    const sep = hash.includes('?') ? '&' : '?';
+    await shoot(page, `./${hash}${sep}lang=en`, `${SHOTS}/${id}-desktop-en.png`, { width: 1280, height: 800 }, true);
+    await shoot(page, `./${hash}${sep}lang=ko`, `${SHOTS}/${id}-desktop-ko.png`, { width: 1280, height: 800 });
+    await shoot(page, `./${hash}${sep}lang=en`, `${SHOTS}/${id}-phone-en.png`, { width: 390, height: 844 }, true);
+    await shoot(page, `./${hash}${sep}lang=ko`, `${SHOTS}/${id}-phone-ko.png`, { width: 390, height: 844 });
+    await shoot(page, `./${hash}${sep}embed=1`, `${SHOTS}/${id}-embed-640x400.png`, { width: 640, height: 400 });
+    await shoot(page, `./${hash}${sep}embed=1&lang=ko`, `${SHOTS}/${id}-embed-320x240-ko.png`, { width: 320, height: 240 });
+    // Thumbnail for the table of contents: the chapter's view alone.
+    await shoot(page, `./${hash}${sep}embed=1`, `public/thumbs/${id}.png`, { width: 480, height: 300 });
+    if (id === 'euler') await shoot(page, `./${hash}${sep}lang=en`, 'docs/screenshot.png', { width: 1280, height: 800 });
+  });
+}

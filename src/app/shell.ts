@@ -1,0 +1,220 @@
+/**
+ * The app shell: reads the URL, picks the language and mode, renders the
+ * header and the table of contents, loads and mounts the chapter in view, and
+ * writes the chapter's state back to the URL as it changes.
+ *
+ * Flow: URL → parseRoute → parseParams (validated state + notices) → chapter.mount
+ * → ctx.setState → serializeParams → history.replaceState.
+ */
+import { chooseLang, translator, type Lang, type Translate } from '../i18n';
+import type { Chapter } from './chapter';
+import { boolParam, enumParam, parseParams, serializeParams, type Notice, type ParamSpec } from './params';
+import { CHAPTERS, findChapter, thumbnailPath } from './registry';
+import { buildHash, commonPairs, looksLikeChapterId, parseRoute, type Route } from './route';
+import { throttle } from './throttle';
+import { clear, el } from '../ui/dom';
+
+/** The shell's own parameters. `lang` has no fixed default: absent means "the browser's language". */
+const COMMON_SPECS = [boolParam('embed', false), boolParam('play', false), boolParam('present', false)] as const;
+const LANG_SPEC = enumParam('lang', ['en', 'ko'], 'en');
+/** URL writes while a slider is dragged: at most this often (ms). */
+const URL_WRITE_INTERVAL = 200;
+
+interface Mounted {
+  dispose(): void;
+  flushUrl(): void;
+}
+
+export function startShell(root: HTMLElement): void {
+  let mounted: Mounted | null = null;
+  let generation = 0;
+
+  const render = async () => {
+    const thisRender = ++generation;
+    mounted?.flushUrl();
+    mounted?.dispose();
+    mounted = null;
+
+    const route = parseRoute(location.search, location.hash);
+    const common = parseParams(COMMON_SPECS, route.params);
+    const langRaw = route.params.get('lang');
+    const langParsed = langRaw === null ? null : parseParams([LANG_SPEC], route.params);
+    const lang: Lang = chooseLang(langParsed && langParsed.notices.length === 0 ? langRaw : null, navigator.languages ?? []);
+    const t = translator(lang);
+    const { embed, present, play } = common.state;
+    const notices: Notice[] = [...common.notices, ...(langParsed?.notices ?? []).map((n) => ({ ...n, used: lang }))];
+
+    document.documentElement.lang = lang;
+    document.documentElement.classList.toggle('embed', embed);
+    document.documentElement.classList.toggle('present', present);
+    document.title = t('app.title');
+    clear(root);
+
+    if (!embed) root.append(header(t, lang, route));
+    const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
+    const main = el('main', { id: 'main', className: 'app-main', tabIndex: -1 });
+    root.append(noticeBox, main);
+    const showNotices = (extra: readonly Notice[] = [], unknownChapter?: string) => renderNotices(noticeBox, t, [...notices, ...extra], unknownChapter);
+
+    const id = route.chapterId;
+    const entry = id === null ? undefined : findChapter(id);
+    if (!entry) {
+      showNotices([], id === null ? undefined : id);
+      main.append(tableOfContents(t, route));
+      return;
+    }
+
+    main.append(el('p', { className: 'loading', text: t('loading') }));
+    let chapter: Chapter;
+    try {
+      chapter = (await entry.load()) as Chapter;
+    } catch {
+      if (thisRender !== generation) return;
+      clear(main);
+      main.append(el('p', { className: 'error', role: 'alert', text: t('loadFailed') }));
+      return;
+    }
+    if (thisRender !== generation) return;
+    clear(main);
+
+    const parsed = parseParams(chapter.params, route.params);
+    let state: Record<string, unknown> = { ...(parsed.state as Record<string, unknown>) };
+    showNotices(parsed.notices);
+
+    const openFull = embed ? el('a', { className: 'open-full', target: '_blank', rel: 'noopener', text: t('embed.openFull') }) : null;
+    const writeUrl = () => {
+      const url = chapterUrl(route, chapter.params, state, entry.id);
+      history.replaceState(history.state, '', url);
+      if (openFull) openFull.href = fullChapterUrl(url);
+    };
+    const urlWriter = throttle(writeUrl, URL_WRITE_INTERVAL);
+    // Invalid values are rewritten to the ones in use, so the URL never lies about the view.
+    writeUrl();
+
+    const host = el('div', { className: 'chapter-host' });
+    main.append(host);
+    if (openFull) main.append(openFull);
+    const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
+    const dispose = chapter.mount(host, {
+      state: parsed.state,
+      setState(patch) {
+        state = { ...state, ...(patch as Record<string, unknown>) };
+        urlWriter.schedule();
+      },
+      t,
+      lang,
+      embed,
+      present,
+      play: play && !reducedMotion,
+      reducedMotion,
+    });
+    mounted = {
+      dispose() {
+        urlWriter.cancel();
+        dispose();
+      },
+      flushUrl: () => urlWriter.flush(),
+    };
+  };
+
+  window.addEventListener('hashchange', () => void render());
+  // The language switch rewrites the URL and re-renders without a hashchange.
+  root.addEventListener('quaternion-lab:rerender', () => void render());
+  window.addEventListener('pagehide', () => mounted?.flushUrl());
+  void render();
+}
+
+function chapterUrl(route: Route, specs: readonly ParamSpec[], state: Record<string, unknown>, id: string): string {
+  const pairs = [...serializeParams(specs, state as never), ...commonPairs(route)];
+  // Chapter keys given in the page's query string would override a default left out of the hash: drop them there.
+  const search = new URLSearchParams(location.search);
+  for (const spec of specs) search.delete(spec.key);
+  const query = search.toString();
+  return `${location.pathname}${query ? `?${query}` : ''}${buildHash(id, pairs)}`;
+}
+
+/** The same view without `embed=1`, for the "open the full chapter" link. */
+function fullChapterUrl(url: string): string {
+  const parsed = new URL(url, location.href);
+  const search = new URLSearchParams(parsed.search);
+  search.delete('embed');
+  const hash = parsed.hash.replace(/([?&])embed=[^&]*&?/, '$1').replace(/[?&]$/, '');
+  const query = search.toString();
+  return `${parsed.pathname}${query ? `?${query}` : ''}${hash}`;
+}
+
+function header(t: Translate, lang: Lang, route: Route): HTMLElement {
+  const nav = el('nav', { className: 'chapter-nav', 'aria-label': t('nav.contents') });
+  const list = el('ul');
+  for (const entry of CHAPTERS) {
+    const link = el('a', { href: linkTo(entry.id, route), text: t(entry.title) });
+    if (entry.id === route.chapterId) link.setAttribute('aria-current', 'page');
+    list.append(el('li', {}, link));
+  }
+  nav.append(list);
+
+  const select = el('select', { id: 'lang-switch', 'aria-label': t('nav.language') });
+  for (const [value, label] of [['en', 'English'], ['ko', '한국어']] as const) {
+    select.append(el('option', { value, text: label, selected: value === lang }));
+  }
+  select.addEventListener('change', () => {
+    const current = parseRoute(location.search, location.hash);
+    const pairs: [string, string][] = [];
+    for (const [k, v] of current.params) if (!current.queryOnlyKeys.has(k) && k !== 'lang') pairs.push([k, v]);
+    pairs.push(['lang', select.value]);
+    const search = new URLSearchParams(location.search);
+    search.delete('lang');
+    const query = search.toString();
+    history.replaceState(history.state, '', `${location.pathname}${query ? `?${query}` : ''}${buildHash(current.chapterId, pairs)}`);
+    select.dispatchEvent(new CustomEvent('quaternion-lab:rerender', { bubbles: true }));
+  });
+
+  return el(
+    'header',
+    { className: 'app-header' },
+    el('a', { className: 'brand', href: linkTo(null, route), text: t('app.title') }),
+    nav,
+    el('label', { className: 'lang' }, el('span', { className: 'visually-hidden', text: t('nav.language') }), select),
+  );
+}
+
+/** A link inside the app keeps the language and presenter mode the user chose. */
+function linkTo(id: string | null, route: Route): string {
+  return buildHash(id, commonPairs(route).filter(([key]) => key === 'lang' || key === 'present'));
+}
+
+function tableOfContents(t: Translate, route: Route): HTMLElement {
+  const list = el('ul', { className: 'toc-list' });
+  for (const entry of CHAPTERS) {
+    list.append(
+      el(
+        'li',
+        {},
+        el(
+          'a',
+          { className: 'toc-card', href: linkTo(entry.id, route) },
+          el('img', { src: thumbnailPath(entry.id), alt: '', width: 320, height: 200, loading: 'lazy' }),
+          el('h3', { text: t(entry.title) }),
+          el('p', { text: t(entry.summary) }),
+        ),
+      ),
+    );
+  }
+  return el('section', { className: 'toc' }, el('h1', { text: t('app.title') }), el('p', { className: 'tagline', text: t('app.tagline') }), el('h2', { text: t('toc.heading') }), el('p', { text: t('toc.intro') }), list);
+}
+
+function renderNotices(box: HTMLElement, t: Translate, notices: readonly Notice[], unknownChapter?: string): void {
+  clear(box);
+  const messages = notices.map((n) => t(`notice.${n.kind}`, { name: n.name, value: n.value, used: n.used }));
+  if (unknownChapter !== undefined) {
+    const shown = looksLikeChapterId(unknownChapter) ? unknownChapter : `${unknownChapter.slice(0, 40)}`;
+    messages.unshift(t('notice.unknownChapter', { id: shown }));
+  }
+  for (const message of messages) {
+    const item = el('p', { className: 'notice' }, el('span', { text: message }));
+    const dismiss = el('button', { type: 'button', className: 'notice-dismiss', text: '×', 'aria-label': t('notice.dismiss') });
+    dismiss.addEventListener('click', () => item.remove());
+    item.append(dismiss);
+    box.append(item);
+  }
+}

@@ -1,0 +1,7 @@
+/** English text. Every key here must also be in ko.ts (type-checked, and a unit test). */
+import { shellEn } from './shell.en';
+import { chaptersEn } from './chapters.en';
+import { eulerEn } from './euler.en';
+
+export const en = { ...shellEn, ...chaptersEn, ...eulerEn } as const;
+export type I18nKey = keyof typeof en;

@@ -1,0 +1,7 @@
+/** 한국어 문구. 키는 en.ts와 같아야 합니다 (타입 검사와 단위 테스트가 확인). */
+import type { I18nKey } from './en';
+import { shellKo } from './shell.ko';
+import { chaptersKo } from './chapters.ko';
+import { eulerKo } from './euler.ko';
+
+export const ko: Record<I18nKey, string> = { ...shellKo, ...chaptersKo, ...eulerKo };

@@ -1,0 +1,32 @@
+/** Text of the shell (header, table of contents, notices, shared controls). */
+export const shellEn = {
+  'app.title': 'Quaternion Lab',
+  'app.tagline': '3D rotation you can touch: Euler angles, quaternions, slerp and gimbal lock.',
+  'nav.contents': 'Contents',
+  'nav.language': 'Language',
+  'nav.skip': 'Skip to the chapter',
+  'toc.heading': 'Chapters',
+  'toc.intro': 'Each chapter follows one part of the lecture. Drag, type, and share the link: the address keeps what is on screen.',
+  'toc.open': 'Open',
+  'notice.unknownChapter': 'There is no chapter called “{id}”. Here are the chapters that exist.',
+  'notice.invalid': '“{name}” could not use “{value}”; showing {used} instead.',
+  'notice.clamped': '“{name}” = {value} is out of range; clamped to {used}.',
+  'notice.normalized': '“{name}” was not a unit quaternion; normalized to {used}.',
+  'notice.dismiss': 'Dismiss',
+  'embed.openFull': 'Open the full chapter',
+  'embed.controls': 'Controls',
+  'embed.view': 'View',
+  'webgl.unavailable': 'This view needs WebGL, which this browser or device does not offer. The numbers and formulas beside it still work.',
+  'webgl.lost': 'The 3D view lost its graphics context. It comes back by itself when the browser allows.',
+  'field.invalidNumber': 'Type a number.',
+  'field.outOfRange': 'Use a value from {min} to {max}.',
+  'field.keptValue': 'Kept {value}.',
+  'unit.degrees': '°',
+  'axis.x': 'x',
+  'axis.y': 'y',
+  'axis.z': 'z',
+  'loading': 'Loading…',
+  'loadFailed': 'This chapter could not be loaded. Reload the page to try again.',
+} as const;
+
+export type ShellKey = keyof typeof shellEn;

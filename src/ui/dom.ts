@@ -1,0 +1,41 @@
+/**
+ * A tiny element builder. Text is always set as textContent, never as HTML,
+ * so nothing a user types or puts in a URL is parsed as markup.
+ */
+type Props = Record<string, string | number | boolean | undefined>;
+
+export function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Props = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
+  const element = document.createElement(tag);
+  for (const [key, value] of Object.entries(props)) {
+    if (value === undefined) continue;
+    if (key === 'text') element.textContent = String(value);
+    else if (key === 'className') element.className = String(value);
+    else if (key.startsWith('aria-') || key.startsWith('data-') || key === 'role' || key === 'for') element.setAttribute(key, String(value));
+    else if (key in element) (element as unknown as Record<string, unknown>)[key] = value;
+    else element.setAttribute(key, String(value));
+  }
+  element.append(...children);
+  return element;
+}
+
+export function clear(element: Element): void {
+  element.replaceChildren();
+}
+
+/** Formats a number the student reads: 4 decimals, and never "-0.0000". */
+export function fmt(value: number, decimals = 4): string {
+  const text = value.toFixed(decimals);
+  return /^-0\.?0*$/.test(text) ? text.slice(1) : text;
+}
+
+/** Formats an angle in degrees for display, e.g. "45.00°". */
+export function fmtDeg(value: number, decimals = 2): string {
+  return `${fmt(value, decimals)}°`;
+}
+
+let uniqueId = 0;
+/** A document-unique id for label/for and aria-describedby pairs. */
+export function nextId(prefix: string): string {
+  uniqueId += 1;
+  return `${prefix}-${uniqueId}`;
+}

@@ -1,0 +1,57 @@
+/**
+ * Formulas and matrices typeset by KaTeX with live numbers. Matrix entries
+ * carry the class `m-entry`, so the numbers are in the DOM as text (and tests
+ * read them back). Only numbers we format ourselves go into the TeX.
+ */
+import katex from 'katex';
+import 'katex/dist/katex.min.css';
+import { el, fmt } from './dom';
+
+const KATEX_OPTIONS = {
+  throwOnError: false,
+  output: 'htmlAndMathml',
+  // \htmlClass tags the entries; nothing else needs trust, and no user text is ever typeset.
+  trust: (context: { command: string }) => context.command === '\\htmlClass',
+  strict: 'ignore',
+} as const;
+
+/** Renders TeX into `target`, replacing what was there. */
+export function renderTex(target: HTMLElement, tex: string, display = true): void {
+  katex.render(tex, target, { ...KATEX_OPTIONS, displayMode: display });
+}
+
+/** One number as TeX, 4 decimals, tagged so it can be found in the DOM. */
+export function texNumber(value: number, className = 'm-entry'): string {
+  return `\\htmlClass{${className}}{${fmt(value)}}`;
+}
+
+export interface MatrixTexOptions {
+  readonly rows: number;
+  readonly cols: number;
+  /** Entries to emphasize (row-major indices), e.g. the branch the robust method uses. */
+  readonly highlight?: readonly number[];
+  readonly className?: string;
+  /** Bracket style: "pmatrix" (the lecture's) or "bmatrix". */
+  readonly env?: 'pmatrix' | 'bmatrix';
+}
+
+/** A row-major matrix with live numbers as a TeX string. */
+export function matrixTex(m: readonly number[], { rows, cols, highlight = [], className = 'm-entry', env = 'pmatrix' }: MatrixTexOptions): string {
+  const lines: string[] = [];
+  for (let i = 0; i < rows; i++) {
+    const cells: string[] = [];
+    for (let j = 0; j < cols; j++) {
+      const index = cols * i + j;
+      const cell = texNumber(m[index] ?? NaN, className);
+      cells.push(highlight.includes(index) ? `\\colorbox{#fde68a}{$${cell}$}` : cell);
+    }
+    lines.push(cells.join(' & '));
+  }
+  return `\\begin{${env}} ${lines.join(' \\\\ ')} \\end{${env}}`;
+}
+
+/** A container for a formula that is re-typeset on every update. */
+export function createFormula(className = 'formula'): { element: HTMLElement; set(tex: string): void } {
+  const element = el('div', { className });
+  return { element, set: (tex) => renderTex(element, tex) };
+}

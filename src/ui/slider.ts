@@ -1,0 +1,113 @@
+/**
+ * A labelled range slider paired with a number field, generated from data.
+ * Keyboard and touch work through the native controls. A value typed into
+ * the field that is not a number, or is out of range, gets a message next to
+ * the field and the last good value stays.
+ */
+import type { Translate } from '../i18n';
+import { parseNumber } from '../app/params';
+import { el, fmt, nextId } from './dom';
+
+export interface SliderSpec<K extends string = string> {
+  readonly key: K;
+  readonly label: string;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+  /** Shown after the number, e.g. "°". */
+  readonly unit?: string;
+  /** Decimals shown in the number field. */
+  readonly decimals?: number;
+}
+
+export interface SliderField {
+  readonly element: HTMLElement;
+  /** Sets the shown value without calling onChange. */
+  set(value: number): void;
+  readonly value: number;
+}
+
+export function createSlider(spec: SliderSpec, initial: number, onChange: (value: number) => void, t: Translate): SliderField {
+  const id = nextId(`field-${spec.key}`);
+  const decimals = spec.decimals ?? (spec.step >= 1 ? 0 : Math.max(0, Math.ceil(-Math.log10(spec.step))));
+  let value = initial;
+
+  const range = el('input', { type: 'range', id: `${id}-range`, min: spec.min, max: spec.max, step: spec.step, value: String(initial), 'aria-label': spec.label, 'data-key': spec.key });
+  const number = el('input', { type: 'text', id, inputMode: 'decimal', className: 'number-field', value: fmt(initial, decimals), 'data-key': spec.key, autocomplete: 'off', spellcheck: false });
+  const error = el('span', { className: 'field-error', id: `${id}-error`, 'aria-live': 'polite' });
+  number.setAttribute('aria-describedby', error.id);
+  const label = el('label', { for: id, text: spec.label });
+
+  const show = (v: number, except?: HTMLInputElement) => {
+    if (except !== range) range.value = String(v);
+    if (except !== number) number.value = fmt(v, decimals);
+  };
+  const setError = (message: string | null) => {
+    error.textContent = message ?? '';
+    number.toggleAttribute('aria-invalid', message !== null);
+    if (message === null) number.removeAttribute('aria-invalid');
+  };
+  const accept = (v: number, except?: HTMLInputElement) => {
+    value = v;
+    setError(null);
+    show(v, except);
+    onChange(v);
+  };
+
+  range.addEventListener('input', () => accept(Number(range.value), range));
+  const fromField = (commit: boolean) => {
+    const parsed = parseNumber(number.value);
+    if (parsed === null) {
+      if (commit) setError(`${t('field.invalidNumber')} ${t('field.keptValue', { value: fmt(value, decimals) })}`);
+      return;
+    }
+    if (parsed < spec.min || parsed > spec.max) {
+      if (commit) setError(`${t('field.outOfRange', { min: spec.min, max: spec.max })} ${t('field.keptValue', { value: fmt(value, decimals) })}`);
+      return;
+    }
+    accept(parsed, commit ? undefined : number);
+  };
+  // Live while typing when the text is already a good value; the message waits for Enter or leaving the field.
+  number.addEventListener('input', () => fromField(false));
+  number.addEventListener('change', () => fromField(true));
+
+  const element = el(
+    'div',
+    { className: 'slider-field', 'data-field': spec.key },
+    label,
+    el('div', { className: 'slider-row' }, range, el('span', { className: 'number-wrap' }, number, spec.unit ? el('span', { className: 'unit', text: spec.unit }) : '')),
+    error,
+  );
+  return {
+    element,
+    set(v) {
+      value = v;
+      setError(null);
+      show(v);
+    },
+    get value() {
+      return value;
+    },
+  };
+}
+
+/** Builds a group of sliders from their specs; `onChange` receives the key and the new value. */
+export function createSliders<K extends string>(
+  container: HTMLElement,
+  specs: readonly SliderSpec<K>[],
+  values: Readonly<Record<K, number>>,
+  onChange: (key: K, value: number) => void,
+  t: Translate,
+): { set(values: Partial<Record<K, number>>): void } {
+  const fields = new Map<K, SliderField>();
+  for (const spec of specs) {
+    const field = createSlider(spec, values[spec.key], (v) => onChange(spec.key, v), t);
+    fields.set(spec.key, field);
+    container.append(field.element);
+  }
+  return {
+    set(next) {
+      for (const [key, v] of Object.entries(next) as [K, number | undefined][]) if (v !== undefined) fields.get(key)?.set(v);
+    },
+  };
+}
