@@ -6,7 +6,9 @@
 import { existsSync } from 'node:fs';
 import type { LaunchOptions } from '@playwright/test';
 
-export const PREVIEW_PORT = 4173;
+/** E2E_PORT and E2E_DIST let several checkouts or engineers test their own build side by side. */
+export const PREVIEW_PORT = Number(process.env.E2E_PORT) || 4173;
+const DIST = process.env.E2E_DIST || 'dist';
 export const BASE_URL = `http://127.0.0.1:${PREVIEW_PORT}/`;
 
 export function chromiumLaunchOptions(): LaunchOptions {
@@ -18,7 +20,7 @@ export function chromiumLaunchOptions(): LaunchOptions {
 }
 
 export const webServer = {
-  command: `npx vite preview --port ${PREVIEW_PORT} --strictPort --host 127.0.0.1`,
+  command: `npx vite preview --outDir ${DIST} --port ${PREVIEW_PORT} --strictPort --host 127.0.0.1`,
   url: BASE_URL,
   reuseExistingServer: !process.env.CI,
   timeout: 60_000,

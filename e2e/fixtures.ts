@@ -1,0 +1,68 @@
+/**
+ * The page fixture every e2e test uses: it fails the test on any console
+ * error, uncaught exception, or request that leaves the page's own origin.
+ */
+import { test as base, expect, type Page } from '@playwright/test';
+
+export interface PageProblems {
+  readonly consoleErrors: string[];
+  readonly foreignRequests: string[];
+}
+
+export const test = base.extend<{ problems: PageProblems }>({
+  problems: async ({ page, baseURL }, use) => {
+    const problems: PageProblems = { consoleErrors: [], foreignRequests: [] };
+    const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
+    page.on('console', (message) => {
+      if (message.type() === 'error') problems.consoleErrors.push(message.text());
+    });
+    page.on('pageerror', (error) => problems.consoleErrors.push(`uncaught: ${error.message}`));
+    page.on('request', (request) => {
+      const url = request.url();
+      if (!url.startsWith('data:') && !url.startsWith('blob:') && new URL(url).origin !== origin) problems.foreignRequests.push(url);
+    });
+    await use(problems);
+    expect(problems.consoleErrors, 'console errors').toEqual([]);
+    expect(problems.foreignRequests, 'requests to other origins').toEqual([]);
+  },
+});
+export { expect };
+
+/** Opens a URL and waits until the chapter (or the table of contents) is on the page. */
+export async function open(page: Page, url: string): Promise<void> {
+  await page.goto(url);
+  await page.locator('.chapter[data-state], .toc').first().waitFor({ state: 'attached' });
+}
+
+/** The chapter's current state, as it publishes it in `data-state`. */
+export async function chapterState<T = Record<string, unknown>>(page: Page): Promise<T> {
+  const json = await page.locator('.chapter').first().getAttribute('data-state');
+  return JSON.parse(json ?? '{}') as T;
+}
+
+/** The hash's query parameters. */
+export async function hashParams(page: Page): Promise<URLSearchParams> {
+  const hash = await page.evaluate(() => location.hash);
+  const q = hash.indexOf('?');
+  return new URLSearchParams(q < 0 ? '' : hash.slice(q + 1));
+}
+
+/** The numbers shown in a KaTeX matrix (entries tagged `m-entry` by src/ui/formula). */
+export async function matrixEntries(page: Page, formulaSelector: string, entryClass = 'm-entry'): Promise<string[]> {
+  return page.locator(`${formulaSelector} .katex-html .${entryClass}`).allTextContents();
+}
+
+/** Counts requestAnimationFrame calls over a fixed window (never waits for a count to be reached). */
+export async function countAnimationFrames(page: Page, windowMs: number): Promise<number> {
+  return page.evaluate(async (ms) => {
+    let count = 0;
+    const original = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (callback) => {
+      count += 1;
+      return original(callback);
+    };
+    await new Promise((resolve) => setTimeout(resolve, ms));
+    window.requestAnimationFrame = original;
+    return count;
+  }, windowMs);
+}
