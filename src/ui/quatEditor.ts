@@ -1,0 +1,161 @@
+/**
+ * A quaternion editor: set a unit quaternion by Euler angles (order xyz, the
+ * lecture's reading), by axis and angle, or by typing its four components.
+ * Typed components are normalized with a note saying so; a zero or
+ * non-finite quaternion, or a zero axis, gets a message and the last good
+ * value stays. Used wherever the student chooses an orientation.
+ */
+import type { Translate } from '../i18n';
+import { parseNumber } from '../app/params';
+import { quatToEuler, eulerToQuat } from '../math/euler';
+import { fromAxisAngle, norm, quat, toAxisAngle, type Quat } from '../math/quaternion';
+import { el, fmt, nextId } from './dom';
+import { createSegmented } from './segmented';
+import { createSliders } from './slider';
+
+export type QuatEditMode = 'euler' | 'axis' | 'components';
+const DEG = Math.PI / 180;
+/** Components typed within this of unit length are taken as they are (the 4 shown decimals). */
+const UNIT_NOTE_TOLERANCE = 5e-5;
+
+export interface QuatEditorOptions {
+  /** Short name shown in the legend, e.g. "p". */
+  readonly name: string;
+  readonly value: Quat;
+  readonly onChange: (q: Quat) => void;
+  readonly t: Translate;
+  readonly mode?: QuatEditMode;
+  readonly onMode?: (mode: QuatEditMode) => void;
+}
+
+export interface QuatEditor {
+  readonly element: HTMLElement;
+  /** Shows a new value (from elsewhere) without calling onChange. */
+  set(q: Quat): void;
+}
+
+export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onMode }: QuatEditorOptions): QuatEditor {
+  let current = value;
+  let eulerShown = eulerDegrees(current);
+  const id = nextId(`quat-${name}`);
+  const root = el('fieldset', { className: 'quat-editor', 'data-quat': name });
+  root.append(el('legend', { text: t('quat.legend', { name }) }));
+  const message = el('p', { className: 'quat-message', 'aria-live': 'polite' });
+
+  const modes = createSegmented<QuatEditMode>(
+    t('quat.mode'),
+    [
+      { value: 'euler', label: t('quat.mode.euler') },
+      { value: 'axis', label: t('quat.mode.axis') },
+      { value: 'components', label: t('quat.mode.components') },
+    ],
+    mode,
+    (m) => {
+      showMode(m);
+      onMode?.(m);
+    },
+    `${id}-mode`,
+  );
+
+  const commit = (q: Quat, note: string | null = null) => {
+    current = q;
+    message.textContent = note ?? '';
+    onChange(q);
+    refresh('none');
+  };
+
+  // Euler angles (degrees), applied in the lecture's order xyz.
+  const eulerPane = el('div', { className: 'quat-pane', 'data-pane': 'euler' });
+  const eulerSliders = createSliders(
+    eulerPane,
+    (['x', 'y', 'z'] as const).map((key) => ({ key, label: t(`quat.euler.${key}`), min: -180, max: 180, step: 1, unit: '°', decimals: 2 })),
+    eulerDegrees(current),
+    (key, degrees) => {
+      eulerShown = { ...eulerShown, [key]: degrees };
+      commit(eulerToQuat({ x: eulerShown.x * DEG, y: eulerShown.y * DEG, z: eulerShown.z * DEG }, 'xyz'));
+    },
+    t,
+  );
+  eulerPane.append(el('p', { className: 'hint', text: t('quat.euler.note') }));
+
+  // Axis and angle.
+  const axisPane = el('div', { className: 'quat-pane', 'data-pane': 'axis' });
+  const axisFields = (['x', 'y', 'z'] as const).map((c) => numberInput(`${id}-axis-${c}`, t(`quat.axis.${c}`)));
+  const angleField = numberInput(`${id}-angle`, t('quat.angle'));
+  const applyAxis = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': 'apply-axis' });
+  axisPane.append(el('div', { className: 'quat-fields' }, ...axisFields.map((f) => f.wrap), angleField.wrap), applyAxis);
+  const fromAxisFields = () => {
+    const [ax, ay, az] = axisFields.map((f) => parseNumber(f.input.value));
+    const angle = parseNumber(angleField.input.value);
+    if (ax == null || ay == null || az == null || angle == null) return message.textContent = t('quat.notNumbers'), undefined;
+    if (Math.hypot(ax, ay, az) < 1e-12) return message.textContent = t('quat.zeroAxis'), undefined;
+    if (Math.abs(angle) > 720) return message.textContent = t('quat.angleRange'), undefined;
+    commit(fromAxisAngle({ x: ax, y: ay, z: az }, angle * DEG));
+  };
+  applyAxis.addEventListener('click', fromAxisFields);
+  for (const f of [...axisFields, angleField]) f.input.addEventListener('change', fromAxisFields);
+
+  // Components, normalized with a note.
+  const componentPane = el('div', { className: 'quat-pane', 'data-pane': 'components' });
+  const componentFields = (['x', 'y', 'z', 'w'] as const).map((c) => numberInput(`${id}-${c}`, `${name}${c === 'w' ? '_w' : `_${c}`}`, c));
+  const applyComponents = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': 'apply-components' });
+  componentPane.append(el('div', { className: 'quat-fields' }, ...componentFields.map((f) => f.wrap)), applyComponents);
+  const fromComponents = () => {
+    const c = componentFields.map((f) => parseNumber(f.input.value));
+    if (c.some((v) => v === null)) return message.textContent = t('quat.notNumbers'), undefined;
+    const q = quat(c[0]!, c[1]!, c[2]!, c[3]!);
+    const n = norm(q);
+    if (!(n > 1e-12) || !Number.isFinite(n)) return message.textContent = t('quat.zero'), undefined;
+    const unit = quat(q.x / n, q.y / n, q.z / n, q.w / n);
+    commit(unit, Math.abs(n - 1) > UNIT_NOTE_TOLERANCE ? t('quat.normalized', { norm: fmt(n) }) : null);
+  };
+  applyComponents.addEventListener('click', fromComponents);
+  for (const f of componentFields) f.input.addEventListener('change', fromComponents);
+
+  root.append(modes.element, eulerPane, axisPane, componentPane, message);
+
+  function showMode(m: QuatEditMode) {
+    eulerPane.hidden = m !== 'euler';
+    axisPane.hidden = m !== 'axis';
+    componentPane.hidden = m !== 'components';
+  }
+
+  /** Shows `current` in every pane; `except` keeps the pane being dragged as the student left it. */
+  function refresh(except: 'euler' | 'none') {
+    if (except !== 'euler') {
+      // Keep the slider angles the student chose when they still give this rotation.
+      const again = eulerToQuat({ x: eulerShown.x * DEG, y: eulerShown.y * DEG, z: eulerShown.z * DEG }, 'xyz');
+      const same = Math.abs(Math.abs(again.x * current.x + again.y * current.y + again.z * current.z + again.w * current.w) - 1) < 1e-9;
+      if (!same) {
+        eulerShown = eulerDegrees(current);
+        eulerSliders.set(eulerShown);
+      }
+    }
+    const { axis, angle } = toAxisAngle(current);
+    axisFields.forEach((f, i) => (f.input.value = fmt([axis.x, axis.y, axis.z][i]!)));
+    angleField.input.value = fmt(angle / DEG, 2);
+    componentFields.forEach((f, i) => (f.input.value = fmt([current.x, current.y, current.z, current.w][i]!)));
+  }
+
+  showMode(mode);
+  refresh('none');
+  return {
+    element: root,
+    set(q) {
+      current = q;
+      message.textContent = '';
+      refresh('none');
+    },
+  };
+}
+
+function eulerDegrees(q: Quat) {
+  const { angles } = quatToEuler(q, 'xyz');
+  return { x: angles.x / DEG, y: angles.y / DEG, z: angles.z / DEG };
+}
+
+function numberInput(id: string, label: string, key?: string) {
+  const input = el('input', { type: 'text', id, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false, 'data-component': key ?? '' });
+  const wrap = el('span', { className: 'quat-field' }, el('label', { for: id, text: label }), input);
+  return { input, wrap };
+}
