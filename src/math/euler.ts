@@ -20,7 +20,7 @@ import type { Mat3, Mat4 } from './matrix';
 import { multiplyMat3, requireRotation, rotationX, rotationY, rotationZ } from './matrix';
 import type { Quat } from './quaternion';
 import { normalize, toMatrix4 } from './quaternion';
-import { VEC3_FIELDS, requireFiniteFields } from './validate';
+import { requireFiniteVec3 } from './validate';
 
 /** The 12 orders: lowercase extrinsic, UPPERCASE intrinsic; `xyz` ≡ `ZYX`. */
 export type EulerOrder =
@@ -58,6 +58,7 @@ const AXES: readonly Axis[] = ['x', 'y', 'z'];
 
 /** An order as data: the axes of its matrix factors, left to right, and their parity. */
 interface OrderSpec {
+  readonly order: EulerOrder;
   readonly i: number;
   readonly j: number;
   readonly k: number;
@@ -70,19 +71,22 @@ function specOf(order: EulerOrder): OrderSpec {
   // Extrinsic rotations about fixed axes compose right to left, so lowercase reverses.
   const letters = order === upper ? upper : [...upper].reverse().join('');
   const [i, j, k] = [...letters].map((c) => 'XYZ'.indexOf(c)) as [number, number, number];
-  return { i, j, k, parity: (j - i + 3) % 3 === 1 ? 1 : -1 };
+  return { order, i, j, k, parity: (j - i + 3) % 3 === 1 ? 1 : -1 };
 }
 
-const SPECS = new Map<string, OrderSpec>(EULER_ORDERS.map((o) => [o, specOf(o)]));
+// A plain object rather than a Map: its lookup is about twice as fast, and
+// eulerToQuat runs per frame. Inherited names ('toString', '__proto__') are
+// told apart by the spec's own order field, cheaper than Object.hasOwn.
+const SPECS: Readonly<Record<string, OrderSpec>> = Object.fromEntries(EULER_ORDERS.map((o) => [o, specOf(o)]));
 
 /** True when s is one of the 12 order strings (case matters: `xyz` ≠ `XYZ`). */
 export function isEulerOrder(s: string): s is EulerOrder {
-  return SPECS.has(s);
+  return SPECS[s]?.order === s;
 }
 
 function spec(where: string, order: EulerOrder): OrderSpec {
-  const s = SPECS.get(order);
-  if (s === undefined) {
+  const s = SPECS[order];
+  if (s?.order !== order) {
     throw new RangeError(`${where}: unknown Euler order ${JSON.stringify(order)}; expected one of ${EULER_ORDERS.join(', ')}`);
   }
   return s;
@@ -120,7 +124,7 @@ const ROTATIONS = [rotationX, rotationY, rotationZ] as const;
  */
 export function eulerToMatrix(angles: EulerAngles, order: EulerOrder): Mat3 {
   const s = spec('eulerToMatrix', order);
-  requireFiniteFields('eulerToMatrix', 'angles', angles, VEC3_FIELDS);
+  requireFiniteVec3('eulerToMatrix', 'angles', angles);
   const [ri, rj, rk] = [ROTATIONS[s.i]!, ROTATIONS[s.j]!, ROTATIONS[s.k]!];
   return multiplyMat3(multiplyMat3(ri(angleOf(angles, s.i)), rj(angleOf(angles, s.j))), rk(angleOf(angles, s.k)));
 }
@@ -134,7 +138,7 @@ export function eulerToMatrix(angles: EulerAngles, order: EulerOrder): Mat3 {
  */
 export function eulerToQuat(angles: EulerAngles, order: EulerOrder): Quat {
   const s = spec('eulerToQuat', order);
-  requireFiniteFields('eulerToQuat', 'angles', angles, VEC3_FIELDS);
+  requireFiniteVec3('eulerToQuat', 'angles', angles);
   const a = angleOf(angles, s.i) / 2, b = angleOf(angles, s.j) / 2, c = angleOf(angles, s.k) / 2;
   const sa = Math.sin(a), ca = Math.cos(a), sb = Math.sin(b), cb = Math.cos(b), sc = Math.sin(c), cc = Math.cos(c);
   const p = s.parity;
@@ -142,8 +146,13 @@ export function eulerToQuat(angles: EulerAngles, order: EulerOrder): Quat {
   const qj = ca * sb * cc - p * sa * cb * sc;
   const qk = ca * cb * sc + p * sa * sb * cc;
   const w = ca * cb * cc - p * sa * sb * sc;
-  const pick = (axis: number) => (axis === s.i ? qi : axis === s.j ? qj : qk);
-  return { x: pick(0), y: pick(1), z: pick(2), w };
+  // No closure here: this runs per frame, and a per-call closure is costly (tsx/esbuild also wrap each one in __name).
+  return {
+    x: s.i === 0 ? qi : s.j === 0 ? qj : qk,
+    y: s.i === 1 ? qi : s.j === 1 ? qj : qk,
+    z: s.i === 2 ? qi : s.j === 2 ? qj : qk,
+    w,
+  };
 }
 
 /** The result of quatToEuler and matrixToEuler. */
@@ -249,7 +258,7 @@ export function lockInfo(order: EulerOrder): LockInfo {
  */
 export function collapsedAngle(angles: EulerAngles, order: EulerOrder): number | null {
   const s = spec('collapsedAngle', order);
-  requireFiniteFields('collapsedAngle', 'angles', angles, VEC3_FIELDS);
+  requireFiniteVec3('collapsedAngle', 'angles', angles);
   const sinMiddle = Math.sin(angleOf(angles, s.j));
   if (Math.abs(sinMiddle) < GIMBAL_LOCK_THRESHOLD) return null;
   const info = lockInfo(order);

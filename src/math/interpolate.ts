@@ -15,7 +15,7 @@ import type { EulerOrder } from './euler';
 import { eulerToQuat, quatToEuler } from './euler';
 import type { Quat, Vec3 } from './quaternion';
 import { conjugate, dot, exp, log, multiply, negate, nlerp, slerp } from './quaternion';
-import { QUAT_FIELDS, VEC3_FIELDS, requireFinite, requireFiniteFields } from './validate';
+import { requireFinite, requireFiniteQuat, requireFiniteVec3 } from './validate';
 
 /** (1 − t)·a + t·b: a at t = 0, b at t = 1, exactly. Assumes finite input. */
 export function lerpScalar(a: number, b: number, t: number): number {
@@ -182,7 +182,7 @@ export function sampleScalarTrack(track: ScalarTrack, time: number): number {
  */
 export function sampleVec3Track(track: Vec3Track, time: number): Vec3 {
   requireKeys('sampleVec3Track', track.times, track.values.length);
-  track.values.forEach((v, i) => requireFiniteFields('sampleVec3Track', `values[${i}]`, v, VEC3_FIELDS));
+  track.values.forEach((v, i) => requireFiniteVec3('sampleVec3Track', 'values', v, i));
   return sampleLinearSpace('sampleVec3Track', track, time, addVec3);
 }
 
@@ -249,7 +249,7 @@ export function sampleQuatTrack(track: QuatTrack, time: number): Quat {
   const where = 'sampleQuatTrack';
   const { times, values, interpolation, order } = track;
   requireKeys(where, times, values.length);
-  values.forEach((v, i) => requireFiniteFields(where, `values[${i}]`, v, QUAT_FIELDS));
+  values.forEach((v, i) => requireFiniteQuat(where, 'values', v, i));
   requireMode(where, interpolation, QUAT_MODES);
   if (interpolation === 'euler-lerp' && order === undefined) throw new RangeError(`${where}: 'euler-lerp' needs the track's order`);
   requireFinite(where, 'time', time);

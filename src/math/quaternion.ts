@@ -15,7 +15,7 @@
 
 import type { Mat3, Mat4 } from './matrix';
 import { requireRotation } from './matrix';
-import { QUAT_FIELDS, VEC3_FIELDS, requireFinite, requireFiniteFields, showVec } from './validate';
+import { requireFinite, requireFiniteQuat, requireFiniteVec3, showVec } from './validate';
 
 /** A quaternion (x, y, z, w) = x i + y j + z k + w. */
 export interface Quat {
@@ -35,7 +35,7 @@ export interface Vec3 {
 /**
  * Above this value of p·q (cos φ) slerp switches to normalized lerp.
  *
- * slerp's φ comes from the stable 2·atan2(|p − q|, |p + q|), so the lecture's
+ * slerp's φ comes from the stable 2·asin(|p − q|/2), so the lecture's
  * formula is accurate down to tiny φ; the fallback only has to catch φ → 0,
  * where sin φ vanishes. At 1 − 1e-12, φ < 1.5e-6 rad and nlerp's angle differs
  * from slerp's by under 0.02·φ³ < 1e-19 rad: below what a double can show.
@@ -52,7 +52,7 @@ export const IDENTITY: Quat = { x: 0, y: 0, z: 0, w: 1 };
  */
 export function quat(x: number, y: number, z: number, w: number): Quat {
   const q = { x, y, z, w };
-  requireFiniteFields('quat', 'q', q, QUAT_FIELDS);
+  requireFiniteQuat('quat', 'q', q);
   return q;
 }
 
@@ -94,6 +94,11 @@ function scale(q: Quat, s: number): Quat {
   return { x: q.x * s, y: q.y * s, z: q.z * s, w: q.w * s };
 }
 
+/** q / d, dividing each component: 1/d overflows for a subnormal d. */
+function divide(q: Quat, d: number): Quat {
+  return { x: q.x / d, y: q.y / d, z: q.z / d, w: q.w / d };
+}
+
 /**
  * The length of v and its unit direction (null for v = 0). Scaling by the
  * largest component first keeps subnormal and huge vectors exact, where
@@ -112,10 +117,10 @@ function direction(v: Vec3): { length: number; unit: Vec3 | null } {
  * q is zero or not finite (the divisor of normalize, inverse and log).
  */
 function nonZeroNorm(where: string, q: Quat): number {
-  requireFiniteFields(where, 'q', q, QUAT_FIELDS);
+  requireFiniteQuat(where, 'q', q);
   const m = Math.max(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z), Math.abs(q.w));
   if (m === 0) throw new RangeError(`${where}: the quaternion is zero, which has no direction and no inverse`);
-  return m * norm(scale(q, 1 / m));
+  return m * norm(divide(q, m));
 }
 
 /**
@@ -123,7 +128,7 @@ function nonZeroNorm(where: string, q: Quat): number {
  * @throws RangeError when q is zero or has a non-finite component
  */
 export function normalize(q: Quat): Quat {
-  return scale(q, 1 / nonZeroNorm('normalize', q));
+  return divide(q, nonZeroNorm('normalize', q));
 }
 
 /**
@@ -133,7 +138,7 @@ export function normalize(q: Quat): Quat {
 export function inverse(q: Quat): Quat {
   const n = nonZeroNorm('inverse', q);
   // Two divisions by ‖q‖ rather than one by ‖q‖², which can underflow.
-  return scale(scale(conjugate(q), 1 / n), 1 / n);
+  return divide(divide(conjugate(q), n), n);
 }
 
 /**
@@ -144,7 +149,7 @@ export function inverse(q: Quat): Quat {
  * @throws RangeError when the axis is zero or anything is not finite
  */
 export function fromAxisAngle(axis: Vec3, angle: number): Quat {
-  requireFiniteFields('fromAxisAngle', 'axis', axis, VEC3_FIELDS);
+  requireFiniteVec3('fromAxisAngle', 'axis', axis);
   requireFinite('fromAxisAngle', 'angle', angle);
   const u = direction(axis).unit;
   if (u === null) throw new RangeError(`fromAxisAngle: the axis ${showVec(axis)} has zero length, so it names no direction`);
@@ -248,7 +253,7 @@ function orthogonalDirection(p: Quat, q: Quat): Quat | null {
   const r = { x: vx - vp * p.x, y: vy - vp * p.y, z: vz - vp * p.z, w: vw - vp * p.w };
   const m = Math.max(Math.abs(r.x), Math.abs(r.y), Math.abs(r.z), Math.abs(r.w));
   if (m === 0) return null;
-  const r1 = scale(r, 1 / m);
+  const r1 = divide(r, m);
   return scale(r1, 1 / norm(r1));
 }
 
@@ -258,49 +263,63 @@ function orthogonalDirection(p: Quat, q: Quat): Quat | null {
  *
  * p and q are unit quaternions (assumed, not checked). t may be any real:
  * outside [0, 1] the point keeps moving along the same great circle at the
- * same speed. t = 0 returns p exactly. φ is computed as
- * 2·atan2(|p − q'|, |p + q'|), which is accurate for every φ, so the result
+ * same speed. t = 0 returns p exactly. φ is computed as 2·asin(|p − q'|/2)
+ * (or π − 2·asin(|p + q'|/2) past 90°), accurate for every φ, so the result
  * stays smooth as p → q; for p·q' > SLERP_LINEAR_THRESHOLD it falls back to
  * normalized lerp (then l1 = 1 − t, l2 = t). On the long way past φ = 90°
  * the result is computed in the equivalent form cos(tφ)·p + sin(tφ)·e2,
  * which stays unit as q' → −p where l1 and l2 blow up (see `antipodal`).
  */
 export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): SlerpDetails {
-  const shortest = opts?.shortest ?? true;
   const c = dot(p, q);
-  const flipped = shortest && c < 0;
+  const flipped = (opts?.shortest ?? true) && c < 0;
   const sign = flipped ? -1 : 1;
-  const qx = sign * q.x, qy = sign * q.y, qz = sign * q.z, qw = sign * q.w;
   const cosPhi = sign * c;
-  const dx = p.x - qx, dy = p.y - qy, dz = p.z - qz, dw = p.w - qw;
-  const ax = p.x + qx, ay = p.y + qy, az = p.z + qz, aw = p.w + qw;
-  // |p − q'| = 2 sin(φ/2), |p + q'| = 2 cos(φ/2) for unit p, q'.
-  const chord = Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw);
-  const sum = Math.sqrt(ax * ax + ay * ay + az * az + aw * aw);
-  const phi = 2 * Math.atan2(chord, sum);
+  const h = halfChord(p, q, sign, cosPhi);
+  const phi = arcAngle(h, cosPhi);
+  const q1 = flipped ? negate(q) : q;
 
   if (cosPhi > SLERP_LINEAR_THRESHOLD) {
     const l1 = 1 - t, l2 = t;
-    const r = { x: l1 * p.x + l2 * qx, y: l1 * p.y + l2 * qy, z: l1 * p.z + l2 * qz, w: l1 * p.w + l2 * qw };
-    const result = t === 0 ? copy(p) : scale(r, 1 / norm(r));
+    const result = t === 0 ? copy(p) : normalize(combine(p, l1, q1, l2));
     return { result, phi, l1, l2, flipped, linearFallback: true, antipodal: false };
   }
-  const sinPhi = Math.sin(phi);
-  const l1 = Math.sin(phi * (1 - t)) / sinPhi;
-  const l2 = Math.sin(phi * t) / sinPhi;
+  const sinPhi = 2 * h * Math.sqrt(1 - h * h);
+  const l1 = arcWeight(phi, sinPhi, 1 - t);
+  const l2 = arcWeight(phi, sinPhi, t);
   if (cosPhi >= 0) {
-    const result = t === 0 ? copy(p) : { x: l1 * p.x + l2 * qx, y: l1 * p.y + l2 * qy, z: l1 * p.z + l2 * qz, w: l1 * p.w + l2 * qw };
+    const result = t === 0 ? copy(p) : combine(p, l1, q1, l2);
     return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: false };
   }
   // Past 90° (only on the long way) l1 and l2 grow like 1/sin φ and cancel as
   // φ → π; the same point, written as cos(tφ)·p + sin(tφ)·e2, keeps unit length.
-  const along = orthogonalDirection(p, { x: qx, y: qy, z: qz, w: qw });
+  const along = orthogonalDirection(p, q1);
   const antipodal = along === null;
-  const e2 = along ?? perpendicular(p);
   const c1 = Math.cos(phi * t), c2 = Math.sin(phi * t);
-  const result = t === 0 ? copy(p) : combine(p, c1, e2, c2);
+  const result = t === 0 ? copy(p) : combine(p, c1, along ?? perpendicular(p), c2);
   if (antipodal) return { result, phi, l1: c1, l2: c2, flipped, linearFallback: false, antipodal };
   return { result, phi, l1, l2, flipped, linearFallback: false, antipodal };
+}
+
+/**
+ * sin(φ/2) from |p − q'| = 2 sin(φ/2), or cos(φ/2) from |p + q'| = 2 cos(φ/2)
+ * past 90° (q' = sign·q): always the smaller half-chord, at most 1/√2, whose
+ * asin keeps every digit of φ near 0 and π, where acos(p·q') loses half of them.
+ */
+function halfChord(p: Quat, q: Quat, sign: number, cosPhi: number): number {
+  const e = cosPhi >= 0 ? -sign : sign;
+  const dx = p.x + e * q.x, dy = p.y + e * q.y, dz = p.z + e * q.z, dw = p.w + e * q.w;
+  return Math.min(1, Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw) / 2);
+}
+
+/** φ from halfChord. (sin φ = 2h√(1 − h²) either way: one sqrt instead of a sine.) */
+function arcAngle(h: number, cosPhi: number): number {
+  return cosPhi >= 0 ? 2 * Math.asin(h) : Math.PI - 2 * Math.asin(h);
+}
+
+/** The lecture's slerp weight sin(φs)/sin φ: l1 at s = 1 − t, l2 at s = t (eqs. 11.24, 11.25). */
+function arcWeight(phi: number, sinPhi: number, s: number): number {
+  return Math.sin(phi * s) / sinPhi;
 }
 
 function copy(p: Quat): Quat {
@@ -319,7 +338,18 @@ function combine(p: Quat, a: number, q: Quat, b: number): Quat {
  * and the fallback. Assumes unit p, q (not checked).
  */
 export function slerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): Quat {
-  return slerpDetails(p, q, t, opts).result;
+  const c = dot(p, q);
+  const sign = (opts?.shortest ?? true) && c < 0 ? -1 : 1;
+  const cosPhi = sign * c;
+  // The common case inline, without building the details (slerp runs per frame);
+  // t = 0, the linear fallback and the long way past 90° take the full path.
+  if (t === 0 || cosPhi < 0 || cosPhi > SLERP_LINEAR_THRESHOLD) return slerpDetails(p, q, t, opts).result;
+  const h = halfChord(p, q, sign, cosPhi);
+  const phi = 2 * Math.asin(h);
+  const sinPhi = 2 * h * Math.sqrt(1 - h * h);
+  const l1 = arcWeight(phi, sinPhi, 1 - t);
+  const l2 = sign * arcWeight(phi, sinPhi, t);
+  return { x: l1 * p.x + l2 * q.x, y: l1 * p.y + l2 * q.y, z: l1 * p.z + l2 * q.z, w: l1 * p.w + l2 * q.w };
 }
 
 /**

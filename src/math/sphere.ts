@@ -16,7 +16,7 @@
 
 import type { Quat, Vec3 } from './quaternion';
 import { dot, multiply, normalize, towards } from './quaternion';
-import { QUAT_FIELDS, VEC3_FIELDS, requireFiniteFields } from './validate';
+import { requireFiniteQuat, requireFiniteVec3 } from './validate';
 
 /** The default pole (0, 0, 0, −1): identity at the centre of the picture. */
 export const DEFAULT_POLE: Quat = { x: 0, y: 0, z: 0, w: -1 };
@@ -29,7 +29,7 @@ function toSouthPole(u: Quat, pole: Quat): Quat {
 
 /** The pole as a unit quaternion; a RangeError when it is zero or not finite. */
 function unitPole(where: string, pole: Quat): Quat {
-  requireFiniteFields(where, 'pole', pole, QUAT_FIELDS);
+  requireFiniteQuat(where, 'pole', pole);
   return normalize(pole);
 }
 
@@ -58,7 +58,7 @@ export function stereographicProject(u: Quat, pole: Quat = DEFAULT_POLE): Vec3 |
  * @throws RangeError when v or the pole is not finite, or the pole is zero
  */
 export function stereographicUnproject(v: Vec3, pole: Quat = DEFAULT_POLE): Quat {
-  requireFiniteFields('stereographicUnproject', 'v', v, VEC3_FIELDS);
+  requireFiniteVec3('stereographicUnproject', 'v', v);
   const n = unitPole('stereographicUnproject', pole);
   const v2 = v.x * v.x + v.y * v.y + v.z * v.z;
   const k = 2 / (1 + v2);
@@ -97,7 +97,7 @@ export const POLE_CANDIDATES: readonly Quat[] = (() => {
  * @throws RangeError when a point is not finite
  */
 export function choosePole(points: readonly Quat[]): Quat {
-  for (const p of points) requireFiniteFields('choosePole', 'point', p, QUAT_FIELDS);
+  points.forEach((p, i) => requireFiniteQuat('choosePole', 'points', p, i));
   let best = POLE_CANDIDATES[0]!;
   let bestScore = Infinity;
   for (const c of POLE_CANDIDATES) {
@@ -120,7 +120,7 @@ export function choosePole(points: readonly Quat[]): Quat {
  * @throws RangeError when p or q is not finite
  */
 export function greatCircleBasis(p: Quat, q: Quat): { e1: Quat; e2: Quat } {
-  requireFiniteFields('greatCircleBasis', 'p', p, QUAT_FIELDS);
-  requireFiniteFields('greatCircleBasis', 'q', q, QUAT_FIELDS);
+  requireFiniteQuat('greatCircleBasis', 'p', p);
+  requireFiniteQuat('greatCircleBasis', 'q', q);
   return { e1: p, e2: towards(p, q) };
 }

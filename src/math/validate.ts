@@ -20,6 +20,7 @@ function show(value: number): string {
  * @param what     the argument's name, for the message
  * @param value    the object whose fields are checked
  * @param fields   the field names to check, e.g. `['x', 'y', 'z', 'w']`
+ * @param index    when the argument is one element of an array, its index
  * @throws RangeError naming the first non-finite component
  */
 export function requireFiniteFields<K extends string>(
@@ -27,11 +28,13 @@ export function requireFiniteFields<K extends string>(
   what: string,
   value: { readonly [P in K]: number },
   fields: readonly K[],
+  index?: number,
 ): void {
   for (const f of fields) {
     const v = value[f];
     if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new RangeError(`${where}: ${what}.${f} is ${String(v)}; every component must be a finite number`);
+      const name = index === undefined ? what : `${what}[${index}]`;
+      throw new RangeError(`${where}: ${name}.${f} is ${String(v)}; every component must be a finite number`);
     }
   }
 }
@@ -40,6 +43,22 @@ export function requireFiniteFields<K extends string>(
 export const VEC3_FIELDS = ['x', 'y', 'z'] as const;
 /** The fields of a Quat, in order (w last, as in the lecture). */
 export const QUAT_FIELDS = ['x', 'y', 'z', 'w'] as const;
+
+// The two checks below run on every call of a validated function, so their
+// passing path reads the fields directly (the generic loop above is several
+// times slower); only a failure goes through requireFiniteFields for the message.
+
+/** requireFiniteFields for a Vec3 (or Euler angles). */
+export function requireFiniteVec3(where: string, what: string, v: { readonly x: number; readonly y: number; readonly z: number }, index?: number): void {
+  if (!(Number.isFinite(v.x) && Number.isFinite(v.y) && Number.isFinite(v.z))) requireFiniteFields(where, what, v, VEC3_FIELDS, index);
+}
+
+/** requireFiniteFields for a Quat. */
+export function requireFiniteQuat(where: string, what: string, q: { readonly x: number; readonly y: number; readonly z: number; readonly w: number }, index?: number): void {
+  if (!(Number.isFinite(q.x) && Number.isFinite(q.y) && Number.isFinite(q.z) && Number.isFinite(q.w))) {
+    requireFiniteFields(where, what, q, QUAT_FIELDS, index);
+  }
+}
 
 /**
  * Throws unless `value` is a finite number.

@@ -49,7 +49,9 @@ describe('the order convention', () => {
 
   it('isEulerOrder accepts exactly the 12 strings (case-sensitive)', () => {
     for (const o of EULER_ORDERS) expect(isEulerOrder(o)).toBe(true);
-    for (const o of ['xyx', 'XYz', 'xy', '', 'zyxz', 'ZYX ']) expect(isEulerOrder(o)).toBe(false);
+    for (const o of ['xyx', 'XYz', 'xy', '', 'zyxz', 'ZYX ', 'toString', '__proto__', 'constructor']) expect(isEulerOrder(o)).toBe(false);
+    expect(() => eulerToQuat({ x: 0, y: 0, z: 0 }, '__proto__' as EulerOrder)).toThrow(/unknown Euler order/);
+    expect(() => eulerToMatrix({ x: 0, y: 0, z: 0 }, 'toString' as EulerOrder)).toThrow(/unknown Euler order/);
   });
 
   it('eulerToQuat is the product of the axis quaternions: its matrix is eulerToMatrix', () => {
@@ -177,11 +179,14 @@ describe('gimbal lock', () => {
           expect(angleBetween(eulerToQuat(res.angles, order), eulerToQuat(a, order))).toBeLessThan(2 * delta);
         }
       }
-      // Just outside the band there is no lock, and the angles are exact.
-      const a = withLock(order, 0.7, Math.PI / 2 - 1.01 * delta, 2);
+      // Just outside the band there is no lock, and the angles are exact up to the
+      // problem's conditioning: the outer angles come from entries of size cos β, so
+      // rounding (ε ≈ 2.2e-16) is amplified by 1/cos β ≈ 2200.
+      const beta = Math.PI / 2 - 1.01 * delta;
+      const a = withLock(order, 0.7, beta, 2);
       const res = quatToEuler(eulerToQuat(a, order), order);
       expect(res.gimbalLock).toBe(false);
-      expect(angleBetween(eulerToQuat(res.angles, order), eulerToQuat(a, order))).toBeLessThan(1e-12);
+      expect(angleBetween(eulerToQuat(res.angles, order), eulerToQuat(a, order))).toBeLessThan((10 * 2.2e-16) / Math.cos(beta));
     }
   });
 

@@ -183,6 +183,8 @@ describe('orientation tracks', () => {
 
   it('squadControlPoint takes its neighbours on q\'s hemisphere: −prev, −next give the same point', () => {
     fc.assert(fc.property(unitQuat(), unitQuat(), unitQuat(), (a, b, c) => {
+      // At a dot of exactly 0 (keys a half turn apart) both hemispheres are equally near: no rule can be continuous there.
+      fc.pre(Math.abs(dot(a, b)) > 1e-9 && Math.abs(dot(b, c)) > 1e-9);
       expectQuatClose(squadControlPoint(negate(a), b, negate(c)), squadControlPoint(a, b, c), 1e-12);
     }), RUNS);
   });

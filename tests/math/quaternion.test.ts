@@ -4,7 +4,7 @@ import { applyMat3, multiplyMat4 } from '../../src/math/matrix';
 import {
   IDENTITY, SLERP_LINEAR_THRESHOLD, angleBetween, conjugate, dot, exp, fromAxisAngle, fromRotationMatrix, inverse,
   leftMultiplyMatrix, lerp, log, multiply, negate, nlerp, norm, normalize, perpendicular, pow, quat, rightMultiplyMatrix,
-  rotateVector, rotationMatrixBranch, slerp, slerpDetails, toAxisAngle, toMatrix4, type Quat,
+  rotateVector, rotationMatrixBranch, slerp, slerpDetails, toAxisAngle, toMatrix4, towards, type Quat,
 } from '../../src/math/quaternion';
 import {
   angle, anyQuat, axis, expectMatClose, expectQuatClose, expectSameRotation, expectVecClose, quatDiff, unitQuat, upper3, vec3,
@@ -433,5 +433,13 @@ describe('bad input throws a RangeError that names the problem', () => {
   ])('%s', (_name, fn, message) => {
     expect(fn).toThrow(RangeError);
     expect(fn).toThrow(message);
+  });
+});
+
+describe('subnormal inputs (found by fast-check)', () => {
+  it('normalize, towards and greatCircle-style directions survive components near 5e-324', () => {
+    expectQuatClose(normalize(quat(5e-323, 0, 0, 0)), quat(1, 0, 0, 0), 0);
+    // q − (p·q)p is (−5e-323, 0, 0, 0) here: its direction is still exact.
+    expectQuatClose(towards(quat(0, 0, -1, 0), quat(-5e-323, 0, 1, 0)), quat(-1, 0, 0, 0), 0);
   });
 });

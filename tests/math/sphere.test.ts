@@ -90,7 +90,7 @@ describe('choosePole', () => {
     expect(choosePole([])).toBe(DEFAULT_POLE);
     expect(choosePole([IDENTITY, quat(1, 0, 0, 0)])).not.toBe(DEFAULT_POLE); // ±w is taken by the identity
     expect(choosePole([quat(0.6, 0, 0.8, 0)])).toBe(DEFAULT_POLE);
-    expect(() => choosePole([quat(0, 0, 0, 1), { x: 0, y: 0, z: NaN, w: 1 }])).toThrow(/point\.z is NaN/);
+    expect(() => choosePole([quat(0, 0, 0, 1), { x: 0, y: 0, z: NaN, w: 1 }])).toThrow(/points\[1\]\.z is NaN/);
   });
 });
 
@@ -102,7 +102,7 @@ describe('greatCircleBasis', () => {
       expect(norm(e2)).toBeCloseTo(1, 15);
       expect(Math.abs(dot(e1, e2))).toBeLessThan(1e-15);
       const c = dot(p, q), s = dot(q, e2);
-      expect(s).toBeGreaterThanOrEqual(0);
+      expect(s).toBeGreaterThanOrEqual(-1e-15); // q lies on e2's side (to rounding)
       expectQuatClose({ x: c * e1.x + s * e2.x, y: c * e1.y + s * e2.y, z: c * e1.z + s * e2.z, w: c * e1.w + s * e2.w }, q, 1e-14);
     }), RUNS);
   });
