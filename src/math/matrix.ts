@@ -84,7 +84,11 @@ export function transposeMat3(m: Mat3): Mat3 {
 
 /** det M, by the rule of Sarrus; +1 for a rotation, −1 for a reflection. Assumes a Mat3. */
 export function determinantMat3(m: Mat3): number {
-  const [a, b, c, d, e, f, g, h, i] = m as readonly [number, number, number, number, number, number, number, number, number];
+  return det3(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!);
+}
+
+/** The 3×3 determinant of the rows (a b c), (d e f), (g h i). (Array destructuring would be far slower here.) */
+function det3(a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number): number {
   return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }
 
@@ -136,24 +140,27 @@ export interface RotationCheck {
   readonly determinant: number;
 }
 
-/** checkRotation without the input checks. */
+/** The lengths of a Mat3 and a Mat4. */
+const MATRIX_LENGTHS = [9, 16] as const;
+
+/** checkRotation without the input checks. Straight-line code: fromRotationMatrix runs it on every call. */
 function measureRotation(m: Mat3 | Mat4, tolerance: number): RotationCheck {
   const n = m.length === 16 ? 4 : 3;
-  let orthonormalError = 0;
-  for (let i = 0; i < 3; i++) {
-    for (let j = i; j < 3; j++) {
-      let s = 0;
-      for (let k = 0; k < 3; k++) s += m[n * i + k]! * m[n * j + k]!;
-      orthonormalError = Math.max(orthonormalError, Math.abs(s - (i === j ? 1 : 0)));
-    }
-  }
+  const a = m[0]!, b = m[1]!, c = m[2]!;
+  const d = m[n]!, e = m[n + 1]!, f = m[n + 2]!;
+  const g = m[2 * n]!, h = m[2 * n + 1]!, i = m[2 * n + 2]!;
+  // The entries of MMᵀ − I: row lengths minus 1 and dot products of distinct rows.
+  let orthonormalError = Math.max(
+    Math.abs(a * a + b * b + c * c - 1), Math.abs(d * d + e * e + f * f - 1), Math.abs(g * g + h * h + i * i - 1),
+    Math.abs(a * d + b * e + c * f), Math.abs(a * g + b * h + c * i), Math.abs(d * g + e * h + f * i),
+  );
   if (n === 4) {
-    for (let k = 0; k < 3; k++) {
-      orthonormalError = Math.max(orthonormalError, Math.abs(m[4 * k + 3]!), Math.abs(m[12 + k]!));
-    }
-    orthonormalError = Math.max(orthonormalError, Math.abs(m[15]! - 1));
+    orthonormalError = Math.max(
+      orthonormalError,
+      Math.abs(m[3]!), Math.abs(m[7]!), Math.abs(m[11]!), Math.abs(m[12]!), Math.abs(m[13]!), Math.abs(m[14]!), Math.abs(m[15]! - 1),
+    );
   }
-  const determinant = determinantMat3(n === 4 ? upper3(m) : m);
+  const determinant = det3(a, b, c, d, e, f, g, h, i);
   const ok = orthonormalError <= tolerance && Math.abs(determinant - 1) <= tolerance;
   return { ok, orthonormalError, determinant };
 }
@@ -165,7 +172,7 @@ function measureRotation(m: Mat3 | Mat4, tolerance: number): RotationCheck {
  * @throws RangeError unless m is 9 or 16 finite numbers, or tolerance is not finite
  */
 export function checkRotation(m: Mat3 | Mat4, tolerance: number = ROTATION_TOLERANCE): RotationCheck {
-  requireMatrix('checkRotation', m, [9, 16]);
+  requireMatrix('checkRotation', m, MATRIX_LENGTHS);
   requireFinite('checkRotation', 'tolerance', tolerance);
   return measureRotation(m, tolerance);
 }
@@ -177,9 +184,12 @@ export function checkRotation(m: Mat3 | Mat4, tolerance: number = ROTATION_TOLER
  * @throws RangeError naming the wrong length, a non-finite entry, or how far m is from a rotation
  */
 export function requireRotation(where: string, m: Mat3 | Mat4): void {
-  requireMatrix(where, m, [9, 16]);
+  // Fast path first: a NaN or ±Infinity entry makes the errors NaN or Infinity, so
+  // `ok` is false, and the full entry-by-entry check then only runs to word the message.
+  if (!Array.isArray(m) || (m.length !== 9 && m.length !== 16)) requireMatrix(where, m, MATRIX_LENGTHS);
   const { ok, orthonormalError, determinant } = measureRotation(m, ROTATION_TOLERANCE);
   if (!ok) {
+    requireMatrix(where, m, MATRIX_LENGTHS);
     throw new RangeError(
       `${where}: not a rotation matrix (largest entry of MMᵀ − I is ${orthonormalError.toExponential(2)}, determinant ${determinant.toPrecision(6)}; a rotation has 0 and 1)`,
     );
