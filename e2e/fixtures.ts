@@ -47,9 +47,22 @@ export async function hashParams(page: Page): Promise<URLSearchParams> {
   return new URLSearchParams(q < 0 ? '' : hash.slice(q + 1));
 }
 
-/** The numbers shown in a KaTeX matrix (entries tagged `m-entry` by src/ui/formula). */
+/**
+ * The numbers shown in KaTeX matrices (entries tagged by src/ui/formula), row
+ * by row, matrix after matrix, with KaTeX's typographic minus (U+2212) read as "-".
+ */
 export async function matrixEntries(page: Page, formulaSelector: string, entryClass = 'm-entry'): Promise<string[]> {
-  return page.locator(`${formulaSelector} .katex-html .${entryClass}`).allTextContents();
+  return page.locator(`${formulaSelector} .katex-html`).first().evaluate((root, cls) => {
+    const entries = [...root.querySelectorAll<HTMLElement>(`.${cls}`)];
+    // Entries of one matrix share a parent table; KaTeX emits them column by column.
+    const groups = new Map<Element, HTMLElement[]>();
+    for (const e of entries) {
+      const table = e.closest('.mtable') ?? root;
+      groups.set(table, [...(groups.get(table) ?? []), e]);
+    }
+    const index = (e: HTMLElement) => Number([...e.classList].find((c) => /^i-\d+$/.test(c))?.slice(2) ?? 0);
+    return [...groups.values()].flatMap((g) => g.sort((a, b) => index(a) - index(b)).map((e) => (e.textContent ?? '').replace(/\u2212/g, '-')));
+  }, entryClass);
 }
 
 /** Counts requestAnimationFrame calls over a fixed window (never waits for a count to be reached). */

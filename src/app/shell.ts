@@ -82,8 +82,14 @@ export function startShell(root: HTMLElement): void {
     showNotices(parsed.notices);
 
     const openFull = embed ? el('a', { className: 'open-full', target: '_blank', rel: 'noopener', text: t('embed.openFull') }) : null;
+    // Common parameters as used (invalid ones dropped), kept where they were given.
+    const commonUsed: [string, string][] = [];
+    if (embed) commonUsed.push(['embed', '1']);
+    if (langRaw !== null && langParsed?.notices.length === 0) commonUsed.push(['lang', lang]);
+    if (play) commonUsed.push(['play', '1']);
+    if (present) commonUsed.push(['present', '1']);
     const writeUrl = () => {
-      const url = chapterUrl(route, chapter.params, state, entry.id);
+      const url = chapterUrl(route, chapter.params, state, entry.id, commonUsed);
       history.replaceState(history.state, '', url);
       if (openFull) openFull.href = fullChapterUrl(url);
     };
@@ -124,11 +130,14 @@ export function startShell(root: HTMLElement): void {
   void render();
 }
 
-function chapterUrl(route: Route, specs: readonly ParamSpec[], state: Record<string, unknown>, id: string): string {
-  const pairs = [...serializeParams(specs, state as never), ...commonPairs(route)];
-  // Chapter keys given in the page's query string would override a default left out of the hash: drop them there.
+function chapterUrl(route: Route, specs: readonly ParamSpec[], state: Record<string, unknown>, id: string, common: readonly [string, string][]): string {
+  const inQuery = (key: string) => route.queryOnlyKeys.has(key);
+  const pairs = [...serializeParams(specs, state as never), ...common.filter(([key]) => !inQuery(key))];
+  // Chapter keys given in the page's query string would override a default left out of the hash: drop them there,
+  // and so are invalid common ones; valid common ones stay where the author of the link put them.
   const search = new URLSearchParams(location.search);
   for (const spec of specs) search.delete(spec.key);
+  for (const key of ['embed', 'lang', 'play', 'present']) if (inQuery(key) && !common.some(([k]) => k === key)) search.delete(key);
   const query = search.toString();
   return `${location.pathname}${query ? `?${query}` : ''}${buildHash(id, pairs)}`;
 }

@@ -28,7 +28,7 @@ import type { Mat3 } from '../math/matrix';
 import type { Quat, Vec3 } from '../math/quaternion';
 
 /** Axis colours, fixed in every theme (as three.js's AxesHelper: x red, y green, z blue). */
-export const AXIS_COLORS = { x: 0xd7301f, y: 0x1a9850, z: 0x2166ac } as const;
+export const AXIS_COLORS = { x: 0xd7301f, y: 0x117a3d, z: 0x2166ac } as const;
 /** p, q and the interpolated s keep one colour each across all chapters. */
 export const ROLE_COLORS = { p: 0x7b3294, q: 0xe08214, s: 0x008b8b, neutral: 0x8c96a8 } as const;
 export type Axis = 'x' | 'y' | 'z';

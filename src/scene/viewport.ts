@@ -112,8 +112,11 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     const dt = lastTime === null ? 0 : Math.min((time - lastTime) / 1000, 0.1);
     lastTime = animators.size > 0 ? time : null;
     for (const step of [...animators]) if (!step(dt)) animators.delete(step);
-    if (renderer) render(renderer);
-    frameCount += 1;
+    if (renderer && !contextLost && onScreen) {
+      render(renderer);
+      frameCount += 1;
+    }
+    if (animators.size === 0) updateActive();
     return animators.size > 0;
   }
 
@@ -147,10 +150,15 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   for (const view of views) resizeObserver.observe(view.element);
 
   let onScreen = true;
-  const updateActive = () => scheduler.setActive(onScreen && !document.hidden && renderer !== null && !contextLost);
+  // A running animation (a finite one: stepping, playing t) goes on to its end while the view is scrolled
+  // away, so the numbers beside it still move; only drawing waits until the view is back on screen.
+  // Likewise without WebGL. A hidden page gets no frames at all.
+  const updateActive = () => scheduler.setActive((onScreen || animators.size > 0) && !document.hidden);
   const intersection = new IntersectionObserver((entries) => {
     onScreen = entries.some((entry) => entry.isIntersecting);
     updateActive();
+    // Whatever changed while the view was away is drawn once it is back.
+    if (onScreen) scheduler.request();
   });
   intersection.observe(element);
   document.addEventListener('visibilitychange', updateActive);
@@ -182,6 +190,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     requestRender: () => scheduler.request(),
     animate(step) {
       animators.add(step);
+      updateActive();
       scheduler.request();
       return () => animators.delete(step);
     },

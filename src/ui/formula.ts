@@ -18,11 +18,17 @@ const KATEX_OPTIONS = {
 /** Renders TeX into `target`, replacing what was there. */
 export function renderTex(target: HTMLElement, tex: string, display = true): void {
   katex.render(tex, target, { ...KATEX_OPTIONS, displayMode: display });
+  // A wide formula scrolls sideways on a phone; keyboard users must be able to scroll it too.
+  if (display && !target.hasAttribute('tabindex')) target.tabIndex = 0;
 }
 
-/** One number as TeX, 4 decimals, tagged so it can be found in the DOM. */
-export function texNumber(value: number, className = 'm-entry'): string {
-  return `\\htmlClass{${className}}{${fmt(value)}}`;
+/**
+ * One number as TeX, 4 decimals, tagged so it can be found in the DOM. KaTeX
+ * lays a matrix out column by column, so `index` (row-major) is in the class
+ * too (`m-entry i-5`) for reading entries back in the lecture's order.
+ */
+export function texNumber(value: number, className = 'm-entry', index?: number): string {
+  return `\\htmlClass{${className}${index === undefined ? '' : ` i-${index}`}}{${fmt(value)}}`;
 }
 
 export interface MatrixTexOptions {
@@ -42,7 +48,7 @@ export function matrixTex(m: readonly number[], { rows, cols, highlight = [], cl
     const cells: string[] = [];
     for (let j = 0; j < cols; j++) {
       const index = cols * i + j;
-      const cell = texNumber(m[index] ?? NaN, className);
+      const cell = texNumber(m[index] ?? NaN, className, index);
       cells.push(highlight.includes(index) ? `\\colorbox{#fde68a}{$${cell}$}` : cell);
     }
     lines.push(cells.join(' & '));

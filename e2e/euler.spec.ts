@@ -1,0 +1,154 @@
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
+
+const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
+// √2/4, (2+√3)/4, (−2+√3)/4, −√2/4, (2−√3)/4, (−2−√3)/4, −√3/2, √2/4, √2/4 — the slide's matrix, to 4 decimals.
+const SLIDE = ['0.3536', '0.9330', '-0.0670', '-0.3536', '0.0670', '-0.9330', '-0.8660', '0.3536', '0.3536'];
+const MAIN = '[data-formula="main"]';
+
+test('the lecture URL shows the slide matrix and its three factors', async ({ page }) => {
+  await open(page, LECTURE);
+  expect(await matrixEntries(page, MAIN)).toEqual(SLIDE);
+  // Rz(−45°) first on the left, then Ry(60°), then Rx(45°).
+  const factors = await matrixEntries(page, MAIN, 'f-entry');
+  expect(factors.slice(0, 9)).toEqual(['0.7071', '0.7071', '0.0000', '-0.7071', '0.7071', '0.0000', '0.0000', '0.0000', '1.0000']);
+  expect(factors.slice(9, 18)).toEqual(['0.5000', '0.0000', '0.8660', '0.0000', '1.0000', '0.0000', '-0.8660', '0.0000', '0.5000']);
+  await expect(page.locator('[data-reading="fixed"]')).toHaveText('About the fixed axes: x, then y, then z');
+  await expect(page.locator('[data-reading="body"]')).toHaveText('About the teapot’s own axes: Z, then Y′, then X″');
+});
+
+test('"Lecture example" is one click away', async ({ page }) => {
+  await open(page, './#/euler?lang=en');
+  expect(await matrixEntries(page, MAIN)).not.toEqual(SLIDE);
+  await page.getByRole('button', { name: 'Lecture example' }).click();
+  expect(await matrixEntries(page, MAIN)).toEqual(SLIDE);
+  await expect.poll(async () => (await hashParams(page)).get('z')).toBe('-45');
+});
+
+test('moving a slider with the keyboard changes the matrix and the URL, and a reload keeps it', async ({ page }) => {
+  await open(page, LECTURE);
+  const slider = page.getByRole('slider', { name: 'Angle about x' });
+  await slider.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(page.locator('input.number-field[data-key="x"]')).toHaveValue('46.00');
+  const after = await matrixEntries(page, MAIN);
+  expect(after).not.toEqual(SLIDE);
+  expect((await chapterState<{ x: number }>(page)).x).toBe(46);
+  await expect.poll(async () => (await hashParams(page)).get('x')).toBe('46');
+  await page.reload();
+  await page.locator('.chapter[data-state]').waitFor();
+  expect((await chapterState<{ x: number }>(page)).x).toBe(46);
+  expect(await matrixEntries(page, MAIN)).toEqual(after);
+});
+
+test('a bad typed angle gets a message and the last good value stays', async ({ page }) => {
+  await open(page, LECTURE);
+  const field = page.locator('input.number-field[data-key="y"]');
+  await field.fill('abc');
+  await field.press('Enter');
+  await expect(page.locator('[data-field="y"] .field-error')).toHaveText('Type a number. Kept 60.00.');
+  await field.fill('500');
+  await field.press('Enter');
+  await expect(page.locator('[data-field="y"] .field-error')).toHaveText('Use a value from -180 to 180. Kept 60.00.');
+  expect((await chapterState<{ y: number }>(page)).y).toBe(60);
+  expect(await matrixEntries(page, MAIN)).toEqual(SLIDE);
+  await field.fill('30');
+  await field.press('Enter');
+  await expect(page.locator('[data-field="y"] .field-error')).toBeHidden();
+  expect((await chapterState<{ y: number }>(page)).y).toBe(30);
+});
+
+test('the order matters: a second teapot in order yxz has another matrix, and the order can be changed', async ({ page }) => {
+  await open(page, LECTURE);
+  const compare = await matrixEntries(page, '[data-formula="compare"]');
+  expect(compare).not.toEqual(SLIDE);
+  await expect(page.locator('.compare-note')).toHaveText('The two matrices differ: the order of the rotations matters.');
+  // ZYX is the same matrix as xyz, read about the body axes.
+  await page.locator('[data-control="euler-compare"] label', { hasText: /^ZYX$/ }).click();
+  expect(await matrixEntries(page, '[data-formula="compare"]')).toEqual(SLIDE);
+  await expect(page.locator('.compare-note')).toHaveText('These two orders give the same matrix for these angles.');
+  await expect.poll(async () => (await hashParams(page)).get('compare')).toBe('ZYX');
+});
+
+test('changing the order and reading it the other way keeps the matrix', async ({ page }) => {
+  await open(page, LECTURE);
+  await page.locator('[data-control="euler-order"] label', { hasText: /^XYZ$/ }).click();
+  await expect.poll(async () => (await hashParams(page)).get('order')).toBe('XYZ');
+  expect(await matrixEntries(page, MAIN)).not.toEqual(SLIDE);
+  await page.locator('[data-control="euler-order"] label', { hasText: /^xyz$/ }).click();
+  await page.getByRole('button', { name: 'Read it the other way (ZYX)' }).click();
+  await expect.poll(async () => (await chapterState<{ order: string }>(page)).order).toBe('ZYX');
+  // It replays the three turns about the body axes; they end at the same matrix.
+  await expect.poll(async () => (await chapterState<{ step: number }>(page)).step, { timeout: 15_000 }).toBe(3);
+  expect(await matrixEntries(page, MAIN)).toEqual(SLIDE);
+});
+
+test('stepping through the rotations one at a time', async ({ page }) => {
+  await open(page, LECTURE);
+  await page.getByRole('button', { name: 'Start over' }).click();
+  await expect(page.locator('.step-status')).toHaveText('Step 0 of 3: no rotation yet.');
+  await expect.poll(async () => (await hashParams(page)).get('step')).toBe('0');
+  await page.getByRole('button', { name: 'Next step' }).click();
+  await expect(page.locator('.step-status')).toHaveText('Step 1 of 3: 45.00° about the fixed x axis.');
+  await page.getByRole('button', { name: 'Next step' }).click();
+  await expect(page.locator('.step-status')).toHaveText('Step 2 of 3: 60.00° about the fixed y axis.');
+  await page.reload();
+  await page.locator('.chapter[data-state]').waitFor();
+  await expect(page.locator('.step-status')).toHaveText('Step 2 of 3: 60.00° about the fixed y axis.');
+  await page.getByRole('button', { name: 'Previous step' }).click();
+  await expect(page.locator('.step-status')).toHaveText('Step 1 of 3: 45.00° about the fixed x axis.');
+});
+
+test('malformed parameters show a notice, use defaults and are rewritten', async ({ page }) => {
+  await open(page, './#/euler?order=abc&x=999&y=NaN&step=7&lang=en');
+  const status = page.getByRole('status').first();
+  await expect(status).toContainText('“order” could not use “abc”; showing xyz instead.');
+  await expect(status).toContainText('“x” = 999 is out of range; clamped to 180.');
+  await expect(status).toContainText('“y” could not use “NaN”');
+  const state = await chapterState<{ order: string; x: number; y: number; step: number }>(page);
+  expect(state).toMatchObject({ order: 'xyz', x: 180, y: 40, step: 3 });
+  const params = await hashParams(page);
+  expect(params.get('x')).toBe('180');
+  expect(params.has('order')).toBe(false);
+  expect(params.has('y')).toBe(false);
+});
+
+test('an untouched page requests no animation frames', async ({ page }) => {
+  await open(page, LECTURE);
+  await page.waitForTimeout(1000);
+  expect(await countAnimationFrames(page, 3000)).toBe(0);
+});
+
+for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }]) {
+  test(`embed mode fits ${size.width}×${size.height} with no chrome and no scrollbars`, async ({ page }) => {
+    await page.setViewportSize(size);
+    await open(page, './?embed=1#/euler?order=xyz&x=45&y=60&z=-45');
+    await expect(page.locator('.app-header')).toHaveCount(0);
+    await expect(page.locator('.chapter-prose')).toHaveCount(0);
+    await expect(page.locator('.chapter-header')).toHaveCount(0);
+    const view = page.locator('.viewport');
+    const box = await view.boundingBox();
+    expect(box!.width).toBeGreaterThan(size.width * 0.9);
+    expect(box!.height).toBeGreaterThan(size.height * 0.75);
+    const overflow = await page.evaluate(() => ({
+      x: document.documentElement.scrollWidth - document.documentElement.clientWidth,
+      y: document.documentElement.scrollHeight - document.documentElement.clientHeight,
+    }));
+    expect(overflow).toEqual({ x: 0, y: 0 });
+    const link = page.getByRole('link', { name: 'Open the full chapter' });
+    await expect(link).toHaveAttribute('target', '_blank');
+    expect(await link.getAttribute('href')).not.toContain('embed');
+    // The controls are one click away, in a drawer.
+    await page.getByText('Controls').click();
+    await expect(page.getByRole('slider', { name: 'Angle about x' })).toBeVisible();
+  });
+}
+
+test('embed with view= shows one teapot, and the switch changes it', async ({ page }) => {
+  await page.setViewportSize({ width: 640, height: 400 });
+  await open(page, './#/euler?embed=1&view=compare&lang=en');
+  await expect(page.locator('.viewport-view[data-view="main"]')).toBeHidden();
+  await expect(page.locator('.viewport-view[data-view="compare"]')).toBeVisible();
+  await page.locator('.view-switch label', { hasText: 'Both' }).click();
+  await expect(page.locator('.viewport-view[data-view="main"]')).toBeVisible();
+  await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
+});

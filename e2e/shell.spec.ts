@@ -1,0 +1,84 @@
+import AxeBuilder from '@axe-core/playwright';
+import { test, expect, open } from './fixtures';
+
+test('the table of contents lists the chapters and opens one, with no three.js loaded', async ({ page, problems }) => {
+  const scripts: string[] = [];
+  page.on('request', (r) => {
+    if (r.resourceType() === 'script') scripts.push(r.url());
+  });
+  await open(page, './#/?lang=en');
+  const cards = page.locator('.toc-card');
+  await expect(cards.first()).toBeVisible();
+  await expect(page.locator('.toc-card h3', { hasText: 'Euler transforms' })).toBeVisible();
+  for (const img of await page.locator('.toc-card img').all()) {
+    await expect(img).toHaveJSProperty('complete', true);
+    expect(await img.evaluate((i: HTMLImageElement) => i.naturalWidth)).toBeGreaterThan(0);
+  }
+  // The home page carries only the shell: one small entry script.
+  expect(scripts.filter((s) => !/\/assets\/index-[\w-]+\.js$/.test(s))).toEqual([]);
+  await page.locator('.toc-card', { hasText: 'Euler transforms' }).click();
+  await expect(page.locator('.chapter-euler')).toBeVisible();
+  expect(page.url()).toContain('#/euler');
+  void problems;
+});
+
+test('an unknown chapter shows the contents and a notice', async ({ page }) => {
+  await open(page, './#/no-such-chapter?lang=en');
+  await expect(page.locator('.toc')).toBeVisible();
+  await expect(page.getByRole('status').first()).toContainText('no-such-chapter');
+});
+
+test('hostile text in the route is shown as text, never as markup', async ({ page }) => {
+  await page.goto(`./#/${encodeURIComponent('<img src=x onerror="window.__pwned=1">')}?lang=en`);
+  await expect(page.locator('.toc')).toBeVisible();
+  expect(await page.locator('.notices img').count()).toBe(0);
+  expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
+});
+
+test('Korean: lang=ko, <html lang>, and the switch back to English', async ({ page }) => {
+  await open(page, './#/euler?lang=ko');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
+  await expect(page.locator('.chapter-header h1')).toHaveText('오일러 변환');
+  await expect(page.locator('.chapter-panel .panel-section h2').first()).toHaveText('오일러 각');
+  await page.locator('#lang-switch').selectOption('en');
+  await expect(page.locator('.chapter-header h1')).toHaveText('Euler transforms');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+  expect(page.url()).toContain('lang=en');
+});
+
+test('the browser language is used when lang= is absent', async ({ browser }) => {
+  const context = await browser.newContext({ locale: 'ko-KR' });
+  const page = await context.newPage();
+  await open(page, './#/');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'ko');
+  await expect(page.locator('.toc h2')).toHaveText('단원');
+  await context.close();
+});
+
+test('back and forward move between the contents and a chapter', async ({ page }) => {
+  await open(page, './#/?lang=en');
+  await page.locator('.toc-card').first().click();
+  await expect(page.locator('.chapter-euler')).toBeVisible();
+  await page.goBack();
+  await expect(page.locator('.toc')).toBeVisible();
+  await page.goForward();
+  await expect(page.locator('.chapter-euler')).toBeVisible();
+});
+
+test('an invalid common parameter gets a notice and is rewritten', async ({ page }) => {
+  await open(page, './#/euler?embed=2&lang=fr');
+  await expect(page.getByRole('status').first()).toContainText('embed');
+  await expect(page.locator('.app-header')).toBeVisible();
+  const hash = await page.evaluate(() => location.hash);
+  expect(hash).not.toContain('embed=2');
+  expect(hash).not.toContain('lang=fr');
+});
+
+test('accessibility: no serious violations on the contents and the Euler chapter', async ({ page }) => {
+  for (const url of ['./#/?lang=en', './#/euler?lang=en', './#/euler?lang=ko&embed=1']) {
+    await open(page, url);
+    const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
+    const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    expect(serious.map((v) => `${url}: ${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+  }
+});
