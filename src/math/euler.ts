@@ -17,7 +17,7 @@
  */
 
 import type { Mat3, Mat4 } from './matrix';
-import { multiplyMat3, requireRotation, rotationX, rotationY, rotationZ } from './matrix';
+import { matrixEntry, multiplyMat3, requireRotation, rotationX, rotationY, rotationZ } from './matrix';
 import type { Quat } from './quaternion';
 import { normalize, toMatrix4 } from './quaternion';
 import { requireFiniteVec3 } from './validate';
@@ -175,21 +175,21 @@ export interface EulerResult {
   readonly gimbalLock: boolean;
 }
 
-/** The decomposition shared by quatToEuler and matrixToEuler; m is row-major with the given stride. */
-function decompose(m: readonly number[], stride: number, s: OrderSpec): EulerResult {
-  const e = (r: number, c: number) => m[stride * r + c]!;
+/** The decomposition shared by quatToEuler and matrixToEuler (m: Mat3 or Mat4). */
+function decompose(m: Mat3 | Mat4, s: OrderSpec): EulerResult {
   const { i, j, k, parity: p } = s;
   // R_i(α) R_j(β) R_k(γ) has m_ik = p·sin β, m_ii = cos β cos γ, m_ij = −p·cos β sin γ,
   // m_kk = cos α cos β, m_jk = −p·sin α cos β.
-  const sinMiddle = p * e(i, k);
+  const sinMiddle = p * matrixEntry(m, i, k);
   // atan2 with cos β from two other entries keeps β accurate near ±90°, where asin would not.
-  const middle = Math.atan2(sinMiddle, Math.hypot(e(i, i), e(i, j)));
+  const middle = Math.atan2(sinMiddle, Math.hypot(matrixEntry(m, i, i), matrixEntry(m, i, j)));
   if (Math.abs(sinMiddle) >= GIMBAL_LOCK_THRESHOLD) {
     // With γ = 0, m_kj = p·sin α and m_jj = cos α for any β.
-    return { angles: anglesFrom(s, Math.atan2(p * e(k, j), e(j, j)), middle, 0), gimbalLock: true };
+    const left = Math.atan2(p * matrixEntry(m, k, j), matrixEntry(m, j, j));
+    return { angles: anglesFrom(s, left, middle, 0), gimbalLock: true };
   }
-  const left = Math.atan2(-p * e(j, k), e(k, k));
-  const right = Math.atan2(-p * e(i, j), e(i, i));
+  const left = Math.atan2(-p * matrixEntry(m, j, k), matrixEntry(m, k, k));
+  const right = Math.atan2(-p * matrixEntry(m, i, j), matrixEntry(m, i, i));
   return { angles: anglesFrom(s, left, middle, right), gimbalLock: false };
 }
 
@@ -201,7 +201,7 @@ function decompose(m: readonly number[], stride: number, s: OrderSpec): EulerRes
 export function matrixToEuler(m: Mat3 | Mat4, order: EulerOrder): EulerResult {
   const s = spec('matrixToEuler', order);
   requireRotation('matrixToEuler', m);
-  return decompose(m, m.length === 16 ? 4 : 3, s);
+  return decompose(m, s);
 }
 
 /**
@@ -211,7 +211,7 @@ export function matrixToEuler(m: Mat3 | Mat4, order: EulerOrder): EulerResult {
  */
 export function quatToEuler(q: Quat, order: EulerOrder): EulerResult {
   const s = spec('quatToEuler', order);
-  return decompose(toMatrix4(normalize(q)), 4, s);
+  return decompose(toMatrix4(normalize(q)), s);
 }
 
 /** Which angle locks in an order, and what survives of the other two. */

@@ -65,7 +65,7 @@ function requireKeys(where: string, times: readonly number[], count: number): vo
   if (times.length === 0) throw new RangeError(`${where}: a track needs at least one key`);
   if (times.length !== count) throw new RangeError(`${where}: ${times.length} times but ${count} values`);
   for (let i = 0; i < times.length; i++) {
-    requireFinite(where, `times[${i}]`, times[i]!);
+    requireFinite(where, 'times', times[i]!, i);
     if (i > 0 && !(times[i]! > times[i - 1]!)) {
       throw new RangeError(`${where}: times must be strictly increasing, but times[${i}] = ${times[i]} follows ${times[i - 1]}`);
     }
@@ -97,23 +97,14 @@ function locate(times: readonly number[], time: number): { k: number; u: number 
  * [index, weight] pairs whose weighted sum of values is the sample.
  */
 function catmullRomWeights(times: readonly number[], k: number, u: number): [number, number][] {
-  const last = times.length - 1;
   const h = times[k + 1]! - times[k]!;
   const [h00, h10, h01, h11] = hermiteBasis(u);
-  const weights = new Map<number, number>();
-  const add = (i: number, w: number) => weights.set(i, (weights.get(i) ?? 0) + w);
-  /** Adds s·m_i·h, the tangent at key i scaled to this segment. */
-  const tangent = (i: number, s: number) => {
-    const a = Math.max(i - 1, 0), b = Math.min(i + 1, last);
-    const c = (s * h) / (times[b]! - times[a]!);
-    add(b, c);
-    add(a, -c);
-  };
-  add(k, h00);
-  add(k + 1, h01);
-  tangent(k, h10);
-  tangent(k + 1, h11);
-  return [...weights];
+  // The neighbours the two tangents are taken from (the key itself at an end: one-sided).
+  const before = Math.max(k - 1, 0), after = Math.min(k + 2, times.length - 1);
+  const c0 = (h10 * h) / (times[k + 1]! - times[before]!);
+  const c1 = (h11 * h) / (times[after]! - times[k]!);
+  // An index may appear twice: the weighted sum is linear, so that is fine.
+  return [[k, h00], [k + 1, h01], [k + 1, c0], [before, -c0], [after, c1], [k, -c1]];
 }
 
 /**
@@ -172,7 +163,7 @@ const addVec3 = (acc: Vec3 | null, v: Vec3, w: number): Vec3 =>
  */
 export function sampleScalarTrack(track: ScalarTrack, time: number): number {
   requireKeys('sampleScalarTrack', track.times, track.values.length);
-  track.values.forEach((v, i) => requireFinite('sampleScalarTrack', `values[${i}]`, v));
+  for (let i = 0; i < track.values.length; i++) requireFinite('sampleScalarTrack', 'values', track.values[i]!, i);
   return sampleLinearSpace('sampleScalarTrack', track, time, addScalar);
 }
 
@@ -182,7 +173,7 @@ export function sampleScalarTrack(track: ScalarTrack, time: number): number {
  */
 export function sampleVec3Track(track: Vec3Track, time: number): Vec3 {
   requireKeys('sampleVec3Track', track.times, track.values.length);
-  track.values.forEach((v, i) => requireFiniteVec3('sampleVec3Track', 'values', v, i));
+  for (let i = 0; i < track.values.length; i++) requireFiniteVec3('sampleVec3Track', 'values', track.values[i]!, i);
   return sampleLinearSpace('sampleVec3Track', track, time, addVec3);
 }
 
@@ -249,7 +240,7 @@ export function sampleQuatTrack(track: QuatTrack, time: number): Quat {
   const where = 'sampleQuatTrack';
   const { times, values, interpolation, order } = track;
   requireKeys(where, times, values.length);
-  values.forEach((v, i) => requireFiniteQuat(where, 'values', v, i));
+  for (let i = 0; i < values.length; i++) requireFiniteQuat(where, 'values', values[i]!, i);
   requireMode(where, interpolation, QUAT_MODES);
   if (interpolation === 'euler-lerp' && order === undefined) throw new RangeError(`${where}: 'euler-lerp' needs the track's order`);
   requireFinite(where, 'time', time);

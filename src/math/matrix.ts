@@ -28,6 +28,14 @@ export type Mat4 = readonly number[];
  */
 export const ROTATION_TOLERANCE = 1e-5;
 
+/**
+ * Row i, column j (0-based, i, j < 3) of a Mat3 or Mat4: the same rotation
+ * entry whichever the size. Assumes valid input.
+ */
+export function matrixEntry(m: Mat3 | Mat4, i: number, j: number): number {
+  return m[(m.length === 16 ? 4 : 3) * i + j]!;
+}
+
 /** The 3×3 identity. */
 export const IDENTITY3: Mat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 /** The 4×4 identity. */

@@ -14,7 +14,7 @@
  */
 
 import type { Mat3, Mat4 } from './matrix';
-import { requireRotation } from './matrix';
+import { matrixEntry, requireRotation } from './matrix';
 import { requireFinite, requireFiniteQuat, requireFiniteVec3, showVec } from './validate';
 
 /** A quaternion (x, y, z, w) = x i + y j + z k + w. */
@@ -376,15 +376,13 @@ export function nlerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions):
 
 /**
  * The rotation angle, in [0, π] radians, that takes orientation p to
- * orientation q: 2·acos(|p·q|), computed as 4·atan2(|p − q'|, |p + q'|) with
- * q' = ±q on p's side, which keeps its digits near 0 and π. For unit inputs
- * (not checked).
+ * orientation q: 2·acos(|p·q|), computed as 4·asin(|p − q'|/2) with q' = ±q
+ * on p's side (twice slerp's φ), which keeps its digits near 0, where the
+ * acos form loses half of them. For unit inputs (not checked).
  */
 export function angleBetween(p: Quat, q: Quat): number {
-  const s = dot(p, q) < 0 ? -1 : 1;
-  const dx = p.x - s * q.x, dy = p.y - s * q.y, dz = p.z - s * q.z, dw = p.w - s * q.w;
-  const ax = p.x + s * q.x, ay = p.y + s * q.y, az = p.z + s * q.z, aw = p.w + s * q.w;
-  return 4 * Math.atan2(Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw), Math.sqrt(ax * ax + ay * ay + az * az + aw * aw));
+  const sign = dot(p, q) < 0 ? -1 : 1;
+  return 4 * Math.asin(halfChord(p, q, sign, 1));
 }
 
 /**
@@ -448,11 +446,6 @@ export function toMatrix4(q: Quat): Mat4 {
 /** The component fromRotationMatrix takes the square root of. */
 export type RotationMatrixBranch = 'w' | 'x' | 'y' | 'z';
 
-/** Rows 0–2, columns 0–2 of a Mat3 (stride 3) or Mat4 (stride 4). */
-function entry(m: readonly number[], stride: number, i: number, j: number): number {
-  return m[stride * i + j]!;
-}
-
 /**
  * Which component the robust matrix → quaternion method takes the root of:
  * the largest of 4q_w² = 1 + tr, 4q_x² = 1 + 2m₀₀ − tr, 4q_y² = 1 + 2m₁₁ − tr,
@@ -462,8 +455,7 @@ function entry(m: readonly number[], stride: number, i: number, j: number): numb
  * to be a Mat3 or Mat4 (not checked).
  */
 export function rotationMatrixBranch(m: Mat3 | Mat4): RotationMatrixBranch {
-  const n = m.length === 16 ? 4 : 3;
-  const m00 = entry(m, n, 0, 0), m11 = entry(m, n, 1, 1), m22 = entry(m, n, 2, 2);
+  const m00 = matrixEntry(m, 0, 0), m11 = matrixEntry(m, 1, 1), m22 = matrixEntry(m, 2, 2);
   const tr = m00 + m11 + m22;
   if (tr >= m00 && tr >= m11 && tr >= m22) return 'w';
   if (m00 >= m11 && m00 >= m22) return 'x';
@@ -482,10 +474,9 @@ export function rotationMatrixBranch(m: Mat3 | Mat4): RotationMatrixBranch {
  */
 export function fromRotationMatrix(m: Mat3 | Mat4): Quat {
   requireRotation('fromRotationMatrix', m);
-  const n = m.length === 16 ? 4 : 3;
-  const m00 = entry(m, n, 0, 0), m01 = entry(m, n, 0, 1), m02 = entry(m, n, 0, 2);
-  const m10 = entry(m, n, 1, 0), m11 = entry(m, n, 1, 1), m12 = entry(m, n, 1, 2);
-  const m20 = entry(m, n, 2, 0), m21 = entry(m, n, 2, 1), m22 = entry(m, n, 2, 2);
+  const m00 = matrixEntry(m, 0, 0), m01 = matrixEntry(m, 0, 1), m02 = matrixEntry(m, 0, 2);
+  const m10 = matrixEntry(m, 1, 0), m11 = matrixEntry(m, 1, 1), m12 = matrixEntry(m, 1, 2);
+  const m20 = matrixEntry(m, 2, 0), m21 = matrixEntry(m, 2, 1), m22 = matrixEntry(m, 2, 2);
   let x: number, y: number, z: number, w: number;
   switch (rotationMatrixBranch(m)) {
     case 'w': {

@@ -62,11 +62,13 @@ export function requireFiniteQuat(where: string, what: string, q: { readonly x: 
 
 /**
  * Throws unless `value` is a finite number.
+ * @param index  when the value is one element of an array, its index
  * @throws RangeError naming the argument
  */
-export function requireFinite(where: string, what: string, value: number): void {
+export function requireFinite(where: string, what: string, value: number, index?: number): void {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new RangeError(`${where}: ${what} is ${String(value)}; it must be a finite number`);
+    const name = index === undefined ? what : `${what}[${index}]`;
+    throw new RangeError(`${where}: ${name} is ${String(value)}; it must be a finite number`);
   }
 }
 

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  IDENTITY3, IDENTITY4, ROTATION_TOLERANCE, applyMat3, checkRotation, determinantMat3, mat3FromMat4, mat4FromMat3,
+  IDENTITY3, IDENTITY4, ROTATION_TOLERANCE, applyMat3, checkRotation, determinantMat3, mat3FromMat4, mat4FromMat3, matrixEntry,
   multiplyMat3, multiplyMat4, rotationX, rotationY, rotationZ, transposeMat3, type Mat3,
 } from '../../src/math/matrix';
 import { fromAxisAngle, rotateVector, toMatrix4 } from '../../src/math/quaternion';
@@ -64,6 +64,15 @@ describe('matrix basics', () => {
     fc.assert(fc.property(unitQuat(), (q) => {
       expect(determinantMat3(upper3(toMatrix4(q)))).toBeCloseTo(1, 14);
     }), RUNS);
+  });
+
+  it('matrixEntry reads row i, column j of a Mat3 and a Mat4 alike', () => {
+    const m3 = [1, 2, 3, 4, 5, 6, 7, 8, 9];
+    const m4 = mat4FromMat3(m3);
+    for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) {
+      expect(matrixEntry(m3, i, j)).toBe(3 * i + j + 1);
+      expect(matrixEntry(m4, i, j)).toBe(3 * i + j + 1);
+    }
   });
 
   it('mat3FromMat4 and mat4FromMat3 are inverse on rotations, and the Mat4 acts on (v, 1) as the Mat3 on v', () => {
