@@ -53,7 +53,7 @@ export function createLayout<V extends string>(host: HTMLElement, options: Layou
     const drawer = el('details', { className: 'embed-drawer' }, el('summary', { text: t('embed.controls') }), el('div', { className: 'drawer-content' }, panel, figures));
     body.append(stage, drawer);
   } else {
-    body.append(el('div', { className: 'chapter-main' }, stage, figures), panel);
+    body.append(stage, figures, panel);
   }
   root.append(body);
   if (!embed) root.append(prose);

@@ -229,5 +229,5 @@ function productTex(angles: { x: number; y: number; z: number }, order: EulerOrd
   const fs = factors(angles, order);
   const names = fs.map((f) => `R_${f.axis}(${fmt(f.degrees, 2)}^\\circ)`).join('\\,');
   const mats = fs.map((f) => matrixTex(f.matrix, { rows: 3, cols: 3, className: 'f-entry' })).join('');
-  return `\\begin{aligned} ${names} &= ${mats} \\\\ &= ${matrixTex(matrix, { rows: 3, cols: 3 })} \\end{aligned}`;
+  return `\\begin{aligned} & ${names} \\\\ &= ${mats} \\\\ &= ${matrixTex(matrix, { rows: 3, cols: 3 })} \\end{aligned}`;
 }
