@@ -20,7 +20,7 @@ export function chromiumLaunchOptions(): LaunchOptions {
 }
 
 export const webServer = {
-  command: `npx vite preview --outDir ${DIST} --port ${PREVIEW_PORT} --strictPort --host 127.0.0.1`,
+  command: `npx vite preview --outDir ${DIST} --port ${PREVIEW_PORT} --strictPort --host 127.0.0.1 --bypass-lock`,
   url: BASE_URL,
   reuseExistingServer: !process.env.CI,
   timeout: 60_000,

@@ -152,3 +152,28 @@ test('embed with view= shows one teapot, and the switch changes it', async ({ pa
   await expect(page.locator('.viewport-view[data-view="main"]')).toBeVisible();
   await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
 });
+
+test('leaving and re-entering the chapter many times leaves no WebGL context or canvas behind', async ({ page }) => {
+  const warnings: string[] = [];
+  page.on('console', (m) => {
+    if (/WebGL context/i.test(m.text())) warnings.push(m.text());
+  });
+  await open(page, './#/?lang=en');
+  for (let i = 0; i < 24; i++) {
+    await page.evaluate((x) => (location.hash = `#/euler?lang=en&x=${x}`), i);
+    await expect(page.locator('.chapter-euler')).toBeVisible();
+    await page.evaluate(() => (location.hash = '#/?lang=en'));
+    await expect(page.locator('.toc')).toBeVisible();
+  }
+  expect(await page.locator('canvas').count()).toBe(0);
+  await page.evaluate(() => (location.hash = '#/euler?lang=en&x=45&y=60&z=-45'));
+  await expect(page.locator('.viewport-message')).toBeHidden();
+  expect(warnings).toEqual([]);
+});
+
+test('play=1 replays the three rotations on load and then stops', async ({ page }) => {
+  await open(page, './#/euler?order=xyz&x=45&y=60&z=-45&play=1&lang=en');
+  await expect(page.locator('.step-status')).toHaveText('Step 3 of 3: -45.00° about the fixed z axis.', { timeout: 15_000 });
+  await page.waitForTimeout(500);
+  expect(await countAnimationFrames(page, 1500)).toBe(0);
+});
