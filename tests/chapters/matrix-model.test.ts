@@ -1,0 +1,236 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { eulerToQuat } from '../../src/math/euler';
+import { checkRotation, mat3FromMat4, ROTATION_TOLERANCE } from '../../src/math/matrix';
+import { conjugate, fromAxisAngle, fromRotationMatrix, multiply, quat, rotationMatrixBranch, toMatrix4, type Quat } from '../../src/math/quaternion';
+import {
+  at4,
+  branchDiagonal,
+  checkTypedMatrix,
+  derivation,
+  entryFormulas,
+  evaluateShape,
+  halfTurnQuat,
+  LECTURE_EULER,
+  lectureSteps,
+  matrixModel,
+  nearHalfTurnMatrix,
+  parseTypedMatrix,
+  quatDistance,
+  robustSteps,
+  roundMatrix,
+  VISIBLE_ERROR,
+} from '../../src/chapters/matrix/model';
+import { DEG, unitQuat } from '../math/helpers';
+
+const maxDiff = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((v, i) => Math.abs(v - b[i]!)));
+/** q with q_w ≥ 0: the one both methods return. */
+const canonical = (q: Quat): Quat => (q.w < 0 ? { x: -q.x, y: -q.y, z: -q.z, w: -q.w } : q);
+const lectureQ = eulerToQuat({ x: LECTURE_EULER.x * DEG, y: LECTURE_EULER.y * DEG, z: LECTURE_EULER.z * DEG }, 'xyz');
+
+describe('quaternion → matrix: each entry and its formula', () => {
+  it('every entry formula, evaluated with q, is the entry of toMatrix4(q)', () => {
+    fc.assert(fc.property(unitQuat(), (q) => {
+      for (const e of entryFormulas(q)) {
+        expect(e.value).toBe(at4(toMatrix4(q), e.row, e.col));
+        expect(evaluateShape(e.shape, q)).toBeCloseTo(e.value, 14);
+      }
+    }));
+  });
+
+  it('has the lecture’s shapes: 1 − 2(q_y² + q_z²) at m11, 2(q_x q_y − q_w q_z) at m12, 2(q_y q_z + q_w q_x) at m32', () => {
+    const [m11, m12, , , , , , m32] = entryFormulas(lectureQ);
+    expect(m11!.shape).toEqual({ kind: 'diagonal', a: 'y', b: 'z' });
+    expect(m12!.shape).toEqual({ kind: 'off', a: 'x', b: 'y', sign: -1, c: 'z' });
+    expect(m32!.shape).toEqual({ kind: 'off', a: 'y', b: 'z', sign: 1, c: 'x' });
+  });
+
+  it('gives the Euler slide’s matrix for the lecture example (√2/4, (2+√3)/4, …)', () => {
+    const r2 = Math.SQRT2, r3 = Math.sqrt(3);
+    const slide = [r2 / 4, (2 + r3) / 4, (-2 + r3) / 4, -r2 / 4, (2 - r3) / 4, (-2 - r3) / 4, -r3 / 2, r2 / 4, r2 / 4];
+    expect(maxDiff(entryFormulas(lectureQ).map((e) => e.value), slide)).toBeLessThan(1e-15 * 4);
+  });
+});
+
+describe('matrix → quaternion: the lecture’s method step by step', () => {
+  it('the 4×4 diagonal adds up to 4q_w², the 3×3 trace is 4q_w² − 1, and m21 − m12 = 4q_w q_z (and likewise)', () => {
+    fc.assert(fc.property(unitQuat(), (q) => {
+      const s = lectureSteps(toMatrix4(q));
+      expect(s.sum).toBeCloseTo(4 * q.w ** 2, 14);
+      expect(s.trace).toBeCloseTo(4 * q.w ** 2 - 1, 14);
+      expect(s.diagonal[3]).toBe(1);
+      expect(s.differences.z.value).toBeCloseTo(4 * q.w * q.z, 14);
+      expect(s.differences.x.value).toBeCloseTo(4 * q.w * q.x, 14);
+      expect(s.differences.y.value).toBeCloseTo(4 * q.w * q.y, 14);
+      expect([s.differences.z.plus.row, s.differences.z.plus.col, s.differences.z.minus.row, s.differences.z.minus.col]).toEqual([2, 1, 1, 2]);
+    }));
+  });
+
+  it('recovers q (with q_w ≥ 0) wherever q_w is not small, and says so', () => {
+    fc.assert(fc.property(unitQuat(), (q) => {
+      fc.pre(Math.abs(q.w) > 0.1);
+      const s = lectureSteps(mat3FromMat4(toMatrix4(q)));
+      expect(s.w).toBeCloseTo(Math.abs(q.w), 14);
+      expect(quatDistance(s.result, canonical(q))).toBeLessThan(1e-13);
+      expect(s.result.w).toBeGreaterThan(0);
+      expect(s.status).toBe('ok');
+      expect(s.amplification).toBeCloseTo(1 / (4 * Math.abs(q.w)), 12);
+    }));
+  });
+
+  it('near 180°, typed with 6 decimals, it blows up: a q of length in the thousands, while the robust method is right', () => {
+    const m = nearHalfTurnMatrix();
+    expect(checkRotation(m).ok).toBe(true);
+    const s = lectureSteps(m);
+    const truth = fromAxisAngle({ x: 1, y: 2, z: 2 }, 179.98 * DEG);
+    expect(s.status).toBe('wrong');
+    expect(s.failure).toBeNull();
+    expect(s.divisor).toBeLessThan(1e-6);
+    expect(s.norm).toBeGreaterThan(1000);
+    expect(s.error).toBeGreaterThan(1000);
+    expect(quatDistance(fromRotationMatrix(m), truth)).toBeLessThan(1e-6);
+    // The true 4q_w² is below the rounding of the entries.
+    expect(4 * truth.w ** 2).toBeLessThan(2e-7);
+  });
+
+  it('exactly 180°: the diagonal adds up to 0, q_w = 0 and it divides by zero (NaN)', () => {
+    const q = halfTurnQuat();
+    expect(q.w).toBe(0);
+    const s = lectureSteps(toMatrix4(q));
+    expect(s.sum).toBe(0);
+    expect(s.w).toBe(0);
+    expect(s.failure).toBe('zero');
+    expect(s.status).toBe('fails');
+    expect(Number.isNaN(s.result.x)).toBe(true);
+    expect(Number.isNaN(s.error)).toBe(true);
+  });
+
+  it('a typed half turn whose rounding makes the sum negative has no square root', () => {
+    // 180° about z, with m33 one unit of the 6th decimal short: still a rotation within the tolerance.
+    const m = [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999];
+    expect(checkRotation(m).ok).toBe(true);
+    const s = lectureSteps(m);
+    expect(s.sum).toBeLessThan(0);
+    expect(s.failure).toBe('negative');
+    expect(Number.isNaN(s.w)).toBe(true);
+    expect(s.status).toBe('fails');
+  });
+
+  it('differs visibly (≥ VISIBLE_ERROR) from the right q at 179.9°, typed with 6 decimals', () => {
+    const m = roundMatrix(mat3FromMat4(toMatrix4(fromAxisAngle({ x: 1, y: 2, z: 2 }, 179.9 * DEG))));
+    const s = lectureSteps(m);
+    expect(s.status).toBe('wrong');
+    expect(s.error).toBeGreaterThan(VISIBLE_ERROR);
+    expect(Math.abs(s.norm - 1)).toBeGreaterThan(0.1);
+  });
+});
+
+describe('matrix → quaternion: the robust method', () => {
+  it('the four squares from the diagonal are 4q_c², the largest is chosen, and the result is fromRotationMatrix', () => {
+    fc.assert(fc.property(unitQuat(), (q) => {
+      const m = toMatrix4(q);
+      const r = robustSteps(m);
+      for (const c of ['x', 'y', 'z', 'w'] as const) expect(r.squares[c]).toBeCloseTo(4 * q[c] ** 2, 14);
+      expect(r.branch).toBe(rotationMatrixBranch(m));
+      // 4q_w² is the lecture's sum of the diagonal, to the last bit (both are shown side by side).
+      expect(r.squares.w).toBe(lectureSteps(m).sum);
+      expect(r.squares[r.branch]).toBe(Math.max(r.squares.x, r.squares.y, r.squares.z, r.squares.w));
+      expect(r.root).toBeGreaterThanOrEqual(0.5 - 1e-15);
+      expect(r.divisor).toBeGreaterThanOrEqual(2 - 1e-14);
+      // Before the sign rule the chosen component is positive; the others follow from it.
+      expect(quatDistance(r.raw, q)).toBeLessThan(1e-14);
+      expect(r.flipped).toBe(r.raw.w < 0);
+      expect(r.result).toEqual(fromRotationMatrix(m));
+      expect(quatDistance(r.result, q)).toBeLessThan(1e-14);
+      expect(r.result.w).toBeGreaterThanOrEqual(0);
+    }));
+  });
+
+  it('takes the branch of the largest component at 180°, and marks the diagonal entries that chose it', () => {
+    expect(robustSteps(toMatrix4(quat(0, 0, 1, 0))).branch).toBe('z');
+    expect(robustSteps(toMatrix4(quat(1, 0, 0, 0))).branch).toBe('x');
+    expect(robustSteps(nearHalfTurnMatrix()).branch).toBe('y');
+    expect(robustSteps(toMatrix4(lectureQ)).branch).toBe('w');
+    expect(branchDiagonal('w')).toEqual([0, 4, 8]);
+    expect(branchDiagonal('x')).toEqual([0]);
+    expect(branchDiagonal('y')).toEqual([4]);
+    expect(branchDiagonal('z')).toEqual([8]);
+  });
+
+  it('uses the lecture’s pairs: for the y branch q_w = (m13 − m31)/4q_y, q_x = (m12 + m21)/4q_y, q_z = (m23 + m32)/4q_y', () => {
+    const r = robustSteps(nearHalfTurnMatrix());
+    expect(r.terms.map((t) => [t.component, t.a.row, t.a.col, t.op, t.b.row, t.b.col])).toEqual([
+      ['w', 1, 3, '-', 3, 1],
+      ['x', 1, 2, '+', 2, 1],
+      ['z', 2, 3, '+', 3, 2],
+    ]);
+    for (const t of r.terms) expect(t.value).toBe(t.numerator / r.divisor);
+  });
+});
+
+describe('the derivation q p q* = (M_{q*} N_q) p, eq. (11.29)', () => {
+  it('M_{q*} N_q is toMatrix4(q) for a unit q', () => {
+    fc.assert(fc.property(unitQuat(), (q) => {
+      const d = derivation(q);
+      expect(d.maxDifference).toBeLessThan(1e-15 * 8);
+      expect(d.first.expanded).toBeCloseTo(d.first.unitForm, 14);
+    }));
+  });
+
+  it('its two factors are the lecture’s printed matrices, and applied to p they give q p q*', () => {
+    fc.assert(fc.property(unitQuat(), unitQuat(), (q, p) => {
+      const { left, right } = derivation(q);
+      const { x, y, z, w } = q;
+      expect(maxDiff(left, [w, -z, y, -x, z, w, -x, -y, -y, x, w, -z, x, y, z, w])).toBe(0);
+      expect(maxDiff(right, [w, -z, y, x, z, w, -x, y, -y, x, w, z, -x, -y, -z, w])).toBe(0);
+      const apply = (m: readonly number[], v: Quat): Quat => {
+        const c = [v.x, v.y, v.z, v.w];
+        const r = [0, 1, 2, 3].map((i) => c.reduce((s, cj, j) => s + m[4 * i + j]! * cj, 0));
+        return { x: r[0]!, y: r[1]!, z: r[2]!, w: r[3]! };
+      };
+      const qpqc = multiply(multiply(q, p), conjugate(q));
+      expect(maxDiff(Object.values(apply(left, apply(right, p))), Object.values(qpqc))).toBeLessThan(1e-14);
+    }));
+  });
+});
+
+describe('a typed 3×3 matrix', () => {
+  it('names the first entry that is not a number', () => {
+    expect(parseTypedMatrix(['1', '0', '0', '0', 'abc', '0', '0', '0', '1'])).toEqual({ kind: 'notNumber', row: 2, col: 2 });
+    expect(parseTypedMatrix(['1', '0', '0', '0', '1', '0', '0', '0'])).toEqual({ kind: 'notNumber', row: 3, col: 3 });
+    expect(parseTypedMatrix(['1', '0', '0', '0', '1', '0', '0', '0', 'Infinity'])).toEqual({ kind: 'notNumber', row: 3, col: 3 });
+  });
+
+  it('says by how much a matrix is not orthonormal', () => {
+    const r = checkTypedMatrix([2, 0, 0, 0, 2, 0, 0, 0, 2]);
+    expect(r).toEqual({ kind: 'notOrthonormal', orthonormalError: 3, determinant: 8 });
+    const small = checkTypedMatrix([1, 0.001, 0, 0, 1, 0, 0, 0, 1]);
+    expect(small.kind).toBe('notOrthonormal');
+    if (small.kind === 'notOrthonormal') expect(small.orthonormalError).toBeGreaterThan(ROTATION_TOLERANCE);
+  });
+
+  it('calls an orthonormal matrix with determinant −1 a reflection', () => {
+    expect(checkTypedMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1])).toEqual({ kind: 'reflection', orthonormalError: 0, determinant: -1 });
+    // Not orthonormal and negative: reported as not orthonormal, with its determinant.
+    expect(checkTypedMatrix([-2, 0, 0, 0, 1, 0, 0, 0, 1])).toMatchObject({ kind: 'notOrthonormal', determinant: -2 });
+  });
+
+  it('accepts a rotation, rounded to the URL’s 6 decimals, and gives its quaternion', () => {
+    const texts = mat3FromMat4(toMatrix4(lectureQ)).map(String);
+    const r = parseTypedMatrix(texts);
+    expect(r.kind).toBe('rotation');
+    if (r.kind !== 'rotation') return;
+    expect(r.matrix).toEqual(roundMatrix(r.matrix));
+    expect(quatDistance(r.q, lectureQ)).toBeLessThan(1e-6);
+  });
+
+  it('the model converts the typed matrix itself, and q otherwise', () => {
+    const m = nearHalfTurnMatrix();
+    const typed = matrixModel(fromRotationMatrix(m), m);
+    expect(typed.typed).toBe(true);
+    expect(typed.lecture.status).toBe('wrong');
+    const fromQ = matrixModel(fromRotationMatrix(m), null);
+    expect(fromQ.typed).toBe(false);
+    expect(fromQ.source).toEqual(fromQ.matrix);
+  });
+});
