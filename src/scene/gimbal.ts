@@ -95,11 +95,13 @@ export function createGimbal({ axes, radii = [1.6, 1.32, 1.04], tube = 0.035, la
       const dir = { x: UNIT[axis].x * side, y: UNIT[axis].y * side, z: UNIT[axis].z * side };
       group.add(createRod(dir, radii[n]!, outer, tube * 0.7, PIVOT_COLOR));
     }
-    // The ring's axis, drawn through the whole rig and labelled at its positive end.
-    const reach = standRadius + 0.35 - n * 0.12;
+    // The ring's axis, drawn through the whole rig.
+    const reach = standRadius + 0.3 - n * 0.12;
     group.add(createRod(UNIT[axis], -reach, reach, 0.008, AXIS_COLORS[axis], 0.55));
+    // The label sits just outside the ring's own pivot, so the outer and inner labels stay apart when their axes meet.
     const label = createLabel(labels[n]!, `axis-label axis-${axis} ring-label`);
-    label.position.set(UNIT[axis].x * (reach + 0.12), UNIT[axis].y * (reach + 0.12), UNIT[axis].z * (reach + 0.12));
+    const k = radii[n]! + 0.12;
+    label.position.set(UNIT[axis].x * k, UNIT[axis].y * k, UNIT[axis].z * k);
     group.add(label);
     parent.add(group);
     rings.push(group);

@@ -1,0 +1,184 @@
+/**
+ * The gimbal chapter's two 3D views, drawn by one renderer: the rig (three
+ * nested rings in the order's sequence, the teapot in the innermost, and in
+ * lock the one line the outer and inner axes now share and the blocked axis
+ * no ring turns about), and the same teapot driven by a quaternion, which the
+ * student can drag, with the inner ring's axis, the two lock directions it
+ * must not point along, and its trace along the slerp path.
+ */
+import { Group, Vector3 } from 'three';
+import type { Translate } from '../../i18n';
+import type { Axis, EulerOrder } from '../../math/euler';
+import type { Quat, Vec3 } from '../../math/quaternion';
+import { createGimbal, createRing, type Gimbal } from '../../scene/gimbal';
+import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, pointAlong, setPolylinePoints, setQuaternion } from '../../scene/objects';
+import { createViewport, disposeTree, type Animator } from '../../scene/viewport';
+import { el } from '../../ui/dom';
+import { GREEK, rigAxes, unit } from './model';
+
+/** The lock colour (--lock) and the blocked axis's dark grey. */
+const LOCK_COLOR = 0xb3261e;
+const BLOCKED_COLOR = 0x2d3440;
+const TRACE_RADIUS = 1.25;
+
+export interface GimbalSceneState {
+  readonly order: EulerOrder;
+  /** Ring angles, radians, outermost first. */
+  readonly rings: readonly [number, number, number];
+  /** The pose of the quaternion view's teapot (the rig's pose). */
+  readonly quat: Quat;
+  readonly locked: boolean;
+  /** World direction of the line the outer and inner axes share (in lock). */
+  readonly lostAxis: Vec3;
+  /** World direction no ring turns about. */
+  readonly blockedAxis: Vec3;
+  /** Inner ring axis directions along the slerp path (unit vectors). */
+  readonly trace: readonly Vec3[];
+  readonly view: 'both' | 'rig' | 'quat';
+  readonly rigCaption: string;
+  readonly quatCaption: string;
+}
+
+export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: number) => void) {
+  const viewport = createViewport(
+    [
+      { id: 'rig', label: t('gimbal.view.rigLabel', { order: '' }), cameraPosition: [3.5, 2.6, 4.9], fov: 40 },
+      { id: 'quat', label: t('gimbal.view.quatLabel'), cameraPosition: [3.6, 2.6, 4.6], fov: 40, orbit: false },
+    ],
+    t,
+  );
+  const rigView = viewport.view('rig');
+  const quatView = viewport.view('quat');
+
+  // Rig view: the gimbal is rebuilt when the order changes.
+  const rigHolder = new Group();
+  rigView.scene.add(rigHolder);
+  let gimbal: Gimbal | null = null;
+  let builtFor: EulerOrder | null = null;
+
+  const lostGroup = new Group();
+  lostGroup.add(createArrow({ x: 0, y: 1, z: 0 }, 2.35, LOCK_COLOR, 0.03));
+  const lostLabel = createLabel('', 'axis-label gimbal-lost-label');
+  lostLabel.position.set(0, 2.55, 0);
+  lostGroup.add(lostLabel);
+  const blockedGroup = new Group();
+  blockedGroup.add(createArrow({ x: 0, y: 1, z: 0 }, 2.0, BLOCKED_COLOR, 0.025));
+  const turnMark = createRing({ radius: 0.2, tube: 0.014, color: BLOCKED_COLOR, normal: { x: 0, y: 1, z: 0 } });
+  turnMark.position.set(0, 1.55, 0);
+  blockedGroup.add(turnMark);
+  const blockedLabel = createLabel(t('gimbal.scene.blocked'), 'axis-label gimbal-blocked-label');
+  blockedLabel.position.set(0, 2.2, 0);
+  blockedGroup.add(blockedLabel);
+  rigView.scene.add(lostGroup, blockedGroup);
+
+  // Quaternion view.
+  const quatTeapot = createTeapot({ size: 0.6 });
+  const bodyArrows = new Map<Axis, Group>();
+  for (const axis of ['x', 'y', 'z'] as const) {
+    const arrow = createArrow(unit(axis), TRACE_RADIUS, AXIS_COLORS[axis], 0.02);
+    // The teapot's own axis (upper case, as body axes are written); the arrow group points along its own +y.
+    const label = createLabel(axis.toUpperCase(), `axis-label axis-${axis}`);
+    label.position.set(0, TRACE_RADIUS + 0.14, 0);
+    arrow.add(label);
+    bodyArrows.set(axis, arrow);
+    quatTeapot.add(arrow);
+  }
+  const poles = [1, -1].map(() => {
+    const group = new Group();
+    const ring = createRing({ radius: 0.13, tube: 0.018, color: LOCK_COLOR, normal: { x: 0, y: 1, z: 0 } });
+    ring.position.set(0, TRACE_RADIUS, 0);
+    group.add(ring);
+    return group;
+  });
+  const poleLabel = createLabel(t('gimbal.scene.pole'), 'axis-label gimbal-pole-label');
+  // Beside the marker, not on it: the inner axis's own label arrives there in lock.
+  poleLabel.position.set(0.32, TRACE_RADIUS + 0.1, 0.32);
+  poles[0]!.add(poleLabel);
+  const trace = createPolyline([{ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 0 }], ROLE_COLORS.s);
+  quatView.scene.add(createAxes({ length: 1.5, radius: 0.01 }), quatTeapot, trace, ...poles);
+
+  const rigCaption = el('p', { className: 'view-caption' });
+  const quatCaption = el('p', { className: 'view-caption' });
+  rigView.element.append(rigCaption);
+  quatView.element.append(quatCaption);
+
+  // Drag to turn the quaternion view's teapot (a trackball about the camera's up and right axes).
+  const region = quatView.element;
+  region.classList.add('gimbal-drag');
+  let last: { x: number; y: number; id: number } | null = null;
+  const onDown = (e: PointerEvent) => {
+    if (e.button !== 0) return;
+    last = { x: e.clientX, y: e.clientY, id: e.pointerId };
+    region.setPointerCapture?.(e.pointerId);
+  };
+  const onMove = (e: PointerEvent) => {
+    if (!last || e.pointerId !== last.id) return;
+    const dx = e.clientX - last.x;
+    const dy = e.clientY - last.y;
+    last = { ...last, x: e.clientX, y: e.clientY };
+    const rect = region.getBoundingClientRect();
+    const size = Math.max(120, Math.min(rect.width, rect.height));
+    const camera = quatView.camera;
+    camera.updateMatrixWorld();
+    const right = new Vector3().setFromMatrixColumn(camera.matrixWorld, 0);
+    const up = new Vector3().setFromMatrixColumn(camera.matrixWorld, 1);
+    const axis = up.multiplyScalar(dx).add(right.multiplyScalar(dy));
+    onDrag({ x: axis.x, y: axis.y, z: axis.z }, (Math.hypot(dx, dy) / size) * Math.PI);
+  };
+  const onUp = (e: PointerEvent) => {
+    if (last && e.pointerId === last.id) last = null;
+  };
+  region.addEventListener('pointerdown', onDown);
+  region.addEventListener('pointermove', onMove);
+  region.addEventListener('pointerup', onUp);
+  region.addEventListener('pointercancel', onUp);
+
+  function build(order: EulerOrder) {
+    if (gimbal) disposeTree(rigHolder);
+    const axes = rigAxes(order);
+    gimbal = createGimbal({ axes, labels: [axes[0], axes[1], axes[2]].map((a) => `${a} · ${GREEK[a]}`) as [string, string, string] });
+    gimbal.payload.add(createTeapot({ size: 0.42 }));
+    rigHolder.add(gimbal.root);
+    builtFor = order;
+    poles.forEach((pole, i) => {
+      const u = unit(axes[0]);
+      const s = i === 0 ? 1 : -1;
+      pointAlong(pole, { x: u.x * s, y: u.y * s, z: u.z * s });
+    });
+    for (const [axis, arrow] of bodyArrows) arrow.visible = axis === axes[2];
+  }
+
+  return {
+    element: viewport.element,
+    rigElement: rigView.element,
+    quatElement: quatView.element,
+    update(s: GimbalSceneState) {
+      if (builtFor !== s.order) build(s.order);
+      gimbal!.setAngles(s.rings);
+      lostGroup.visible = s.locked;
+      blockedGroup.visible = s.locked;
+      if (s.locked) {
+        pointAlong(lostGroup, s.lostAxis);
+        pointAlong(blockedGroup, s.blockedAxis);
+        const [outer, , inner] = rigAxes(s.order);
+        lostLabel.element.textContent = t('gimbal.scene.lost', { a: outer, b: inner });
+      }
+      setQuaternion(quatTeapot, s.quat);
+      setPolylinePoints(trace, s.trace.map((v) => ({ x: v.x * TRACE_RADIUS, y: v.y * TRACE_RADIUS, z: v.z * TRACE_RADIUS })));
+      rigCaption.textContent = s.rigCaption;
+      quatCaption.textContent = s.quatCaption;
+      rigView.element.setAttribute('aria-label', t('gimbal.view.rigLabel', { order: s.order }));
+      rigView.element.hidden = s.view === 'quat';
+      quatView.element.hidden = s.view === 'rig';
+      viewport.requestRender();
+    },
+    animate: (step: Animator) => viewport.animate(step),
+    dispose() {
+      region.removeEventListener('pointerdown', onDown);
+      region.removeEventListener('pointermove', onMove);
+      region.removeEventListener('pointerup', onUp);
+      region.removeEventListener('pointercancel', onUp);
+      viewport.dispose();
+    },
+  };
+}
