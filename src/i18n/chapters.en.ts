@@ -2,4 +2,6 @@
 export const chaptersEn = {
   'chapter.euler.title': 'Euler transforms',
   'chapter.euler.summary': 'Three rotations about the principal axes make any orientation, and their order changes the result.',
+  'chapter.gimbal.title': 'Gimbal lock',
+  'chapter.gimbal.summary': 'Three nested rings: turn the middle one to 90° and two of them share an axis, so one direction of turning is lost.',
 } as const;

@@ -3,4 +3,6 @@ import type { chaptersEn } from './chapters.en';
 export const chaptersKo: Record<keyof typeof chaptersEn, string> = {
   'chapter.euler.title': '오일러 변환',
   'chapter.euler.summary': '주축에 대한 세 번의 회전으로 어떤 방향이든 만들 수 있고, 회전 순서가 바뀌면 결과도 바뀝니다.',
+  'chapter.gimbal.title': '짐벌 락',
+  'chapter.gimbal.summary': '고리 세 개가 겹친 짐벌에서 가운데 고리를 90°로 돌리면 두 고리가 축을 공유해 회전 방향 하나를 잃습니다.',
 };

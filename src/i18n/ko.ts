@@ -3,5 +3,6 @@ import type { I18nKey } from './en';
 import { shellKo } from './shell.ko';
 import { chaptersKo } from './chapters.ko';
 import { eulerKo } from './euler.ko';
+import { gimbalKo } from './gimbal.ko';
 
-export const ko: Record<I18nKey, string> = { ...shellKo, ...chaptersKo, ...eulerKo };
+export const ko: Record<I18nKey, string> = { ...shellKo, ...chaptersKo, ...eulerKo, ...gimbalKo };

@@ -151,26 +151,35 @@ export interface RotationCheck {
 /** The lengths of a Mat3 and a Mat4. */
 const MATRIX_LENGTHS = [9, 16] as const;
 
-/** checkRotation without the input checks. Straight-line code: fromRotationMatrix runs it on every call. */
-function measureRotation(m: Mat3 | Mat4, tolerance: number): RotationCheck {
+/**
+ * The largest |entry| of MMᵀ − I over the upper 3×3 (and, for a Mat4, the
+ * largest deviation of the last row and column from (0, 0, 0, 1)).
+ * Straight-line code: fromRotationMatrix runs it on every call.
+ */
+function orthonormalErrorOf(m: Mat3 | Mat4): number {
   const n = m.length === 16 ? 4 : 3;
-  const a = m[0]!, b = m[1]!, c = m[2]!;
-  const d = m[n]!, e = m[n + 1]!, f = m[n + 2]!;
-  const g = m[2 * n]!, h = m[2 * n + 1]!, i = m[2 * n + 2]!;
-  // The entries of MMᵀ − I: row lengths minus 1 and dot products of distinct rows.
-  let orthonormalError = Math.max(
+  const err = orthonormalError3(m[0]!, m[1]!, m[2]!, m[n]!, m[n + 1]!, m[n + 2]!, m[2 * n]!, m[2 * n + 1]!, m[2 * n + 2]!);
+  if (n === 3) return err;
+  return Math.max(err, Math.abs(m[3]!), Math.abs(m[7]!), Math.abs(m[11]!), Math.abs(m[12]!), Math.abs(m[13]!), Math.abs(m[14]!), Math.abs(m[15]! - 1));
+}
+
+/** The largest |entry| of MMᵀ − I for the rows (a b c), (d e f), (g h i): row lengths minus 1, dots of distinct rows. */
+function orthonormalError3(a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number): number {
+  return Math.max(
     Math.abs(a * a + b * b + c * c - 1), Math.abs(d * d + e * e + f * f - 1), Math.abs(g * g + h * h + i * i - 1),
     Math.abs(a * d + b * e + c * f), Math.abs(a * g + b * h + c * i), Math.abs(d * g + e * h + f * i),
   );
-  if (n === 4) {
-    orthonormalError = Math.max(
-      orthonormalError,
-      Math.abs(m[3]!), Math.abs(m[7]!), Math.abs(m[11]!), Math.abs(m[12]!), Math.abs(m[13]!), Math.abs(m[14]!), Math.abs(m[15]! - 1),
-    );
-  }
-  const determinant = det3(a, b, c, d, e, f, g, h, i);
-  const ok = orthonormalError <= tolerance && Math.abs(determinant - 1) <= tolerance;
-  return { ok, orthonormalError, determinant };
+}
+
+/** det of the upper 3×3 of a Mat3 or Mat4. */
+function upperDeterminant(m: Mat3 | Mat4): number {
+  const n = m.length === 16 ? 4 : 3;
+  return det3(m[0]!, m[1]!, m[2]!, m[n]!, m[n + 1]!, m[n + 2]!, m[2 * n]!, m[2 * n + 1]!, m[2 * n + 2]!);
+}
+
+/** Whether both errors are within the tolerance. (NaN, from a non-finite entry, is not.) */
+function isWithin(orthonormalError: number, determinant: number, tolerance: number): boolean {
+  return orthonormalError <= tolerance && Math.abs(determinant - 1) <= tolerance;
 }
 
 /**
@@ -182,7 +191,8 @@ function measureRotation(m: Mat3 | Mat4, tolerance: number): RotationCheck {
 export function checkRotation(m: Mat3 | Mat4, tolerance: number = ROTATION_TOLERANCE): RotationCheck {
   requireMatrix('checkRotation', m, MATRIX_LENGTHS);
   requireFinite('checkRotation', 'tolerance', tolerance);
-  return measureRotation(m, tolerance);
+  const orthonormalError = orthonormalErrorOf(m), determinant = upperDeterminant(m);
+  return { ok: isWithin(orthonormalError, determinant, tolerance), orthonormalError, determinant };
 }
 
 /**
@@ -195,8 +205,8 @@ export function requireRotation(where: string, m: Mat3 | Mat4): void {
   // Fast path first: a NaN or ±Infinity entry makes the errors NaN or Infinity, so
   // `ok` is false, and the full entry-by-entry check then only runs to word the message.
   if (!Array.isArray(m) || (m.length !== 9 && m.length !== 16)) requireMatrix(where, m, MATRIX_LENGTHS);
-  const { ok, orthonormalError, determinant } = measureRotation(m, ROTATION_TOLERANCE);
-  if (!ok) {
+  const orthonormalError = orthonormalErrorOf(m), determinant = upperDeterminant(m);
+  if (!isWithin(orthonormalError, determinant, ROTATION_TOLERANCE)) {
     requireMatrix(where, m, MATRIX_LENGTHS);
     throw new RangeError(
       `${where}: not a rotation matrix (largest entry of MMᵀ − I is ${orthonormalError.toExponential(2)}, determinant ${determinant.toPrecision(6)}; a rotation has 0 and 1)`,

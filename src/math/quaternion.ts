@@ -455,7 +455,10 @@ export type RotationMatrixBranch = 'w' | 'x' | 'y' | 'z';
  * to be a Mat3 or Mat4 (not checked).
  */
 export function rotationMatrixBranch(m: Mat3 | Mat4): RotationMatrixBranch {
-  const m00 = matrixEntry(m, 0, 0), m11 = matrixEntry(m, 1, 1), m22 = matrixEntry(m, 2, 2);
+  return branchOf(matrixEntry(m, 0, 0), matrixEntry(m, 1, 1), matrixEntry(m, 2, 2));
+}
+
+function branchOf(m00: number, m11: number, m22: number): RotationMatrixBranch {
   const tr = m00 + m11 + m22;
   if (tr >= m00 && tr >= m11 && tr >= m22) return 'w';
   if (m00 >= m11 && m00 >= m22) return 'x';
@@ -464,43 +467,32 @@ export function rotationMatrixBranch(m: Mat3 | Mat4): RotationMatrixBranch {
 
 /**
  * The unit quaternion, with q_w ≥ 0, of a rotation matrix (Mat3, or Mat4 with
- * no translation), inverting toMatrix4. The lecture's method: tr = 4q_w² − 1
+ * no translation), inverting toMatrix4. The lecture's method: tr + 1 = 4q_w²
  * and m₁₀ − m₀₁ = 4q_w q_z (its m21 − m12), and likewise for q_x, q_y; but
- * taking the root of whichever of q_w, q_x, q_y, q_z is largest
- * (rotationMatrixBranch), so no division is by a small number and 180°
- * rotations come out right. A matrix within ROTATION_TOLERANCE of a rotation
- * is accepted and its quaternion normalized.
+ * built on whichever of q_w, q_x, q_y, q_z is largest (rotationMatrixBranch),
+ * so nothing is divided by a small number and 180° rotations come out right.
+ * A matrix within ROTATION_TOLERANCE of a rotation is accepted and its
+ * quaternion normalized.
  * @throws RangeError when m is not 9 or 16 finite numbers, or not a rotation
  */
 export function fromRotationMatrix(m: Mat3 | Mat4): Quat {
   requireRotation('fromRotationMatrix', m);
-  const m00 = matrixEntry(m, 0, 0), m01 = matrixEntry(m, 0, 1), m02 = matrixEntry(m, 0, 2);
-  const m10 = matrixEntry(m, 1, 0), m11 = matrixEntry(m, 1, 1), m12 = matrixEntry(m, 1, 2);
-  const m20 = matrixEntry(m, 2, 0), m21 = matrixEntry(m, 2, 1), m22 = matrixEntry(m, 2, 2);
+  // Direct reads with one stride (not matrixEntry per entry): this is measurably faster here.
+  const n = m.length === 16 ? 4 : 3;
+  const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!;
+  const m10 = m[n]!, m11 = m[n + 1]!, m12 = m[n + 2]!;
+  const m20 = m[2 * n]!, m21 = m[2 * n + 1]!, m22 = m[2 * n + 2]!;
+  // Each branch forms 4q_c·(q_x, q_y, q_z, q_w) for its component c: e.g. for w,
+  // (m21 − m12, m02 − m20, m10 − m01, 1 + tr) = 4q_w·q. Normalizing then gives q
+  // with one square root and one division, and makes a nearly-orthonormal typed
+  // matrix give a unit quaternion.
   let x: number, y: number, z: number, w: number;
-  switch (rotationMatrixBranch(m)) {
-    case 'w': {
-      const s = 2 * Math.sqrt(1 + m00 + m11 + m22); // 4q_w
-      w = s / 4; x = (m21 - m12) / s; y = (m02 - m20) / s; z = (m10 - m01) / s;
-      break;
-    }
-    case 'x': {
-      const s = 2 * Math.sqrt(1 + m00 - m11 - m22); // 4q_x
-      x = s / 4; w = (m21 - m12) / s; y = (m01 + m10) / s; z = (m02 + m20) / s;
-      break;
-    }
-    case 'y': {
-      const s = 2 * Math.sqrt(1 - m00 + m11 - m22); // 4q_y
-      y = s / 4; w = (m02 - m20) / s; x = (m01 + m10) / s; z = (m12 + m21) / s;
-      break;
-    }
-    case 'z': {
-      const s = 2 * Math.sqrt(1 - m00 - m11 + m22); // 4q_z
-      z = s / 4; w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s;
-      break;
-    }
+  switch (branchOf(m00, m11, m22)) {
+    case 'w': w = 1 + m00 + m11 + m22; x = m21 - m12; y = m02 - m20; z = m10 - m01; break;
+    case 'x': x = 1 + m00 - m11 - m22; w = m21 - m12; y = m01 + m10; z = m02 + m20; break;
+    case 'y': y = 1 - m00 + m11 - m22; w = m02 - m20; x = m01 + m10; z = m12 + m21; break;
+    case 'z': z = 1 - m00 - m11 + m22; w = m10 - m01; x = m02 + m20; y = m12 + m21; break;
   }
-  // Normalizing costs little and makes a nearly-orthonormal typed matrix give a unit quaternion.
   const k = (w < 0 ? -1 : 1) / Math.sqrt(x * x + y * y + z * z + w * w);
   return { x: x * k, y: y * k, z: z * k, w: w * k };
 }
