@@ -284,9 +284,9 @@ export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOp
     const result = t === 0 ? copy(p) : normalize(combine(p, l1, q1, l2));
     return { result, phi, l1, l2, flipped, linearFallback: true, antipodal: false };
   }
-  const sinPhi = 2 * h * Math.sqrt(1 - h * h);
-  const l1 = arcWeight(phi, sinPhi, 1 - t);
-  const l2 = arcWeight(phi, sinPhi, t);
+  const invSinPhi = 1 / (2 * h * Math.sqrt(1 - h * h));
+  const l1 = arcWeight(phi, invSinPhi, 1 - t);
+  const l2 = arcWeight(phi, invSinPhi, t);
   if (cosPhi >= 0) {
     const result = t === 0 ? copy(p) : combine(p, l1, q1, l2);
     return { result, phi, l1, l2, flipped, linearFallback: false, antipodal: false };
@@ -312,14 +312,14 @@ function halfChord(p: Quat, q: Quat, sign: number, cosPhi: number): number {
   return Math.min(1, Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw) / 2);
 }
 
-/** φ from halfChord. (sin φ = 2h√(1 − h²) either way: one sqrt instead of a sine.) */
+/** φ from halfChord. (sin φ = 2h√(1 − h²) either way: a square root is cheaper than a sine.) */
 function arcAngle(h: number, cosPhi: number): number {
   return cosPhi >= 0 ? 2 * Math.asin(h) : Math.PI - 2 * Math.asin(h);
 }
 
-/** The lecture's slerp weight sin(φs)/sin φ: l1 at s = 1 − t, l2 at s = t (eqs. 11.24, 11.25). */
-function arcWeight(phi: number, sinPhi: number, s: number): number {
-  return Math.sin(phi * s) / sinPhi;
+/** The lecture's slerp weight sin(φs)/sin φ, given 1/sin φ: l1 at s = 1 − t, l2 at s = t (eqs. 11.24, 11.25). */
+function arcWeight(phi: number, invSinPhi: number, s: number): number {
+  return Math.sin(phi * s) * invSinPhi;
 }
 
 function copy(p: Quat): Quat {
@@ -346,9 +346,9 @@ export function slerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions):
   if (t === 0 || cosPhi < 0 || cosPhi > SLERP_LINEAR_THRESHOLD) return slerpDetails(p, q, t, opts).result;
   const h = halfChord(p, q, sign, cosPhi);
   const phi = 2 * Math.asin(h);
-  const sinPhi = 2 * h * Math.sqrt(1 - h * h);
-  const l1 = arcWeight(phi, sinPhi, 1 - t);
-  const l2 = sign * arcWeight(phi, sinPhi, t);
+  const invSinPhi = 1 / (2 * h * Math.sqrt(1 - h * h));
+  const l1 = arcWeight(phi, invSinPhi, 1 - t);
+  const l2 = sign * arcWeight(phi, invSinPhi, t);
   return { x: l1 * p.x + l2 * q.x, y: l1 * p.y + l2 * q.y, z: l1 * p.z + l2 * q.z, w: l1 * p.w + l2 * q.w };
 }
 
