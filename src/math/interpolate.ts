@@ -53,7 +53,9 @@ export interface Track<T, I extends string> {
   readonly values: readonly T[];
   readonly interpolation: I;
 }
+/** A track of numbers (e.g. an angle θ(t) in radians). */
 export type ScalarTrack = Track<number, ScalarInterpolation>;
+/** A track of vectors (e.g. a position p(t)). */
 export type Vec3Track = Track<Vec3, ScalarInterpolation>;
 /** Unit quaternion keys. `order` is required for 'euler-lerp' and ignored otherwise. */
 export interface QuatTrack extends Track<Quat, QuatInterpolation> {
