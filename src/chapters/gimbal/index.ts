@@ -382,10 +382,11 @@ function section(title: string): HTMLElement {
 
 const anglesOf = (s: { x: number; y: number; z: number }): EulerAngles => ({ x: s.x, y: s.y, z: s.z });
 const ease = (p: number) => 0.5 - 0.5 * Math.cos(Math.PI * p);
-const signed = (v: number) => `${v > 0 ? '+' : v < 0 ? '−' : ''}${Math.abs(v)}°`;
+/** "+30°" / "-30°": an explicit sign on a change, with the same minus as every other number shown. */
+const signed = (v: number) => `${v > 0 ? '+' : ''}${v}°`;
 const signedDeg = (v: number) => {
-  const text = fmtDeg(Math.abs(v));
-  return text === '0.00°' ? text : `${v > 0 ? '+' : '−'}${text}`;
+  const text = fmtDeg(v);
+  return v > 0 && text !== '0.00°' ? `+${text}` : text;
 };
 const quatText = (q: Quat) => `q = (${fmt(q.x)}, ${fmt(q.y)}, ${fmt(q.z)}, ${fmt(q.w)})`;
 const vecText = (v: Vec3) => `(${fmt(v.x)}, ${fmt(v.y)}, ${fmt(v.z)})`;
