@@ -14,6 +14,7 @@ mkdirSync('public/thumbs', { recursive: true });
 /** Each chapter at a view worth showing (the lecture's own example where it has one). */
 const CHAPTER_VIEWS: Record<string, string> = {
   euler: '#/euler?order=xyz&x=45&y=60&z=-45',
+  slerp: '#/slerp',
   gimbal: '#/gimbal?order=XYZ&x=30&y=90&z=20',
 };
 

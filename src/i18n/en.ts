@@ -2,7 +2,8 @@
 import { shellEn } from './shell.en';
 import { chaptersEn } from './chapters.en';
 import { eulerEn } from './euler.en';
+import { slerpEn } from './slerp.en';
 import { gimbalEn } from './gimbal.en';
 
-export const en = { ...shellEn, ...chaptersEn, ...eulerEn, ...gimbalEn } as const;
+export const en = { ...shellEn, ...chaptersEn, ...eulerEn, ...slerpEn, ...gimbalEn } as const;
 export type I18nKey = keyof typeof en;

@@ -3,6 +3,7 @@ import type { I18nKey } from './en';
 import { shellKo } from './shell.ko';
 import { chaptersKo } from './chapters.ko';
 import { eulerKo } from './euler.ko';
+import { slerpKo } from './slerp.ko';
 import { gimbalKo } from './gimbal.ko';
 
-export const ko: Record<I18nKey, string> = { ...shellKo, ...chaptersKo, ...eulerKo, ...gimbalKo };
+export const ko: Record<I18nKey, string> = { ...shellKo, ...chaptersKo, ...eulerKo, ...slerpKo, ...gimbalKo };

@@ -1,0 +1,282 @@
+import { test, expect, open, chapterState, hashParams, countAnimationFrames } from './fixtures';
+import type { Page } from '@playwright/test';
+import { stereographicUnproject } from '../src/math/sphere';
+
+// Every test names `problems`, so the fixture's checks (no console errors, no foreign requests) run for it.
+
+interface SlerpState {
+  t: number;
+  s: number[];
+  l1: number;
+  l2: number;
+  long: boolean;
+  flipped: boolean;
+  farSide: boolean;
+  linearFallback: boolean;
+  poleUsed: number[];
+  teapotQuat: number[];
+  circleS: number[];
+  playing: boolean;
+  view: string;
+}
+
+const ISSUE = './#/slerp?p=0,0,0,1&q=0,0.7071068,0,0.7071068&t=0.5';
+/** p = 1, q = 240° about z: p·q = −½. */
+const FAR = './#/slerp?q=0,0,0.866025,-0.5&t=0.5';
+
+const f4 = (v: number) => {
+  const s = v.toFixed(4);
+  return s === '-0.0000' ? '0.0000' : s;
+};
+const sText = (s: readonly number[]) => `(${s.map(f4).join(', ')})`;
+
+async function readout(page: Page, name: string) {
+  return (await page.locator(`[data-readout="${name}"]`).textContent()) ?? '';
+}
+async function teapotQuat(page: Page): Promise<string> {
+  return (await page.locator('.viewport-view[data-view="teapot"]').getAttribute('data-teapot-quat')) ?? '';
+}
+async function setT(page: Page, value: number) {
+  await page.locator('input[type="range"][data-key="t"]').fill(String(value));
+}
+
+test('the issue’s URL shows s = (0, 0.3827, 0, 0.9239) with l1 = l2 in every view', async ({ page, problems }) => {
+  void problems;
+  await open(page, `${ISSUE}&lang=en`);
+  await expect(page.locator('[data-readout="s"]')).toHaveText('(0.0000, 0.3827, 0.0000, 0.9239)');
+  const state = await chapterState<SlerpState>(page);
+  expect(state.s).toEqual([0, 0.3827, 0, 0.9239]);
+  expect(state.l1).toBe(state.l2);
+  expect(state.l1).toBe(0.5412);
+  // The proof typesets the same numbers: l1 and l2 and the column of s.
+  await expect(page.locator('[data-formula="proof"] .katex-html .l-entry')).toHaveText(['0.5412', '0.5412']);
+  await expect(page.locator('[data-formula="sum"] .katex-html .s-entry')).toHaveText(['0.0000', '0.3827', '0.0000', '0.9239']);
+  await expect(page.locator('[data-readout="coefficients"]')).toHaveText('φ = 45.00° · l₁ = 0.5412 · l₂ = 0.5412');
+  // The great circle puts s at angle φt = 22.5°, the teapot uses s itself.
+  const sDot = page.locator('.slerp-circle [data-role="s"]');
+  await expect(sDot).toHaveAttribute('data-x', f4(Math.cos(Math.PI / 8)));
+  await expect(sDot).toHaveAttribute('data-y', f4(Math.sin(Math.PI / 8)));
+  expect(await teapotQuat(page)).toBe('0.0000,0.3827,0.0000,0.9239');
+  await expect(page.locator('.katex-error')).toHaveCount(0);
+});
+
+test('dragging t moves s in the readout, the state, the teapot and the URL', async ({ page, problems }) => {
+  void problems;
+  await open(page, `${ISSUE}&lang=en`);
+  await setT(page, 0.25);
+  // 90° about y at t = ¼ is 22.5° about y: (0, sin 11.25°, 0, cos 11.25°).
+  const expected = [0, Math.sin(Math.PI / 16), 0, Math.cos(Math.PI / 16)];
+  await expect(page.locator('[data-readout="s"]')).toHaveText(sText(expected));
+  await expect.poll(async () => (await hashParams(page)).get('t')).toBe('0.25');
+  expect((await chapterState<SlerpState>(page)).s).toEqual(expected.map((v) => Number(f4(v))));
+  expect(await teapotQuat(page)).toBe(expected.map(f4).join(','));
+  // l1 ≠ l2 now: sin(33.75°)/sin 45° and sin(11.25°)/sin 45°.
+  await expect(page.locator('[data-formula="proof"] .katex-html .l-entry')).toHaveText([f4(Math.sin((33.75 * Math.PI) / 180) / Math.SQRT1_2), f4(Math.sin((11.25 * Math.PI) / 180) / Math.SQRT1_2)]);
+  // Typing into the number field works too, and a bad value keeps the last good t.
+  const field = page.locator('input.number-field[data-key="t"]');
+  await field.fill('2');
+  await field.press('Enter');
+  await expect(page.locator('.slider-field[data-field="t"] .field-error')).toContainText('Use a value from 0 to 1');
+  expect((await chapterState<SlerpState>(page)).t).toBe(0.25);
+});
+
+test('scrubbing along the arc of the circle sets t', async ({ page, problems }) => {
+  void problems;
+  await open(page, `${ISSUE}&lang=en`);
+  // Drag from p towards q: p is at angle 0, q at 45°; let go at about 36° (t ≈ 0.8).
+  const box = (await page.locator('svg.slerp-circle').boundingBox())!;
+  const circle = (await page.locator('svg.slerp-circle circle.great-circle').boundingBox())!;
+  const cx = circle.x + circle.width / 2, cy = circle.y + circle.height / 2, r = circle.width / 2;
+  expect(box.width).toBeGreaterThan(100);
+  await page.mouse.move(cx + r, cy);
+  await page.mouse.down();
+  const a = (36 * Math.PI) / 180;
+  await page.mouse.move(cx + r * Math.cos(a), cy - r * Math.sin(a), { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(async () => (await chapterState<SlerpState>(page)).t).toBeGreaterThan(0.7);
+  const state = await chapterState<SlerpState>(page);
+  expect(state.t).toBeLessThan(0.9);
+  await expect(page.locator('input.number-field[data-key="t"]')).toHaveValue(f4(state.t));
+  await expect.poll(async () => (await hashParams(page)).get('t')).toBe(String(state.t));
+});
+
+test('p·q < 0: the flip notice, both arcs, and the long way turning 360° − θ', async ({ page, problems }) => {
+  void problems;
+  await open(page, `${FAR}&lang=en`);
+  const notice = page.locator('[data-notice="flip"]');
+  await expect(notice).toBeVisible();
+  await expect(notice).toHaveAttribute('role', 'status');
+  await expect(notice).toContainText('p·q = -0.5000 < 0');
+  await expect(notice).toContainText('slerp goes to −q instead');
+  await expect(page.locator('.slerp-circle .other-arc')).toHaveCount(1);
+  await expect(page.locator('[data-readout="turns"]')).toContainText('θ = 120.00°');
+  await expect(page.locator('[data-readout="turns"]')).toContainText('360° − θ = 240.00°');
+  let state = await chapterState<SlerpState>(page);
+  expect(state.flipped).toBe(true);
+  // Halfway the short way: 60° about z the other way round, i.e. s = −(0, 0, sin 60°·…) on −q's side.
+  expect(state.s).toEqual([0, 0, -0.5, 0.866]);
+
+  await page.getByLabel('Take the long way (do not negate q)').check();
+  await expect.poll(async () => (await hashParams(page)).get('long')).toBe('1');
+  await expect(notice).toContainText('you asked for the long way');
+  await expect(page.locator('[data-readout="turns"]')).toContainText('Long way (shown)');
+  state = await chapterState<SlerpState>(page);
+  expect(state.flipped).toBe(false);
+  // Halfway the long way: 120° about z, the way q points.
+  expect(state.s).toEqual([0, 0, 0.866, 0.5]);
+  // The speed plot counts the turn along the path: 240° at the end.
+  await setT(page, 1);
+  await expect(page.locator('[data-readout="speed"]')).toContainText('turned 240.00° by slerp');
+  // Same orientation at the end either way: the teapot shows q (or −q).
+  expect(await teapotQuat(page)).toBe('0.0000,0.0000,0.8660,-0.5000');
+});
+
+test('the three views agree on s at any t, the sphere included (unprojected from its pole)', async ({ page, problems }) => {
+  void problems;
+  await open(page, './#/slerp?t=0.7&lang=en');
+  for (const t of [0.7, 0.15]) {
+    if (t !== 0.7) await setT(page, t);
+    await expect.poll(async () => (await chapterState<SlerpState>(page)).t).toBe(t);
+    const state = await chapterState<SlerpState>(page);
+    const shown = await readout(page, 's');
+    expect(shown).toBe(sText(state.s));
+    expect(await teapotQuat(page)).toBe(state.s.map(f4).join(','));
+    expect(state.teapotQuat).toEqual(state.s);
+    const position = JSON.parse((await page.locator('.viewport-view[data-view="sphere"]').getAttribute('data-s-position'))!) as number[];
+    const [px, py, pz, pw] = state.poleUsed as [number, number, number, number];
+    const u = stereographicUnproject({ x: position[0]!, y: position[1]!, z: position[2]! }, { x: px, y: py, z: pz, w: pw });
+    expect([u.x, u.y, u.z, u.w].map(f4).join(',')).toBe(state.s.map(f4).join(','));
+  }
+});
+
+test('the pole is selectable; the classic −1 sends −p to infinity, and the URL keeps it', async ({ page, problems }) => {
+  void problems;
+  await open(page, './#/slerp?lang=en');
+  await expect(page.locator('[data-readout="pole"]')).toContainText('Chosen automatically: i');
+  await expect(page.locator('[data-readout="far"]')).toHaveText('Every point shown is well away from the pole.');
+  await page.locator('[data-control="slerp-pole"] label', { hasText: '−1' }).click();
+  await expect.poll(async () => (await hashParams(page)).get('pole')).toBe('-1');
+  await expect(page.locator('.viewport-view[data-view="sphere"] .view-caption')).toHaveText('S³ projected from the pole −1');
+  // p = 1 is at the centre; −p = −1 is the pole itself.
+  await expect(page.locator('[data-readout="far"]')).toHaveText('At the pole itself (its image is the point at infinity): −p.');
+  expect((await chapterState<SlerpState>(page)).poleUsed).toEqual([0, 0, 0, -1]);
+  // A point near the pole is an arrow off to infinity with its name.
+  await open(page, './#/slerp?q=0,0,0.087156,-0.996195&pole=-1&lang=en');
+  await expect(page.locator('[data-readout="far"]')).toContainText('drawn as arrows off to infinity: q');
+  await expect(page.locator('.viewport-view[data-view="sphere"] .slerp-label', { hasText: 'q → ∞' })).toHaveCount(1);
+});
+
+test('p ≈ q: slerp says it uses its fallback instead of dividing by sin φ', async ({ page, problems }) => {
+  void problems;
+  await open(page, './#/slerp?lang=en');
+  await expect(page.locator('[data-readout="fallback"]')).toContainText('far from zero');
+  await page.locator('[data-preset="near"]').click();
+  await expect(page.locator('[data-readout="fallback"]')).toContainText('slerp is using its fallback now');
+  await expect(page.locator('[data-readout="fallback"]')).toContainText('l₁ = 1 − t = 0.5000');
+  await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0,0,0.000001,1');
+  const state = await chapterState<SlerpState>(page);
+  expect(state.linearFallback).toBe(true);
+  expect(state.s).toEqual([0, 0, 0, 1]);
+  await expect(page.locator('[data-readout="proof-note"]')).toContainText('fallback');
+  // q = p exactly: the naive acos version divides 0 by 0.
+  await open(page, './#/slerp?q=0,0,0,1&lang=en');
+  await expect(page.locator('[data-readout="naive"]')).toContainText('NaN');
+  await expect(page.locator('[data-readout="s"]')).toHaveText('(0.0000, 0.0000, 0.0000, 1.0000)');
+});
+
+test('comparisons: nlerp and lerp are shown on request, and the URL says which', async ({ page, problems }) => {
+  void problems;
+  await open(page, './#/slerp?lang=en');
+  await expect(page.locator('svg[data-plot="norm"]')).toBeHidden();
+  await page.getByLabel('lerp: the straight chord, inside the sphere').check();
+  await expect.poll(async () => (await hashParams(page)).get('show')).toBe('nlerp,lerp');
+  await expect(page.locator('svg[data-plot="norm"]')).toBeVisible();
+  await expect(page.locator('[data-readout="norm"]')).toContainText('cos(φ/2) = 0.8660');
+  await expect(page.locator('.slerp-circle .chord')).toHaveCount(1);
+  await page.getByLabel('nlerp: the same arc at uneven speed (rings)').uncheck();
+  await expect.poll(async () => (await hashParams(page)).get('show')).toBe('lerp');
+  await expect(page.locator('svg[data-plot="turn"] .plot-nlerp')).toHaveCount(0);
+  await expect(page.locator('[data-readout="speed"]')).toContainText('the same at every t');
+  // The reload reopens the same comparison.
+  await page.reload();
+  await page.locator('.chapter[data-state]').waitFor();
+  await expect(page.getByLabel('lerp: the straight chord, inside the sphere')).toBeChecked();
+  await expect(page.getByLabel('nlerp: the same arc at uneven speed (rings)')).not.toBeChecked();
+});
+
+test('typed components are normalized with a note; bad URL values get a notice and the default', async ({ page, problems }) => {
+  void problems;
+  await open(page, './#/slerp?q=0,0,0,0&pole=w%2B&t=3&lang=en');
+  const notices = page.locator('.notices .notice');
+  await expect(notices).toHaveCount(3);
+  await expect(notices.nth(0)).toContainText('“q” could not use “0,0,0,0”');
+  await expect(notices.nth(1)).toContainText('clamped to 1');
+  await expect(notices.nth(2)).toContainText('“pole” could not use “w+”');
+  await expect(page.locator('[data-readout="s"]')).toHaveText('(0.5000, 0.5000, 0.5000, 0.5000)');
+  // Set q by components: (0, 0, 2, 2) is normalized, and says so.
+  const editor = page.locator('[data-quat="q"]');
+  await editor.locator('label', { hasText: 'Components' }).click();
+  await expect.poll(async () => (await hashParams(page)).get('qmode')).toBe('components');
+  // (Set the four fields without leaving each one: the shared editor commits a field's change on blur.)
+  for (const [c, v] of [['x', '0'], ['y', '0'], ['z', '2'], ['w', '2']] as const) {
+    await editor.locator(`input[data-component="${c}"]`).evaluate((input, value) => ((input as HTMLInputElement).value = value), v);
+  }
+  await editor.locator('[data-action="apply-components"]').click();
+  await expect(editor.locator('.quat-message')).toContainText('length 2.8284');
+  await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0,0,0.707107,0.707107');
+});
+
+test('Play runs t to 1 and stops; an untouched page asks for no frames', async ({ page, problems }) => {
+  void problems;
+  await open(page, './#/slerp?lang=en');
+  expect(await countAnimationFrames(page, 600)).toBe(0);
+  await page.getByRole('button', { name: 'Play' }).click();
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await expect.poll(async () => (await chapterState<SlerpState>(page)).t, { timeout: 15_000 }).toBe(1);
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+  expect((await chapterState<SlerpState>(page)).playing).toBe(false);
+  expect(await countAnimationFrames(page, 600)).toBe(0);
+  await expect.poll(async () => (await hashParams(page)).get('t')).toBe('1');
+});
+
+test('embedded at 640×400: the views fill the frame, a switch picks one, no scrollbars', async ({ page, problems }) => {
+  void problems;
+  await page.setViewportSize({ width: 640, height: 400 });
+  await open(page, `${ISSUE}&embed=1&lang=en`);
+  const circle = page.locator('svg.slerp-circle');
+  const sphere = page.locator('.viewport-view[data-view="sphere"]');
+  const teapot = page.locator('.viewport-view[data-view="teapot"]');
+  for (const view of [circle, sphere, teapot]) {
+    await expect(view).toBeVisible();
+    expect((await view.boundingBox())!.height).toBeGreaterThan(100);
+  }
+  const overflow = () => page.evaluate(() => ({ x: document.documentElement.scrollWidth > innerWidth, y: document.documentElement.scrollHeight > innerHeight }));
+  expect(await overflow()).toEqual({ x: false, y: false });
+  await expect(page.locator('.chapter-header')).toHaveCount(0);
+  await page.locator('.view-switch label', { hasText: 'S³' }).click();
+  await expect.poll(async () => (await hashParams(page)).get('view')).toBe('sphere');
+  await expect(circle).toBeHidden();
+  await expect(teapot).toBeHidden();
+  expect((await sphere.boundingBox())!.width).toBeGreaterThan(600);
+  // The controls are in the drawer, and still drive the view.
+  await page.locator('.embed-drawer > summary').click();
+  await setT(page, 1);
+  expect(await teapotQuat(page)).toBe('0.0000,0.7071,0.0000,0.7071');
+  expect(await overflow()).toEqual({ x: false, y: false });
+  // The tiniest embed still shows the views without scrollbars.
+  await page.setViewportSize({ width: 320, height: 240 });
+  await open(page, `${ISSUE}&embed=1&lang=en`);
+  expect(await overflow()).toEqual({ x: false, y: false });
+  await expect(circle).toBeVisible();
+});
+
+test('in Korean: the chapter, the flip notice and the readouts', async ({ page, problems }) => {
+  void problems;
+  await open(page, `${FAR}&lang=ko`);
+  await expect(page.locator('h1')).toHaveText('4차원 구면 위의 slerp');
+  await expect(page.locator('[data-notice="flip"]')).toContainText('같은 자세를 나타내는 −q로 가고');
+  await expect(page.locator('[data-readout="turns"]')).toContainText('360° − θ = 240.00°');
+  await expect(page.getByRole('button', { name: '재생' })).toBeVisible();
+  await expect(page.locator('.viewport-view[data-view="teapot"] .view-caption')).toHaveText('s 자세의 주전자 · 흐린 것: p와 q');
+  await expect(page.locator('[data-readout="s"]')).toHaveText('(0.0000, 0.0000, -0.5000, 0.8660)');
+});

@@ -1,0 +1,252 @@
+/**
+ * The lecture's Fig. 11.11 (b) as a live SVG: the great circle through p and
+ * q (the cross-section of S³ in their plane), p at (1, 0) and the target q
+ * (or −q) at angle φ, the interpolated s at angle φt, and the parallelogram
+ * s = l1·p + l2·q with the heights h1 and h2 of the proof. Dragging on the
+ * figure scrubs t (the t slider is the keyboard control for the same thing).
+ */
+import type { Translate } from '../../i18n';
+import { nextId } from '../../ui/dom';
+import { n, pointsAttr, svg } from '../../ui/svg';
+import type { CircleTicks, Point2, SlerpPath, SlerpPoint } from './model';
+
+export interface CircleViewState {
+  readonly path: SlerpPath;
+  readonly point: SlerpPoint;
+  readonly ticks: CircleTicks;
+  readonly showNlerp: boolean;
+  readonly showLerp: boolean;
+  /** The legend lines, already formatted (φ, t, l1, l2). */
+  readonly legend: readonly string[];
+  readonly visible: boolean;
+}
+
+/** Half the width of the figure, in units of the circle's radius. */
+const EXTENT = 1.3;
+/** Room under the circle for the legend lines. */
+const LEGEND_ROOM = 0.3;
+const LABEL_GAP = 0.13;
+/** Angles (radians) below which an angle mark has no room for its label. */
+const MIN_LABELLED_ANGLE = 0.2;
+
+const screen = ([x, y]: Point2): [number, number] => [x, -y];
+const add = (a: Point2, b: Point2, k = 1): Point2 => [a[0] + k * b[0], a[1] + k * b[1]];
+const len = (a: Point2) => Math.hypot(a[0], a[1]);
+const unit = (a: Point2): Point2 => {
+  const l = len(a);
+  return l > 0 ? [a[0] / l, a[1] / l] : [1, 0];
+};
+
+function arc(radius: number, from: number, to: number, samples = 64): [number, number][] {
+  const count = Math.max(2, Math.ceil((samples * Math.abs(to - from)) / Math.PI) + 1);
+  return Array.from({ length: count + 1 }, (_, i) => {
+    const a = from + ((to - from) * i) / count;
+    return screen([radius * Math.cos(a), radius * Math.sin(a)]);
+  });
+}
+
+export function createCircleView(t: Translate, onScrub: (t: number) => void) {
+  const element = document.createElement('figure');
+  element.className = 'slerp-circle-view';
+  element.dataset.view = 'circle';
+  const root = svg('svg', {
+    class: 'slerp-circle',
+    viewBox: `${-EXTENT} ${-EXTENT} ${2 * EXTENT} ${2 * EXTENT + LEGEND_ROOM}`,
+    role: 'img',
+    'aria-label': t('slerp.circle.label'),
+    preserveAspectRatio: 'xMidYMid meet',
+  });
+  const markerIds = { p: nextId('slerp-arrow-p'), q: nextId('slerp-arrow-q'), s: nextId('slerp-arrow-s') };
+  const defs = svg('defs');
+  for (const [role, id] of Object.entries(markerIds)) {
+    defs.append(
+      svg('marker', { id, viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 5, markerHeight: 5, orient: 'auto-start-reverse', markerUnits: 'strokeWidth' },
+        svg('path', { d: 'M0,0 L10,5 L0,10 z', class: `mk mk-${role}` })),
+    );
+  }
+  const drawing = svg('g');
+  root.append(defs, drawing);
+  const caption = document.createElement('figcaption');
+  caption.className = 'view-caption';
+  caption.textContent = t('slerp.circle.caption');
+  element.append(root, caption);
+
+  let current: CircleViewState | null = null;
+
+  // Scrubbing: the angle of the pointer around the centre picks t on the arc.
+  const tFromPointer = (event: PointerEvent): number | null => {
+    const matrix = root.getScreenCTM();
+    if (!matrix || !current || current.path.phi <= 0) return null;
+    const pt = new DOMPoint(event.clientX, event.clientY).matrixTransform(matrix.inverse());
+    const a = (((Math.atan2(-pt.y, pt.x)) % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
+    const phi = current.path.phi;
+    if (a <= phi) return a / phi;
+    return a - phi < 2 * Math.PI - a ? 1 : 0;
+  };
+  let dragging = false;
+  const onDown = (event: PointerEvent) => {
+    const value = tFromPointer(event);
+    if (value === null) return;
+    dragging = true;
+    root.setPointerCapture?.(event.pointerId);
+    onScrub(value);
+    event.preventDefault();
+  };
+  const onMove = (event: PointerEvent) => {
+    if (!dragging) return;
+    const value = tFromPointer(event);
+    if (value !== null) onScrub(value);
+  };
+  const onUp = () => {
+    dragging = false;
+  };
+  root.addEventListener('pointerdown', onDown);
+  root.addEventListener('pointermove', onMove);
+  root.addEventListener('pointerup', onUp);
+  root.addEventListener('pointercancel', onUp);
+
+  function line(a: Point2, b: Point2, cls: string, marker?: keyof typeof markerIds) {
+    const [x1, y1] = screen(a);
+    const [x2, y2] = screen(b);
+    return svg('line', { x1: n(x1), y1: n(y1), x2: n(x2), y2: n(y2), class: cls, 'marker-end': marker ? `url(#${markerIds[marker]})` : undefined });
+  }
+  function label(at: Point2, text: string, cls: string) {
+    const [x, y] = screen(at);
+    return svg('text', { x: n(x), y: n(y), class: `lbl ${cls}`, 'text-anchor': 'middle', 'dominant-baseline': 'central', text });
+  }
+  function dot(at: Point2, r: number, cls: string, data: Record<string, string> = {}) {
+    const [x, y] = screen(at);
+    const c = svg('circle', { cx: n(x), cy: n(y), r, class: cls });
+    for (const [k, v] of Object.entries(data)) c.setAttribute(`data-${k}`, v);
+    return c;
+  }
+  /** A right-angle mark at `foot`, between the line direction `along` and the height towards `to`. */
+  function rightAngle(foot: Point2, along: Point2, to: Point2) {
+    const up = unit([to[0] - foot[0], to[1] - foot[1]]);
+    if (len([to[0] - foot[0], to[1] - foot[1]]) < 0.09) return null;
+    // Along the line, towards the centre.
+    const d = foot[0] * along[0] + foot[1] * along[1] > 0 ? [-along[0], -along[1]] as Point2 : along;
+    const k = 0.055;
+    const a = add(foot, d, k);
+    const b = add(a, up, k);
+    const c = add(foot, up, k);
+    return svg('polyline', { points: pointsAttr([screen(a), screen(b), screen(c)]), class: 'right-angle' });
+  }
+
+  return {
+    element,
+    update(s: CircleViewState) {
+      current = s;
+      element.hidden = !s.visible;
+      const { path, point, ticks } = s;
+      const c = point.circle;
+      const phi = path.phi;
+      const tphi = phi * point.t;
+      const parts: SVGElement[] = [];
+
+      // The circle, and the two lines through the centre that the heights drop onto.
+      parts.push(svg('circle', { cx: 0, cy: 0, r: 1, class: 'great-circle' }));
+      parts.push(line(c.negP, c.p, 'axis-line'));
+      parts.push(line(c.other, c.target, 'axis-line'));
+      // When q = −p both lines coincide; the second side of the parallelogram is then e2.
+      if (point.antipodal) parts.push(line([-c.side2[0], -c.side2[1]], c.side2, 'axis-line'));
+
+      // The way not taken, then the path.
+      if (path.farSide) parts.push(svg('polyline', { points: pointsAttr(arc(1, 0, phi - Math.PI)), class: 'other-arc' }));
+      parts.push(svg('polyline', { points: pointsAttr(arc(1, 0, phi)), class: 'path-arc' }));
+
+      // Ticks at equal steps of t: slerp inside the circle, nlerp outside.
+      for (const m of ticks.slerp) parts.push(line(add([0, 0], m, 0.93), add([0, 0], m, 1), 'tick tick-s'));
+      if (s.showNlerp) for (const m of ticks.nlerp) parts.push(line(add([0, 0], m, 1), add([0, 0], m, 1.08), 'tick tick-n'));
+
+      // lerp: the chord, its points at equal steps, and the rays that normalize them onto the circle (nlerp).
+      if (s.showLerp) {
+        parts.push(line(c.p, c.target, 'chord'));
+        for (const m of ticks.lerp) {
+          if (len(m) > 1e-9) parts.push(line(m, unit(m), 'ray'));
+          parts.push(dot(m, 0.016, 'lerp-dot'));
+        }
+        const lp: Point2 = [(1 - point.t) * c.p[0] + point.t * c.target[0], (1 - point.t) * c.p[1] + point.t * c.target[1]];
+        parts.push(dot(lp, 0.03, 'lerp-dot now', { role: 'lerp' }));
+      }
+
+      // Angle marks at the centre: φt (p to s) and φ(1 − t) (s to the target), and φ itself.
+      if (phi > 1e-6) {
+        parts.push(svg('polyline', { points: pointsAttr(arc(0.4, 0, phi)), class: 'angle angle-phi' }));
+        if (phi > MIN_LABELLED_ANGLE) parts.push(label([0.5 * Math.cos(phi / 2), 0.5 * Math.sin(phi / 2)], 'φ', 'angle-label'));
+        if (tphi > 1e-6) parts.push(svg('polyline', { points: pointsAttr(arc(0.24, 0, tphi)), class: 'angle angle-t' }));
+        if (phi - tphi > 1e-6) parts.push(svg('polyline', { points: pointsAttr(arc(0.24, tphi, phi)), class: 'angle angle-rest' }));
+        if (tphi > MIN_LABELLED_ANGLE) parts.push(label([0.31 * Math.cos(tphi / 2), 0.31 * Math.sin(tphi / 2)], 'φt', 'angle-label small'));
+        if (phi - tphi > MIN_LABELLED_ANGLE) {
+          const mid = (tphi + phi) / 2;
+          parts.push(label([0.31 * Math.cos(mid), 0.31 * Math.sin(mid)], 'φ(1−t)', 'angle-label small'));
+        }
+      }
+
+      // The parallelogram: sides l1·p and l2·q from the centre, dashed copies meeting at s.
+      if (!point.linearFallback) {
+        parts.push(line(c.l1p, c.s, 'para'));
+        parts.push(line(c.l2q, c.s, 'para'));
+        parts.push(line([0, 0], c.l1p, 'side side-p'));
+        parts.push(line([0, 0], c.l2q, 'side side-q'));
+        const away1: Point2 = [0, -1];
+        const away2: Point2 = [-c.side2[1], c.side2[0]];
+        parts.push(label(add([0.72 * c.l1p[0], 0], away1, 0.085), 'l₁p', 'side-label side-label-p'));
+        parts.push(label(add(add([0, 0], c.l2q, 0.72), away2, 0.09), point.antipodal ? 'l₂e₂' : path.flipped ? 'l₂(−q)' : 'l₂q', 'side-label side-label-q'));
+
+        // Heights of the proof: h2 onto the line of p, h1 onto the line of the target.
+        parts.push(line(c.s, c.foot2, 'height'));
+        parts.push(line(c.s, c.foot1, 'height'));
+        const ra2 = rightAngle(c.foot2, [1, 0], c.s);
+        const ra1 = rightAngle(c.foot1, unit(c.side2), c.s);
+        if (ra2) parts.push(ra2);
+        if (ra1) parts.push(ra1);
+        if (point.h2 > 0.06) parts.push(label(add([(c.s[0] + c.foot2[0]) / 2, (c.s[1] + c.foot2[1]) / 2], [1, 0], 0.07), 'h₂', 'height-label'));
+        if (point.h1 > 0.06) {
+          const mid: Point2 = [(c.s[0] + c.foot1[0]) / 2, (c.s[1] + c.foot1[1]) / 2];
+          parts.push(label(add(mid, unit(c.side2), 0.075), 'h₁', 'height-label'));
+        }
+      }
+
+      // Vectors from the centre, then the points with their names.
+      parts.push(line([0, 0], c.p, 'vec vec-p', 'p'));
+      parts.push(line([0, 0], c.target, 'vec vec-q', 'q'));
+      parts.push(line([0, 0], c.s, 'vec vec-s', 's'));
+      const main: Point2[] = [c.p, c.target, c.s];
+      const near = (a: Point2) => main.some((b) => Math.hypot(a[0] - b[0], a[1] - b[1]) < 0.12);
+      if (!near(c.negP)) {
+        parts.push(dot(c.negP, 0.025, 'pt faint pt-p'));
+        parts.push(label(add(c.negP, unit(c.negP), LABEL_GAP), '−p', 'pt-label faint pt-label-p'));
+      }
+      if (!near(c.other)) {
+        parts.push(dot(c.other, 0.025, 'pt faint pt-q'));
+        parts.push(label(add(c.other, unit(c.other), LABEL_GAP), path.flipped ? 'q' : '−q', 'pt-label faint pt-label-q'));
+      }
+      parts.push(dot(c.p, 0.035, 'pt pt-p', { role: 'p' }));
+      parts.push(dot(c.target, 0.035, 'pt pt-q', { role: 'q' }));
+      parts.push(dot(c.s, 0.045, 'pt pt-s', { role: 's', x: c.s[0].toFixed(4), y: c.s[1].toFixed(4) }));
+      const sOut = unit(c.s);
+      parts.push(label(add(c.p, [0.02, -1], LABEL_GAP), 'p', 'pt-label pt-label-p'));
+      const targetLabelAt = Math.hypot(c.target[0] - c.s[0], c.target[1] - c.s[1]) < 0.2 ? add(c.target, [-sOut[1], sOut[0]], LABEL_GAP) : add(c.target, unit(c.target), LABEL_GAP);
+      parts.push(label(targetLabelAt, labelOf(path), 'pt-label pt-label-q'));
+      const sLabelAt = Math.hypot(c.s[0] - c.p[0], c.s[1] - c.p[1]) < 0.2 && point.t < 0.5 ? add(c.s, [0.6, 0.8], LABEL_GAP) : add(c.s, sOut, LABEL_GAP);
+      parts.push(label(sLabelAt, 's', 'pt-label pt-label-s'));
+
+      // Legend with the live numbers (the figure alone, embedded, still says them).
+      s.legend.forEach((text, i) => {
+        parts.push(svg('text', { x: n(-EXTENT + 0.05), y: n(EXTENT + 0.06 + i * 0.13), class: 'legend', text }));
+      });
+      drawing.replaceChildren(...parts);
+    },
+    dispose() {
+      root.removeEventListener('pointerdown', onDown);
+      root.removeEventListener('pointermove', onMove);
+      root.removeEventListener('pointerup', onUp);
+      root.removeEventListener('pointercancel', onUp);
+      element.remove();
+    },
+  };
+}
+
+/** The name of the point the path ends at: q, or −q when slerp flipped it. */
+export const labelOf = (path: SlerpPath): string => (path.flipped ? '−q' : 'q');

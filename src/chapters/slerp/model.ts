@@ -1,0 +1,431 @@
+/**
+ * Everything the slerp chapter shows, derived in one place from its state
+ * (p, q, t, the pole, the long way): the great circle of the lecture's
+ * Fig. 11.11 (b) in its own 2D coordinates, the parallelogram s = l1·p + l2·q
+ * and the heights h1, h2 of the proof, the stereographic picture of S³ (with
+ * points near the pole turned into arrows to infinity), and the speed curves
+ * of slerp, nlerp and lerp. Pure: no DOM, no three.js.
+ */
+import {
+  SLERP_LINEAR_THRESHOLD, angleBetween, dot, lerp, negate, nlerp, norm, normalize, slerpDetails,
+  type Quat, type Vec3,
+} from '../../math/quaternion';
+import { choosePole, greatCircleBasis, stereographicProject } from '../../math/sphere';
+
+/**
+ * The poles the student can pick, named by the quaternion they are: −1 (the
+ * classic pole, w = −1, which puts the identity at the centre), 1, ±i, ±j, ±k.
+ * `auto` picks one away from ±p and ±q (choosePole). (Names avoid "+", which a
+ * URL query reads as a space.)
+ */
+export const POLES = ['auto', '-1', '1', 'i', '-i', 'j', '-j', 'k', '-k'] as const;
+export type PoleName = (typeof POLES)[number];
+
+export const NAMED_POLES: Readonly<Record<Exclude<PoleName, 'auto'>, Quat>> = {
+  '-1': { x: 0, y: 0, z: 0, w: -1 },
+  '1': { x: 0, y: 0, z: 0, w: 1 },
+  i: { x: 1, y: 0, z: 0, w: 0 },
+  '-i': { x: -1, y: 0, z: 0, w: 0 },
+  j: { x: 0, y: 1, z: 0, w: 0 },
+  '-j': { x: 0, y: -1, z: 0, w: 0 },
+  k: { x: 0, y: 0, z: 1, w: 0 },
+  '-k': { x: 0, y: 0, z: -1, w: 0 },
+};
+
+/**
+ * Farthest a point is drawn from the centre of the projection (scene units).
+ * A point whose image lies farther out (within about 37° of the pole on S³)
+ * is drawn as an arrow pointing off to infinity instead.
+ */
+export const FAR_RADIUS = 3;
+
+/** Equal steps of t at which slerp's and nlerp's tick marks are drawn. */
+export const TICK_STEPS = 10;
+/** Samples along a great circle (a full turn) for the 3D picture. */
+const CIRCLE_SAMPLES = 480;
+/** Samples of t for the speed plots. */
+export const SPEED_SAMPLES = 100;
+
+/** The pole in use: a named one, or for `auto` the candidate farthest from ±p and ±q. */
+export function resolvePole(name: PoleName, p: Quat, q: Quat): Quat {
+  return name === 'auto' ? choosePole([p, q]) : NAMED_POLES[name];
+}
+
+/** The named pole equal to `pole`, if there is one (to say which one `auto` picked). */
+export function poleName(pole: Quat): Exclude<PoleName, 'auto'> | null {
+  for (const [name, n] of Object.entries(NAMED_POLES) as [Exclude<PoleName, 'auto'>, Quat][]) {
+    if (n.x === pole.x && n.y === pole.y && n.z === pole.z && n.w === pole.w) return name;
+  }
+  return null;
+}
+
+/** Where a point of S³ appears in the 3D picture. */
+export type Placed =
+  | { readonly kind: 'finite'; readonly position: Vec3; readonly distance: number }
+  /** Beyond FAR_RADIUS: drawn as an arrow in `direction`, off to infinity. */
+  | { readonly kind: 'far'; readonly direction: Vec3; readonly distance: number }
+  /** The pole itself: its image is the point at infinity, in no particular direction. */
+  | { readonly kind: 'pole' };
+
+/** Projects u from the pole and decides how to draw it: a point, an arrow to infinity, or "at the pole". */
+export function placePoint(u: Quat, pole: Quat): Placed {
+  const v = stereographicProject(u, pole);
+  if (v === null) return { kind: 'pole' };
+  const distance = Math.hypot(v.x, v.y, v.z);
+  if (distance <= FAR_RADIUS) return { kind: 'finite', position: v, distance };
+  return { kind: 'far', direction: { x: v.x / distance, y: v.y / distance, z: v.z / distance }, distance };
+}
+
+/** A point of the great circle cos α·e1 + sin α·e2. */
+export function onCircle(e1: Quat, e2: Quat, alpha: number): Quat {
+  const c = Math.cos(alpha), s = Math.sin(alpha);
+  return { x: c * e1.x + s * e2.x, y: c * e1.y + s * e2.y, z: c * e1.z + s * e2.z, w: c * e1.w + s * e2.w };
+}
+
+/**
+ * The projected images of points of S³ as polylines, broken where the curve
+ * runs out past FAR_RADIUS (towards the pole), so that a circle through the
+ * pole comes out as a line segment and nothing is drawn at huge distances.
+ */
+export function clippedPolylines(points: readonly Quat[], pole: Quat, radius = FAR_RADIUS): Vec3[][] {
+  const pieces: Vec3[][] = [];
+  let current: Vec3[] = [];
+  for (const u of points) {
+    const v = stereographicProject(u, pole);
+    if (v !== null && Math.hypot(v.x, v.y, v.z) <= radius) current.push(v);
+    else {
+      if (current.length > 1) pieces.push(current);
+      current = [];
+    }
+  }
+  if (current.length > 1) pieces.push(current);
+  return pieces;
+}
+
+/** Samples the arc of the great circle (e1, e2) from angle `from` to `to` (radians; either direction). */
+export function arcPoints(e1: Quat, e2: Quat, from: number, to: number, fullTurnSamples = CIRCLE_SAMPLES): Quat[] {
+  const n = Math.max(2, Math.ceil((Math.abs(to - from) / (2 * Math.PI)) * fullTurnSamples));
+  return Array.from({ length: n + 1 }, (_, i) => onCircle(e1, e2, from + ((to - from) * i) / n));
+}
+
+/**
+ * The rotation from p to u counted along the path, in [0, 2π): angleBetween
+ * while u is on p's side of S³ (p·u ≥ 0), and 2π − angleBetween past it, where
+ * the long way has turned more than half a turn.
+ */
+export function turnAlongPath(p: Quat, u: Quat): number {
+  const a = angleBetween(p, u);
+  return dot(p, u) >= 0 ? a : 2 * Math.PI - a;
+}
+
+/** A point in the great-circle picture: (u·e1, u·e2). */
+export type Point2 = readonly [number, number];
+
+export function coords2d(u: Quat, e1: Quat, e2: Quat): Point2 {
+  return [dot(u, e1), dot(u, e2)];
+}
+
+/** What depends on p, q and the way (short or long), not on t. */
+export interface SlerpPath {
+  /** p and q as unit quaternions. */
+  readonly p: Quat;
+  readonly q: Quat;
+  /** The student asked for the long way (slerp with shortest: false). */
+  readonly long: boolean;
+  /** p·q as given. */
+  readonly dot: number;
+  /** p·q < 0: q is more than 90° away on S³, so the short way goes to −q. */
+  readonly farSide: boolean;
+  /** −q was used (short way and p·q < 0). */
+  readonly flipped: boolean;
+  /** The quaternion the path ends at: −q when flipped, else q. */
+  readonly target: Quat;
+  /** The other representative of q's orientation (−target). */
+  readonly other: Quat;
+  /** The angle from p to the target on S³, cos φ = p·target, in [0, π]. */
+  readonly phi: number;
+  /** The rotation angle between the orientations p and q (angleBetween), in [0, π]. */
+  readonly theta: number;
+  /** How far the teapot turns along this path: 2φ (θ on the short way, 360° − θ on the long way). */
+  readonly turn: number;
+  /** The plane of the great circle: e1 = p, e2 ⟂ p on the target's side. */
+  readonly e1: Quat;
+  readonly e2: Quat;
+  /** q = ±p: the plane is not determined, and the picture uses e2 = perpendicular(p). */
+  readonly planeArbitrary: boolean;
+}
+
+export function slerpPath(pIn: Quat, qIn: Quat, long: boolean): SlerpPath {
+  const p = normalize(pIn);
+  const q = normalize(qIn);
+  const c = dot(p, q);
+  const farSide = c < 0;
+  const flipped = farSide && !long;
+  const target = flipped ? negate(q) : q;
+  const { e1, e2 } = greatCircleBasis(p, target);
+  const phi = slerpDetails(p, q, 1, { shortest: !long }).phi;
+  const theta = angleBetween(p, q);
+  // q − (p·q)p vanishes when q = ±p: then the circle is one of many.
+  const rest = { x: q.x - c * p.x, y: q.y - c * p.y, z: q.z - c * p.z, w: q.w - c * p.w };
+  return {
+    p, q, long, dot: c, farSide, flipped, target, other: negate(target), phi, theta, turn: 2 * phi, e1, e2,
+    planeArbitrary: norm(rest) < 1e-12,
+  };
+}
+
+/** The lecture's formula done naively, as a textbook would code it: φ = acos(p·q), l = sin(…)/sin φ. */
+export interface NaiveSlerp {
+  readonly phi: number;
+  readonly sinPhi: number;
+  readonly l1: number;
+  readonly l2: number;
+}
+
+export function naiveCoefficients(path: SlerpPath, t: number): NaiveSlerp {
+  const phi = Math.acos(Math.min(1, Math.max(-1, dot(path.p, path.target))));
+  const sinPhi = Math.sin(phi);
+  return { phi, sinPhi, l1: Math.sin(phi * (1 - t)) / sinPhi, l2: Math.sin(phi * t) / sinPhi };
+}
+
+/** What depends on t as well: s and every quantity of the proof, and the comparisons. */
+export interface SlerpPoint {
+  readonly t: number;
+  readonly s: Quat;
+  readonly l1: number;
+  readonly l2: number;
+  readonly linearFallback: boolean;
+  /** q = −p on the long way: l1, l2 are the coefficients of p and e2 (see slerpDetails). */
+  readonly antipodal: boolean;
+  /** The second side of the parallelogram: the target, or e2 when antipodal. */
+  readonly side2: Quat;
+  /** h1 = sin(φ(1 − t)) = l1 sin φ: the height of s over the line of the target. */
+  readonly h1: number;
+  /** h2 = sin(φt) = l2 sin φ: the height of s over the line of p. */
+  readonly h2: number;
+  readonly sinPhi: number;
+  /** The 2D picture: p at (1, 0), the target at (cos φ, sin φ). */
+  readonly circle: {
+    readonly p: Point2;
+    readonly target: Point2;
+    readonly other: Point2;
+    readonly negP: Point2;
+    readonly s: Point2;
+    readonly side2: Point2;
+    /** The corners l1·p and l2·target of the parallelogram. */
+    readonly l1p: Point2;
+    readonly l2q: Point2;
+    /** Feet of the heights: h2 drops onto the line of p, h1 onto the line of the target. */
+    readonly foot2: Point2;
+    readonly foot1: Point2;
+  };
+  /** nlerp at t (null when the chord passes through 0: q = −p the long way, t = ½). */
+  readonly nlerp: Quat | null;
+  /** lerp at t, not normalized, and its length. */
+  readonly lerp: Quat;
+  readonly lerpNorm: number;
+  /** Rotation turned from p so far, along the path. */
+  readonly turnSlerp: number;
+  readonly turnNlerp: number | null;
+  /** Angular speed d(turn)/dt now (radians per unit of t). */
+  readonly speedSlerp: number;
+  readonly speedNlerp: number | null;
+  readonly naive: NaiveSlerp;
+}
+
+export function slerpPoint(path: SlerpPath, t: number): SlerpPoint {
+  const opts = { shortest: !path.long };
+  const d = slerpDetails(path.p, path.q, t, opts);
+  const { e1, e2 } = path;
+  const c2 = (u: Quat) => coords2d(u, e1, e2);
+  const side2 = d.antipodal ? e2 : path.target;
+  const sideV = c2(side2);
+  const s2 = c2(d.result);
+  const sinPhi = Math.sin(d.phi);
+  const dotAlong = s2[0] * sideV[0] + s2[1] * sideV[1];
+  let nl: Quat | null = null;
+  try {
+    nl = nlerp(path.p, path.q, t, opts);
+  } catch {
+    nl = null;
+  }
+  const lp = lerp(path.p, path.q, t, opts);
+  const lerpNorm = norm(lp);
+  return {
+    t,
+    s: d.result,
+    l1: d.l1,
+    l2: d.l2,
+    linearFallback: d.linearFallback,
+    antipodal: d.antipodal,
+    side2,
+    h1: Math.sin(d.phi * (1 - t)),
+    h2: Math.sin(d.phi * t),
+    sinPhi,
+    circle: {
+      p: c2(path.p),
+      target: c2(path.target),
+      other: c2(path.other),
+      negP: c2(negate(path.p)),
+      s: s2,
+      side2: sideV,
+      l1p: [d.l1, 0],
+      l2q: [d.l2 * sideV[0], d.l2 * sideV[1]],
+      foot2: [s2[0], 0],
+      foot1: [dotAlong * sideV[0], dotAlong * sideV[1]],
+    },
+    nlerp: nl,
+    lerp: lp,
+    lerpNorm,
+    turnSlerp: turnAlongPath(path.p, d.result),
+    turnNlerp: nl ? turnAlongPath(path.p, nl) : null,
+    speedSlerp: 2 * path.phi,
+    // nlerp's point in the plane is L(t) = (1 − t)·(1, 0) + t·(cos φ, sin φ); its angle α has dα/dt = sin φ / |L|².
+    speedNlerp: lerpNorm > 0 ? (2 * Math.sin(path.phi)) / (lerpNorm * lerpNorm) : null,
+    naive: naiveCoefficients(path, t),
+  };
+}
+
+/** The speed plots: at equal steps of t, the turn from p along slerp and nlerp, and the length of lerp. */
+export interface SpeedCurves {
+  readonly t: readonly number[];
+  readonly slerp: readonly number[];
+  readonly nlerp: readonly (number | null)[];
+  readonly lerpNorm: readonly number[];
+}
+
+export function speedCurves(path: SlerpPath, samples = SPEED_SAMPLES): SpeedCurves {
+  const opts = { shortest: !path.long };
+  const ts = Array.from({ length: samples + 1 }, (_, i) => i / samples);
+  return {
+    t: ts,
+    slerp: ts.map((t) => turnAlongPath(path.p, slerpDetails(path.p, path.q, t, opts).result)),
+    nlerp: ts.map((t) => {
+      try {
+        return turnAlongPath(path.p, nlerp(path.p, path.q, t, opts));
+      } catch {
+        return null;
+      }
+    }),
+    lerpNorm: ts.map((t) => norm(lerp(path.p, path.q, t, opts))),
+  };
+}
+
+/** A tick mark on the 3D arc: where, and the arc's direction there (to thread a ring on it). */
+export interface Tick {
+  readonly t: number;
+  readonly position: Vec3;
+  readonly tangent: Vec3;
+}
+
+/** The 3D picture of S³ for one path and pole. */
+export interface SpherePicture {
+  readonly pole: Quat;
+  /** The slerp path from p to the target. */
+  readonly arc: Vec3[][];
+  /** The rest of the great circle. */
+  readonly rest: Vec3[][];
+  /** The way not taken, from p to the other representative of q (shown when p·q < 0). */
+  readonly otherArc: Vec3[][];
+  readonly slerpTicks: readonly Tick[];
+  readonly nlerpTicks: readonly Tick[];
+  readonly points: { readonly p: Placed; readonly q: Placed; readonly negP: Placed; readonly negQ: Placed };
+}
+
+function tickAt(u: Quat, next: Quat, pole: Quat, t: number): Tick | null {
+  const a = placePoint(u, pole);
+  const b = stereographicProject(next, pole);
+  if (a.kind !== 'finite' || b === null) return null;
+  const d = { x: b.x - a.position.x, y: b.y - a.position.y, z: b.z - a.position.z };
+  const len = Math.hypot(d.x, d.y, d.z) || 1;
+  return { t, position: a.position, tangent: { x: d.x / len, y: d.y / len, z: d.z / len } };
+}
+
+export function spherePicture(path: SlerpPath, pole: Quat): SpherePicture {
+  const { e1, e2, phi, p, q } = path;
+  const opts = { shortest: !path.long };
+  const h = 1e-4;
+  const slerpTicks: Tick[] = [];
+  const nlerpTicks: Tick[] = [];
+  for (let k = 0; k <= TICK_STEPS; k++) {
+    const t = k / TICK_STEPS;
+    const a = tickAt(slerpDetails(p, q, t, opts).result, slerpDetails(p, q, t + h, opts).result, pole, t);
+    if (a) slerpTicks.push(a);
+    try {
+      const b = tickAt(nlerp(p, q, t, opts), nlerp(p, q, t + h, opts), pole, t);
+      if (b) nlerpTicks.push(b);
+    } catch {
+      // No nlerp point where the chord passes through 0.
+    }
+  }
+  return {
+    pole,
+    arc: clippedPolylines(arcPoints(e1, e2, 0, phi), pole),
+    rest: clippedPolylines(arcPoints(e1, e2, phi, 2 * Math.PI), pole),
+    otherArc: path.farSide ? clippedPolylines(arcPoints(e1, e2, 0, phi - Math.PI), pole) : [],
+    slerpTicks,
+    nlerpTicks,
+    points: { p: placePoint(p, pole), q: placePoint(q, pole), negP: placePoint(negate(p), pole), negQ: placePoint(negate(q), pole) },
+  };
+}
+
+/** The faint reference grid for a pole: what gives the projected S³ its shape. */
+export interface ReferenceGrid {
+  /** The great circles cos α + sin α·i (rotations about x), ·j (about y), ·k (about z): through ±1. */
+  readonly axes: { readonly axis: 'x' | 'y' | 'z'; readonly lines: Vec3[][] }[];
+  /** The great sphere w = 0, every half turn, drawn as its three coordinate circles and two latitudes. */
+  readonly halfTurns: Vec3[][];
+}
+
+const E = {
+  x: { x: 1, y: 0, z: 0, w: 0 },
+  y: { x: 0, y: 1, z: 0, w: 0 },
+  z: { x: 0, y: 0, z: 1, w: 0 },
+  w: { x: 0, y: 0, z: 0, w: 1 },
+} as const;
+
+export function referenceGrid(pole: Quat): ReferenceGrid {
+  const full = (a: Quat, b: Quat) => clippedPolylines(arcPoints(a, b, 0, 2 * Math.PI), pole);
+  const halfTurns: Vec3[][] = [...full(E.x, E.y), ...full(E.y, E.z), ...full(E.z, E.x)];
+  // Two latitudes of the w = 0 sphere (z = ±½): small circles of S³, still circles in the picture.
+  for (const z of [-0.5, 0.5]) {
+    const r = Math.sqrt(1 - z * z);
+    const ring = Array.from({ length: CIRCLE_SAMPLES + 1 }, (_, i) => {
+      const a = (2 * Math.PI * i) / CIRCLE_SAMPLES;
+      return { x: r * Math.cos(a), y: r * Math.sin(a), z, w: 0 };
+    });
+    halfTurns.push(...clippedPolylines(ring, pole));
+  }
+  return {
+    axes: (['x', 'y', 'z'] as const).map((axis) => ({ axis, lines: full(E.w, E[axis]) })),
+    halfTurns,
+  };
+}
+
+/** Is slerp using its fallback for this p·q? (Mirrors slerpDetails, for the explanation.) */
+export const usesFallback = (cosPhi: number): boolean => cosPhi > SLERP_LINEAR_THRESHOLD;
+
+/** The great-circle picture's marks at equal steps of t: slerp's and nlerp's points, and lerp's on the chord. */
+export interface CircleTicks {
+  readonly slerp: readonly Point2[];
+  readonly nlerp: readonly Point2[];
+  readonly lerp: readonly Point2[];
+}
+
+export function circleTicks(path: SlerpPath, steps = TICK_STEPS): CircleTicks {
+  const opts = { shortest: !path.long };
+  const c2 = (u: Quat) => coords2d(u, path.e1, path.e2);
+  const slerpMarks: Point2[] = [];
+  const nlerpMarks: Point2[] = [];
+  const lerpMarks: Point2[] = [];
+  for (let k = 0; k <= steps; k++) {
+    const t = k / steps;
+    slerpMarks.push(c2(slerpDetails(path.p, path.q, t, opts).result));
+    lerpMarks.push(c2(lerp(path.p, path.q, t, opts)));
+    try {
+      nlerpMarks.push(c2(nlerp(path.p, path.q, t, opts)));
+    } catch {
+      // The chord passes through 0 here: no direction to normalize.
+    }
+  }
+  return { slerp: slerpMarks, nlerp: nlerpMarks, lerp: lerpMarks };
+}

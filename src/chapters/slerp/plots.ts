@@ -1,0 +1,118 @@
+/**
+ * The speed plots: the rotation turned from p against t for slerp (a straight
+ * line: constant angular velocity) and nlerp (a bent curve), and the length
+ * of lerp's unnormalized point against t (it sags inside the sphere).
+ */
+import type { Translate } from '../../i18n';
+import { fmt } from '../../ui/dom';
+import { n, pointsAttr, svg } from '../../ui/svg';
+import type { SpeedCurves } from './model';
+
+const W = 320;
+const H = 150;
+const M = { left: 46, right: 10, top: 10, bottom: 30 } as const;
+const DEG = 180 / Math.PI;
+
+interface Axes {
+  x(t: number): number;
+  y(v: number): number;
+}
+
+function frame(yMax: number): Axes {
+  const x = (t: number) => M.left + t * (W - M.left - M.right);
+  const y = (v: number) => H - M.bottom - (yMax > 0 ? v / yMax : 0) * (H - M.top - M.bottom);
+  return { x, y };
+}
+
+function axesParts(a: Axes, yTicks: readonly { value: number; text: string }[], xLabel: string, yLabel: string): SVGElement[] {
+  const parts: SVGElement[] = [];
+  const x0 = a.x(0), x1 = a.x(1), y0 = H - M.bottom;
+  parts.push(svg('line', { x1: x0, y1: y0, x2: x1, y2: y0, class: 'plot-axis' }));
+  parts.push(svg('line', { x1: x0, y1: M.top, x2: x0, y2: y0, class: 'plot-axis' }));
+  for (const t of [0, 0.5, 1]) {
+    parts.push(svg('line', { x1: n(a.x(t)), y1: y0, x2: n(a.x(t)), y2: y0 + 4, class: 'plot-axis' }));
+    parts.push(svg('text', { x: n(a.x(t)), y: y0 + 14, class: 'plot-tick', 'text-anchor': 'middle', text: t === 0.5 ? '½' : String(t) }));
+  }
+  for (const tick of yTicks) {
+    parts.push(svg('line', { x1: x0 - 4, y1: n(a.y(tick.value)), x2: x1, y2: n(a.y(tick.value)), class: tick.value === 0 ? 'plot-axis' : 'plot-grid' }));
+    parts.push(svg('text', { x: x0 - 6, y: n(a.y(tick.value) + 3.5), class: 'plot-tick', 'text-anchor': 'end', text: tick.text }));
+  }
+  parts.push(svg('text', { x: n((x0 + x1) / 2), y: H - 3, class: 'plot-label', 'text-anchor': 'middle', text: xLabel }));
+  parts.push(svg('text', { x: 4, y: M.top - 1, class: 'plot-label', 'dominant-baseline': 'hanging', text: yLabel }));
+  return parts;
+}
+
+/** Polylines through the defined values (a gap where a value is null). */
+function curve(a: Axes, ts: readonly number[], values: readonly (number | null)[], cls: string): SVGElement[] {
+  const pieces: [number, number][][] = [];
+  let current: [number, number][] = [];
+  values.forEach((v, i) => {
+    if (v === null) {
+      if (current.length > 1) pieces.push(current);
+      current = [];
+    } else current.push([a.x(ts[i]!), a.y(v)]);
+  });
+  if (current.length > 1) pieces.push(current);
+  return pieces.map((points) => svg('polyline', { points: pointsAttr(points), class: cls }));
+}
+
+export interface SpeedPlotState {
+  readonly curves: SpeedCurves;
+  readonly t: number;
+  /** The whole turn of the path (2φ), radians: the top of the angle axis. */
+  readonly turn: number;
+  readonly turnSlerp: number;
+  readonly turnNlerp: number | null;
+  readonly lerpNorm: number;
+  readonly showNlerp: boolean;
+  readonly showLerp: boolean;
+}
+
+export function createSpeedPlots(t: Translate) {
+  const turnPlot = svg('svg', { class: 'slerp-plot', viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': t('slerp.speed.turnPlot'), 'data-plot': 'turn' });
+  const normPlot = svg('svg', { class: 'slerp-plot', viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': t('slerp.speed.normPlot'), 'data-plot': 'norm' });
+  const legend = document.createElement('p');
+  legend.className = 'plot-legend';
+
+  return {
+    turnPlot,
+    normPlot,
+    legend,
+    update(s: SpeedPlotState) {
+      const { curves } = s;
+      const yMaxDeg = Math.max(s.turn * DEG, 1e-6);
+      const a = frame(yMaxDeg);
+      const parts = axesParts(a, [{ value: 0, text: '0°' }, { value: yMaxDeg / 2, text: `${fmt(yMaxDeg / 2, 1)}°` }, { value: yMaxDeg, text: `${fmt(yMaxDeg, 1)}°` }], 't', t('slerp.speed.turnAxis'));
+      parts.push(...curve(a, curves.t, curves.slerp.map((v) => v * DEG), 'plot-slerp'));
+      if (s.showNlerp) parts.push(...curve(a, curves.t, curves.nlerp.map((v) => (v === null ? null : v * DEG)), 'plot-nlerp'));
+      const xt = n(a.x(s.t));
+      parts.push(svg('line', { x1: xt, y1: M.top, x2: xt, y2: H - M.bottom, class: 'plot-now' }));
+      parts.push(svg('circle', { cx: xt, cy: n(a.y(s.turnSlerp * DEG)), r: 3.5, class: 'plot-dot-slerp' }));
+      if (s.showNlerp && s.turnNlerp !== null) parts.push(svg('circle', { cx: xt, cy: n(a.y(s.turnNlerp * DEG)), r: 3.5, class: 'plot-dot-nlerp' }));
+      turnPlot.replaceChildren(...parts);
+
+      normPlot.toggleAttribute('hidden', !s.showLerp);
+      if (s.showLerp) {
+        const b = frame(1);
+        const np = axesParts(b, [{ value: 0, text: '0' }, { value: 0.5, text: '0.5' }, { value: 1, text: '1' }], 't', t('slerp.speed.normAxis'));
+        np.push(...curve(b, curves.t, curves.t.map(() => 1), 'plot-unit'));
+        np.push(...curve(b, curves.t, curves.lerpNorm, 'plot-lerp'));
+        np.push(svg('line', { x1: n(b.x(s.t)), y1: M.top, x2: n(b.x(s.t)), y2: H - M.bottom, class: 'plot-now' }));
+        np.push(svg('circle', { cx: n(b.x(s.t)), cy: n(b.y(s.lerpNorm)), r: 3.5, class: 'plot-dot-lerp' }));
+        normPlot.replaceChildren(...np);
+      }
+      legend.replaceChildren(
+        ...[
+          ['key-slerp', t('slerp.speed.key.slerp')],
+          ...(s.showNlerp ? [['key-nlerp', t('slerp.speed.key.nlerp')]] : []),
+          ...(s.showLerp ? [['key-lerp', t('slerp.speed.key.lerp')]] : []),
+        ].map(([cls, text]) => {
+          const span = document.createElement('span');
+          span.className = `plot-key ${cls}`;
+          span.textContent = text!;
+          return span;
+        }),
+      );
+    },
+  };
+}

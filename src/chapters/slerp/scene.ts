@@ -1,0 +1,169 @@
+/**
+ * The slerp chapter's two 3D views, drawn by one renderer: the unit
+ * quaternions as the 3-sphere S³ seen by stereographic projection (p, q, −p,
+ * −q, the slerp arc with tick marks at equal steps of t, the current s, and a
+ * faint reference grid), and a teapot turned by s with faint copies at p and q.
+ */
+import { Group, type Object3D } from 'three';
+import type { Translate } from '../../i18n';
+import type { Quat, Vec3 } from '../../math/quaternion';
+import { frameView } from '../../scene/framing';
+import { createDot, createGhostTeapot, createRing, createTube } from '../../scene/markers';
+import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, setPosition, setQuaternion } from '../../scene/objects';
+import { createViewport, disposeTree, type Animator } from '../../scene/viewport';
+import { el, fmt } from '../../ui/dom';
+import { FAR_RADIUS, type Placed, type ReferenceGrid, type SpherePicture } from './model';
+
+export interface SlerpSceneState {
+  readonly grid: ReferenceGrid;
+  readonly picture: SpherePicture;
+  /** s and where it lands in the picture. */
+  readonly s: Quat;
+  readonly sPlaced: Placed;
+  readonly p: Quat;
+  readonly q: Quat;
+  readonly showNlerp: boolean;
+  /** Text of the caption of the sphere view (the pole in use). */
+  readonly sphereCaption: string;
+  readonly visible: { readonly sphere: boolean; readonly teapot: boolean };
+}
+
+const GHOST_OPACITY = 0.2;
+const ARC_RADIUS = 0.022;
+const OTHER_ARC_RADIUS = 0.012;
+const TICK_RADIUS = 0.034;
+const RING_RADIUS = 0.06;
+const POINT_RADIUS = 0.065;
+const S_RADIUS = 0.085;
+const ARROW_LENGTH = 0.6;
+const OTHER_ARC_COLOR = 0xb3261e;
+const NLERP_COLOR = 0x39404d;
+
+export function createSlerpScene(t: Translate) {
+  const viewport = createViewport(
+    [
+      { id: 'sphere', label: t('slerp.sphere.label'), cameraPosition: [3.3, 2.4, 4.5], fov: 40 },
+      { id: 'teapot', label: t('slerp.teapot.label'), cameraPosition: [2.3, 1.7, 3.1], fov: 40 },
+    ],
+    t,
+  );
+  const sphere = viewport.view('sphere');
+  const teapotView = viewport.view('teapot');
+
+  const gridGroup = new Group();
+  const pathGroup = new Group();
+  const pointGroup = new Group();
+  const sGroup = new Group();
+  sphere.scene.add(gridGroup, pathGroup, pointGroup, sGroup);
+
+  const teapot = createTeapot({ size: 0.6 });
+  const ghostP = createGhostTeapot(0.6, ROLE_COLORS.p, GHOST_OPACITY);
+  const ghostQ = createGhostTeapot(0.6, ROLE_COLORS.q, GHOST_OPACITY);
+  teapotView.scene.add(createAxes({ length: 1.1 }), teapot, ghostP, ghostQ);
+
+  const sphereCaption = el('p', { className: 'view-caption' });
+  const teapotCaption = el('p', { className: 'view-caption bottom', text: t('slerp.teapot.caption') });
+  sphere.element.append(sphereCaption);
+  teapotView.element.append(teapotCaption);
+
+  let lastGrid: ReferenceGrid | null = null;
+  let lastPicture: SpherePicture | null = null;
+  let lastNlerp: boolean | null = null;
+
+  function rebuildGrid(grid: ReferenceGrid) {
+    disposeTree(gridGroup);
+    for (const { axis, lines } of grid.axes) for (const line of lines) gridGroup.add(createPolyline(line, AXIS_COLORS[axis], 0.5));
+    for (const line of grid.halfTurns) gridGroup.add(createPolyline(line, ROLE_COLORS.neutral, 0.35));
+  }
+
+  function rebuildPath(picture: SpherePicture, showNlerp: boolean) {
+    disposeTree(pathGroup);
+    for (const line of picture.rest) pathGroup.add(createPolyline(line, ROLE_COLORS.neutral, 0.8));
+    for (const line of picture.otherArc) pathGroup.add(createTube(line, OTHER_ARC_RADIUS, OTHER_ARC_COLOR, 0.75));
+    for (const line of picture.arc) pathGroup.add(createTube(line, ARC_RADIUS, ROLE_COLORS.s));
+    for (const tick of picture.slerpTicks) {
+      const dot = createDot(TICK_RADIUS, ROLE_COLORS.s);
+      setPosition(dot, tick.position);
+      pathGroup.add(dot);
+    }
+    if (showNlerp) {
+      for (const tick of picture.nlerpTicks) {
+        const ring = createRing(RING_RADIUS, 0.012, NLERP_COLOR, tick.tangent);
+        setPosition(ring, tick.position);
+        pathGroup.add(ring);
+      }
+    }
+    // p, q, −p, −q.
+    disposeTree(pointGroup);
+    const { p, q, negP, negQ } = picture.points;
+    addPoint(pointGroup, p, 'p', ROLE_COLORS.p, 1);
+    addPoint(pointGroup, q, 'q', ROLE_COLORS.q, 1);
+    addPoint(pointGroup, negP, '−p', ROLE_COLORS.p, 0.45);
+    addPoint(pointGroup, negQ, '−q', ROLE_COLORS.q, 0.45);
+  }
+
+  /** Draws a point as a dot with its name, or as an arrow off to infinity when its image is too far out. */
+  function addPoint(group: Group, placed: Placed, name: string, color: number, opacity: number, radius = POINT_RADIUS): Object3D | null {
+    const role = name.replace('−', 'neg-');
+    if (placed.kind === 'finite') {
+      const dot = createDot(radius, color, opacity);
+      setPosition(dot, placed.position);
+      const label = createLabel(name, `slerp-label slerp-label-${role}${opacity < 1 ? ' faint' : ''}`);
+      label.position.set(placed.position.x, placed.position.y + radius + 0.13, placed.position.z);
+      group.add(dot, label);
+      return dot;
+    }
+    if (placed.kind === 'far') {
+      const d = placed.direction;
+      const arrow = createArrow(d, ARROW_LENGTH, color, 0.02);
+      const start = FAR_RADIUS - ARROW_LENGTH;
+      arrow.position.set(d.x * start, d.y * start, d.z * start);
+      const label = createLabel(`${name} → ∞`, `slerp-label slerp-label-${role} far`);
+      label.position.set(d.x * (FAR_RADIUS + 0.25), d.y * (FAR_RADIUS + 0.25), d.z * (FAR_RADIUS + 0.25));
+      group.add(arrow, label);
+      return null;
+    }
+    return null;
+  }
+
+  return {
+    element: viewport.element,
+    /** Redraws both views; returns what they now show, read back from the three.js objects. */
+    update(s: SlerpSceneState): { teapotQuat: Quat; sPosition: Vec3 | null } {
+      if (s.grid !== lastGrid) rebuildGrid(s.grid);
+      if (s.picture !== lastPicture || s.showNlerp !== lastNlerp) rebuildPath(s.picture, s.showNlerp);
+      // A new path or pole: fit ±p, ±q and the arc into the view (the orbit direction stays).
+      if (s.picture !== lastPicture) frameView(sphere, framePoints(s.picture), 0.35, 1);
+      lastGrid = s.grid;
+      lastPicture = s.picture;
+      lastNlerp = s.showNlerp;
+
+      disposeTree(sGroup);
+      const sDot = addPoint(sGroup, s.sPlaced, 's', ROLE_COLORS.s, 1, S_RADIUS);
+      const sPosition = sDot ? { x: sDot.position.x, y: sDot.position.y, z: sDot.position.z } : null;
+      sphere.element.dataset.sPosition = sPosition ? JSON.stringify([sPosition.x, sPosition.y, sPosition.z]) : s.sPlaced.kind;
+
+      setQuaternion(teapot, s.s);
+      setQuaternion(ghostP, s.p);
+      setQuaternion(ghostQ, s.q);
+      const o = teapot.quaternion;
+      const teapotQuat = { x: o.x, y: o.y, z: o.z, w: o.w };
+      teapotView.element.dataset.teapotQuat = [o.x, o.y, o.z, o.w].map((c) => fmt(c)).join(',');
+
+      sphereCaption.textContent = s.sphereCaption;
+      sphere.element.hidden = !s.visible.sphere;
+      teapotView.element.hidden = !s.visible.teapot;
+      viewport.requestRender();
+      return { teapotQuat, sPosition };
+    },
+    animate: (step: Animator) => viewport.animate(step),
+    dispose: () => viewport.dispose(),
+  };
+}
+
+/** What the sphere view frames: the points shown as dots and the slerp arc. */
+function framePoints(picture: SpherePicture): Vec3[] {
+  const points: Vec3[] = picture.arc.flat();
+  for (const placed of Object.values(picture.points)) if (placed.kind === 'finite') points.push(placed.position);
+  return points;
+}
