@@ -15,6 +15,7 @@ mkdirSync('public/thumbs', { recursive: true });
 const CHAPTER_VIEWS: Record<string, string> = {
   euler: '#/euler?order=xyz&x=45&y=60&z=-45',
   slerp: '#/slerp',
+  matrix: '#/matrix',
   gimbal: '#/gimbal?order=XYZ&x=30&y=90&z=20',
 };
 

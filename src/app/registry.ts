@@ -19,6 +19,7 @@ export interface ChapterEntry {
 export const CHAPTERS: readonly ChapterEntry[] = [
   { id: 'euler', title: 'chapter.euler.title', summary: 'chapter.euler.summary', load: () => import('../chapters/euler').then((m) => m.default) },
   { id: 'slerp', title: 'chapter.slerp.title', summary: 'chapter.slerp.summary', load: () => import('../chapters/slerp').then((m) => m.default) },
+  { id: 'matrix', title: 'chapter.matrix.title', summary: 'chapter.matrix.summary', load: () => import('../chapters/matrix').then((m) => m.default) },
   { id: 'gimbal', title: 'chapter.gimbal.title', summary: 'chapter.gimbal.summary', load: () => import('../chapters/gimbal').then((m) => m.default) },
 ];
 

@@ -4,6 +4,7 @@ import { chaptersEn } from './chapters.en';
 import { eulerEn } from './euler.en';
 import { slerpEn } from './slerp.en';
 import { gimbalEn } from './gimbal.en';
+import { matrixEn } from './matrix.en';
 
-export const en = { ...shellEn, ...chaptersEn, ...eulerEn, ...slerpEn, ...gimbalEn } as const;
+export const en = { ...shellEn, ...chaptersEn, ...eulerEn, ...slerpEn, ...matrixEn, ...gimbalEn } as const;
 export type I18nKey = keyof typeof en;

@@ -5,5 +5,6 @@ import { chaptersKo } from './chapters.ko';
 import { eulerKo } from './euler.ko';
 import { slerpKo } from './slerp.ko';
 import { gimbalKo } from './gimbal.ko';
+import { matrixKo } from './matrix.ko';
 
-export const ko: Record<I18nKey, string> = { ...shellKo, ...chaptersKo, ...eulerKo, ...slerpKo, ...gimbalKo };
+export const ko: Record<I18nKey, string> = { ...shellKo, ...chaptersKo, ...eulerKo, ...slerpKo, ...matrixKo, ...gimbalKo };
