@@ -68,6 +68,8 @@ test('"Drive into lock" turns β to 90°; then turning α or turning γ gives th
   expect(await matrixEntries(page, COLLAPSED)).toEqual(COLLAPSED_80);
   const viaAlpha = await matrixEntries(page, MATRIX);
 
+  // A fresh page (a hash-only goto would keep the old chapter on screen for a moment).
+  await page.goto('about:blank');
   await open(page, LOCK);
   await page.getByRole('button', { name: 'Turn γ by +30°' }).click();
   await expect.poll(async () => (await chapterState<State>(page)).z).toBe(50);
@@ -164,6 +166,7 @@ test('an untouched page requests no animation frames; play=1 drives into lock an
   await open(page, LOCK);
   await page.waitForTimeout(800);
   expect(await countAnimationFrames(page, 2000)).toBe(0);
+  await page.goto('about:blank');
   await open(page, './#/gimbal?x=30&y=80&z=20&play=1&lang=en');
   await expect.poll(async () => (await chapterState<State>(page)).y).toBe(90);
   await page.waitForTimeout(300);

@@ -58,7 +58,7 @@ export function createPathChart(t: Translate): PathChart {
     frame.append(svg('text', { x: PLOT.left - 4, y: yQuat(c) + 3, class: 'chart-tick', 'text-anchor': 'end' }, String(c)));
   }
   for (const tick of [0, 0.5, 1]) {
-    frame.append(svg('text', { x: xOf(tick), y: H - 10, class: 'chart-tick', 'text-anchor': 'middle' }, `t = ${tick}`));
+    frame.append(svg('text', { x: xOf(tick), y: H - 10, class: 'chart-tick', 'text-anchor': tick === 0 ? 'start' : tick === 1 ? 'end' : 'middle' }, `t = ${tick}`));
   }
   frame.append(svg('line', { x1: xOf(0.5), x2: xOf(0.5), y1: PLOT.eulerTop, y2: PLOT.quatBottom, class: 'chart-mid' }));
   frame.append(svg('text', { x: PLOT.left + 2, y: PLOT.eulerTop - 4, class: 'chart-title' }, t('gimbal.chart.euler')));

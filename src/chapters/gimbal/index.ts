@@ -329,12 +329,8 @@ export default defineChapter({
       eulerButton.disabled = state.drive === 'euler';
       driveLine.textContent = t(state.drive === 'quat' ? 'gimbal.quat.driving' : 'gimbal.quat.idle', { span: SLERP_SPAN_DEGREES, closest: fmtDeg(slerp.closest) });
       fillTable(quatTable, ['', 'x', 'y', 'z', 'w'], [[t('gimbal.quat.q'), fmt(q.x), fmt(q.y), fmt(q.z), fmt(q.w)]], 'quat');
-      fillTable(
-        readTable,
-        [t('gimbal.quat.readBack'), ...AXES.map((a) => `${GREEK[a]} (${a})`)],
-        [[back.gimbalLock ? t('gimbal.quat.lockFlag') : t('gimbal.quat.noLockFlag'), ...AXES.map((a) => fmtDeg(back.angles[a]))]],
-        'readback',
-      );
+      fillTable(readTable, ['', ...AXES.map((a) => `${GREEK[a]} (${a})`)], [[t('gimbal.quat.euler'), ...AXES.map((a) => fmtDeg(back.angles[a]))]], 'readback');
+      readTable.prepend(el('caption', { text: t(back.gimbalLock ? 'gimbal.quat.readBackLocked' : 'gimbal.quat.readBack') }));
 
       // Figures.
       renderTex(matrixFormula, productTex(angles, order, matrix));
@@ -409,7 +405,7 @@ function productTex(angles: EulerAngles, order: EulerOrder, matrix: Mat3): strin
   const axes = rigAxes(order);
   const names = axes.map((a) => `R_${a}(${GREEK_TEX[a]})`).join('\\,');
   const values = axes.map((a) => `R_${a}(${fmt(angles[a], 2)}^\\circ)`).join('\\,');
-  return `\\begin{aligned} R &= ${names} = ${values} \\\\ &= ${matrixTex(matrix, { rows: 3, cols: 3 })} \\end{aligned}`;
+  return `\\begin{aligned} R &= ${names} \\\\ &= ${values} \\\\ &= ${matrixTex(matrix, { rows: 3, cols: 3 })} \\end{aligned}`;
 }
 
 function entryTex(entry: SymbolicEntry, phi: string): string {
@@ -423,9 +419,9 @@ function entryTex(entry: SymbolicEntry, phi: string): string {
 function collapsedTex(form: CollapsedForm, order: EulerOrder): string {
   const phi = `${GREEK_TEX[form.left]} ${form.combination === 'sum' ? '+' : '-'} ${GREEK_TEX[form.right]}`;
   const rows = [0, 1, 2].map((i) => [0, 1, 2].map((j) => entryTex(form.symbolic[3 * i + j]!, phi)).join(' & ')).join(' \\\\ ');
-  const middle = `${GREEK_TEX[form.middle]} = ${form.sign === 1 ? '' : '-'}90^\\circ`;
   const [l, m, r] = rigAxes(order);
-  return `\\begin{aligned} ${middle}:\\quad R_${l}(${GREEK_TEX[l]})\\,R_${m}(${form.sign === 1 ? '' : '-'}90^\\circ)\\,R_${r}(${GREEK_TEX[r]}) &= \\begin{pmatrix} ${rows} \\end{pmatrix} \\\\ &= ${matrixTex(form.matrix, { rows: 3, cols: 3 })} \\end{aligned}`;
+  // Three lines, so that it fits a phone: the product with the middle angle put in, its symbols, its numbers.
+  return `\\begin{aligned} & R_${l}(${GREEK_TEX[l]})\\,R_${m}(${form.sign === 1 ? '' : '-'}90^\\circ)\\,R_${r}(${GREEK_TEX[r]}) \\\\ &= \\begin{pmatrix} ${rows} \\end{pmatrix} \\\\ &= ${matrixTex(form.matrix, { rows: 3, cols: 3 })} \\end{aligned}`;
 }
 
 /** "α + γ = 30.00° + 20.00° = 50.00°; sin(α + γ) = sin(50.00°) = 0.7660; cos(α + γ) = cos(50.00°) = 0.6428". */

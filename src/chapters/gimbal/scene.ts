@@ -10,7 +10,7 @@ import { Group, Vector3 } from 'three';
 import type { Translate } from '../../i18n';
 import type { Axis, EulerOrder } from '../../math/euler';
 import type { Quat, Vec3 } from '../../math/quaternion';
-import { createGimbal, createRing, type Gimbal } from '../../scene/gimbal';
+import { createGimbal, createRing, createRod, type Gimbal } from '../../scene/gimbal';
 import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, pointAlong, setPolylinePoints, setQuaternion } from '../../scene/objects';
 import { createViewport, disposeTree, type Animator } from '../../scene/viewport';
 import { el } from '../../ui/dom';
@@ -20,6 +20,10 @@ import { GREEK, rigAxes, unit } from './model';
 const LOCK_COLOR = 0xb3261e;
 const BLOCKED_COLOR = 0x2d3440;
 const TRACE_RADIUS = 1.25;
+const RIG_CAMERA = [3.7, 2.75, 5.2] as const;
+const QUAT_CAMERA = [3.6, 2.6, 4.6] as const;
+/** Below these width/height ratios a view's camera backs off, so that the rig's sides (and their labels) stay in view. */
+const MIN_ASPECT = { rig: 1.0, quat: 0.75 } as const;
 
 export interface GimbalSceneState {
   readonly order: EulerOrder;
@@ -42,8 +46,8 @@ export interface GimbalSceneState {
 export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: number) => void) {
   const viewport = createViewport(
     [
-      { id: 'rig', label: t('gimbal.view.rigLabel', { order: '' }), cameraPosition: [3.5, 2.6, 4.9], fov: 40 },
-      { id: 'quat', label: t('gimbal.view.quatLabel'), cameraPosition: [3.6, 2.6, 4.6], fov: 40, orbit: false },
+      { id: 'rig', label: t('gimbal.view.rigLabel', { order: '' }), cameraPosition: RIG_CAMERA, fov: 40 },
+      { id: 'quat', label: t('gimbal.view.quatLabel'), cameraPosition: QUAT_CAMERA, fov: 40, orbit: false },
     ],
     t,
   );
@@ -57,17 +61,20 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
   let builtFor: EulerOrder | null = null;
 
   const lostGroup = new Group();
-  lostGroup.add(createArrow({ x: 0, y: 1, z: 0 }, 2.35, LOCK_COLOR, 0.03));
+  // The shared line, drawn right through the rig; its label at the far end from the ring labels, which sit on the + side.
+  // Two rods side by side in the colours of the two axes that now coincide (made in build, per order).
+  const lostRods = new Group();
+  lostGroup.add(lostRods);
   const lostLabel = createLabel('', 'axis-label gimbal-lost-label');
-  lostLabel.position.set(0, 2.55, 0);
+  lostLabel.position.set(0, -2.15, 0);
   lostGroup.add(lostLabel);
   const blockedGroup = new Group();
-  blockedGroup.add(createArrow({ x: 0, y: 1, z: 0 }, 2.0, BLOCKED_COLOR, 0.025));
+  blockedGroup.add(createArrow({ x: 0, y: 1, z: 0 }, 1.85, BLOCKED_COLOR, 0.025));
   const turnMark = createRing({ radius: 0.2, tube: 0.014, color: BLOCKED_COLOR, normal: { x: 0, y: 1, z: 0 } });
-  turnMark.position.set(0, 1.55, 0);
+  turnMark.position.set(0, 1.45, 0);
   blockedGroup.add(turnMark);
   const blockedLabel = createLabel(t('gimbal.scene.blocked'), 'axis-label gimbal-blocked-label');
-  blockedLabel.position.set(0, 2.2, 0);
+  blockedLabel.position.set(0, 2.02, 0);
   blockedGroup.add(blockedLabel);
   rigView.scene.add(lostGroup, blockedGroup);
 
@@ -133,6 +140,21 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
   region.addEventListener('pointerup', onUp);
   region.addEventListener('pointercancel', onUp);
 
+  // Narrow views (a phone, an embedded frame, the two views side by side) would cut off the rig's sides: back the camera off.
+  const fit = () => {
+    for (const [view, base, least] of [[rigView, RIG_CAMERA, MIN_ASPECT.rig], [quatView, QUAT_CAMERA, MIN_ASPECT.quat]] as const) {
+      const rect = view.element.getBoundingClientRect();
+      if (rect.width < 1 || rect.height < 1) continue;
+      const factor = Math.max(1, least / (rect.width / rect.height));
+      view.camera.position.setLength(Math.hypot(...base) * factor);
+      view.controls?.update();
+    }
+    viewport.requestRender();
+  };
+  const resizeObserver = new ResizeObserver(fit);
+  resizeObserver.observe(rigView.element);
+  resizeObserver.observe(quatView.element);
+
   function build(order: EulerOrder) {
     if (gimbal) disposeTree(rigHolder);
     const axes = rigAxes(order);
@@ -140,6 +162,15 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
     gimbal.payload.add(createTeapot({ size: 0.42 }));
     rigHolder.add(gimbal.root);
     builtFor = order;
+    disposeTree(lostRods);
+    [axes[0], axes[2]].forEach((axis, i) => {
+      const rod = createRod({ x: 0, y: 1, z: 0 }, -2.0, 2.2, 0.022, AXIS_COLORS[axis]);
+      rod.position.x = i === 0 ? -0.03 : 0.03;
+      lostRods.add(rod);
+    });
+    const head = createArrow({ x: 0, y: 1, z: 0 }, 0.25, LOCK_COLOR, 0.03);
+    head.position.y = 2.1;
+    lostRods.add(head);
     poles.forEach((pole, i) => {
       const u = unit(axes[0]);
       const s = i === 0 ? 1 : -1;
@@ -174,6 +205,7 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
     },
     animate: (step: Animator) => viewport.animate(step),
     dispose() {
+      resizeObserver.disconnect();
       region.removeEventListener('pointerdown', onDown);
       region.removeEventListener('pointermove', onMove);
       region.removeEventListener('pointerup', onUp);
