@@ -10,7 +10,10 @@
  *   checksum, which is printed (an unused result could be optimized away);
  * - each variant is warmed up first (JIT), then all variants of all
  *   operations are run interleaved, ROUNDS times, each round a timed batch of
- *   about BATCH_MS; the median round is reported (robust to a noisy neighbour);
+ *   about BATCH_MS of CPU time; the median round is reported (robust to a
+ *   noisy neighbour), with the spread of the rounds;
+ * - batches are timed by the process's CPU time, not wall time, so that
+ *   other work on a shared machine does not count (it still disturbs caches);
  * - each library is used the way it is meant to be: three.js and gl-matrix
  *   write into a preallocated target, src/math returns a new immutable value.
  * Not a test: nothing here asserts a speed.
@@ -27,8 +30,8 @@ import { fromRotationMatrix, multiply, rotateVector, slerp, toMatrix4, type Quat
 const N = 1024; // inputs per operation (a power of two, cycled with & MASK)
 const MASK = N - 1;
 const WARMUP_MS = 150;
-const BATCH_MS = 40;
-const ROUNDS = 15;
+const BATCH_MS = 30;
+const ROUNDS = 11;
 
 // ---- inputs -----------------------------------------------------------------
 
@@ -122,15 +125,22 @@ const operations: Record<string, Record<Peer, Variant>> = {
 // ---- measurement ------------------------------------------------------------
 
 let checksum = 0;
+/**
+ * Milliseconds of CPU time this process has used. Batches are timed by CPU
+ * time, not wall time, so that other work sharing the machine (a descheduled
+ * batch) does not land in the figures; GC threads count, as they should for
+ * code that allocates.
+ */
+const cpuNow = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
 const now = () => performance.now();
 
 /** Iterations that take about `ms`, found by doubling; also the warm-up. */
 function calibrate(v: Variant, ms: number): number {
   let n = 1000;
   for (;;) {
-    const t0 = now();
+    const t0 = cpuNow();
     checksum += v(n);
-    const dt = now() - t0;
+    const dt = cpuNow() - t0;
     if (dt >= ms / 4) return Math.max(1000, Math.round((n * ms) / dt));
     n *= 2;
   }
@@ -158,9 +168,9 @@ for (let r = 0; r < ROUNDS; r++) {
     for (let p = 0; p < peers.length; p++) {
       const peer = peers[(p + r) % peers.length]!;
       const n = batch.get(key(op, peer))!;
-      const t0 = now();
+      const t0 = cpuNow();
       checksum += operations[op]![peer](n);
-      const dt = (now() - t0) / 1000;
+      const dt = (cpuNow() - t0) / 1000;
       samples.get(key(op, peer))!.push(n / dt);
     }
   }
@@ -202,7 +212,7 @@ const machine = [
   `- machine: ${cpuModel}, ${sh('nproc')} CPUs (nproc), Node ${sh('node -v')}, three ${THREE.REVISION}, gl-matrix 3.4`,
   `- load average (1, 5, 15 min) when the run started: ${loadBefore} on ${sh('nproc')} CPUs (other work was sharing the machine when this is above 0)`,
   `- method: ${N} varied inputs cycled, every result feeds a checksum, warm-up ${WARMUP_MS} ms per variant, ` +
-    `${ROUNDS} interleaved rounds of ~${BATCH_MS} ms, median reported (spread: half the interquartile range of the rounds, worst of the row); ` +
+    `${ROUNDS} interleaved rounds of ~${BATCH_MS} ms CPU time (process.cpuUsage), median reported (spread: half the interquartile range of the rounds, worst of the row); ` +
     `total ${elapsed.toFixed(1)} s`,
 ].join('\n');
 

@@ -302,6 +302,13 @@ export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOp
 }
 
 /**
+ * Below this cos φ (φ above 25.8°), acos(cos φ) and √(1 − cos²φ) lose at most
+ * a few units in the last place (the error of acos grows like cos φ / sin φ),
+ * so slerp takes that short way; above it, halfChord.
+ */
+const ACOS_ACCURATE_BELOW = 0.9;
+
+/**
  * sin(φ/2) from |p − q'| = 2 sin(φ/2), or cos(φ/2) from |p + q'| = 2 cos(φ/2)
  * past 90° (q' = sign·q): always the smaller half-chord, at most 1/√2, whose
  * asin keeps every digit of φ near 0 and π, where acos(p·q') loses half of them.
@@ -344,9 +351,15 @@ export function slerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions):
   // The common case inline, without building the details (slerp runs per frame);
   // t = 0, the linear fallback and the long way past 90° take the full path.
   if (t === 0 || cosPhi < 0 || cosPhi > SLERP_LINEAR_THRESHOLD) return slerpDetails(p, q, t, opts).result;
-  const h = halfChord(p, q, sign, cosPhi);
-  const phi = 2 * Math.asin(h);
-  const invSinPhi = 1 / (2 * h * Math.sqrt(1 - h * h));
+  let phi: number, invSinPhi: number;
+  if (cosPhi < ACOS_ACCURATE_BELOW) {
+    phi = Math.acos(cosPhi);
+    invSinPhi = 1 / Math.sqrt(1 - cosPhi * cosPhi);
+  } else {
+    const h = halfChord(p, q, sign, cosPhi);
+    phi = 2 * Math.asin(h);
+    invSinPhi = 1 / (2 * h * Math.sqrt(1 - h * h));
+  }
   const l1 = arcWeight(phi, invSinPhi, 1 - t);
   const l2 = sign * arcWeight(phi, invSinPhi, t);
   return { x: l1 * p.x + l2 * q.x, y: l1 * p.y + l2 * q.y, z: l1 * p.z + l2 * q.z, w: l1 * p.w + l2 * q.w };

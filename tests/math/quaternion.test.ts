@@ -335,6 +335,21 @@ describe('slerp', () => {
     }
   });
 
+  it('slerp and slerpDetails agree everywhere, across the switch between acos and the half-chord at cos φ = 0.9', () => {
+    fc.assert(fc.property(unitQuat(), unitQuat(), fc.double({ min: -1, max: 2, noNaN: true }), fc.boolean(), (p, q, t, shortest) => {
+      expectQuatClose(slerp(p, q, t, { shortest }), slerpDetails(p, q, t, { shortest }).result, 1e-14);
+    }), RUNS);
+    const p = normalize(quat(0.3, -0.1, 0.2, 0.9));
+    for (const d of [-1e-12, 0, 1e-12]) {
+      const phi = Math.acos(0.9) + d;
+      const q = multiply(fromAxisAngle({ x: 1, y: 1, z: 1 }, 2 * phi), p);
+      for (const t of [0.3, 0.7]) {
+        expectQuatClose(slerp(p, q, t), slerpByPow(p, q, t), 1e-15);
+        expectQuatClose(slerp(p, q, t), slerpDetails(p, q, t).result, 1e-15);
+      }
+    }
+  });
+
   it('p = −q: the shortest way stays at p; the long way is a half circle through perpendicular(p)', () => {
     const p = normalize(quat(0.1, 0.7, -0.2, 0.4));
     const q = negate(p);
