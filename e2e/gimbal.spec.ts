@@ -102,6 +102,14 @@ test('every order: in YXZ the angle about x locks and β − γ survives; xyz is
   await expect(page.locator('[data-ring="0"]')).toHaveText('Outermost ring: about the fixed world z axis, γ = 20.00°');
   await expect(page.locator('[data-note="extrinsic"]')).toHaveText('xyz turns about the fixed world axes. It is the same matrix Rz·Ry·Rx as ZYX, so the rig is built as ZYX: the outermost ring is still the leftmost factor.');
   await expect.poll(async () => (await hashParams(page)).get('order')).toBe('xyz');
+  // In lock, a lowercase order's read-back says where SciPy's rule differs.
+  await page.goto('about:blank');
+  await open(page, './#/gimbal?order=xyz&x=10&y=-90&z=40&lang=en');
+  await expect(page.locator(BADGE)).toHaveText('Gimbal lock');
+  await expect(page.locator('[data-table="readback"] caption')).toHaveText(
+    'The Euler angles read back from q (quatToEuler reports gimbal lock and sets the innermost angle to 0): SciPy reads a lowercase order the other way round in lock: it would set the outermost angle, γ, to 0 instead.',
+  );
+  await expect(page.locator('[data-table="readback"] tbody td')).toHaveText(['0.00°', '-90.00°', '50.00°']);
 });
 
 test('the quaternion slerps smoothly through the lock while the Euler angles read back jump', async ({ page }) => {

@@ -51,6 +51,7 @@ export const gimbalEn = {
   'gimbal.quat.euler': 'Euler',
   'gimbal.quat.readBack': 'The Euler angles read back from q (quatToEuler):',
   'gimbal.quat.readBackLocked': 'The Euler angles read back from q (quatToEuler reports gimbal lock and sets the innermost angle to 0):',
+  'gimbal.quat.scipy': 'SciPy reads a lowercase order the other way round in lock: it would set the outermost angle, {angle}, to 0 instead.',
   'gimbal.quat.dragHint': 'Drag the teapot in the quaternion view to turn it freely: it turns smoothly, and the rig follows with the Euler angles read back from the quaternion.',
   'gimbal.matrix': 'The matrix',
   'gimbal.matrixHint': 'Factors in multiplication order: the leftmost is the outermost ring, the rightmost the innermost.',

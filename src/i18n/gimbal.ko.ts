@@ -52,6 +52,7 @@ export const gimbalKo: Record<keyof typeof gimbalEn, string> = {
   'gimbal.quat.euler': '오일러 각',
   'gimbal.quat.readBack': 'q에서 다시 구한 오일러 각 (quatToEuler):',
   'gimbal.quat.readBackLocked': 'q에서 다시 구한 오일러 각 (quatToEuler가 짐벌 락을 알리고 가장 안쪽 각을 0으로 둡니다):',
+  'gimbal.quat.scipy': 'SciPy는 락 상태의 소문자 순서를 반대로 처리해, 대신 가장 바깥 각 {angle}를 0으로 둡니다.',
   'gimbal.quat.dragHint': '사원수 화면의 주전자를 드래그하면 자유롭게 돌릴 수 있습니다. 주전자는 매끄럽게 돌고, 짐벌은 사원수에서 다시 구한 오일러 각을 따라갑니다.',
   'gimbal.matrix': '회전 행렬',
   'gimbal.matrixHint': '곱하는 순서대로 적었습니다. 맨 왼쪽이 가장 바깥 고리, 맨 오른쪽이 가장 안쪽 고리입니다.',

@@ -330,7 +330,8 @@ export default defineChapter({
       driveLine.textContent = t(state.drive === 'quat' ? 'gimbal.quat.driving' : 'gimbal.quat.idle', { span: SLERP_SPAN_DEGREES, closest: fmtDeg(slerp.closest) });
       fillTable(quatTable, ['', 'x', 'y', 'z', 'w'], [[t('gimbal.quat.q'), fmt(q.x), fmt(q.y), fmt(q.z), fmt(q.w)]], 'quat');
       fillTable(readTable, ['', ...AXES.map((a) => `${GREEK[a]} (${a})`)], [[t('gimbal.quat.euler'), ...AXES.map((a) => fmtDeg(back.angles[a]))]], 'readback');
-      readTable.prepend(el('caption', { text: t(back.gimbalLock ? 'gimbal.quat.readBackLocked' : 'gimbal.quat.readBack') }));
+      const scipy = back.gimbalLock && order === order.toLowerCase() ? ` ${t('gimbal.quat.scipy', { angle: letter(left) })}` : '';
+      readTable.prepend(el('caption', { text: t(back.gimbalLock ? 'gimbal.quat.readBackLocked' : 'gimbal.quat.readBack') + scipy }));
 
       // Figures.
       renderTex(matrixFormula, productTex(angles, order, matrix));

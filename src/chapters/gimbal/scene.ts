@@ -16,9 +16,9 @@ import { createViewport, disposeTree, type Animator } from '../../scene/viewport
 import { el } from '../../ui/dom';
 import { GREEK, rigAxes, unit } from './model';
 
-/** The lock colour (--lock) and the blocked axis's dark grey. */
+/** The lock colour (--lock), and the blocked axis's grey: dark on the light theme, light on the presenter's dark one. */
 const LOCK_COLOR = 0xb3261e;
-const BLOCKED_COLOR = 0x2d3440;
+const blockedColor = () => (document.documentElement.classList.contains('present') ? 0xd0d5de : 0x2d3440);
 const TRACE_RADIUS = 1.25;
 const RIG_CAMERA = [3.7, 2.75, 5.2] as const;
 const QUAT_CAMERA = [3.6, 2.6, 4.6] as const;
@@ -44,6 +44,7 @@ export interface GimbalSceneState {
 }
 
 export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: number) => void) {
+  const BLOCKED_COLOR = blockedColor();
   const viewport = createViewport(
     [
       { id: 'rig', label: t('gimbal.view.rigLabel', { order: '' }), cameraPosition: RIG_CAMERA, fov: 40 },
