@@ -125,8 +125,8 @@ const ROTATIONS = [rotationX, rotationY, rotationZ] as const;
 export function eulerToMatrix(angles: EulerAngles, order: EulerOrder): Mat3 {
   const s = spec('eulerToMatrix', order);
   requireFiniteVec3('eulerToMatrix', 'angles', angles);
-  const [ri, rj, rk] = [ROTATIONS[s.i]!, ROTATIONS[s.j]!, ROTATIONS[s.k]!];
-  return multiplyMat3(multiplyMat3(ri(angleOf(angles, s.i)), rj(angleOf(angles, s.j))), rk(angleOf(angles, s.k)));
+  const factor = (axis: number) => ROTATIONS[axis]!(angleOf(angles, axis));
+  return multiplyMat3(multiplyMat3(factor(s.i), factor(s.j)), factor(s.k));
 }
 
 /**

@@ -40,9 +40,9 @@ export function requireFiniteFields<K extends string>(
 }
 
 /** The fields of a Vec3, in order. */
-export const VEC3_FIELDS = ['x', 'y', 'z'] as const;
+const VEC3_FIELDS = ['x', 'y', 'z'] as const;
 /** The fields of a Quat, in order (w last, as in the lecture). */
-export const QUAT_FIELDS = ['x', 'y', 'z', 'w'] as const;
+const QUAT_FIELDS = ['x', 'y', 'z', 'w'] as const;
 
 // The two checks below run on every call of a validated function, so their
 // passing path reads the fields directly (the generic loop above is several
