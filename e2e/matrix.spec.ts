@@ -1,3 +1,4 @@
+import AxeBuilder from '@axe-core/playwright';
 import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
 import type { Page } from '@playwright/test';
 
@@ -260,4 +261,23 @@ test('in Korean: the chapter, its steps and its messages', async ({ page }) => {
   await typeMatrix(page, [1, 0, 0, 0, 1, 0, 0, 0, -1]);
   await expect(page.locator('.typed-message')).toHaveText('회전 행렬이 아닙니다. det M = -1.0000이므로 이 행렬은 반사(거울상)입니다. 회전 행렬은 det M = +1입니다. 마지막 회전을 그대로 유지했습니다.');
   await noKatexErrors(page);
+});
+
+test('the full page opened with view= starts at that figure', async ({ page }) => {
+  await open(page, './#/matrix?view=robust&lang=en');
+  await expect(page.locator('[data-figure="robust"]')).toBeInViewport();
+  await expect(page.locator('.viewport')).not.toBeInViewport();
+});
+
+test('no serious accessibility problems: the failing steps, a bad link, and the embedded steps in Korean', async ({ page }) => {
+  for (const url of [
+    './#/matrix?lang=en&m=-0.777778,0.444212,0.444677,0.444677,-0.111111,0.888773,0.444212,0.889005,-0.111111',
+    './#/matrix?lang=en&m=1,0,0,0,1,0,0,0,-1',
+    './#/matrix?lang=ko&embed=1&view=steps',
+  ]) {
+    await open(page, url);
+    const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
+    const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    expect(serious.map((v) => `${url}: ${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+  }
 });

@@ -46,6 +46,7 @@ export const matrixEn = {
   'matrix.steps.heading': 'Matrix → quaternion: the lecture’s method',
   'matrix.steps.fromQ': 'It starts from the matrix M of q above.',
   'matrix.steps.fromTyped': 'It starts from the matrix you typed, with $m_{44} = 1$:',
+  'matrix.steps.indices': 'Indices count from 1, as in the lecture: $m_{21}$ is row 2, column 1.',
   'matrix.steps.sum': 'Add up the four diagonal entries. The squares of $q_x, q_y, q_z$ cancel, since $q_x^2 + q_y^2 + q_z^2 = 1 - q_w^2$:',
   'matrix.steps.trace': 'A 3×3 matrix has no $m_{44}$: its trace, $m_{11} + m_{22} + m_{33} = 4q_w^2 - 1$, is {trace} here.',
   'matrix.steps.root': 'So $q_w$ is half the square root (the lecture takes the positive root):',

@@ -44,6 +44,7 @@ export const matrixKo: Record<keyof typeof matrixEn, string> = {
   'matrix.steps.heading': '행렬 → 사원수: 강의의 방법',
   'matrix.steps.fromQ': '위에서 구한 q의 행렬 M에서 시작합니다.',
   'matrix.steps.fromTyped': '입력한 행렬에 $m_{44} = 1$을 붙여서 시작합니다.',
+  'matrix.steps.indices': '첨자는 강의처럼 1부터 셉니다. $m_{21}$은 2행 1열입니다.',
   'matrix.steps.sum': '대각 성분 네 개를 모두 더합니다. $q_x^2 + q_y^2 + q_z^2 = 1 - q_w^2$이므로 $q_x, q_y, q_z$의 제곱은 사라집니다.',
   'matrix.steps.trace': '3×3 행렬에는 $m_{44}$가 없으므로 대각합(트레이스)은 $m_{11} + m_{22} + m_{33} = 4q_w^2 - 1$이고, 여기서는 {trace}입니다.',
   'matrix.steps.root': '따라서 $q_w$는 제곱근의 절반입니다(강의에서는 양의 제곱근을 택합니다).',

@@ -199,6 +199,7 @@ export default defineChapter({
     const steps = {
       section: figure('steps', t('matrix.steps.heading')),
       source: rich(),
+      indices: rich('hint'),
       sourceMatrix: formula('source'),
       sumText: rich(),
       sum: formula('sum'),
@@ -222,7 +223,8 @@ export default defineChapter({
       el('li', { 'data-step': 'z' }, steps.zText, steps.z),
       el('li', { 'data-step': 'xy' }, steps.xyText, steps.xy),
     );
-    steps.section.append(steps.source, steps.sourceMatrix, stepList, steps.resultText, steps.result, steps.status, steps.truth);
+    steps.section.append(steps.source, steps.indices, steps.sourceMatrix, stepList, steps.resultText, steps.result, steps.status, steps.truth);
+    renderRich(steps.indices, t('matrix.steps.indices'));
     renderRich(steps.sumText, t('matrix.steps.sum'));
     renderRich(steps.rootText, t('matrix.steps.root'));
     renderRich(steps.zText, t('matrix.steps.z'));
@@ -434,6 +436,8 @@ export default defineChapter({
     } else if (state.m) {
       showTyped('ok', t('matrix.typed.active'));
     }
+    // On the full page every figure is shown; a link with view= (e.g. "Open the full chapter" from an embed) opens at that one.
+    if (!ctx.embed && state.view !== 'teapot') figures.find((f) => f.dataset.figure === state.view)?.scrollIntoView({ block: 'start' });
 
     return () => {
       scene.dispose();
