@@ -277,6 +277,6 @@ test('in Korean: the chapter, the flip notice and the readouts', async ({ page, 
   await expect(page.locator('[data-notice="flip"]')).toContainText('같은 자세를 나타내는 −q로 가고');
   await expect(page.locator('[data-readout="turns"]')).toContainText('360° − θ = 240.00°');
   await expect(page.getByRole('button', { name: '재생' })).toBeVisible();
-  await expect(page.locator('.viewport-view[data-view="teapot"] .view-caption')).toHaveText('s 자세의 주전자 · 흐린 것: p와 q');
+  await expect(page.locator('.viewport-view[data-view="teapot"] .view-caption')).toHaveText('s 자세의 주전자 (왼쪽 p, 오른쪽 q)');
   await expect(page.locator('[data-readout="s"]')).toHaveText('(0.0000, 0.0000, -0.5000, 0.8660)');
 });

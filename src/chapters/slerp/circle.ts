@@ -23,7 +23,7 @@ export interface CircleViewState {
 
 /** Half the width of the figure, in units of the circle's radius. */
 const EXTENT = 1.3;
-/** Room under the circle for the legend lines. */
+/** Room above the circle for the legend lines. */
 const LEGEND_ROOM = 0.3;
 const LABEL_GAP = 0.13;
 /** Angles (radians) below which an angle mark has no room for its label. */
@@ -51,7 +51,7 @@ export function createCircleView(t: Translate, onScrub: (t: number) => void) {
   element.dataset.view = 'circle';
   const root = svg('svg', {
     class: 'slerp-circle',
-    viewBox: `${-EXTENT} ${-EXTENT} ${2 * EXTENT} ${2 * EXTENT + LEGEND_ROOM}`,
+    viewBox: `${-EXTENT} ${-EXTENT - LEGEND_ROOM} ${2 * EXTENT} ${2 * EXTENT + LEGEND_ROOM}`,
     role: 'img',
     'aria-label': t('slerp.circle.label'),
     preserveAspectRatio: 'xMidYMid meet',
@@ -234,7 +234,7 @@ export function createCircleView(t: Translate, onScrub: (t: number) => void) {
 
       // Legend with the live numbers (the figure alone, embedded, still says them).
       s.legend.forEach((text, i) => {
-        parts.push(svg('text', { x: n(-EXTENT + 0.05), y: n(EXTENT + 0.06 + i * 0.13), class: 'legend', text }));
+        parts.push(svg('text', { x: n(-EXTENT + 0.05), y: n(-EXTENT - LEGEND_ROOM + 0.13 + i * 0.13), class: 'legend', text }));
       });
       drawing.replaceChildren(...parts);
     },

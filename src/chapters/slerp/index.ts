@@ -34,6 +34,8 @@ const PLAY_SECONDS = 4;
 /** With reduced motion, Play steps t by this much instead of animating. */
 const REDUCED_STEP = 0.1;
 const DEG = 180 / Math.PI;
+/** The naive acos(p·q) is worth pointing out once it has lost this much of φ (relative). */
+const NAIVE_VISIBLE_ERROR = 1e-12;
 
 const params = [
   quatParam('p', IDENTITY),
@@ -336,9 +338,12 @@ export default defineChapter({
           : t('slerp.near.normal', { sin: fmt(point.sinPhi) });
       nearStatus.classList.toggle('active', point.linearFallback);
       const naive = point.naive;
-      naiveReadout.textContent = Number.isFinite(naive.l1) && Number.isFinite(naive.l2)
-        ? t('slerp.near.naive', { l1: fmt(naive.l1), l2: fmt(naive.l2) })
-        : t('slerp.near.naiveNaN', { phi: sci(naive.phi) });
+      const naiveError = path.phi > 0 ? Math.abs(naive.phi - path.phi) / path.phi : 0;
+      naiveReadout.textContent = !(Number.isFinite(naive.l1) && Number.isFinite(naive.l2))
+        ? t('slerp.near.naiveNaN', { phi: sci(naive.phi) })
+        : naiveError > NAIVE_VISIBLE_ERROR
+          ? t('slerp.near.naiveDigits', { phi: naive.phi.toExponential(12), stable: path.phi.toExponential(12), error: naiveError.toExponential(1), l1: fmt(naive.l1), l2: fmt(naive.l2) })
+          : t('slerp.near.naive', { l1: fmt(naive.l1), l2: fmt(naive.l2) });
 
       layout.setDataState({
         ...state,
@@ -402,8 +407,17 @@ const deg = (radians: number) => `${fmt(radians * DEG, 2)}^\\circ`;
 function proofTex(path: SlerpPath, t: number, point: ReturnType<typeof slerpPoint>): string {
   const q = path.flipped ? '(-\\mathbf{q})' : '\\mathbf{q}';
   const phi = path.phi;
+  const cosLine = `\\cos\\phi &= \\mathbf{p}\\cdot ${q} = ${fmt(path.flipped ? -path.dot : path.dot)}, \\quad \\phi = ${deg(phi)}`;
+  if (point.linearFallback) {
+    // sin φ is (almost) 0: slerp does not use the ratios, it takes l1 = 1 − t and l2 = t.
+    return `\\begin{aligned} ${cosLine} \\\\ l_1 &= 1 - t = \\htmlClass{l-entry}{${fmt(point.l1)}}, \\quad l_2 = t = \\htmlClass{l-entry}{${fmt(point.l2)}} \\end{aligned}`;
+  }
+  if (point.antipodal) {
+    // q' = −p: sin φ = 0 and the plane is not given by p and q; s = cos(πt)·p + sin(πt)·e2.
+    return `\\begin{aligned} ${cosLine} \\\\ l_1 &= \\cos(\\pi t) = \\htmlClass{l-entry}{${fmt(point.l1)}}, \\quad l_2 = \\sin(\\pi t) = \\htmlClass{l-entry}{${fmt(point.l2)}} \\end{aligned}`;
+  }
   const lines = [
-    `\\cos\\phi &= \\mathbf{p}\\cdot ${q} = ${fmt(path.flipped ? -path.dot : path.dot)}, \\quad \\phi = ${deg(phi)}`,
+    cosLine,
     `l_1 &= \\frac{\\sin(\\phi(1-t))}{\\sin\\phi} = \\frac{\\sin(${deg(phi * (1 - t))})}{\\sin(${deg(phi)})} = \\htmlClass{l-entry}{${fmt(point.l1)}}`,
     `l_2 &= \\frac{\\sin(\\phi t)}{\\sin\\phi} = \\frac{\\sin(${deg(phi * t)})}{\\sin(${deg(phi)})} = \\htmlClass{l-entry}{${fmt(point.l2)}}`,
     `h_1 &= \\sin(\\phi(1-t)) = l_1 \\sin\\phi = ${fmt(point.h1)}, \\quad h_2 = \\sin(\\phi t) = l_2\\sin\\phi = ${fmt(point.h2)}`,

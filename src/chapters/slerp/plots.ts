@@ -10,7 +10,7 @@ import type { SpeedCurves } from './model';
 
 const W = 320;
 const H = 150;
-const M = { left: 46, right: 10, top: 10, bottom: 30 } as const;
+const M = { left: 46, right: 10, top: 20, bottom: 30 } as const;
 const DEG = 180 / Math.PI;
 
 interface Axes {
@@ -38,7 +38,7 @@ function axesParts(a: Axes, yTicks: readonly { value: number; text: string }[], 
     parts.push(svg('text', { x: x0 - 6, y: n(a.y(tick.value) + 3.5), class: 'plot-tick', 'text-anchor': 'end', text: tick.text }));
   }
   parts.push(svg('text', { x: n((x0 + x1) / 2), y: H - 3, class: 'plot-label', 'text-anchor': 'middle', text: xLabel }));
-  parts.push(svg('text', { x: 4, y: M.top - 1, class: 'plot-label', 'dominant-baseline': 'hanging', text: yLabel }));
+  parts.push(svg('text', { x: M.left, y: 12, class: 'plot-label', text: yLabel }));
   return parts;
 }
 
@@ -82,7 +82,8 @@ export function createSpeedPlots(t: Translate) {
       const { curves } = s;
       const yMaxDeg = Math.max(s.turn * DEG, 1e-6);
       const a = frame(yMaxDeg);
-      const parts = axesParts(a, [{ value: 0, text: '0°' }, { value: yMaxDeg / 2, text: `${fmt(yMaxDeg / 2, 1)}°` }, { value: yMaxDeg, text: `${fmt(yMaxDeg, 1)}°` }], 't', t('slerp.speed.turnAxis'));
+      const deg = (v: number) => `${yMaxDeg < 1 ? v.toExponential(1) : fmt(v, 1)}°`;
+      const parts = axesParts(a, [{ value: 0, text: '0°' }, { value: yMaxDeg / 2, text: deg(yMaxDeg / 2) }, { value: yMaxDeg, text: deg(yMaxDeg) }], 't', t('slerp.speed.turnAxis'));
       parts.push(...curve(a, curves.t, curves.slerp.map((v) => v * DEG), 'plot-slerp'));
       if (s.showNlerp) parts.push(...curve(a, curves.t, curves.nlerp.map((v) => (v === null ? null : v * DEG)), 'plot-nlerp'));
       const xt = n(a.x(s.t));

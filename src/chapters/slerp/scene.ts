@@ -28,11 +28,14 @@ export interface SlerpSceneState {
   readonly visible: { readonly sphere: boolean; readonly teapot: boolean };
 }
 
-const GHOST_OPACITY = 0.2;
+const GHOST_OPACITY = 0.45;
+const GHOST_SIZE = 0.36;
+/** How far beside the teapot at s the copies at p and q stand. */
+const GHOST_OFFSET = 1.45;
 const ARC_RADIUS = 0.022;
 const OTHER_ARC_RADIUS = 0.012;
-const TICK_RADIUS = 0.034;
-const RING_RADIUS = 0.06;
+const TICK_RADIUS = 0.036;
+const RING_RADIUS = 0.075;
 const POINT_RADIUS = 0.065;
 const S_RADIUS = 0.085;
 const ARROW_LENGTH = 0.6;
@@ -43,7 +46,7 @@ export function createSlerpScene(t: Translate) {
   const viewport = createViewport(
     [
       { id: 'sphere', label: t('slerp.sphere.label'), cameraPosition: [3.3, 2.4, 4.5], fov: 40 },
-      { id: 'teapot', label: t('slerp.teapot.label'), cameraPosition: [2.3, 1.7, 3.1], fov: 40 },
+      { id: 'teapot', label: t('slerp.teapot.label'), cameraPosition: [0.9, 1.5, 4.1], fov: 40 },
     ],
     t,
   );
@@ -57,9 +60,19 @@ export function createSlerpScene(t: Translate) {
   sphere.scene.add(gridGroup, pathGroup, pointGroup, sGroup);
 
   const teapot = createTeapot({ size: 0.6 });
-  const ghostP = createGhostTeapot(0.6, ROLE_COLORS.p, GHOST_OPACITY);
-  const ghostQ = createGhostTeapot(0.6, ROLE_COLORS.q, GHOST_OPACITY);
-  teapotView.scene.add(createAxes({ length: 1.1 }), teapot, ghostP, ghostQ);
+  // The key orientations stand beside the moving teapot, p on the left and q on the right, so that
+  // s is seen going from one to the other (copies in the same place would tint it).
+  const ghostP = createGhostTeapot(GHOST_SIZE, ROLE_COLORS.p, GHOST_OPACITY);
+  const ghostQ = createGhostTeapot(GHOST_SIZE, ROLE_COLORS.q, GHOST_OPACITY);
+  ghostP.position.set(-GHOST_OFFSET, 0, 0);
+  ghostQ.position.set(GHOST_OFFSET, 0, 0);
+  const labelP = createLabel('p', 'slerp-label slerp-label-p');
+  const labelQ = createLabel('q', 'slerp-label slerp-label-q');
+  labelP.position.set(-GHOST_OFFSET, -0.62, 0);
+  labelQ.position.set(GHOST_OFFSET, -0.62, 0);
+  const labelS = createLabel('s', 'slerp-label slerp-label-s');
+  labelS.position.set(0, -0.95, 0);
+  teapotView.scene.add(createAxes({ length: 0.95 }), teapot, ghostP, ghostQ, labelP, labelQ, labelS);
 
   const sphereCaption = el('p', { className: 'view-caption' });
   const teapotCaption = el('p', { className: 'view-caption bottom', text: t('slerp.teapot.caption') });
