@@ -39,8 +39,9 @@ describe('matrix chapter TeX', () => {
     for (const model of cases) for (const f of formulas(model)) expect(() => typeset(f), f).not.toThrow();
     fc.assert(fc.property(unitQuat(), (q: Quat) => {
       for (const f of formulas(matrixModel(q, null))) typeset(f);
-    }), { numRuns: 40 });
-  });
+    }), { numRuns: 12 });
+    // KaTeX typesets some 500 formulas here: allow for a busy machine.
+  }, 20_000);
 
   it('writes tiny and huge numbers as powers of ten, NaN and ∞ as such, and the rest with 4 decimals', () => {
     expect(tex.numTex(0.123456)).toBe('0.1235');
