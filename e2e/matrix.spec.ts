@@ -204,6 +204,13 @@ test('q by Euler angles or by components: the matrix and the URL follow, a non-u
   expect(await matrixEntries(page, MATRIX)).toEqual(lectureMatrix([0, 0, Math.SQRT1_2, Math.SQRT1_2]).map(f4));
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0,0,0.707107,0.707107');
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'ok');
+
+  // Typing and then clicking Apply (the field's change fires first) applies the typed values once:
+  // the note stays, and the rounded numbers the fields show afterwards are not applied again.
+  await page.locator('input[data-component="x"]').fill('2');
+  await page.locator('[data-action="apply-components"]').click();
+  await expect(page.locator('.quat-message')).toHaveText('Normalized: the typed quaternion had length 2.2361, so it was divided by it.');
+  await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0.894429,0,0.316225,0.316225');
 });
 
 test('a negative q_w: the way back returns −q, the same rotation', async ({ page }) => {

@@ -84,16 +84,25 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   const angleField = numberInput(`${id}-angle`, t('quat.angle'));
   const applyAxis = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': 'apply-axis' });
   axisPane.append(el('div', { className: 'quat-fields' }, ...axisFields.map((f) => f.wrap), angleField.wrap), applyAxis);
+  // Apply (or leaving a field) uses what the student typed; fields merely showing the current value
+  // (rounded to 4 decimals) are not applied again, or the note and the exact value would be lost.
+  let axisEdited = false;
+  let componentsEdited = false;
   const fromAxisFields = () => {
+    if (!axisEdited) return;
     const [ax, ay, az] = axisFields.map((f) => parseNumber(f.input.value));
     const angle = parseNumber(angleField.input.value);
     if (ax == null || ay == null || az == null || angle == null) return message.textContent = t('quat.notNumbers'), undefined;
     if (Math.hypot(ax, ay, az) < 1e-12) return message.textContent = t('quat.zeroAxis'), undefined;
     if (Math.abs(angle) > 720) return message.textContent = t('quat.angleRange'), undefined;
+    axisEdited = false;
     commit(fromAxisAngle({ x: ax, y: ay, z: az }, angle * DEG));
   };
   applyAxis.addEventListener('click', fromAxisFields);
-  for (const f of [...axisFields, angleField]) f.input.addEventListener('change', fromAxisFields);
+  for (const f of [...axisFields, angleField]) {
+    f.input.addEventListener('input', () => (axisEdited = true));
+    f.input.addEventListener('change', fromAxisFields);
+  }
 
   // Components, normalized with a note.
   const componentPane = el('div', { className: 'quat-pane', 'data-pane': 'components' });
@@ -101,16 +110,21 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   const applyComponents = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': 'apply-components' });
   componentPane.append(el('div', { className: 'quat-fields' }, ...componentFields.map((f) => f.wrap)), applyComponents);
   const fromComponents = () => {
+    if (!componentsEdited) return;
     const c = componentFields.map((f) => parseNumber(f.input.value));
     if (c.some((v) => v === null)) return message.textContent = t('quat.notNumbers'), undefined;
     const q = quat(c[0]!, c[1]!, c[2]!, c[3]!);
     const n = norm(q);
     if (!(n > 1e-12) || !Number.isFinite(n)) return message.textContent = t('quat.zero'), undefined;
     const unit = quat(q.x / n, q.y / n, q.z / n, q.w / n);
+    componentsEdited = false;
     commit(unit, Math.abs(n - 1) > UNIT_NOTE_TOLERANCE ? t('quat.normalized', { norm: fmt(n) }) : null);
   };
   applyComponents.addEventListener('click', fromComponents);
-  for (const f of componentFields) f.input.addEventListener('change', fromComponents);
+  for (const f of componentFields) {
+    f.input.addEventListener('input', () => (componentsEdited = true));
+    f.input.addEventListener('change', fromComponents);
+  }
 
   root.append(modes.element, eulerPane, axisPane, componentPane, message);
 
