@@ -81,3 +81,8 @@ export function createLayout<V extends string>(host: HTMLElement, options: Layou
     },
   };
 }
+
+/** A titled box of controls or formulas in a chapter's panel. */
+export function panelSection(title: string): HTMLElement {
+  return el('section', { className: 'panel-section' }, el('h2', { text: title }));
+}

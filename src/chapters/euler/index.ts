@@ -10,7 +10,7 @@ import { EULER_ORDERS, twinOrder, type EulerOrder } from '../../math/euler';
 import type { Mat3 } from '../../math/matrix';
 import { el, fmt, fmtDeg } from '../../ui/dom';
 import { matrixTex, renderTex } from '../../ui/formula';
-import { createLayout } from '../../ui/layout';
+import { createLayout, panelSection } from '../../ui/layout';
 import { createSegmented } from '../../ui/segmented';
 import { createSliders, type SliderSpec } from '../../ui/slider';
 import { createEulerScene } from './scene';
@@ -62,7 +62,7 @@ export default defineChapter({
     layout.stage.append(scene.element);
 
     // Angles
-    const angleSection = section(t('euler.angles'));
+    const angleSection = panelSection(t('euler.angles'));
     const sliderSpecs: SliderSpec<'x' | 'y' | 'z'>[] = (['x', 'y', 'z'] as const).map((key) => ({ key, label: t(`euler.angle.${key}`), min: -180, max: 180, step: 1, unit: '°', decimals: 2 }));
     const sliders = createSliders(angleSection, sliderSpecs, state, (key, value) => update({ [key]: value }), t);
     const lectureButton = el('button', { type: 'button', className: 'button', text: t('euler.lecture'), 'data-action': 'lecture' });
@@ -75,7 +75,7 @@ export default defineChapter({
     angleSection.append(el('div', { className: 'panel-row' }, lectureButton), el('p', { className: 'hint', text: t('euler.lectureHint') }));
 
     // Order and its two readings
-    const orderSection = section(t('euler.order'));
+    const orderSection = panelSection(t('euler.order'));
     const orderChoice = createSegmented(t('euler.order'), EULER_ORDERS.map((o) => ({ value: o, label: o })), state.order, (order) => update({ order }), 'euler-order');
     orderChoice.element.querySelector('legend')?.classList.add('visually-hidden');
     const fixedReading = el('p', { className: 'reading', 'data-reading': 'fixed' });
@@ -91,7 +91,7 @@ export default defineChapter({
     orderSection.append(orderChoice.element, el('p', { className: 'hint', text: t('euler.orderHint') }), fixedReading, bodyReading, sameNote, switchReading);
 
     // Steps
-    const stepSection = section(t('euler.steps'));
+    const stepSection = panelSection(t('euler.steps'));
     const stepStatus = el('p', { className: 'step-status', 'aria-live': 'polite' });
     const buttons = {
       reset: el('button', { type: 'button', className: 'button', text: t('euler.step.reset'), 'data-action': 'reset' }),
@@ -109,12 +109,12 @@ export default defineChapter({
     stepSection.append(stepStatus, el('div', { className: 'panel-row' }, ...Object.values(buttons)), el('p', { className: 'hint', text: t('euler.step.ghosts') }));
 
     // Matrix
-    const matrixSection = section(t('euler.matrix'));
+    const matrixSection = panelSection(t('euler.matrix'));
     const matrixFormula = el('div', { className: 'formula euler-matrix', 'data-formula': 'main' });
     matrixSection.append(matrixFormula, el('p', { className: 'hint', text: t('euler.matrixHint') }));
 
     // Comparison
-    const compareSection = section(t('euler.compare'));
+    const compareSection = panelSection(t('euler.compare'));
     const compareChoice = createSegmented(t('euler.compareOrder'), EULER_ORDERS.map((o) => ({ value: o, label: o })), state.compare, (compare) => update({ compare }), 'euler-compare');
     const compareFormula = el('div', { className: 'formula euler-compare-matrix', 'data-formula': 'compare' });
     const compareNote = el('p', { className: 'compare-note' });
@@ -220,9 +220,6 @@ export default defineChapter({
   },
 });
 
-function section(title: string): HTMLElement {
-  return el('section', { className: 'panel-section' }, el('h2', { text: title }));
-}
 
 /** "R_z(−45°) R_y(60°) R_x(45°) = (factor)(factor)(factor) = (M)" with live numbers. */
 function productTex(angles: { x: number; y: number; z: number }, order: EulerOrder, matrix: Mat3): string {

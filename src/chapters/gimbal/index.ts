@@ -16,7 +16,7 @@ import type { Mat3 } from '../../math/matrix';
 import type { Quat, Vec3 } from '../../math/quaternion';
 import { el, fmt, fmtDeg } from '../../ui/dom';
 import { matrixTex, renderTex } from '../../ui/formula';
-import { createLayout } from '../../ui/layout';
+import { createLayout, panelSection } from '../../ui/layout';
 import { createSegmented } from '../../ui/segmented';
 import { createSliders, type SliderSpec } from '../../ui/slider';
 import { createPathChart } from './chart';
@@ -102,14 +102,14 @@ export default defineChapter({
     scene.rigElement.append(badge);
 
     // The rig: order and which ring is which.
-    const rigSection = section(t('gimbal.rig'));
+    const rigSection = panelSection(t('gimbal.rig'));
     const orderChoice = createSegmented(t('gimbal.order'), EULER_ORDERS.map((o) => ({ value: o, label: o })), state.order, (order) => userUpdate({ order }), 'gimbal-order');
     const ringList = el('ol', { className: 'gimbal-rings' });
     const extrinsicNote = el('p', { className: 'hint', 'data-note': 'extrinsic' });
     rigSection.append(orderChoice.element, ringList, extrinsicNote);
 
     // Angles
-    const angleSection = section(t('gimbal.angles'));
+    const angleSection = panelSection(t('gimbal.angles'));
     const sliderSpecs: SliderSpec<Axis>[] = AXES.map((key) => ({ key, label: t(`gimbal.angle.${key}`), min: -180, max: 180, step: 1, unit: '°', decimals: 2 }));
     const sliders = createSliders(angleSection, sliderSpecs, state, (key, value) => userUpdate({ [key]: value, drive: 'euler' }), t);
     const driveButton = el('button', { type: 'button', className: 'button primary', 'data-action': 'drive' });
@@ -118,7 +118,7 @@ export default defineChapter({
     angleSection.append(el('div', { className: 'panel-row' }, driveButton), lockStatusLine);
 
     // In lock: the same motion from two rings, and the turn no ring makes.
-    const lockSection = section(t('gimbal.lock'));
+    const lockSection = panelSection(t('gimbal.lock'));
     const lockText = el('p', { 'data-text': 'lock' });
     const turnButtons = {
       left: el('button', { type: 'button', className: 'button', 'data-action': 'turn-outer' }),
@@ -132,7 +132,7 @@ export default defineChapter({
     lockSection.append(lockText, el('div', { className: 'panel-row' }, turnButtons.left, turnButtons.right), turnHint, blockedText, jumpTable);
 
     // The quaternion, for contrast.
-    const quatSection = section(t('gimbal.quat'));
+    const quatSection = panelSection(t('gimbal.quat'));
     const slerpButton = el('button', { type: 'button', className: 'button primary', 'data-action': 'slerp' });
     slerpButton.addEventListener('click', () => (playing === 'slerp' ? finishAnimation() : playSlerp()));
     const eulerButton = el('button', { type: 'button', className: 'button', text: t('gimbal.quat.back'), 'data-action': 'euler' });
@@ -145,15 +145,15 @@ export default defineChapter({
     quatSection.append(el('div', { className: 'panel-row' }, slerpButton, eulerButton), tBox, driveLine, quatTable, readTable, el('p', { className: 'hint', text: t('gimbal.quat.dragHint') }));
 
     // Figures: the matrix, its collapsed form, and the chart along the slerp.
-    const matrixSection = section(t('gimbal.matrix'));
+    const matrixSection = panelSection(t('gimbal.matrix'));
     const matrixFormula = el('div', { className: 'formula gimbal-matrix', 'data-formula': 'matrix' });
     matrixSection.append(matrixFormula, el('p', { className: 'hint', text: t('gimbal.matrixHint') }));
-    const collapsedSection = section(t('gimbal.collapsed'));
+    const collapsedSection = panelSection(t('gimbal.collapsed'));
     const collapsedFormula = el('div', { className: 'formula gimbal-collapsed', 'data-formula': 'collapsed' });
     const collapsedValue = el('p', { className: 'gimbal-collapsed-value', 'data-text': 'collapsed' });
     const collapsedHint = el('p', { className: 'hint', 'data-text': 'collapsedHint' });
     collapsedSection.append(collapsedFormula, collapsedValue, collapsedHint);
-    const chartSection = section(t('gimbal.chart'));
+    const chartSection = panelSection(t('gimbal.chart'));
     const chart = createPathChart(t);
     const chartNote = el('p', { className: 'hint', 'data-text': 'chart' });
     chartSection.append(chart.element, chartNote);
@@ -373,9 +373,6 @@ export default defineChapter({
   },
 });
 
-function section(title: string): HTMLElement {
-  return el('section', { className: 'panel-section' }, el('h2', { text: title }));
-}
 
 const anglesOf = (s: { x: number; y: number; z: number }): EulerAngles => ({ x: s.x, y: s.y, z: s.z });
 const ease = (p: number) => 0.5 - 0.5 * Math.cos(Math.PI * p);

@@ -14,7 +14,7 @@ import { mat3FromMat4, ROTATION_TOLERANCE, type Mat3 } from '../../math/matrix';
 import { toAxisAngle, type Quat } from '../../math/quaternion';
 import { el, fmt, fmtDeg, nextId } from '../../ui/dom';
 import { matrixTex, renderTex } from '../../ui/formula';
-import { createLayout } from '../../ui/layout';
+import { createLayout, panelSection } from '../../ui/layout';
 import { createQuatEditor, type QuatEditMode } from '../../ui/quatEditor';
 import { createSegmented } from '../../ui/segmented';
 import {
@@ -121,11 +121,11 @@ export default defineChapter({
     layout.stage.append(linkNotice, scene.element);
 
     // --- Controls: q, examples, a typed matrix ---------------------------------
-    const inputSection = section(t('matrix.input.heading'));
+    const inputSection = panelSection(t('matrix.input.heading'));
     const editor = createQuatEditor({ name: 'q', value: state.q, onChange: (q) => setQuat(q), t, mode: state.mode, onMode: (mode) => update({ mode }) });
     inputSection.append(editor.element);
 
-    const examplesSection = section(t('matrix.examples'));
+    const examplesSection = panelSection(t('matrix.examples'));
     const examples: { action: string; label: I18nKey; hint: I18nKey; apply: () => void }[] = [
       { action: 'lecture', label: 'matrix.example.lecture', hint: 'matrix.example.lectureHint', apply: () => setQuat(LECTURE_Q, true) },
       { action: 'near-half-turn', label: 'matrix.example.near', hint: 'matrix.example.nearHint', apply: () => applyMatrix(checkTypedMatrix(nearHalfTurnMatrix())) },
@@ -139,7 +139,7 @@ export default defineChapter({
     }
     examplesSection.append(exampleList);
 
-    const typedSection = section(t('matrix.typed.heading'));
+    const typedSection = panelSection(t('matrix.typed.heading'));
     const form = el('form', { className: 'matrix-typed', noValidate: true });
     const grid = el('div', { className: 'matrix-typed-grid', role: 'group', 'aria-label': t('matrix.typed.heading') });
     const fields = ENTRIES.map((rc) => {
@@ -167,7 +167,7 @@ export default defineChapter({
 
     // --- Figures: q → M, the lecture's way back, the robust way, eq. 11.29 -----
     const figure = (view: MatrixView, title: string) => {
-      const s = section(title);
+      const s = panelSection(title);
       s.classList.add('matrix-figure');
       s.dataset.figure = view;
       return s;
@@ -446,7 +446,4 @@ export default defineChapter({
   },
 });
 
-function section(title: string): HTMLElement {
-  return el('section', { className: 'panel-section' }, el('h2', { text: title }));
-}
 
