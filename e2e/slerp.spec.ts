@@ -1,3 +1,4 @@
+import AxeBuilder from '@axe-core/playwright';
 import { test, expect, open, chapterState, hashParams, countAnimationFrames } from './fixtures';
 import type { Page } from '@playwright/test';
 import { stereographicUnproject } from '../src/math/sphere';
@@ -213,17 +214,15 @@ test('typed components are normalized with a note; bad URL values get a notice a
   await expect(notices.nth(1)).toContainText('clamped to 1');
   await expect(notices.nth(2)).toContainText('“pole” could not use “w+”');
   await expect(page.locator('[data-readout="s"]')).toHaveText('(0.5000, 0.5000, 0.5000, 0.5000)');
-  // Set q by components: (0, 0, 2, 2) is normalized, and says so.
+  // Set q by components: w = 2.5 makes (½, ½, ½, 2.5), of length √7; it is normalized, and says so.
   const editor = page.locator('[data-quat="q"]');
   await editor.locator('label', { hasText: 'Components' }).click();
   await expect.poll(async () => (await hashParams(page)).get('qmode')).toBe('components');
-  // (Set the four fields without leaving each one: the shared editor commits a field's change on blur.)
-  for (const [c, v] of [['x', '0'], ['y', '0'], ['z', '2'], ['w', '2']] as const) {
-    await editor.locator(`input[data-component="${c}"]`).evaluate((input, value) => ((input as HTMLInputElement).value = value), v);
-  }
+  await editor.locator('input[data-component="w"]').fill('2.5');
   await editor.locator('[data-action="apply-components"]').click();
-  await expect(editor.locator('.quat-message')).toContainText('length 2.8284');
-  await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0,0,0.707107,0.707107');
+  await expect(editor.locator('.quat-message')).toContainText('length 2.6458');
+  const c = (v: number) => String(Number((v / Math.sqrt(7)).toFixed(6)));
+  await expect.poll(async () => (await hashParams(page)).get('q')).toBe([c(0.5), c(0.5), c(0.5), c(2.5)].join(','));
 });
 
 test('Play runs t to 1 and stops; an untouched page asks for no frames', async ({ page, problems }) => {
@@ -237,6 +236,32 @@ test('Play runs t to 1 and stops; an untouched page asks for no frames', async (
   expect((await chapterState<SlerpState>(page)).playing).toBe(false);
   expect(await countAnimationFrames(page, 600)).toBe(0);
   await expect.poll(async () => (await hashParams(page)).get('t')).toBe('1');
+  // play=1 starts it on load.
+  await open(page, './#/slerp?t=0.8&play=1&lang=en');
+  await expect.poll(async () => (await chapterState<SlerpState>(page)).t, { timeout: 15_000 }).toBe(1);
+});
+
+test('with reduced motion nothing plays by itself, and Play steps t by 0.1', async ({ page, problems }) => {
+  void problems;
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await open(page, './#/slerp?t=0.3&play=1&lang=en');
+  expect(await countAnimationFrames(page, 600)).toBe(0);
+  expect((await chapterState<SlerpState>(page)).t).toBe(0.3);
+  await page.getByRole('button', { name: 'Step t by 0.1' }).click();
+  await expect.poll(async () => (await chapterState<SlerpState>(page)).t).toBe(0.4);
+  await expect(page.locator('[data-readout="coefficients"]')).toContainText(`l₂ = ${f4(Math.sin((24 * Math.PI) / 180) / Math.sin(Math.PI / 3))}`);
+});
+
+test('leaving and re-entering the chapter 10 times leaves one canvas and no errors', async ({ page, problems }) => {
+  void problems;
+  await open(page, './#/slerp?lang=en');
+  for (let i = 0; i < 10; i++) {
+    await page.evaluate((n) => (location.hash = n % 2 ? '#/slerp?lang=en' : '#/euler?lang=en'), i);
+    await page.locator(`.chapter[data-chapter="${i % 2 ? 'slerp' : 'euler'}"][data-state]`).waitFor();
+  }
+  await expect(page.locator('canvas')).toHaveCount(1);
+  await expect(page.locator('.viewport-labels')).toHaveCount(2);
+  await expect(page.locator('[data-readout="s"]')).toHaveText('(0.1784, 0.1784, 0.1784, 0.9511)');
 });
 
 test('embedded at 640×400: the views fill the frame, a switch picks one, no scrollbars', async ({ page, problems }) => {
@@ -279,4 +304,15 @@ test('in Korean: the chapter, the flip notice and the readouts', async ({ page, 
   await expect(page.getByRole('button', { name: '재생' })).toBeVisible();
   await expect(page.locator('.viewport-view[data-view="teapot"] .view-caption')).toHaveText('s 자세의 주전자 (왼쪽 p, 오른쪽 q)');
   await expect(page.locator('[data-readout="s"]')).toHaveText('(0.0000, 0.0000, -0.5000, 0.8660)');
+});
+
+test('no serious accessibility problems (axe, WCAG 2 A/AA), full page and embedded', async ({ page, problems }) => {
+  void problems;
+  for (const url of [`${FAR}&lang=en&show=nlerp,lerp`, './#/slerp?lang=ko&embed=1']) {
+    await open(page, url);
+    if (url.includes('embed')) await page.locator('.embed-drawer > summary').click();
+    const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
+    const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    expect(serious.map((v) => `${url}: ${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+  }
 });

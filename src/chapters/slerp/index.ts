@@ -420,7 +420,8 @@ function proofTex(path: SlerpPath, t: number, point: ReturnType<typeof slerpPoin
     cosLine,
     `l_1 &= \\frac{\\sin(\\phi(1-t))}{\\sin\\phi} = \\frac{\\sin(${deg(phi * (1 - t))})}{\\sin(${deg(phi)})} = \\htmlClass{l-entry}{${fmt(point.l1)}}`,
     `l_2 &= \\frac{\\sin(\\phi t)}{\\sin\\phi} = \\frac{\\sin(${deg(phi * t)})}{\\sin(${deg(phi)})} = \\htmlClass{l-entry}{${fmt(point.l2)}}`,
-    `h_1 &= \\sin(\\phi(1-t)) = l_1 \\sin\\phi = ${fmt(point.h1)}, \\quad h_2 = \\sin(\\phi t) = l_2\\sin\\phi = ${fmt(point.h2)}`,
+    `h_1 &= \\sin(\\phi(1-t)) = l_1 \\sin\\phi = ${fmt(point.h1)}`,
+    `h_2 &= \\sin(\\phi t) = l_2\\sin\\phi = ${fmt(point.h2)}`,
   ];
   return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
 }
