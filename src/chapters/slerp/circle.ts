@@ -69,7 +69,7 @@ export function createCircleView(t: Translate, onScrub: (t: number) => void) {
   const caption = document.createElement('figcaption');
   caption.className = 'view-caption';
   caption.textContent = t('slerp.circle.caption');
-  element.append(root, caption);
+  element.append(caption, root);
 
   let current: CircleViewState | null = null;
 

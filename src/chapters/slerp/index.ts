@@ -11,7 +11,7 @@ import { boolParam, enumParam, listParam, numberParam, quatParam, type StateOf }
 import { IDENTITY, SLERP_LINEAR_THRESHOLD, type Quat } from '../../math/quaternion';
 import { el, fmt, fmtDeg } from '../../ui/dom';
 import { matrixTex, renderTex } from '../../ui/formula';
-import { createLayout } from '../../ui/layout';
+import { createLayout, panelSection as section } from '../../ui/layout';
 import { createQuatEditor, type QuatEditMode } from '../../ui/quatEditor';
 import { createSegmented } from '../../ui/segmented';
 import { createSliders } from '../../ui/slider';
@@ -374,10 +374,6 @@ export default defineChapter({
     };
   },
 });
-
-function section(title: string): HTMLElement {
-  return el('section', { className: 'panel-section' }, el('h2', { text: title }));
-}
 
 const round4 = (v: number): number => Number(fmt(v));
 
