@@ -9,8 +9,9 @@ export interface PageProblems {
   readonly foreignRequests: string[];
 }
 
+// `auto`: every test gets these checks, whether or not it names the fixture.
 export const test = base.extend<{ problems: PageProblems }>({
-  problems: async ({ page, baseURL }, use) => {
+  problems: [async ({ page, baseURL }, use) => {
     const problems: PageProblems = { consoleErrors: [], foreignRequests: [] };
     const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
     page.on('console', (message) => {
@@ -24,7 +25,7 @@ export const test = base.extend<{ problems: PageProblems }>({
     await use(problems);
     expect(problems.consoleErrors, 'console errors').toEqual([]);
     expect(problems.foreignRequests, 'requests to other origins').toEqual([]);
-  },
+  }, { auto: true }],
 });
 export { expect };
 

@@ -16,6 +16,7 @@ import {
   Matrix4,
   Mesh,
   MeshBasicMaterial,
+  MeshLambertMaterial,
   MeshStandardMaterial,
   Quaternion,
   Vector3,
@@ -54,14 +55,12 @@ export interface TeapotOptions {
 /** The Utah teapot, lid fitted, centred on the origin. */
 export function createTeapot({ size = 0.8, color = 0xc9a227, opacity = 1 }: TeapotOptions = {}): Mesh {
   const geometry = new TeapotGeometry(size, 8, true, true, true, true, true);
-  const material = new MeshStandardMaterial({
-    color,
-    roughness: 0.45,
-    metalness: 0.1,
-    transparent: opacity < 1,
-    opacity,
-    depthWrite: opacity >= 1,
-  });
+  // A see-through ghost gets the cheaper Lambert shader: software WebGL spends seconds compiling a
+  // second, transparent variant of the standard one, and a faint copy shows no highlights anyway.
+  const material =
+    opacity < 1
+      ? new MeshLambertMaterial({ color, transparent: true, opacity, depthWrite: false })
+      : new MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.1 });
   return new Mesh(geometry, material);
 }
 

@@ -84,8 +84,9 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   const angleField = numberInput(`${id}-angle`, t('quat.angle'));
   const applyAxis = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': 'apply-axis' });
   axisPane.append(el('div', { className: 'quat-fields' }, ...axisFields.map((f) => f.wrap), angleField.wrap), applyAxis);
-  // Apply (or leaving a field) uses what the student typed; fields merely showing the current value
-  // (rounded to 4 decimals) are not applied again, or the note and the exact value would be lost.
+  // Typed fields apply together, on Apply or Enter (not on leaving a field, so Tab moves on to the
+  // next component without rewriting the others). Fields merely showing the current value (rounded
+  // to 4 decimals) are not applied again, or the note and the exact value would be lost.
   let axisEdited = false;
   let componentsEdited = false;
   const fromAxisFields = () => {
@@ -101,7 +102,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   applyAxis.addEventListener('click', fromAxisFields);
   for (const f of [...axisFields, angleField]) {
     f.input.addEventListener('input', () => (axisEdited = true));
-    f.input.addEventListener('change', fromAxisFields);
+    f.input.addEventListener('keydown', (e) => e.key === 'Enter' && fromAxisFields());
   }
 
   // Components, normalized with a note.
@@ -123,7 +124,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   applyComponents.addEventListener('click', fromComponents);
   for (const f of componentFields) {
     f.input.addEventListener('input', () => (componentsEdited = true));
-    f.input.addEventListener('change', fromComponents);
+    f.input.addEventListener('keydown', (e) => e.key === 'Enter' && fromComponents());
   }
 
   root.append(modes.element, eulerPane, axisPane, componentPane, message);
