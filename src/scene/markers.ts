@@ -4,16 +4,9 @@
  * a projector, where WebGL lines are one pixel wide). Our Vec3 in, three.js
  * objects out, as in objects.ts.
  */
-import { CatmullRomCurve3, Mesh, MeshLambertMaterial, MeshStandardMaterial, SphereGeometry, TorusGeometry, TubeGeometry, Vector3 } from 'three';
-import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
+import { CatmullRomCurve3, Mesh, SphereGeometry, TorusGeometry, TubeGeometry, Vector3 } from 'three';
 import type { Vec3 } from '../math/quaternion';
-import { pointAlong } from './objects';
-
-/** Opaque markers share the teapot's standard material; see-through ones use Lambert (see createGhostTeapot). */
-function material(color: number, opacity: number): MeshStandardMaterial | MeshLambertMaterial {
-  if (opacity < 1) return new MeshLambertMaterial({ color, transparent: true, opacity, depthWrite: false });
-  return new MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05 });
-}
+import { pointAlong, surfaceMaterial as material } from './objects';
 
 /** A small sphere of `radius` (scene units), e.g. a point on a curve. */
 export function createDot(radius: number, color: number, opacity = 1): Mesh {
@@ -38,15 +31,4 @@ export function createTube(points: readonly Vec3[], radius: number, color: numbe
   const curve = new CatmullRomCurve3(points.map((p) => new Vector3(p.x, p.y, p.z)), false, 'centripetal');
   const geometry = new TubeGeometry(curve, Math.max(8, points.length * 2), radius, 8, false);
   return new Mesh(geometry, material(color, opacity));
-}
-
-/**
- * A faint copy of the teapot (e.g. a key orientation behind the moving one).
- * Lambert shading: a see-through copy needs no physically based light, and
- * its shader compiles far faster on software WebGL than a second
- * MeshStandardMaterial program would.
- */
-export function createGhostTeapot(size: number, color: number, opacity: number): Mesh {
-  const geometry = new TeapotGeometry(size, 6, true, true, true, true, true);
-  return new Mesh(geometry, new MeshLambertMaterial({ color, transparent: true, opacity, depthWrite: false }));
 }

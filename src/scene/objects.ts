@@ -55,13 +55,17 @@ export interface TeapotOptions {
 /** The Utah teapot, lid fitted, centred on the origin. */
 export function createTeapot({ size = 0.8, color = 0xc9a227, opacity = 1 }: TeapotOptions = {}): Mesh {
   const geometry = new TeapotGeometry(size, 8, true, true, true, true, true);
-  // A see-through ghost gets the cheaper Lambert shader: software WebGL spends seconds compiling a
-  // second, transparent variant of the standard one, and a faint copy shows no highlights anyway.
-  const material =
-    opacity < 1
-      ? new MeshLambertMaterial({ color, transparent: true, opacity, depthWrite: false })
-      : new MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.1 });
-  return new Mesh(geometry, material);
+  return new Mesh(geometry, surfaceMaterial(color, opacity));
+}
+
+/**
+ * The material of solid things in every view. A see-through one (opacity below 1) gets the cheaper
+ * Lambert shader: software WebGL spends seconds compiling a second, transparent variant of the
+ * standard one, and a faint copy shows no highlights anyway.
+ */
+export function surfaceMaterial(color: number, opacity = 1): MeshStandardMaterial | MeshLambertMaterial {
+  if (opacity < 1) return new MeshLambertMaterial({ color, transparent: true, opacity, depthWrite: false });
+  return new MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.1 });
 }
 
 /** A text label that stays upright on screen; `className` styles it (e.g. "axis-label axis-x"). */

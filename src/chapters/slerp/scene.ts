@@ -8,7 +8,7 @@ import { Group, type Object3D } from 'three';
 import type { Translate } from '../../i18n';
 import type { Quat, Vec3 } from '../../math/quaternion';
 import { frameView } from '../../scene/framing';
-import { createDot, createGhostTeapot, createRing, createTube } from '../../scene/markers';
+import { createDot, createRing, createTube } from '../../scene/markers';
 import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, setPosition, setQuaternion } from '../../scene/objects';
 import { createViewport, disposeTree, type Animator } from '../../scene/viewport';
 import { el, fmt } from '../../ui/dom';
@@ -62,8 +62,8 @@ export function createSlerpScene(t: Translate) {
   const teapot = createTeapot({ size: 0.6 });
   // The key orientations stand beside the moving teapot, p on the left and q on the right, so that
   // s is seen going from one to the other (copies in the same place would tint it).
-  const ghostP = createGhostTeapot(GHOST_SIZE, ROLE_COLORS.p, GHOST_OPACITY);
-  const ghostQ = createGhostTeapot(GHOST_SIZE, ROLE_COLORS.q, GHOST_OPACITY);
+  const ghostP = createTeapot({ size: GHOST_SIZE, color: ROLE_COLORS.p, opacity: GHOST_OPACITY });
+  const ghostQ = createTeapot({ size: GHOST_SIZE, color: ROLE_COLORS.q, opacity: GHOST_OPACITY });
   ghostP.position.set(-GHOST_OFFSET, 0, 0);
   ghostQ.position.set(GHOST_OFFSET, 0, 0);
   const labelP = createLabel('p', 'slerp-label slerp-label-p');
