@@ -1,4 +1,4 @@
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, pageOverflow } from './fixtures';
 
 const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
 // √2/4, (2+√3)/4, (−2+√3)/4, −√2/4, (2−√3)/4, (−2−√3)/4, −√3/2, √2/4, √2/4 — the slide's matrix, to 4 decimals.
@@ -129,11 +129,7 @@ for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }]) {
     const box = await view.boundingBox();
     expect(box!.width).toBeGreaterThan(size.width * 0.9);
     expect(box!.height).toBeGreaterThan(size.height * 0.75);
-    const overflow = await page.evaluate(() => ({
-      x: document.documentElement.scrollWidth - document.documentElement.clientWidth,
-      y: document.documentElement.scrollHeight - document.documentElement.clientHeight,
-    }));
-    expect(overflow).toEqual({ x: 0, y: 0 });
+    expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
     const link = page.getByRole('link', { name: 'Open the full chapter' });
     await expect(link).toHaveAttribute('target', '_blank');
     expect(await link.getAttribute('href')).not.toContain('embed');

@@ -80,3 +80,11 @@ export async function countAnimationFrames(page: Page, windowMs: number): Promis
     return count;
   }, windowMs);
 }
+
+/** How far the page scrolls beyond its frame, in CSS pixels ({ x: 0, y: 0 }: no scrollbars). */
+export async function pageOverflow(page: Page): Promise<{ x: number; y: number }> {
+  return page.evaluate(() => ({
+    x: document.documentElement.scrollWidth - document.documentElement.clientWidth,
+    y: document.documentElement.scrollHeight - document.documentElement.clientHeight,
+  }));
+}

@@ -1,4 +1,4 @@
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, pageOverflow } from './fixtures';
 
 const LOCK = './#/gimbal?order=XYZ&x=30&y=90&z=20&lang=en';
 // The lecture's R at β = 90° with α + γ = 50°: [[0, 0, 1], [sin 50°, cos 50°, 0], [−cos 50°, sin 50°, 0]].
@@ -203,11 +203,7 @@ for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }]) {
     const box = (await page.locator('.viewport').boundingBox())!;
     expect(box.width).toBeGreaterThan(size.width * 0.9);
     expect(box.height).toBeGreaterThan(size.height * 0.75);
-    const overflow = await page.evaluate(() => ({
-      x: document.documentElement.scrollWidth - document.documentElement.clientWidth,
-      y: document.documentElement.scrollHeight - document.documentElement.clientHeight,
-    }));
-    expect(overflow).toEqual({ x: 0, y: 0 });
+    expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
     await page.getByText('Controls').click();
     await expect(page.getByRole('slider', { name: 'β, about y' })).toBeVisible();
   });

@@ -1,5 +1,5 @@
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, pageOverflow } from './fixtures';
 import type { Page } from '@playwright/test';
 
 /** 4 decimals, never "-0.0000" (as the page prints numbers). */
@@ -234,10 +234,7 @@ for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }]) {
     await expect(page.locator('[data-figure="steps"]')).toBeVisible();
     await expect(page.locator('[data-figure="matrix"]')).toBeHidden();
     await expect(page.locator('.viewport')).toBeHidden();
-    const overflow = () => page.evaluate(() => ({
-      x: document.documentElement.scrollWidth - document.documentElement.clientWidth,
-      y: document.documentElement.scrollHeight - document.documentElement.clientHeight,
-    }));
+    const overflow = () => pageOverflow(page);
     expect(await overflow()).toEqual({ x: 0, y: 0 });
     await page.locator('[data-control="matrix-view"] label', { hasText: 'Teapot' }).click();
     await expect(page.locator('.viewport')).toBeVisible();

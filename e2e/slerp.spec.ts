@@ -1,5 +1,5 @@
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, open, chapterState, hashParams, countAnimationFrames } from './fixtures';
+import { test, expect, open, chapterState, hashParams, countAnimationFrames, pageOverflow } from './fixtures';
 import type { Page } from '@playwright/test';
 import { stereographicUnproject } from '../src/math/sphere';
 
@@ -275,8 +275,8 @@ test('embedded at 640×400: the views fill the frame, a switch picks one, no scr
     await expect(view).toBeVisible();
     expect((await view.boundingBox())!.height).toBeGreaterThan(100);
   }
-  const overflow = () => page.evaluate(() => ({ x: document.documentElement.scrollWidth > innerWidth, y: document.documentElement.scrollHeight > innerHeight }));
-  expect(await overflow()).toEqual({ x: false, y: false });
+  const overflow = () => pageOverflow(page);
+  expect(await overflow()).toEqual({ x: 0, y: 0 });
   await expect(page.locator('.chapter-header')).toHaveCount(0);
   await page.locator('.view-switch label', { hasText: 'S³' }).click();
   await expect.poll(async () => (await hashParams(page)).get('view')).toBe('sphere');
@@ -287,11 +287,11 @@ test('embedded at 640×400: the views fill the frame, a switch picks one, no scr
   await page.locator('.embed-drawer > summary').click();
   await setT(page, 1);
   expect(await teapotQuat(page)).toBe('0.0000,0.7071,0.0000,0.7071');
-  expect(await overflow()).toEqual({ x: false, y: false });
+  expect(await overflow()).toEqual({ x: 0, y: 0 });
   // The tiniest embed still shows the views without scrollbars.
   await page.setViewportSize({ width: 320, height: 240 });
   await open(page, `${ISSUE}&embed=1&lang=en`);
-  expect(await overflow()).toEqual({ x: false, y: false });
+  expect(await overflow()).toEqual({ x: 0, y: 0 });
   await expect(circle).toBeVisible();
 });
 
