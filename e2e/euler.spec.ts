@@ -118,7 +118,7 @@ test('an untouched page requests no animation frames', async ({ page }) => {
   expect(await countAnimationFrames(page, 3000)).toBe(0);
 });
 
-for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }]) {
+for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }, { width: 1920, height: 1080 }]) {
   test(`embed mode fits ${size.width}×${size.height} with no chrome and no scrollbars`, async ({ page }) => {
     await page.setViewportSize(size);
     await open(page, './?embed=1#/euler?order=xyz&x=45&y=60&z=-45');
