@@ -12,7 +12,7 @@ export const gimbalKo: Record<keyof typeof gimbalEn, string> = {
   'gimbal.view.rigCaptionQuat': '{order} · q에서 다시 구한 각',
   'gimbal.view.quatCaption': '{q}',
   'gimbal.scene.lost': '{a} ≡ {b}: 축 하나',
-  'gimbal.scene.blocked': '어느 고리도 이 축으로는 못 돎',
+  'gimbal.scene.blocked': '어느 고리로도 돌릴 수 없는 축',
   'gimbal.scene.pole': '락',
   'gimbal.rig': '짐벌 구성',
   'gimbal.order': '회전 순서',
