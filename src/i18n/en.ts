@@ -1,4 +1,4 @@
-/** English text. Every key here must also be in ko.ts (type-checked, and a unit test). */
+/** All English text, every room's, as one key set: the I18nKey type, and what the unit test compares with ko.ts. At run time each chapter's part is loaded with the chapter (registry.ts). */
 import { shellEn } from './shell.en';
 import { chaptersEn } from './chapters.en';
 import { eulerEn } from './euler.en';

@@ -1,12 +1,14 @@
 import { describe, expect, it } from 'vitest';
-import { chooseLang, dictionaryKeys, translator } from '../../src/i18n';
+import { chooseLang, translator } from '../../src/i18n';
+import { CHAPTERS } from '../../src/app/registry';
 import { en } from '../../src/i18n/en';
 import { ko } from '../../src/i18n/ko';
 
 describe('i18n', () => {
   it('has the same keys in English and Korean', () => {
-    const missingInKo = dictionaryKeys.en.filter((k) => !dictionaryKeys.ko.includes(k));
-    const missingInEn = dictionaryKeys.ko.filter((k) => !dictionaryKeys.en.includes(k));
+    const enKeys = Object.keys(en), koKeys = Object.keys(ko);
+    const missingInKo = enKeys.filter((k) => !koKeys.includes(k));
+    const missingInEn = koKeys.filter((k) => !enKeys.includes(k));
     expect(missingInKo).toEqual([]);
     expect(missingInEn).toEqual([]);
   });
@@ -32,6 +34,14 @@ describe('i18n', () => {
     expect(chooseLang(null, ['de-DE', 'en-GB'])).toBe('en');
     expect(chooseLang(null, ['de-DE'])).toBe('en');
     expect(chooseLang(null, [])).toBe('en');
+  });
+
+  it('has a chapter\'s text once the chapter is loaded, in both languages', async () => {
+    const euler = CHAPTERS.find((c) => c.id === 'euler')!;
+    expect(translator('ko')('euler.angles')).toBe('euler.angles');
+    await euler.load();
+    expect(translator('en')('euler.angles')).toBe(en['euler.angles']);
+    expect(translator('ko')('euler.angles')).toBe(ko['euler.angles']);
   });
 
   it('fills placeholders as text', () => {
