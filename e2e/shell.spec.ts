@@ -1,5 +1,5 @@
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, open } from './fixtures';
+import { test, expect, open, countAnimationFrames } from './fixtures';
 
 test('the table of contents lists the chapters and opens one, with no three.js loaded', async ({ page, problems }) => {
   const scripts: string[] = [];
@@ -81,4 +81,28 @@ test('accessibility: no serious violations on the contents and the Euler chapter
     const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
     expect(serious.map((v) => `${url}: ${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
   }
+});
+
+test('present=1 switches to the dark presenter theme and links keep it', async ({ page }) => {
+  await open(page, './#/euler?present=1&lang=en');
+  await expect(page.locator('html')).toHaveClass(/present/);
+  const background = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  expect(background).toBe('rgb(11, 13, 18)');
+  expect(await page.locator('.brand').getAttribute('href')).toContain('present=1');
+});
+
+test('editing the hash by hand remounts the chapter with the new state', async ({ page }) => {
+  await open(page, './#/euler?x=10&lang=en');
+  await expect(page.locator('input.number-field[data-key="x"]')).toHaveValue('10.00');
+  await page.evaluate(() => (location.hash = '#/euler?x=-20&order=YXZ&lang=en'));
+  await expect(page.locator('input.number-field[data-key="x"]')).toHaveValue('-20.00');
+  await expect(page.locator('[data-control="euler-order"] input[value="YXZ"]')).toBeChecked();
+});
+
+test('with reduced motion, play=1 does not animate', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await open(page, './#/euler?play=1&lang=en');
+  await expect(page.locator('.step-status')).toHaveText(/^Step 3 of 3/);
+  await page.waitForTimeout(500);
+  expect(await countAnimationFrames(page, 1500)).toBe(0);
 });
