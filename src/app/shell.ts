@@ -216,7 +216,8 @@ function renderNotices(box: HTMLElement, t: Translate, notices: readonly Notice[
   clear(box);
   const messages = notices.map((n) => t(`notice.${n.kind}`, { name: n.name, value: n.value, used: n.used }));
   if (unknownChapter !== undefined) {
-    const shown = looksLikeChapterId(unknownChapter) ? unknownChapter : `${unknownChapter.slice(0, 40)}`;
+    // Shown as text, shortened when it is not even shaped like a chapter id.
+    const shown = looksLikeChapterId(unknownChapter) ? unknownChapter : `${unknownChapter.slice(0, 40)}…`;
     messages.unshift(t('notice.unknownChapter', { id: shown }));
   }
   for (const message of messages) {

@@ -2,7 +2,6 @@
 export const eulerEn = {
   'euler.intro1': 'Turn an object about the principal axes three times in a row and it can end up facing any way at all. The three angles are its Euler angles, and multiplying the three rotation matrices gives one matrix for the whole orientation.',
   'euler.intro2': 'Keep the angles, change the order, and the teapot lands somewhere else: the second teapot uses the same angles in another order.',
-  'euler.views': 'Teapots',
   'euler.view.both': 'Both',
   'euler.view.mainLabel': 'Teapot rotated by the Euler angles in order {order}',
   'euler.view.compareLabel': 'Teapot rotated by the same angles in order {order}',

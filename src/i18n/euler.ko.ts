@@ -3,7 +3,6 @@ import type { eulerEn } from './euler.en';
 export const eulerKo: Record<keyof typeof eulerEn, string> = {
   'euler.intro1': '물체를 주축에 대해 세 번 연달아 회전하면 어떤 방향이든 만들 수 있습니다. 이 세 각도를 오일러 각이라 하고, 세 회전 행렬을 곱하면 전체 방향을 나타내는 하나의 행렬이 됩니다.',
   'euler.intro2': '각도는 그대로 두고 순서만 바꿔도 주전자의 방향이 달라집니다. 두 번째 주전자는 같은 각도를 다른 순서로 적용한 것입니다.',
-  'euler.views': '주전자',
   'euler.view.both': '둘 다',
   'euler.view.mainLabel': '오일러 각을 {order} 순서로 적용해 회전한 주전자',
   'euler.view.compareLabel': '같은 각도를 {order} 순서로 적용해 회전한 주전자',
