@@ -88,6 +88,9 @@ export type StateOf<Ps extends readonly ParamSpec[]> = {
   readonly [P in Ps[number] as P['key']]: ValueOf<P>;
 };
 
+/** Euler angles in the URL and the UI: degrees in [−180, 180], written back with 2 decimals (DESIGN). */
+export const EULER_ANGLE_RANGE = { min: -180, max: 180, decimals: 2 } as const;
+
 /** Declaration helpers: keep the key (and enum values) as literal types. */
 export const numberParam = <K extends string>(key: K, o: Omit<NumberParam, 'kind' | 'key'>): NumberParam<K> => ({ kind: 'number', key, ...o });
 export const enumParam = <K extends string, V extends string>(key: K, values: readonly V[], def: NoInfer<V>): EnumParam<K, V> => ({ kind: 'enum', key, values, default: def });

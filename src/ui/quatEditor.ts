@@ -11,7 +11,7 @@ import { quatToEuler, eulerToQuat } from '../math/euler';
 import { fromAxisAngle, norm, quat, toAxisAngle, type Quat } from '../math/quaternion';
 import { el, fmt, nextId } from './dom';
 import { createSegmented } from './segmented';
-import { createSliders } from './slider';
+import { createSliders, eulerAngleSliderSpecs } from './slider';
 
 export type QuatEditMode = 'euler' | 'axis' | 'components';
 const DEG = Math.PI / 180;
@@ -68,7 +68,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   const eulerPane = el('div', { className: 'quat-pane', 'data-pane': 'euler' });
   const eulerSliders = createSliders(
     eulerPane,
-    (['x', 'y', 'z'] as const).map((key) => ({ key, label: t(`quat.euler.${key}`), min: -180, max: 180, step: 1, unit: '°', decimals: 2 })),
+    eulerAngleSliderSpecs((key) => t(`quat.euler.${key}`)),
     eulerDegrees(current),
     (key, degrees) => {
       eulerShown = { ...eulerShown, [key]: degrees };

@@ -5,7 +5,7 @@
  * the field and the last good value stays.
  */
 import type { Translate } from '../i18n';
-import { parseNumber } from '../app/params';
+import { EULER_ANGLE_RANGE, parseNumber } from '../app/params';
 import { el, fmt, nextId } from './dom';
 
 export interface SliderSpec<K extends string = string> {
@@ -110,4 +110,10 @@ export function createSliders<K extends string>(
       for (const [key, v] of Object.entries(next) as [K, number | undefined][]) if (v !== undefined) fields.get(key)?.set(v);
     },
   };
+}
+
+/** Sliders for Euler angles about x, y and z, in degrees over EULER_ANGLE_RANGE, 1° per step. */
+export function eulerAngleSliderSpecs(label: (axis: 'x' | 'y' | 'z') => string): SliderSpec<'x' | 'y' | 'z'>[] {
+  const { min, max, decimals } = EULER_ANGLE_RANGE;
+  return (['x', 'y', 'z'] as const).map((key) => ({ key, label: label(key), min, max, step: 1, unit: '°', decimals }));
 }

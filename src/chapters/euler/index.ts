@@ -5,27 +5,26 @@
  * same angles in another order.
  */
 import { defineChapter } from '../../app/chapter';
-import { enumParam, numberParam, type StateOf } from '../../app/params';
+import { EULER_ANGLE_RANGE, enumParam, numberParam, type StateOf } from '../../app/params';
 import { EULER_ORDERS, twinOrder, type EulerOrder } from '../../math/euler';
 import type { Mat3 } from '../../math/matrix';
 import { el, fmt, fmtDeg } from '../../ui/dom';
 import { matrixTex, renderTex } from '../../ui/formula';
 import { createLayout, panelSection } from '../../ui/layout';
 import { createSegmented } from '../../ui/segmented';
-import { createSliders, type SliderSpec } from '../../ui/slider';
+import { createSliders, eulerAngleSliderSpecs } from '../../ui/slider';
 import { createEulerScene } from './scene';
 import { factors, isExtrinsic, orientation, poseAfter, readings, sequence } from './model';
 
-const ANGLE_RANGE = { min: -180, max: 180, decimals: 2 } as const;
 const VIEWS = ['both', 'main', 'compare'] as const;
 /** Seconds one of the three rotations takes when stepping. */
 const STEP_SECONDS = 0.9;
 
 const params = [
   enumParam('order', EULER_ORDERS, 'xyz'),
-  numberParam('x', { default: 30, ...ANGLE_RANGE }),
-  numberParam('y', { default: 40, ...ANGLE_RANGE }),
-  numberParam('z', { default: 60, ...ANGLE_RANGE }),
+  numberParam('x', { default: 30, ...EULER_ANGLE_RANGE }),
+  numberParam('y', { default: 40, ...EULER_ANGLE_RANGE }),
+  numberParam('z', { default: 60, ...EULER_ANGLE_RANGE }),
   enumParam('compare', EULER_ORDERS, 'yxz'),
   numberParam('step', { default: 3, min: 0, max: 3, decimals: 0, integer: true }),
   enumParam('view', VIEWS, 'both'),
@@ -63,7 +62,7 @@ export default defineChapter({
 
     // Angles
     const angleSection = panelSection(t('euler.angles'));
-    const sliderSpecs: SliderSpec<'x' | 'y' | 'z'>[] = (['x', 'y', 'z'] as const).map((key) => ({ key, label: t(`euler.angle.${key}`), min: -180, max: 180, step: 1, unit: '°', decimals: 2 }));
+    const sliderSpecs = eulerAngleSliderSpecs((key) => t(`euler.angle.${key}`));
     const sliders = createSliders(angleSection, sliderSpecs, state, (key, value) => update({ [key]: value }), t);
     const lectureButton = el('button', { type: 'button', className: 'button', text: t('euler.lecture'), 'data-action': 'lecture' });
     lectureButton.addEventListener('click', () => {

@@ -9,7 +9,7 @@
  * drives the same teapot smoothly through the lock, for contrast.
  */
 import { defineChapter } from '../../app/chapter';
-import { enumParam, numberParam, type StateOf } from '../../app/params';
+import { EULER_ANGLE_RANGE, enumParam, numberParam, type StateOf } from '../../app/params';
 import type { I18nKey } from '../../i18n';
 import { EULER_ORDERS, lockInfo, twinOrder, type EulerAngles, type EulerOrder, type LockCombination } from '../../math/euler';
 import type { Mat3 } from '../../math/matrix';
@@ -18,7 +18,7 @@ import { el, fmt, fmtDeg } from '../../ui/dom';
 import { matrixTex, renderTex } from '../../ui/formula';
 import { createLayout, panelSection } from '../../ui/layout';
 import { createSegmented } from '../../ui/segmented';
-import { createSliders, type SliderSpec } from '../../ui/slider';
+import { createSliders, eulerAngleSliderSpecs } from '../../ui/slider';
 import { createPathChart } from './chart';
 import {
   GREEK,
@@ -49,7 +49,6 @@ import {
 } from './model';
 import { createGimbalScene } from './scene';
 
-const ANGLE_RANGE = { min: -180, max: 180, decimals: 2 } as const;
 const VIEWS = ['both', 'rig', 'quat'] as const;
 const DRIVES = ['euler', 'quat'] as const;
 /** How fast "Drive into lock" turns the middle ring (degrees per second). */
@@ -65,9 +64,9 @@ const AXES = ['x', 'y', 'z'] as const;
 
 const params = [
   enumParam('order', EULER_ORDERS, 'XYZ'),
-  numberParam('x', { default: 30, ...ANGLE_RANGE }),
-  numberParam('y', { default: 45, ...ANGLE_RANGE }),
-  numberParam('z', { default: 20, ...ANGLE_RANGE }),
+  numberParam('x', { default: 30, ...EULER_ANGLE_RANGE }),
+  numberParam('y', { default: 45, ...EULER_ANGLE_RANGE }),
+  numberParam('z', { default: 20, ...EULER_ANGLE_RANGE }),
   /** Who drives the rig: the Euler angles (sliders), or the quaternion along the slerp at `t`. */
   enumParam('drive', DRIVES, 'euler'),
   numberParam('t', { default: 0, min: 0, max: 1, decimals: 4 }),
@@ -110,7 +109,7 @@ export default defineChapter({
 
     // Angles
     const angleSection = panelSection(t('gimbal.angles'));
-    const sliderSpecs: SliderSpec<Axis>[] = AXES.map((key) => ({ key, label: t(`gimbal.angle.${key}`), min: -180, max: 180, step: 1, unit: '°', decimals: 2 }));
+    const sliderSpecs = eulerAngleSliderSpecs((key) => t(`gimbal.angle.${key}`));
     const sliders = createSliders(angleSection, sliderSpecs, state, (key, value) => userUpdate({ [key]: value, drive: 'euler' }), t);
     const driveButton = el('button', { type: 'button', className: 'button primary', 'data-action': 'drive' });
     driveButton.addEventListener('click', () => (playing === 'drive' ? finishAnimation() : driveIntoLock()));
