@@ -21,6 +21,7 @@ import { matrixEntry, multiplyMat3, requireRotation, rotationX, rotationY, rotat
 import type { Quat } from './quaternion';
 import { normalize, toMatrix4 } from './quaternion';
 import { requireFiniteVec3 } from './validate';
+import { degToRad, radToDeg } from './vector';
 
 /** The 12 orders: lowercase extrinsic, UPPERCASE intrinsic; `xyz` ≡ `ZYX`. */
 export type EulerOrder =
@@ -74,9 +75,7 @@ function specOf(order: EulerOrder): OrderSpec {
   return { order, i, j, k, parity: (j - i + 3) % 3 === 1 ? 1 : -1 };
 }
 
-// A plain object rather than a Map: its lookup is about twice as fast, and
-// eulerToQuat runs per frame. Inherited names ('toString', '__proto__') are
-// told apart by the spec's own order field, cheaper than Object.hasOwn.
+// Inherited names ('toString', '__proto__') are told apart by the spec's own order field.
 const SPECS: Readonly<Record<string, OrderSpec>> = Object.fromEntries(EULER_ORDERS.map((o) => [o, specOf(o)]));
 
 /** True when s is one of the 12 order strings (case matters: `xyz` ≠ `XYZ`). */
@@ -113,6 +112,47 @@ export function twinOrder(order: EulerOrder): EulerOrder {
   return [...flipped].reverse().join('') as EulerOrder;
 }
 
+/**
+ * Lowercase orders are extrinsic (about the fixed world axes), UPPERCASE ones
+ * intrinsic (about the body's own, moving axes).
+ */
+export function isExtrinsic(order: EulerOrder): boolean {
+  return order === order.toLowerCase();
+}
+
+/**
+ * The axes of the three matrix factors, left to right: `xyz` → z, y, x
+ * (Rz·Ry·Rx, the lecture's example), `XYZ` → x, y, z (Rx·Ry·Rz). The middle
+ * one is the axis whose angle locks at ±90°; on a physical gimbal the left
+ * factor is the outermost ring.
+ * @throws RangeError on an unknown order
+ */
+export function factorAxes(order: EulerOrder): readonly [Axis, Axis, Axis] {
+  const s = spec('factorAxes', order);
+  return [AXES[s.i]!, AXES[s.j]!, AXES[s.k]!];
+}
+
+/**
+ * The axes in the sequence the three rotations are performed, which is the
+ * order string read left to right: `xyz` turns about x first (a fixed axis),
+ * `XYZ` about X first (the body's own axis, then Y′, then Z″).
+ * @throws RangeError on an unknown order
+ */
+export function rotationSequence(order: EulerOrder): readonly [Axis, Axis, Axis] {
+  spec('rotationSequence', order);
+  return [...order.toLowerCase()] as [Axis, Axis, Axis];
+}
+
+/** Euler angles in degrees (as the URL and the UI give them) to radians, per axis. */
+export function anglesToRadians(degrees: EulerAngles): EulerAngles {
+  return { x: degToRad(degrees.x), y: degToRad(degrees.y), z: degToRad(degrees.z) };
+}
+
+/** Euler angles in radians to degrees, per axis. */
+export function anglesToDegrees(radians: EulerAngles): EulerAngles {
+  return { x: radToDeg(radians.x), y: radToDeg(radians.y), z: radToDeg(radians.z) };
+}
+
 const ROTATIONS = [rotationX, rotationY, rotationZ] as const;
 
 /**
@@ -146,7 +186,6 @@ export function eulerToQuat(angles: EulerAngles, order: EulerOrder): Quat {
   const qj = ca * sb * cc - p * sa * cb * sc;
   const qk = ca * cb * sc + p * sa * sb * cc;
   const w = ca * cb * cc - p * sa * sb * sc;
-  // No closure here: this runs per frame, and a per-call closure is costly (tsx/esbuild also wrap each one in __name).
   return {
     x: s.i === 0 ? qi : s.j === 0 ? qj : qk,
     y: s.i === 1 ? qi : s.j === 1 ? qj : qk,

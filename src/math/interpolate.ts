@@ -13,7 +13,8 @@
 
 import type { EulerOrder } from './euler';
 import { eulerToQuat, quatToEuler } from './euler';
-import type { Quat, Vec3 } from './quaternion';
+import type { Quat } from './quaternion';
+import type { Vec3 } from './vector';
 import { conjugate, dot, exp, log, multiply, negate, nlerp, slerp } from './quaternion';
 import { requireFinite, requireFiniteQuat, requireFiniteVec3 } from './validate';
 

@@ -11,7 +11,7 @@
  * @module
  */
 
-import type { Vec3 } from './quaternion';
+import type { Vec3 } from './vector';
 import { requireFinite, requireMatrix } from './validate';
 
 /** A 3×3 matrix, 9 numbers row by row. */
@@ -95,7 +95,7 @@ export function determinantMat3(m: Mat3): number {
   return det3(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!);
 }
 
-/** The 3×3 determinant of the rows (a b c), (d e f), (g h i). (Array destructuring would be far slower here.) */
+/** The 3×3 determinant of the rows (a b c), (d e f), (g h i). */
 function det3(a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number): number {
   return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }

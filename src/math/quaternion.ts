@@ -16,6 +16,7 @@
 import type { Mat3, Mat4 } from './matrix';
 import { matrixEntry, requireRotation } from './matrix';
 import { requireFinite, requireFiniteQuat, requireFiniteVec3, showVec } from './validate';
+import type { Vec3 } from './vector';
 
 /** A quaternion (x, y, z, w) = x i + y j + z k + w. */
 export interface Quat {
@@ -25,12 +26,7 @@ export interface Quat {
   readonly w: number;
 }
 
-/** A 3D vector; also the imaginary part q_v of a quaternion. */
-export interface Vec3 {
-  readonly x: number;
-  readonly y: number;
-  readonly z: number;
-}
+export type { Vec3 } from './vector';
 
 /**
  * Above this value of p·q (cos φ) slerp switches to normalized lerp.
@@ -490,7 +486,6 @@ function branchOf(m00: number, m11: number, m22: number): RotationMatrixBranch {
  */
 export function fromRotationMatrix(m: Mat3 | Mat4): Quat {
   requireRotation('fromRotationMatrix', m);
-  // Direct reads with one stride (not matrixEntry per entry): this is measurably faster here.
   const n = m.length === 16 ? 4 : 3;
   const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!;
   const m10 = m[n]!, m11 = m[n + 1]!, m12 = m[n + 2]!;

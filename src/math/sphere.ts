@@ -14,7 +14,8 @@
  * @module
  */
 
-import type { Quat, Vec3 } from './quaternion';
+import type { Quat } from './quaternion';
+import type { Vec3 } from './vector';
 import { dot, multiply, normalize, towards } from './quaternion';
 import { requireFiniteQuat, requireFiniteVec3 } from './validate';
 

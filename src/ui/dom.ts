@@ -22,17 +22,6 @@ export function clear(element: Element): void {
   element.replaceChildren();
 }
 
-/** Formats a number the student reads: 4 decimals, and never "-0.0000". */
-export function fmt(value: number, decimals = 4): string {
-  const text = value.toFixed(decimals);
-  return /^-0\.?0*$/.test(text) ? text.slice(1) : text;
-}
-
-/** Formats an angle in degrees for display, e.g. "45.00°". */
-export function fmtDeg(value: number, decimals = 2): string {
-  return `${fmt(value, decimals)}°`;
-}
-
 let uniqueId = 0;
 /** A document-unique id for label/for and aria-describedby pairs. */
 export function nextId(prefix: string): string {

@@ -5,7 +5,8 @@
  */
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
-import { el, fmt } from './dom';
+import { el } from './dom';
+import { fmt } from './format';
 
 const KATEX_OPTIONS = {
   throwOnError: false,

@@ -9,7 +9,8 @@ import type { Translate } from '../i18n';
 import { parseNumber } from '../app/params';
 import { quatToEuler, eulerToQuat } from '../math/euler';
 import { fromAxisAngle, norm, quat, toAxisAngle, type Quat } from '../math/quaternion';
-import { el, fmt, nextId } from './dom';
+import { el, nextId } from './dom';
+import { fmt } from './format';
 import { createSegmented } from './segmented';
 import { createSliders, eulerAngleSliderSpecs } from './slider';
 

@@ -6,7 +6,8 @@
  */
 import type { Translate } from '../i18n';
 import { EULER_ANGLE_RANGE, parseNumber } from '../app/params';
-import { el, fmt, nextId } from './dom';
+import { el, nextId } from './dom';
+import { fmt } from './format';
 
 export interface SliderSpec<K extends string = string> {
   readonly key: K;

@@ -2,7 +2,7 @@
  * TeX for the matrix chapter, built from the model's numbers. Only numbers we
  * format ourselves and fixed TeX go in; nothing typed by the student does.
  */
-import { fmt } from '../../ui/dom';
+import { fmt } from '../../ui/format';
 import { matrixTex, renderTex } from '../../ui/formula';
 import type { Mat4 } from '../../math/matrix';
 import type { Quat } from '../../math/quaternion';

@@ -4,7 +4,7 @@
  * of lerp's unnormalized point against t (it sags inside the sphere).
  */
 import type { Translate } from '../../i18n';
-import { fmt } from '../../ui/dom';
+import { fmt } from '../../ui/format';
 import { n, pointsAttr, svg } from '../../ui/svg';
 import type { SpeedCurves } from './model';
 

@@ -11,7 +11,8 @@ import { frameView } from '../../scene/framing';
 import { createDot, createRing, createTube } from '../../scene/markers';
 import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, setPosition, setQuaternion } from '../../scene/objects';
 import { createViewport, disposeTree, type Animator } from '../../scene/viewport';
-import { el, fmt } from '../../ui/dom';
+import { el } from '../../ui/dom';
+import { fmt } from '../../ui/format';
 import { FAR_RADIUS, type Placed, type ReferenceGrid, type SpherePicture } from './model';
 
 export interface SlerpSceneState {
