@@ -1,36 +1,136 @@
 /**
- * The chapter contract (DESIGN.md, "Chapter contract"). A chapter declares its
- * URL parameters as data and only mounts, listens and disposes.
+ * The chapter contract (DESIGN.md, "Chapter contract", as the kit builds it;
+ * docs/ARCHITECTURE.md says where it departs). A chapter is data — its URL
+ * parameters, its texts, its views — plus a `model` that derives every number
+ * from the state and a `mount` that builds its sections. The runtime
+ * (runtime.ts) owns the rest: the state loop, the URL, `data-state`, the
+ * layout, the view switch, the player and the cleanup on dispose.
  */
-import type { I18nKey, Lang, Translate } from '../i18n';
+import type { Lang, Translate } from '../i18n';
+import type { Player } from './player';
 import type { ParamSpec, StateOf } from './params';
+import type { Choice } from '../ui/segmented';
+import type { SliderSpec } from '../ui/slider';
+import type { ToggleSpec } from '../ui/toggles';
 
-export interface ChapterContext<S> {
-  /** The parsed, validated state from the URL. */
-  readonly state: S;
-  /** Records a change: the URL is rewritten with history.replaceState (throttled, no reload). */
-  setState(patch: Partial<S>): void;
-  readonly t: Translate;
+/** A chapter's text in one language: every key of its English file. */
+export type Texts<K extends string> = { readonly [P in K]: string };
+
+/** What a chapter lists in the table of contents (src/chapters/<id>/meta.ts). */
+export interface ChapterMeta {
+  readonly title: { readonly en: string; readonly ko: string };
+  readonly summary: { readonly en: string; readonly ko: string };
+  /** URL parameters of a view worth a first look (screenshots, thumbnails), e.g. "order=xyz&x=45". */
+  readonly showcase: string;
+}
+
+/**
+ * A view: one figure region (a comparison side by side in one scene is one
+ * view). Embed mode shows one view with a switch; the full page shows them all.
+ */
+export interface ViewDef<S, K extends string> {
+  readonly id: string;
+  /** Its name on the embed view switch, from the state, so that it follows it (e.g. the order shown). */
+  readonly label: (t: Translate<K>, state: S) => string;
+  /** The regions it shows (`kit.region`), when it is more than the one named like it. */
+  readonly regions?: readonly string[];
+}
+
+/** Where a section goes: beside the view (play, step, t, presets), in the control panel, or with the formulas. */
+export type Area = 'primary' | 'panel' | 'figures';
+
+/** Redraws something from the derived model and the state. */
+export type Draw<S, M> = (model: M, state: S) => void;
+
+/** Keys of the state whose value is a number (what a bound slider can set). */
+export type NumberKey<S> = { [P in keyof S]: S[P] extends number ? P : never }[keyof S] & string;
+/** Keys of the state whose value is a string union (what a bound choice can set). */
+export type ChoiceKey<S> = { [P in keyof S]: S[P] extends string ? P : never }[keyof S] & string;
+
+/** A slider bound to a numeric state key; min, max and decimals default to its URL parameter's. */
+export type BoundSlider<S> = Omit<SliderSpec<NumberKey<S>>, 'min' | 'max'> & { readonly min?: number; readonly max?: number };
+
+export interface SectionOptions {
+  /** This section is the region of a declared view (a figure the embed can show alone). */
+  readonly view?: string;
+  readonly className?: string;
+}
+
+/** What `mount` is given: the state loop, the layout, bound controls and the player. */
+export interface Kit<S, M, K extends string> {
+  readonly t: Translate<K>;
   readonly lang: Lang;
-  /** embed=1: the chapter's view and controls only. */
+  /** embed=1: the chapter's view and a drawer of controls only. */
   readonly embed: boolean;
   /** present=1: presenter (projector) mode. */
   readonly present: boolean;
-  /** play=1: start the chapter's animation on load (nothing animates otherwise). */
-  readonly play: boolean;
   /** The user asked the system for reduced motion: no autoplay, no transitions. */
   readonly reducedMotion: boolean;
+  /** The state now: the URL's parameters and the chapter's local values. */
+  readonly state: S;
+  /** The model derived from the state now (computed once per state). */
+  readonly model: M;
+  /** A change made by the chapter itself (a player step, an example): merged, written to the URL, redrawn next frame. */
+  update(patch: Partial<S>): void;
+  /** A change the student made: stops the player, then updates. */
+  input(patch: Partial<S>): void;
+  readonly player: Player;
+  /** Where the chapter's views go. */
+  readonly stage: HTMLElement;
+  /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
+  region(id: string, element: HTMLElement): void;
+  /** A titled box in an area; `build` fills it and may return how it redraws. */
+  section(area: Area, title: string, build: (root: HTMLElement) => Draw<S, M> | void, options?: SectionOptions): HTMLElement;
+  /** Redraws something (a view, a readout) on every change, and once at mount. */
+  draw(draw: Draw<S, M>): void;
+  /** Runs when the chapter is disposed, last registered first (listeners, observers, renderers). */
+  cleanup(dispose: () => void): void;
+  /** Sliders paired with number fields, bound to numeric state keys. */
+  sliders(container: HTMLElement, specs: readonly BoundSlider<S>[]): void;
+  /** A segmented choice bound to a state key. */
+  choice<P extends ChoiceKey<S>>(
+    container: HTMLElement,
+    key: P,
+    legend: string,
+    choices: readonly Choice<S[P] & string>[],
+    options?: { readonly legendHidden?: boolean },
+  ): void;
+  /** Checkboxes bound to a list-valued state key. */
+  toggles<P extends keyof S & string>(container: HTMLElement, key: P, legend: string, specs: readonly ToggleSpec<ListItem<S[P]>>[]): void;
 }
 
-export interface Chapter<Ps extends readonly ParamSpec[] = readonly ParamSpec[]> {
-  readonly id: string;
-  readonly title: I18nKey;
+type ListItem<T> = T extends readonly (infer V extends string)[] ? V : never;
+
+/** A chapter, as its folder declares it. `L` is local state that is not in the URL (e.g. an animation's progress). */
+export interface Chapter<Ps extends readonly ParamSpec[] = readonly ParamSpec[], K extends string = string, M = unknown, L extends object = object> {
   readonly params: Ps;
-  /** Builds the chapter inside `host`; returns the function that removes everything it made. */
-  mount(host: HTMLElement, ctx: ChapterContext<StateOf<Ps>>): () => void;
+  readonly texts: { readonly en: Texts<K>; readonly ko: Texts<K> };
+  /** Paragraphs under the title. */
+  readonly intro: readonly NoInfer<K>[];
+  /** Paragraphs below the chapter (not in embed mode), under "What to look for" or `proseHeading`. */
+  readonly prose: readonly NoInfer<K>[];
+  readonly proseHeading?: NoInfer<K>;
+  /** At least one; the first is the primary view, the one an embed shows by default. */
+  readonly views: readonly ViewDef<NoInfer<StateOf<Ps> & L>, NoInfer<K>>[];
+  /** Local values, from the URL's state. */
+  readonly local?: (state: StateOf<Ps>) => L;
+  /** Every derived number, computed in one place. */
+  readonly model: (state: NoInfer<StateOf<Ps> & L>) => M;
+  /** What `data-state` carries beside the state (numbers are rounded to the 4 decimals shown unless wrapped in `exact`). */
+  readonly publish?: (model: NoInfer<M>, state: NoInfer<StateOf<Ps> & L>) => Readonly<Record<string, unknown>>;
+  /** Builds the chapter's views and sections. */
+  readonly mount: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void;
+  /** What play=1 does, the first time the view is on screen (never with reduced motion). */
+  readonly autoplay?: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void;
 }
 
-/** Declares a chapter with its state type inferred from its parameter list. */
-export function defineChapter<const Ps extends readonly ParamSpec[]>(chapter: Chapter<Ps>): Chapter<Ps> {
+/** Declares a chapter, with its state, text keys and model types inferred. */
+export function defineChapter<const Ps extends readonly ParamSpec[], K extends string, M, L extends object = object>(
+  chapter: Chapter<Ps, K, M, L>,
+): Chapter<Ps, K, M, L> {
   return chapter;
 }
+
+/** The kit type of a chapter, for its section files: `type EulerKit = KitOf<typeof params, EulerModel, EulerKey, Local>`. */
+export type KitOf<Ps extends readonly ParamSpec[], M, K extends string, L extends object = object> = Kit<StateOf<Ps> & L, M, K>;
+

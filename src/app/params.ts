@@ -115,9 +115,12 @@ const MAX_ECHO = 40;
 const UNIT_TOLERANCE = 1e-5;
 const NUMBER_PATTERN = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 
-/** Parses one decimal number strictly: no hex, no blanks, no `Infinity`; null when it is not a finite number. */
+/**
+ * Parses one decimal number strictly: no hex, no blanks, no `Infinity`; null when it is not a finite number.
+ * The minus sign may also be U+2212 (−45), as the lecture and the app's own formulas write it.
+ */
 export function parseNumber(text: string): number | null {
-  const trimmed = text.trim();
+  const trimmed = text.trim().replace(/^\u2212/, '-').replace(/([eE])\u2212/, '$1-');
   if (!NUMBER_PATTERN.test(trimmed)) return null;
   const value = Number(trimmed);
   return Number.isFinite(value) ? value : null;

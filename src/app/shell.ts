@@ -7,9 +7,11 @@
  * → ctx.setState → serializeParams → history.replaceState.
  */
 import { chooseLang, translator, type Lang, type Translate } from '../i18n';
+import { CHAPTERS, findChapter } from './catalog';
 import type { Chapter } from './chapter';
 import { boolParam, enumParam, parseParams, serializeParams, type Notice, type ParamSpec } from './params';
-import { CHAPTERS, findChapter, thumbnailPath } from './registry';
+import { thumbnailPath } from './registry';
+import { chapterParams, mountChapter } from './runtime';
 import { buildHash, commonPairs, looksLikeChapterId, parseRoute, type Route } from './route';
 import { throttle } from './throttle';
 import { clear, el } from '../ui/dom';
@@ -60,7 +62,7 @@ export function startShell(root: HTMLElement): void {
     const entry = id === null ? undefined : findChapter(id);
     if (!entry) {
       showNotices([], id === null ? undefined : id);
-      main.append(tableOfContents(t, route));
+      main.append(tableOfContents(t, lang, route));
       return;
     }
 
@@ -77,9 +79,11 @@ export function startShell(root: HTMLElement): void {
     if (thisRender !== generation) return;
     clear(main);
 
-    const parsed = parseParams(chapter.params, route.params);
+    const specs = chapterParams(chapter);
+    const parsed = parseParams(specs, route.params);
     let state: Record<string, unknown> = { ...(parsed.state as Record<string, unknown>) };
     showNotices(parsed.notices);
+    document.title = `${entry.meta.title[lang]} · ${t('app.title')}`;
 
     const openFull = embed ? el('a', { className: 'open-full', target: '_blank', rel: 'noopener', text: t('embed.openFull') }) : null;
     // Common parameters as used (invalid ones dropped), kept where they were given.
@@ -89,7 +93,7 @@ export function startShell(root: HTMLElement): void {
     if (play) commonUsed.push(['play', '1']);
     if (present) commonUsed.push(['present', '1']);
     const writeUrl = () => {
-      const url = chapterUrl(route, chapter.params, state, entry.id, commonUsed);
+      const url = chapterUrl(route, specs, state, entry.id, commonUsed);
       history.replaceState(history.state, '', url);
       if (openFull) openFull.href = fullChapterUrl(url);
     };
@@ -101,23 +105,24 @@ export function startShell(root: HTMLElement): void {
     main.append(host);
     if (openFull) main.append(openFull);
     const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
-    const dispose = chapter.mount(host, {
-      state: parsed.state,
-      setState(patch) {
-        state = { ...state, ...(patch as Record<string, unknown>) };
-        urlWriter.schedule();
-      },
-      t,
+    const chapterView = mountChapter(chapter, host, {
+      id: entry.id,
+      title: entry.meta.title[lang],
+      state,
       lang,
       embed,
       present,
-      play: play && !reducedMotion,
+      play,
       reducedMotion,
+      onChange(next) {
+        state = { ...next };
+        urlWriter.schedule();
+      },
     });
     mounted = {
       dispose() {
         urlWriter.cancel();
-        dispose();
+        chapterView.dispose();
       },
       flushUrl: () => urlWriter.flush(),
     };
@@ -156,7 +161,7 @@ function header(t: Translate, lang: Lang, route: Route): HTMLElement {
   const nav = el('nav', { className: 'chapter-nav', 'aria-label': t('nav.contents') });
   const list = el('ul');
   for (const entry of CHAPTERS) {
-    const link = el('a', { href: linkTo(entry.id, route), text: t(entry.title) });
+    const link = el('a', { href: linkTo(entry.id, route), text: entry.meta.title[lang] });
     if (entry.id === route.chapterId) link.setAttribute('aria-current', 'page');
     list.append(el('li', {}, link));
   }
@@ -192,7 +197,7 @@ function linkTo(id: string | null, route: Route): string {
   return buildHash(id, commonPairs(route).filter(([key]) => key === 'lang' || key === 'present'));
 }
 
-function tableOfContents(t: Translate, route: Route): HTMLElement {
+function tableOfContents(t: Translate, lang: Lang, route: Route): HTMLElement {
   const list = el('ul', { className: 'toc-list' });
   for (const entry of CHAPTERS) {
     list.append(
@@ -203,8 +208,8 @@ function tableOfContents(t: Translate, route: Route): HTMLElement {
           'a',
           { className: 'toc-card', href: linkTo(entry.id, route) },
           el('img', { src: thumbnailPath(entry.id), alt: '', width: 320, height: 200, loading: 'lazy' }),
-          el('h3', { text: t(entry.title) }),
-          el('p', { text: t(entry.summary) }),
+          el('h3', { text: entry.meta.title[lang] }),
+          el('p', { text: entry.meta.summary[lang] }),
         ),
       ),
     );

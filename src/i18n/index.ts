@@ -1,30 +1,20 @@
 /**
  * Language choice and lookup. `lang=` in the URL wins, else the browser's
- * preferred languages, else English.
+ * preferred languages, else English. The shell's text is here; each chapter's
+ * text is in its folder (text.en.ts, text.ko.ts) and is given to the
+ * translator that chapter uses, so the first page carries no chapter's sentences.
  */
-import type { I18nKey } from './en';
-import { chaptersEn } from './chapters.en';
-import { chaptersKo } from './chapters.ko';
 import { shellEn } from './shell.en';
 import { shellKo } from './shell.ko';
 
-export type { I18nKey };
 export const LANGS = ['en', 'ko'] as const;
 export type Lang = (typeof LANGS)[number];
-export type Translate = (key: I18nKey, vars?: Readonly<Record<string, string | number>>) => string;
+/** Keys of the shell's own text (header, notices, shared controls). */
+export type ShellKey = keyof typeof shellEn;
+/** A lookup for the shell's keys and, in a chapter, its own keys `K`; `{name}` placeholders are filled from `vars`. */
+export type Translate<K extends string = never> = (key: ShellKey | K, vars?: Readonly<Record<string, string | number>>) => string;
 
-/**
- * What is loaded so far: the shell's text at start, each chapter's when the chapter loads (see
- * registry.ts), so the first page does not carry every chapter's sentences. en.ts and ko.ts are
- * the whole key set (type-checked, and compared by a unit test).
- */
-const dictionaries: Record<Lang, Record<string, string>> = { en: { ...shellEn, ...chaptersEn }, ko: { ...shellKo, ...chaptersKo } };
-
-/** Adds a chapter's text in both languages (its ko file is typed against its en file). */
-export function addTexts(englishTexts: Readonly<Record<string, string>>, koreanTexts: Readonly<Record<string, string>>): void {
-  Object.assign(dictionaries.en, englishTexts);
-  Object.assign(dictionaries.ko, koreanTexts);
-}
+const SHELL: Record<Lang, Readonly<Record<string, string>>> = { en: shellEn, ko: shellKo };
 
 /** Picks the language: an explicit `lang` parameter, else the first supported browser language, else English. */
 export function chooseLang(param: string | null, browserLanguages: readonly string[]): Lang {
@@ -36,11 +26,18 @@ export function chooseLang(param: string | null, browserLanguages: readonly stri
   return 'en';
 }
 
-/** A lookup for one language; `{name}` placeholders are filled from `vars` (as text, never HTML). */
-export function translator(lang: Lang): Translate {
-  const dictionary = dictionaries[lang];
+/**
+ * A lookup for one language over the shell's text and, for a chapter, its own
+ * (`texts`, in both languages). Placeholders are filled as text, never HTML.
+ */
+export function translator<K extends string = never>(
+  lang: Lang,
+  texts?: { readonly en: Readonly<Record<K, string>>; readonly ko: Readonly<Record<K, string>> },
+): Translate<K> {
+  const own: Readonly<Record<string, string>> | undefined = texts?.[lang];
+  const shell = SHELL[lang];
   return (key, vars) => {
-    const text = dictionary[key] ?? dictionaries.en[key] ?? key;
+    const text = own?.[key] ?? shell[key] ?? key;
     if (!vars) return text;
     return text.replace(/\{(\w+)\}/g, (whole, name: string) => (name in vars ? String(vars[name]) : whole));
   };

@@ -11,6 +11,7 @@ export const shellEn = {
   'notice.clamped': '“{name}” = {value} is out of range; clamped to {used}.',
   'notice.normalized': '“{name}” was not a unit quaternion; normalized to {used}.',
   'notice.dismiss': 'Dismiss',
+  'chapter.lookFor': 'What to look for',
   'embed.openFull': 'Open the full chapter',
   'embed.controls': 'Controls',
   'embed.view': 'View',
@@ -42,4 +43,3 @@ export const shellEn = {
   'loadFailed': 'This chapter could not be loaded. Reload the page to try again.',
 } as const;
 
-export type ShellKey = keyof typeof shellEn;

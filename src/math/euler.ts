@@ -143,6 +143,25 @@ export function rotationSequence(order: EulerOrder): readonly [Axis, Axis, Axis]
   return [...order.toLowerCase()] as [Axis, Axis, Axis];
 }
 
+/** One factor of eulerToMatrix: the rotation by `angle` radians about `axis`. */
+export interface EulerFactor {
+  readonly axis: Axis;
+  readonly angle: number;
+  readonly matrix: Mat3;
+}
+
+/**
+ * The three factor matrices of eulerToMatrix, left to right as they multiply:
+ * for `xyz` [Rz(z), Ry(y), Rx(x)], whose product is the lecture's matrix.
+ * @throws RangeError on a non-finite angle or an unknown order
+ */
+export function eulerFactors(angles: EulerAngles, order: EulerOrder): readonly [EulerFactor, EulerFactor, EulerFactor] {
+  const s = spec('eulerFactors', order);
+  requireFiniteVec3('eulerFactors', 'angles', angles);
+  const factor = (i: number): EulerFactor => ({ axis: AXES[i]!, angle: angleOf(angles, i), matrix: ROTATIONS[i]!(angleOf(angles, i)) });
+  return [factor(s.i), factor(s.j), factor(s.k)];
+}
+
 /** Euler angles in degrees (as the URL and the UI give them) to radians, per axis. */
 export function anglesToRadians(degrees: EulerAngles): EulerAngles {
   return { x: degToRad(degrees.x), y: degToRad(degrees.y), z: degToRad(degrees.z) };

@@ -14,6 +14,8 @@ import { addLights } from './objects';
 
 /** Sharper than this costs software renderers (and projectors) more than it shows. */
 const MAX_PIXEL_RATIO = 2;
+/** A view's scene is framed for at least this width/height ratio (see ViewSpec.minAspect). */
+const DEFAULT_MIN_ASPECT = 0.75;
 
 export interface ViewSpec {
   readonly id: string;
@@ -24,6 +26,11 @@ export interface ViewSpec {
   readonly fov?: number;
   /** Orbit the camera by dragging (default true). */
   readonly orbit?: boolean;
+  /**
+   * Narrower than this width/height ratio, the view widens its field so that
+   * what fits at this ratio still fits (a phone, a drawer opened beside it).
+   */
+  readonly minAspect?: number;
 }
 
 export interface View {
@@ -34,9 +41,6 @@ export interface View {
   readonly controls: OrbitControls | null;
 }
 
-/** Called once per frame while it returns true; `dt` in seconds. */
-export type Animator = (dt: number) => boolean;
-
 export interface Viewport {
   /** The element to place in the chapter's layout. */
   readonly element: HTMLElement;
@@ -46,8 +50,6 @@ export interface Viewport {
   view(id: string): View;
   /** Draw a frame soon (once), e.g. after the state changed. */
   requestRender(): void;
-  /** Runs an animation on the render loop; the returned function cancels it. */
-  animate(step: Animator): () => void;
   /** Frames drawn so far (for benchmarks and diagnostics). */
   readonly frameCount: number;
   dispose(): void;
@@ -76,12 +78,12 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   };
   if (!renderer) showMessage(t('webgl.unavailable'));
 
-  const scheduler = new RenderScheduler((time) => drawFrame(time), {
+  const scheduler = new RenderScheduler(() => drawFrame(), {
     request: (cb) => requestAnimationFrame(cb),
     cancel: (handle) => cancelAnimationFrame(handle),
   });
 
-  const views: (View & { labels: CSS2DRenderer })[] = specs.map((spec) => {
+  const views: (View & { labels: CSS2DRenderer; minAspect: number })[] = specs.map((spec) => {
     const region = el('div', { className: 'viewport-view', role: 'img', 'aria-label': spec.label, 'data-view': spec.id });
     regions.append(region);
     const scene = new Scene();
@@ -101,23 +103,17 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       controls.update();
       controls.addEventListener('change', () => scheduler.request());
     }
-    return { id: spec.id, scene, camera, element: region, controls, labels };
+    return { id: spec.id, scene, camera, element: region, controls, labels, minAspect: spec.minAspect ?? DEFAULT_MIN_ASPECT };
   });
 
-  const animators = new Set<Animator>();
-  let lastTime: number | null = null;
   let frameCount = 0;
 
-  function drawFrame(time: number): boolean {
-    const dt = lastTime === null ? 0 : Math.min((time - lastTime) / 1000, 0.1);
-    lastTime = animators.size > 0 ? time : null;
-    for (const step of [...animators]) if (!step(dt)) animators.delete(step);
-    if (renderer && !contextLost && onScreen) {
+  function drawFrame(): boolean {
+    if (renderer && !contextLost) {
       render(renderer);
       frameCount += 1;
     }
-    if (animators.size === 0) updateActive();
-    return animators.size > 0;
+    return false;
   }
 
   function render(r: WebGLRenderer) {
@@ -133,6 +129,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       r.setViewport(left, bottom, rect.width, rect.height);
       r.setScissor(left, bottom, rect.width, rect.height);
       view.camera.aspect = rect.width / rect.height;
+      view.camera.zoom = Math.min(1, view.camera.aspect / view.minAspect);
       view.camera.updateProjectionMatrix();
       r.render(view.scene, view.camera);
       view.labels.setSize(rect.width, rect.height);
@@ -150,10 +147,8 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   for (const view of views) resizeObserver.observe(view.element);
 
   let onScreen = true;
-  // A running animation (a finite one: stepping, playing t) goes on to its end while the view is scrolled
-  // away, so the numbers beside it still move; only drawing waits until the view is back on screen.
-  // Likewise without WebGL. A hidden page gets no frames at all.
-  const updateActive = () => scheduler.setActive((onScreen || animators.size > 0) && !document.hidden);
+  // Nothing is drawn while the view is scrolled away or the page hidden; what changed meanwhile is drawn on return.
+  const updateActive = () => scheduler.setActive(onScreen && !document.hidden);
   const intersection = new IntersectionObserver((entries) => {
     onScreen = entries.some((entry) => entry.isIntersecting);
     updateActive();
@@ -188,18 +183,11 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       return found;
     },
     requestRender: () => scheduler.request(),
-    animate(step) {
-      animators.add(step);
-      updateActive();
-      scheduler.request();
-      return () => animators.delete(step);
-    },
     get frameCount() {
       return frameCount;
     },
     dispose() {
       scheduler.stop();
-      animators.clear();
       resizeObserver.disconnect();
       intersection.disconnect();
       document.removeEventListener('visibilitychange', updateActive);

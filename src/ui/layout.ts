@@ -1,88 +1,66 @@
 /**
- * The one layout every chapter uses: the interactive view is the hero, the
- * controls and live formulas beside it (below it on a phone), and a short
- * explanation under the title. In embed mode only the view and a compact
- * drawer of controls remain, and a switch picks one of several views.
+ * The one layout every chapter gets from the runtime. Full page: the title and
+ * a short introduction, then the view as the hero with the primary controls
+ * (play, step, t, presets) right under it — sticky on a desktop, so the view
+ * stays in sight while the panel beside it scrolls — the control panel and the
+ * formulas beside it (below it on a phone), and "What to look for" at the end.
+ * Embed mode: the view fills the frame, and every control folds into a drawer
+ * that makes room for itself instead of covering the view.
  */
 import type { Translate } from '../i18n';
 import { el } from './dom';
-import { createSegmented, type Choice } from './segmented';
 
-export interface LayoutOptions<V extends string> {
+export interface LayoutOptions {
   readonly id: string;
   readonly title: string;
-  /** Paragraphs of explanation (plain text). */
+  /** Paragraphs under the title (plain text). */
   readonly intro: readonly string[];
+  /** The heading and paragraphs below the chapter (plain text), "What to look for" by default. */
+  readonly proseHeading: string;
+  readonly prose: readonly string[];
   readonly embed: boolean;
   readonly t: Translate;
-  /** Views the chapter can show one at a time in embed mode. */
-  readonly views?: readonly Choice<V>[];
-  readonly view?: V;
-  readonly onView?: (view: V) => void;
 }
 
 export interface ChapterLayout {
   readonly root: HTMLElement;
-  /** Where the chapter's 3D or 2D views go. */
-  readonly stage: HTMLElement;
-  /** Controls. */
+  /** Where the chapter's views go. */
+  readonly views: HTMLElement;
+  /** Controls that drive the view: beside it on the page, first in the drawer when embedded. */
+  readonly primary: HTMLElement;
+  /** The control panel. */
   readonly panel: HTMLElement;
-  /** Wide formulas under the view (in the controls drawer in embed mode). */
+  /** Formulas and other figures (in the drawer when embedded). */
   readonly figures: HTMLElement;
-  /** Explanations below the fold; absent from the page in embed mode. */
-  readonly prose: HTMLElement;
-  /** Publishes the chapter's current state for tests and tools. */
-  setDataState(state: unknown): void;
-  /** Which view is shown; marks the root so CSS shows that view alone in embed mode. */
-  setView(view: string): void;
 }
 
-export function createLayout<V extends string>(host: HTMLElement, options: LayoutOptions<V>): ChapterLayout {
-  const { id, title, intro, embed, t } = options;
+export function createLayout(host: HTMLElement, { id, title, intro, proseHeading, prose, embed, t }: LayoutOptions): ChapterLayout {
   const root = el('article', { className: `chapter chapter-${id}`, 'data-chapter': id });
-  const stage = el('div', { className: 'chapter-stage' });
+  const views = el('div', { className: 'chapter-views' });
+  const primary = el('div', { className: 'chapter-primary' });
   const panel = el('div', { className: 'chapter-panel' });
-  const prose = el('section', { className: 'chapter-prose' });
   const figures = el('div', { className: 'chapter-figures' });
+  const stage = el('div', { className: 'chapter-stage' }, views);
+  const body = el('div', { className: 'chapter-body' }, stage);
 
-  if (!embed) {
-    root.append(el('header', { className: 'chapter-header' }, el('h1', { text: title }), ...intro.map((p) => el('p', { className: 'lead', text: p }))));
-  }
-  const body = el('div', { className: 'chapter-body' });
   if (embed) {
-    const drawer = el('details', { className: 'embed-drawer' }, el('summary', { text: t('embed.controls') }), el('div', { className: 'drawer-content' }, panel, figures));
-    body.append(stage, drawer);
+    const content = el('div', { className: 'drawer-content' }, primary, panel, figures);
+    body.append(el('details', { className: 'embed-drawer' }, el('summary', { text: t('embed.controls') }), content));
+    root.append(body);
   } else {
-    body.append(stage, figures, panel);
-  }
-  root.append(body);
-  if (!embed) root.append(prose);
-
-  let viewSwitch: ReturnType<typeof createSegmented<V>> | null = null;
-  if (options.views && options.views.length > 1 && options.view !== undefined) {
-    viewSwitch = createSegmented(t('embed.view'), options.views, options.view, (v) => options.onView?.(v), `${id}-view`);
-    viewSwitch.element.classList.add('view-switch');
-    stage.append(viewSwitch.element);
+    stage.append(primary);
+    body.append(el('div', { className: 'chapter-side' }, panel, figures));
+    const header = el('header', { className: 'chapter-header' }, el('h1', { text: title }));
+    header.append(...intro.map((text) => el('p', { className: 'lead', text })));
+    const lookFor = el('section', { className: 'chapter-prose' }, el('h2', { text: proseHeading }));
+    lookFor.append(...prose.map((text) => el('p', { text })));
+    root.append(header, body, lookFor);
   }
   host.append(root);
-
-  return {
-    root,
-    stage,
-    panel,
-    figures,
-    prose,
-    setDataState(state) {
-      root.dataset.state = JSON.stringify(state);
-    },
-    setView(view) {
-      root.dataset.view = view;
-      viewSwitch?.set(view as V);
-    },
-  };
+  return { root, views, primary, panel, figures };
 }
 
-/** A titled box of controls or formulas in a chapter's panel. */
-export function panelSection(title: string): HTMLElement {
-  return el('section', { className: 'panel-section' }, el('h2', { text: title }));
+/** A titled box of controls or formulas. */
+export function panelSection(title: string, className = ''): HTMLElement {
+  return el('section', { className: `panel-section ${className}`.trim() }, el('h2', { text: title }));
 }

@@ -11,6 +11,8 @@ export interface Choice<V extends string> {
 export interface Segmented<V extends string> {
   readonly element: HTMLElement;
   set(value: V): void;
+  /** Renames the choices (in their order), e.g. when a label follows the state. */
+  relabel(labels: readonly string[]): void;
 }
 
 export function createSegmented<V extends string>(legend: string, choices: readonly Choice<V>[], initial: V, onChange: (value: V) => void, name = nextId('choice')): Segmented<V> {
@@ -18,13 +20,16 @@ export function createSegmented<V extends string>(legend: string, choices: reado
   fieldset.append(el('legend', { text: legend }));
   const inputs = new Map<V, HTMLInputElement>();
   const row = el('div', { className: 'segmented-row' });
+  const texts: HTMLSpanElement[] = [];
   for (const choice of choices) {
     const input = el('input', { type: 'radio', name, value: choice.value, checked: choice.value === initial });
     input.addEventListener('change', () => {
       if (input.checked) onChange(choice.value);
     });
     inputs.set(choice.value, input);
-    const label = el('label', { className: 'segment', title: choice.title }, input, el('span', { text: choice.label }));
+    const text = el('span', { text: choice.label });
+    texts.push(text);
+    const label = el('label', { className: 'segment', title: choice.title }, input, text);
     row.append(label);
   }
   fieldset.append(row);
@@ -33,6 +38,12 @@ export function createSegmented<V extends string>(legend: string, choices: reado
     set(value) {
       const input = inputs.get(value);
       if (input) input.checked = true;
+    },
+    relabel(labels) {
+      labels.forEach((label, i) => {
+        const text = texts[i];
+        if (text && text.textContent !== label) text.textContent = label;
+      });
     },
   };
 }

@@ -39,9 +39,11 @@ export function createSlider(spec: SliderSpec, initial: number, onChange: (value
   number.setAttribute('aria-describedby', error.id);
   const label = el('label', { for: id, text: spec.label });
 
+  // Never rewrite the control that has focus: a value typed key by key would lose its digits
+  // (typing "45" showed "4.00" after the first key). It is shown again when the field loses focus.
   const show = (v: number, except?: HTMLInputElement) => {
-    if (except !== range) range.value = String(v);
-    if (except !== number) number.value = fmt(v, decimals);
+    if (except !== range && document.activeElement !== range) range.value = String(v);
+    if (except !== number && document.activeElement !== number) number.value = fmt(v, decimals);
   };
   const setError = (message: string | null) => {
     error.textContent = message ?? '';
@@ -54,7 +56,6 @@ export function createSlider(spec: SliderSpec, initial: number, onChange: (value
     show(v, except);
     onChange(v);
   };
-
   range.addEventListener('input', () => accept(Number(range.value), range));
   const fromField = (commit: boolean) => {
     const parsed = parseNumber(number.value);
@@ -70,7 +71,15 @@ export function createSlider(spec: SliderSpec, initial: number, onChange: (value
   };
   // Live while typing when the text is already a good value; the message waits for Enter or leaving the field.
   number.addEventListener('input', () => fromField(false));
-  number.addEventListener('change', () => fromField(true));
+  // Enter or leaving the field commits it: a good value is then written the usual way, a bad one gets its message.
+  const showCommitted = () => {
+    if (!number.hasAttribute('aria-invalid')) number.value = fmt(value, decimals);
+  };
+  number.addEventListener('change', () => {
+    fromField(true);
+    showCommitted();
+  });
+  number.addEventListener('blur', showCommitted);
 
   const element = el(
     'div',
@@ -82,6 +91,8 @@ export function createSlider(spec: SliderSpec, initial: number, onChange: (value
   return {
     element,
     set(v) {
+      // Called on every redraw: only a new value replaces what is shown (and clears a message).
+      if (v === value) return;
       value = v;
       setError(null);
       show(v);

@@ -5,10 +5,11 @@
  * comparison order.
  */
 import type { Translate } from '../../i18n';
+import type { EulerKey } from './text.en';
 import type { EulerOrder } from '../../math/euler';
 import type { Mat3 } from '../../math/matrix';
 import { createAxes, createTeapot, setRotationMatrix } from '../../scene/objects';
-import { createViewport, type Animator } from '../../scene/viewport';
+import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 
 export interface EulerSceneState {
@@ -19,13 +20,12 @@ export interface EulerSceneState {
   readonly compare: Mat3;
   readonly order: EulerOrder;
   readonly compareOrder: EulerOrder;
-  readonly view: 'both' | 'main' | 'compare';
 }
 
 const GHOST_OPACITY = 0.22;
 const MAX_GHOSTS = 2;
 
-export function createEulerScene(t: Translate) {
+export function createEulerScene(t: Translate<EulerKey>) {
   const viewport = createViewport(
     [
       { id: 'main', label: t('euler.view.mainLabel', { order: '' }) },
@@ -52,6 +52,7 @@ export function createEulerScene(t: Translate) {
 
   return {
     element: viewport.element,
+    regions: { main: main.element, compare: compare.element },
     update(s: EulerSceneState) {
       setRotationMatrix(teapot, s.pose);
       bodyAxes.visible = s.bodyAxes;
@@ -65,11 +66,8 @@ export function createEulerScene(t: Translate) {
       compareCaption.textContent = s.compareOrder;
       main.element.setAttribute('aria-label', t('euler.view.mainLabel', { order: s.order }));
       compare.element.setAttribute('aria-label', t('euler.view.compareLabel', { order: s.compareOrder }));
-      main.element.hidden = s.view === 'compare';
-      compare.element.hidden = s.view === 'main';
       viewport.requestRender();
     },
-    animate: (step: Animator) => viewport.animate(step),
     dispose: () => viewport.dispose(),
   };
 }

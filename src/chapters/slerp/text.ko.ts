@@ -1,6 +1,7 @@
-import type { slerpEn } from './slerp.en';
+import type { Texts } from '../../app/chapter';
+import type { SlerpKey } from './text.en';
 
-export const slerpKo: Record<keyof typeof slerpEn, string> = {
+const ko: Texts<SlerpKey> = {
   'slerp.intro1': '단위 사원수는 4차원 단위 구 위에 있고, 구면 선형 보간(slerp)은 그 구면을 따라 움직입니다. p에서 q까지, 두 점을 지나는 대원을 따라 일정한 속도로 갑니다. 강의에서는 구의 단면 하나로 이 공식을 증명하는데, 여기서는 그 단면을 직접 움직여 보면서 구 전체의 그림과 그에 따라 회전하는 주전자를 함께 볼 수 있습니다.',
   'slerp.intro2': 't를 움직이거나 p, q를 바꾸거나 원의 호를 따라 끌어 보세요. 세 화면이 모두 같은 s를 따라 움직입니다.',
   'slerp.view.all': '전체',
@@ -81,9 +82,10 @@ export const slerpKo: Record<keyof typeof slerpEn, string> = {
   'slerp.near.naive': 'φ = acos(p·q)로 계산하는 단순한 구현도 여기서는 같은 l₁ = {l1}, l₂ = {l2}를 얻습니다.',
   'slerp.near.naiveDigits': 'φ = acos(p·q)로 계산하는 단순한 구현은 φ = {stable} rad 대신 {phi} rad를 얻습니다. p·q가 1에 가까우면 acos는 φ의 유효 숫자를 절반쯤 잃습니다(상대 오차 {error}). 이때 l₁ = {l1}, l₂ = {l2}입니다.',
   'slerp.near.naiveNaN': 'φ = acos(p·q)로 계산하는 단순한 구현은 여기서 φ = {phi}를 얻고 0을 0으로 나누게 되어, l₁과 l₂가 NaN이 됩니다.',
-  'slerp.prose.heading': '살펴볼 점',
   'slerp.prose1': '그림 11.11 (b)는 4차원 구를 0, p, q를 지나는 평면으로 자른 단면, 즉 대원입니다. p는 각 0에, q는 cos φ = p·q인 각 φ에, s는 각 φt에 있습니다. s를 p 방향과 q 방향으로 나누면 평행사변형이 생깁니다. p 방향의 변 l₁이 s를 q의 직선으로부터 높이 h₁ = sin(φ(1−t))까지 올려야 하므로 l₁ sin φ = h₁이 됩니다. 증명은 이것이 전부입니다.',
   'slerp.prose2': '입체 사영은 지도가 지구본을 평면에 펼치듯 S³ 전체를 3차원 공간에 펼칩니다. 극이라는 한 점만 무한대로 가고, 대원은 모두 원이나 직선이 됩니다. q와 −q는 구 위의 서로 다른 두 점이지만 주전자의 자세로는 같습니다. 이 이중 피복 때문에 slerp는 p·q의 부호를 확인합니다.',
   'slerp.prose3': 'p·q < 0일 때 q로 바로 가면 구 위에서 90°가 넘는 긴 호를 지나게 됩니다. 그러면 주전자는 θ 대신 반대 방향으로 360° − θ를 돌아서 같은 자세에 도착합니다. q의 부호를 바꾸면 짧은 호를 택하게 됩니다.',
   'slerp.prose4': 'nlerp는 직선 현을 정규화하므로 점들이 같은 호 위에 놓이지만, t를 같은 간격으로 나누어도 점들이 양 끝에 몰립니다. 각이 작으면 차이가 아주 작아서 게임에서는 nlerp를 많이 쓰지만, 각속도가 일정한 것은 slerp뿐입니다.',
 };
+
+export default ko;

@@ -1,6 +1,7 @@
-import type { matrixEn } from './matrix.en';
+import type { Texts } from '../../app/chapter';
+import type { MatrixKey } from './text.en';
 
-export const matrixKo: Record<keyof typeof matrixEn, string> = {
+const ko: Texts<MatrixKey> = {
   'matrix.intro1': '단위 사원수와 회전 행렬은 같은 회전을 적는 두 가지 방법입니다. 여기서는 실제 숫자로 양쪽 방향을 모두 따라가 봅니다. 강의의 4×4 행렬을 q로부터 만들고, 거꾸로 행렬에서 q를 한 단계씩 구합니다.',
   'matrix.intro2': '강의의 역변환은 4q_w로 나누기 때문에 q_w가 0에 가까워지는 180° 근처에서 무너집니다. 견고한 방법은 가장 큰 성분부터 구하므로 2보다 작은 수로 나누는 일이 없습니다.',
   'matrix.view.teapot': '주전자',
@@ -74,8 +75,9 @@ export const matrixKo: Record<keyof typeof matrixEn, string> = {
   'matrix.deriv.equal': '위의 행렬 M과 같습니다. 두 행렬의 성분 차이는 최대 {diff}입니다.',
   'matrix.deriv.first': '첫 번째 성분을 $q_x^2 + q_y^2 + q_z^2 + q_w^2 = 1$을 써서 다시 쓰면:',
 
-  'matrix.prose.heading': '눈여겨볼 점',
   'matrix.prose1': '오일러 각 슬라이더로 주전자를 돌리면서 M을 보세요. 첫째 열은 x축이, 둘째 열은 y축이, 셋째 열은 z축이 가는 방향입니다. 성분 하나를 고르면 그 식에 q의 성분을 넣은 계산이 나옵니다.',
   'matrix.prose2': '“180° 근처”를 눌러 보세요. 이 행렬은 소수점 6자리로 적은 올바른 회전 행렬이지만, 4q_w²가 약 0.0000001로 성분의 반올림 오차보다 작습니다. 강의의 방법은 이 반올림 잡음의 제곱근을 구해서 그것으로 나눕니다. 견고한 방법은 네 제곱 중 가장 큰 값의 제곱근을 구하는데, 그 값은 결코 1보다 작지 않습니다.',
   'matrix.prose3': 'q와 −q는 같은 회전이고 같은 행렬을 주므로, 어떤 역변환도 둘을 구별할 수 없습니다. 두 방법 모두 q_w ≥ 0인 쪽을 돌려줍니다.',
 };
+
+export default ko;

@@ -2,7 +2,7 @@
  * Text of the "Quaternion and Matrix" chapter. `$…$` marks inline math in the
  * sentences the chapter typesets (fixed TeX and our own numbers only).
  */
-export const matrixEn = {
+const en = {
   'matrix.intro1': 'A unit quaternion and a rotation matrix are two ways of writing one rotation. Here you go both ways with live numbers: the lecture’s 4×4 matrix built from q, and q read back from a matrix, step by step.',
   'matrix.intro2': 'The lecture’s way back divides by 4q_w, so it breaks down near 180°, where q_w is close to 0. The robust way takes the largest component first and never divides by less than 2.',
   'matrix.view.teapot': 'Teapot',
@@ -76,8 +76,10 @@ export const matrixEn = {
   'matrix.deriv.equal': 'It is the matrix M above: the largest difference between their entries is {diff}.',
   'matrix.deriv.first': 'Its first element, rewritten with $q_x^2 + q_y^2 + q_z^2 + q_w^2 = 1$:',
 
-  'matrix.prose.heading': 'What to look for',
   'matrix.prose1': 'Turn the teapot with the Euler sliders and watch M: its first column is where the x axis goes, the second where y goes, the third where z goes. Pick an entry to see its formula filled in with the components of q.',
   'matrix.prose2': 'Press “Near 180°”. That matrix is a good rotation written with 6 decimals, but its 4q_w² is about 0.0000001, smaller than the rounding in its entries. The lecture’s method takes the square root of that rounding noise and divides by it. The robust method takes the root of the largest of the four squares instead, which is never below 1.',
   'matrix.prose3': 'q and −q are the same rotation and give the same matrix, so no way back can tell them apart: both methods return the one with q_w ≥ 0.',
 } as const;
+
+export default en;
+export type MatrixKey = keyof typeof en;

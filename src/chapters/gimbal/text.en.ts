@@ -1,5 +1,5 @@
 /** Text of the gimbal lock chapter. */
-export const gimbalEn = {
+const en = {
   'gimbal.intro1': 'A gimbal is three rings inside one another, each turning about its own axis, with the teapot fixed in the innermost. Three Euler angles set the three rings, and the rings multiply out to one matrix: the outermost ring is the leftmost factor, the innermost the rightmost.',
   'gimbal.intro2': 'Turn the middle ring to ±90° and the outer and inner rings end up turning about the same line. Two angles now do one job, and one direction of turning is gone: that is gimbal lock.',
   'gimbal.view.both': 'Both',
@@ -69,3 +69,6 @@ export const gimbalEn = {
   'gimbal.prose3': 'Which combination survives depends on the order and on the sign of the middle angle: for XYZ, YZX and ZXY the sum at +90° and the difference at −90°, for the other three the other way round. In every order it is the middle factor’s angle that locks — in YXZ that is α, the angle about x.',
   'gimbal.prose4': 'The orientation itself is fine; only the three-angle description breaks down. A quaternion describes the same orientations without a special pose, so slerp moves the teapot smoothly through the lock while the Euler angles read back from it jump.',
 } as const;
+
+export default en;
+export type GimbalKey = keyof typeof en;

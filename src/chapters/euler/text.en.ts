@@ -1,5 +1,5 @@
 /** Text of the Euler transforms chapter. */
-export const eulerEn = {
+const en = {
   'euler.intro1': 'Turn an object about the principal axes three times in a row and it can end up facing any way at all. The three angles are its Euler angles, and multiplying the three rotation matrices gives one matrix for the whole orientation.',
   'euler.intro2': 'Keep the angles, change the order, and the teapot lands somewhere else: the second teapot uses the same angles in another order.',
   'euler.view.both': 'Both',
@@ -32,8 +32,10 @@ export const eulerEn = {
   'euler.compareOrder': 'Order of the second teapot',
   'euler.compare.differs': 'The two matrices differ: the order of the rotations matters.',
   'euler.compare.same': 'These two orders give the same matrix for these angles.',
-  'euler.prose.heading': 'What to look for',
   'euler.prose1': 'A lowercase order such as xyz turns the teapot about the world’s fixed axes: first x, then y, then z. The matrix of the second rotation multiplies from the left, so the product reads Rz·Ry·Rx.',
   'euler.prose2': 'The same product can be read from left to right as turns about the teapot’s own axes: first about Z, then about the turned Y′, then about the twice-turned X″. That is the UPPERCASE order ZYX. Step through both readings and watch the teapot take different paths to the same pose.',
   'euler.prose3': 'Matrix multiplication does not commute, so a different order of the same three angles almost always gives a different orientation — the lecture’s second figure uses y, then x, then z.',
 } as const;
+
+export default en;
+export type EulerKey = keyof typeof en;

@@ -1,5 +1,5 @@
 /** Text of the slerp chapter. */
-export const slerpEn = {
+const en = {
   'slerp.intro1': 'Unit quaternions live on the unit sphere in 4D, and slerp walks along that sphere: from p to q on the great circle through both, at constant speed. The lecture proves its formula with one cross-section of the sphere; here that cross-section is live, next to a picture of the whole sphere and the teapot it turns.',
   'slerp.intro2': 'Move t, change p or q, or drag along the arc of the circle: all three views follow the same s.',
   'slerp.view.all': 'All',
@@ -80,9 +80,11 @@ export const slerpEn = {
   'slerp.near.naive': 'A naive version that takes φ = acos(p·q) gets the same l₁ = {l1}, l₂ = {l2} here.',
   'slerp.near.naiveDigits': 'A naive version that takes φ = acos(p·q) gets φ = {phi} rad instead of {stable} rad: near p·q = 1, acos keeps only about half the digits of φ (relative error {error}). Its l₁ = {l1}, l₂ = {l2}.',
   'slerp.near.naiveNaN': 'A naive version that takes φ = acos(p·q) gets φ = {phi} here and divides 0 by 0: its l₁ and l₂ come out NaN.',
-  'slerp.prose.heading': 'What to look for',
   'slerp.prose1': 'Fig. 11.11 (b) is the plane through 0, p and q, cut out of the 4D sphere: a great circle. p sits at angle 0, q at angle φ with cos φ = p·q, and s at angle φt. Split s along p and q and you get a parallelogram. Its side l₁ along p must lift s to the height h₁ = sin(φ(1−t)) above the line of q, so l₁ sin φ = h₁: that is the whole proof.',
   'slerp.prose2': 'The stereographic view flattens all of S³ into 3D space the way a map flattens a globe: one point, the pole, goes to infinity, and every great circle becomes a circle or a straight line. q and −q are two points of the sphere but one orientation of the teapot. That double cover is why slerp checks the sign of p·q.',
   'slerp.prose3': 'When p·q < 0, heading for q directly takes the long arc, more than 90° on the sphere. The teapot then spins 360° − θ the other way round instead of θ, and arrives at the same orientation. Negating q picks the short arc.',
   'slerp.prose4': 'nlerp normalizes the straight chord, so its points land on the same arc, but equal steps of t bunch up at the ends. For small angles the difference is tiny, which is why games often use nlerp; only slerp turns at constant angular speed.',
 } as const;
+
+export default en;
+export type SlerpKey = keyof typeof en;

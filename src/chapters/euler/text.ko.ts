@@ -1,6 +1,7 @@
-import type { eulerEn } from './euler.en';
+import type { Texts } from '../../app/chapter';
+import type { EulerKey } from './text.en';
 
-export const eulerKo: Record<keyof typeof eulerEn, string> = {
+const ko: Texts<EulerKey> = {
   'euler.intro1': '물체를 주축에 대해 세 번 연달아 회전하면 어떤 방향이든 만들 수 있습니다. 이 세 각도를 오일러 각이라 하고, 세 회전 행렬을 곱하면 전체 방향을 나타내는 하나의 행렬이 됩니다.',
   'euler.intro2': '각도는 그대로 두고 순서만 바꿔도 주전자의 방향이 달라집니다. 두 번째 주전자는 같은 각도를 다른 순서로 적용한 것입니다.',
   'euler.view.both': '둘 다',
@@ -33,8 +34,9 @@ export const eulerKo: Record<keyof typeof eulerEn, string> = {
   'euler.compareOrder': '두 번째 주전자의 회전 순서',
   'euler.compare.differs': '두 행렬이 다릅니다. 회전 순서가 결과를 바꿉니다.',
   'euler.compare.same': '이 각도에서는 두 순서가 같은 행렬을 만듭니다.',
-  'euler.prose.heading': '눈여겨볼 점',
   'euler.prose1': 'xyz처럼 소문자로 쓴 순서는 월드의 고정축을 기준으로 돌립니다. 먼저 x, 다음 y, 마지막 z입니다. 나중 회전의 행렬이 왼쪽에서 곱해지므로 곱은 Rz·Ry·Rx가 됩니다.',
   'euler.prose2': '같은 곱을 왼쪽부터 읽으면 주전자 자신의 축에 대한 회전이 됩니다. 먼저 Z축, 다음 한 번 돌아간 Y′축, 마지막으로 두 번 돌아간 X″축에 대해 돌리는 것으로, 대문자 순서 ZYX입니다. 두 해석을 단계별로 재생해 보면 주전자가 서로 다른 길로 같은 자세에 도착합니다.',
   'euler.prose3': '행렬 곱셈은 교환 법칙이 성립하지 않으므로, 같은 세 각도라도 순서가 다르면 거의 언제나 다른 방향이 됩니다. 강의의 두 번째 그림은 y, x, z 순서를 씁니다.',
 };
+
+export default ko;

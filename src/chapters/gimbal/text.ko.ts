@@ -1,6 +1,7 @@
-import type { gimbalEn } from './gimbal.en';
+import type { Texts } from '../../app/chapter';
+import type { GimbalKey } from './text.en';
 
-export const gimbalKo: Record<keyof typeof gimbalEn, string> = {
+const ko: Texts<GimbalKey> = {
   'gimbal.intro1': '짐벌은 고리 세 개가 서로 안에 끼워진 장치로, 각 고리는 자기 축을 중심으로 돌고 주전자는 가장 안쪽 고리에 고정되어 있습니다. 오일러 각 세 개가 세 고리의 회전각을 정하고, 세 회전을 곱하면 하나의 회전 행렬이 됩니다. 가장 바깥 고리가 맨 왼쪽 행렬, 가장 안쪽 고리가 맨 오른쪽 행렬입니다.',
   'gimbal.intro2': '가운데 고리를 ±90°까지 돌리면 바깥 고리와 안쪽 고리가 같은 직선을 축으로 돌게 됩니다. 두 각이 한 가지 일만 하게 되어 회전 방향 하나를 잃어버리는데, 이것이 짐벌 락입니다.',
   'gimbal.view.both': '둘 다',
@@ -70,3 +71,5 @@ export const gimbalKo: Record<keyof typeof gimbalEn, string> = {
   'gimbal.prose3': '어떤 조합이 남는지는 회전 순서와 가운데 각의 부호에 달려 있습니다. XYZ, YZX, ZXY에서는 +90°에서 합, −90°에서 차가 남고, 나머지 세 순서는 반대입니다. 어느 순서든 락이 걸리는 것은 가운데 행렬의 각입니다. YXZ라면 x축 회전각 α입니다.',
   'gimbal.prose4': '방향 자체에는 아무 문제가 없고, 세 각으로 나타내는 방법만 무너집니다. 사원수는 특별한 자세 없이 같은 방향들을 나타내므로, slerp는 주전자를 락을 지나 매끄럽게 움직이고 그 사원수에서 다시 구한 오일러 각만 튑니다.',
 };
+
+export default ko;

@@ -1,0 +1,295 @@
+/**
+ * The chapter runtime: everything a chapter would otherwise write for itself.
+ * It builds the layout from the chapter's declared texts and views, keeps the
+ * one state object (a patch is merged, the URL told, and everything redrawn
+ * once in the next animation frame from one model), publishes `data-state`,
+ * owns the view switch and the player, and undoes all of it on dispose.
+ *
+ * Flow: patch → state → (URL, throttled by the shell) → frame → model(state)
+ * → every section's and view's draw → data-state.
+ */
+import { translator, type Lang } from '../i18n';
+import { roundShown } from '../ui/format';
+import { createLayout, panelSection } from '../ui/layout';
+import { createSegmented } from '../ui/segmented';
+import { createSlider } from '../ui/slider';
+import { createToggles } from '../ui/toggles';
+import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapter';
+import { enumParam, formatUrlNumber, type ParamSpec } from './params';
+import { ChapterPlayer } from './player';
+
+/** What the shell gives a chapter it mounts. */
+export interface MountOptions {
+  readonly id: string;
+  readonly title: string;
+  /** The state parsed from the URL (with `view`), validated by `chapterParams`. */
+  readonly state: Readonly<Record<string, unknown>>;
+  readonly lang: Lang;
+  readonly embed: boolean;
+  readonly present: boolean;
+  readonly play: boolean;
+  readonly reducedMotion: boolean;
+  /** Told after each change, with the URL's part of the state. */
+  readonly onChange: (state: Readonly<Record<string, unknown>>) => void;
+}
+
+export interface MountedChapter {
+  readonly root: HTMLElement;
+  dispose(): void;
+}
+
+/** A value published in `data-state` as it is, not rounded to the 4 decimals shown. */
+export class Exact<T> {
+  constructor(readonly value: T) {}
+}
+/** Publishes `value` in `data-state` unrounded (e.g. to test a speed constant to 1e-6). */
+export const exact = <T>(value: T): Exact<T> => new Exact(value);
+
+/** The chapter's URL parameters, with `view` when it declares more than one view (first one by default). */
+export function chapterParams(chapter: Chapter): readonly ParamSpec[] {
+  const ids = chapter.views.map((v) => v.id);
+  return ids.length > 1 ? [...chapter.params, enumParam('view', ids, ids[0]!)] : chapter.params;
+}
+
+type State = Record<string, unknown>;
+
+export function mountChapter(chapter: Chapter, host: HTMLElement, options: MountOptions): MountedChapter {
+  const { embed, reducedMotion } = options;
+  const t = translator(options.lang, chapter.texts);
+  const specs = chapterParams(chapter);
+  const urlKeys = new Set(specs.map((s) => s.key));
+  const views = chapter.views as readonly ViewDef<State, string>[];
+  const publish = chapter.publish as ((model: unknown, state: State) => Readonly<Record<string, unknown>>) | undefined;
+
+  let state: State = { ...options.state };
+  if (chapter.local) state = { ...state, ...chapter.local(state as never) };
+  let modelOf: { state: State; model: unknown } | null = null;
+  const currentModel = () => {
+    if (modelOf?.state !== state) modelOf = { state, model: chapter.model(state as never) };
+    return modelOf.model;
+  };
+
+  const layout = createLayout(host, {
+    id: options.id,
+    title: options.title,
+    intro: chapter.intro.map((key) => t(key)),
+    proseHeading: t(chapter.proseHeading ?? 'chapter.lookFor'),
+    prose: chapter.prose.map((key) => t(key)),
+    embed,
+    t,
+  });
+  const { root } = layout;
+
+  const draws: Draw<State, unknown>[] = [];
+  const cleanups: (() => void)[] = [];
+  const regions = new Map<string, HTMLElement[]>();
+  let disposed = false;
+
+  // --- The frame loop: one redraw per frame for any number of patches; the player's frames only while the view is seen.
+  let frame: number | null = null;
+  let dirty = false;
+  let visible = false;
+  const requestFrame = () => {
+    if (frame === null && !disposed) frame = requestAnimationFrame(onFrame);
+  };
+  const player = new ChapterPlayer({
+    now: () => performance.now(),
+    wake: () => {
+      if (visible) requestFrame();
+    },
+    reducedMotion,
+  });
+  function onFrame(time: number) {
+    frame = null;
+    const more = visible && !document.hidden && player.tick(time);
+    if (dirty) redraw();
+    if (more) requestFrame();
+  }
+
+  function update(patch: State) {
+    if (disposed) return;
+    state = { ...state, ...patch };
+    if (Object.keys(patch).some((key) => urlKeys.has(key))) options.onChange(urlState());
+    dirty = true;
+    requestFrame();
+  }
+  const urlState = () => Object.fromEntries([...urlKeys].map((key) => [key, state[key]]));
+
+  // --- Views: embed mode shows the chosen one with a switch; the full page shows them all and marks the one named.
+  const primaryView = views[0]!;
+  const viewOf = () => views.find((v) => v.id === state.view) ?? primaryView;
+  const viewSwitch =
+    embed && views.length > 1
+      ? createSegmented(
+          t('embed.view'),
+          views.map((v) => ({ value: v.id, label: v.label(t, state) })),
+          viewOf().id,
+          (view) => update({ view }),
+          `${options.id}-view`,
+        )
+      : null;
+  if (viewSwitch) {
+    viewSwitch.element.classList.add('view-switch');
+    layout.views.after(viewSwitch.element);
+  }
+  const shownRegions = (view: ViewDef<State, string>) => new Set(view.regions ?? [view.id]);
+  function showView() {
+    if (!embed) return;
+    const view = viewOf();
+    const shown = shownRegions(view);
+    for (const [id, elements] of regions) for (const element of elements) element.hidden = !shown.has(id);
+    root.dataset.view = view.id;
+    viewSwitch?.set(view.id);
+    viewSwitch?.relabel(views.map((v) => v.label(t, state)));
+  }
+
+  function redraw() {
+    dirty = false;
+    const model = currentModel();
+    showView();
+    for (const draw of draws) draw(model, state);
+    root.dataset.state = JSON.stringify({ ...publishedState(specs, state), playing: player.playing !== null, ...(rounded(publish?.(model, state) ?? {}) as State) });
+  }
+
+  const kit: Kit<State, unknown, string> = {
+    t,
+    lang: options.lang,
+    embed,
+    present: options.present,
+    reducedMotion,
+    get state() {
+      return state;
+    },
+    get model() {
+      return currentModel();
+    },
+    update,
+    input(patch) {
+      player.stop();
+      update(patch);
+    },
+    player,
+    stage: layout.views,
+    region(id, element) {
+      regions.set(id, [...(regions.get(id) ?? []), element]);
+    },
+    section(area: Area, title: string, build: (root: HTMLElement) => Draw<State, unknown> | void, sectionOptions: SectionOptions = {}) {
+      const section = panelSection(title, sectionOptions.className);
+      const target = sectionOptions.view ? (embed ? layout.views : layout[area]) : layout[area];
+      target.append(section);
+      if (sectionOptions.view) {
+        section.dataset.region = sectionOptions.view;
+        kit.region(sectionOptions.view, section);
+      }
+      const draw = build(section);
+      if (draw) draws.push(draw);
+      return section;
+    },
+    draw(draw) {
+      draws.push(draw);
+    },
+    cleanup(dispose) {
+      cleanups.push(dispose);
+    },
+    sliders(container, sliderSpecs) {
+      for (const spec of sliderSpecs) {
+        const param = specs.find((s) => s.key === spec.key);
+        const range = param?.kind === 'number' ? param : null;
+        const field = createSlider(
+          { decimals: range?.decimals, ...spec, min: spec.min ?? range?.min ?? 0, max: spec.max ?? range?.max ?? 1 },
+          state[spec.key] as number,
+          (value) => kit.input({ [spec.key]: value }),
+          t,
+        );
+        container.append(field.element);
+        draws.push((_model, s) => field.set(s[spec.key] as number));
+      }
+    },
+    choice(container, key, legend, choices, choiceOptions = {}) {
+      const control = createSegmented(legend, choices, state[key] as string, (value) => kit.input({ [key]: value }), `${options.id}-${key}`);
+      if (choiceOptions.legendHidden) control.element.querySelector('legend')?.classList.add('visually-hidden');
+      container.append(control.element);
+      draws.push((_model, s) => control.set(s[key] as string));
+    },
+    toggles(container, key, legend, toggleSpecs) {
+      const control = createToggles(legend, toggleSpecs, state[key] as readonly string[], (values) => kit.input({ [key]: values }), `${options.id}-${key}`);
+      container.append(control.element);
+      draws.push((_model, s) => control.set(s[key] as readonly string[]));
+    },
+  };
+
+  chapter.mount(kit as never);
+  redraw();
+
+  // The full page shows every view; a link naming one (e.g. "open the full chapter" from an embed) is taken to it.
+  if (!embed && viewOf() !== primaryView) {
+    const named = [...shownRegions(viewOf())].flatMap((id) => regions.get(id) ?? []);
+    for (const element of named) element.classList.add('view-named');
+    named[0]?.scrollIntoView({ block: 'start' });
+  }
+
+  // The view is seen (or not): the player's frames, and play=1 the first time.
+  let autoplayed = false;
+  const observer = new IntersectionObserver((entries) => {
+    visible = entries.some((entry) => entry.isIntersecting);
+    if (!visible) return;
+    if (!autoplayed && options.play && !reducedMotion) {
+      autoplayed = true;
+      chapter.autoplay?.(kit as never);
+    }
+    if (player.playing) requestFrame();
+  });
+  observer.observe(root.querySelector('.chapter-stage')!);
+  const onVisibility = () => {
+    if (!document.hidden && visible && player.playing) requestFrame();
+  };
+  document.addEventListener('visibilitychange', onVisibility);
+
+  return {
+    root,
+    dispose() {
+      player.stop();
+      disposed = true;
+      if (frame !== null) cancelAnimationFrame(frame);
+      observer.disconnect();
+      document.removeEventListener('visibilitychange', onVisibility);
+      for (const dispose of cleanups.reverse()) dispose();
+      root.remove();
+    },
+  };
+}
+
+/** The URL's state as the URL writes it (angles 2 decimals, components 6, t 4), so that tests read what a link holds. */
+function publishedState(specs: readonly ParamSpec[], state: State): State {
+  const out: State = {};
+  for (const spec of specs) {
+    const value = state[spec.key];
+    out[spec.key] = publishedParam(spec, value);
+  }
+  return out;
+}
+
+function publishedParam(spec: ParamSpec, value: unknown): unknown {
+  const round = (v: number, decimals: number) => Number(formatUrlNumber(v, decimals));
+  switch (spec.kind) {
+    case 'number':
+      return round(value as number, spec.decimals);
+    case 'quat':
+    case 'vec3':
+      return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, 6)]));
+    case 'numbers':
+      return value === null ? null : (value as number[]).map((v) => round(v, spec.decimals));
+    default:
+      return value;
+  }
+}
+
+/** Numbers rounded to the 4 decimals shown (no -0), except what is wrapped in `exact`. */
+function rounded(value: unknown): unknown {
+  if (value instanceof Exact) return value.value;
+  if (typeof value === 'number') return Number.isFinite(value) ? roundShown(value) : value;
+  if (Array.isArray(value)) return value.map(rounded);
+  if (value !== null && typeof value === 'object') return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, rounded(v)]));
+  return value;
+}
+
