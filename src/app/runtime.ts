@@ -79,6 +79,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     t,
   });
   const { root } = layout;
+  const stage = root.querySelector<HTMLElement>('.chapter-stage')!;
 
   const draws: Draw<State, unknown>[] = [];
   const cleanups: (() => void)[] = [];
@@ -95,7 +96,9 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const player = new ChapterPlayer({
     now: () => performance.now(),
     wake: () => {
+      // An animation the student asked for is worth seeing: bring the view into sight (a phone scrolled below it).
       if (visible) requestFrame();
+      else stage.scrollIntoView({ block: 'nearest', behavior: reducedMotion ? 'auto' : 'smooth' });
     },
     reducedMotion,
   });
@@ -239,7 +242,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     }
     if (player.playing) requestFrame();
   });
-  observer.observe(root.querySelector('.chapter-stage')!);
+  observer.observe(stage);
   const onVisibility = () => {
     if (!document.hidden && visible && player.playing) requestFrame();
   };

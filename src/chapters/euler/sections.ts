@@ -30,12 +30,7 @@ export function orderSection(kit: EulerKit): void {
     const fixed = el('p', { className: 'reading', 'data-reading': 'fixed' });
     const body = el('p', { className: 'reading', 'data-reading': 'body' });
     const same = el('p', { className: 'hint' });
-    const other = el('button', { type: 'button', className: 'button', 'data-action': 'twin' });
-    other.addEventListener('click', () => {
-      kit.input({ order: twinOrder(kit.state.order), step: 0, progress: 0 });
-      playSteps(kit, 0);
-    });
-    root.append(el('p', { className: 'hint', text: t('euler.orderHint') }), fixed, body, same, other);
+    root.append(el('p', { className: 'hint', text: t('euler.orderHint') }), fixed, body, same);
     return (model, state) => {
       const [a, b, c] = model.readings.fixed;
       const [d, e, f] = model.readings.body;
@@ -44,7 +39,6 @@ export function orderSection(kit: EulerKit): void {
       fixed.classList.toggle('current', isExtrinsic(state.order));
       body.classList.toggle('current', !isExtrinsic(state.order));
       same.textContent = t('euler.reading.same', { product: model.factors.map((factor) => `R${factor.axis}`).join('·') });
-      other.textContent = t('euler.reading.switch', { order: twinOrder(state.order) });
     };
   });
 }
@@ -63,6 +57,12 @@ export function stepSection(kit: EulerKit): void {
       play: button('play', t('euler.step.play')),
     };
     const lecture = button('lecture', t('euler.lecture'));
+    // The same matrix read the other way, replayed: the teapot takes other poses to the same place.
+    const other = button('twin', '');
+    other.addEventListener('click', () => {
+      kit.input({ order: twinOrder(kit.state.order) });
+      playSteps(kit, 0);
+    });
     buttons.reset.addEventListener('click', () => goToStep(kit, 0));
     buttons.prev.addEventListener('click', () => goToStep(kit, Math.max(0, kit.state.step - 1)));
     buttons.next.addEventListener('click', () => {
@@ -75,6 +75,7 @@ export function stepSection(kit: EulerKit): void {
       status,
       el('div', { className: 'panel-row' }, ...Object.values(buttons)),
       el('p', { className: 'hint', text: t('euler.step.ghosts') }),
+      el('div', { className: 'panel-row' }, other),
       el('div', { className: 'panel-row' }, lecture),
       el('p', { className: 'hint', text: t('euler.lectureHint') }),
     );
@@ -87,6 +88,7 @@ export function stepSection(kit: EulerKit): void {
         const angle = fmtDeg(model.angles[axis]);
         status.textContent = t(extrinsic ? 'euler.step.world' : 'euler.step.body', { n: state.step, axis: label, angle });
       }
+      other.textContent = t('euler.reading.switch', { order: twinOrder(state.order) });
       buttons.prev.disabled = state.step === 0;
       buttons.next.disabled = state.progress >= 3;
     };
