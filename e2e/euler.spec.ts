@@ -1,4 +1,5 @@
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, pageOverflow } from './fixtures';
+import type { Locator, Page } from '@playwright/test';
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
 
 const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
 // √2/4, (2+√3)/4, (−2+√3)/4, −√2/4, (2−√3)/4, (−2−√3)/4, −√3/2, √2/4, √2/4 — the slide's matrix, to 4 decimals.
@@ -30,9 +31,9 @@ test('moving a slider with the keyboard changes the matrix and the URL, and a re
   await slider.focus();
   await page.keyboard.press('ArrowRight');
   await expect(page.locator('input.number-field[data-key="x"]')).toHaveValue('46.00');
+  await expect.poll(async () => (await chapterState<{ x: number }>(page)).x).toBe(46);
   const after = await matrixEntries(page, MAIN);
   expect(after).not.toEqual(SLIDE);
-  expect((await chapterState<{ x: number }>(page)).x).toBe(46);
   await expect.poll(async () => (await hashParams(page)).get('x')).toBe('46');
   await page.reload();
   await page.locator('.chapter[data-state]').waitFor();
@@ -40,21 +41,30 @@ test('moving a slider with the keyboard changes the matrix and the URL, and a re
   expect(await matrixEntries(page, MAIN)).toEqual(after);
 });
 
-test('a bad typed angle gets a message and the last good value stays', async ({ page }) => {
+/** Types into a field key by key, as a person does, and presses Enter. */
+async function typeInto(page: Page, field: Locator, text: string) {
+  await field.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(text);
+  await page.keyboard.press('Enter');
+}
+
+test('a bad typed angle gets a message and the last good value stays; a good one, typed key by key, applies', async ({ page }) => {
   await open(page, LECTURE);
   const field = page.locator('input.number-field[data-key="y"]');
-  await field.fill('abc');
-  await field.press('Enter');
+  await typeInto(page, field, 'abc');
   await expect(page.locator('[data-field="y"] .field-error')).toHaveText('Type a number. Kept 60.00.');
-  await field.fill('500');
-  await field.press('Enter');
+  await typeInto(page, field, '500');
   await expect(page.locator('[data-field="y"] .field-error')).toHaveText('Use a value from -180 to 180. Kept 60.00.');
   expect((await chapterState<{ y: number }>(page)).y).toBe(60);
   expect(await matrixEntries(page, MAIN)).toEqual(SLIDE);
-  await field.fill('30');
-  await field.press('Enter');
+  // The lecture's own minus sign, and the digits all arrive (typing used to turn "45" into "4.00").
+  await typeInto(page, page.locator('input.number-field[data-key="x"]'), '−45');
+  await expect(page.locator('input.number-field[data-key="x"]')).toHaveValue('-45.00');
+  await expect.poll(async () => (await chapterState<{ x: number }>(page)).x).toBe(-45);
+  await typeInto(page, field, '30');
   await expect(page.locator('[data-field="y"] .field-error')).toBeHidden();
-  expect((await chapterState<{ y: number }>(page)).y).toBe(30);
+  await expect.poll(async () => (await chapterState<{ y: number }>(page)).y).toBe(30);
 });
 
 test('the order matters: a second teapot in order yxz has another matrix, and the order can be changed', async ({ page }) => {
@@ -91,6 +101,7 @@ test('stepping through the rotations one at a time', async ({ page }) => {
   await expect(page.locator('.step-status')).toHaveText('Step 1 of 3: 45.00° about the fixed x axis.');
   await page.getByRole('button', { name: 'Next step' }).click();
   await expect(page.locator('.step-status')).toHaveText('Step 2 of 3: 60.00° about the fixed y axis.');
+  await expect.poll(async () => (await hashParams(page)).get('step')).toBe('2');
   await page.reload();
   await page.locator('.chapter[data-state]').waitFor();
   await expect(page.locator('.step-status')).toHaveText('Step 2 of 3: 60.00° about the fixed y axis.');
@@ -112,59 +123,24 @@ test('malformed parameters show a notice, use defaults and are rewritten', async
   expect(params.has('y')).toBe(false);
 });
 
-test('an untouched page requests no animation frames', async ({ page }) => {
-  await open(page, LECTURE);
-  await page.waitForTimeout(1000);
-  expect(await countAnimationFrames(page, 3000)).toBe(0);
-});
-
-for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }, { width: 1920, height: 1080 }]) {
-  test(`embed mode fits ${size.width}×${size.height} with no chrome and no scrollbars`, async ({ page }) => {
-    await page.setViewportSize(size);
-    await open(page, './?embed=1#/euler?order=xyz&x=45&y=60&z=-45');
-    await expect(page.locator('.app-header')).toHaveCount(0);
-    await expect(page.locator('.chapter-prose')).toHaveCount(0);
-    await expect(page.locator('.chapter-header')).toHaveCount(0);
-    const view = page.locator('.viewport');
-    const box = await view.boundingBox();
-    expect(box!.width).toBeGreaterThan(size.width * 0.9);
-    expect(box!.height).toBeGreaterThan(size.height * 0.75);
-    expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
-    const link = page.getByRole('link', { name: 'Open the full chapter' });
-    await expect(link).toHaveAttribute('target', '_blank');
-    expect(await link.getAttribute('href')).not.toContain('embed');
-    // The controls are one click away, in a drawer.
-    await page.getByText('Controls').click();
-    await expect(page.getByRole('slider', { name: 'Angle about x' })).toBeVisible();
-  });
-}
-
-test('embed with view= shows one teapot, and the switch changes it', async ({ page }) => {
+test('embed with view= shows one teapot, the switch changes it, and its labels follow the orders', async ({ page }) => {
   await page.setViewportSize({ width: 640, height: 400 });
   await open(page, './#/euler?embed=1&view=compare&lang=en');
   await expect(page.locator('.viewport-view[data-view="main"]')).toBeHidden();
   await expect(page.locator('.viewport-view[data-view="compare"]')).toBeVisible();
+  await expect(page.locator('.view-switch label')).toHaveText(['Both', 'xyz', 'yxz']);
+  await page.locator('.embed-drawer > summary').click();
+  await page.locator('[data-control="euler-order"] label', { hasText: /^XYZ$/ }).click();
+  await expect(page.locator('.view-switch label')).toHaveText(['Both', 'XYZ', 'yxz']);
   await page.locator('.view-switch label', { hasText: 'Both' }).click();
   await expect(page.locator('.viewport-view[data-view="main"]')).toBeVisible();
   await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
-});
-
-test('leaving and re-entering the chapter many times leaves no WebGL context or canvas behind', async ({ page }) => {
-  const warnings: string[] = [];
-  page.on('console', (m) => {
-    if (/WebGL context/i.test(m.text())) warnings.push(m.text());
-  });
-  await open(page, './#/?lang=en');
-  for (let i = 0; i < 24; i++) {
-    await page.evaluate((x) => (location.hash = `#/euler?lang=en&x=${x}`), i);
-    await expect(page.locator('.chapter-euler')).toBeVisible();
-    await page.evaluate(() => (location.hash = '#/?lang=en'));
-    await expect(page.locator('.toc')).toBeVisible();
-  }
-  expect(await page.locator('canvas').count()).toBe(0);
-  await page.evaluate(() => (location.hash = '#/euler?lang=en&x=45&y=60&z=-45'));
-  await expect(page.locator('.viewport-message')).toBeHidden();
-  expect(warnings).toEqual([]);
+  // "Open the full chapter" keeps the view, and the full page shows both teapots with the named one marked.
+  await page.locator('.view-switch label', { hasText: 'yxz' }).click();
+  await expect.poll(async () => (await page.getByRole('link', { name: 'Open the full chapter' }).getAttribute('href')) ?? '').toContain('view=compare');
+  await page.goto((await page.getByRole('link', { name: 'Open the full chapter' }).getAttribute('href'))!);
+  await expect(page.locator('.viewport-view[data-view="main"]')).toBeVisible();
+  await expect(page.locator('.viewport-view[data-view="compare"]')).toHaveClass(/view-named/);
 });
 
 test('play=1 replays the three rotations on load and then stops', async ({ page }) => {

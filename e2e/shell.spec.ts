@@ -1,7 +1,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect, open, countAnimationFrames } from './fixtures';
 
-test('the table of contents lists the chapters and opens one, with no three.js loaded', async ({ page, problems }) => {
+test('the table of contents lists the chapters and opens one, with no three.js loaded', async ({ page }) => {
   const scripts: string[] = [];
   page.on('request', (r) => {
     if (r.resourceType() === 'script') scripts.push(r.url());
@@ -19,7 +19,6 @@ test('the table of contents lists the chapters and opens one, with no three.js l
   await page.locator('.toc-card', { hasText: 'Euler transforms' }).click();
   await expect(page.locator('.chapter-euler')).toBeVisible();
   expect(page.url()).toContain('#/euler');
-  void problems;
 });
 
 test('an unknown chapter shows the contents and a notice', async ({ page }) => {

@@ -6,18 +6,20 @@
  */
 import { mkdirSync } from 'node:fs';
 import { test, type Page } from '@playwright/test';
+import type { ChapterMeta } from '../src/app/chapter';
+import { CHAPTER_IDS } from '../src/app/registry';
 
 const SHOTS = 'screenshots';
 mkdirSync(SHOTS, { recursive: true });
 mkdirSync('public/thumbs', { recursive: true });
 
-/** Each chapter at a view worth showing (the lecture's own example where it has one). */
-const CHAPTER_VIEWS: Record<string, string> = {
-  euler: '#/euler?order=xyz&x=45&y=60&z=-45',
-  slerp: '#/slerp',
-  matrix: '#/matrix',
-  gimbal: '#/gimbal?order=XYZ&x=30&y=90&z=20',
-};
+/** Each chapter at the view its meta.ts calls worth a first look (the lecture's own example where it has one). */
+const CHAPTER_VIEWS: [string, string][] = await Promise.all(
+  CHAPTER_IDS.map(async (id): Promise<[string, string]> => {
+    const meta = ((await import(`../src/chapters/${id}/meta.ts`)) as { default: ChapterMeta }).default;
+    return [id, meta.showcase ? `#/${id}?${meta.showcase}` : `#/${id}`];
+  }),
+);
 
 async function settle(page: Page) {
   await page.waitForLoadState('networkidle');
@@ -38,7 +40,7 @@ test('home page', async ({ page }) => {
   await shoot(page, './#/?lang=ko', `${SHOTS}/home-phone-ko.png`, { width: 390, height: 844 }, true);
 });
 
-for (const [id, hash] of Object.entries(CHAPTER_VIEWS)) {
+for (const [id, hash] of CHAPTER_VIEWS) {
   test(`chapter ${id}`, async ({ page }) => {
     const sep = hash.includes('?') ? '&' : '?';
     await shoot(page, `./${hash}${sep}lang=en`, `${SHOTS}/${id}-desktop-en.png`, { width: 1280, height: 800 }, true);

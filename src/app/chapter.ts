@@ -48,7 +48,12 @@ export type NumberKey<S> = { [P in keyof S]: S[P] extends number ? P : never }[k
 export type ChoiceKey<S> = { [P in keyof S]: S[P] extends string ? P : never }[keyof S] & string;
 
 /** A slider bound to a numeric state key; min, max and decimals default to its URL parameter's. */
-export type BoundSlider<S> = Omit<SliderSpec<NumberKey<S>>, 'min' | 'max'> & { readonly min?: number; readonly max?: number };
+export type BoundSlider<S> = Omit<SliderSpec<NumberKey<S>>, 'min' | 'max'> & {
+  readonly min?: number;
+  readonly max?: number;
+  /** Other state the student's change sets with the value (e.g. which control now drives the view). */
+  readonly also?: Partial<S>;
+};
 
 export interface SectionOptions {
   /** This section is the region of a declared view (a figure the embed can show alone). */

@@ -6,7 +6,6 @@
 
 /** Parameters every chapter understands; the shell reads them, chapters don't declare them. */
 export const COMMON_KEYS = ['embed', 'lang', 'play', 'present'] as const;
-export type CommonKey = (typeof COMMON_KEYS)[number];
 
 export interface Route {
   /** Chapter id, or null for the table of contents. Not validated here. */

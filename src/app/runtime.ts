@@ -79,6 +79,8 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     t,
   });
   const { root } = layout;
+  // For tools and tests, as data-state is: the views a link may name, primary first.
+  root.dataset.views = views.map((v) => v.id).join(' ');
   const stage = root.querySelector<HTMLElement>('.chapter-stage')!;
 
   const draws: Draw<State, unknown>[] = [];
@@ -174,16 +176,14 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     player,
     stage: layout.views,
     region(id, element) {
+      element.dataset.region = id;
       regions.set(id, [...(regions.get(id) ?? []), element]);
     },
     section(area: Area, title: string, build: (root: HTMLElement) => Draw<State, unknown> | void, sectionOptions: SectionOptions = {}) {
       const section = panelSection(title, sectionOptions.className);
       const target = sectionOptions.view ? (embed ? layout.views : layout[area]) : layout[area];
       target.append(section);
-      if (sectionOptions.view) {
-        section.dataset.region = sectionOptions.view;
-        kit.region(sectionOptions.view, section);
-      }
+      if (sectionOptions.view) kit.region(sectionOptions.view, section);
       const draw = build(section);
       if (draw) draws.push(draw);
       return section;
@@ -201,7 +201,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
         const field = createSlider(
           { decimals: range?.decimals, ...spec, min: spec.min ?? range?.min ?? 0, max: spec.max ?? range?.max ?? 1 },
           state[spec.key] as number,
-          (value) => kit.input({ [spec.key]: value }),
+          (value) => kit.input({ ...spec.also, [spec.key]: value }),
           t,
         );
         container.append(field.element);

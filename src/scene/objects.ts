@@ -5,7 +5,6 @@
 import {
   AmbientLight,
   BufferGeometry,
-  Color,
   ConeGeometry,
   CylinderGeometry,
   DirectionalLight,
@@ -146,8 +145,4 @@ export function setQuaternion(object: Object3D, q: Quat): void {
 
 export function setPosition(object: Object3D, v: Vec3): void {
   object.position.set(v.x, v.y, v.z);
-}
-
-export function setColor(material: MeshStandardMaterial | MeshBasicMaterial | LineBasicMaterial, color: number): void {
-  material.color = new Color(color);
 }

@@ -5,7 +5,6 @@
  */
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
-import { el } from './dom';
 import { fmt } from './format';
 
 const KATEX_OPTIONS = {
@@ -55,10 +54,4 @@ export function matrixTex(m: readonly number[], { rows, cols, highlight = [], cl
     lines.push(cells.join(' & '));
   }
   return `\\begin{${env}} ${lines.join(' \\\\ ')} \\end{${env}}`;
-}
-
-/** A container for a formula that is re-typeset on every update. */
-export function createFormula(className = 'formula'): { element: HTMLElement; set(tex: string): void } {
-  const element = el('div', { className });
-  return { element, set: (tex) => renderTex(element, tex) };
 }

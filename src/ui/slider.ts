@@ -57,17 +57,26 @@ export function createSlider(spec: SliderSpec, initial: number, onChange: (value
     onChange(v);
   };
   range.addEventListener('input', () => accept(Number(range.value), range));
+  // What the field held when the student started typing: a rejected entry goes back to it as a whole,
+  // even though its good beginnings ("5", "50" of "500") were shown live on the way.
+  let beforeTyping = value;
+  number.addEventListener('focus', () => (beforeTyping = value));
+  const reject = (message: string) => {
+    if (value !== beforeTyping) accept(beforeTyping, number);
+    setError(`${message} ${t('field.keptValue', { value: fmt(value, decimals) })}`);
+  };
   const fromField = (commit: boolean) => {
     const parsed = parseNumber(number.value);
     if (parsed === null) {
-      if (commit) setError(`${t('field.invalidNumber')} ${t('field.keptValue', { value: fmt(value, decimals) })}`);
+      if (commit) reject(t('field.invalidNumber'));
       return;
     }
     if (parsed < spec.min || parsed > spec.max) {
-      if (commit) setError(`${t('field.outOfRange', { min: spec.min, max: spec.max })} ${t('field.keptValue', { value: fmt(value, decimals) })}`);
+      if (commit) reject(t('field.outOfRange', { min: spec.min, max: spec.max }));
       return;
     }
     accept(parsed, commit ? undefined : number);
+    if (commit) beforeTyping = parsed;
   };
   // Live while typing when the text is already a good value; the message waits for Enter or leaving the field.
   number.addEventListener('input', () => fromField(false));
@@ -94,6 +103,7 @@ export function createSlider(spec: SliderSpec, initial: number, onChange: (value
       // Called on every redraw: only a new value replaces what is shown (and clears a message).
       if (v === value) return;
       value = v;
+      if (document.activeElement !== number) beforeTyping = v;
       setError(null);
       show(v);
     },

@@ -90,7 +90,7 @@ describe('checkRotation', () => {
     fc.assert(fc.property(unitQuat(), (q) => {
       for (const m of [toMatrix4(q), upper3(toMatrix4(q))]) {
         const c = checkRotation(m);
-        expect(c.ok).toBe(true);
+        expect(c).toMatchObject({ ok: true });
         expect(c.orthonormalError).toBeLessThan(4e-15); // a few ulps
         expect(c.determinant).toBeCloseTo(1, 14);
       }
@@ -112,13 +112,13 @@ describe('checkRotation', () => {
   it('accepts a rotation written with 6 decimals (the URL precision), rejects 3 decimals, honours a given tolerance', () => {
     fc.assert(fc.property(unitQuat(), (q) => {
       const m = upper3(toMatrix4(q));
-      expect(checkRotation(m.map((v) => Number(v.toFixed(6)))).ok).toBe(true);
+      expect(checkRotation(m.map((v) => Number(v.toFixed(6))))).toMatchObject({ ok: true });
     }), RUNS);
     const m = upper3(toMatrix4(fromAxisAngle({ x: 1, y: 2, z: 3 }, 1))).map((v) => Number(v.toFixed(3)));
     const c = checkRotation(m);
     expect(c.orthonormalError).toBeGreaterThan(ROTATION_TOLERANCE);
     expect(c.ok).toBe(false);
-    expect(checkRotation(m, 1e-2).ok).toBe(true);
+    expect(checkRotation(m, 1e-2)).toMatchObject({ ok: true });
   });
 
   it.each([

@@ -1,0 +1,269 @@
+/**
+ * The chapter contract, checked once for every chapter in the registry: a new
+ * chapter gets all of this by adding its id there. A chapter's own spec keeps
+ * only what is particular to it.
+ */
+import AxeBuilder from '@axe-core/playwright';
+import type { Page } from '@playwright/test';
+import { CHAPTER_IDS } from '../src/app/registry';
+import { test, expect, open, chapterState, countAnimationFrames, pageOverflow } from './fixtures';
+
+const EMBED_SIZES = [
+  { width: 320, height: 240 },
+  { width: 640, height: 400 },
+  { width: 1920, height: 1080 },
+];
+
+/** The views a chapter declares, primary first (the runtime lists them on the chapter's root). */
+async function viewIds(page: Page): Promise<string[]> {
+  return ((await page.locator('.chapter').getAttribute('data-views')) ?? '').split(' ').filter(Boolean);
+}
+
+/** The union of the boxes of the visible regions, as a share of the frame. */
+async function visibleRegionShare(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const boxes = [...document.querySelectorAll<HTMLElement>('[data-region]')]
+      .filter((e) => !e.closest('[hidden]'))
+      .map((e) => e.getBoundingClientRect())
+      .filter((r) => r.width > 0 && r.height > 0);
+    if (boxes.length === 0) return 0;
+    const left = Math.max(0, Math.min(...boxes.map((r) => r.left)));
+    const top = Math.max(0, Math.min(...boxes.map((r) => r.top)));
+    const right = Math.min(innerWidth, Math.max(...boxes.map((r) => r.right)));
+    const bottom = Math.min(innerHeight, Math.max(...boxes.map((r) => r.bottom)));
+    return (Math.max(0, right - left) * Math.max(0, bottom - top)) / (innerWidth * innerHeight);
+  });
+}
+
+/** Waits for two animation frames: the runtime redraws in the next one. */
+const frames = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+
+/** Visible text (and accessible names) with three or more English words in a row, outside the formulas. */
+async function englishSentences(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const sentence = /[A-Za-z][a-z']+(?:[ ,]+[A-Za-z][a-z']+){2,}/;
+    const found: string[] = [];
+    const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+      const parent = node.parentElement;
+      if (!parent || parent.closest('.katex, script, style, noscript, option, [hidden]')) continue;
+      const text = node.textContent ?? '';
+      if (sentence.test(text)) found.push(text.trim());
+    }
+    for (const element of document.querySelectorAll('[aria-label], [title]')) {
+      for (const name of ['aria-label', 'title']) {
+        const text = element.getAttribute(name);
+        if (text && sentence.test(text)) found.push(`${name}: ${text}`);
+      }
+    }
+    return found;
+  });
+}
+
+async function seriousAxeViolations(page: Page): Promise<string[]> {
+  const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
+  return results.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+}
+
+/** A value in [min, max] with two decimals, negative where the range allows: the kind a student types. */
+function typedValue(min: number, max: number): number {
+  const value = min < 0 ? -Math.min(-min, max - min) * 0.37 : min + (max - min) * 0.37;
+  return Math.round(value * 100) / 100;
+}
+
+for (const id of CHAPTER_IDS) {
+  test.describe(`contract: ${id}`, () => {
+    const page0 = `./#/${id}?lang=en`;
+
+    test('loads clean, then requests no animation frames, and the full page shows every view for each view=', async ({ page }) => {
+      await open(page, page0);
+      await expect(page.locator(`.chapter-${id}`)).toBeVisible();
+      await expect.poll(() => countAnimationFrames(page, 1000), { timeout: 20_000, message: 'frames in 1 s once settled' }).toBe(0);
+      const views = await viewIds(page);
+      expect(views.length).toBeGreaterThan(0);
+      for (const [index, view] of views.entries()) {
+        if (views.length > 1) await page.evaluate((hash) => (location.hash = hash), `#/${id}?view=${view}&lang=en`);
+        await expect(page.locator('.chapter')).toHaveAttribute('data-state', new RegExp(views.length > 1 ? `"view":"${view}"` : '"playing"'));
+        const regions = page.locator('[data-region]');
+        expect(await regions.count(), 'regions').toBeGreaterThan(0);
+        for (const region of await regions.all()) await expect(region, `${view}: ${await region.getAttribute('data-region')}`).toBeVisible();
+        // Only a view other than the primary one is marked.
+        expect(await page.locator('.view-named').count(), view).toBe(index === 0 ? 0 : 1);
+      }
+    });
+
+    test('embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room', async ({ page }) => {
+      await page.setViewportSize(EMBED_SIZES[0]!);
+      await open(page, `./?embed=1#/${id}?lang=en`);
+      await expect(page.locator('.app-header, .chapter-header, .chapter-prose')).toHaveCount(0);
+      const openFull = page.getByRole('link', { name: 'Open the full chapter' });
+      await expect(openFull).toHaveAttribute('target', '_blank');
+      expect(await openFull.getAttribute('href')).not.toContain('embed');
+      for (const size of EMBED_SIZES) {
+        await page.setViewportSize(size);
+        await frames(page);
+        expect(await pageOverflow(page), `${size.width}×${size.height}`).toEqual({ x: 0, y: 0 });
+        expect(await visibleRegionShare(page), `${size.width}×${size.height}`).toBeGreaterThanOrEqual(0.5);
+      }
+      // Open, the drawer sits beside (or below) the view rather than over it.
+      await page.locator('.embed-drawer > summary').click();
+      await frames(page);
+      const drawer = (await page.locator('.embed-drawer').boundingBox())!;
+      const stage = (await page.locator('.chapter-stage').boundingBox())!;
+      const overlap = Math.max(0, Math.min(drawer.x + drawer.width, stage.x + stage.width) - Math.max(drawer.x, stage.x)) * Math.max(0, Math.min(drawer.y + drawer.height, stage.y + stage.height) - Math.max(drawer.y, stage.y));
+      expect(overlap, 'drawer over the view (px²)').toBe(0);
+      expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
+      // Each view alone, with the switch set to it.
+      const views = await viewIds(page);
+      for (const view of views.length > 1 ? views : []) {
+        await page.evaluate((hash) => (location.hash = hash), `#/${id}?view=${view}&lang=en`);
+        await expect(page.locator(`.view-switch input[value="${view}"]`)).toBeChecked();
+        expect(await visibleRegionShare(page), view).toBeGreaterThanOrEqual(0.5);
+      }
+    });
+
+    test('a hostile URL throws nothing and becomes no HTML', async ({ page }) => {
+      await open(page, page0);
+      const keys = Object.keys(await chapterState(page)).filter((k) => k !== 'playing');
+      const values = ['<img src=x onerror="window.__pwned=1">', 'NaN', '1e308', '-Infinity', '1,2', '', '"><svg onload="window.__pwned=1">'];
+      const query = keys.map((k, i) => `${k}=${encodeURIComponent(values[i % values.length]!)}`).join('&');
+      await page.evaluate((hash) => (location.hash = hash), `#/${id}?${query}&lang=en`);
+      await expect(page.locator(`.chapter-${id}[data-state]`)).toBeVisible();
+      await expect(page.locator('.notices .notice').first()).toBeVisible();
+      expect(await page.locator('img[src="x"], svg[onload]').count()).toBe(0);
+      expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
+      // The URL now holds only values in use.
+      expect(await page.evaluate(() => location.hash)).not.toMatch(/%3C|<|NaN|Infinity/);
+    });
+
+    test('every slider field takes a value typed key by key, negative and decimal ones included', async ({ page }) => {
+      await open(page, page0);
+      const sliders = page.locator('.slider-field:visible');
+      const count = await sliders.count();
+      expect(count, 'slider fields').toBeGreaterThanOrEqual(0);
+      for (let i = 0; i < count; i++) {
+        const slider = sliders.nth(i);
+        const field = slider.locator('input.number-field');
+        const range = slider.locator('input[type="range"]');
+        const [min, max] = [Number(await range.getAttribute('min')), Number(await range.getAttribute('max'))];
+        const value = typedValue(min, max);
+        // The lecture writes −45 with the Unicode minus; every other field gets the ASCII one.
+        const text = i === 0 && value < 0 ? `\u2212${-value}` : String(value);
+        await field.click();
+        await page.keyboard.press('Control+A');
+        let typed = '';
+        for (const key of text) {
+          await page.keyboard.type(key);
+          typed += key;
+          await frames(page);
+          expect(await field.inputValue(), `field ${i} after typing "${typed}"`).toBe(typed);
+        }
+        await page.keyboard.press('Enter');
+        await frames(page);
+        expect(Number((await field.inputValue()).replace('\u2212', '-')), `field ${i} after Enter`).toBeCloseTo(value, 9);
+        await expect(slider.locator('.field-error')).toBeHidden();
+        const key = await field.getAttribute('data-key');
+        const state = await chapterState<Record<string, unknown>>(page);
+        if (key && typeof state[key] === 'number') expect(state[key], `data-state ${key}`).toBeCloseTo(value, 9);
+      }
+    });
+
+    test('axe finds no serious violation in English', async ({ page }) => {
+      await open(page, page0);
+      expect(await seriousAxeViolations(page)).toEqual([]);
+    });
+
+    test('in Korean no English sentence is shown, and axe finds no serious violation', async ({ page }) => {
+      await open(page, `./#/${id}?lang=ko`);
+      expect(await englishSentences(page)).toEqual([]);
+      expect(await seriousAxeViolations(page)).toEqual([]);
+    });
+
+    test('50 cycles of entering and leaving leave no WebGL context, observer or listener behind', async ({ page }) => {
+      await page.setViewportSize({ width: 320, height: 240 });
+      await page.addInitScript(() => {
+        const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
+        (window as unknown as { __live: typeof live }).__live = live;
+        const getContext = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement & { __counted?: boolean }, type: string, ...rest: unknown[]) {
+          const context = (getContext as (...args: unknown[]) => unknown).call(this, type, ...rest);
+          if (context && /webgl/.test(type) && !this.__counted) {
+            this.__counted = true;
+            live.webgl += 1;
+            this.addEventListener('webglcontextlost', () => (live.webgl -= 1), { once: true });
+          }
+          return context;
+        } as typeof getContext;
+        for (const [name, field] of [['ResizeObserver', 'resizeObservers'], ['IntersectionObserver', 'intersectionObservers']] as const) {
+          const Original = window[name] as unknown as new (...args: never[]) => { disconnect(): void };
+          class Counted extends Original {
+            private done = false;
+            constructor(...args: never[]) {
+              super(...args);
+              live[field] += 1;
+            }
+            override disconnect() {
+              if (!this.done) live[field] -= 1;
+              this.done = true;
+              super.disconnect();
+            }
+          }
+          (window as unknown as Record<string, unknown>)[name] = Counted;
+        }
+        const ids = new WeakMap<object, number>();
+        let next = 0;
+        const keyOf = (target: string, type: string, listener: unknown, options: unknown) => {
+          if (!ids.has(listener as object)) ids.set(listener as object, next++);
+          const capture = typeof options === 'boolean' ? options : Boolean((options as { capture?: boolean } | undefined)?.capture);
+          return `${target}:${type}:${ids.get(listener as object)}:${capture}`;
+        };
+        for (const [target, name] of [[window, 'window'], [document, 'document']] as const) {
+          const add = target.addEventListener.bind(target);
+          const remove = target.removeEventListener.bind(target);
+          target.addEventListener = (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions) => {
+            if (listener && !(typeof options === 'object' && options.once)) live.listeners.add(keyOf(name, type, listener, options));
+            add(type, listener, options);
+          };
+          target.removeEventListener = (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions) => {
+            if (listener) live.listeners.delete(keyOf(name, type, listener, options));
+            remove(type, listener, options);
+          };
+        }
+      });
+      const counts = () =>
+        page.evaluate(() => {
+          const live = (window as unknown as { __live: { webgl: number; resizeObservers: number; intersectionObservers: number; listeners: Set<string> } }).__live;
+          return { webgl: live.webgl, resizeObservers: live.resizeObservers, intersectionObservers: live.intersectionObservers, listeners: live.listeners.size, canvases: document.querySelectorAll('canvas').length };
+        });
+      await open(page, './#/?lang=en');
+      const before = await counts();
+      // Once in, to load the chapter's code; then 50 cycles driven inside the page by hash changes.
+      await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);
+      await page.locator(`.chapter-${id}[data-state]`).waitFor();
+      await page.evaluate(async (chapterId) => {
+        const until = (selector: string) =>
+          new Promise<void>((resolve) => {
+            if (document.querySelector(selector)) return resolve();
+            const observer = new MutationObserver(() => {
+              if (!document.querySelector(selector)) return;
+              observer.disconnect();
+              resolve();
+            });
+            observer.observe(document.body, { childList: true, subtree: true, attributes: true });
+          });
+        for (let i = 0; i < 50; i++) {
+          location.hash = '#/?lang=en';
+          await until('.toc');
+          location.hash = `#/${chapterId}?lang=en&cycle=${i}`;
+          await until(`.chapter-${chapterId}[data-state]`);
+        }
+        location.hash = '#/?lang=en';
+        await until('.toc');
+      }, id);
+      await frames(page);
+      expect(await counts()).toEqual(before);
+    });
+  });
+}

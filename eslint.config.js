@@ -1,0 +1,37 @@
+// ESLint (flat config): typescript-eslint's recommended type-aware rules, formatting left to Prettier.
+import js from '@eslint/js';
+import prettier from 'eslint-config-prettier';
+import globals from 'globals';
+import tseslint from 'typescript-eslint';
+
+export default tseslint.config(
+  { ignores: ['dist/', 'dist-*/', 'node_modules/', 'test-results/', 'playwright-report/', 'screenshots/'] },
+  js.configs.recommended,
+  ...tseslint.configs.recommended,
+  {
+    languageOptions: { globals: { ...globals.browser, ...globals.node } },
+    rules: {
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+      // Nothing a user types or puts in a URL is ever parsed as HTML: text goes in through textContent.
+      'no-restricted-properties': [
+        'error',
+        { property: 'innerHTML', message: 'Set text with textContent (or el()); never parse strings as HTML.' },
+        { property: 'outerHTML', message: 'Set text with textContent (or el()); never parse strings as HTML.' },
+        { property: 'insertAdjacentHTML', message: 'Build elements with el(); never parse strings as HTML.' },
+      ],
+    },
+  },
+  {
+    files: ['src/**/*.ts'],
+    rules: {
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: "CallExpression[callee.property.name='renderToString']",
+          message: 'Use katex.render (renderTex): its styles go through the CSSOM, and no markup string is inserted.',
+        },
+      ],
+    },
+  },
+  prettier,
+);

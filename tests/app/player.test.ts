@@ -1,0 +1,84 @@
+import { describe, expect, it } from 'vitest';
+import { ChapterPlayer } from '../../src/app/player';
+
+function setup(reducedMotion = false) {
+  let now = 1000;
+  let wakes = 0;
+  const player = new ChapterPlayer({ now: () => now, wake: () => void wakes++, reducedMotion });
+  const steps: number[] = [];
+  return {
+    player,
+    steps,
+    step: (p: number) => void steps.push(p),
+    at: (ms: number) => (now = ms),
+    get wakes() {
+      return wakes;
+    },
+  };
+}
+
+describe('ChapterPlayer', () => {
+  it('plays from p = 0 to p = 1 over the given seconds, by the clock, and then stops asking for frames', () => {
+    const s = setup();
+    s.player.play('t', 2, s.step);
+    expect(s.steps).toEqual([0]);
+    expect(s.player.playing).toBe('t');
+    expect(s.wakes).toBe(1);
+    expect(s.player.tick(1500)).toBe(true);
+    expect(s.player.tick(2000)).toBe(true);
+    expect(s.player.tick(3000)).toBe(false);
+    expect(s.steps).toEqual([0, 0.25, 0.5, 1]);
+    expect(s.player.playing).toBeNull();
+    expect(s.player.tick(3100)).toBe(false);
+    expect(s.steps).toHaveLength(4);
+  });
+
+  it('catches up after frames were missed (the view was scrolled away): the next tick is where the clock is', () => {
+    const s = setup();
+    s.player.play('steps', 1, s.step);
+    expect(s.player.tick(1100)).toBe(true);
+    // No frames for 5 s, then one: it lands on the end.
+    expect(s.player.tick(6100)).toBe(false);
+    expect(s.steps).toEqual([0, 0.1, 1]);
+  });
+
+  it('with reduced motion, or zero seconds, jumps to the end at once and asks for no frame', () => {
+    const reduced = setup(true);
+    reduced.player.play('drive', 3, reduced.step);
+    const instant = setup();
+    instant.player.play('drive', 0, instant.step);
+    for (const s of [reduced, instant]) {
+      expect(s.steps).toEqual([1]);
+      expect(s.player.playing).toBeNull();
+      expect(s.wakes).toBe(0);
+    }
+  });
+
+  it('stops where it is, telling the animation (onStop), and a new play stops the old one', () => {
+    const s = setup();
+    const stopped: string[] = [];
+    s.player.play('a', 1, s.step, { onStop: () => stopped.push('a') });
+    s.player.tick(1500);
+    s.player.play('b', 1, s.step, { onStop: () => stopped.push('b') });
+    expect(stopped).toEqual(['a']);
+    expect(s.player.playing).toBe('b');
+    s.player.stop();
+    expect(stopped).toEqual(['a', 'b']);
+    expect(s.player.playing).toBeNull();
+    expect(s.player.tick(9999)).toBe(false);
+    // A finished animation is not "stopped".
+    s.player.play('c', 1, s.step, { onStop: () => stopped.push('c') });
+    s.player.tick(99999);
+    s.player.stop();
+    expect(stopped).toEqual(['a', 'b']);
+  });
+
+  it('never reports progress outside [0, 1], even with a clock that runs behind the start', () => {
+    const s = setup();
+    s.player.play('t', 1, s.step);
+    s.player.tick(900);
+    s.player.tick(5000);
+    expect(Math.min(...s.steps)).toBe(0);
+    expect(Math.max(...s.steps)).toBe(1);
+  });
+});
