@@ -276,12 +276,17 @@ function publishedParam(spec: ParamSpec, value: unknown): unknown {
   const round = (v: number, decimals: number) => Number(formatUrlNumber(v, decimals));
   switch (spec.kind) {
     case 'number':
-      return round(value as number, spec.decimals);
+      return value === null ? null : round(value as number, spec.decimals);
     case 'quat':
-    case 'vec3':
       return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, 6)]));
+    case 'vec3':
+      return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, spec.decimals ?? 6)]));
     case 'numbers':
       return value === null ? null : (value as number[]).map((v) => round(v, spec.decimals));
+    case 'keys':
+      return (value as number[][]).map((key) => key.map((v, i) => round(v, spec.components[i]!.decimals)));
+    case 'times':
+      return value === null ? null : (value as number[]).map((v) => round(v, 4));
     default:
       return value;
   }

@@ -51,14 +51,17 @@ function isUsable(spec: ParamSpec, value: unknown): boolean {
   const finite = (v: unknown) => typeof v === 'number' && Number.isFinite(v);
   switch (spec.kind) {
     case 'number':
+      if (value === null) return spec.default === null;
       return finite(value) && (value as number) >= spec.min && (value as number) <= spec.max && (!spec.integer || Number.isInteger(value));
     case 'enum':
       return (spec.values as readonly unknown[]).includes(value);
     case 'bool':
       return typeof value === 'boolean';
     case 'quat': {
-      const q = value as Record<string, unknown>;
-      return ['x', 'y', 'z', 'w'].every((k) => finite(q[k])) && Math.abs(Math.hypot(q.x as number, q.y as number, q.z as number, q.w as number) - 1) < 1e-5;
+      const q = value as Record<string, number>;
+      if (!['x', 'y', 'z', 'w'].every((k) => finite(q[k]))) return false;
+      if (spec.general) return [q.x!, q.y!, q.z!, q.w!].every((c) => c >= spec.general!.min && c <= spec.general!.max);
+      return Math.abs(Math.hypot(q.x!, q.y!, q.z!, q.w!) - 1) < 1e-5;
     }
     case 'vec3': {
       const v = value as Record<string, number>;
@@ -68,6 +71,15 @@ function isUsable(spec: ParamSpec, value: unknown): boolean {
       return value === null || (Array.isArray(value) && value.length === spec.length && value.every(finite));
     case 'list':
       return Array.isArray(value) && value.every((v) => (spec.values as readonly unknown[]).includes(v));
+    case 'keys':
+      return (
+        Array.isArray(value) &&
+        value.length >= spec.minKeys &&
+        value.length <= spec.maxKeys &&
+        value.every((key: unknown) => Array.isArray(key) && key.length === spec.components.length && key.every((c: unknown, i) => finite(c) && (spec.unit || ((c as number) >= spec.components[i]!.min && (c as number) <= spec.components[i]!.max))))
+      );
+    case 'times':
+      return value === null || (Array.isArray(value) && value.every(finite));
   }
 }
 
