@@ -15,7 +15,7 @@ import type { EulerOrder } from './euler';
 import { eulerToQuat, quatToEuler } from './euler';
 import type { Quat } from './quaternion';
 import type { Vec3 } from './vector';
-import { conjugate, dot, exp, log, multiply, negate, nlerp, slerp } from './quaternion';
+import { angleBetween, conjugate, dot, exp, log, multiply, negate, nlerp, slerp } from './quaternion';
 import { requireFinite, requireFiniteQuat, requireFiniteVec3 } from './validate';
 
 /** (1 − t)·a + t·b: a at t = 0, b at t = 1, exactly. Assumes finite input. */
@@ -266,4 +266,67 @@ export function sampleQuatTrack(track: QuatTrack, time: number): Quat {
       return eulerToQuat(lerpVec3(a, b, u), order!);
     }
   }
+}
+
+/** Where a time on the whole track falls: the segment from key `index` to key `index + 1`, and the parameter u along it. */
+export interface Segment {
+  readonly index: number;
+  /** The segment's own parameter in [0, 1] (the lecture's t in p(t) = (1 − t)p₀ + t·p₁). */
+  readonly u: number;
+}
+
+/**
+ * The segment current at time `t` among key `times` (strictly increasing, at
+ * least two): at a key, the segment that starts there is current; at or past
+ * the last key, the last segment with u = 1; before the first, the first with u = 0.
+ * @throws RangeError on fewer than two times, or times that are not finite and strictly increasing
+ */
+export function segmentAt(times: readonly number[], t: number): Segment {
+  requireKeys('segmentAt', times, times.length);
+  if (times.length < 2) throw new RangeError('segmentAt: a track needs at least two keys to have a segment');
+  requireFinite('segmentAt', 't', t);
+  const last = times.length - 2;
+  if (t >= times[last + 1]!) return { index: last, u: 1 };
+  if (!(t > times[0]!)) return { index: 0, u: 0 };
+  const { k, u } = locate(times, t);
+  return { index: k, u };
+}
+
+/**
+ * The times of the frames of an animation of `duration` seconds at `fps`
+ * frames per second, on a track from 0 to 1: k/(fps·duration) for k = 0, 1, …,
+ * and 1 itself when the last frame falls short of it.
+ * @throws RangeError unless fps and duration are finite and positive
+ */
+export function frameTimes(fps: number, duration: number): number[] {
+  requireFinite('frameTimes', 'fps', fps);
+  requireFinite('frameTimes', 'duration', duration);
+  if (!(fps > 0) || !(duration > 0)) throw new RangeError(`frameTimes: fps (${fps}) and duration (${duration}) must be positive`);
+  const frames = fps * duration;
+  const times: number[] = [];
+  for (let k = 0; k / frames < 1 - 1e-12; k++) times.push(k / frames);
+  times.push(1);
+  return times;
+}
+
+/**
+ * `n` sample times spread over the track with both ends included: i/(n − 1)
+ * (the lecture's seven teapots are sampleTimes(7)).
+ * @throws RangeError unless n is a whole number ≥ 2
+ */
+export function sampleTimes(n: number): number[] {
+  if (!Number.isInteger(n) || n < 2) throw new RangeError(`sampleTimes: n must be a whole number ≥ 2, not ${n}`);
+  return Array.from({ length: n }, (_, i) => i / (n - 1));
+}
+
+/**
+ * The angular speed between consecutive orientations, in radians per unit of
+ * time: angleBetween(q_i, q_{i+1}) / (t_{i+1} − t_i). Constant for slerp.
+ * @throws RangeError unless there is one time per orientation, strictly increasing
+ */
+export function angularSpeeds(orientations: readonly Quat[], times: readonly number[]): number[] {
+  requireKeys('angularSpeeds', times, orientations.length);
+  const speeds: number[] = [];
+  for (let i = 0; i + 1 < orientations.length; i++) speeds.push(angleBetween(orientations[i]!, orientations[i + 1]!) / (times[i + 1]! - times[i]!));
+  return speeds;
 }

@@ -213,3 +213,65 @@ export function requireRotation(where: string, m: Mat3 | Mat4): void {
     );
   }
 }
+
+/** Below this |det M| a 3×3 matrix counts as collapsed: it has no nearest rotation worth the name. */
+export const SINGULAR_DETERMINANT = 1e-9;
+
+/**
+ * M⁻¹ by the adjugate, (1/det M)·adj(M); null when |det M| < SINGULAR_DETERMINANT.
+ * Assumes a Mat3 of finite numbers.
+ */
+export function inverseMat3(m: Mat3): Mat3 | null {
+  const [a, b, c, d, e, f, g, h, i] = m as [number, number, number, number, number, number, number, number, number];
+  const det = det3(a, b, c, d, e, f, g, h, i);
+  if (!(Math.abs(det) >= SINGULAR_DETERMINANT)) return null;
+  const k = 1 / det;
+  return [
+    (e * i - f * h) * k, (c * h - b * i) * k, (b * f - c * e) * k,
+    (f * g - d * i) * k, (a * i - c * g) * k, (c * d - a * f) * k,
+    (d * h - e * g) * k, (b * g - a * h) * k, (a * e - b * d) * k,
+  ];
+}
+
+/** The element-wise blend (1 − t)·A + t·B of two Mat3s; of two rotations it is no rotation in general. */
+export function lerpMat3(a: Mat3, b: Mat3, t: number): Mat3 {
+  return a.map((v, k) => (1 - t) * v + t * b[k]!);
+}
+
+/** What nearestRotation finds. */
+export interface NearestRotation {
+  /** The rotation closest to M in the Frobenius norm (the orthogonal factor of M's polar decomposition). */
+  readonly rotation: Mat3;
+  /** ‖R − M‖_F: how far M had to move to become a rotation (0 for a rotation). */
+  readonly correction: number;
+}
+
+/**
+ * The rotation nearest to a 3×3 matrix M: the orthogonal factor R of the
+ * polar decomposition M = R·S (S symmetric positive definite), found by the
+ * scaled Newton iteration X ← ½(γX + X⁻ᵀ/γ) (Higham). Unlike Gram–Schmidt it
+ * does not depend on the order of the rows. null when M is (nearly) singular
+ * (|det M| < SINGULAR_DETERMINANT) or has det M < 0 (its nearest orthogonal
+ * matrix is then a reflection, not a rotation).
+ * @throws RangeError unless m is 9 finite numbers
+ */
+export function nearestRotation(m: Mat3): NearestRotation | null {
+  requireMatrix('nearestRotation', m, [9]);
+  if (!(determinantMat3(m) >= SINGULAR_DETERMINANT)) return null;
+  let x = m;
+  for (let step = 0; step < 100; step++) {
+    const inverse = inverseMat3(x);
+    if (!inverse) return null;
+    const inverseT = transposeMat3(inverse);
+    const gamma = Math.sqrt(frobenius(inverse) / frobenius(x));
+    const next = x.map((v, k) => 0.5 * (gamma * v + inverseT[k]! / gamma));
+    const moved = Math.max(...next.map((v, k) => Math.abs(v - x[k]!)));
+    x = next;
+    if (moved < 1e-15) break;
+  }
+  return { rotation: x, correction: frobenius(x.map((v, k) => v - m[k]!)) };
+}
+
+function frobenius(m: Mat3): number {
+  return Math.sqrt(m.reduce((sum, v) => sum + v * v, 0));
+}
