@@ -223,11 +223,13 @@ for (const id of CHAPTER_IDS) {
           const add = target.addEventListener.bind(target);
           const remove = target.removeEventListener.bind(target);
           target.addEventListener = (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions) => {
-            if (listener && !(typeof options === 'object' && options.once)) live.listeners.add(keyOf(name, type, listener, options));
+            if (!listener) return;
+            if (!(typeof options === 'object' && options.once)) live.listeners.add(keyOf(name, type, listener, options));
             add(type, listener, options);
           };
           target.removeEventListener = (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions) => {
-            if (listener) live.listeners.delete(keyOf(name, type, listener, options));
+            if (!listener) return;
+            live.listeners.delete(keyOf(name, type, listener, options));
             remove(type, listener, options);
           };
         }

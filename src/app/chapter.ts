@@ -84,8 +84,8 @@ export interface Kit<S, M, K extends string> {
   readonly stage: HTMLElement;
   /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
   region(id: string, element: HTMLElement): void;
-  /** A titled box in an area; `build` fills it and may return how it redraws. */
-  section(area: Area, title: string, build: (root: HTMLElement) => Draw<S, M> | void, options?: SectionOptions): HTMLElement;
+  /** A box in an area, titled unless `title` is null; `build` fills it and may return how it redraws. */
+  section(area: Area, title: string | null, build: (root: HTMLElement) => Draw<S, M> | void, options?: SectionOptions): HTMLElement;
   /** Redraws something (a view, a readout) on every change, and once at mount. */
   draw(draw: Draw<S, M>): void;
   /** Runs when the chapter is disposed, last registered first (listeners, observers, renderers). */

@@ -173,13 +173,23 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       player.stop();
       update(patch);
     },
-    player,
+    player: {
+      play: (...args) => player.play(...args),
+      // Stopping changes what is shown (the Stop button's label, `playing`): redraw.
+      stop() {
+        player.stop();
+        update({});
+      },
+      get playing() {
+        return player.playing;
+      },
+    },
     stage: layout.views,
     region(id, element) {
       element.dataset.region = id;
       regions.set(id, [...(regions.get(id) ?? []), element]);
     },
-    section(area: Area, title: string, build: (root: HTMLElement) => Draw<State, unknown> | void, sectionOptions: SectionOptions = {}) {
+    section(area: Area, title: string | null, build: (root: HTMLElement) => Draw<State, unknown> | void, sectionOptions: SectionOptions = {}) {
       const section = panelSection(title, sectionOptions.className);
       const target = sectionOptions.view ? (embed ? layout.views : layout[area]) : layout[area];
       target.append(section);

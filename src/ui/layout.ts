@@ -60,7 +60,9 @@ export function createLayout(host: HTMLElement, { id, title, intro, proseHeading
   return { root, views, primary, panel, figures };
 }
 
-/** A titled box of controls or formulas. */
-export function panelSection(title: string, className = ''): HTMLElement {
-  return el('section', { className: `panel-section ${className}`.trim() }, el('h2', { text: title }));
+/** A box of controls or formulas, with its title as a heading unless it has none. */
+export function panelSection(title: string | null, className = ''): HTMLElement {
+  const section = el('section', { className: `panel-section ${className}`.trim() });
+  if (title !== null) section.append(el('h2', { text: title }));
+  return section;
 }
