@@ -1,4 +1,13 @@
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, pageOverflow } from './fixtures';
+/**
+ * What is particular to the gimbal chapter: the lecture's numbers in and out
+ * of lock, its animations (drive into lock, the turns, the slerp) and how
+ * input stops them, dragging the quaternion view, and its embed views. What
+ * every chapter must do (loading clean, idle frames, embed sizes, Korean,
+ * hostile URLs, typing into every field, axe, views on the full page, leaks)
+ * is the contract spec's.
+ */
+import type { Page } from '@playwright/test';
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
 
 const LOCK = './#/gimbal?order=XYZ&x=30&y=90&z=20&lang=en';
 // The lecture's R at β = 90° with α + γ = 50°: [[0, 0, 1], [sin 50°, cos 50°, 0], [−cos 50°, sin 50°, 0]].
@@ -9,15 +18,26 @@ const BADGE = '.gimbal-badge';
 const COLLAPSED = '[data-formula="collapsed"]';
 const MATRIX = '[data-formula="matrix"]';
 
-type State = { x: number; y: number; z: number; t: number; drive: string; order: string; lock: string; readBack: { x: number; y: number; z: number } };
+type State = { x: number; y: number; z: number; t: number; drive: string; order: string; view: string; lock: string; playing: boolean };
+const state = (page: Page) => chapterState<State>(page);
+
+/** Types a value into a number field key by key, as a student does, and commits it with Enter. */
+async function typeInto(page: Page, key: string, text: string) {
+  const field = page.locator(`input.number-field[data-key="${key}"]`);
+  await field.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(text);
+  await page.keyboard.press('Enter');
+}
 
 test('the lecture’s case shows the lock badge and the collapsed matrix with sin 50° and cos 50°', async ({ page }) => {
   await open(page, LOCK);
   await expect(page.locator(BADGE)).toBeVisible();
   await expect(page.locator(BADGE)).toHaveText('Gimbal lock');
   expect(await matrixEntries(page, COLLAPSED)).toEqual(COLLAPSED_50);
-  // The full product gives the same numbers.
+  // The full product gives the same numbers, after the lecture's R = Rx(α) Ry(β) Rz(γ) = Rx(30.00°) Ry(90.00°) Rz(20.00°).
   expect(await matrixEntries(page, MATRIX)).toEqual(COLLAPSED_50);
+  await expect(page.locator(`${MATRIX} .katex-mathml annotation`)).toContainText('R &= R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma) \\\\ &= R_x(30.00^\\circ)\\,R_y(90.00^\\circ)\\,R_z(20.00^\\circ)');
   await expect(page.locator('.gimbal-collapsed-value')).toHaveText(
     'α + γ = 30.00° + 20.00° = 50.00°; sin(α + γ) = sin(50.00°) = 0.7660; cos(α + γ) = cos(50.00°) = 0.6428',
   );
@@ -30,7 +50,7 @@ test('the lecture’s case shows the lock badge and the collapsed matrix with si
   await expect(row(1)).toHaveText(['β (y)', '90.00°', '89.00°', '-1.00°']);
   await expect(row(2)).toHaveText(['γ (z)', '20.00°', '110.00°', '+90.00°']);
   await expect(page.locator('[data-text="blocked"]')).toHaveText('No ring can turn the teapot about the dark axis (0.0000, -0.5000, 0.8660). To turn it just 1° about that axis, the Euler angles must jump: at least 90.00° in the outer angles, whichever way the rig chooses.');
-  expect((await chapterState<State>(page)).lock).toBe('locked');
+  expect(await state(page)).toMatchObject({ lock: 'locked', playing: false });
 });
 
 test('moving β away from 90° removes the badge: near lock at 89°, free at 60°', async ({ page }) => {
@@ -43,13 +63,11 @@ test('moving β away from 90° removes the badge: near lock at 89°, free at 60�
   await expect(page.locator(BADGE)).toHaveAttribute('data-lock', 'near');
   await expect(page.locator(COLLAPSED)).toBeHidden();
   await expect.poll(async () => (await hashParams(page)).get('y')).toBe('89');
-  const field = page.locator('input.number-field[data-key="y"]');
-  await field.fill('60');
-  await field.press('Enter');
+  await typeInto(page, 'y', '60');
   await expect(page.locator(BADGE)).toBeHidden();
   await expect(page.locator('[data-status="lock"]')).toHaveText('Free: the middle angle β is 30.00° from ±90°, and the three rings turn about three different axes.');
   await expect(page.locator('[data-text="collapsedHint"]')).toHaveText('Not in lock. When β reaches +90°, this matrix depends only on α + γ; at −90°, only on α − γ.');
-  expect((await chapterState<State>(page)).lock).toBe('free');
+  await expect.poll(async () => (await state(page)).lock).toBe('free');
   await expect.poll(async () => (await hashParams(page)).get('y')).toBe('60');
 });
 
@@ -57,14 +75,15 @@ test('"Drive into lock" turns β to 90°; then turning α or turning γ gives th
   await open(page, './#/gimbal?x=30&y=60&z=20&lang=en');
   await expect(page.locator(BADGE)).toBeHidden();
   await page.getByRole('button', { name: 'Drive into lock (β → 90°)' }).click();
-  await expect.poll(async () => (await chapterState<State>(page)).y).toBe(90);
+  await expect.poll(async () => (await state(page)).y).toBe(90);
   await expect(page.locator(BADGE)).toHaveText('Gimbal lock');
   expect(await matrixEntries(page, COLLAPSED)).toEqual(COLLAPSED_50);
   await expect.poll(async () => (await hashParams(page)).get('y')).toBe('90');
   await expect(page.getByRole('button', { name: 'Drive into lock (β → 90°)' })).toBeDisabled();
+  expect((await state(page)).playing).toBe(false);
 
   await page.getByRole('button', { name: 'Turn α by +30°' }).click();
-  await expect.poll(async () => (await chapterState<State>(page)).x).toBe(60);
+  await expect.poll(async () => (await state(page)).x).toBe(60);
   expect(await matrixEntries(page, COLLAPSED)).toEqual(COLLAPSED_80);
   const viaAlpha = await matrixEntries(page, MATRIX);
 
@@ -72,9 +91,43 @@ test('"Drive into lock" turns β to 90°; then turning α or turning γ gives th
   await page.goto('about:blank');
   await open(page, LOCK);
   await page.getByRole('button', { name: 'Turn γ by +30°' }).click();
-  await expect.poll(async () => (await chapterState<State>(page)).z).toBe(50);
+  await expect.poll(async () => (await state(page)).z).toBe(50);
   expect(await matrixEntries(page, MATRIX)).toEqual(viaAlpha);
   await expect(page.locator('.gimbal-collapsed-value')).toContainText('sin(α + γ) = sin(80.00°) = 0.9848');
+});
+
+test('a playing drive shows Stop; Stop leaves β where it is, and a slider moved while the slerp plays stops it', async ({ page }) => {
+  await open(page, './#/gimbal?x=30&y=-90&z=20&lang=en');
+  // 180° at 50°/s: 3.6 s, time enough to stop it part way.
+  await page.getByRole('button', { name: 'Drive into lock (β → 90°)' }).click();
+  const stop = page.getByRole('button', { name: 'Stop' });
+  await expect(stop).toBeVisible();
+  await expect.poll(async () => (await state(page)).playing).toBe(true);
+  await expect.poll(async () => (await state(page)).y).toBeGreaterThan(-80);
+  await stop.click();
+  await expect.poll(async () => (await state(page)).playing).toBe(false);
+  await expect(page.getByRole('button', { name: 'Drive into lock (β → 90°)' })).toBeEnabled();
+  const stopped = (await state(page)).y;
+  expect(stopped).toBeLessThan(90);
+  await page.waitForTimeout(300);
+  expect((await state(page)).y).toBe(stopped);
+  await expect.poll(async () => (await hashParams(page)).get('y')).toBe(String(stopped));
+
+  // The slerp plays with the quaternion driving; a student's slider hands the rig back to the Euler angles.
+  await page.getByRole('button', { name: 'Slerp through this pose' }).click();
+  await expect.poll(async () => (await state(page)).playing).toBe(true);
+  expect((await state(page)).drive).toBe('quat');
+  await expect(page.getByRole('button', { name: 'Stop' })).toBeVisible();
+  await page.getByRole('slider', { name: 'α, about x' }).focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await state(page)).playing).toBe(false);
+  expect(await state(page)).toMatchObject({ drive: 'euler', x: 31 });
+  await expect(page.getByRole('button', { name: 'Slerp through this pose' })).toBeVisible();
+  const t = (await state(page)).t;
+  expect(t).toBeGreaterThan(0);
+  expect(t).toBeLessThan(1);
+  await page.waitForTimeout(300);
+  expect((await state(page)).t).toBe(t);
 });
 
 test('at β = −90° the difference survives, and the inner ring’s button turns the other way', async ({ page }) => {
@@ -84,7 +137,10 @@ test('at β = −90° the difference survives, and the inner ring’s button tur
     'α − γ = 30.00° − 20.00° = 10.00°; sin(α − γ) = sin(10.00°) = 0.1736; cos(α − γ) = cos(10.00°) = 0.9848',
   );
   expect(await matrixEntries(page, COLLAPSED)).toEqual(['0.0000', '0.0000', '-1.0000', '-0.1736', '0.9848', '0.0000', '0.9848', '0.1736', '0.0000']);
-  await expect(page.getByRole('button', { name: 'Turn γ by -30°' })).toBeVisible();
+  await page.getByRole('button', { name: 'Turn γ by -30°' }).click();
+  await expect.poll(async () => (await state(page)).z).toBe(-10);
+  // α − γ went up by 30°, as turning α by +30° would have done.
+  await expect(page.locator('.gimbal-collapsed-value')).toContainText('α − γ = 30.00° − (-10.00°) = 40.00°');
 });
 
 test('every order: in YXZ the angle about x locks and β − γ survives; xyz is built as ZYX', async ({ page }) => {
@@ -117,25 +173,24 @@ test('the quaternion slerps smoothly through the lock while the Euler angles rea
   const readBack = page.locator('[data-table="readback"] tbody td');
   await expect(readBack).toHaveText(['120.00°', '89.10°', '-70.00°']);
   await expect(page.locator(BADGE)).toHaveAttribute('data-lock', 'near');
-  const t = page.locator('input.number-field[data-key="t"]');
-  await t.fill('0.5');
-  await t.press('Enter');
+  await expect(page.locator('.viewport-view[data-view="rig"] .view-caption')).toHaveText('XYZ · read back from q');
+  await typeInto(page, 't', '0.5');
   await expect(readBack).toHaveText(['50.00°', '90.00°', '0.00°']);
   await expect(page.locator(BADGE)).toHaveText('Gimbal lock');
-  await t.fill('0.51');
-  await t.press('Enter');
+  await typeInto(page, 't', '0.51');
   await expect(readBack).toHaveText(['-60.00°', '89.10°', '110.00°']);
   // The chart's samples: the quaternion's step is constant, the outer Euler angles' is not.
   await expect(page.locator('[data-text="chart"]')).toHaveText('The quaternion turns the same 0.50° from one sample to the next. The outer Euler angles change by as much as 110.00° between two samples: a jump at the lock, a fast swing near it.');
   await expect.poll(async () => (await hashParams(page)).get('t')).toBe('0.51');
 
-  // Played from the start, it ends at t = 1 with the quaternion driving.
+  // Played from there, it ends at t = 1 with the quaternion driving.
   await page.getByRole('button', { name: 'Slerp through this pose' }).click();
-  await expect.poll(async () => (await chapterState<State>(page)).t, { timeout: 15_000 }).toBe(1);
+  await expect.poll(async () => (await state(page)).t, { timeout: 15_000 }).toBe(1);
   await expect(readBack).toHaveText(['-60.00°', '45.00°', '110.00°']);
-  expect((await chapterState<State>(page)).drive).toBe('quat');
+  expect(await state(page)).toMatchObject({ drive: 'quat', playing: false });
   await page.getByRole('button', { name: 'Back to the Euler angles' }).click();
   await expect(page.locator(BADGE)).toHaveText('Gimbal lock');
+  await expect(page.locator('.viewport-view[data-view="rig"] .view-caption')).toHaveText('XYZ · Euler angles');
   await expect.poll(async () => (await hashParams(page)).get('drive')).toBe(null);
 });
 
@@ -148,35 +203,28 @@ test('dragging the quaternion view turns the teapot, and the rig follows with th
   await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 6 });
   await page.mouse.up();
   await expect.poll(async () => {
-    const s = await chapterState<State>(page);
+    const s = await state(page);
     return Math.abs(s.x) + Math.abs(s.y) + Math.abs(s.z);
   }).toBeGreaterThan(10);
-  const s = await chapterState<State>(page);
+  const s = await state(page);
   expect(s.drive).toBe('euler');
   await expect.poll(async () => (await hashParams(page)).get('y')).toBe(String(s.y));
 });
 
-test('bad URL values get a notice and the defaults; a bad typed angle keeps the last good one', async ({ page }) => {
-  await open(page, './#/gimbal?order=abc&y=200&drive=fly&lang=en');
-  const status = page.getByRole('status').first();
-  await expect(status).toContainText('“order” could not use “abc”; showing XYZ instead.');
-  await expect(status).toContainText('“y” = 200 is out of range; clamped to 180.');
-  await expect(status).toContainText('“drive” could not use “fly”');
-  expect(await chapterState<State>(page)).toMatchObject({ order: 'XYZ', y: 180, drive: 'euler' });
-  const field = page.locator('input.number-field[data-key="x"]');
-  await field.fill('ninety');
-  await field.press('Enter');
+test('a bad typed angle or t keeps the last good one, with a message', async ({ page }) => {
+  await open(page, LOCK);
+  await typeInto(page, 'x', 'ninety');
   await expect(page.locator('[data-field="x"] .field-error')).toHaveText('Type a number. Kept 30.00.');
-  expect((await chapterState<State>(page)).x).toBe(30);
+  await typeInto(page, 't', '2');
+  await expect(page.locator('[data-field="t"] .field-error')).toHaveText('Use a value from 0 to 1. Kept 0.0000.');
+  expect(await state(page)).toMatchObject({ x: 30, t: 0, drive: 'euler' });
+  expect(await matrixEntries(page, MATRIX)).toEqual(COLLAPSED_50);
 });
 
-test('an untouched page requests no animation frames; play=1 drives into lock and stops', async ({ page }) => {
-  await open(page, LOCK);
-  await page.waitForTimeout(800);
-  expect(await countAnimationFrames(page, 2000)).toBe(0);
-  await page.goto('about:blank');
+test('play=1 drives into lock and stops', async ({ page }) => {
   await open(page, './#/gimbal?x=30&y=80&z=20&play=1&lang=en');
-  await expect.poll(async () => (await chapterState<State>(page)).y).toBe(90);
+  await expect.poll(async () => (await state(page)).y).toBe(90);
+  expect((await state(page)).playing).toBe(false);
   await page.waitForTimeout(300);
   expect(await countAnimationFrames(page, 1500)).toBe(0);
 });
@@ -186,28 +234,33 @@ test('Korean: the badge, the headings and the same numbers', async ({ page }) =>
   await expect(page.locator(BADGE)).toHaveText('짐벌 락');
   await expect(page.locator('h1')).toHaveText('짐벌 락');
   await expect(page.getByRole('heading', { name: '락에서 줄어든 행렬' })).toBeVisible();
+  await expect(page.getByRole('heading', { name: '자유도 하나가 사라지는 이유' })).toBeVisible();
   await expect(page.getByRole('button', { name: '락으로 보내기 (β → 90°)' })).toBeDisabled();
   expect(await matrixEntries(page, COLLAPSED)).toEqual(COLLAPSED_50);
   await expect(page.locator('.gimbal-collapsed-value')).toContainText('sin(α + γ) = sin(50.00°) = 0.7660');
   await expect(page.locator('[data-text="lock"]')).toContainText('α + γ = 50.00°만 남습니다');
 });
 
-for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }]) {
-  test(`embed ${size.width}×${size.height}: the rig fills the frame with its badge, no scrollbars`, async ({ page }) => {
-    await page.setViewportSize(size);
-    await open(page, './?embed=1#/gimbal?order=XYZ&x=30&y=90&z=20&view=rig&lang=en');
-    await expect(page.locator('.app-header')).toHaveCount(0);
-    await expect(page.locator('.chapter-prose')).toHaveCount(0);
-    await expect(page.locator('.viewport-view[data-view="quat"]')).toBeHidden();
-    await expect(page.locator(BADGE)).toBeVisible();
-    const box = (await page.locator('.viewport').boundingBox())!;
-    expect(box.width).toBeGreaterThan(size.width * 0.9);
-    expect(box.height).toBeGreaterThan(size.height * 0.75);
-    expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
-    await page.getByText('Controls').click();
-    await expect(page.getByRole('slider', { name: 'β, about y' })).toBeVisible();
-  });
-}
+test('embed view=rig: the rig alone with its badge; the controls drawer scrolls to the slerp', async ({ page }) => {
+  await page.setViewportSize({ width: 640, height: 400 });
+  await open(page, './?embed=1#/gimbal?order=XYZ&x=30&y=90&z=20&view=rig&lang=en');
+  await expect(page.locator('.viewport-view[data-view="quat"]')).toBeHidden();
+  await expect(page.locator('.viewport-view[data-view="rig"]')).toBeVisible();
+  await expect(page.locator('.chapter-gimbal')).toHaveAttribute('data-view', 'rig');
+  await expect(page.locator(BADGE)).toBeVisible();
+  await page.getByText('Controls').click();
+  await expect(page.getByRole('button', { name: 'Drive into lock (β → 90°)' })).toBeVisible();
+  // The drawer's content scrolls within it, with the wheel: the chart at the end can be reached, and the view stays.
+  await page.locator('.drawer-content').hover();
+  await expect.poll(async () => {
+    await page.mouse.wheel(0, 600);
+    return page.locator('.drawer-content').evaluate((e) => e.scrollTop + e.clientHeight >= e.scrollHeight - 1);
+  }).toBe(true);
+  await expect(page.locator('.gimbal-chart')).toBeInViewport();
+  const view = (await page.locator('.viewport').boundingBox())!;
+  expect(view.x).toBe(0);
+  expect(view.y).toBe(0);
+});
 
 test('embed view switch: the quaternion view alone, then both', async ({ page }) => {
   await page.setViewportSize({ width: 640, height: 400 });
@@ -216,5 +269,7 @@ test('embed view switch: the quaternion view alone, then both', async ({ page })
   await expect(page.locator('.viewport-view[data-view="quat"]')).toBeVisible();
   await page.locator('.view-switch label', { hasText: 'Both' }).click();
   await expect(page.locator('.viewport-view[data-view="rig"]')).toBeVisible();
+  await expect(page.locator('.chapter-gimbal')).toHaveAttribute('data-view', 'both');
   await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
+  expect((await state(page)).view).toBe('both');
 });

@@ -1,9 +1,12 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { EULER_ORDERS, eulerToMatrix, quatToEuler, twinOrder, type EulerAngles, type EulerOrder } from '../../src/math/euler';
+import { EULER_ORDERS, anglesToRadians, eulerToMatrix, factorAxes, quatToEuler, twinOrder, type EulerAngles, type EulerOrder } from '../../src/math/euler';
 import { multiplyMat3, rotationX, rotationY, rotationZ } from '../../src/math/matrix';
-import { angleBetween, conjugate, dot, multiply, rotateVector, type Vec3 } from '../../src/math/quaternion';
+import { angleBetween, conjugate, dot, multiply, rotateVector } from '../../src/math/quaternion';
+import { degToRad, radToDeg, type Vec3 } from '../../src/math/vector';
+import { expectMatClose, expectQuatClose, expectVecClose } from '../math/helpers';
 import {
+  CHART_SAMPLES,
   NEAR_LOCK_DEGREES,
   PROBE_DEGREES,
   SLERP_SPAN_DEGREES,
@@ -12,6 +15,7 @@ import {
   collapsedMatrix,
   dragTurn,
   evaluateSymbolic,
+  gimbalModel,
   innerAxisOf,
   jumpForTurn,
   largestStep,
@@ -19,50 +23,52 @@ import {
   orientation,
   orientationQuat,
   pathAt,
+  publish,
   readBack,
-  rigAxes,
+  rigOrder,
   ringAngles,
   ringAxes,
   samplePath,
   slerpPath,
   symbolicCollapsed,
-  toRadians,
   wrapDegrees,
+  type GimbalState,
 } from '../../src/chapters/gimbal/model';
+import { productTex } from '../../src/chapters/gimbal/tex';
 
-const DEG = Math.PI / 180;
 const RUNS = { numRuns: 150 };
 const deg = fc.double({ min: -180, max: 180, noNaN: true });
 const orderArb = fc.constantFrom(...EULER_ORDERS);
 const signArb = fc.constantFrom(1 as const, -1 as const);
 
-const close = (a: readonly number[], b: readonly number[], tol = 1e-12) => {
-  expect(a.length).toBe(b.length);
-  a.forEach((v, i) => expect(Math.abs(v - b[i]!), `entry ${i}: ${v} vs ${b[i]}`).toBeLessThan(tol));
-};
 const dot3 = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
 
 describe('the rig follows the order', () => {
   it('XYZ: outermost x, middle y, innermost z — the factors Rx·Ry·Rz left to right', () => {
-    expect(rigAxes('XYZ')).toEqual(['x', 'y', 'z']);
-    expect(rigAxes('YXZ')).toEqual(['y', 'x', 'z']);
-    expect(rigAxes('ZXY')).toEqual(['z', 'x', 'y']);
+    expect(factorAxes('XYZ')).toEqual(['x', 'y', 'z']);
+    expect(factorAxes('YXZ')).toEqual(['y', 'x', 'z']);
+    expect(factorAxes('ZXY')).toEqual(['z', 'x', 'y']);
   });
 
   it('a lowercase order is built as its uppercase twin (xyz ≡ ZYX: rings z, y, x)', () => {
-    expect(rigAxes('xyz')).toEqual(['z', 'y', 'x']);
-    for (const order of EULER_ORDERS) expect(rigAxes(order)).toEqual(rigAxes(twinOrder(order)));
+    expect(factorAxes('xyz')).toEqual(['z', 'y', 'x']);
+    expect(rigOrder('xyz')).toBe('ZYX');
+    expect(rigOrder('YXZ')).toBe('YXZ');
+    for (const order of EULER_ORDERS) {
+      expect(factorAxes(order)).toEqual(factorAxes(twinOrder(order)));
+      expect(factorAxes(rigOrder(order))).toEqual(factorAxes(order));
+    }
   });
 
   it('the rings multiply out to the order’s matrix: R(outer)·R(middle)·R(inner) = eulerToMatrix', () => {
     const R = { x: rotationX, y: rotationY, z: rotationZ } as const;
     fc.assert(fc.property(orderArb, deg, deg, deg, (order, x, y, z) => {
       const a = { x, y, z };
-      const [o, m, i] = rigAxes(order);
+      const [o, m, i] = factorAxes(order);
       const [ao, am, ai] = ringAngles(a, order);
       expect([ao, am, ai]).toEqual([a[o], a[m], a[i]]);
-      const product = multiplyMat3(multiplyMat3(R[o](ao * DEG), R[m](am * DEG)), R[i](ai * DEG));
-      close(product, eulerToMatrix(toRadians(a), order));
+      const product = multiplyMat3(multiplyMat3(R[o](degToRad(ao)), R[m](degToRad(am))), R[i](degToRad(ai)));
+      expectMatClose(product, eulerToMatrix(anglesToRadians(a), order));
     }), RUNS);
   });
 });
@@ -79,7 +85,7 @@ describe('lock detection per order', () => {
   it('every order locks at its middle angle ±90° and nowhere else among the three angles', () => {
     for (const order of EULER_ORDERS) {
       for (const sign of [1, -1] as const) {
-        const [o, m, i] = rigAxes(order);
+        const [o, m, i] = factorAxes(order);
         expect(lockStatus(anglesFor(order, 40, sign * 90, -25), order)).toMatchObject({ state: 'locked', middle: m, sign });
         // The outer angles at 90° do not lock.
         const outerAt90 = { x: 0, y: 0, z: 0, [o]: 90, [i]: -90, [m]: 10 } as EulerAngles;
@@ -115,8 +121,8 @@ describe('the collapsed matrix', () => {
   it('the lecture’s XYZ case at β = +90°: [[0, 0, 1], [sin(α+γ), cos(α+γ), 0], [−cos(α+γ), sin(α+γ), 0]]', () => {
     const form = collapsedForm({ x: 30, y: 90, z: 20 }, 'XYZ')!;
     expect(form).toMatchObject({ combination: 'sum', sign: 1, left: 'x', right: 'z', middle: 'y', degrees: 50 });
-    const s = Math.sin(50 * DEG), c = Math.cos(50 * DEG);
-    close(form.matrix, [0, 0, 1, s, c, 0, -c, s, 0]);
+    const s = Math.sin(degToRad(50)), c = Math.cos(degToRad(50));
+    expectMatClose(form.matrix, [0, 0, 1, s, c, 0, -c, s, 0]);
     expect(form.symbolic).toEqual([
       { coef: 0, term: 'one' }, { coef: 0, term: 'one' }, { coef: 1, term: 'one' },
       { coef: 1, term: 'sin' }, { coef: 1, term: 'cos' }, { coef: 0, term: 'one' },
@@ -125,13 +131,13 @@ describe('the collapsed matrix', () => {
     expect(form.sin.toFixed(4)).toBe('0.7660');
     expect(form.cos.toFixed(4)).toBe('0.6428');
     // And it is the matrix of the angles themselves.
-    close(form.matrix, orientation({ x: 30, y: 90, z: 20 }, 'XYZ'));
+    expectMatClose(form.matrix, orientation({ x: 30, y: 90, z: 20 }, 'XYZ'));
   });
 
   it('XYZ at β = −90° keeps the difference α − γ', () => {
     const form = collapsedForm({ x: 30, y: -90, z: 20 }, 'XYZ')!;
     expect(form).toMatchObject({ combination: 'difference', sign: -1, degrees: 10 });
-    close(form.matrix, orientation({ x: 40, y: -90, z: 30 }, 'XYZ'));
+    expectMatClose(form.matrix, orientation({ x: 40, y: -90, z: 30 }, 'XYZ'));
   });
 
   it('YXZ locks in α (about x) and keeps β − γ at +90°', () => {
@@ -144,13 +150,13 @@ describe('the collapsed matrix', () => {
       const a = anglesFor(order, left, sign * 90, right);
       const form = collapsedForm(a, order)!;
       expect(form).not.toBeNull();
-      const truth = eulerToMatrix(toRadians(a), order);
-      close(form.matrix, truth, 1e-12);
-      close(evaluateSymbolic(form.symbolic, form.degrees * DEG), truth, 1e-12);
+      const truth = eulerToMatrix(anglesToRadians(a), order);
+      expectMatClose(form.matrix, truth, 1e-12);
+      expectMatClose(evaluateSymbolic(form.symbolic, degToRad(form.degrees)), truth, 1e-12);
       // Only the combination matters: shifting both outer angles so that it stays gives the same matrix.
       const shift = 37;
       const same = form.combination === 'sum' ? anglesFor(order, left + shift, sign * 90, right - shift) : anglesFor(order, left + shift, sign * 90, right + shift);
-      close(eulerToMatrix(toRadians(same), order), truth, 1e-12);
+      expectMatClose(eulerToMatrix(anglesToRadians(same), order), truth, 1e-12);
     }), RUNS);
   });
 
@@ -172,7 +178,7 @@ describe('the collapsed matrix', () => {
         expect(entries.filter((e) => e.term === 'sin' && e.coef !== 0)).toHaveLength(2);
         expect(entries.filter((e) => e.term === 'cos' && e.coef !== 0)).toHaveLength(2);
         expect(entries.filter((e) => e.term === 'one' && e.coef !== 0)).toHaveLength(1);
-        fc.assert(fc.property(fc.double({ min: -7, max: 7, noNaN: true }), (phi) => close(evaluateSymbolic(entries, phi), collapsedMatrix(phi, order, sign), 1e-12)), { numRuns: 20 });
+        fc.assert(fc.property(fc.double({ min: -7, max: 7, noNaN: true }), (phi) => expectMatClose(evaluateSymbolic(entries, phi), collapsedMatrix(phi, order, sign), 1e-12)), { numRuns: 20 });
       }
     }
   });
@@ -190,7 +196,7 @@ describe('the lost axis and the blocked one', () => {
       const a = anglesFor(order, left, sign * 90, right);
       const axes = ringAxes(a, order);
       const along = dot3(axes.inner, axes.outer);
-      expect(Math.abs(Math.abs(along) - 1)).toBeLessThan(1e-12);
+      expect(Math.abs(Math.abs(along) - 1), `inner·outer = ${along}`).toBeLessThan(1e-12);
       expect(Math.sign(along)).toBe(collapsedForm(a, order)!.combination === 'sum' ? 1 : -1);
     }), RUNS);
   });
@@ -198,10 +204,10 @@ describe('the lost axis and the blocked one', () => {
   it('the blocked axis is perpendicular to every ring axis in lock, and to the outer and middle ones always', () => {
     fc.assert(fc.property(orderArb, deg, deg, deg, (order, l, m, r) => {
       const axes = ringAxes(anglesFor(order, l, m, r), order);
-      expect(Math.abs(dot3(axes.blocked, axes.outer))).toBeLessThan(1e-12);
-      expect(Math.abs(dot3(axes.blocked, axes.middle))).toBeLessThan(1e-12);
+      expect(Math.abs(dot3(axes.blocked, axes.outer)), 'blocked·outer').toBeLessThan(1e-12);
+      expect(Math.abs(dot3(axes.blocked, axes.middle)), 'blocked·middle').toBeLessThan(1e-12);
       const locked = ringAxes(anglesFor(order, l, 90, r), order);
-      expect(Math.abs(dot3(locked.blocked, locked.inner))).toBeLessThan(1e-12);
+      expect(Math.abs(dot3(locked.blocked, locked.inner)), 'blocked·inner in lock').toBeLessThan(1e-12);
     }), RUNS);
   });
 
@@ -210,7 +216,7 @@ describe('the lost axis and the blocked one', () => {
       const a = { x, y, z };
       const inner = ringAxes(a, order).inner;
       const viaQuat = innerAxisOf(orientationQuat(a, order), order);
-      close([inner.x, inner.y, inner.z], [viaQuat.x, viaQuat.y, viaQuat.z], 1e-12);
+      expectVecClose(inner, viaQuat, 1e-12);
     }), RUNS);
   });
 
@@ -230,7 +236,7 @@ describe('the lost axis and the blocked one', () => {
       const jump = jumpForTurn(a, order);
       const turned = orientationQuat(jump.after, order);
       // The turned pose is 1° from the locked one, about the blocked axis.
-      expect(angleBetween(turned, orientationQuat(a, order)) / DEG).toBeCloseTo(PROBE_DEGREES, 6);
+      expect(radToDeg(angleBetween(turned, orientationQuat(a, order)))).toBeCloseTo(PROBE_DEGREES, 6);
       expect(jump.leastOuterChange).toBeGreaterThan(89);
       expect(jump.leastOuterChange).toBeLessThan(91);
     }), RUNS);
@@ -249,12 +255,12 @@ describe('the quaternion path', () => {
       const path = slerpPath(a, order);
       const mid = pathAt(path, 0.5);
       expect(angleBetween(mid, orientationQuat(a, order))).toBeLessThan(1e-9);
-      expect(angleBetween(path.from, path.to) / DEG).toBeCloseTo(2 * SLERP_SPAN_DEGREES, 9);
+      expect(radToDeg(angleBetween(path.from, path.to))).toBeCloseTo(2 * SLERP_SPAN_DEGREES, 9);
       // From any t to any other the turn is about the blocked axis: the relative rotation leaves that axis where it is.
       const relative = multiply(pathAt(path, 0.8), conjugate(pathAt(path, 0.2)));
       const moved = rotateVector(relative, path.axis);
-      expect(Math.abs(dot3(moved, path.axis) - 1)).toBeLessThan(1e-12);
-      expect(angleBetween(pathAt(path, 0.8), pathAt(path, 0.2)) / DEG).toBeCloseTo(0.6 * 2 * SLERP_SPAN_DEGREES, 9);
+      expectVecClose(moved, path.axis, 1e-12);
+      expect(radToDeg(angleBetween(pathAt(path, 0.8), pathAt(path, 0.2)))).toBeCloseTo(0.6 * 2 * SLERP_SPAN_DEGREES, 9);
       const steps = largestStep(samplePath(path, order, 41), order);
       expect(steps.quaternion).toBeCloseTo((2 * SLERP_SPAN_DEGREES) / 40, 9);
     }), { numRuns: 60 });
@@ -270,7 +276,7 @@ describe('the quaternion path', () => {
     expect(Math.abs(wrapDegrees(after.x - before.x))).toBeGreaterThan(179);
     expect(largestStep(samples, order).euler).toBeGreaterThan(100);
     // The quaternion itself changes by the same 0.5° at every step.
-    for (let i = 1; i < samples.length; i++) expect(angleBetween(samples[i - 1]!.q, samples[i]!.q) / DEG).toBeCloseTo(0.5, 9);
+    for (let i = 1; i < samples.length; i++) expect(radToDeg(angleBetween(samples[i - 1]!.q, samples[i]!.q))).toBeCloseTo(0.5, 9);
     // Its components are continuous: no sample jumps in 4D.
     for (let i = 1; i < samples.length; i++) expect(dot(samples[i - 1]!.q, samples[i]!.q)).toBeGreaterThan(0.9999);
   });
@@ -302,7 +308,7 @@ describe('the quaternion path', () => {
 describe('drag to turn', () => {
   it('turns the pose about a world axis and reads the angles back to 0.01°', () => {
     const start = orientationQuat({ x: 0, y: 0, z: 0 }, 'XYZ');
-    const turned = dragTurn(start, { x: 0, y: 2, z: 0 }, 40 * DEG, 'XYZ')!;
+    const turned = dragTurn(start, { x: 0, y: 2, z: 0 }, degToRad(40), 'XYZ')!;
     expect(turned.angles).toEqual({ x: 0, y: 40, z: 0 });
     expect(dragTurn(start, { x: 0, y: 0, z: 0 }, 1, 'XYZ')).toBeNull();
     expect(dragTurn(start, { x: 1, y: 0, z: 0 }, 0, 'XYZ')).toBeNull();
@@ -325,5 +331,69 @@ describe('helpers', () => {
     expect(wrapDegrees(180)).toBe(-180);
     expect(Object.is(wrapDegrees(-360), 0)).toBe(true);
     expect(wrapDegrees(45)).toBe(45);
+  });
+});
+
+describe('the chapter model', () => {
+  const state = (patch: Partial<GimbalState> = {}): GimbalState => ({ order: 'XYZ', x: 30, y: 90, z: 20, drive: 'euler', t: 0, ...patch });
+
+  it('the lecture’s case: locked, the collapsed form, the jump, and the inner ring’s turn that matches the outer one', () => {
+    const model = gimbalModel(state());
+    expect(model.axes).toEqual(['x', 'y', 'z']);
+    expect(model.status.state).toBe('locked');
+    expect(model.shown).toEqual({ x: 30, y: 90, z: 20 });
+    expect(model.form).toMatchObject({ combination: 'sum', degrees: 50 });
+    expect(model.combination).toBe('sum');
+    expect(model.innerTurn).toBe(30);
+    expect(model.jump!.leastOuterChange).toBeCloseTo(90, 9);
+    expectMatClose(model.matrix, orientation(model.shown, 'XYZ'));
+    expectQuatClose(model.quat, orientationQuat(model.shown, 'XYZ'));
+    expect(model.rings).toEqual([degToRad(30), degToRad(90), degToRad(20)]);
+    // At −90° the difference survives, so the inner ring turns the other way for the same motion.
+    expect(gimbalModel(state({ y: -90 })).innerTurn).toBe(-30);
+  });
+
+  it('out of lock there is no collapsed form and no jump', () => {
+    const model = gimbalModel(state({ y: 45 }));
+    expect(model.status.state).toBe('free');
+    expect(model.form).toBeNull();
+    expect(model.jump).toBeNull();
+  });
+
+  it('with the quaternion driving, the rig shows the angles read back from the slerp at t', () => {
+    const model = gimbalModel(state({ drive: 'quat', t: 0.49 }));
+    expectQuatClose(model.quat, pathAt(slerpPath({ x: 30, y: 90, z: 20 }, 'XYZ'), 0.49));
+    expect(model.shown).toEqual(model.readBack.angles);
+    expect(model.shown.x).toBeCloseTo(120, 9);
+    expect(model.shown.y).toBeCloseTo(89.1, 9);
+    expect(model.shown.z).toBeCloseTo(-70, 9);
+    expect(model.status.state).toBe('near');
+    // The sliders' angles stay the slerp's pose at t = 0.5.
+    expect(model.angles).toEqual({ x: 30, y: 90, z: 20 });
+  });
+
+  it('keeps the path and its samples while only t changes (the slerp plays without resampling)', () => {
+    const a = gimbalModel(state({ drive: 'quat', t: 0.2 }));
+    const b = gimbalModel(state({ drive: 'quat', t: 0.7 }));
+    expect(b.samples).toBe(a.samples);
+    expect(b.trace).toBe(a.trace);
+    expect(a.samples).toHaveLength(CHART_SAMPLES);
+    expect(gimbalModel(state({ x: 31 })).samples).not.toBe(a.samples);
+  });
+
+  it('prints the product as the lecture writes it: R = R_x(α) R_y(β) R_z(γ) = R_x(30.00°)… = (M)', () => {
+    const model = gimbalModel(state());
+    const tex = productTex(model.factors, model.matrix);
+    expect(tex.startsWith('\\begin{aligned} R &= R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma) \\\\ &= R_x(30.00^\\circ)\\,R_y(90.00^\\circ)\\,R_z(20.00^\\circ) \\\\ &= \\begin{pmatrix}')).toBe(true);
+    expect(tex.endsWith('\\end{pmatrix} \\end{aligned}')).toBe(true);
+    // A lowercase order multiplies its factors the other way: xyz is Rz·Ry·Rx.
+    const xyz = gimbalModel(state({ order: 'xyz' }));
+    expect(productTex(xyz.factors, xyz.matrix)).toContain('R &= R_z(\\gamma)\\,R_y(\\beta)\\,R_x(\\alpha) \\\\ &= R_z(20.00^\\circ)\\,R_y(90.00^\\circ)\\,R_x(30.00^\\circ)');
+  });
+
+  it('publishes what the tests read: lock, the middle axis, the matrix, the read-back', () => {
+    const published = publish(gimbalModel(state()));
+    expect(published).toMatchObject({ lock: 'locked', middle: 'y', collapsed: { combination: 'sum', sign: 1, degrees: 50 } });
+    expect(publish(gimbalModel(state({ y: 10 })))).toMatchObject({ lock: 'free', collapsed: null, jump: null });
   });
 });

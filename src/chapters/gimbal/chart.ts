@@ -7,6 +7,7 @@
  */
 import type { Translate } from '../../i18n';
 import type { PathSample } from './model';
+import type { GimbalKey } from './text.en';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 360;
@@ -43,7 +44,7 @@ export interface PathChart {
   update(samples: readonly PathSample[], marker: number | null): void;
 }
 
-export function createPathChart(t: Translate): PathChart {
+export function createPathChart(t: Translate<GimbalKey>): PathChart {
   const element = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'gimbal-chart', role: 'img', 'aria-label': t('gimbal.chart.label') });
   const frame = svg('g', { class: 'chart-frame' });
   for (const [top, bottom] of [[PLOT.eulerTop, PLOT.eulerBottom], [PLOT.quatTop, PLOT.quatBottom]] as const) {
@@ -77,15 +78,20 @@ export function createPathChart(t: Translate): PathChart {
   (['x', 'y', 'z', 'w'] as const).forEach((c, i) => legend.append(svg('text', { x: PLOT.right - 80 + i * 22, y: PLOT.quatTop - 4, class: `chart-key line-${c}` }, c)));
   element.append(legend);
 
+  // The lines change with the path, not with t: drawn again only for new samples.
+  let drawn: readonly PathSample[] | null = null;
   return {
     element,
     update(samples, at) {
-      (['x', 'y', 'z'] as const).forEach((axis, i) => {
-        eulerLines[i]!.setAttribute('d', pathData(samples.map((s) => ({ t: s.t, v: s.euler[axis] })), yEuler, JUMP_DEGREES));
-      });
-      (['x', 'y', 'z', 'w'] as const).forEach((c, i) => {
-        quatLines[i]!.setAttribute('d', pathData(samples.map((s) => ({ t: s.t, v: s.q[c] })), yQuat, Infinity));
-      });
+      if (samples !== drawn) {
+        drawn = samples;
+        (['x', 'y', 'z'] as const).forEach((axis, i) => {
+          eulerLines[i]!.setAttribute('d', pathData(samples.map((s) => ({ t: s.t, v: s.euler[axis] })), yEuler, JUMP_DEGREES));
+        });
+        (['x', 'y', 'z', 'w'] as const).forEach((c, i) => {
+          quatLines[i]!.setAttribute('d', pathData(samples.map((s) => ({ t: s.t, v: s.q[c] })), yQuat, Infinity));
+        });
+      }
       marker.style.display = at === null ? 'none' : '';
       if (at !== null) {
         marker.setAttribute('x1', xOf(at).toFixed(1));

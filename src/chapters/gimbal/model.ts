@@ -12,24 +12,49 @@
  * lecture's XYZ case, R = Rx(α)·Ry(β)·Rz(γ)); in another order the middle
  * factor's angle is the one that locks (in YXZ that is α, about x).
  */
+import type { KitOf } from '../../app/chapter';
+import { EULER_ANGLE_RANGE, enumParam, numberParam, type StateOf } from '../../app/params';
 import {
+  EULER_ORDERS,
   GIMBAL_LOCK_THRESHOLD,
+  anglesToDegrees,
+  anglesToRadians,
   collapsedAngle,
+  eulerFactors,
   eulerToMatrix,
   eulerToQuat,
+  factorAxes,
+  isExtrinsic,
   lockInfo,
   quatToEuler,
+  twinOrder,
   type Axis,
   type EulerAngles,
+  type EulerFactor,
   type EulerOrder,
   type LockCombination,
 } from '../../math/euler';
 import { applyMat3, rotationX, rotationY, rotationZ, type Mat3 } from '../../math/matrix';
-import { angleBetween, fromAxisAngle, multiply, normalize, rotateVector, slerp, type Quat, type Vec3 } from '../../math/quaternion';
+import { angleBetween, fromAxisAngle, multiply, normalize, rotateVector, slerp, type Quat } from '../../math/quaternion';
+import { degToRad, radToDeg, type Vec3 } from '../../math/vector';
+import { roundShown } from '../../ui/format';
+import type { GimbalKey } from './text.en';
 
 export type { Axis, LockCombination };
 
-const DEG = Math.PI / 180;
+/** Who drives the rig: the Euler angles (sliders), or the quaternion along the slerp at `t`. */
+export const DRIVES = ['euler', 'quat'] as const;
+
+export const params = [
+  enumParam('order', EULER_ORDERS, 'XYZ'),
+  numberParam('x', { default: 30, ...EULER_ANGLE_RANGE }),
+  numberParam('y', { default: 45, ...EULER_ANGLE_RANGE }),
+  numberParam('z', { default: 20, ...EULER_ANGLE_RANGE }),
+  enumParam('drive', DRIVES, 'euler'),
+  numberParam('t', { default: 0, min: 0, max: 1, decimals: 4 }),
+] as const;
+export type GimbalState = StateOf<typeof params>;
+export type GimbalKit = KitOf<typeof params, GimbalModel, GimbalKey>;
 const ROTATIONS: Record<Axis, (angle: number) => Mat3> = { x: rotationX, y: rotationY, z: rotationZ };
 const UNIT: Record<Axis, Vec3> = { x: { x: 1, y: 0, z: 0 }, y: { x: 0, y: 1, z: 0 }, z: { x: 0, y: 0, z: 1 } };
 
@@ -56,9 +81,6 @@ export const SLERP_SPAN_DEGREES = 45;
 /** The small turn about the blocked axis whose cost in Euler angles is shown in lock. */
 export const PROBE_DEGREES = 1;
 
-export const toRadians = (a: EulerAngles): EulerAngles => ({ x: a.x * DEG, y: a.y * DEG, z: a.z * DEG });
-export const toDegrees = (a: EulerAngles): EulerAngles => ({ x: a.x / DEG, y: a.y / DEG, z: a.z / DEG });
-
 /** An angle in degrees wrapped to [−180, 180) — the range of the sliders. */
 export function wrapDegrees(a: number): number {
   const w = ((((a + 180) % 360) + 360) % 360) - 180;
@@ -68,26 +90,20 @@ export function wrapDegrees(a: number): number {
 /** Signed difference b − a in degrees, wrapped to [−180, 180). */
 export const angleChange = (a: number, b: number): number => wrapDegrees(b - a);
 
-/** Rounds to the URL's 2 decimals (so state, URL and screen agree). */
-export const round2 = (v: number): number => {
-  const r = Math.round(v * 100) / 100;
-  return Object.is(r, -0) ? 0 : r;
-};
+/** Rounds to the URL's 2 decimals, as the URL writes them (so state, URL and screen agree). */
+export const round2 = (v: number): number => roundShown(v, 2);
 
 /**
- * The rig of an order, outermost ring first: the axes of the matrix factors
- * left to right (the outermost ring is the leftmost factor, the innermost
- * the rightmost). A lowercase (extrinsic) order is built as its uppercase
- * twin, which is the same matrix: `xyz` ≡ `ZYX` gives rings z, y, x.
+ * The rig's reading of an order. Its rings are the order's factor axes
+ * (factorAxes), outermost first: the outermost ring is the leftmost factor,
+ * the innermost the rightmost. A lowercase (extrinsic) order is built as its
+ * uppercase twin, which is the same matrix: `xyz` ≡ `ZYX` gives rings z, y, x.
  */
-export function rigAxes(order: EulerOrder): [Axis, Axis, Axis] {
-  const info = lockInfo(order);
-  return [info.outer[0], info.middle, info.outer[1]];
-}
+export const rigOrder = (order: EulerOrder): EulerOrder => (isExtrinsic(order) ? twinOrder(order) : order);
 
 /** The three ring angles (degrees), outermost first. */
 export function ringAngles(anglesDeg: EulerAngles, order: EulerOrder): [number, number, number] {
-  const [a, b, c] = rigAxes(order);
+  const [a, b, c] = factorAxes(order);
   return [anglesDeg[a], anglesDeg[b], anglesDeg[c]];
 }
 
@@ -115,7 +131,7 @@ export interface LockStatus {
 export function lockStatus(anglesDeg: EulerAngles, order: EulerOrder): LockStatus {
   const { middle } = lockInfo(order);
   const m = anglesDeg[middle];
-  const sinMiddle = Math.sin(m * DEG);
+  const sinMiddle = Math.sin(degToRad(m));
   const distance = Math.min(Math.abs(wrapDegrees(m - 90)), Math.abs(wrapDegrees(m + 90)));
   const locked = Math.abs(sinMiddle) >= GIMBAL_LOCK_THRESHOLD;
   const state: LockState = locked ? 'locked' : distance <= NEAR_LOCK_DEGREES + 1e-9 ? 'near' : 'free';
@@ -124,7 +140,7 @@ export function lockStatus(anglesDeg: EulerAngles, order: EulerOrder): LockStatu
 
 /** The angles object with `left` on the left factor's axis, `middle` on the middle one and `right` on the right one. */
 export function anglesFor(order: EulerOrder, left: number, middle: number, right: number): EulerAngles {
-  const [l, m, r] = rigAxes(order);
+  const [l, m, r] = factorAxes(order);
   const v = { x: 0, y: 0, z: 0 };
   v[l] = left;
   v[m] = middle;
@@ -194,10 +210,10 @@ export interface CollapsedForm {
 
 /** The matrix in its collapsed form, or null when the rig is not in lock. */
 export function collapsedForm(anglesDeg: EulerAngles, order: EulerOrder): CollapsedForm | null {
-  const phi = collapsedAngle(toRadians(anglesDeg), order);
+  const phi = collapsedAngle(anglesToRadians(anglesDeg), order);
   if (phi === null) return null;
   const info = lockInfo(order);
-  const sign: 1 | -1 = Math.sin(anglesDeg[info.middle] * DEG) < 0 ? -1 : 1;
+  const sign: 1 | -1 = Math.sin(degToRad(anglesDeg[info.middle])) < 0 ? -1 : 1;
   const [left, right] = info.outer;
   // The combination in degrees straight from the state, so "30° + 20° = 50°" is exact.
   const combination = sign === 1 ? info.atPlus90 : info.atMinus90;
@@ -207,8 +223,8 @@ export function collapsedForm(anglesDeg: EulerAngles, order: EulerOrder): Collap
 }
 
 /** The concatenated matrix of the current angles. */
-export const orientation = (anglesDeg: EulerAngles, order: EulerOrder): Mat3 => eulerToMatrix(toRadians(anglesDeg), order);
-export const orientationQuat = (anglesDeg: EulerAngles, order: EulerOrder): Quat => eulerToQuat(toRadians(anglesDeg), order);
+export const orientation = (anglesDeg: EulerAngles, order: EulerOrder): Mat3 => eulerToMatrix(anglesToRadians(anglesDeg), order);
+export const orientationQuat = (anglesDeg: EulerAngles, order: EulerOrder): Quat => eulerToQuat(anglesToRadians(anglesDeg), order);
 
 export interface RingAxes {
   /** World directions of the three rings' axes, outermost first. */
@@ -225,9 +241,9 @@ export interface RingAxes {
 
 /** Where the three ring axes point in the world, and the blocked axis. */
 export function ringAxes(anglesDeg: EulerAngles, order: EulerOrder): RingAxes {
-  const [l, m, r] = rigAxes(order);
-  const outerRot = ROTATIONS[l](anglesDeg[l] * DEG);
-  const middleRot = ROTATIONS[m](anglesDeg[m] * DEG);
+  const [l, m, r] = factorAxes(order);
+  const outerRot = ROTATIONS[l](degToRad(anglesDeg[l]));
+  const middleRot = ROTATIONS[m](degToRad(anglesDeg[m]));
   const inner = applyMat3(outerRot, applyMat3(middleRot, UNIT[r]));
   return { outer: UNIT[l], middle: applyMat3(outerRot, UNIT[m]), inner, blocked: applyMat3(outerRot, UNIT[r]) };
 }
@@ -255,10 +271,10 @@ export interface Jump {
  */
 export function jumpForTurn(anglesDeg: EulerAngles, order: EulerOrder, degrees = PROBE_DEGREES): Jump {
   const axis = ringAxes(anglesDeg, order).blocked;
-  const turned = multiply(fromAxisAngle(axis, degrees * DEG), orientationQuat(anglesDeg, order));
-  const after = toDegrees(quatToEuler(turned, order).angles);
+  const turned = multiply(fromAxisAngle(axis, degToRad(degrees)), orientationQuat(anglesDeg, order));
+  const after = anglesToDegrees(quatToEuler(turned, order).angles);
   const change = { x: angleChange(anglesDeg.x, after.x), y: angleChange(anglesDeg.y, after.y), z: angleChange(anglesDeg.z, after.z) };
-  const [l, m, r] = rigAxes(order);
+  const [l, m, r] = factorAxes(order);
   const twin = anglesFor(order, after[l] + 180, 180 - after[m], after[r] + 180);
   const largest = (a: EulerAngles) => Math.max(Math.abs(angleChange(anglesDeg[l], a[l])), Math.abs(angleChange(anglesDeg[r], a[r])));
   return { axis, degrees, after, change, leastOuterChange: Math.min(largest(after), largest(twin)) };
@@ -283,7 +299,7 @@ export interface SlerpPath {
 export function slerpPath(anglesDeg: EulerAngles, order: EulerOrder): SlerpPath {
   const axis = ringAxes(anglesDeg, order).blocked;
   const center = orientationQuat(anglesDeg, order);
-  const span = SLERP_SPAN_DEGREES * DEG;
+  const span = degToRad(SLERP_SPAN_DEGREES);
   return {
     from: multiply(fromAxisAngle(axis, -span), center),
     to: multiply(fromAxisAngle(axis, span), center),
@@ -298,7 +314,7 @@ export const pathAt = (path: SlerpPath, t: number): Quat => slerp(path.from, pat
 /** The Euler angles (degrees) read back from a quaternion, as quatToEuler gives them (middle in [−90°, 90°]). */
 export function readBack(q: Quat, order: EulerOrder): { angles: EulerAngles; gimbalLock: boolean } {
   const r = quatToEuler(q, order);
-  return { angles: toDegrees(r.angles), gimbalLock: r.gimbalLock };
+  return { angles: anglesToDegrees(r.angles), gimbalLock: r.gimbalLock };
 }
 
 export interface PathSample {
@@ -319,14 +335,14 @@ export function samplePath(path: SlerpPath, order: EulerOrder, count: number): P
 
 /** The largest change of one outer angle between neighbouring samples (degrees), and the quaternion's (constant) step. */
 export function largestStep(samples: readonly PathSample[], order: EulerOrder): { euler: number; quaternion: number } {
-  const [l, , r] = rigAxes(order);
+  const [l, , r] = factorAxes(order);
   let euler = 0;
   let quaternion = 0;
   for (let i = 1; i < samples.length; i++) {
     const a = samples[i - 1]!;
     const b = samples[i]!;
     euler = Math.max(euler, Math.abs(angleChange(a.euler[l], b.euler[l])), Math.abs(angleChange(a.euler[r], b.euler[r])));
-    quaternion = Math.max(quaternion, angleBetween(a.q, b.q) / DEG);
+    quaternion = Math.max(quaternion, radToDeg(angleBetween(a.q, b.q)));
   }
   return { euler, quaternion };
 }
@@ -345,8 +361,122 @@ export function dragTurn(q: Quat, axis: Vec3, angle: number, order: EulerOrder):
 
 /** The world direction of the inner ring's axis for a pose q (its body axis), for the trace in the quaternion view. */
 export function innerAxisOf(q: Quat, order: EulerOrder): Vec3 {
-  return rotateVector(q, UNIT[rigAxes(order)[2]]);
+  return rotateVector(q, UNIT[factorAxes(order)[2]]);
 }
 
 /** The unit vector of an axis. */
 export const unit = (axis: Axis): Vec3 => UNIT[axis];
+
+/** Samples of the path in the chart (every 0.5° of the quaternion's turn). */
+export const CHART_SAMPLES = 181;
+
+/** How far the "Turn α / Turn γ" buttons turn one outer ring (degrees). */
+export const TURN_DEGREES = 30;
+
+/** What survives in lock for the sign of the middle angle (DESIGN: sum at +90° for XYZ, YZX, ZXY). */
+export const lockCombination = (order: EulerOrder, sign: 1 | -1): LockCombination => (sign === 1 ? lockInfo(order).atPlus90 : lockInfo(order).atMinus90);
+
+/** Everything the chapter shows, from its state (see gimbalModel). */
+export interface GimbalModel {
+  /** The sliders' angles (degrees); the slerp's pose at t = 0.5 when the quaternion drives. */
+  readonly angles: EulerAngles;
+  /** The angles the rig shows: the sliders', or those read back from the quaternion when it drives. */
+  readonly shown: EulerAngles;
+  /** The factor axes, outermost ring first: left, middle (the one that locks), right. */
+  readonly axes: readonly [Axis, Axis, Axis];
+  /** The order the rig is built as (a lowercase order as its uppercase twin). */
+  readonly rigOrder: EulerOrder;
+  /** The ring angles the rig shows, radians, outermost first. */
+  readonly rings: readonly [number, number, number];
+  /** The pose shown: the quaternion along the slerp, or the one of the angles. */
+  readonly quat: Quat;
+  readonly matrix: Mat3;
+  /** The factors of the matrix shown, left to right, for its TeX. */
+  readonly factors: readonly EulerFactor[];
+  readonly status: LockStatus;
+  /** What survives of the outer angles at the sign the middle angle has now. */
+  readonly combination: LockCombination;
+  /** The collapsed matrix, in lock; else null. */
+  readonly form: CollapsedForm | null;
+  readonly ringAxes: RingAxes;
+  /** What a small turn about the blocked axis costs the rig, in lock; else null. */
+  readonly jump: Jump | null;
+  /** The inner ring's turn (degrees) that, in lock, moves the teapot as TURN_DEGREES of the outer ring does. */
+  readonly innerTurn: number;
+  readonly path: SlerpPath;
+  /** The path sampled for the chart (CHART_SAMPLES). */
+  readonly samples: readonly PathSample[];
+  /** The inner ring's axis along the path (unit vectors), for the trace in the quaternion view. */
+  readonly trace: readonly Vec3[];
+  readonly largestStep: { readonly euler: number; readonly quaternion: number };
+  /** The Euler angles read back from the pose shown (quatToEuler). */
+  readonly readBack: { readonly angles: EulerAngles; readonly gimbalLock: boolean };
+}
+
+interface PathParts {
+  readonly key: string;
+  readonly path: SlerpPath;
+  readonly samples: readonly PathSample[];
+  readonly trace: readonly Vec3[];
+  readonly largestStep: { readonly euler: number; readonly quaternion: number };
+}
+// The path depends on the angles and the order only: kept while the slerp plays (only t changes).
+let lastPath: PathParts | null = null;
+function pathParts(angles: EulerAngles, order: EulerOrder): PathParts {
+  const key = `${order} ${angles.x} ${angles.y} ${angles.z}`;
+  if (lastPath?.key !== key) {
+    const path = slerpPath(angles, order);
+    const samples = samplePath(path, order, CHART_SAMPLES);
+    lastPath = { key, path, samples, trace: samples.map((s) => innerAxisOf(s.q, order)), largestStep: largestStep(samples, order) };
+  }
+  return lastPath;
+}
+
+/** Every number the chapter shows, derived from its state in one place. */
+export function gimbalModel(state: GimbalState): GimbalModel {
+  const { order } = state;
+  const angles = { x: state.x, y: state.y, z: state.z };
+  const { path, samples, trace, largestStep: steps } = pathParts(angles, order);
+  const quat = state.drive === 'quat' ? pathAt(path, state.t) : orientationQuat(angles, order);
+  const back = readBack(quat, order);
+  const shown = state.drive === 'quat' ? back.angles : angles;
+  const status = lockStatus(shown, order);
+  const combination = lockCombination(order, status.sign);
+  return {
+    angles,
+    shown,
+    axes: factorAxes(order),
+    rigOrder: rigOrder(order),
+    rings: ringAngles(shown, order).map(degToRad) as [number, number, number],
+    quat,
+    matrix: orientation(shown, order),
+    factors: eulerFactors(anglesToRadians(shown), order),
+    status,
+    combination,
+    form: collapsedForm(shown, order),
+    ringAxes: ringAxes(shown, order),
+    jump: status.state === 'locked' ? jumpForTurn(shown, order) : null,
+    innerTurn: combination === 'sum' ? TURN_DEGREES : -TURN_DEGREES,
+    path,
+    samples,
+    trace,
+    largestStep: steps,
+    readBack: back,
+  };
+}
+
+/** What `data-state` carries beside the state, for the tests (the runtime rounds it to the 4 decimals shown). */
+export function publish(model: GimbalModel): Record<string, unknown> {
+  const { form, jump } = model;
+  return {
+    shown: model.shown,
+    lock: model.status.state,
+    middle: model.axes[1],
+    matrix: model.matrix,
+    collapsed: form ? { combination: form.combination, sign: form.sign, degrees: form.degrees, matrix: form.matrix } : null,
+    quat: model.quat,
+    readBack: model.readBack.angles,
+    jump: jump ? { after: jump.after, change: jump.change, leastOuterChange: jump.leastOuterChange } : null,
+    largestStep: model.largestStep,
+  };
+}

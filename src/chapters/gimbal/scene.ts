@@ -8,13 +8,15 @@
  */
 import { Group, Vector3 } from 'three';
 import type { Translate } from '../../i18n';
-import type { Axis, EulerOrder } from '../../math/euler';
-import type { Quat, Vec3 } from '../../math/quaternion';
+import { factorAxes, type Axis, type EulerOrder } from '../../math/euler';
+import type { Quat } from '../../math/quaternion';
+import type { Vec3 } from '../../math/vector';
 import { createGimbal, createRing, createRod, type Gimbal } from '../../scene/gimbal';
 import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, pointAlong, setPolylinePoints, setQuaternion } from '../../scene/objects';
-import { createViewport, disposeTree, type Animator } from '../../scene/viewport';
+import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
-import { GREEK, rigAxes, unit } from './model';
+import { GREEK, unit } from './model';
+import type { GimbalKey } from './text.en';
 
 /** The lock colour (--lock), and the blocked axis's grey: dark on the light theme, light on the presenter's dark one. */
 const LOCK_COLOR = 0xb3261e;
@@ -22,7 +24,7 @@ const blockedColor = () => (document.documentElement.classList.contains('present
 const TRACE_RADIUS = 1.25;
 const RIG_CAMERA = [3.7, 2.75, 5.2] as const;
 const QUAT_CAMERA = [3.6, 2.6, 4.6] as const;
-/** Below these width/height ratios a view's camera backs off, so that the rig's sides (and their labels) stay in view. */
+/** Below these width/height ratios a view widens its field, so that the rig's sides (and their labels) stay in view. */
 const MIN_ASPECT = { rig: 1.0, quat: 0.75 } as const;
 
 export interface GimbalSceneState {
@@ -38,17 +40,16 @@ export interface GimbalSceneState {
   readonly blockedAxis: Vec3;
   /** Inner ring axis directions along the slerp path (unit vectors). */
   readonly trace: readonly Vec3[];
-  readonly view: 'both' | 'rig' | 'quat';
   readonly rigCaption: string;
   readonly quatCaption: string;
 }
 
-export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: number) => void) {
+export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, angle: number) => void) {
   const BLOCKED_COLOR = blockedColor();
   const viewport = createViewport(
     [
-      { id: 'rig', label: t('gimbal.view.rigLabel', { order: '' }), cameraPosition: RIG_CAMERA, fov: 40 },
-      { id: 'quat', label: t('gimbal.view.quatLabel'), cameraPosition: QUAT_CAMERA, fov: 40, orbit: false },
+      { id: 'rig', label: t('gimbal.view.rigLabel', { order: '' }), cameraPosition: RIG_CAMERA, fov: 40, minAspect: MIN_ASPECT.rig },
+      { id: 'quat', label: t('gimbal.view.quatLabel'), cameraPosition: QUAT_CAMERA, fov: 40, orbit: false, minAspect: MIN_ASPECT.quat },
     ],
     t,
   );
@@ -141,24 +142,9 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
   region.addEventListener('pointerup', onUp);
   region.addEventListener('pointercancel', onUp);
 
-  // Narrow views (a phone, an embedded frame, the two views side by side) would cut off the rig's sides: back the camera off.
-  const fit = () => {
-    for (const [view, base, least] of [[rigView, RIG_CAMERA, MIN_ASPECT.rig], [quatView, QUAT_CAMERA, MIN_ASPECT.quat]] as const) {
-      const rect = view.element.getBoundingClientRect();
-      if (rect.width < 1 || rect.height < 1) continue;
-      const factor = Math.max(1, least / (rect.width / rect.height));
-      view.camera.position.setLength(Math.hypot(...base) * factor);
-      view.controls?.update();
-    }
-    viewport.requestRender();
-  };
-  const resizeObserver = new ResizeObserver(fit);
-  resizeObserver.observe(rigView.element);
-  resizeObserver.observe(quatView.element);
-
   function build(order: EulerOrder) {
     if (gimbal) disposeTree(rigHolder);
-    const axes = rigAxes(order);
+    const axes = factorAxes(order);
     gimbal = createGimbal({ axes, labels: [axes[0], axes[1], axes[2]].map((a) => `${a} · ${GREEK[a]}`) as [string, string, string] });
     gimbal.payload.add(createTeapot({ size: 0.42 }));
     rigHolder.add(gimbal.root);
@@ -180,10 +166,12 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
     for (const [axis, arrow] of bodyArrows) arrow.visible = axis === axes[2];
   }
 
+  let tracedFor: readonly Vec3[] | null = null;
+
   return {
     element: viewport.element,
-    rigElement: rigView.element,
-    quatElement: quatView.element,
+    /** The views' regions (the lock badge goes in the rig's). */
+    regions: { rig: rigView.element, quat: quatView.element },
     update(s: GimbalSceneState) {
       if (builtFor !== s.order) build(s.order);
       gimbal!.setAngles(s.rings);
@@ -192,21 +180,19 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
       if (s.locked) {
         pointAlong(lostGroup, s.lostAxis);
         pointAlong(blockedGroup, s.blockedAxis);
-        const [outer, , inner] = rigAxes(s.order);
+        const [outer, , inner] = factorAxes(s.order);
         lostLabel.element.textContent = t('gimbal.scene.lost', { a: outer, b: inner });
       }
       setQuaternion(quatTeapot, s.quat);
-      setPolylinePoints(trace, s.trace.map((v) => ({ x: v.x * TRACE_RADIUS, y: v.y * TRACE_RADIUS, z: v.z * TRACE_RADIUS })));
+      // The trace changes with the path, not with t: not rebuilt on every frame of the slerp.
+      if (s.trace !== tracedFor) setPolylinePoints(trace, s.trace.map((v) => ({ x: v.x * TRACE_RADIUS, y: v.y * TRACE_RADIUS, z: v.z * TRACE_RADIUS })));
+      tracedFor = s.trace;
       rigCaption.textContent = s.rigCaption;
       quatCaption.textContent = s.quatCaption;
       rigView.element.setAttribute('aria-label', t('gimbal.view.rigLabel', { order: s.order }));
-      rigView.element.hidden = s.view === 'quat';
-      quatView.element.hidden = s.view === 'rig';
       viewport.requestRender();
     },
-    animate: (step: Animator) => viewport.animate(step),
     dispose() {
-      resizeObserver.disconnect();
       region.removeEventListener('pointerdown', onDown);
       region.removeEventListener('pointermove', onMove);
       region.removeEventListener('pointerup', onUp);
@@ -215,3 +201,5 @@ export function createGimbalScene(t: Translate, onDrag: (axis: Vec3, angle: numb
     },
   };
 }
+
+export type GimbalScene = ReturnType<typeof createGimbalScene>;
