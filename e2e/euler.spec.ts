@@ -1,5 +1,4 @@
-import type { Locator, Page } from '@playwright/test';
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, typeInto } from './fixtures';
 
 const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
 // √2/4, (2+√3)/4, (−2+√3)/4, −√2/4, (2−√3)/4, (−2−√3)/4, −√3/2, √2/4, √2/4 — the slide's matrix, to 4 decimals.
@@ -40,14 +39,6 @@ test('moving a slider with the keyboard changes the matrix and the URL, and a re
   expect((await chapterState<{ x: number }>(page)).x).toBe(46);
   expect(await matrixEntries(page, MAIN)).toEqual(after);
 });
-
-/** Types into a field key by key, as a person does, and presses Enter. */
-async function typeInto(page: Page, field: Locator, text: string) {
-  await field.click();
-  await page.keyboard.press('Control+A');
-  await page.keyboard.type(text);
-  await page.keyboard.press('Enter');
-}
 
 test('a bad typed angle gets a message and the last good value stays; a good one, typed key by key, applies', async ({ page }) => {
   await open(page, LECTURE);

@@ -2,7 +2,7 @@
  * The page fixture every e2e test uses: it fails the test on any console
  * error, uncaught exception, or request that leaves the page's own origin.
  */
-import { test as base, expect, type Page } from '@playwright/test';
+import { test as base, expect, type Locator, type Page } from '@playwright/test';
 
 export interface PageProblems {
   readonly consoleErrors: string[];
@@ -87,4 +87,12 @@ export async function pageOverflow(page: Page): Promise<{ x: number; y: number }
     x: document.documentElement.scrollWidth - document.documentElement.clientWidth,
     y: document.documentElement.scrollHeight - document.documentElement.clientHeight,
   }));
+}
+
+/** Types into a field as a person does: click, select all, then key by key (never `fill`), and Enter unless told not to. */
+export async function typeInto(page: Page, field: Locator, text: string, { enter = true } = {}): Promise<void> {
+  await field.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(text);
+  if (enter) await page.keyboard.press('Enter');
 }
