@@ -22,6 +22,7 @@ export function chromiumLaunchOptions(): LaunchOptions {
 export const webServer = {
   command: `npx vite preview --outDir ${DIST} --port ${PREVIEW_PORT} --strictPort --host 127.0.0.1 --bypass-lock`,
   url: BASE_URL,
-  reuseExistingServer: !process.env.CI,
+  // A server already on the port is reused on a laptop, but never for a build folder of one's own (E2E_DIST): it may be another build.
+  reuseExistingServer: !process.env.CI && !process.env.E2E_DIST,
   timeout: 60_000,
 };

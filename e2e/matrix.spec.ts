@@ -1,6 +1,14 @@
+/**
+ * What is particular to the matrix chapter: its numbers as q, an entry, an
+ * example or a typed matrix changes, the lecture's method failing near 180°,
+ * the messages for a typed matrix and a link, and the figures as views of
+ * their own when embedded. Loading, embedding at every size, hostile URLs,
+ * typed slider fields, axe on the default page, Korean and leaks are
+ * contract.spec.ts, for every chapter.
+ */
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, pageOverflow } from './fixtures';
-import type { Page } from '@playwright/test';
+import { test, expect, open, chapterState, hashParams, matrixEntries, pageOverflow } from './fixtures';
+import type { Locator, Page } from '@playwright/test';
 
 /** 4 decimals, never "-0.0000" (as the page prints numbers). */
 const f4 = (v: number) => {
@@ -46,11 +54,21 @@ async function noKatexErrors(page: Page) {
   await expect(page.locator('.katex-error')).toHaveCount(0);
 }
 
+/** Types into a field key by key, as a student does (replacing what it shows). */
+async function typeInto(page: Page, field: Locator, text: string) {
+  await field.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(text);
+}
+
 async function typeMatrix(page: Page, values: readonly (number | string)[]) {
   const entries = ['11', '12', '13', '21', '22', '23', '31', '32', '33'];
-  for (const [k, rc] of entries.entries()) await page.locator(`input[data-entry="${rc}"]`).fill(String(values[k]));
+  for (const [k, rc] of entries.entries()) await typeInto(page, page.locator(`input[data-entry="${rc}"]`), String(values[k]));
   await page.locator('[data-action="apply-matrix"]').click();
 }
+
+/** The nine typed fields' texts. */
+const typedFields = (page: Page) => page.locator('input[data-entry]').evaluateAll((fields) => fields.map((f) => (f as HTMLInputElement).value));
 
 test('#/matrix?q=… shows the lecture’s matrix with its numbers, the steps, and the branch the robust method uses', async ({ page }) => {
   await open(page, `./#/matrix?q=${Q170_URL}&lang=en`);
@@ -66,7 +84,7 @@ test('#/matrix?q=… shows the lecture’s matrix with its numbers, the steps, a
   await expect(page.locator('.lecture-status')).toContainText('Right to the digits shown');
   // q_z is the largest component: the robust method takes its root, marked on m33.
   expect((await chapterState<MatrixState>(page)).branch).toBe('z');
-  await expect(page.locator('[data-figure="robust"]')).toHaveAttribute('data-branch', 'z');
+  await expect(page.locator('[data-region="robust"]')).toHaveAttribute('data-branch', 'z');
   expect(await numbers(page, '[data-formula="robust-matrix"] .katex-html .boxpad .r-entry')).toEqual([expected[10]!]);
   expect(await numbers(page, '[data-formula="squares"] .katex-html .boxpad .square-z')).toEqual([f4(4 * Q170[2]! ** 2)]);
   expect(await numbers(page, '[data-formula="robust-result"] .katex-html .robust-q')).toEqual(Q170.map(f4));
@@ -82,14 +100,15 @@ test('picking an entry shows its formula with the numbers of q, and the URL keep
   await expect.poll(async () => (await hashParams(page)).get('entry')).toBe('23');
   // The marked entry of the numeric matrix moved with it.
   expect(await numbers(page, `${MATRIX} .katex-html .boxpad .m-entry`)).toEqual([f4(m23)]);
+  await expect.poll(async () => (await chapterState<MatrixState>(page)).entry).toBe('23');
 });
 
 test('eq. 11.29: M_{q*}·N_q is filled in and equals the rotation matrix', async ({ page }) => {
   await open(page, `./#/matrix?q=${Q170_URL}&lang=en`);
   const [x, y, z, w] = Q170 as [number, number, number, number];
-  const left = await matrixEntries(page, '[data-formula="factors"]', 'd-left');
+  const left = await matrixEntries(page, '[data-formula="left-factor"]', 'd-left');
   expect(left.slice(0, 4)).toEqual([w, -z, y, -x].map(f4));
-  const right = await matrixEntries(page, '[data-formula="factors"]', 'd-right');
+  const right = await matrixEntries(page, '[data-formula="right-factor"]', 'd-right');
   expect(right.slice(0, 4)).toEqual([w, -z, y, x].map(f4));
   expect(await matrixEntries(page, '[data-formula="product"]', 'd-product')).toEqual(await matrixEntries(page, MATRIX));
   await expect(page.locator('.deriv-equal')).toContainText('It is the matrix M above');
@@ -102,8 +121,8 @@ test('“Near 180°” shows the lecture’s method blowing up, and the robust m
   await page.getByRole('button', { name: 'Near 180°' }).click();
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'wrong');
   await expect(page.locator('.lecture-status')).toContainText('Wrong: this q is off by up to');
+  await expect.poll(async () => (await chapterState<MatrixState>(page)).branch).toBe('y');
   const state = await chapterState<MatrixState & { lecture: { norm: number } }>(page);
-  expect(state.branch).toBe('y');
   expect(state.lecture.norm).toBeGreaterThan(1000);
   expect(state.m).toEqual([-0.777778, 0.444212, 0.444677, 0.444677, -0.111111, 0.888773, 0.444212, 0.889005, -0.111111]);
   // The lecture's q_z is in the ten thousands; the robust q is (1, 2, 2)/3 with a tiny q_w.
@@ -125,7 +144,7 @@ test('“Exactly 180°”: q_w = 0 and the lecture’s method divides by zero', 
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'fails');
   await expect(page.locator('.lecture-status')).toContainText('division by zero');
   expect(await numbers(page, '[data-formula="lecture-result"] .katex-html .lecture-q')).toEqual(['NaN', 'NaN', 'NaN', '0.0000']);
-  expect((await chapterState<MatrixState>(page)).branch).toBe('y');
+  await expect.poll(async () => (await chapterState<MatrixState>(page)).branch).toBe('y');
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0.333333,0.666667,0.666667,0');
   await noKatexErrors(page);
 });
@@ -133,6 +152,7 @@ test('“Exactly 180°”: q_w = 0 and the lecture’s method divides by zero', 
 test('a typed matrix that is not a rotation gets a message saying which and by how much, and the last rotation stays', async ({ page }) => {
   await open(page, `./#/matrix?q=${Q170_URL}&lang=en`);
   const before = await matrixEntries(page, MATRIX);
+  const shown = await typedFields(page);
   const message = page.locator('.typed-message');
 
   await typeMatrix(page, [1, 0, 0, 0, 1, 0, 0, 0, -1]);
@@ -147,13 +167,22 @@ test('a typed matrix that is not a rotation gets a message saying which and by h
 
   await typeMatrix(page, [1, 0, 0, 0, 1, 'x', 0, 0, 1]);
   await expect(message).toHaveText('Row 2, column 3 is not a number. Kept the last rotation.');
+  await expect(message).toHaveAttribute('data-kind', 'notNumber');
 
-  // Nothing changed: same matrix, same q, no m in the URL.
+  // Nothing changed: same matrix, same q, no m in the URL; the fields keep what was typed, to be corrected.
   expect(await matrixEntries(page, MATRIX)).toEqual(before);
   const state = await chapterState<MatrixState>(page);
   expect(state.m).toBeNull();
   expect([state.q.x, state.q.y, state.q.z, state.q.w]).toEqual(Q170);
   expect((await hashParams(page)).has('m')).toBe(false);
+  expect(await typedFields(page)).toEqual(['1', '0', '0', '0', '1', 'x', '0', '0', '1']);
+  // An unrelated change leaves them so; "Show the current matrix" puts the matrix in use back, and the message goes.
+  await page.locator('[data-control="matrix-entry"] label', { hasText: 'm₃₃' }).click();
+  await expect.poll(async () => (await chapterState<MatrixState>(page)).entry).toBe('33');
+  expect(await typedFields(page)).toEqual(['1', '0', '0', '0', '1', 'x', '0', '0', '1']);
+  await page.locator('[data-action="reset-matrix"]').click();
+  await expect.poll(() => typedFields(page)).toEqual(shown);
+  await expect(message).toBeHidden();
   await noKatexErrors(page);
 });
 
@@ -171,6 +200,12 @@ test('a typed rotation is applied: its q, its matrix, the URL, and a reload', as
   await page.locator('.chapter[data-state]').waitFor();
   expect((await chapterState<MatrixState>(page)).m).toEqual([0, -1, 0, 1, 0, 0, 0, 0, 1]);
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'ok');
+  await expect(page.locator('.typed-message')).toHaveText('The matrix you typed is in use; changing q replaces it.');
+  // Changing q replaces it: m leaves the URL and the fields show the matrix of the new q.
+  await page.getByRole('button', { name: 'Lecture example' }).click();
+  await expect.poll(async () => (await hashParams(page)).has('m')).toBe(false);
+  await expect(page.locator('.typed-message')).toBeHidden();
+  await expect(page.locator('input[data-entry="11"]')).toHaveValue('0.353553');
 });
 
 test('a link whose m is not a rotation says so, falls back to q and is rewritten', async ({ page }) => {
@@ -185,29 +220,36 @@ test('a link whose m is not a rotation says so, falls back to q and is rewritten
   await expect(page.locator('input[data-entry="33"]')).toHaveValue('-1');
 });
 
-test('q by Euler angles or by components: the matrix and the URL follow, a non-unit q is normalized with a note', async ({ page }) => {
+test('q by Euler angles: the matrix and the URL follow', async ({ page }) => {
   await open(page, './#/matrix?lang=en');
   const before = await matrixEntries(page, MATRIX);
+  const shown = await typedFields(page);
   const slider = page.getByRole('slider', { name: 'About x' });
   await slider.focus();
   await page.keyboard.press('ArrowRight');
   await expect.poll(async () => (await hashParams(page)).has('q')).toBe(true);
-  expect(await matrixEntries(page, MATRIX)).not.toEqual(before);
+  await expect.poll(() => matrixEntries(page, MATRIX)).not.toEqual(before);
+  // The fields of a typed matrix follow q.
+  await expect.poll(() => typedFields(page)).not.toEqual(shown);
+});
 
-  // Each component field applies when it is changed: from q = (0, 0, 0.6, 0.8), q_w = 0.6 gives length 0.8485.
+test('q by components: typed key by key, applied on Enter or Apply, a non-unit q normalized with a note', async ({ page }) => {
+  // From q = (0, 0, 0.6, 0.8), q_w = 0.6 gives length 0.8485.
   await open(page, './#/matrix?q=0,0,0.6,0.8&lang=en');
   await page.locator('.quat-editor label', { hasText: 'Components' }).click();
   await expect.poll(async () => (await hashParams(page)).get('mode')).toBe('components');
-  await page.locator('input[data-component="w"]').fill('0.6');
-  await page.locator('input[data-component="w"]').press('Enter');
+  const w = page.locator('input[data-component="w"]');
+  await typeInto(page, w, '0.6');
+  await expect(w).toHaveValue('0.6');
+  await page.keyboard.press('Enter');
   await expect(page.locator('.quat-message')).toHaveText('Normalized: the typed quaternion had length 0.8485, so it was divided by it.');
-  expect(await matrixEntries(page, MATRIX)).toEqual(lectureMatrix([0, 0, Math.SQRT1_2, Math.SQRT1_2]).map(f4));
+  await expect.poll(() => matrixEntries(page, MATRIX)).toEqual(lectureMatrix([0, 0, Math.SQRT1_2, Math.SQRT1_2]).map(f4));
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0,0,0.707107,0.707107');
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'ok');
 
   // Typing and then clicking Apply (the field's change fires first) applies the typed values once:
   // the note stays, and the rounded numbers the fields show afterwards are not applied again.
-  await page.locator('input[data-component="x"]').fill('2');
+  await typeInto(page, page.locator('input[data-component="x"]'), '2');
   await page.locator('[data-action="apply-components"]').click();
   await expect(page.locator('.quat-message')).toHaveText('Normalized: the typed quaternion had length 2.2361, so it was divided by it.');
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0.894429,0,0.316225,0.316225');
@@ -220,39 +262,41 @@ test('a negative q_w: the way back returns −q, the same rotation', async ({ pa
   expect(await numbers(page, '[data-formula="robust-result"] .katex-html .robust-q')).toEqual(['0.0000', '0.0000', '0.6000', '0.8000']);
 });
 
-test('an untouched page requests no animation frames', async ({ page }) => {
-  await open(page, './#/matrix?lang=en');
-  await page.waitForTimeout(800);
-  expect(await countAnimationFrames(page, 2000)).toBe(0);
+test('embedded, each figure is a view of its own: view= picks it, the switch changes it, and it scrolls inside the frame', async ({ page }) => {
+  await page.setViewportSize({ width: 640, height: 400 });
+  await open(page, './#/matrix?embed=1&view=steps&lang=en');
+  const region = (id: string) => page.locator(`[data-region="${id}"]`);
+  await expect(region('steps')).toBeVisible();
+  await expect(region('matrix')).toBeHidden();
+  await expect(page.locator('.viewport')).toBeHidden();
+  // Far longer than the frame: it scrolls inside it, the page does not.
+  const scroll = await region('steps').evaluate((e) => ({ height: e.scrollHeight, shown: e.clientHeight }));
+  expect(scroll.height).toBeGreaterThan(scroll.shown);
+  expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
+  await page.locator('[data-control="matrix-view"] label', { hasText: 'Teapot' }).click();
+  await expect(page.locator('.viewport')).toBeVisible();
+  await expect(region('steps')).toBeHidden();
+  await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
+  await page.locator('[data-control="matrix-view"] label', { hasText: 'Eq. 11.29' }).click();
+  await expect(region('derivation')).toBeVisible();
+  await expect(page.locator('.viewport')).toBeHidden();
+  await expect.poll(async () => (await hashParams(page)).get('view')).toBe('derivation');
+  // The controls are in the drawer; an example changes the figure shown.
+  await page.getByText('Controls').click();
+  await page.getByRole('button', { name: 'Exactly 180°' }).click();
+  await expect.poll(async () => (await chapterState<MatrixState>(page)).branch).toBe('y');
+  expect(await matrixEntries(page, '[data-formula="product"]', 'd-product')).toEqual(lectureMatrix([1 / 3, 2 / 3, 2 / 3, 0]).map(f4));
+  expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
 });
 
-for (const size of [{ width: 640, height: 400 }, { width: 320, height: 240 }]) {
-  test(`embed ${size.width}×${size.height}: one view at a time, chosen by view=, with a switch, and no scrollbars`, async ({ page }) => {
-    await page.setViewportSize(size);
-    await open(page, './#/matrix?embed=1&view=steps&lang=en');
-    await expect(page.locator('.app-header')).toHaveCount(0);
-    await expect(page.locator('[data-figure="steps"]')).toBeVisible();
-    await expect(page.locator('[data-figure="matrix"]')).toBeHidden();
-    await expect(page.locator('.viewport')).toBeHidden();
-    const overflow = () => pageOverflow(page);
-    expect(await overflow()).toEqual({ x: 0, y: 0 });
-    await page.locator('[data-control="matrix-view"] label', { hasText: 'Teapot' }).click();
-    await expect(page.locator('.viewport')).toBeVisible();
-    await expect(page.locator('[data-figure="steps"]')).toBeHidden();
-    const box = await page.locator('.viewport').boundingBox();
-    expect(box!.width).toBeGreaterThan(size.width * 0.9);
-    expect(box!.height).toBeGreaterThan(size.height * 0.75);
-    await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
-    await page.locator('[data-control="matrix-view"] label', { hasText: 'Eq. 11.29' }).click();
-    await expect(page.locator('[data-figure="derivation"]')).toBeVisible();
-    await expect.poll(async () => (await hashParams(page)).get('view')).toBe('derivation');
-    expect(await overflow()).toEqual({ x: 0, y: 0 });
-    // The controls are one click away, in the drawer.
-    await page.getByText('Controls').click();
-    await expect(page.getByRole('button', { name: 'Near 180°' })).toBeVisible();
-    expect(await overflow()).toEqual({ x: 0, y: 0 });
-  });
-}
+test('embedded with a link whose m is not a rotation: the notice shows over any view', async ({ page }) => {
+  await page.setViewportSize({ width: 640, height: 400 });
+  await open(page, './#/matrix?embed=1&view=robust&m=2,0,0,0,2,0,0,0,2&lang=en');
+  await expect(page.locator('.matrix-link-notice')).toBeVisible();
+  await expect(page.locator('.matrix-link-notice')).toContainText('the rows are not orthonormal');
+  await expect(page.locator('[data-region="robust"]')).toBeVisible();
+  expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
+});
 
 test('in Korean: the chapter, its steps and its messages', async ({ page }) => {
   await open(page, './#/matrix?lang=ko');
@@ -267,17 +311,11 @@ test('in Korean: the chapter, its steps and its messages', async ({ page }) => {
   await noKatexErrors(page);
 });
 
-test('the full page opened with view= starts at that figure', async ({ page }) => {
-  await open(page, './#/matrix?view=robust&lang=en');
-  await expect(page.locator('[data-figure="robust"]')).toBeInViewport();
-  await expect(page.locator('.viewport')).not.toBeInViewport();
-});
-
-test('no serious accessibility problems: the failing steps, a bad link, and the embedded steps in Korean', async ({ page }) => {
+test('no serious accessibility problems in the chapter’s own states: the failing steps, and a bad link over the embedded steps in Korean', async ({ page }) => {
   for (const url of [
     './#/matrix?lang=en&m=-0.777778,0.444212,0.444677,0.444677,-0.111111,0.888773,0.444212,0.889005,-0.111111',
-    './#/matrix?lang=en&m=1,0,0,0,1,0,0,0,-1',
-    './#/matrix?lang=ko&embed=1&view=steps',
+    // A new document (not a hash change), so that the scan never sees the page before.
+    './?embed=1#/matrix?lang=ko&view=steps&m=1,0,0,0,1,0,0,0,-1',
   ]) {
     await open(page, url);
     const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();

@@ -12,6 +12,7 @@ import type { ParamSpec, StateOf } from './params';
 import type { Choice } from '../ui/segmented';
 import type { SliderSpec } from '../ui/slider';
 import type { ToggleSpec } from '../ui/toggles';
+import type { Quat } from '../math/quaternion';
 
 /** A chapter's text in one language: every key of its English file. */
 export type Texts<K extends string> = { readonly [P in K]: string };
@@ -92,17 +93,33 @@ export interface Kit<S, M, K extends string> {
   cleanup(dispose: () => void): void;
   /** Sliders paired with number fields, bound to numeric state keys. */
   sliders(container: HTMLElement, specs: readonly BoundSlider<S>[]): void;
-  /** A segmented choice bound to a state key. */
+  /** A segmented choice bound to a state key (the bound controls return their element, e.g. to style it). */
   choice<P extends ChoiceKey<S>>(
     container: HTMLElement,
     key: P,
     legend: string,
     choices: readonly Choice<S[P] & string>[],
     options?: { readonly legendHidden?: boolean },
-  ): void;
+  ): HTMLElement;
   /** Checkboxes bound to a list-valued state key. */
-  toggles<P extends keyof S & string>(container: HTMLElement, key: P, legend: string, specs: readonly ToggleSpec<ListItem<S[P]>>[]): void;
+  toggles<P extends keyof S & string>(container: HTMLElement, key: P, legend: string, specs: readonly ToggleSpec<ListItem<S[P]>>[]): HTMLElement;
+  /** One checkbox bound to a boolean state key. */
+  checkbox<P extends BoolKey<S>>(container: HTMLElement, key: P, label: string, options?: { readonly hint?: string }): HTMLElement;
+  /**
+   * A unit-quaternion editor (Euler angles, axis and angle, or components) bound to a Quat state key, and its
+   * mode to `modeKey`. It is told of a new value only when one comes from elsewhere, so that its own note
+   * ("Normalized: …") and a field being typed in stay. `patch` turns the value into the change to make (default:
+   * just the key).
+   */
+  quatEditor<P extends QuatKey<S>>(
+    container: HTMLElement,
+    key: P,
+    options: { readonly name: string; readonly modeKey?: ChoiceKey<S>; readonly patch?: (q: Quat) => Partial<S> },
+  ): void;
 }
+
+type BoolKey<S> = { [P in keyof S]: S[P] extends boolean ? P : never }[keyof S] & string;
+type QuatKey<S> = { [P in keyof S]: S[P] extends Quat ? P : never }[keyof S] & string;
 
 type ListItem<T> = T extends readonly (infer V extends string)[] ? V : never;
 

@@ -4,7 +4,19 @@
  * id in this list; catalog.ts finds the rest. Kept free of Vite and the DOM so
  * that the tests (Vitest and Playwright) can read it too.
  */
-export const CHAPTER_IDS = ['euler', 'slerp', 'matrix', 'gimbal'] as const;
+export const CHAPTER_IDS = [
+  'euler',
+  'keyframes-2d',
+  'keyframes-3d',
+  'euler-interpolation',
+  'algebra',
+  'complex',
+  'rotation',
+  'slerp',
+  'matrix',
+  'gimbal',
+  'pipeline',
+] as const;
 
 export type ChapterId = (typeof CHAPTER_IDS)[number];
 

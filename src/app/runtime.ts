@@ -12,11 +12,13 @@ import { translator, type Lang } from '../i18n';
 import { roundShown } from '../ui/format';
 import { createLayout, panelSection } from '../ui/layout';
 import { createSegmented } from '../ui/segmented';
+import { createQuatEditor, type QuatEditMode } from '../ui/quatEditor';
 import { createSlider } from '../ui/slider';
 import { createToggles } from '../ui/toggles';
 import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapter';
 import { enumParam, formatUrlNumber, type ParamSpec } from './params';
 import { ChapterPlayer } from './player';
+import type { Quat } from '../math/quaternion';
 
 /** What the shell gives a chapter it mounts. */
 export interface MountOptions {
@@ -223,11 +225,41 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       if (choiceOptions.legendHidden) control.element.querySelector('legend')?.classList.add('visually-hidden');
       container.append(control.element);
       draws.push((_model, s) => control.set(s[key] as string));
+      return control.element;
+    },
+    checkbox(container, key, label, checkboxOptions = {}) {
+      const control = createToggles(label, [{ value: 'on', label, hint: checkboxOptions.hint }], state[key] ? ['on'] : [], (values) => kit.input({ [key]: values.includes('on') }), `${options.id}-${key}`);
+      // The label says it; a legend with the same words would be read twice.
+      control.element.querySelector('legend')?.classList.add('visually-hidden');
+      container.append(control.element);
+      draws.push((_model, s) => control.set(s[key] ? ['on'] : []));
+      return control.element;
+    },
+    quatEditor(container, key, { name, modeKey, patch }) {
+      let shown = state[key] as Quat;
+      const editor = createQuatEditor({
+        name,
+        value: shown,
+        t,
+        mode: modeKey ? (state[modeKey] as QuatEditMode) : undefined,
+        onMode: modeKey ? (mode) => kit.input({ [modeKey]: mode }) : undefined,
+        onChange: (value) => {
+          shown = value;
+          kit.input(patch ? (patch(value) as State) : { [key]: value });
+        },
+      });
+      container.append(editor.element);
+      draws.push((_model, s) => {
+        if (s[key] === shown) return;
+        shown = s[key] as Quat;
+        editor.set(shown);
+      });
     },
     toggles(container, key, legend, toggleSpecs) {
       const control = createToggles(legend, toggleSpecs, state[key] as readonly string[], (values) => kit.input({ [key]: values }), `${options.id}-${key}`);
       container.append(control.element);
       draws.push((_model, s) => control.set(s[key] as readonly string[]));
+      return control.element;
     },
   };
 

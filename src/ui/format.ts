@@ -36,3 +36,36 @@ export function fmtVec(v: Vec3, decimals = 4): string {
 export function roundShown(value: number, decimals = 4): number {
   return Number(fmt(value, decimals));
 }
+
+/** Scientific notation with `digits` digits after the point, for numbers far below the 4 decimals shown: fmtSci(1e-12, 0) is "1e-12". */
+export function fmtSci(value: number, digits: number): string {
+  return value.toExponential(digits);
+}
+
+/** A small quantity that may vanish (φ, sin φ when p ≈ q): "0", 6 decimals, or scientific with 3 digits below 10⁻³. */
+export function fmtSmall(value: number): string {
+  if (value === 0) return '0';
+  return Math.abs(value) < 1e-3 ? fmtSci(value, 3) : value.toFixed(6);
+}
+
+/**
+ * A number 4 decimals would hide or drown — below 1e-3 (it would read 0.0000)
+ * or from 1e5 on — as a mantissa of 2 decimals and a power of ten; null for
+ * the rest (and for 0, NaN and ±∞).
+ */
+export function powerOfTen(value: number): { readonly mantissa: string; readonly exponent: number } | null {
+  const size = Math.abs(value);
+  if (!Number.isFinite(value) || value === 0 || (size >= 1e-3 && size < 1e5)) return null;
+  const [mantissa, exponent] = value.toExponential(2).split('e');
+  return { mantissa: mantissa!, exponent: Number(exponent) };
+}
+
+/** A number that may be tiny, huge or not one, in a sentence: "0.1235", "1.11×10⁻¹⁶", "NaN", "∞". */
+export function fmtPow10(value: number): string {
+  if (Number.isNaN(value)) return 'NaN';
+  if (!Number.isFinite(value)) return value > 0 ? '∞' : '−∞';
+  const power = powerOfTen(value);
+  if (!power) return fmt(value);
+  const sup = String(power.exponent).replace(/[-0-9]/g, (c) => '⁻⁰¹²³⁴⁵⁶⁷⁸⁹'['-0123456789'.indexOf(c)]!);
+  return `${power.mantissa}×10${sup}`;
+}

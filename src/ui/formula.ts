@@ -15,8 +15,14 @@ const KATEX_OPTIONS = {
   strict: 'ignore',
 } as const;
 
-/** Renders TeX into `target`, replacing what was there. */
+/** The TeX each element shows now: typesetting the same formula again is skipped (redraws run on every change). */
+const shownTex = new WeakMap<HTMLElement, string>();
+
+/** Renders TeX into `target`, replacing what was there (nothing is done when it already shows this TeX). */
 export function renderTex(target: HTMLElement, tex: string, display = true): void {
+  const key = `${display ? 'D' : 'I'}${tex}`;
+  if (shownTex.get(target) === key) return;
+  shownTex.set(target, key);
   katex.render(tex, target, { ...KATEX_OPTIONS, displayMode: display });
   // A wide formula scrolls sideways on a phone; keyboard users must be able to scroll it too.
   if (display && !target.hasAttribute('tabindex')) target.tabIndex = 0;

@@ -1,6 +1,5 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { eulerToQuat } from '../../src/math/euler';
 import { checkRotation, mat3FromMat4, ROTATION_TOLERANCE } from '../../src/math/matrix';
 import { conjugate, fromAxisAngle, fromRotationMatrix, multiply, quat, rotationMatrixBranch, toMatrix4, type Quat } from '../../src/math/quaternion';
 import {
@@ -11,22 +10,27 @@ import {
   entryFormulas,
   evaluateShape,
   halfTurnQuat,
-  LECTURE_EULER,
+  LECTURE_Q,
   lectureSteps,
+  linkPatch,
+  matrixLocal,
   matrixModel,
+  matrixOf,
   nearHalfTurnMatrix,
   parseTypedMatrix,
   quatDistance,
+  quatPatch,
   robustSteps,
   roundMatrix,
+  typedPatch,
   VISIBLE_ERROR,
 } from '../../src/chapters/matrix/model';
-import { DEG, unitQuat } from '../math/helpers';
+import { degToRad } from '../../src/math/vector';
+import { expectMatClose, expectQuatClose, expectSameRotation, expectVecClose, unitQuat } from '../math/helpers';
 
-const maxDiff = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((v, i) => Math.abs(v - b[i]!)));
 /** q with q_w ≥ 0: the one both methods return. */
 const canonical = (q: Quat): Quat => (q.w < 0 ? { x: -q.x, y: -q.y, z: -q.z, w: -q.w } : q);
-const lectureQ = eulerToQuat({ x: LECTURE_EULER.x * DEG, y: LECTURE_EULER.y * DEG, z: LECTURE_EULER.z * DEG }, 'xyz');
+const lectureQ = LECTURE_Q;
 
 describe('quaternion → matrix: each entry and its formula', () => {
   it('every entry formula, evaluated with q, is the entry of toMatrix4(q)', () => {
@@ -48,7 +52,7 @@ describe('quaternion → matrix: each entry and its formula', () => {
   it('gives the Euler slide’s matrix for the lecture example (√2/4, (2+√3)/4, …)', () => {
     const r2 = Math.SQRT2, r3 = Math.sqrt(3);
     const slide = [r2 / 4, (2 + r3) / 4, (-2 + r3) / 4, -r2 / 4, (2 - r3) / 4, (-2 - r3) / 4, -r3 / 2, r2 / 4, r2 / 4];
-    expect(maxDiff(entryFormulas(lectureQ).map((e) => e.value), slide)).toBeLessThan(1e-15 * 4);
+    expectMatClose(entryFormulas(lectureQ).map((e) => e.value), slide, 1e-15 * 4);
   });
 });
 
@@ -71,7 +75,7 @@ describe('matrix → quaternion: the lecture’s method step by step', () => {
       fc.pre(Math.abs(q.w) > 0.1);
       const s = lectureSteps(mat3FromMat4(toMatrix4(q)));
       expect(s.w).toBeCloseTo(Math.abs(q.w), 14);
-      expect(quatDistance(s.result, canonical(q))).toBeLessThan(1e-13);
+      expectQuatClose(s.result, canonical(q), 1e-13);
       expect(s.result.w).toBeGreaterThan(0);
       expect(s.status).toBe('ok');
       expect(s.amplification).toBeCloseTo(1 / (4 * Math.abs(q.w)), 12);
@@ -80,15 +84,15 @@ describe('matrix → quaternion: the lecture’s method step by step', () => {
 
   it('near 180°, typed with 6 decimals, it blows up: a q of length in the thousands, while the robust method is right', () => {
     const m = nearHalfTurnMatrix();
-    expect(checkRotation(m).ok).toBe(true);
+    expect(checkRotation(m), 'a rotation within the tolerance').toMatchObject({ ok: true });
     const s = lectureSteps(m);
-    const truth = fromAxisAngle({ x: 1, y: 2, z: 2 }, 179.98 * DEG);
+    const truth = fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(179.98));
     expect(s.status).toBe('wrong');
     expect(s.failure).toBeNull();
     expect(s.divisor).toBeLessThan(1e-6);
     expect(s.norm).toBeGreaterThan(1000);
     expect(s.error).toBeGreaterThan(1000);
-    expect(quatDistance(fromRotationMatrix(m), truth)).toBeLessThan(1e-6);
+    expectSameRotation(fromRotationMatrix(m), truth, 1e-6);
     // The true 4q_w² is below the rounding of the entries.
     expect(4 * truth.w ** 2).toBeLessThan(2e-7);
   });
@@ -101,23 +105,23 @@ describe('matrix → quaternion: the lecture’s method step by step', () => {
     expect(s.w).toBe(0);
     expect(s.failure).toBe('zero');
     expect(s.status).toBe('fails');
-    expect(Number.isNaN(s.result.x)).toBe(true);
-    expect(Number.isNaN(s.error)).toBe(true);
+    expect(s.result.x).toBeNaN();
+    expect(s.error).toBeNaN();
   });
 
   it('a typed half turn whose rounding makes the sum negative has no square root', () => {
     // 180° about z, with m33 one unit of the 6th decimal short: still a rotation within the tolerance.
     const m = [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999];
-    expect(checkRotation(m).ok).toBe(true);
+    expect(checkRotation(m), 'a rotation within the tolerance').toMatchObject({ ok: true });
     const s = lectureSteps(m);
     expect(s.sum).toBeLessThan(0);
     expect(s.failure).toBe('negative');
-    expect(Number.isNaN(s.w)).toBe(true);
+    expect(s.w).toBeNaN();
     expect(s.status).toBe('fails');
   });
 
   it('differs visibly (≥ VISIBLE_ERROR) from the right q at 179.9°, typed with 6 decimals', () => {
-    const m = roundMatrix(mat3FromMat4(toMatrix4(fromAxisAngle({ x: 1, y: 2, z: 2 }, 179.9 * DEG))));
+    const m = roundMatrix(mat3FromMat4(toMatrix4(fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(179.9)))));
     const s = lectureSteps(m);
     expect(s.status).toBe('wrong');
     expect(s.error).toBeGreaterThan(VISIBLE_ERROR);
@@ -138,10 +142,10 @@ describe('matrix → quaternion: the robust method', () => {
       expect(r.root).toBeGreaterThanOrEqual(0.5 - 1e-15);
       expect(r.divisor).toBeGreaterThanOrEqual(2 - 1e-14);
       // Before the sign rule the chosen component is positive; the others follow from it.
-      expect(quatDistance(r.raw, q)).toBeLessThan(1e-14);
+      expectSameRotation(r.raw, q, 1e-14);
       expect(r.flipped).toBe(r.raw.w < 0);
       expect(r.result).toEqual(fromRotationMatrix(m));
-      expect(quatDistance(r.result, q)).toBeLessThan(1e-14);
+      expectSameRotation(r.result, q, 1e-14);
       expect(r.result.w).toBeGreaterThanOrEqual(0);
     }));
   });
@@ -181,15 +185,15 @@ describe('the derivation q p q* = (M_{q*} N_q) p, eq. (11.29)', () => {
     fc.assert(fc.property(unitQuat(), unitQuat(), (q, p) => {
       const { left, right } = derivation(q);
       const { x, y, z, w } = q;
-      expect(maxDiff(left, [w, -z, y, -x, z, w, -x, -y, -y, x, w, -z, x, y, z, w])).toBe(0);
-      expect(maxDiff(right, [w, -z, y, x, z, w, -x, y, -y, x, w, z, -x, -y, -z, w])).toBe(0);
+      expectMatClose(left, [w, -z, y, -x, z, w, -x, -y, -y, x, w, -z, x, y, z, w], 0);
+      expectMatClose(right, [w, -z, y, x, z, w, -x, y, -y, x, w, z, -x, -y, -z, w], 0);
       const apply = (m: readonly number[], v: Quat): Quat => {
         const c = [v.x, v.y, v.z, v.w];
         const r = [0, 1, 2, 3].map((i) => c.reduce((s, cj, j) => s + m[4 * i + j]! * cj, 0));
         return { x: r[0]!, y: r[1]!, z: r[2]!, w: r[3]! };
       };
       const qpqc = multiply(multiply(q, p), conjugate(q));
-      expect(maxDiff(Object.values(apply(left, apply(right, p))), Object.values(qpqc))).toBeLessThan(1e-14);
+      expectMatClose(Object.values(apply(left, apply(right, p))), Object.values(qpqc), 1e-14);
     }));
   });
 });
@@ -221,16 +225,74 @@ describe('a typed 3×3 matrix', () => {
     expect(r.kind).toBe('rotation');
     if (r.kind !== 'rotation') return;
     expect(r.matrix).toEqual(roundMatrix(r.matrix));
-    expect(quatDistance(r.q, lectureQ)).toBeLessThan(1e-6);
+    expectSameRotation(r.q, lectureQ, 1e-6);
   });
 
   it('the model converts the typed matrix itself, and q otherwise', () => {
     const m = nearHalfTurnMatrix();
-    const typed = matrixModel(fromRotationMatrix(m), m);
+    const typed = matrixModel({ q: fromRotationMatrix(m), m });
     expect(typed.typed).toBe(true);
     expect(typed.lecture.status).toBe('wrong');
-    const fromQ = matrixModel(fromRotationMatrix(m), null);
+    const fromQ = matrixModel({ q: fromRotationMatrix(m), m: null });
     expect(fromQ.typed).toBe(false);
     expect(fromQ.source).toEqual(fromQ.matrix);
+  });
+});
+
+describe('the chapter’s state and model', () => {
+  it('takes q and −q for the same rotation when it measures how far a result is off, and NaN for no number', () => {
+    const q = quat(0.1, -0.2, 0.3, 0.9274);
+    expect(quatDistance(q, { x: -q.x, y: -q.y, z: -q.z, w: -q.w })).toBe(0);
+    expect(quatDistance({ ...q, x: Number.NaN }, q)).toBeNaN();
+  });
+
+  it('gives the teapot the rotation part of M, and the axis and angle (in degrees) of q for the caption', () => {
+    const model = matrixModel({ q: fromAxisAngle({ x: 0, y: 0, z: 2 }, degToRad(90)), m: null });
+    expectMatClose(model.rotation, mat3FromMat4(model.matrix));
+    expectVecClose(model.axis!, { x: 0, y: 0, z: 1 });
+    expect(model.angle).toBeCloseTo(90, 12);
+    // No rotation: no axis to draw.
+    expect(matrixModel({ q: quat(0, 0, 0, 1), m: null }).axis).toBeNull();
+    expect(matrixModel({ q: quat(0, 0, 0, -1), m: null }).axis).toBeNull();
+    // The 3×3 block converted back is the typed matrix itself when there is one.
+    const m = nearHalfTurnMatrix();
+    expect(matrixModel({ q: fromRotationMatrix(m), m }).source3).toEqual(m);
+  });
+
+  it('checks the link’s m when the chapter opens: a rotation gives q, anything else is dropped with its reason', () => {
+    const base = { q: LECTURE_Q, entry: '11', mode: 'euler' } as const;
+    const none = matrixLocal({ ...base, m: null });
+    expect(none).toMatchObject({ link: null, typedNote: null });
+    expectMatClose(none.typedFields, matrixOf(LECTURE_Q));
+    expect(linkPatch(none.link)).toBeNull();
+
+    const m = [0, -1, 0, 1, 0, 0, 0, 0, 1];
+    const rotation = matrixLocal({ ...base, m });
+    expect(rotation.typedNote).toEqual({ kind: 'active' });
+    expect(rotation.typedFields).toBe(m);
+    expectQuatClose(linkPatch(rotation.link)!.q!, { x: 0, y: 0, z: Math.SQRT1_2, w: Math.SQRT1_2 }, 1e-15);
+
+    const mirror = [1, 0, 0, 0, 1, 0, 0, 0, -1];
+    const reflection = matrixLocal({ ...base, m: mirror });
+    expect(reflection.typedNote).toEqual({ kind: 'fromLink', check: { kind: 'reflection', orthonormalError: 0, determinant: -1 } });
+    // The fields show what the link had, so that it can be corrected.
+    expect(reflection.typedFields).toBe(mirror);
+    expect(linkPatch(reflection.link)).toEqual({ m: null });
+  });
+
+  it('a new q drops the typed matrix; a typed rotation sets m and q; anything else only says why', () => {
+    const q = halfTurnQuat();
+    const fromQ = quatPatch(q);
+    expect(fromQ).toMatchObject({ q, m: null, typedNote: null });
+    expectMatClose(fromQ.typedFields!, mat3FromMat4(toMatrix4(q)));
+
+    const applied = typedPatch(checkTypedMatrix(nearHalfTurnMatrix()));
+    expect(applied.m).toEqual(nearHalfTurnMatrix());
+    expect(applied.typedFields).toEqual(nearHalfTurnMatrix());
+    expect(applied.typedNote?.kind).toBe('applied');
+    expectSameRotation(applied.q!, fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(179.98)), 1e-6);
+
+    const kept = typedPatch(parseTypedMatrix(['1', '0', '0', '0', '1', 'x', '0', '0', '1']));
+    expect(kept).toEqual({ typedNote: { kind: 'kept', check: { kind: 'notNumber', row: 2, col: 3 } } });
   });
 });

@@ -5,6 +5,7 @@ import { fromRotationMatrix, quat, toMatrix4, type Quat } from '../../src/math/q
 import { halfTurnQuat, matrixModel, nearHalfTurnMatrix, type MatrixModel } from '../../src/chapters/matrix/model';
 import * as tex from '../../src/chapters/matrix/tex';
 import { mat3FromMat4 } from '../../src/math/matrix';
+import { fmtPow10 } from '../../src/ui/format';
 import { unitQuat } from '../math/helpers';
 
 /** Every formula the chapter typesets for a model, as it builds them. */
@@ -18,7 +19,7 @@ function formulas(model: MatrixModel): string[] {
     tex.quatTex(model.q, 'q-entry'),
     tex.sumTex(s), tex.rootTex(s), tex.zTex(s), tex.xyTex(s), tex.resultTex(s.result, s.norm, 'lecture-q'),
     tex.squaresTex(r, [m3[0]!, m3[4]!, m3[8]!]), tex.robustRootTex(r), tex.robustTermsTex(r), tex.resultTex(r.result, 1, 'robust-q'),
-    tex.CHAIN_TEX, tex.SYMBOLIC_PRODUCT_TEX, tex.factorsTex(d.left, d.right), tex.productTex(d.product),
+    tex.CHAIN_TEX, tex.SYMBOLIC_PRODUCT_TEX, tex.leftFactorTex(d.left), tex.rightFactorTex(d.right), tex.productTex(d.product),
     tex.firstElementTex(model.q, d.first.expanded, d.first.unitForm),
   ];
 }
@@ -29,16 +30,16 @@ const typeset = (source: string) =>
 describe('matrix chapter TeX', () => {
   it('typesets without a KaTeX error for any q, including the tiny, huge and NaN numbers near 180°', () => {
     const cases: MatrixModel[] = [
-      matrixModel(quat(0, 0, 0, 1), null),
-      matrixModel(halfTurnQuat(), null),
-      matrixModel(quat(1, 0, 0, 6.123233995736766e-17), null),
-      matrixModel(fromRotationMatrix(nearHalfTurnMatrix()), nearHalfTurnMatrix()),
-      matrixModel(quat(0, 0, 1, 0), [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999]),
-      matrixModel(quat(-0.1, 0.2, 0.3, -0.9), null),
+      matrixModel({ q: quat(0, 0, 0, 1), m: null }),
+      matrixModel({ q: halfTurnQuat(), m: null }),
+      matrixModel({ q: quat(1, 0, 0, 6.123233995736766e-17), m: null }),
+      matrixModel({ q: fromRotationMatrix(nearHalfTurnMatrix()), m: nearHalfTurnMatrix() }),
+      matrixModel({ q: quat(0, 0, 1, 0), m: [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999] }),
+      matrixModel({ q: quat(-0.1, 0.2, 0.3, -0.9), m: null }),
     ];
     for (const model of cases) for (const f of formulas(model)) expect(() => typeset(f), f).not.toThrow();
     fc.assert(fc.property(unitQuat(), (q: Quat) => {
-      for (const f of formulas(matrixModel(q, null))) typeset(f);
+      for (const f of formulas(matrixModel({ q, m: null }))) typeset(f);
     }), { numRuns: 12 });
     // KaTeX typesets some 500 formulas here: allow for a busy machine.
   }, 20_000);
@@ -50,14 +51,19 @@ describe('matrix chapter TeX', () => {
     expect(tex.numTex(47453132.8)).toBe('4.75\\times10^{7}');
     expect(tex.numTex(Number.NaN)).toBe('\\text{NaN}');
     expect(tex.numTex(-Infinity)).toBe('-\\infty');
-    expect(tex.numText(1.11e-16)).toBe('1.11×10⁻¹⁶');
-    expect(tex.numText(-2.67e-6)).toBe('-2.67×10⁻⁶');
-    expect(tex.numText(22065.70676)).toBe('22065.7068');
+    // The same in a sentence, from src/ui/format.
+    expect(fmtPow10(1.11e-16)).toBe('1.11×10⁻¹⁶');
+    expect(fmtPow10(-2.67e-6)).toBe('-2.67×10⁻⁶');
+    expect(fmtPow10(22065.70676)).toBe('22065.7068');
+    expect(fmtPow10(47453132.8)).toBe('4.75×10⁷');
+    expect(fmtPow10(-0)).toBe('0.0000');
+    expect(fmtPow10(Number.NaN)).toBe('NaN');
+    expect(fmtPow10(Infinity)).toBe('∞');
   });
 
   it('puts the live numbers of q into an entry’s formula', () => {
     const q = { x: 0.5, y: 0.5, z: 0.5, w: 0.5 };
-    const m12 = matrixModel(q, null).entries[1]!;
+    const m12 = matrixModel({ q, m: null }).entries[1]!;
     expect(tex.entryTex(m12, q)).toBe('m_{12} = 2(q_x q_y - q_w q_z) = 2\\left(0.5000 \\cdot 0.5000 - 0.5000 \\cdot 0.5000\\right) = \\htmlClass{entry-value}{0.0000}');
     expect(toMatrix4(q)[1]).toBe(0);
   });

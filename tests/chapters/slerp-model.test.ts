@@ -6,10 +6,9 @@ import {
   FAR_RADIUS, NAMED_POLES, POLES, TICK_STEPS, arcPoints, circleTicks, clippedPolylines, placePoint, poleName, referenceGrid,
   resolvePole, slerpPath, slerpPoint, speedCurves, spherePicture, turnAlongPath,
 } from '../../src/chapters/slerp/model';
-import { unitQuat } from '../math/helpers';
+import { DEG, unitQuat } from '../math/helpers';
 
 const RUNS = { numRuns: 200 };
-const DEG = Math.PI / 180;
 const t01 = fc.double({ min: 0, max: 1, noNaN: true });
 const combine = (a: number, p: Quat, b: number, q: Quat): Quat => ({ x: a * p.x + b * q.x, y: a * p.y + b * q.y, z: a * p.z + b * q.z, w: a * p.w + b * q.w });
 const dist4 = (a: Quat, b: Quat) => norm(combine(1, a, -1, b));

@@ -3,13 +3,16 @@
  * from its state: the lecture's 4×4 matrix of q with each entry's formula,
  * the lecture's step-by-step way back from a matrix to q (and where it breaks
  * down), the robust way with the branch it takes, the derivation
- * q p q* = (M_{q*} N_q) p of eq. (11.29), and the check of a typed 3×3 matrix.
+ * q p q* = (M_{q*} N_q) p of eq. (11.29), and the check of a typed 3×3 matrix;
+ * and the chapter's state (its URL parameters and local values).
  *
  * Indices in names and in what the student reads are the lecture's, 1-based
  * (m21 is row 2, column 1); the arrays are row-major and 0-based as in
  * src/math (m21 of a Mat4 is `m[4 * 1 + 0]`).
  */
-import { parseNumber } from '../../app/params';
+import type { KitOf } from '../../app/chapter';
+import { enumParam, numbersParam, parseNumber, quatParam, type StateOf } from '../../app/params';
+import { anglesToRadians, eulerToQuat } from '../../math/euler';
 import { checkRotation, mat3FromMat4, mat4FromMat3, multiplyMat4, ROTATION_TOLERANCE, type Mat3, type Mat4 } from '../../math/matrix';
 import {
   conjugate,
@@ -20,10 +23,14 @@ import {
   quat,
   rightMultiplyMatrix,
   rotationMatrixBranch,
+  toAxisAngle,
   toMatrix4,
   type Quat,
   type RotationMatrixBranch,
 } from '../../math/quaternion';
+import { degToRad, radToDeg, type Vec3 } from '../../math/vector';
+import type { QuatEditMode } from '../../ui/quatEditor';
+import type { MatrixKey } from './text.en';
 
 export type Component = 'x' | 'y' | 'z' | 'w';
 export const COMPONENTS: readonly Component[] = ['x', 'y', 'z', 'w'];
@@ -37,8 +44,6 @@ export const VISIBLE_ERROR = 5e-5;
 
 /** Decimals of a typed matrix as it is written to the URL and the input fields (ROTATION_TOLERANCE accepts them). */
 export const MATRIX_DECIMALS = 6;
-
-const DEG = Math.PI / 180;
 
 /** Row i, column j (1-based, as the lecture) of a Mat4. */
 export function at4(m: Mat4, i: number, j: number): number {
@@ -390,7 +395,7 @@ export const NEAR_HALF_TURN_DEGREES = 179.98;
  * method gives nonsense while the robust method is right.
  */
 export function nearHalfTurnMatrix(): Mat3 {
-  return roundMatrix(mat3FromMat4(toMatrix4(fromAxisAngle(HALF_TURN_AXIS, NEAR_HALF_TURN_DEGREES * DEG))));
+  return roundMatrix(mat3FromMat4(toMatrix4(fromAxisAngle(HALF_TURN_AXIS, degToRad(NEAR_HALF_TURN_DEGREES)))));
 }
 
 /** Exactly 180° about (1, 2, 2): q_w = 0, so the lecture's method divides 0 by 0. */
@@ -398,17 +403,30 @@ export function halfTurnQuat(): Quat {
   return normalize(quat(HALF_TURN_AXIS.x, HALF_TURN_AXIS.y, HALF_TURN_AXIS.z, 0));
 }
 
+/** The lecture's Euler example as a quaternion: the default, so the chapter opens on a familiar rotation. */
+export const LECTURE_Q: Quat = eulerToQuat(anglesToRadians(LECTURE_EULER), 'xyz');
+
 // ---------------------------------------------------------------------------
 // The whole chapter
+
+/** Below this rotation angle (radians) there is no axis to draw. */
+const NO_ROTATION = 1e-9;
 
 export interface MatrixModel {
   /** The rotation being shown (unit). */
   readonly q: Quat;
   /** toMatrix4(q). */
   readonly matrix: Mat4;
+  /** Its rotation part, what turns the teapot. */
+  readonly rotation: Mat3;
+  /** The rotation axis u of q (unit), and the angle about it in degrees; axis null when q turns nothing. */
+  readonly axis: Vec3 | null;
+  readonly angle: number;
   readonly entries: readonly EntryFormula[];
   /** The matrix converted back: the typed one when there is one, else toMatrix4(q). */
   readonly source: Mat4;
+  /** Its 3×3 block (the typed matrix itself, or the rotation part of M). */
+  readonly source3: Mat3;
   readonly typed: boolean;
   readonly lecture: LectureSteps;
   readonly robust: RobustSteps;
@@ -416,22 +434,108 @@ export interface MatrixModel {
 }
 
 /**
- * Everything shown, from q and the typed matrix m (a rotation, or null). q is
+ * Everything shown, from the state's q and typed matrix m (a rotation, or null). q is
  * normalized first: the URL lets a quaternion off unit length by up to 1e-5
  * through, and the lecture's matrix is that of a unit q.
  */
-export function matrixModel(stateQ: Quat, m: Mat3 | null): MatrixModel {
-  const q = normalize(stateQ);
+export function matrixModel(state: Pick<MatrixState, 'q' | 'm'>): MatrixModel {
+  const { m } = state;
+  const q = normalize(state.q);
   const matrix = toMatrix4(q);
   const source = m ? mat4FromMat3(m) : matrix;
+  const { axis, angle } = toAxisAngle(q);
+  const rotating = angle > NO_ROTATION && angle < 2 * Math.PI - NO_ROTATION;
   return {
     q,
     matrix,
+    rotation: mat3FromMat4(matrix),
+    axis: rotating ? axis : null,
+    angle: radToDeg(angle),
     entries: entryFormulas(q),
     source,
+    source3: mat3FromMat4(source),
     typed: m !== null,
     lecture: lectureSteps(source),
     robust: robustSteps(source),
     derivation: derivation(q),
   };
+}
+
+/** The rotation part of q's matrix: what the typed fields show for q. */
+export function matrixOf(q: Quat): Mat3 {
+  return mat3FromMat4(toMatrix4(normalize(q)));
+}
+
+// ---------------------------------------------------------------------------
+// The chapter's state
+
+/** The entries of the 3×3 block, 1-based row and column: the one picked is worked out. */
+export const ENTRIES = ['11', '12', '13', '21', '22', '23', '31', '32', '33'] as const;
+const MODES: readonly QuatEditMode[] = ['euler', 'axis', 'components'];
+
+export const params = [
+  quatParam('q', LECTURE_Q),
+  numbersParam('m', 9, null, MATRIX_DECIMALS),
+  enumParam('entry', ENTRIES, '11'),
+  enumParam('mode', MODES, 'euler'),
+] as const;
+
+export type TypedRotation = Extract<TypedMatrix, { kind: 'rotation' }>;
+/** A typed matrix that is no rotation, and why. */
+export type TypedProblem = Exclude<TypedMatrix, { kind: 'rotation' }>;
+
+/** What the typed-matrix section says under its fields. */
+export type TypedNote =
+  /** Apply (or the "Near 180°" example) took a rotation. */
+  | { readonly kind: 'applied'; readonly check: TypedRotation }
+  /** Apply found no rotation: the last rotation was kept. */
+  | { readonly kind: 'kept'; readonly check: TypedProblem }
+  /** The link's m was no rotation: q is shown instead. */
+  | { readonly kind: 'fromLink'; readonly check: TypedProblem }
+  /** The link's m is the rotation in use. */
+  | { readonly kind: 'active' };
+
+/** Not in the URL: the link's typed matrix as it was checked, and the typed-matrix form. */
+export interface MatrixLocal {
+  /** The link's m, checked once when the chapter opens (null without one): a rotation gives q, anything else is dropped. */
+  readonly link: TypedMatrix | null;
+  readonly typedNote: TypedNote | null;
+  /**
+   * The numbers the chapter last put into the typed fields. The form writes
+   * them whenever this is a new array, even of the same numbers ("Show the
+   * current matrix" replaces what was typed); a rejected matrix leaves it, so
+   * what the student typed stays to be corrected.
+   */
+  readonly typedFields: readonly number[];
+}
+
+export type MatrixUrlState = StateOf<typeof params>;
+export type MatrixState = MatrixUrlState & MatrixLocal;
+export type MatrixKit = KitOf<typeof params, MatrixModel, MatrixKey, MatrixLocal>;
+
+/** The local values a link opens with: its m checked, and the fields showing it (or the matrix of q). */
+export function matrixLocal(state: MatrixUrlState): MatrixLocal {
+  const link = state.m ? checkTypedMatrix(state.m) : null;
+  return {
+    link,
+    typedNote: link === null ? null : link.kind === 'rotation' ? { kind: 'active' } : { kind: 'fromLink', check: link },
+    typedFields: state.m ?? matrixOf(state.q),
+  };
+}
+
+/** What the link's m changes when the chapter opens: a rotation sets q, anything else is dropped from the URL. */
+export function linkPatch(link: TypedMatrix | null): Partial<MatrixState> | null {
+  if (!link) return null;
+  return link.kind === 'rotation' ? { q: link.q } : { m: null };
+}
+
+/** A new q (the editor, an example): any typed matrix is dropped, and the fields show the matrix of q. */
+export function quatPatch(q: Quat): Partial<MatrixState> {
+  return { q, m: null, typedNote: null, typedFields: matrixOf(q) };
+}
+
+/** A typed (or example) matrix: a rotation is applied; anything else changes nothing but the message. */
+export function typedPatch(check: TypedMatrix): Partial<MatrixState> {
+  if (check.kind !== 'rotation') return { typedNote: { kind: 'kept', check } };
+  return { m: check.matrix, q: check.q, typedNote: { kind: 'applied', check }, typedFields: check.matrix };
 }

@@ -1,28 +1,30 @@
 /**
  * The matrix chapter's 3D view: the teapot turned by the lecture's matrix of
  * q, with the world axes, the teapot's own axes (the matrix's columns are
- * where x, y and z go) and the rotation axis u of q.
+ * where x, y and z go) and the rotation axis u of q. The runtime hides it in
+ * embed mode while a figure is the view.
  */
 import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
-import type { Vec3 } from '../../math/quaternion';
+import type { Vec3 } from '../../math/vector';
 import { createArrow, createAxes, createLabel, createTeapot, pointAlong, ROLE_COLORS, setRotationMatrix } from '../../scene/objects';
 import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
+import { fmt, fmtDeg } from '../../ui/format';
+import type { MatrixKey } from './text.en';
 
 export interface MatrixSceneState {
   /** The rotation part of the lecture's 4×4 matrix, row-major. */
   readonly rotation: Mat3;
-  /** The rotation axis (unit) and angle text for the caption; null for the identity. */
+  /** The rotation axis (unit); null for the identity. */
   readonly axis: Vec3 | null;
-  readonly caption: string;
-  /** False while another view (a formula) fills the embedded frame. */
-  readonly visible: boolean;
+  /** The angle about it, in degrees. */
+  readonly angle: number;
 }
 
 const AXIS_LENGTH = 1.7;
 
-export function createMatrixScene(t: Translate) {
+export function createMatrixScene(t: Translate<MatrixKey>) {
   const viewport = createViewport([{ id: 'teapot', label: t('matrix.view.teapotLabel'), cameraPosition: [3.7, 2.7, 4.7] }], t);
   const view = viewport.view('teapot');
 
@@ -43,9 +45,11 @@ export function createMatrixScene(t: Translate) {
       setRotationMatrix(teapot, s.rotation);
       axisArrow.visible = s.axis !== null;
       if (s.axis) pointAlong(axisArrow, s.axis);
-      caption.textContent = s.caption;
-      view.element.setAttribute('aria-label', `${t('matrix.view.teapotLabel')}: ${s.caption}`);
-      viewport.element.hidden = !s.visible;
+      const text = s.axis
+        ? t('matrix.caption', { angle: fmtDeg(s.angle), x: fmt(s.axis.x), y: fmt(s.axis.y), z: fmt(s.axis.z) })
+        : t('matrix.caption.identity');
+      caption.textContent = text;
+      view.element.setAttribute('aria-label', `${t('matrix.view.teapotLabel')}: ${text}`);
       viewport.requestRender();
     },
     dispose: () => viewport.dispose(),

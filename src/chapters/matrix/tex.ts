@@ -2,7 +2,8 @@
  * TeX for the matrix chapter, built from the model's numbers. Only numbers we
  * format ourselves and fixed TeX go in; nothing typed by the student does.
  */
-import { fmt } from '../../ui/format';
+import { el } from '../../ui/dom';
+import { fmt, powerOfTen } from '../../ui/format';
 import { matrixTex, renderTex } from '../../ui/formula';
 import type { Mat4 } from '../../math/matrix';
 import type { Quat } from '../../math/quaternion';
@@ -10,42 +11,22 @@ import { COMPONENTS, SQUARE_SIGNS, type Component, type Difference, type EntryFo
 
 /** The highlight colour matrixTex uses, for the lines we mark ourselves. */
 const MARK = '#fde68a';
-/** Below this, a number is written as a power of ten so that 4 decimals do not hide it as 0.0000. */
-const SMALL = 1e-3;
-/** From this on, too (4 decimals of 47453132.8121 say nothing). */
-const LARGE = 1e5;
 
-/** Written as a power of ten rather than with 4 decimals? */
-const scientific = (v: number) => Number.isFinite(v) && v !== 0 && (Math.abs(v) < SMALL || Math.abs(v) >= LARGE);
-
-/** A number as the steps show it: 4 decimals, a power of ten when it is tiny, NaN and ∞ as such. */
+/** A number as the steps show it: 4 decimals, a power of ten when it is tiny or huge (powerOfTen), NaN and ∞ as such. */
 export function numTex(v: number, className?: string): string {
   let body: string;
+  const power = powerOfTen(v);
   if (Number.isNaN(v)) body = '\\text{NaN}';
   else if (!Number.isFinite(v)) body = v > 0 ? '\\infty' : '-\\infty';
-  else if (scientific(v)) {
-    const [mantissa, exponent] = v.toExponential(2).split('e');
-    body = `${mantissa}\\times10^{${Number(exponent)}}`;
-  } else body = fmt(v);
+  else if (power) body = `${power.mantissa}\\times10^{${power.exponent}}`;
+  else body = fmt(v);
   return className ? `\\htmlClass{${className}}{${body}}` : body;
-}
-
-/** The same as plain text (for sentences): "1.11 × 10^-16" reads as 1.11×10⁻¹⁶. */
-export function numText(v: number): string {
-  if (Number.isNaN(v)) return 'NaN';
-  if (!Number.isFinite(v)) return v > 0 ? '∞' : '−∞';
-  if (scientific(v)) {
-    const [mantissa, exponent] = v.toExponential(2).split('e');
-    const sup = String(Number(exponent)).replace(/[-0-9]/g, (c) => '⁻⁰¹²³⁴⁵⁶⁷⁸⁹'['-0123456789'.indexOf(c)]!);
-    return `${mantissa}×10${sup}`;
-  }
-  return fmt(v);
 }
 
 /** A number as a term in a sum: negative ones in parentheses. */
 const term = (v: number, className?: string) => (v < 0 ? `(${numTex(v, className)})` : numTex(v, className));
 /** A number squared: in parentheses when negative or a power of ten. */
-const pow2 = (v: number) => (v < 0 || scientific(v) || !Number.isFinite(v) ? `(${numTex(v)})^2` : `${numTex(v)}^2`);
+const pow2 = (v: number) => (v < 0 || powerOfTen(v) !== null || !Number.isFinite(v) ? `(${numTex(v)})^2` : `${numTex(v)}^2`);
 const mark = (tex: string, on: boolean) => (on ? `\\colorbox{${MARK}}{$${tex}$}` : tex);
 const m = (row: number, col: number) => `m_{${row}${col}}`;
 
@@ -151,8 +132,14 @@ export const CHAIN_TEX =
 export const SYMBOLIC_PRODUCT_TEX =
   'M_{\\mathbf q^*}N_{\\mathbf q} = \\begin{pmatrix} q_w & -q_z & q_y & -q_x \\\\ q_z & q_w & -q_x & -q_y \\\\ -q_y & q_x & q_w & -q_z \\\\ q_x & q_y & q_z & q_w \\end{pmatrix} \\begin{pmatrix} q_w & -q_z & q_y & q_x \\\\ q_z & q_w & -q_x & q_y \\\\ -q_y & q_x & q_w & q_z \\\\ -q_x & -q_y & -q_z & q_w \\end{pmatrix}';
 
-export function factorsTex(left: Mat4, right: Mat4): string {
-  return `M_{\\mathbf q^*} = ${matrixTex(left, { rows: 4, cols: 4, className: 'd-left' })}, \\quad N_{\\mathbf q} = ${matrixTex(right, { rows: 4, cols: 4, className: 'd-right' })}`;
+/** M_{q*}, eq. (11.27) built on q*. */
+export function leftFactorTex(left: Mat4): string {
+  return `M_{\\mathbf q^*} = ${matrixTex(left, { rows: 4, cols: 4, className: 'd-left' })}`;
+}
+
+/** N_q, eq. (11.28) built on q. */
+export function rightFactorTex(right: Mat4): string {
+  return `N_{\\mathbf q} = ${matrixTex(right, { rows: 4, cols: 4, className: 'd-right' })}`;
 }
 
 export function productTex(product: Mat4): string {
@@ -181,4 +168,34 @@ export function renderRich(target: HTMLElement, text: string): void {
     renderTex(span, part, false);
     target.append(span);
   });
+}
+
+/** A formula or a sentence that is typeset again only when its text changed (every figure redraws on any change). */
+export interface Typeset {
+  readonly element: HTMLElement;
+  set(text: string): void;
+}
+
+function typesetter(element: HTMLElement, render: (target: HTMLElement, text: string) => void): Typeset {
+  let shown: string | null = null;
+  return {
+    element,
+    set(text) {
+      if (text === shown) return;
+      shown = text;
+      render(element, text);
+    },
+  };
+}
+
+/** A displayed formula, `data-formula` named for the tests. */
+export function texBox(name: string): Typeset {
+  return typesetter(el('div', { className: 'formula', 'data-formula': name }), (target, tex) => renderTex(target, tex));
+}
+
+/** A sentence with inline math (renderRich). */
+export function richText(className = 'matrix-text', text?: string): Typeset {
+  const typeset = typesetter(el('p', { className }), renderRich);
+  if (text !== undefined) typeset.set(text);
+  return typeset;
 }

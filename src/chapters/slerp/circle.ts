@@ -7,8 +7,10 @@
  */
 import type { Translate } from '../../i18n';
 import { nextId } from '../../ui/dom';
+import { fmt } from '../../ui/format';
 import { n, pointsAttr, svg } from '../../ui/svg';
 import type { CircleTicks, Point2, SlerpPath, SlerpPoint } from './model';
+import type { SlerpKey } from './text.en';
 
 export interface CircleViewState {
   readonly path: SlerpPath;
@@ -18,7 +20,6 @@ export interface CircleViewState {
   readonly showLerp: boolean;
   /** The legend lines, already formatted (φ, t, l1, l2). */
   readonly legend: readonly string[];
-  readonly visible: boolean;
 }
 
 /** Half the width of the figure, in units of the circle's radius. */
@@ -45,7 +46,7 @@ function arc(radius: number, from: number, to: number, samples = 64): [number, n
   });
 }
 
-export function createCircleView(t: Translate, onScrub: (t: number) => void) {
+export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) => void) {
   const element = document.createElement('figure');
   element.className = 'slerp-circle-view';
   element.dataset.view = 'circle';
@@ -137,7 +138,6 @@ export function createCircleView(t: Translate, onScrub: (t: number) => void) {
     element,
     update(s: CircleViewState) {
       current = s;
-      element.hidden = !s.visible;
       const { path, point, ticks } = s;
       const c = point.circle;
       const phi = path.phi;
@@ -224,7 +224,7 @@ export function createCircleView(t: Translate, onScrub: (t: number) => void) {
       }
       parts.push(dot(c.p, 0.035, 'pt pt-p', { role: 'p' }));
       parts.push(dot(c.target, 0.035, 'pt pt-q', { role: 'q' }));
-      parts.push(dot(c.s, 0.045, 'pt pt-s', { role: 's', x: c.s[0].toFixed(4), y: c.s[1].toFixed(4) }));
+      parts.push(dot(c.s, 0.045, 'pt pt-s', { role: 's', x: fmt(c.s[0]), y: fmt(c.s[1]) }));
       const sOut = unit(c.s);
       parts.push(label(add(c.p, [0.02, -1], LABEL_GAP), 'p', 'pt-label pt-label-p'));
       const targetLabelAt = Math.hypot(c.target[0] - c.s[0], c.target[1] - c.s[1]) < 0.2 ? add(c.target, [-sOut[1], sOut[0]], LABEL_GAP) : add(c.target, unit(c.target), LABEL_GAP);

@@ -4,13 +4,19 @@
  * Fig. 11.11 (b) in its own 2D coordinates, the parallelogram s = l1·p + l2·q
  * and the heights h1, h2 of the proof, the stereographic picture of S³ (with
  * points near the pole turned into arrows to infinity), and the speed curves
- * of slerp, nlerp and lerp. Pure: no DOM, no three.js.
+ * of slerp, nlerp and lerp. `slerpModel` gathers them for one state (the
+ * chapter's URL parameters are declared here too). Pure: no DOM, no three.js.
  */
+import type { KitOf } from '../../app/chapter';
+import { boolParam, enumParam, listParam, numberParam, quatParam, type StateOf } from '../../app/params';
 import {
-  SLERP_LINEAR_THRESHOLD, angleBetween, dot, lerp, negate, nlerp, norm, normalize, slerpDetails,
+  IDENTITY, SLERP_LINEAR_THRESHOLD, angleBetween, dot, lerp, negate, nlerp, norm, normalize, slerpDetails,
   type Quat, type Vec3,
 } from '../../math/quaternion';
 import { choosePole, greatCircleBasis, stereographicProject } from '../../math/sphere';
+import { radToDeg } from '../../math/vector';
+import type { QuatEditMode } from '../../ui/quatEditor';
+import type { SlerpKey } from './text.en';
 
 /**
  * The poles the student can pick, named by the quaternion they are: −1 (the
@@ -242,7 +248,7 @@ export function slerpPoint(path: SlerpPath, t: number): SlerpPoint {
   const s2 = c2(d.result);
   const sinPhi = Math.sin(d.phi);
   const dotAlong = s2[0] * sideV[0] + s2[1] * sideV[1];
-  let nl: Quat | null = null;
+  let nl: Quat | null;
   try {
     nl = nlerp(path.p, path.q, t, opts);
   } catch {
@@ -401,8 +407,6 @@ export function referenceGrid(pole: Quat): ReferenceGrid {
   };
 }
 
-/** Is slerp using its fallback for this p·q? (Mirrors slerpDetails, for the explanation.) */
-export const usesFallback = (cosPhi: number): boolean => cosPhi > SLERP_LINEAR_THRESHOLD;
 
 /** The great-circle picture's marks at equal steps of t: slerp's and nlerp's points, and lerp's on the chord. */
 export interface CircleTicks {
@@ -428,4 +432,165 @@ export function circleTicks(path: SlerpPath, steps = TICK_STEPS): CircleTicks {
     }
   }
   return { slerp: slerpMarks, nlerp: nlerpMarks, lerp: lerpMarks };
+}
+
+// --- The chapter's state and its model.
+
+/** What the comparisons can add to slerp. */
+export const COMPARISONS = ['nlerp', 'lerp'] as const;
+/** How the quaternion editors set p and q. */
+export const EDIT_MODES = ['euler', 'axis', 'components'] as const satisfies readonly QuatEditMode[];
+/** The default q: a 120° turn about the oblique axis (1, 1, 1), which carries x to y, y to z and z to x. */
+export const DEFAULT_Q: Quat = { x: 0.5, y: 0.5, z: 0.5, w: 0.5 };
+
+export const params = [
+  quatParam('p', IDENTITY),
+  quatParam('q', DEFAULT_Q),
+  numberParam('t', { default: 0.3, min: 0, max: 1, decimals: 4 }),
+  enumParam('pole', POLES, 'auto'),
+  boolParam('long', false),
+  listParam('show', COMPARISONS, ['nlerp']),
+  enumParam('pmode', EDIT_MODES, 'euler'),
+  enumParam('qmode', EDIT_MODES, 'euler'),
+] as const;
+export type SlerpState = StateOf<typeof params>;
+export type SlerpKit = KitOf<typeof params, SlerpModel, SlerpKey>;
+
+/** Starting points worth a look, declared as data. */
+export const PRESETS = [
+  { id: 'default', p: IDENTITY, q: DEFAULT_Q, t: 0.3 },
+  // The example of the issue: 90° about y, halfway: s = (0, sin 22.5°, 0, cos 22.5°).
+  { id: 'half', p: IDENTITY, q: { x: 0, y: 0.7071068, z: 0, w: 0.7071068 }, t: 0.5 },
+  // 240° about z: p·q = −½, so slerp takes −q, the 120° turn the other way.
+  { id: 'far', p: IDENTITY, q: { x: 0, y: 0, z: 0.866025, w: -0.5 }, t: 0.5 },
+  // 2·10⁻⁶ rad about z: p·q > 1 − 10⁻¹², inside slerp's fallback.
+  { id: 'near', p: IDENTITY, q: { x: 0, y: 0, z: 0.000001, w: 1 }, t: 0.5 },
+] as const;
+
+/** The naive acos(p·q) is worth pointing out once it has lost this much of φ (relative). */
+export const NAIVE_VISIBLE_ERROR = 1e-12;
+/** Below this sin φ the p ≈ q figure says that φ is tiny but still exact. */
+const TINY_SIN = 1e-3;
+
+/** What the p ≈ q figure says: slerp's fallback, a tiny but exact φ, or nothing special. */
+export type NearCase = 'fallback' | 'accurate' | 'normal';
+/** What the naive acos version gets: NaN (0/0), fewer digits of φ, or the same coefficients. */
+export type NaiveCase = 'nan' | 'digits' | 'same';
+/** The note under the proof: slerp's fallback, q = −p the long way, a plane picked among many, or none. */
+export type ProofCase = 'fallback' | 'antipodal' | 'arbitrary' | null;
+
+export interface SlerpModel {
+  readonly path: SlerpPath;
+  readonly point: SlerpPoint;
+  readonly curves: SpeedCurves;
+  readonly ticks: CircleTicks;
+  /** The pole in use, its name as written (−1, i, …; '' when it has none), and the picture of S³ from it. */
+  readonly pole: Quat;
+  readonly poleText: string;
+  readonly picture: SpherePicture;
+  readonly grid: ReferenceGrid;
+  /** Where s lands in the picture. */
+  readonly sPlaced: Placed;
+  /** The orientation the teapot shows: s as a unit quaternion. */
+  readonly teapot: Quat;
+  readonly showNlerp: boolean;
+  readonly showLerp: boolean;
+  /** φ and θ in degrees. */
+  readonly phiDeg: number;
+  readonly thetaDeg: number;
+  /** The points (p, q, −p, −q, s) drawn as arrows off to infinity, and those at the pole itself. */
+  readonly farNames: readonly string[];
+  readonly poleNames: readonly string[];
+  /** The speed readouts in degrees: turned from p so far, and the angular speed per unit of t (null: nlerp undefined). */
+  readonly speed: { readonly slerp: number; readonly nlerp: number | null; readonly rate: number; readonly nlerpRate: number | null };
+  /** lerp's shortest length, at t = ½: cos(φ/2). */
+  readonly lerpMin: number;
+  readonly near: NearCase;
+  readonly naive: NaiveCase;
+  /** How much of φ the naive acos version loses (relative). */
+  readonly naiveError: number;
+  readonly proof: ProofCase;
+}
+
+/** Remembers the last result of `compute`, by a key of its inputs (the path, the picture and the grid cost thousands of points). */
+function lastOf<A extends unknown[], R>(key: (...args: A) => string, compute: (...args: A) => R): (...args: A) => R {
+  let last: { key: string; value: R } | null = null;
+  return (...args) => {
+    const k = key(...args);
+    if (last?.key !== k) last = { key: k, value: compute(...args) };
+    return last.value;
+  };
+}
+
+const pathOf = lastOf(
+  (p: Quat, q: Quat, long: boolean) => JSON.stringify([p, q, long]),
+  (p: Quat, q: Quat, long: boolean) => {
+    const path = slerpPath(p, q, long);
+    return { path, curves: speedCurves(path), ticks: circleTicks(path) };
+  },
+);
+const pictureOf = lastOf((path: SlerpPath, pole: Quat) => JSON.stringify([path.p, path.q, path.long, pole]), spherePicture);
+const gridOf = lastOf((pole: Quat) => JSON.stringify(pole), referenceGrid);
+
+const placedNames = (points: Readonly<Record<string, Placed>>, kind: Placed['kind']) =>
+  Object.entries(points).filter(([, placed]) => placed.kind === kind).map(([name]) => name);
+
+export function slerpModel(state: SlerpState): SlerpModel {
+  const { path, curves, ticks } = pathOf(state.p, state.q, state.long);
+  const pole = resolvePole(state.pole, path.p, path.q);
+  const picture = pictureOf(path, pole);
+  const point = slerpPoint(path, state.t);
+  const sPlaced = placePoint(point.s, pole);
+  const points = { p: picture.points.p, q: picture.points.q, '−p': picture.points.negP, '−q': picture.points.negQ, s: sPlaced };
+  const naive = point.naive;
+  const naiveError = path.phi > 0 ? Math.abs(naive.phi - path.phi) / path.phi : 0;
+  return {
+    path,
+    point,
+    curves,
+    ticks,
+    pole,
+    poleText: (poleName(pole) ?? '').replace('-', '−'),
+    picture,
+    grid: gridOf(pole),
+    sPlaced,
+    teapot: normalize(point.s),
+    showNlerp: state.show.includes('nlerp'),
+    showLerp: state.show.includes('lerp'),
+    phiDeg: radToDeg(path.phi),
+    thetaDeg: radToDeg(path.theta),
+    farNames: placedNames(points, 'far'),
+    poleNames: placedNames(points, 'pole'),
+    speed: {
+      slerp: radToDeg(point.turnSlerp),
+      nlerp: point.turnNlerp === null ? null : radToDeg(point.turnNlerp),
+      rate: radToDeg(point.speedSlerp),
+      nlerpRate: point.speedNlerp === null ? null : radToDeg(point.speedNlerp),
+    },
+    lerpMin: Math.cos(path.phi / 2),
+    near: point.linearFallback ? 'fallback' : point.sinPhi < TINY_SIN ? 'accurate' : 'normal',
+    naive: !(Number.isFinite(naive.l1) && Number.isFinite(naive.l2)) ? 'nan' : naiveError > NAIVE_VISIBLE_ERROR ? 'digits' : 'same',
+    naiveError,
+    proof: point.linearFallback ? 'fallback' : point.antipodal ? 'antipodal' : path.planeArbitrary ? 'arbitrary' : null,
+  };
+}
+
+/** What `data-state` carries beside the state: the numbers the page shows (rounded to its 4 decimals by the runtime). */
+export function publishSlerp(model: SlerpModel): Readonly<Record<string, unknown>> {
+  const { s } = model.point;
+  const q4 = (u: Quat) => [u.x, u.y, u.z, u.w];
+  return {
+    s: q4(s),
+    dot: model.path.dot,
+    phi: model.phiDeg,
+    theta: model.thetaDeg,
+    l1: model.point.l1,
+    l2: model.point.l2,
+    farSide: model.path.farSide,
+    flipped: model.path.flipped,
+    linearFallback: model.point.linearFallback,
+    poleUsed: q4(model.pole),
+    teapotQuat: q4(model.teapot),
+    circleS: model.point.circle.s,
+  };
 }

@@ -4,14 +4,15 @@
  * of lerp's unnormalized point against t (it sags inside the sphere).
  */
 import type { Translate } from '../../i18n';
-import { fmt } from '../../ui/format';
+import { radToDeg } from '../../math/vector';
+import { fmt, fmtSci } from '../../ui/format';
 import { n, pointsAttr, svg } from '../../ui/svg';
 import type { SpeedCurves } from './model';
+import type { SlerpKey } from './text.en';
 
 const W = 320;
 const H = 150;
 const M = { left: 46, right: 10, top: 20, bottom: 30 } as const;
-const DEG = 180 / Math.PI;
 
 interface Axes {
   x(t: number): number;
@@ -68,7 +69,7 @@ export interface SpeedPlotState {
   readonly showLerp: boolean;
 }
 
-export function createSpeedPlots(t: Translate) {
+export function createSpeedPlots(t: Translate<SlerpKey>) {
   const turnPlot = svg('svg', { class: 'slerp-plot', viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': t('slerp.speed.turnPlot'), 'data-plot': 'turn' });
   const normPlot = svg('svg', { class: 'slerp-plot', viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': t('slerp.speed.normPlot'), 'data-plot': 'norm' });
   const legend = document.createElement('p');
@@ -80,16 +81,16 @@ export function createSpeedPlots(t: Translate) {
     legend,
     update(s: SpeedPlotState) {
       const { curves } = s;
-      const yMaxDeg = Math.max(s.turn * DEG, 1e-6);
+      const yMaxDeg = Math.max(radToDeg(s.turn), 1e-6);
       const a = frame(yMaxDeg);
-      const deg = (v: number) => `${yMaxDeg < 1 ? v.toExponential(1) : fmt(v, 1)}°`;
+      const deg = (v: number) => `${yMaxDeg < 1 ? fmtSci(v, 1) : fmt(v, 1)}°`;
       const parts = axesParts(a, [{ value: 0, text: '0°' }, { value: yMaxDeg / 2, text: deg(yMaxDeg / 2) }, { value: yMaxDeg, text: deg(yMaxDeg) }], 't', t('slerp.speed.turnAxis'));
-      parts.push(...curve(a, curves.t, curves.slerp.map((v) => v * DEG), 'plot-slerp'));
-      if (s.showNlerp) parts.push(...curve(a, curves.t, curves.nlerp.map((v) => (v === null ? null : v * DEG)), 'plot-nlerp'));
+      parts.push(...curve(a, curves.t, curves.slerp.map(radToDeg), 'plot-slerp'));
+      if (s.showNlerp) parts.push(...curve(a, curves.t, curves.nlerp.map((v) => (v === null ? null : radToDeg(v))), 'plot-nlerp'));
       const xt = n(a.x(s.t));
       parts.push(svg('line', { x1: xt, y1: M.top, x2: xt, y2: H - M.bottom, class: 'plot-now' }));
-      parts.push(svg('circle', { cx: xt, cy: n(a.y(s.turnSlerp * DEG)), r: 3.5, class: 'plot-dot-slerp' }));
-      if (s.showNlerp && s.turnNlerp !== null) parts.push(svg('circle', { cx: xt, cy: n(a.y(s.turnNlerp * DEG)), r: 3.5, class: 'plot-dot-nlerp' }));
+      parts.push(svg('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnSlerp))), r: 3.5, class: 'plot-dot-slerp' }));
+      if (s.showNlerp && s.turnNlerp !== null) parts.push(svg('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnNlerp))), r: 3.5, class: 'plot-dot-nlerp' }));
       turnPlot.replaceChildren(...parts);
 
       normPlot.toggleAttribute('hidden', !s.showLerp);

@@ -3,6 +3,7 @@
  * quaternions as the 3-sphere S³ seen by stereographic projection (p, q, −p,
  * −q, the slerp arc with tick marks at equal steps of t, the current s, and a
  * faint reference grid), and a teapot turned by s with faint copies at p and q.
+ * Each view's element is a region of the chapter (the embed shows one alone).
  */
 import { Group, type Object3D } from 'three';
 import type { Translate } from '../../i18n';
@@ -10,23 +11,24 @@ import type { Quat, Vec3 } from '../../math/quaternion';
 import { frameView } from '../../scene/framing';
 import { createDot, createRing, createTube } from '../../scene/markers';
 import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, setPosition, setQuaternion } from '../../scene/objects';
-import { createViewport, disposeTree, type Animator } from '../../scene/viewport';
+import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { fmt } from '../../ui/format';
 import { FAR_RADIUS, type Placed, type ReferenceGrid, type SpherePicture } from './model';
+import type { SlerpKey } from './text.en';
 
 export interface SlerpSceneState {
   readonly grid: ReferenceGrid;
   readonly picture: SpherePicture;
-  /** s and where it lands in the picture. */
-  readonly s: Quat;
+  /** Where s lands in the picture. */
   readonly sPlaced: Placed;
+  /** The orientations of the teapot (s) and of its faint copies (p and q). */
+  readonly teapot: Quat;
   readonly p: Quat;
   readonly q: Quat;
   readonly showNlerp: boolean;
   /** Text of the caption of the sphere view (the pole in use). */
   readonly sphereCaption: string;
-  readonly visible: { readonly sphere: boolean; readonly teapot: boolean };
 }
 
 const GHOST_OPACITY = 0.45;
@@ -43,11 +45,12 @@ const ARROW_LENGTH = 0.6;
 const OTHER_ARC_COLOR = 0xb3261e;
 const NLERP_COLOR = 0x39404d;
 
-export function createSlerpScene(t: Translate) {
+export function createSlerpScene(t: Translate<SlerpKey>) {
   const viewport = createViewport(
     [
       { id: 'sphere', label: t('slerp.sphere.label'), cameraPosition: [3.3, 2.4, 4.5], fov: 40 },
-      { id: 'teapot', label: t('slerp.teapot.label'), cameraPosition: [0.9, 1.5, 4.1], fov: 40 },
+      // The copies at p and q stand beside the teapot: the row needs a wide frame (a drawer opened beside it, a phone).
+      { id: 'teapot', label: t('slerp.teapot.label'), cameraPosition: [0.9, 1.5, 4.1], fov: 40, minAspect: 1.4 },
     ],
     t,
   );
@@ -142,8 +145,9 @@ export function createSlerpScene(t: Translate) {
 
   return {
     element: viewport.element,
-    /** Redraws both views; returns what they now show, read back from the three.js objects. */
-    update(s: SlerpSceneState): { teapotQuat: Quat; sPosition: Vec3 | null } {
+    regions: { sphere: sphere.element, teapot: teapotView.element },
+    /** Redraws both views; what they show is read back from the three.js objects into data attributes (for the tests). */
+    update(s: SlerpSceneState): void {
       if (s.grid !== lastGrid) rebuildGrid(s.grid);
       if (s.picture !== lastPicture || s.showNlerp !== lastNlerp) rebuildPath(s.picture, s.showNlerp);
       // A new path or pole: fit ±p, ±q and the arc into the view (the orbit direction stays).
@@ -157,20 +161,15 @@ export function createSlerpScene(t: Translate) {
       const sPosition = sDot ? { x: sDot.position.x, y: sDot.position.y, z: sDot.position.z } : null;
       sphere.element.dataset.sPosition = sPosition ? JSON.stringify([sPosition.x, sPosition.y, sPosition.z]) : s.sPlaced.kind;
 
-      setQuaternion(teapot, s.s);
+      setQuaternion(teapot, s.teapot);
       setQuaternion(ghostP, s.p);
       setQuaternion(ghostQ, s.q);
       const o = teapot.quaternion;
-      const teapotQuat = { x: o.x, y: o.y, z: o.z, w: o.w };
       teapotView.element.dataset.teapotQuat = [o.x, o.y, o.z, o.w].map((c) => fmt(c)).join(',');
 
       sphereCaption.textContent = s.sphereCaption;
-      sphere.element.hidden = !s.visible.sphere;
-      teapotView.element.hidden = !s.visible.teapot;
       viewport.requestRender();
-      return { teapotQuat, sPosition };
     },
-    animate: (step: Animator) => viewport.animate(step),
     dispose: () => viewport.dispose(),
   };
 }

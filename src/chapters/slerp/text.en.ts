@@ -28,7 +28,6 @@ const en = {
   'slerp.short.section': 'Shortest path',
   'slerp.short.flip': 'p·q = {dot} < 0: q lies more than 90° from p on the 4D sphere. slerp goes to −q instead — the same orientation — so the path is the short arc (φ = {phi}). The red arc is the way it does not take.',
   'slerp.short.longOn': 'p·q = {dot} < 0, and you asked for the long way: slerp goes to q as given, φ = {phi} > 90°. The red arc is the short way, to −q.',
-  'slerp.short.legend': 'Path',
   'slerp.short.toggle': 'Take the long way (do not negate q)',
   'slerp.short.turnsShort': 'Short way (shown): the teapot turns θ = {theta}. The long way ends at the same orientation but turns 360° − θ = {other} the other way round.',
   'slerp.short.turnsLong': 'Long way (shown): the teapot turns 360° − θ = {other} the other way round, and ends at the same orientation as the short way, which turns only θ = {theta}.',

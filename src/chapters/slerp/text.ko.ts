@@ -30,7 +30,6 @@ const ko: Texts<SlerpKey> = {
   'slerp.short.section': '최단 경로',
   'slerp.short.flip': 'p·q = {dot} < 0입니다. 4차원 구 위에서 q가 p로부터 90°보다 멀리 있다는 뜻입니다. 그래서 slerp는 q 대신 같은 자세를 나타내는 −q로 가고, 경로는 짧은 호가 됩니다(φ = {phi}). 빨간 호는 택하지 않은 쪽 경로입니다.',
   'slerp.short.longOn': 'p·q = {dot} < 0인데 먼 길을 선택했습니다. slerp는 주어진 q 그대로 가므로 φ = {phi} > 90°입니다. 빨간 호가 −q로 가는 짧은 경로입니다.',
-  'slerp.short.legend': '경로',
   'slerp.short.toggle': '먼 길로 가기 (q의 부호를 바꾸지 않음)',
   'slerp.short.turnsShort': '짧은 경로(현재): 주전자가 θ = {theta} 회전합니다. 먼 길로 가도 같은 자세에 도착하지만, 반대 방향으로 360° − θ = {other}를 돌아갑니다.',
   'slerp.short.turnsLong': '먼 경로(현재): 주전자가 반대 방향으로 360° − θ = {other}를 돌아서, θ = {theta}만 도는 짧은 경로와 같은 자세에 도착합니다.',

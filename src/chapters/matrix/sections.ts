@@ -1,0 +1,145 @@
+/**
+ * The matrix chapter's controls: the examples beside the view, the rotation
+ * q (Euler angles, axis and angle, or components), a typed 3×3 matrix with
+ * its check, and the notice about a link whose matrix was not used. Each
+ * builds its elements once and redraws from the model and the state; the
+ * four figures are figures.ts.
+ */
+import { formatUrlNumber } from '../../app/params';
+import { ROTATION_TOLERANCE } from '../../math/matrix';
+import type { Translate } from '../../i18n';
+import { el, nextId } from '../../ui/dom';
+import { fmt, fmtPow10 } from '../../ui/format';
+import {
+  ENTRIES,
+  halfTurnQuat,
+  LECTURE_Q,
+  MATRIX_DECIMALS,
+  nearHalfTurnMatrix,
+  parseTypedMatrix,
+  quatPatch,
+  typedPatch,
+  checkTypedMatrix,
+  type MatrixKit,
+  type TypedNote,
+  type TypedProblem,
+} from './model';
+import type { MatrixKey } from './text.en';
+
+/** m₁₁ … m₃₃, as the lecture writes the entries. */
+export const entryName = (rc: string): string => `m${subscript(rc[0]!)}${subscript(rc[1]!)}`;
+const subscript = (digit: string) => '₀₁₂₃₄₅₆₇₈₉'[Number(digit)]!;
+
+/** Beside the view: the lecture's rotation, and the two half turns where the lecture's way back breaks. */
+export function examplesSection(kit: MatrixKit): void {
+  const { t } = kit;
+  kit.section('primary', t('matrix.examples'), (root) => {
+    const examples: { action: string; label: MatrixKey; hint: MatrixKey; apply: () => void }[] = [
+      { action: 'lecture', label: 'matrix.example.lecture', hint: 'matrix.example.lectureHint', apply: () => kit.input(quatPatch(LECTURE_Q)) },
+      { action: 'near-half-turn', label: 'matrix.example.near', hint: 'matrix.example.nearHint', apply: () => kit.input(typedPatch(checkTypedMatrix(nearHalfTurnMatrix()))) },
+      { action: 'half-turn', label: 'matrix.example.half', hint: 'matrix.example.halfHint', apply: () => kit.input(quatPatch(halfTurnQuat())) },
+    ];
+    const list = el('ul', { className: 'matrix-examples' });
+    for (const example of examples) {
+      const button = el('button', { type: 'button', className: 'button', text: t(example.label), 'data-action': example.action });
+      button.addEventListener('click', example.apply);
+      list.append(el('li', {}, button, el('span', { className: 'hint', text: t(example.hint) })));
+    }
+    root.append(list);
+  });
+}
+
+/** q by Euler angles, axis and angle, or components (the editor's own fields; it shows a q set elsewhere). */
+export function rotationSection(kit: MatrixKit): void {
+  const { t } = kit;
+  kit.section('panel', t('matrix.input.heading'), (root) => {
+    kit.quatEditor(root, 'q', { name: 'q', modeKey: 'mode', patch: quatPatch });
+  });
+}
+
+/** Nine typed numbers, checked as a rotation on Apply; what is wrong is said, and the last rotation stays. */
+export function typedMatrixSection(kit: MatrixKit): void {
+  const { t } = kit;
+  kit.section('panel', t('matrix.typed.heading'), (root) => {
+    const form = el('form', { className: 'matrix-typed', noValidate: true });
+    const grid = el('div', { className: 'matrix-typed-grid', role: 'group', 'aria-label': t('matrix.typed.heading') });
+    const fields = ENTRIES.map((rc) => {
+      const id = nextId(`matrix-m${rc}`);
+      const input = el('input', {
+        type: 'text', id, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false,
+        'data-entry': rc, 'aria-label': t('matrix.typed.entry', { row: rc[0]!, col: rc[1]! }),
+      });
+      grid.append(el('span', { className: 'matrix-typed-cell' }, el('label', { for: id, text: entryName(rc), 'aria-hidden': 'true' }), input));
+      return input;
+    });
+    const apply = el('button', { type: 'submit', className: 'button primary', text: t('matrix.typed.apply'), 'data-action': 'apply-matrix' });
+    const reset = el('button', { type: 'button', className: 'button', text: t('matrix.typed.reset'), 'data-action': 'reset-matrix' });
+    const message = el('p', { className: 'typed-message', 'aria-live': 'polite' });
+    form.append(grid, el('div', { className: 'panel-row' }, apply, reset));
+    root.append(el('p', { className: 'hint', text: t('matrix.typed.hint') }), form, message);
+    form.addEventListener('submit', (event) => {
+      event.preventDefault();
+      kit.input(typedPatch(parseTypedMatrix(fields.map((f) => f.value))));
+    });
+    reset.addEventListener('click', () => kit.input({ typedNote: null, typedFields: [...kit.model.source3] }));
+
+    // A field being typed in is not rewritten; it shows the new number when it is left.
+    const pending = new Map<HTMLInputElement, string>();
+    for (const field of fields) {
+      field.addEventListener('input', () => pending.delete(field));
+      field.addEventListener('blur', () => {
+        const text = pending.get(field);
+        pending.delete(field);
+        if (text !== undefined) field.value = text;
+      });
+    }
+    let filled: readonly number[] | null = null;
+    return (_model, state) => {
+      if (state.typedFields !== filled) {
+        filled = state.typedFields;
+        fields.forEach((field, k) => {
+          const text = formatUrlNumber(state.typedFields[k]!, MATRIX_DECIMALS);
+          if (document.activeElement === field) pending.set(field, text);
+          else field.value = text;
+        });
+      }
+      const note = state.typedNote && noteMessage(t, state.typedNote);
+      message.textContent = note?.text ?? '';
+      if (note) message.dataset.kind = note.kind;
+      else delete message.dataset.kind;
+    };
+  });
+}
+
+/** Over the view: the link's matrix m was not a rotation, so q is shown instead (it stays until the chapter is left). */
+export function linkNotice(kit: MatrixKit): void {
+  const { link } = kit.state;
+  if (!link || link.kind === 'rotation') return;
+  kit.stage.append(el('p', { className: 'matrix-link-notice', role: 'status', text: `${problemText(kit.t, link)} ${kit.t('matrix.typed.fromLink')}` }));
+}
+
+/** The sentence under the typed matrix, and its kind (`ok`, or what is wrong) for the styles. */
+function noteMessage(t: Translate<MatrixKey>, note: TypedNote): { kind: string; text: string } {
+  switch (note.kind) {
+    case 'applied':
+      return { kind: 'ok', text: t('matrix.typed.applied', { error: fmtPow10(note.check.orthonormalError), det: fmt(note.check.determinant, 6) }) };
+    case 'active':
+      return { kind: 'ok', text: t('matrix.typed.active') };
+    case 'kept':
+      return { kind: note.check.kind, text: `${problemText(t, note.check)} ${t('matrix.typed.kept')}` };
+    case 'fromLink':
+      return { kind: note.check.kind, text: `${problemText(t, note.check)} ${t('matrix.typed.fromLink')}` };
+  }
+}
+
+/** What is wrong with a typed matrix, with its numbers. */
+function problemText(t: Translate<MatrixKey>, problem: TypedProblem): string {
+  switch (problem.kind) {
+    case 'notNumber':
+      return t('matrix.typed.notNumber', { row: problem.row, col: problem.col });
+    case 'notOrthonormal':
+      return t('matrix.typed.notOrthonormal', { error: fmtPow10(problem.orthonormalError), tolerance: formatUrlNumber(ROTATION_TOLERANCE, 6), det: fmt(problem.determinant) });
+    case 'reflection':
+      return t('matrix.typed.reflection', { det: fmt(problem.determinant) });
+  }
+}

@@ -1,0 +1,99 @@
+/**
+ * The slerp chapter's controls: each section builds its elements once and
+ * returns how it redraws from the model. Beside the view: t, Play and the
+ * starting points; in the panel: p and q, the shortest path, the projection
+ * and the comparisons. The figures (proof, speed, p ≈ q) are figures.ts.
+ */
+
+import { el } from '../../ui/dom';
+import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
+import { COMPARISONS, POLES, PRESETS, type SlerpKit } from './model';
+import { pressPlay } from './play';
+
+/** Beside the view: t (slider, Play, the live s and its coefficients) and the starting points. */
+export function tSection(kit: SlerpKit): void {
+  const { t } = kit;
+  kit.section('primary', t('slerp.t.section'), (root) => {
+    kit.sliders(root, [{ key: 't', label: t('slerp.t.label'), step: 0.001 }]);
+    const play = el('button', { type: 'button', className: 'button primary', 'data-action': 'play' });
+    play.addEventListener('click', () => pressPlay(kit));
+    const s = el('output', { className: 'slerp-readout', 'data-readout': 's' });
+    const coefficients = el('p', { className: 'slerp-readout-line', 'data-readout': 'coefficients' });
+    const presets = el('div', { className: 'panel-row slerp-presets' }, el('p', { className: 'hint', text: t('slerp.presets') }));
+    for (const preset of PRESETS) {
+      const button = el('button', { type: 'button', className: 'button', text: t(`slerp.preset.${preset.id}`), 'data-preset': preset.id });
+      button.addEventListener('click', () => kit.input({ p: preset.p, q: preset.q, t: preset.t, long: false }));
+      presets.append(button);
+    }
+    root.append(
+      el('div', { className: 'panel-row slerp-play' }, play, el('p', { className: 'hint', text: t(kit.reducedMotion ? 'slerp.play.reducedHint' : 'slerp.play.hint') })),
+      // Notation, the same in every language.
+      el('p', { className: 'slerp-readout-line' }, el('span', { text: 's = slerp(p, q, t) =' }), ' ', s),
+      coefficients,
+      presets,
+    );
+    return (model) => {
+      const playing = kit.player.playing !== null;
+      play.textContent = t(playing ? 'slerp.pause' : kit.reducedMotion ? 'slerp.step' : 'slerp.play');
+      play.setAttribute('aria-pressed', String(playing));
+      s.textContent = fmtQuat(model.point.s);
+      coefficients.textContent = `φ = ${fmtDeg(model.phiDeg)} · l₁ = ${fmt(model.point.l1)} · l₂ = ${fmt(model.point.l2)}`;
+    };
+  });
+}
+
+/** p and q, each by Euler angles, axis and angle, or components. */
+export function keySection(kit: SlerpKit): void {
+  const { t } = kit;
+  kit.section('panel', t('slerp.keys'), (root) => {
+    kit.quatEditor(root, 'p', { name: 'p', modeKey: 'pmode' });
+    kit.quatEditor(root, 'q', { name: 'q', modeKey: 'qmode' });
+  });
+}
+
+/** p·q, the flip to −q when it is negative, and the long way on request. */
+export function shortSection(kit: SlerpKit): void {
+  const { t } = kit;
+  kit.section('panel', t('slerp.short.section'), (root) => {
+    const dot = el('p', { className: 'slerp-readout-line', 'data-readout': 'dot' });
+    const flip = el('p', { className: 'slerp-flip', role: 'status', 'aria-live': 'polite', 'data-notice': 'flip' });
+    const turns = el('p', { className: 'slerp-turns', 'data-readout': 'turns' });
+    root.append(dot, flip);
+    kit.checkbox(root, 'long', t('slerp.short.toggle'));
+    root.append(turns);
+    return (model, state) => {
+      const { path } = model;
+      dot.textContent = `p·q = ${fmt(path.dot)}`;
+      flip.textContent = path.farSide ? t(state.long ? 'slerp.short.longOn' : 'slerp.short.flip', { dot: fmt(path.dot), phi: fmtDeg(model.phiDeg) }) : '';
+      flip.hidden = !path.farSide;
+      const theta = fmtDeg(model.thetaDeg);
+      turns.textContent = path.farSide
+        ? t(state.long ? 'slerp.short.turnsLong' : 'slerp.short.turnsShort', { theta, other: fmtDeg(360 - model.thetaDeg) })
+        : t(state.long ? 'slerp.short.longSame' : 'slerp.short.near', { theta });
+    };
+  });
+}
+
+/** The pole of the stereographic view, which points it sends far away, and the comparisons drawn with slerp. */
+export function projectionSection(kit: SlerpKit): void {
+  const { t } = kit;
+  kit.section('panel', t('slerp.proj.section'), (root) => {
+    const poles = POLES.map((value) => ({ value, label: value === 'auto' ? t('slerp.proj.auto') : value.replace('-', '−'), title: t(`slerp.pole.${value}`) }));
+    kit.choice(root, 'pole', t('slerp.proj.pole'), poles);
+    const used = el('p', { className: 'slerp-readout-line', 'data-readout': 'pole' });
+    const far = el('p', { className: 'hint', 'data-readout': 'far' });
+    root.append(used, far, el('p', { className: 'hint', text: t('slerp.proj.grid') }));
+    kit.toggles(root, 'show', t('slerp.compare.legend'), COMPARISONS.map((value) => ({ value, label: t(`slerp.compare.${value}`) })));
+    return (model, state) => {
+      const { pole } = model;
+      used.textContent = t(state.pole === 'auto' ? 'slerp.proj.usedAuto' : 'slerp.proj.used', {
+        pole: model.poleText,
+        value: `(${[pole.x, pole.y, pole.z, pole.w].map((c) => fmt(c, 1)).join(', ')})`,
+      });
+      const notes: string[] = [];
+      if (model.farNames.length) notes.push(t('slerp.proj.far', { names: model.farNames.join(', ') }));
+      if (model.poleNames.length) notes.push(t('slerp.proj.atPole', { names: model.poleNames.join(', ') }));
+      far.textContent = notes.length ? notes.join(' ') : t('slerp.proj.allNear');
+    };
+  });
+}

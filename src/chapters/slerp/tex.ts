@@ -1,0 +1,47 @@
+/**
+ * The proof's formulas with live numbers: cos φ = p·q, l1 and l2 as the
+ * ratios of the heights to sin φ (11.24, 11.25), and s = l1·p + l2·q as
+ * columns. Only numbers we format ourselves go into the TeX (see formula.ts).
+ */
+import type { Quat } from '../../math/quaternion';
+import { radToDeg } from '../../math/vector';
+import { fmt } from '../../ui/format';
+import { matrixTex } from '../../ui/formula';
+import type { SlerpPath, SlerpPoint } from './model';
+
+const deg = (radians: number) => `${fmt(radToDeg(radians), 2)}^\\circ`;
+
+/** cos φ = p·q, l1, l2 and the heights, with the live numbers. */
+export function proofTex(path: SlerpPath, point: SlerpPoint): string {
+  const { t } = point;
+  const q = path.flipped ? '(-\\mathbf{q})' : '\\mathbf{q}';
+  const phi = path.phi;
+  const cosLine = `\\cos\\phi &= \\mathbf{p}\\cdot ${q} = ${fmt(path.flipped ? -path.dot : path.dot)}, \\quad \\phi = ${deg(phi)}`;
+  if (point.linearFallback) {
+    // sin φ is (almost) 0: slerp does not use the ratios, it takes l1 = 1 − t and l2 = t.
+    return `\\begin{aligned} ${cosLine} \\\\ l_1 &= 1 - t = \\htmlClass{l-entry}{${fmt(point.l1)}}, \\quad l_2 = t = \\htmlClass{l-entry}{${fmt(point.l2)}} \\end{aligned}`;
+  }
+  if (point.antipodal) {
+    // q' = −p: sin φ = 0 and the plane is not given by p and q; s = cos(πt)·p + sin(πt)·e2.
+    return `\\begin{aligned} ${cosLine} \\\\ l_1 &= \\cos(\\pi t) = \\htmlClass{l-entry}{${fmt(point.l1)}}, \\quad l_2 = \\sin(\\pi t) = \\htmlClass{l-entry}{${fmt(point.l2)}} \\end{aligned}`;
+  }
+  const lines = [
+    cosLine,
+    `l_1 &= \\frac{\\sin(\\phi(1-t))}{\\sin\\phi} = \\frac{\\sin(${deg(phi * (1 - t))})}{\\sin(${deg(phi)})} = \\htmlClass{l-entry}{${fmt(point.l1)}}`,
+    `l_2 &= \\frac{\\sin(\\phi t)}{\\sin\\phi} = \\frac{\\sin(${deg(phi * t)})}{\\sin(${deg(phi)})} = \\htmlClass{l-entry}{${fmt(point.l2)}}`,
+    `h_1 &= \\sin(\\phi(1-t)) = l_1 \\sin\\phi = ${fmt(point.h1)}`,
+    `h_2 &= \\sin(\\phi t) = l_2\\sin\\phi = ${fmt(point.h2)}`,
+  ];
+  return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
+}
+
+/** s = l1·p + l2·q as column vectors. */
+export function sumTex(path: SlerpPath, point: SlerpPoint): string {
+  const col = (u: Quat, cls = 'v-entry') => matrixTex([u.x, u.y, u.z, u.w], { rows: 4, cols: 1, className: cls });
+  const s = col(point.s, 's-entry');
+  if (point.linearFallback) {
+    return `\\mathbf{s} = \\frac{(1-t)\\,\\mathbf{p} + t\\,${path.flipped ? '(-\\mathbf{q})' : '\\mathbf{q}'}}{\\lVert\\cdot\\rVert} = \\frac{${fmt(point.l1)}${col(path.p)} + ${fmt(point.l2)}${col(path.target)}}{${fmt(point.lerpNorm)}} = ${s}`;
+  }
+  const second = point.antipodal ? '\\mathbf{e}_2' : path.flipped ? '(-\\mathbf{q})' : '\\mathbf{q}';
+  return `\\mathbf{s} = l_1\\mathbf{p} + l_2${second} = ${fmt(point.l1)}${col(path.p)} + ${fmt(point.l2)}${col(point.side2)} = ${s}`;
+}
