@@ -38,26 +38,34 @@ async function visibleRegionShare(page: Page): Promise<number> {
 /** Waits for two animation frames: the runtime redraws in the next one. */
 const frames = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
 
+/**
+ * Terms a Korean page writes in Latin letters on purpose (glossary: 구면 선형 보간(slerp)), and
+ * names of things; they are not English sentences.
+ */
+const LATIN_TERMS = ['slerp', 'nlerp', 'lerp', 'squad', 'Catmull', 'Rom', 'three', 'js', 'Unity', 'WebGL', 'KaTeX', 'Quaternion', 'Lab', 'fps'];
+
 /** Visible text (and accessible names) with three or more English words in a row, outside the formulas. */
 async function englishSentences(page: Page): Promise<string[]> {
-  return page.evaluate(() => {
+  return page.evaluate((terms) => {
+    const termPattern = new RegExp(`\\b(?:${terms.join('|')})\\b`, 'g');
     const sentence = /[A-Za-z][a-z']+(?:[ ,]+[A-Za-z][a-z']+){2,}/;
+    const isSentence = (text: string) => sentence.test(text.replace(termPattern, '·'));
     const found: string[] = [];
     const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
     for (let node = walker.nextNode(); node; node = walker.nextNode()) {
       const parent = node.parentElement;
       if (!parent || parent.closest('.katex, script, style, noscript, option, [hidden]')) continue;
       const text = node.textContent ?? '';
-      if (sentence.test(text)) found.push(text.trim());
+      if (isSentence(text)) found.push(text.trim());
     }
     for (const element of document.querySelectorAll('[aria-label], [title]')) {
       for (const name of ['aria-label', 'title']) {
         const text = element.getAttribute(name);
-        if (text && sentence.test(text)) found.push(`${name}: ${text}`);
+        if (text && isSentence(text)) found.push(`${name}: ${text}`);
       }
     }
     return found;
-  });
+  }, LATIN_TERMS);
 }
 
 async function seriousAxeViolations(page: Page): Promise<string[]> {
@@ -89,8 +97,10 @@ for (const id of CHAPTER_IDS) {
         const regions = page.locator('[data-region]');
         expect(await regions.count(), 'regions').toBeGreaterThan(0);
         for (const region of await regions.all()) await expect(region, `${view}: ${await region.getAttribute('data-region')}`).toBeVisible();
-        // Only a view other than the primary one is marked.
-        expect(await page.locator('.view-named').count(), view).toBe(index === 0 ? 0 : 1);
+        // Only a view other than the primary one is marked, and the page is taken to it.
+        const named = page.locator('.view-named');
+        if (index === 0) expect(await named.count(), view).toBe(0);
+        else await expect(named.first(), `${view} marked and scrolled into sight`).toBeInViewport();
       }
     });
 
@@ -182,6 +192,9 @@ for (const id of CHAPTER_IDS) {
     });
 
     test('50 cycles of entering and leaving leave no WebGL context, observer or listener behind', async ({ page }) => {
+      // Each cycle mounts the chapter and draws its first frame (shaders compile in software here): about
+      // 0.4 s on an idle 2-core machine, twice that when it is busy, so this one test gets room for 50 of them.
+      test.setTimeout(150_000);
       await page.setViewportSize({ width: 320, height: 240 });
       await page.addInitScript(() => {
         const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };

@@ -7,7 +7,8 @@
  */
 import type { Translate } from '../i18n';
 import { parseNumber } from '../app/params';
-import { quatToEuler, eulerToQuat } from '../math/euler';
+import { anglesToDegrees, anglesToRadians, eulerToQuat, quatToEuler } from '../math/euler';
+import { degToRad, radToDeg } from '../math/vector';
 import { fromAxisAngle, norm, quat, toAxisAngle, type Quat } from '../math/quaternion';
 import { el, nextId } from './dom';
 import { fmt } from './format';
@@ -15,7 +16,6 @@ import { createSegmented } from './segmented';
 import { createSliders, eulerAngleSliderSpecs } from './slider';
 
 export type QuatEditMode = 'euler' | 'axis' | 'components';
-const DEG = Math.PI / 180;
 /** Components typed within this of unit length are taken as they are (the 4 shown decimals). */
 const UNIT_NOTE_TOLERANCE = 5e-5;
 
@@ -73,7 +73,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     eulerDegrees(current),
     (key, degrees) => {
       eulerShown = { ...eulerShown, [key]: degrees };
-      commit(eulerToQuat({ x: eulerShown.x * DEG, y: eulerShown.y * DEG, z: eulerShown.z * DEG }, 'xyz'));
+      commit(eulerToQuat(anglesToRadians(eulerShown), 'xyz'));
     },
     t,
   );
@@ -98,7 +98,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     if (Math.hypot(ax, ay, az) < 1e-12) return message.textContent = t('quat.zeroAxis'), undefined;
     if (Math.abs(angle) > 720) return message.textContent = t('quat.angleRange'), undefined;
     axisEdited = false;
-    commit(fromAxisAngle({ x: ax, y: ay, z: az }, angle * DEG));
+    commit(fromAxisAngle({ x: ax, y: ay, z: az }, degToRad(angle)));
   };
   applyAxis.addEventListener('click', fromAxisFields);
   for (const f of [...axisFields, angleField]) {
@@ -140,7 +140,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   function refresh(except: 'euler' | 'none') {
     if (except !== 'euler') {
       // Keep the slider angles the student chose when they still give this rotation.
-      const again = eulerToQuat({ x: eulerShown.x * DEG, y: eulerShown.y * DEG, z: eulerShown.z * DEG }, 'xyz');
+      const again = eulerToQuat(anglesToRadians(eulerShown), 'xyz');
       const same = Math.abs(Math.abs(again.x * current.x + again.y * current.y + again.z * current.z + again.w * current.w) - 1) < 1e-9;
       if (!same) {
         eulerShown = eulerDegrees(current);
@@ -149,7 +149,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     }
     const { axis, angle } = toAxisAngle(current);
     axisFields.forEach((f, i) => (f.input.value = fmt([axis.x, axis.y, axis.z][i]!)));
-    angleField.input.value = fmt(angle / DEG, 2);
+    angleField.input.value = fmt(radToDeg(angle), 2);
     componentFields.forEach((f, i) => (f.input.value = fmt([current.x, current.y, current.z, current.w][i]!)));
   }
 
@@ -167,7 +167,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
 
 function eulerDegrees(q: Quat) {
   const { angles } = quatToEuler(q, 'xyz');
-  return { x: angles.x / DEG, y: angles.y / DEG, z: angles.z / DEG };
+  return anglesToDegrees(angles);
 }
 
 function numberInput(id: string, label: string, key?: string) {
