@@ -18,6 +18,8 @@ export default defineConfig({
     deviceScaleFactor: 1,
     launchOptions: chromiumLaunchOptions(),
     trace: 'off',
+    // The service worker would serve later tests from its cache; offline.spec.ts allows it for itself.
+    serviceWorkers: 'block',
   },
   webServer,
 });

@@ -1,4 +1,5 @@
 import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 
 /**
  * The Content-Security-Policy of the built site, as a <meta> tag (static hosts may not set headers):
@@ -36,7 +37,38 @@ function contentSecurityPolicy(): Plugin {
 // base './' keeps every asset URL relative, so dist/ works from any sub-path of any static host.
 export default defineConfig({
   base: './',
-  plugins: [contentSecurityPolicy()],
+  plugins: [
+    contentSecurityPolicy(),
+    // Offline after the first visit: a Workbox service worker precaches the whole site (every chapter's chunk,
+    // the styles, KaTeX's woff2 fonts, the thumbnails). A new deploy waits until the page offers a Reload (src/app/offline.ts).
+    VitePWA({
+      registerType: 'prompt',
+      injectRegister: null,
+      // The icons are in public/ and globPatterns takes them already.
+      includeManifestIcons: false,
+      manifest: {
+        name: 'Quaternion Lab',
+        short_name: 'Quaternion Lab',
+        description: 'Interactive lessons on 3D rotation: Euler transforms, quaternions, slerp, rotation matrices and gimbal lock.',
+        start_url: './',
+        scope: './',
+        display: 'standalone',
+        background_color: '#f7f7f4',
+        theme_color: '#2457c5',
+        icons: [
+          { src: 'icon-192.png', sizes: '192x192', type: 'image/png' },
+          { src: 'icon-512.png', sizes: '512x512', type: 'image/png' },
+          { src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml' },
+        ],
+      },
+      workbox: {
+        // Browsers that run this app all take woff2, so the other KaTeX font formats stay out of the cache.
+        globPatterns: ['**/*.{js,css,html,svg,png,woff2,webmanifest}'],
+        navigateFallback: 'index.html',
+        cleanupOutdatedCaches: true,
+      },
+    }),
+  ],
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,

@@ -39,6 +39,9 @@ export const shellEn = {
   'quat.zeroAxis': 'An axis of length zero names no direction; kept the last quaternion.',
   'quat.angleRange': 'Use an angle from −720° to 720°; kept the last quaternion.',
   'quat.normalized': 'Normalized: the typed quaternion had length {norm}, so it was divided by it.',
+  'update.ready': 'A new version of Quaternion Lab is ready.',
+  'update.reload': 'Reload',
+  'update.later': 'Later',
   'loading': 'Loading…',
   'loadFailed': 'This chapter could not be loaded. Reload the page to try again.',
 } as const;

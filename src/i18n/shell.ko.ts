@@ -41,6 +41,9 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
   'quat.zeroAxis': '길이가 0인 축은 방향이 없습니다. 이전 사원수를 그대로 둡니다.',
   'quat.angleRange': '회전각은 −720°부터 720°까지 입력해 주세요. 이전 사원수를 그대로 둡니다.',
   'quat.normalized': '정규화했습니다: 입력한 사원수의 크기가 {norm}이어서 그 값으로 나누었습니다.',
+  'update.ready': '사원수 실험실의 새 버전이 준비되었습니다.',
+  'update.reload': '새로 고치기',
+  'update.later': '나중에',
   'loading': '불러오는 중…',
   'loadFailed': '단원을 불러오지 못했습니다. 페이지를 새로 고쳐 다시 시도해 주세요.',
 };
