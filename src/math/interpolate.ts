@@ -210,8 +210,13 @@ export function squadControlPoint(prev: Quat, q: Quat, next: Quat): Quat {
   return multiply(q, exp({ x: -(a.x + b.x) / 4, y: -(a.y + b.y) / 4, z: -(a.z + b.z) / 4 }));
 }
 
-/** Each key negated where needed so that consecutive keys have a non-negative dot product. */
-function alignHemispheres(values: readonly Quat[]): Quat[] {
+/**
+ * Each key negated where needed so that consecutive keys have a non-negative
+ * dot product (the same rotations, on the short way between neighbours). A
+ * key left as it is is the same object, so `aligned[i] !== values[i]` says it
+ * was negated. Assumes finite input.
+ */
+export function alignHemispheres(values: readonly Quat[]): Quat[] {
   const out: Quat[] = [];
   for (const q of values) {
     const prev = out[out.length - 1];

@@ -40,3 +40,19 @@ export function frameView(view: View, points: readonly Vec3[], margin = 0.3, min
   camera.lookAt(centre);
   view.controls?.update();
 }
+
+/**
+ * Turns a view's camera to face a plane (unit `normal`) from the side it is on now, tilted `tilt`
+ * radians towards the world's up so that the picture keeps some depth, then frames `points` as
+ * frameView does. (A circle in that plane is then seen as a circle, not edge-on.)
+ */
+export function frameViewFacing(view: View, points: readonly Vec3[], normal: Vec3, tilt: number, margin = 0.3, minRadius = 0.8): void {
+  const target = view.controls?.target ?? new Vector3();
+  const n = new Vector3(normal.x, normal.y, normal.z).normalize();
+  if (n.dot(view.camera.position.clone().sub(target)) < 0) n.negate();
+  const up = new Vector3(0, 1, 0).addScaledVector(n, -n.y);
+  if (up.lengthSq() < 1e-6) up.set(1, 0, 0).addScaledVector(n, -n.x);
+  up.normalize();
+  view.camera.position.copy(target).add(n.multiplyScalar(Math.cos(tilt)).addScaledVector(up, Math.sin(tilt)));
+  frameView(view, points, margin, minRadius);
+}

@@ -146,3 +146,23 @@ export function setQuaternion(object: Object3D, q: Quat): void {
 export function setPosition(object: Object3D, v: Vec3): void {
   object.position.set(v.x, v.y, v.z);
 }
+
+/**
+ * `count` teapots of one size sharing one geometry, each with its own material: several views of one lesson cost
+ * one tessellation.
+ */
+export function createTeapots(count: number, { size = 0.8, color = 0xc9a227, opacity = 1 }: TeapotOptions = {}): Mesh[] {
+  const geometry = new TeapotGeometry(size, 8, true, true, true, true, true);
+  return Array.from({ length: count }, () => new Mesh(geometry, surfaceMaterial(color, opacity)));
+}
+
+/**
+ * Transforms an object by our row-major 3×3 matrix as it is: any linear map, not only a rotation (a blend of two
+ * rotation matrices squashes the teapot). From then on the object keeps this matrix; its position, quaternion and
+ * scale are not used.
+ */
+export function setLinearMatrix(object: Object3D, m: Mat3): void {
+  object.matrixAutoUpdate = false;
+  object.matrix.set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1);
+  object.matrixWorldNeedsUpdate = true;
+}

@@ -1,0 +1,142 @@
+/**
+ * The three methods side by side in one viewport (one renderer, three
+ * regions): in each, the teapot at t — turned by the lerped Euler angles, by
+ * slerp, or transformed by the blended matrix, squashed — the path its spout
+ * tip traces over all of t, the tip at p, at q and now, and in the Euler and
+ * matrix regions slerp's path, faint, for comparison. The three teapots share
+ * one geometry, and orbiting one region turns the other two cameras with it.
+ */
+import { Group } from 'three';
+import type { Translate } from '../../i18n';
+import type { Mat3 } from '../../math/matrix';
+import type { Vec3 } from '../../math/vector';
+import { createDot, createTube } from '../../scene/markers';
+import { ROLE_COLORS, createAxes, createLabel, createPolyline, createTeapots, setLinearMatrix, setPosition } from '../../scene/objects';
+import { createViewport, disposeTree } from '../../scene/viewport';
+import { el } from '../../ui/dom';
+import { fmt } from '../../ui/format';
+import { METHODS, TEAPOT_SIZE, type Method, type Tracks } from './model';
+import type { EulerInterpolationKey } from './text.en';
+
+/** Each method's colour in the 3D views: slerp keeps the interpolated s's role colour; the other two match their plot curves (style.css). */
+const METHOD_COLORS: Readonly<Record<Method, number>> = { euler: 0xc2185b, slerp: ROLE_COLORS.s, matrix: 0x8a5a00 };
+const PATH_RADIUS = 0.016;
+const DOT_RADIUS = 0.045;
+const NOW_RADIUS = 0.06;
+const REFERENCE_OPACITY = 0.55;
+/** Tips closer than this (scene units) are one point: a tube needs distinct points to find its direction. */
+const SAME_POINT = 1e-9;
+/** The tube follows every so many samples of the tip (it is a smooth curve through them; a tube costs per point). */
+const TUBE_STRIDE = 2;
+
+/**
+ * Every TUBE_STRIDE-th point and the last, with repeats in a row dropped (a tip that stands still while its
+ * teapot turns about an axis through it).
+ */
+function tubePoints(points: readonly Vec3[]): Vec3[] {
+  const out: Vec3[] = [];
+  points.forEach((p, i) => {
+    if (i % TUBE_STRIDE !== 0 && i !== points.length - 1) return;
+    const last = out[out.length - 1];
+    if (!last || Math.hypot(p.x - last.x, p.y - last.y, p.z - last.z) > SAME_POINT) out.push(p);
+  });
+  return out;
+}
+
+export interface MethodView {
+  /** The linear map of the teapot: a rotation, or the blended matrix. */
+  readonly matrix: Mat3;
+  readonly tip: Vec3;
+  /** The caption: the method's name (and its short name, for a small frame) and its number at t. */
+  readonly name: string;
+  readonly short: string;
+  readonly detail: string;
+}
+
+export interface EulerInterpolationSceneState {
+  readonly tracks: Tracks;
+  readonly methods: Readonly<Record<Method, MethodView>>;
+  readonly shown: Readonly<Record<Method, boolean>>;
+  /** Said over the empty viewport when no method is shown. */
+  readonly emptyText: string;
+}
+
+export function createEulerInterpolationScene(t: Translate<EulerInterpolationKey>) {
+  const viewport = createViewport(
+    METHODS.map((method) => ({ id: method, label: t(`euler-interpolation.view.${method}Label`), cameraPosition: [2.45, 2.05, 3.2] as const, target: [0.15, 0.3, 0] as const, fov: 40, minAspect: 0.85 })),
+    t,
+  );
+  const teapots = createTeapots(METHODS.length, { size: TEAPOT_SIZE });
+  const empty = el('p', { className: 'ei-empty', hidden: true });
+  viewport.element.append(empty);
+
+  const parts = METHODS.map((method, i) => {
+    const view = viewport.view(method);
+    const paths = new Group();
+    const now = createDot(NOW_RADIUS, ROLE_COLORS.s);
+    view.scene.add(createAxes({ length: 1.25 }), teapots[i]!, paths, now);
+    const name = el('span', { className: 'ei-caption-name' });
+    const short = el('span', { className: 'ei-caption-short' });
+    const detail = el('span', { className: 'ei-caption-detail' });
+    view.element.append(el('p', { className: 'view-caption ei-caption' }, name, short, detail));
+    return { method, view, teapot: teapots[i]!, paths, now, name, short, detail };
+  });
+
+  // One camera for the three regions: orbiting any of them turns the others the same way.
+  let syncing = false;
+  for (const { view } of parts) {
+    view.controls?.addEventListener('change', () => {
+      if (syncing) return;
+      syncing = true;
+      for (const other of parts) {
+        if (other.view === view) continue;
+        other.view.camera.position.copy(view.camera.position);
+        other.view.controls?.update();
+      }
+      syncing = false;
+    });
+  }
+
+  let drawnTracks: Tracks | null = null;
+  function rebuildPaths(tracks: Tracks) {
+    for (const { method, paths } of parts) {
+      disposeTree(paths);
+      const tips = tracks[method].tips;
+      const path = tubePoints(tips);
+      // Keys of one orientation leave the tip where it is: then there is no path to draw.
+      if (path.length > 1) paths.add(createTube(path, PATH_RADIUS, METHOD_COLORS[method]));
+      if (method !== 'slerp') paths.add(createPolyline(tracks.slerp.tips, ROLE_COLORS.s, REFERENCE_OPACITY));
+      for (const [role, tip] of [['p', tips[0]!], ['q', tips[tips.length - 1]!]] as const) {
+        const dot = createDot(DOT_RADIUS, ROLE_COLORS[role]);
+        setPosition(dot, tip);
+        const label = createLabel(role, `ei-label ei-label-${role}`);
+        label.position.set(tip.x, tip.y + 0.16, tip.z);
+        paths.add(dot, label);
+      }
+    }
+  }
+
+  return {
+    element: viewport.element,
+    regions: Object.fromEntries(parts.map((part) => [part.method, part.view.element])) as Record<Method, HTMLElement>,
+    update(s: EulerInterpolationSceneState): void {
+      if (s.tracks !== drawnTracks) rebuildPaths(s.tracks);
+      drawnTracks = s.tracks;
+      for (const { method, view, teapot, now, name, short, detail } of parts) {
+        const m = s.methods[method];
+        setLinearMatrix(teapot, m.matrix);
+        setPosition(now, m.tip);
+        name.textContent = m.name;
+        short.textContent = m.short;
+        detail.textContent = m.detail;
+        // Which methods are shown is state, not a view: a method left out gives its room to the others.
+        view.element.dataset.off = String(!s.shown[method]);
+        view.element.dataset.tip = [m.tip.x, m.tip.y, m.tip.z].map((c) => fmt(c)).join(',');
+      }
+      empty.hidden = METHODS.some((method) => s.shown[method]);
+      empty.textContent = s.emptyText;
+      viewport.requestRender();
+    },
+    dispose: () => viewport.dispose(),
+  };
+}

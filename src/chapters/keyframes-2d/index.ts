@@ -1,0 +1,59 @@
+/**
+ * Chapter "Keyframe animation in 2D": an arrow-nosed shape between keys that
+ * the student drags (centre p, angle θ), the in-between frames the computer
+ * fills in at the frame rate, a timeline with the keys, the frames and t,
+ * and the lecture's p(t) = (1 − t)p₀ + t·p₁ and θ(t) = (1 − t)θ₀ + t·θ₁ for
+ * the current segment with its live numbers (its t is the segment's own u).
+ */
+import { defineChapter } from '../../app/chapter';
+import { el } from '../../ui/dom';
+import { KEY_DRAG_GAP, createTimeline, keyPatch, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
+import { keyframes2dModel, keysSpec, params, publishKeyframes2d } from './model';
+import { createPlaneFigure } from './plane';
+import { formulaSection, framesSection, keysSection, play, timeSection } from './sections';
+import en from './text.en';
+import ko from './text.ko';
+import './style.css';
+
+export default defineChapter({
+  params,
+  texts: { en, ko },
+  intro: ['keyframes-2d.intro1', 'keyframes-2d.intro2'],
+  prose: ['keyframes-2d.prose1', 'keyframes-2d.prose2', 'keyframes-2d.prose3'],
+  views: [{ id: 'plane', label: (t) => t('keyframes-2d.view.plane') }],
+  model: keyframes2dModel,
+  publish: publishKeyframes2d,
+  mount(kit) {
+    const { t } = kit;
+    const figure = createPlaneFigure(t, {
+      onChoose: (key) => kit.input({ key }),
+      onMove: (index, x, y) => kit.input(keyPatch(kit.state, index, [x, y, kit.state.keys[index]![2]!], keysSpec)),
+      onTurn: (index, angle) => kit.input(keyPatch(kit.state, index, [...kit.state.keys[index]!.slice(0, 2), angle], keysSpec)),
+    });
+    const timeline = createTimeline({
+      label: t('keyframes-2d.timeline.label'),
+      keyName: (index) => subscripted('k', index),
+      onScrub: (time) => kit.input({ t: time }),
+      onKey: (index) => kit.input({ key: index, t: kit.model.times[index]! }),
+      // The key carries t with it, so that its pose stays the one shown.
+      onKeyTime: (index, time) => {
+        const patch = keyTimePatch(kit.state, index, time, KEY_DRAG_GAP);
+        kit.input({ ...patch, t: keyTimesOf({ keys: kit.state.keys, ...patch })[index]! });
+      },
+    });
+    const view = el('div', { className: 'kf2d-view' }, figure.element, timeline.element);
+    kit.stage.append(view);
+    kit.region('plane', view);
+    kit.cleanup(figure.dispose);
+    kit.cleanup(timeline.dispose);
+    kit.draw((model, state) => {
+      figure.update(model, state.onion);
+      timeline.update({ times: model.times, t: state.t, segment: model.segment.index, chosen: model.chosen, frames: model.frames.times, samples: null });
+    });
+    timeSection(kit);
+    keysSection(kit);
+    framesSection(kit);
+    formulaSection(kit);
+  },
+  autoplay: play,
+});

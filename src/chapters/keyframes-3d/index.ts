@@ -1,0 +1,67 @@
+/**
+ * Chapter "Keyframe animation in 3D": a teapot keyed in position and
+ * orientation (three Euler angles), the six channel graphs over time with the
+ * keys as dots (the lecture's figure), the track sampled N times as teapots
+ * (its seven teapots), linear or higher-order (Catmull–Rom) interpolation
+ * changing both, and the pose at t with the numbers of its segment.
+ */
+import { defineChapter } from '../../app/chapter';
+import { KEY_DRAG_GAP, createTimeline, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
+import { keyframes3dModel, params, publishKeyframes3d } from './model';
+import { createKeyframes3dScene } from './scene';
+import { formulaSection, graphsSection, keysSection, orderSection, play, samplingSection, timeSection } from './sections';
+import en from './text.en';
+import ko from './text.ko';
+import './style.css';
+
+export default defineChapter({
+  params,
+  texts: { en, ko },
+  intro: ['keyframes-3d.intro1', 'keyframes-3d.intro2'],
+  prose: ['keyframes-3d.prose1', 'keyframes-3d.prose2', 'keyframes-3d.prose3'],
+  views: [
+    { id: 'scene', label: (t, state) => t('keyframes-3d.view.scene', { samples: state.samples }), regions: ['scene', 'timeline'] },
+    { id: 'graphs', label: (t) => t('keyframes-3d.view.graphs') },
+  ],
+  model: keyframes3dModel,
+  publish: publishKeyframes3d,
+  mount(kit) {
+    const { t } = kit;
+    const scene = createKeyframes3dScene(t);
+    kit.stage.append(scene.element);
+    kit.region('scene', scene.element);
+    kit.cleanup(scene.dispose);
+    kit.draw((model, state) =>
+      scene.update({
+        curves: model.curves,
+        keys: model.keyPositions,
+        chosen: model.chosen,
+        now: model.now,
+        caption: t('keyframes-3d.scene.caption', { samples: state.samples, interp: t(`keyframes-3d.interp.${state.interp}`), order: state.order }),
+      }),
+    );
+    // Embedded, the graphs are a view in the stage (each graph shows t as a line; the timeline goes with the teapots).
+    graphsSection(kit);
+    const timeline = createTimeline({
+      label: t('keyframes-3d.timeline.label'),
+      keyName: (index) => subscripted('k', index),
+      onScrub: (time) => kit.input({ t: time }),
+      onKey: (index) => kit.input({ key: index, t: kit.model.times[index]! }),
+      onKeyTime: (index, time) => {
+        const patch = keyTimePatch(kit.state, index, time, KEY_DRAG_GAP);
+        kit.input({ ...patch, t: keyTimesOf({ keys: kit.state.keys, ...patch })[index]! });
+      },
+    });
+    kit.stage.append(timeline.element);
+    kit.region('timeline', timeline.element);
+    kit.cleanup(timeline.dispose);
+    kit.draw((model, state) => timeline.update({ times: model.times, t: state.t, segment: model.segment.index, chosen: model.chosen, frames: null, samples: model.curves.sampleTimes }));
+    timeSection(kit);
+    samplingSection(kit);
+    keysSection(kit);
+    orderSection(kit);
+    formulaSection(kit);
+  },
+  autoplay: play,
+});
+

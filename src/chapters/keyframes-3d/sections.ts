@@ -1,0 +1,186 @@
+/**
+ * The 3D keyframe chapter's sections: each builds its elements once and
+ * returns how it redraws from the model. Beside the view: t, play and the
+ * steps (by key and by sample), a key in or out; in the panel: the
+ * interpolation and the number of samples, the chosen key's six numbers and
+ * time, and the Euler order; with the formulas: the six graphs and the pose at t.
+ */
+import { EULER_ORDERS } from '../../math/euler';
+import { el } from '../../ui/dom';
+import { fmt, fmtDeg } from '../../ui/format';
+import { renderTex } from '../../ui/formula';
+import { createKeyEditor } from '../../ui/keyEditor';
+import { createStepper } from '../../ui/stepper';
+import { addKeyPatch, createTrackControls, keyTimePatch, keyValuePatch, removeKeyPatch, subscripted, togglePlay } from '../../ui/timeline';
+import { segmentTex } from '../../ui/trackTex';
+import { createChannelGraphs } from './graphs';
+import { CHANNELS, INTERPOLATIONS, PLAY_SECONDS, keysSpec, params, type Keyframes3dKit } from './model';
+import { rotationTex, segmentPoseTex, weightsTex } from './tex';
+
+export const play = (kit: Keyframes3dKit): void => togglePlay(kit, PLAY_SECONDS);
+
+/** Beside the view: t, Play, the steps by key and by sample, a key in at t or the chosen one out, and the pose at t. */
+export function timeSection(kit: Keyframes3dKit): void {
+  const { t } = kit;
+  kit.section('primary', t('keyframes-3d.time'), (root) => {
+    kit.sliders(root, [{ key: 't', label: t('keyframes-3d.t'), step: 0.001 }]);
+    const controls = createTrackControls({
+      labels: {
+        play: t('keyframes-3d.play'),
+        pause: t('keyframes-3d.pause'),
+        prevKey: t('keyframes-3d.prevKey'),
+        nextKey: t('keyframes-3d.nextKey'),
+        prevStep: t('keyframes-3d.prevSample'),
+        nextStep: t('keyframes-3d.nextSample'),
+        addKey: t('keyframes-3d.addKey'),
+        removeKey: (key) => t('keyframes-3d.removeKey', { key }),
+        full: t('keyframes-3d.full', { max: keysSpec.maxKeys }),
+        atKey: t('keyframes-3d.atKey'),
+        fewest: t('keyframes-3d.fewest', { min: keysSpec.minKeys }),
+      },
+      onPlay: () => play(kit),
+      onSeek: (time) => kit.input({ t: time }),
+      onAddKey: () => {
+        const patch = addKeyPatch(kit.state, kit.model.now.values, keysSpec);
+        if (patch) kit.input(patch);
+      },
+      onRemoveKey: () => {
+        const patch = removeKeyPatch(kit.state, keysSpec);
+        if (patch) kit.input(patch);
+      },
+    });
+    const where = el('p', { className: 'kf3d-readout', 'data-readout': 'segment' });
+    const sample = el('p', { className: 'kf3d-readout', 'data-readout': 'sample' });
+    const position = el('output', { 'data-readout': 'position' });
+    const angles = el('output', { 'data-readout': 'angles' });
+    root.append(
+      controls.element,
+      where,
+      sample,
+      el('p', { className: 'kf3d-readout' }, el('span', { text: 'p(t) = ' }), position),
+      el('p', { className: 'kf3d-readout' }, el('span', { text: `${t('keyframes-3d.angles')} ` }), angles),
+    );
+    return (model, state) => {
+      const { segment } = model;
+      controls.update({
+        playing: kit.player.playing !== null,
+        t: state.t,
+        times: model.times,
+        steps: model.curves.sampleTimes,
+        addBlock: model.addBlock,
+        canRemove: state.keys.length > keysSpec.minKeys,
+        chosenName: subscripted('k', model.chosen),
+      });
+      where.textContent = t('keyframes-3d.where', { from: subscripted('k', segment.index), to: subscripted('k', segment.index + 1), u: fmt(segment.u) });
+      sample.textContent = t(model.onSample ? 'keyframes-3d.onSample' : 'keyframes-3d.betweenSamples', { n: model.sample + 1, next: model.sample + 2, count: state.samples });
+      const v = model.now.values;
+      position.textContent = `(${fmt(v[0]!)}, ${fmt(v[1]!)}, ${fmt(v[2]!)})`;
+      angles.textContent = `(${fmtDeg(v[3]!)}, ${fmtDeg(v[4]!)}, ${fmtDeg(v[5]!)})`;
+    };
+  });
+}
+
+/** Linear or higher-order interpolation, and how many times the track is sampled (first in the panel). */
+export function samplingSection(kit: Keyframes3dKit): void {
+  const { t } = kit;
+  kit.section('panel', t('keyframes-3d.sampling'), (root) => {
+    kit.choice(root, 'interp', t('keyframes-3d.interp'), INTERPOLATIONS.map((value) => ({ value, label: t(`keyframes-3d.interp.${value}`), title: t(`keyframes-3d.interp.${value}.long`) })));
+    const samples = params.find((p) => p.key === 'samples')!;
+    const stepper = createStepper(
+      { key: 'samples', label: t('keyframes-3d.samples'), min: samples.min, max: samples.max, less: t('keyframes-3d.samples.less'), more: t('keyframes-3d.samples.more'), wholeNumber: t('keyframes-3d.samples.whole') },
+      kit.state.samples,
+      (value) => kit.input({ samples: value }),
+      t,
+    );
+    const lecture = el('button', { type: 'button', className: 'button', 'data-action': 'lecture-samples', text: t('keyframes-3d.samples.lecture') });
+    lecture.addEventListener('click', () => kit.input({ samples: 7 }));
+    root.append(el('div', { className: 'panel-row kf3d-samples' }, stepper.element, lecture), el('p', { className: 'hint', text: t('keyframes-3d.samples.hint') }));
+    return (_model, state) => {
+      stepper.set(state.samples);
+      lecture.disabled = state.samples === 7;
+    };
+  });
+}
+
+const CHANNEL_FIELDS = CHANNELS.map((name, c) => ({ name, c, angle: c >= 3 }));
+
+/** The chosen key: its position and three angles (sliders with fields), its time, and the spacing of the keys. */
+export function keysSection(kit: Keyframes3dKit): void {
+  const { t } = kit;
+  kit.section('panel', t('keyframes-3d.keys'), (root) => {
+    const editor = createKeyEditor({
+      t,
+      name: 'keyframes-3d-key',
+      labels: { choose: t('keyframes-3d.choose'), time: (key) => t('keyframes-3d.keyTime', { key }), firstTime: t('keyframes-3d.firstTime'), lastTime: t('keyframes-3d.lastTime') },
+      fields: CHANNEL_FIELDS.map(({ name, c, angle }) => {
+        const range = keysSpec.components[c]!;
+        return { key: `key-${name}`, label: t(`keyframes-3d.key.${name}`), min: range.min, max: range.max, step: angle ? 1 : 0.1, decimals: 2, ...(angle ? { unit: '°' } : {}) };
+      }),
+      onChoose: (key) => kit.input({ key }),
+      onValue: (index, component, value) => kit.input(keyValuePatch(kit.state, index, component, value, keysSpec)),
+      onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
+    });
+    const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
+    const even = el('button', { type: 'button', className: 'button', 'data-action': 'even-times', text: t('keyframes-3d.even') });
+    even.addEventListener('click', () => kit.input({ times: null }));
+    root.append(editor.element, el('p', { className: 'hint', text: t('keyframes-3d.dragHint') }), el('div', { className: 'panel-row' }, spacing, even));
+    return (model, state) => {
+      editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
+      spacing.textContent = t(state.times === null ? 'keyframes-3d.spacing.even' : 'keyframes-3d.spacing.own', { times: model.times.map((v) => fmt(v)).join(', ') });
+      even.hidden = state.times === null;
+    };
+  });
+}
+
+/** The order the three angles are combined in. */
+export function orderSection(kit: Keyframes3dKit): void {
+  const { t } = kit;
+  kit.section('panel', t('keyframes-3d.order'), (root) => {
+    kit.choice(root, 'order', t('keyframes-3d.order'), EULER_ORDERS.map((o) => ({ value: o, label: o })), { legendHidden: true });
+    root.append(el('p', { className: 'hint', text: t('keyframes-3d.orderHint') }));
+  });
+}
+
+/** The lecture's figure: the six graphs, a view of its own. */
+export function graphsSection(kit: Keyframes3dKit): void {
+  const { t } = kit;
+  kit.section(
+    'figures',
+    t('keyframes-3d.graphs'),
+    (root) => {
+      const graphs = createChannelGraphs(t, {
+        onChoose: (key) => kit.input({ key }),
+        onValue: (index, channel, value) => kit.input(keyValuePatch(kit.state, index, channel, value, keysSpec)),
+      });
+      root.append(graphs.element, el('p', { className: 'hint', text: t('keyframes-3d.graphs.hint') }));
+      return (model, state) => graphs.update(model, state.keys, state.t);
+    },
+    { view: 'graphs', className: 'kf3d-graphs-section' },
+  );
+}
+
+/** The pose at t, with the numbers of the current segment. */
+export function formulaSection(kit: Keyframes3dKit): void {
+  const { t } = kit;
+  kit.section('figures', t('keyframes-3d.formula'), (root) => {
+    const lead = el('p', { className: 'hint' });
+    const u = el('div', { className: 'formula', 'data-formula': 'u' });
+    const weights = el('div', { className: 'formula', 'data-formula': 'weights' });
+    const position = el('div', { className: 'formula', 'data-formula': 'position' });
+    const angles = el('div', { className: 'formula', 'data-formula': 'angles' });
+    const rotation = el('div', { className: 'formula', 'data-formula': 'rotation' });
+    root.append(lead, u, weights, position, angles, el('p', { className: 'hint', text: t('keyframes-3d.formula.euler') }), el('p', { className: 'hint', text: t('keyframes-3d.formula.rotation') }), rotation);
+    return (model, state) => {
+      const i = model.segment.index;
+      lead.textContent = t(`keyframes-3d.formula.${state.interp}`);
+      renderTex(u, segmentTex(state.t, i, model.times[i]!, model.times[i + 1]!, model.segment.u));
+      const w = weightsTex(model);
+      weights.hidden = w === null;
+      if (w !== null) renderTex(weights, w);
+      const [p, a] = segmentPoseTex(model);
+      renderTex(position, p!);
+      renderTex(angles, a!);
+      renderTex(rotation, rotationTex(model));
+    };
+  });
+}

@@ -1,0 +1,69 @@
+/**
+ * Chapter "Quaternion — summary": the lecture's recipe as one working tool.
+ * Key orientations are set by Euler angles, axis and angle, components or a
+ * rotation gizmo, and kept as quaternions; the in-between quaternion at t is
+ * slerped (or squad), turned into the lecture's rotation matrix, and the
+ * teapot plays. The three steps show at once with their numbers, with a note
+ * where a key is negated for the short way, and what blending the key
+ * matrices instead would do.
+ */
+import { defineChapter } from '../../app/chapter';
+import { fmt } from '../../ui/format';
+import { KEY_DRAG_GAP, createTimeline, keyPatch, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
+import { keysSpec, params, pipelineModel, publishPipeline } from './model';
+import { createPipelineScene } from './scene';
+import { compareSection, interpolationSection, keyValues, keysSection, play, stepsSection, timeSection } from './sections';
+import en from './text.en';
+import ko from './text.ko';
+import './style.css';
+
+export default defineChapter({
+  params,
+  texts: { en, ko },
+  intro: ['pipeline.intro1', 'pipeline.intro2'],
+  prose: ['pipeline.prose1', 'pipeline.prose2', 'pipeline.prose3'],
+  views: [
+    { id: 'teapot', label: (t) => t('pipeline.view.teapot'), regions: ['teapot', 'timeline'] },
+    { id: 'steps', label: (t) => t('pipeline.view.steps') },
+  ],
+  model: pipelineModel,
+  publish: publishPipeline,
+  mount(kit) {
+    const { t } = kit;
+    // The gizmo turns the chosen key.
+    const scene = createPipelineScene(t, (q) => kit.input(keyPatch(kit.state, kit.model.chosen, keyValues(q), keysSpec)));
+    const timeline = createTimeline({
+      label: t('pipeline.timeline.label'),
+      keyName: (index) => subscripted('k', index),
+      onScrub: (time) => kit.input({ t: time }),
+      onKey: (index) => kit.input({ key: index, t: kit.model.times[index]! }),
+      onKeyTime: (index, time) => {
+        const patch = keyTimePatch(kit.state, index, time, KEY_DRAG_GAP);
+        kit.input({ ...patch, t: keyTimesOf({ keys: kit.state.keys, ...patch })[index]! });
+      },
+    });
+    // One region for both 3D views (the played teapot and the chosen key): they go together.
+    kit.stage.append(scene.element, timeline.element);
+    kit.region('teapot', scene.element);
+    kit.region('timeline', timeline.element);
+    kit.cleanup(scene.dispose);
+    kit.cleanup(timeline.dispose);
+    kit.draw((model, state) => {
+      const chosen = model.rows[model.chosen]!;
+      scene.update({
+        matrix: model.matrix,
+        lerped: state.mlerp ? model.lerped : null,
+        key: chosen.given,
+        caption: `t = ${fmt(state.t)}`,
+        keyCaption: t('pipeline.key.caption', { key: subscripted('k', model.chosen) }),
+      });
+      timeline.update({ times: model.times, t: state.t, segment: model.segment.index, chosen: model.chosen, frames: model.frames, samples: null });
+    });
+    timeSection(kit);
+    interpolationSection(kit);
+    keysSection(kit);
+    compareSection(kit);
+    stepsSection(kit);
+  },
+  autoplay: play,
+});
