@@ -82,3 +82,24 @@ export function rotatePoint(p: Vec2, theta: number): Vec2 {
   const r = complexMultiply({ re: p.x, im: p.y }, fromAngle(theta));
   return { x: r.re, y: r.im };
 }
+
+/**
+ * The complex number of length `length` at angle θ radians:
+ * length·(cos θ + i sin θ). Multiplying by it turns by θ and scales by
+ * `length` (a q off the unit circle); `fromPolar(1, θ)` is `fromAngle(θ)`.
+ * @throws RangeError when an argument is not finite
+ */
+export function fromPolar(length: number, theta: number): Complex {
+  requireFinite('fromPolar', 'length', length);
+  requireFinite('fromPolar', 'theta', theta);
+  return { re: length * Math.cos(theta), im: length * Math.sin(theta) };
+}
+
+/**
+ * The 2×2 matrix (row-major) times the column (x, y): the lecture's
+ * (x′, y′) = [m00 m01; m10 m11](x, y). With `toMatrix2(q)` it gives the same
+ * point as the product pq, computed the matrix way. Assumes valid input.
+ */
+export function applyMat2(m: Mat2, v: Vec2): Vec2 {
+  return { x: m[0]! * v.x + m[1]! * v.y, y: m[2]! * v.x + m[3]! * v.y };
+}

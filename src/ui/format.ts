@@ -69,3 +69,11 @@ export function fmtPow10(value: number): string {
   const sup = String(power.exponent).replace(/[-0-9]/g, (c) => '⁻⁰¹²³⁴⁵⁶⁷⁸⁹'['-0123456789'.indexOf(c)]!);
   return `${power.mantissa}×10${sup}`;
 }
+
+/** "2.0000 + 1.0000i", "0.7071 - 0.7071i": a complex number re + im·i, its parts as `fmt` writes them. */
+export function fmtComplex(re: number, im: number, decimals = 4): string {
+  const imaginary = fmt(im, decimals);
+  return imaginary.startsWith('-')
+    ? `${fmt(re, decimals)} - ${imaginary.slice(1)}i`
+    : `${fmt(re, decimals)} + ${imaginary}i`;
+}

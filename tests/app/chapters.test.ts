@@ -121,8 +121,15 @@ describe.each(CHAPTER_IDS)('chapter %s', (id) => {
         const { state, notices } = parseParams(specs, new URLSearchParams([[spec.key, raw]]));
         const value = (state as Record<string, unknown>)[spec.key];
         expect(isUsable(spec, value), `${label} gave ${JSON.stringify(value)}`).toBe(true);
-        // The one value some kinds take as given: an empty list ("show nothing").
-        const accepted = spec.kind === 'list' && raw === '';
+        // The values some kinds take as given: an empty list ("show nothing"), and zero for a vector that may be
+        // zero (Euler angles 0,0,0: no rotation, unlike a rotation axis, which is declared nonZero), and the zero
+        // quaternion where a general quaternion is meant (algebra's p and q: a number, only no rotation), and
+        // 1,2 for a list of two numbers (complex's p: the point 1 + 2i).
+        const accepted =
+          (spec.kind === 'list' && raw === '') ||
+          (spec.kind === 'vec3' && !spec.nonZero && raw === '0,0,0') ||
+          (spec.kind === 'quat' && spec.general !== undefined && raw === '0,0,0,0') ||
+          (spec.kind === 'numbers' && spec.length === 2 && raw === '1,2');
         if (!accepted) expect(notices.map((n) => n.name), label).toEqual([spec.key]);
         for (const notice of notices) expect(notice.value.length, `${label}: the echo is shortened`).toBeLessThanOrEqual(41);
         // What is written back reads back the same, silently.

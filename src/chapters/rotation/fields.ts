@@ -1,0 +1,115 @@
+/**
+ * Three number fields bound to a vector of the state (the axis u, p, the
+ * axis u_r), generated from a spec as the kit's sliders are. A value is taken
+ * live while it is typed, whenever all three fields read as a vector the spec
+ * accepts; Enter or leaving a field commits it, and a bad entry (text, empty,
+ * NaN, a zero axis, a component out of range) gets its message while the last
+ * good vector stays and comes back into the fields. A field with focus is
+ * never rewritten, so a number typed key by key keeps its digits.
+ */
+import { parseNumber } from '../../app/params';
+import type { Vec3 } from '../../math/quaternion';
+import { el, nextId } from '../../ui/dom';
+import { fmt, fmtVec } from '../../ui/format';
+import type { RotationKit, VectorKey } from './model';
+
+const COMPONENTS = ['x', 'y', 'z'] as const;
+
+export interface VectorFieldsSpec {
+  readonly key: VectorKey;
+  /** The group's name for assistive technology (the section's heading says it on screen). */
+  readonly legend: string;
+  /** Why a vector cannot be used (its message), or null when it can. */
+  readonly refuse: (v: Vec3) => string | null;
+}
+
+export function vectorFields(kit: RotationKit, container: HTMLElement, spec: VectorFieldsSpec): HTMLElement {
+  const { t } = kit;
+  const id = nextId(`vector-${spec.key}`);
+  const error = el('p', { className: 'field-error vector-error', id: `${id}-error`, 'aria-live': 'polite', 'data-error': spec.key });
+  const inputs = COMPONENTS.map((c) =>
+    el('input', { type: 'text', id: `${id}-${c}`, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false, 'data-vector': spec.key, 'data-component': c, 'aria-describedby': error.id }),
+  );
+  const fieldset = el(
+    'fieldset',
+    { className: 'vector-fields', 'data-vector': spec.key },
+    el('legend', { className: 'visually-hidden', text: spec.legend }),
+    el('div', { className: 'vector-row' }, ...inputs.map((input, i) => el('span', { className: 'vector-field', 'data-field': COMPONENTS[i]! }, el('label', { for: input.id, text: t(`rotation.field.${COMPONENTS[i]!}`) }), input))),
+    error,
+  );
+  container.append(fieldset);
+
+  const current = () => kit.state[spec.key];
+  const setError = (message: string | null) => {
+    error.textContent = message ?? '';
+    for (const input of inputs) input.toggleAttribute('aria-invalid', message !== null);
+  };
+  const show = (v: Vec3, all = false) => {
+    inputs.forEach((input, i) => {
+      if (all || document.activeElement !== input) input.value = fmt(v[COMPONENTS[i]!]);
+    });
+  };
+  // Fields typed in since the last commit; the others stand for the state's own numbers, not their 4 shown decimals.
+  const typed = new Set<number>();
+  /** The vector the fields hold, or why it cannot be used. */
+  const read = (): { vector: Vec3 } | { problem: string } => {
+    const now = current();
+    const [x, y, z] = inputs.map((input, i) => (typed.has(i) ? parseNumber(input.value) : now[COMPONENTS[i]!]));
+    if (x == null || y == null || z == null) return { problem: t('rotation.error.number') };
+    const vector = { x, y, z };
+    const problem = spec.refuse(vector);
+    return problem === null ? { vector } : { problem };
+  };
+  // The last vector these fields put in the state: a redraw showing it is not news from elsewhere.
+  let sent: Vec3 | null = null;
+  const send = (vector: Vec3) => {
+    sent = vector;
+    kit.input({ [spec.key]: vector });
+  };
+
+  // The vector when the student started typing: a rejected entry goes back to it as a whole.
+  let beforeTyping = current();
+  inputs.forEach((input, i) => {
+    input.addEventListener('focus', () => {
+      if (typed.size === 0) beforeTyping = current();
+    });
+    input.addEventListener('input', () => {
+      typed.add(i);
+      const got = read();
+      if ('vector' in got) {
+        setError(null);
+        send(got.vector);
+      }
+    });
+    input.addEventListener('change', () => {
+      if (typed.size === 0) return;
+      const got = read();
+      typed.clear();
+      if ('vector' in got) {
+        setError(null);
+        send(got.vector);
+        beforeTyping = got.vector;
+        show(got.vector, true);
+        return;
+      }
+      if (current() !== beforeTyping) send(beforeTyping);
+      show(beforeTyping, true);
+      setError(`${got.problem} ${t('rotation.error.kept', { value: fmtVec(beforeTyping) })}`);
+    });
+  });
+
+  let drawn: Vec3 | null = null;
+  kit.draw((_model, state) => {
+    const v = state[spec.key];
+    if (v === drawn) return;
+    // A vector from elsewhere (a drag, a preset, a link) is shown, and a message about an older entry goes.
+    if (v !== sent) {
+      setError(null);
+      typed.clear();
+      beforeTyping = v;
+    }
+    drawn = v;
+    show(v);
+  });
+  return fieldset;
+}

@@ -1,0 +1,128 @@
+/**
+ * An editor for a general quaternion: any four numbers in a range, not
+ * normalized, the zero quaternion included (it is a number, only no
+ * rotation). Four labelled fields, applied together by Apply or Enter (not on
+ * leaving a field, so Tab moves on to the next component). A field that is
+ * empty, not a number or out of range is named in a message and marked
+ * invalid, and the last good value stays. For a unit quaternion (a rotation)
+ * use quatEditor.ts.
+ */
+import type { Translate } from '../i18n';
+import { formatUrlNumber, parseNumber, type Range } from '../app/params';
+import { QUAT_COMPONENTS } from '../math/algebra';
+import type { Quat } from '../math/quaternion';
+import { el, nextId } from './dom';
+import { fmtQuat } from './format';
+
+/** Longest typed text echoed back in a message. */
+const MAX_ECHO = 20;
+
+export interface GeneralQuatEditorOptions {
+  /** The quaternion's name, e.g. "p": the legend says "Quaternion p", the fields p_x … p_w. */
+  readonly name: string;
+  readonly value: Quat;
+  readonly range: Range;
+  /** Decimals a typed component keeps: what a link writes, so that a reload shows the same. */
+  readonly decimals: number;
+  readonly t: Translate;
+  readonly onChange: (q: Quat) => void;
+}
+
+export interface GeneralQuatEditor {
+  readonly element: HTMLElement;
+  /** Shows a value set elsewhere (without calling onChange); a field with focus is rewritten when it is left. */
+  set(q: Quat): void;
+}
+
+export function createGeneralQuatEditor({ name, value, range, decimals, t, onChange }: GeneralQuatEditorOptions): GeneralQuatEditor {
+  let current = value;
+  // A field typed in since the value was last shown: Apply takes the fields only then, so that a field
+  // merely showing the value (to `decimals`) never replaces the exact value it shows.
+  let edited = false;
+  const id = nextId(`gquat-${name}`);
+  const root = el('fieldset', { className: 'quat-editor general-quat', 'data-quat': name });
+  root.append(el('legend', { text: t('quat.legend', { name }) }));
+  const message = el('p', { className: 'quat-message general-quat-message', id: `${id}-message`, 'aria-live': 'polite' });
+
+  const fields = QUAT_COMPONENTS.map((component) => {
+    const input = el('input', {
+      type: 'text', id: `${id}-${component}`, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false,
+      'data-component': component, 'aria-describedby': message.id,
+    });
+    const label = `${name}_${component}`;
+    const wrap = el('span', { className: 'quat-field' }, el('label', { for: input.id, text: label }), input);
+    return { component, input, label, wrap };
+  });
+  const apply = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': `apply-${name}` });
+  root.append(el('div', { className: 'quat-fields' }, ...fields.map((f) => f.wrap)), el('div', { className: 'panel-row' }, apply), message);
+
+  const written = (v: number) => formatUrlNumber(v, decimals);
+  const markInvalid = (field: (typeof fields)[number], invalid: boolean) => {
+    if (invalid) field.input.setAttribute('aria-invalid', 'true');
+    else field.input.removeAttribute('aria-invalid');
+  };
+  let pendingShow = false;
+  function show() {
+    for (const f of fields) {
+      markInvalid(f, false);
+      if (document.activeElement === f.input) pendingShow = true;
+      else f.input.value = written(current[f.component]);
+    }
+  }
+
+  /** What is wrong with one field's text, or its number (rounded to `decimals`). */
+  function read(field: (typeof fields)[number]): { value: number } | { problem: string } {
+    const text = field.input.value;
+    if (text.trim() === '') return { problem: t('gquat.empty', { field: field.label }) };
+    const parsed = parseNumber(text);
+    if (parsed === null) {
+      const echo = text.length > MAX_ECHO ? `${text.slice(0, MAX_ECHO)}…` : text;
+      return { problem: t('gquat.notNumber', { field: field.label, text: echo }) };
+    }
+    if (parsed < range.min || parsed > range.max) return { problem: t('gquat.outOfRange', { field: field.label, value: text.trim(), min: range.min, max: range.max }) };
+    return { value: Number(written(parsed)) };
+  }
+
+  function fromFields() {
+    if (!edited) return;
+    const read4 = fields.map((f) => ({ f, result: read(f) }));
+    const problems = read4.flatMap(({ f, result }) => {
+      markInvalid(f, 'problem' in result);
+      return 'problem' in result ? [result.problem] : [];
+    });
+    if (problems.length > 0) {
+      message.textContent = `${problems.join(' ')} ${t('gquat.kept', { name, value: fmtQuat(current) })}`;
+      return;
+    }
+    const [x, y, z, w] = read4.map(({ result }) => (result as { value: number }).value) as [number, number, number, number];
+    current = { x, y, z, w };
+    edited = false;
+    message.textContent = '';
+    show();
+    onChange(current);
+  }
+
+  apply.addEventListener('click', fromFields);
+  for (const f of fields) {
+    f.input.addEventListener('input', () => (edited = true));
+    f.input.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') fromFields();
+    });
+    f.input.addEventListener('blur', () => {
+      if (!pendingShow || edited) return;
+      pendingShow = false;
+      show();
+    });
+  }
+  show();
+
+  return {
+    element: root,
+    set(q) {
+      current = q;
+      edited = false;
+      message.textContent = '';
+      show();
+    },
+  };
+}
