@@ -7,7 +7,7 @@
  * is the contract spec's.
  */
 import type { Page } from '@playwright/test';
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames } from './fixtures';
+import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, typeInto as typeIntoField } from './fixtures';
 
 const LOCK = './#/gimbal?order=XYZ&x=30&y=90&z=20&lang=en';
 // The lecture's R at β = 90° with α + γ = 50°: [[0, 0, 1], [sin 50°, cos 50°, 0], [−cos 50°, sin 50°, 0]].
@@ -21,14 +21,8 @@ const MATRIX = '[data-formula="matrix"]';
 type State = { x: number; y: number; z: number; t: number; drive: string; order: string; view: string; lock: string; playing: boolean };
 const state = (page: Page) => chapterState<State>(page);
 
-/** Types a value into a number field key by key, as a student does, and commits it with Enter. */
-async function typeInto(page: Page, key: string, text: string) {
-  const field = page.locator(`input.number-field[data-key="${key}"]`);
-  await field.click();
-  await page.keyboard.press('Control+A');
-  await page.keyboard.type(text);
-  await page.keyboard.press('Enter');
-}
+/** Types a value into the number field of a state key, key by key as a student does, and commits it with Enter. */
+const typeInto = (page: Page, key: string, text: string) => typeIntoField(page, page.locator(`input.number-field[data-key="${key}"]`), text);
 
 test('the lecture’s case shows the lock badge and the collapsed matrix with sin 50° and cos 50°', async ({ page }) => {
   await open(page, LOCK);
@@ -49,7 +43,7 @@ test('the lecture’s case shows the lock badge and the collapsed matrix with si
   await expect(row(0)).toHaveText(['α (x)', '30.00°', '-60.00°', '-90.00°']);
   await expect(row(1)).toHaveText(['β (y)', '90.00°', '89.00°', '-1.00°']);
   await expect(row(2)).toHaveText(['γ (z)', '20.00°', '110.00°', '+90.00°']);
-  await expect(page.locator('[data-text="blocked"]')).toHaveText('No ring can turn the teapot about the dark axis (0.0000, -0.5000, 0.8660). To turn it just 1° about that axis, the Euler angles must jump: at least 90.00° in the outer angles, whichever way the rig chooses.');
+  await expect(page.locator('[data-text="blocked"]')).toHaveText('No ring can turn the teapot about the axis marked by an arrow in the rig, (0.0000, -0.5000, 0.8660). To turn it just 1° about that axis, the Euler angles must jump: at least 90.00° in the outer angles, whichever way the rig chooses.');
   expect(await state(page)).toMatchObject({ lock: 'locked', playing: false });
 });
 
@@ -197,6 +191,8 @@ test('the quaternion slerps smoothly through the lock while the Euler angles rea
 test('dragging the quaternion view turns the teapot, and the rig follows with the angles read back', async ({ page }) => {
   await open(page, './#/gimbal?x=0&y=0&z=0&lang=en');
   const view = page.locator('.viewport-view[data-view="quat"]');
+  // Below the header (which grows with the chapters) the view may start low on a small screen: bring it into sight first.
+  await view.scrollIntoViewIfNeeded();
   const box = (await view.boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.down();
@@ -272,4 +268,20 @@ test('embed view switch: the quaternion view alone, then both', async ({ page })
   await expect(page.locator('.chapter-gimbal')).toHaveAttribute('data-view', 'both');
   await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
   expect((await state(page)).view).toBe('both');
+});
+
+test('the quaternion view says what its red rings and teal line are, for the order’s axes; the shared line is labelled in lock', async ({ page }) => {
+  await open(page, LOCK);
+  const legend = page.locator('[data-view="quat"] [data-text="legend"]');
+  await expect(legend.locator('.gimbal-key-lock')).toHaveText('Red rings: the rig locks when Z points at one, along ±x');
+  await expect(legend.locator('.gimbal-key-trace')).toHaveText('Teal line: where Z goes along the slerp');
+  // In lock the rig names the one line the outer and inner axes now share, in two short lines.
+  await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x ≡ z', 'one axis']);
+  // "Turn α by +30°" keeps the lock (and the label) while the outer ring turns.
+  await page.getByRole('button', { name: 'Turn α by +30°' }).click();
+  await expect.poll(async () => (await state(page)).x).toBe(60);
+  await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x ≡ z', 'one axis']);
+  // In YXZ the outermost ring turns about y and the innermost about z: the legend follows.
+  await page.locator('[data-control="gimbal-order"] label', { hasText: /^YXZ$/ }).click();
+  await expect(legend.locator('.gimbal-key-lock')).toHaveText('Red rings: the rig locks when Z points at one, along ±y');
 });

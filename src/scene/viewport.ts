@@ -2,7 +2,8 @@
  * One WebGL renderer for all of a chapter's 3D views (viewport + scissor),
  * with OrbitControls and CSS2D labels per view, render on demand, pausing
  * when hidden or scrolled away, a readable message when WebGL is missing or
- * lost, and a dispose that frees everything.
+ * lost, and a dispose that frees everything; linkOrbits makes some views'
+ * orbits move together.
  */
 import { PerspectiveCamera, Scene, Vector3, WebGLRenderer, type Object3D, type Material, type Texture } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -68,6 +69,8 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     try {
       renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
       renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+      // Production: three.js's shader check reads each program's log synchronously, which stalls on software WebGL.
+      renderer.debug.checkShaderErrors = import.meta.env.DEV;
     } catch {
       renderer = null;
     }
@@ -219,4 +222,54 @@ export function disposeTree(root: Object3D): void {
     if (object instanceof CSS2DObject) object.element.remove();
   });
   root.clear();
+}
+
+/** Orbits moving together (linkOrbits): switch the link on and off, and undo it. */
+export interface OrbitLink {
+  /** On: orbiting any of the views turns the others alike; switching it on brings them to the first view's camera. */
+  setLinked(linked: boolean): void;
+  dispose(): void;
+}
+
+/**
+ * Links the orbits of some of a viewport's views, e.g. two teapots compared
+ * side by side: orbiting (or zooming) one gives the others the same camera
+ * direction, distance and up about their own targets, so that the comparison
+ * stays a comparison from any side. Views without orbit controls are left
+ * out. The link starts as `linked` says.
+ */
+export function linkOrbits(viewport: Viewport, ids: readonly string[], linked = true): OrbitLink {
+  const views = ids.map((id) => viewport.view(id)).filter((view): view is View & { controls: OrbitControls } => view.controls !== null);
+  let on = linked;
+  let following = false;
+  const follow = (leader: View & { controls: OrbitControls }) => {
+    // Each follower's own update reports a change too: only the view the student moved leads.
+    if (!on || following) return;
+    following = true;
+    const offset = leader.camera.position.clone().sub(leader.controls.target);
+    for (const view of views) {
+      if (view === leader) continue;
+      view.camera.up.copy(leader.camera.up);
+      view.camera.position.copy(view.controls.target).add(offset);
+      view.controls.update();
+    }
+    following = false;
+    viewport.requestRender();
+  };
+  const listeners = views.map((view) => {
+    const listener = () => follow(view);
+    view.controls.addEventListener('change', listener);
+    return () => view.controls.removeEventListener('change', listener);
+  });
+  if (on && views[0]) follow(views[0]);
+  return {
+    setLinked(value) {
+      if (value === on) return;
+      on = value;
+      if (on && views[0]) follow(views[0]);
+    },
+    dispose() {
+      for (const remove of listeners) remove();
+    },
+  };
 }

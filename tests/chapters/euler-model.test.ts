@@ -41,7 +41,7 @@ describe('euler chapter model', () => {
   });
 
   it('derives the pose, the faint copies on the way and the comparison from one state', () => {
-    const base = { order: 'xyz', ...lecture, compare: 'ZYX', step: 3, trail: true } as const;
+    const base = { order: 'xyz', ...lecture, compare: 'ZYX', step: 3, trail: true, link: true, columns: false } as const;
     const halfway = eulerModel({ ...base, progress: 2.5 });
     expect(halfway.ghosts).toHaveLength(2);
     expectMatClose(halfway.ghosts[1]!, poseAfter(lecture, 'xyz', 2));

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { checkRotation, mat3FromMat4, ROTATION_TOLERANCE } from '../../src/math/matrix';
+import { checkRotation, determinantMat3, mat3FromMat4, multiplyMat3, nearestRotation, transposeMat3, type Mat3 } from '../../src/math/matrix';
 import { conjugate, fromAxisAngle, fromRotationMatrix, multiply, quat, rotationMatrixBranch, toMatrix4, type Quat } from '../../src/math/quaternion';
 import {
   at4,
@@ -16,17 +16,34 @@ import {
   matrixLocal,
   matrixModel,
   matrixOf,
-  nearHalfTurnMatrix,
+  NEAR_HALF_TURN_DEGREES,
   parseTypedMatrix,
   quatDistance,
   quatPatch,
   robustSteps,
   roundMatrix,
+  SWEEP_AXES,
+  SWEEP_CLOSEST,
+  sweepAt,
+  sweepCurve,
+  TYPED_TOLERANCE,
   typedPatch,
   VISIBLE_ERROR,
+  writtenMatrix,
+  halfTurnExamplePatch,
+  type MatrixState,
 } from '../../src/chapters/matrix/model';
 import { degToRad } from '../../src/math/vector';
 import { expectMatClose, expectQuatClose, expectSameRotation, expectVecClose, unitQuat } from '../math/helpers';
+
+/** 179.98° about (1, 2, 2), its matrix written with 6 decimals (the "Near 180°" example, in the sweep). */
+const nearHalfTurnMatrix = () => writtenMatrix(NEAR_HALF_TURN_DEGREES, SWEEP_AXES['122'], 6);
+/** The sweep's own state, at its defaults: it does not change what the other figures show. */
+const SWEEP = { sweep: 170, about: '122', digits: '4' } as const;
+const model = (q: Quat, m: readonly number[] | null = null) => matrixModel({ q, m, ...SWEEP });
+/** The largest |entry| of MMᵀ − I, and det M − 1, for a rotation to be checked to the last bits. */
+const orthonormality = (m: Mat3) => ({ rows: Math.max(...multiplyMat3(m, transposeMat3(m)).map((v, k) => Math.abs(v - (k % 4 === 0 ? 1 : 0)))), det: determinantMat3(m) - 1 });
+const frobenius = (a: readonly number[], b: readonly number[]) => Math.hypot(...a.map((v, k) => v - b[k]!));
 
 /** q with q_w ≥ 0: the one both methods return. */
 const canonical = (q: Quat): Quat => (q.w < 0 ? { x: -q.x, y: -q.y, z: -q.z, w: -q.w } : q);
@@ -210,7 +227,7 @@ describe('a typed 3×3 matrix', () => {
     expect(r).toEqual({ kind: 'notOrthonormal', orthonormalError: 3, determinant: 8 });
     const small = checkTypedMatrix([1, 0.001, 0, 0, 1, 0, 0, 0, 1]);
     expect(small.kind).toBe('notOrthonormal');
-    if (small.kind === 'notOrthonormal') expect(small.orthonormalError).toBeGreaterThan(ROTATION_TOLERANCE);
+    if (small.kind === 'notOrthonormal') expect(small.orthonormalError).toBeGreaterThan(TYPED_TOLERANCE);
   });
 
   it('calls an orthonormal matrix with determinant −1 a reflection', () => {
@@ -224,18 +241,101 @@ describe('a typed 3×3 matrix', () => {
     const r = parseTypedMatrix(texts);
     expect(r.kind).toBe('rotation');
     if (r.kind !== 'rotation') return;
-    expect(r.matrix).toEqual(roundMatrix(r.matrix));
+    expect(r.typed).toEqual(roundMatrix(r.typed));
     expectSameRotation(r.q, lectureQ, 1e-6);
   });
 
-  it('the model converts the typed matrix itself, and q otherwise', () => {
+  it('the model converts the typed matrix made a rotation, and q otherwise', () => {
     const m = nearHalfTurnMatrix();
-    const typed = matrixModel({ q: fromRotationMatrix(m), m });
+    const check = checkTypedMatrix(m);
+    if (check.kind !== 'rotation') throw new Error('a rotation');
+    const typed = model(check.q, m);
     expect(typed.typed).toBe(true);
-    expect(typed.lecture.status).toBe('wrong');
-    const fromQ = matrixModel({ q: fromRotationMatrix(m), m: null });
+    expect(typed.correction).toEqual(check);
+    expect(typed.source3).toEqual(check.matrix);
+    // Made a rotation first, the lecture's method gets it right: the rounding it would divide by 4q_w is gone.
+    expect(typed.lecture.status).toBe('ok');
+    expectSameRotation(typed.lecture.result, fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(NEAR_HALF_TURN_DEGREES)), 1e-6);
+    const fromQ = model(check.q);
     expect(fromQ.typed).toBe(false);
+    expect(fromQ.correction).toBeNull();
     expect(fromQ.source).toEqual(fromQ.matrix);
+  });
+
+  it('accepts the slide’s matrix as the page prints it, 4 decimals, where 10⁻⁵ refused it (issue 12)', () => {
+    const slide = [0.3536, 0.933, -0.067, -0.3536, 0.067, -0.933, -0.866, 0.3536, 0.3536];
+    expect(roundMatrix(matrixOf(LECTURE_Q), 4)).toEqual(slide);
+    expect(checkRotation(slide).ok, 'refused by the math module’s tolerance').toBe(false);
+    const check = checkTypedMatrix(slide);
+    expect(check).toMatchObject({ kind: 'rotation', typed: slide });
+    if (check.kind !== 'rotation') return;
+    expect(check.orthonormalError).toBeCloseTo(2.192e-5, 8);
+    expectSameRotation(check.q, LECTURE_Q, 1e-4);
+  });
+
+  it('accepts any rotation written with 4 decimals: rounding stays under 1.8·10⁻⁴ in MMᵀ and 2.6·10⁻⁴ in det M', () => {
+    fc.assert(fc.property(unitQuat(), (q) => {
+      const m = roundMatrix(matrixOf(q), 4);
+      const { orthonormalError, determinant } = checkRotation(m, TYPED_TOLERANCE);
+      expect(orthonormalError).toBeLessThan(1.8e-4);
+      expect(Math.abs(determinant - 1)).toBeLessThan(2.6e-4);
+      const check = checkTypedMatrix(m);
+      expect(check.kind).toBe('rotation');
+      if (check.kind === 'rotation') expectSameRotation(check.q, q, 2e-4);
+    }));
+  });
+
+  it('makes a typed matrix its nearest rotation: a rotation to the last bits, no farther than the rotation it was copied from', () => {
+    fc.assert(fc.property(unitQuat(), fc.constantFrom(4, 5, 6), (q, digits) => {
+      const m = roundMatrix(matrixOf(q), digits);
+      const check = checkTypedMatrix(m);
+      if (check.kind !== 'rotation') throw new Error('a rotation');
+      const { rows, det } = orthonormality(check.matrix);
+      expect(rows).toBeLessThan(1e-14);
+      expect(Math.abs(det)).toBeLessThan(1e-14);
+      // The size shown is the distance moved, and no other rotation is nearer: not even the one it was rounded from.
+      expect(check.correction).toBeCloseTo(frobenius(check.matrix, m), 15);
+      expect(check.largestChange).toBe(Math.max(...check.matrix.map((v, k) => Math.abs(v - m[k]!))));
+      expect(check.correction).toBeLessThanOrEqual(frobenius(matrixOf(q), m) + 1e-15);
+      expectSameRotation(check.q, fromRotationMatrix(check.matrix), 1e-15);
+    }));
+  });
+
+  it('leaves a rotation as it is, and reports a correction of 0', () => {
+    const quarter = [0, -1, 0, 1, 0, 0, 0, 0, 1];
+    expect(checkTypedMatrix(quarter)).toMatchObject({ kind: 'rotation', matrix: quarter, correction: 0, largestChange: 0 });
+    fc.assert(fc.property(unitQuat(), (q) => {
+      const m = matrixOf(q);
+      const check = checkTypedMatrix(m);
+      if (check.kind !== 'rotation') throw new Error('a rotation');
+      expect(check.correction).toBeLessThan(1e-15);
+      expectMatClose(check.matrix, m, 1e-15);
+    }));
+  });
+
+  it('treats the rows alike (unlike Gram–Schmidt): reordering the rows of the typed matrix reorders those of its rotation', () => {
+    // A cyclic reordering of the rows is a rotation P, and the nearest rotation to P·M is P times the nearest to M.
+    const cycle = (m: readonly number[]) => [...m.slice(3, 9), ...m.slice(0, 3)];
+    fc.assert(fc.property(unitQuat(), (q) => {
+      const m = roundMatrix(matrixOf(q), 4);
+      const a = checkTypedMatrix(m), b = checkTypedMatrix(cycle(m));
+      if (a.kind !== 'rotation' || b.kind !== 'rotation') throw new Error('rotations');
+      expectMatClose(b.matrix, cycle(a.matrix), 1e-14);
+      expect(b.correction).toBeCloseTo(a.correction, 14);
+    }));
+  });
+
+  it('refuses a matrix just beyond the tolerance, saying which check failed', () => {
+    // m33 = 1.0003: the third row's length² is off by 6.0009·10⁻⁴, det by 3·10⁻⁴.
+    const long = checkTypedMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1.0003]);
+    expect(long.kind).toBe('notOrthonormal');
+    if (long.kind === 'notOrthonormal') expect(long.orthonormalError).toBeCloseTo(6.0009e-4, 12);
+    // Every row 1.0002 long: MMᵀ within the tolerance, but det M = 1.0006 is not.
+    expect(checkTypedMatrix([1.0002, 0, 0, 0, 1.0002, 0, 0, 0, 1.0002])).toMatchObject({ kind: 'determinant', determinant: 1.0002 ** 3 });
+    // Just inside: accepted, and corrected.
+    expect(checkTypedMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1.0002])).toMatchObject({ kind: 'rotation', matrix: [1, 0, 0, 0, 1, 0, 0, 0, 1] });
+    // The nearest rotation of the polar decomposition is the math module's, with its size.
+    expect(nearestRotation([1, 0, 0, 0, 1, 0, 0, 0, 1.0002])!.correction).toBeCloseTo(2e-4, 15);
   });
 });
 
@@ -247,20 +347,20 @@ describe('the chapter’s state and model', () => {
   });
 
   it('gives the teapot the rotation part of M, and the axis and angle (in degrees) of q for the caption', () => {
-    const model = matrixModel({ q: fromAxisAngle({ x: 0, y: 0, z: 2 }, degToRad(90)), m: null });
-    expectMatClose(model.rotation, mat3FromMat4(model.matrix));
-    expectVecClose(model.axis!, { x: 0, y: 0, z: 1 });
-    expect(model.angle).toBeCloseTo(90, 12);
+    const quarter = model(fromAxisAngle({ x: 0, y: 0, z: 2 }, degToRad(90)));
+    expectMatClose(quarter.rotation, mat3FromMat4(quarter.matrix));
+    expectVecClose(quarter.axis!, { x: 0, y: 0, z: 1 });
+    expect(quarter.angle).toBeCloseTo(90, 12);
     // No rotation: no axis to draw.
-    expect(matrixModel({ q: quat(0, 0, 0, 1), m: null }).axis).toBeNull();
-    expect(matrixModel({ q: quat(0, 0, 0, -1), m: null }).axis).toBeNull();
-    // The 3×3 block converted back is the typed matrix itself when there is one.
+    expect(model(quat(0, 0, 0, 1)).axis).toBeNull();
+    expect(model(quat(0, 0, 0, -1)).axis).toBeNull();
+    // The 3×3 block converted back is the typed matrix, made a rotation, when there is one.
     const m = nearHalfTurnMatrix();
-    expect(matrixModel({ q: fromRotationMatrix(m), m }).source3).toEqual(m);
+    expect(model(fromRotationMatrix(m), m).source3).toEqual(nearestRotation(m)!.rotation);
   });
 
   it('checks the link’s m when the chapter opens: a rotation gives q, anything else is dropped with its reason', () => {
-    const base = { q: LECTURE_Q, entry: '11', mode: 'euler' } as const;
+    const base = { q: LECTURE_Q, entry: '11', mode: 'euler', ...SWEEP } as const;
     const none = matrixLocal({ ...base, m: null });
     expect(none).toMatchObject({ link: null, typedNote: null });
     expectMatClose(none.typedFields, matrixOf(LECTURE_Q));
@@ -286,13 +386,76 @@ describe('the chapter’s state and model', () => {
     expect(fromQ).toMatchObject({ q, m: null, typedNote: null });
     expectMatClose(fromQ.typedFields!, mat3FromMat4(toMatrix4(q)));
 
-    const applied = typedPatch(checkTypedMatrix(nearHalfTurnMatrix()));
-    expect(applied.m).toEqual(nearHalfTurnMatrix());
-    expect(applied.typedFields).toEqual(nearHalfTurnMatrix());
+    // The URL keeps the matrix as typed (a reload corrects it again); q is that of its nearest rotation.
+    const slide = [0.3536, 0.933, -0.067, -0.3536, 0.067, -0.933, -0.866, 0.3536, 0.3536];
+    const applied = typedPatch(checkTypedMatrix(slide));
+    expect(applied.m).toEqual(slide);
+    expect(applied.typedFields).toEqual(slide);
     expect(applied.typedNote?.kind).toBe('applied');
-    expectSameRotation(applied.q!, fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(179.98)), 1e-6);
+    expectSameRotation(applied.q!, fromRotationMatrix(nearestRotation(slide)!.rotation), 1e-15);
 
     const kept = typedPatch(parseTypedMatrix(['1', '0', '0', '0', '1', 'x', '0', '0', '1']));
     expect(kept).toEqual({ typedNote: { kind: 'kept', check: { kind: 'notNumber', row: 2, col: 3 } } });
+  });
+
+  it('the half-turn examples set q and the sweep to the same angle about (1, 2, 2)', () => {
+    const near: Partial<MatrixState> = halfTurnExamplePatch(NEAR_HALF_TURN_DEGREES, '6');
+    expect(near).toMatchObject({ m: null, sweep: NEAR_HALF_TURN_DEGREES, about: '122', digits: '6' });
+    expectQuatClose(near.q!, fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(NEAR_HALF_TURN_DEGREES)), 1e-15);
+    const half = halfTurnExamplePatch(180);
+    expect(half).toMatchObject({ q: halfTurnQuat(), sweep: 180, about: '122' });
+    expect(half).not.toHaveProperty('digits');
+  });
+});
+
+describe('the sweep towards 180°', () => {
+  const truthOf = (degrees: number) => fromAxisAngle(SWEEP_AXES['122'], degToRad(degrees));
+
+  it('writes the turn’s matrix with the decimals asked for: 179.98° about (1, 2, 2) with 6', () => {
+    expect(nearHalfTurnMatrix()).toEqual([-0.777778, 0.444212, 0.444677, 0.444677, -0.111111, 0.888773, 0.444212, 0.889005, -0.111111]);
+    expect(writtenMatrix(90, SWEEP_AXES.x, 4)).toEqual([1, 0, 0, 0, 0, -1, 0, 1, 0]);
+  });
+
+  it('at 179.98° with 6 decimals the lecture’s q is off by thousands, the robust one by the rounding', () => {
+    const at = sweepAt(NEAR_HALF_TURN_DEGREES, SWEEP_AXES['122'], 6);
+    expect(at.lecture).toBeGreaterThan(1000);
+    expect(at.robust).toBeLessThan(1e-6);
+    expect(at.matrix).toEqual(nearHalfTurnMatrix());
+    expectQuatClose(at.truth, truthOf(NEAR_HALF_TURN_DEGREES), 0);
+    expect(at.lecture).toBe(quatDistance(lectureSteps(at.matrix).result, at.truth));
+    expect(at.divisor).toBe(lectureSteps(at.matrix).divisor);
+    // The robust q is the robust method's raw one with the sign rule (here q_w > 0 already).
+    expectQuatClose(at.robustQ, robustSteps(mat3FromMat4(toMatrix4(fromRotationMatrix(at.matrix)))).result, 1e-6);
+    expect(at.robustQ.w).toBeGreaterThanOrEqual(0);
+  });
+
+  it('keeps the robust method within the rounding everywhere, while the lecture’s error grows towards 180°', () => {
+    for (const digits of [4, 6]) {
+      for (const axis of Object.values(SWEEP_AXES)) {
+        const curve = sweepCurve(axis, digits);
+        for (const point of curve) expect(point.robust).toBeLessThan(1.5 * 10 ** -digits);
+        // The lecture's error, where it is a number, at 10°, 1° and 0.1° from 180° (6 decimals: still numbers there).
+        if (digits === 6) {
+          const [far, near, nearer] = [170, 179, 179.9].map((d) => sweepAt(d, axis, digits).lecture);
+          expect(near!).toBeGreaterThan(far!);
+          expect(nearer!).toBeGreaterThan(10 * near!);
+        }
+      }
+    }
+    // With the 4 decimals the page prints, it is visibly wrong by 179° and gives no number by 179.9°.
+    expect(sweepAt(179, SWEEP_AXES['122'], 4).lecture).toBeGreaterThan(VISIBLE_ERROR);
+    expect(sweepAt(179.9, SWEEP_AXES['122'], 4).lecture).toBeNaN();
+  });
+
+  it('samples from 90° to within SWEEP_CLOSEST of 180°, each tenfold step closer alike, then the half turn', () => {
+    const curve = sweepCurve(SWEEP_AXES.x, 4);
+    const distances = curve.slice(0, -1).map((p) => 180 - p.degrees);
+    expect(distances[0]).toBeCloseTo(90, 12);
+    expect(distances[distances.length - 1]).toBeCloseTo(SWEEP_CLOSEST, 12);
+    const ratios = distances.slice(1).map((d, k) => distances[k]! / d);
+    for (const r of ratios) expect(r).toBeCloseTo(ratios[0]!, 10);
+    expect(curve[curve.length - 1]!.degrees).toBe(180);
+    // The model keeps one curve while only the angle moves.
+    expect(matrixModel({ q: LECTURE_Q, m: null, ...SWEEP }).sweep.curve).toBe(matrixModel({ q: LECTURE_Q, m: null, ...SWEEP, sweep: 100 }).sweep.curve);
   });
 });

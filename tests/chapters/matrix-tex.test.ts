@@ -2,11 +2,16 @@ import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { fromRotationMatrix, quat, toMatrix4, type Quat } from '../../src/math/quaternion';
-import { halfTurnQuat, matrixModel, nearHalfTurnMatrix, type MatrixModel } from '../../src/chapters/matrix/model';
+import { halfTurnQuat, matrixModel, NEAR_HALF_TURN_DEGREES, SWEEP_AXES, writtenMatrix, type MatrixModel } from '../../src/chapters/matrix/model';
 import * as tex from '../../src/chapters/matrix/tex';
 import { mat3FromMat4 } from '../../src/math/matrix';
 import { fmtPow10 } from '../../src/ui/format';
 import { unitQuat } from '../math/helpers';
+
+const LECTURE_Q_FOR_SWEEP = quat(0, 0, 0, 1);
+const nearHalfTurnMatrix = () => writtenMatrix(NEAR_HALF_TURN_DEGREES, SWEEP_AXES['122'], 6);
+/** The chapter's model with the sweep at an angle (default: its own default). */
+const modelOf = (q: Quat, m: readonly number[] | null, sweep = 170, digits: '4' | '6' = '4') => matrixModel({ q, m, sweep, about: '122', digits });
 
 /** Every formula the chapter typesets for a model, as it builds them. */
 function formulas(model: MatrixModel): string[] {
@@ -21,6 +26,9 @@ function formulas(model: MatrixModel): string[] {
     tex.squaresTex(r, [m3[0]!, m3[4]!, m3[8]!]), tex.robustRootTex(r), tex.robustTermsTex(r), tex.resultTex(r.result, 1, 'robust-q'),
     tex.CHAIN_TEX, tex.SYMBOLIC_PRODUCT_TEX, tex.leftFactorTex(d.left), tex.rightFactorTex(d.right), tex.productTex(d.product),
     tex.firstElementTex(model.q, d.first.expanded, d.first.unitForm),
+    // The sweep's divisor, and the size of a typed matrix's correction, go into sentences' inline math.
+    tex.numTex(model.sweep.at.divisor),
+    tex.numTex(model.correction?.correction ?? 0, 'correction-size'),
   ];
 }
 
@@ -30,16 +38,19 @@ const typeset = (source: string) =>
 describe('matrix chapter TeX', () => {
   it('typesets without a KaTeX error for any q, including the tiny, huge and NaN numbers near 180°', () => {
     const cases: MatrixModel[] = [
-      matrixModel({ q: quat(0, 0, 0, 1), m: null }),
-      matrixModel({ q: halfTurnQuat(), m: null }),
-      matrixModel({ q: quat(1, 0, 0, 6.123233995736766e-17), m: null }),
-      matrixModel({ q: fromRotationMatrix(nearHalfTurnMatrix()), m: nearHalfTurnMatrix() }),
-      matrixModel({ q: quat(0, 0, 1, 0), m: [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999] }),
-      matrixModel({ q: quat(-0.1, 0.2, 0.3, -0.9), m: null }),
+      modelOf(quat(0, 0, 0, 1), null),
+      modelOf(halfTurnQuat(), null),
+      modelOf(quat(1, 0, 0, 6.123233995736766e-17), null),
+      modelOf(fromRotationMatrix(nearHalfTurnMatrix()), nearHalfTurnMatrix()),
+      modelOf(quat(0, 0, 1, 0), [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999]),
+      modelOf(quat(-0.1, 0.2, 0.3, -0.9), null),
+      // The sweep where the lecture's method gives NaN, and where it divides by a tiny number.
+      modelOf(LECTURE_Q_FOR_SWEEP, null, 179.9, '4'),
+      modelOf(LECTURE_Q_FOR_SWEEP, null, 180, '6'),
     ];
     for (const model of cases) for (const f of formulas(model)) expect(() => typeset(f), f).not.toThrow();
     fc.assert(fc.property(unitQuat(), (q: Quat) => {
-      for (const f of formulas(matrixModel({ q, m: null }))) typeset(f);
+      for (const f of formulas(modelOf(q, null))) typeset(f);
     }), { numRuns: 12 });
     // KaTeX typesets some 500 formulas here: allow for a busy machine.
   }, 20_000);
@@ -63,7 +74,7 @@ describe('matrix chapter TeX', () => {
 
   it('puts the live numbers of q into an entry’s formula', () => {
     const q = { x: 0.5, y: 0.5, z: 0.5, w: 0.5 };
-    const m12 = matrixModel({ q, m: null }).entries[1]!;
+    const m12 = modelOf(q, null).entries[1]!;
     expect(tex.entryTex(m12, q)).toBe('m_{12} = 2(q_x q_y - q_w q_z) = 2\\left(0.5000 \\cdot 0.5000 - 0.5000 \\cdot 0.5000\\right) = \\htmlClass{entry-value}{0.0000}');
     expect(toMatrix4(q)[1]).toBe(0);
   });

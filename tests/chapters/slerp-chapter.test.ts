@@ -7,12 +7,13 @@ import { describe, expect, it } from 'vitest';
 import { ChapterPlayer } from '../../src/app/player';
 import { parseParams } from '../../src/app/params';
 import { IDENTITY } from '../../src/math/quaternion';
-import { NAMED_POLES, params, publishSlerp, slerpModel, type SlerpKit, type SlerpState } from '../../src/chapters/slerp/model';
+import { NAMED_POLES, params, publishSlerp, slerpLocal, slerpModel, type SlerpKit, type SlerpState } from '../../src/chapters/slerp/model';
 import { PLAY_SECONDS, playT, pressPlay, stepT } from '../../src/chapters/slerp/play';
+import { sumTex, warmupTex } from '../../src/chapters/slerp/tex';
 import { DEG, expectQuatClose } from '../math/helpers';
 
 /** The state a URL's query gives the chapter. */
-const stateOf = (query: string): SlerpState => parseParams(params, new URLSearchParams(query)).state;
+const stateOf = (query: string): SlerpState => ({ ...parseParams(params, new URLSearchParams(query)).state, ...slerpLocal() });
 /** |a − b|, named in the failure message. */
 const expectNear = (actual: number, expected: number, eps: number, what: string) =>
   expect(Math.abs(actual - expected), `${what}: ${actual} vs ${expected}`).toBeLessThan(eps);
@@ -100,6 +101,41 @@ describe('slerpModel', () => {
     expect(d.path).toBe(a.path);
     expect(d.picture).toBe(c.picture);
     expect(slerpModel({ ...base, long: true }).path).not.toBe(a.path);
+  });
+});
+
+describe('the S³ view, the warm-up and the formulas from the URL', () => {
+  it('frames the p–q arc unless frame=all; the legend names the pole i and −i at the centre', () => {
+    const model = slerpModel(stateOf(''));
+    expect(stateOf('').frame).toBe('arc');
+    expect(stateOf('frame=all').frame).toBe('all');
+    expect([model.poleText, model.centreText]).toEqual(['i', '−i']);
+    expect(slerpModel(stateOf('pole=-1')).centreText).toBe('1');
+    // A pole of the 24-cell has no name: the legend writes its components.
+    const unnamed = slerpModel(stateOf('q=0.55,0.55,0.55,0.3'));
+    expect([unnamed.poleText, unnamed.centreText, Math.abs(unnamed.pole.w)]).toEqual(['', '', 0.5]);
+  });
+
+  it('the warm-up: step and angle from the URL, u′ = tan(α/2) with the live numbers in the formula', () => {
+    const first = slerpModel(stateOf(''));
+    expect([first.warmup.step, first.warmup.current.image![0]]).toEqual(['1', expect.closeTo(Math.tan(30 * DEG), 12)]);
+    expect(warmupTex(first.warmup)).toContain("x' &= \\frac{x}{1 + y} \\\\ &= \\frac{0.8660}{1.5000} = 0.5774");
+    const third = slerpModel(stateOf('warm=3&warmangle=120'));
+    expect(warmupTex(third.warmup)).toContain('\\mathbf u &= (x, y, z, w) = (0.8660, 0.0000, 0.0000, -0.5000)');
+    expect(warmupTex(third.warmup)).toContain('= (1.7321, 0.0000, 0.0000)');
+    expect(publishSlerp(third).warmImage).toEqual([expect.closeTo(Math.sqrt(3), 12), 0, 0]);
+    expect(warmupTex(slerpModel(stateOf('warm=2&warmangle=-180')).warmup)).toContain('= \\infty');
+  });
+
+  it('p ≈ q: the fallback’s formula divides by the length of the same sum, written out (no empty ‖·‖)', () => {
+    const near = slerpModel(stateOf('q=0,0,0.000001,1&t=0.5'));
+    const tex = sumTex(near.path, near.point);
+    expect(tex).toContain('\\frac{(1-t)\\,\\mathbf{p} + t\\,\\mathbf{q}}{\\lVert (1-t)\\,\\mathbf{p} + t\\,\\mathbf{q} \\rVert}');
+    expect(tex).not.toContain('\\cdot');
+  });
+
+  it('publishes how far nlerp falls behind: about 0.92° for the issue’s 45°', () => {
+    expect(publishSlerp(slerpModel(stateOf('q=0,0.7071068,0,0.7071068'))).gap).toBeCloseTo(0.919, 2);
   });
 });
 

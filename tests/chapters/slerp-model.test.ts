@@ -1,10 +1,11 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { IDENTITY, angleBetween, dot, fromAxisAngle, negate, norm, quat, slerp, type Quat, type Vec3 } from '../../src/math/quaternion';
-import { choosePole, stereographicProject, stereographicUnproject } from '../../src/math/sphere';
+import { DEFAULT_POLE, choosePole, stereographicProject, stereographicUnproject } from '../../src/math/sphere';
 import {
-  FAR_RADIUS, NAMED_POLES, POLES, TICK_STEPS, arcPoints, circleTicks, clippedPolylines, placePoint, poleName, referenceGrid,
-  resolvePole, slerpPath, slerpPoint, speedCurves, spherePicture, turnAlongPath,
+  FAR_RADIUS, NAMED_POLES, PLAIN_GAP, POLES, PRESETS, TICK_STEPS, WARM_MARK_DEG, WIDE_PRESET, arcNormal, arcPoints, ballRadius, basisPoints,
+  circleTicks, clippedPolylines, nlerpGap, placePoint, poleName, presetPatch, projectFromBottom, referenceGrid, resolvePole, slerpPath,
+  slerpPoint, speedCurves, spherePicture, turnAlongPath, warmup,
 } from '../../src/chapters/slerp/model';
 import { DEG, unitQuat } from '../math/helpers';
 
@@ -319,5 +320,182 @@ describe('the stereographic picture', () => {
     }
     const sphere = grid.halfTurns.slice(0, 3).flat();
     for (const v of sphere) expect(len3(v)).toBeCloseTo(1, 12);
+  });
+});
+
+describe('framing the S³ view on the p–q arc', () => {
+  const poleArb = fc.constantFrom(...(Object.values(NAMED_POLES) as Quat[]));
+
+  it('arcNormal: every point of the great circle’s image lies in the plane it is the normal of', () => {
+    fc.assert(fc.property(pair, fc.boolean(), poleArb, ([p, q], long, pole) => {
+      const path = slerpPath(p, q, long);
+      const normal = arcNormal(path, pole);
+      const images = clippedPolylines(arcPoints(path.e1, path.e2, 0, 2 * Math.PI, 90), pole, 20).flat();
+      fc.pre(normal !== null && images.length > 3);
+      expect(len3(normal!)).toBeCloseTo(1, 12);
+      const a = images[0]!;
+      const scale = Math.max(1, ...images.map(len3));
+      for (const v of images) expect(Math.abs((v.x - a.x) * normal!.x + (v.y - a.y) * normal!.y + (v.z - a.z) * normal!.z) / scale).toBeLessThan(1e-9);
+    }), RUNS);
+  });
+
+  it('arcNormal: null when the great circle passes through the pole (its image is a straight line)', () => {
+    // p = 1, q = 90° about x: the circle of turns about x runs through i.
+    const path = slerpPath(IDENTITY, fromAxisAngle({ x: 1, y: 0, z: 0 }, 90 * DEG), false);
+    expect(arcNormal(path, NAMED_POLES.i)).toBeNull();
+    expect(arcNormal(path, NAMED_POLES.j)).not.toBeNull();
+  });
+
+  it('the issue’s 90° about y from the pole i: the arc lies on the unit circle y = 0 of the image, framed alone it is small beside the whole picture', () => {
+    // From i a turn by θ about y, (0, sin θ/2, 0, cos θ/2), lands at (cos θ/2, 0, −sin θ/2).
+    const path = slerpPath(IDENTITY, quat(0, 0.7071068, 0, 0.7071068), false);
+    const picture = spherePicture(path, NAMED_POLES.i);
+    const n = picture.framing.normal!;
+    expect(Math.abs(n.x)).toBeCloseTo(0, 6);
+    expect(Math.abs(n.y)).toBeCloseTo(1, 6);
+    expect(Math.abs(n.z)).toBeCloseTo(0, 6);
+    for (const v of picture.arc.flat()) expect([Math.hypot(v.x, v.z), v.y]).toEqual([expect.closeTo(1, 12), expect.closeTo(0, 12)]);
+    // p and q land on the unit circle 45° apart; the arc's ball is half its chord, 2 sin(22.5°) / 2.
+    expect(picture.framing.arcRadius).toBeCloseTo(Math.sin(22.5 * DEG), 3);
+    expect(picture.framing.allRadius).toBeCloseTo(1, 12);
+    expect(picture.framing.allRadius).toBeGreaterThan(2.5 * picture.framing.arcRadius);
+  });
+
+  it('the arc’s framing holds the arc and both its ends; the whole picture holds that and every finite named point', () => {
+    fc.assert(fc.property(pair, fc.boolean(), poleArb, ([p, q], long, pole) => {
+      const path = slerpPath(p, q, long);
+      const { framing, arc, points } = spherePicture(path, pole);
+      expect(framing.arc.slice(0, arc.flat().length)).toEqual(arc.flat());
+      const key = (v: Vec3) => `${v.x},${v.y},${v.z}`;
+      const all = new Set(framing.all.map(key));
+      for (const v of framing.arc) expect(all.has(key(v))).toBe(true);
+      const arcKeys = new Set(framing.arc.map(key));
+      for (const end of [points.p, path.flipped ? points.negQ : points.q]) if (end.kind === 'finite') expect(arcKeys.has(key(end.position))).toBe(true);
+      for (const placed of [...Object.values(points), ...basisPoints(pole).map((b) => b.placed)]) {
+        if (placed.kind === 'finite') expect(all.has(key(placed.position)), key(placed.position)).toBe(true);
+      }
+      expect(framing.arcRadius).toBeLessThanOrEqual(framing.allRadius + 1e-12);
+    }), RUNS);
+  });
+
+  it('ballRadius is the farthest point from the middle of the bounding box', () => {
+    expect(ballRadius([])).toBe(0);
+    expect(ballRadius([{ x: 1, y: 2, z: 3 }])).toBe(0);
+    expect(ballRadius([{ x: -1, y: 0, z: 0 }, { x: 3, y: 0, z: 0 }, { x: 1, y: 1, z: 0 }, { x: 1, y: -1, z: 0 }])).toBeCloseTo(2, 12);
+    // The middle of the box, not of the points: (1, ½, 0) here.
+    expect(ballRadius([{ x: -1, y: 0, z: 0 }, { x: 3, y: 0, z: 0 }, { x: 1, y: 1, z: 0 }])).toBeCloseTo(Math.hypot(2, 0.5), 12);
+    expect(ballRadius([{ x: 0, y: 0, z: 0 }, { x: 2, y: 2, z: 2 }])).toBeCloseTo(Math.sqrt(3), 12);
+  });
+});
+
+describe('±1, ±i, ±j, ±k in the picture', () => {
+  it('from a named pole: the pole at infinity, its opposite at the centre, the other six on the unit sphere', () => {
+    for (const [name, pole] of Object.entries(NAMED_POLES)) {
+      const basis = basisPoints(pole);
+      expect([...basis.map((b) => b.name)].sort()).toEqual(['1', 'i', 'j', 'k', '−1', '−i', '−j', '−k']);
+      for (const { name: shown, placed } of basis) {
+        const u = NAMED_POLES[shown.replace('−', '-') as keyof typeof NAMED_POLES];
+        if (dot(u, pole) === 1) expect(placed, `${shown} from ${name}`).toEqual({ kind: 'pole' });
+        else if (dot(u, pole) === -1) expect(placed.kind === 'finite' && placed.distance, `${shown} from ${name}`).toBe(0);
+        else expect(placed.kind === 'finite' && placed.distance, `${shown} from ${name}`).toBeCloseTo(1, 12);
+      }
+    }
+  });
+
+  it('from a pole of the 24-cell such as (½, ½, ½, ½): all eight land, at √3 or 1/√3 from the centre', () => {
+    const basis = basisPoints(quat(0.5, 0.5, 0.5, 0.5));
+    for (const { placed } of basis) {
+      expect(placed.kind).toBe('finite');
+      if (placed.kind === 'finite') expect([Math.sqrt(3), 1 / Math.sqrt(3)].some((d) => Math.abs(d - placed.distance) < 1e-12)).toBe(true);
+    }
+    expect(referenceGrid(NAMED_POLES.k).basis).toEqual(basisPoints(NAMED_POLES.k));
+  });
+});
+
+describe('how far nlerp falls behind slerp', () => {
+  /** 2(φt − α(t)): slerp's turn minus nlerp's, with nlerp's angle α in the plane of the great circle. */
+  const lead = (phi: number, t: number) => 2 * (phi * t - Math.atan2(t * Math.sin(phi), 1 - t + t * Math.cos(phi)));
+
+  it('the largest lead on the first half, where it is, and its share of the turn, for the sampled t', () => {
+    for (const [q, long] of [[quat(0, 0.7071068, 0, 0.7071068), false], [WIDE_PRESET.q, true], [quat(0.5, 0.5, 0.5, 0.5), false]] as const) {
+      const path = slerpPath(IDENTITY, q, long);
+      const curves = speedCurves(path);
+      const gap = nlerpGap(curves, path.turn);
+      const expected = Math.max(...curves.t.filter((t) => t <= 0.5).map((t) => lead(path.phi, t)));
+      expect(gap.turn).toBeCloseTo(expected, 9);
+      expect(lead(path.phi, gap.t)).toBeCloseTo(expected, 9);
+      expect(gap.share).toBeCloseTo(gap.turn / path.turn, 12);
+    }
+  });
+
+  it('too small to see for the issue’s 45° (about 0.92° at t ≈ 0.22), plain for the wide preset’s φ = 150°', () => {
+    const issue = slerpPath(IDENTITY, quat(0, 0.7071068, 0, 0.7071068), false);
+    const small = nlerpGap(speedCurves(issue), issue.turn);
+    expect(small.turn / DEG).toBeCloseTo(0.919, 2);
+    expect(small.t).toBeCloseTo(0.22, 2);
+    expect(small.share).toBeLessThan(PLAIN_GAP);
+    const wide = slerpPath(WIDE_PRESET.p, WIDE_PRESET.q, WIDE_PRESET.long!);
+    expect(wide.phi / DEG).toBeCloseTo(150, 4);
+    expect(nlerpGap(speedCurves(wide), wide.turn).share).toBeGreaterThan(5 * PLAIN_GAP);
+  });
+
+  it('grows with φ, and is 0 when p = q', () => {
+    const shares = [20, 60, 100, 140, 170].map((deg) => {
+      const path = slerpPath(IDENTITY, fromAxisAngle({ x: 0, y: 1, z: 0 }, 2 * deg * DEG), true);
+      return nlerpGap(speedCurves(path), path.turn).share;
+    });
+    for (let i = 1; i < shares.length; i++) expect(shares[i]!).toBeGreaterThan(shares[i - 1]!);
+    const same = slerpPath(IDENTITY, IDENTITY, false);
+    expect(nlerpGap(speedCurves(same), same.turn)).toEqual({ turn: 0, t: 0, share: 0 });
+  });
+
+  it('presets take the short way unless they say otherwise; the wide one takes the long way', () => {
+    for (const preset of PRESETS) expect(presetPatch(preset)).toEqual({ p: preset.p, q: preset.q, t: preset.t, long: preset.id === 'wide' });
+  });
+});
+
+describe('the warm-up: one pole, three dimensions', () => {
+  it('projectFromBottom of a quaternion is the S³ view’s projection from the pole −1', () => {
+    fc.assert(fc.property(unitQuat(), (u) => {
+      fc.pre(u.w > -0.999);
+      const mine = projectFromBottom([u.x, u.y, u.z, u.w])!;
+      const view = stereographicProject(u, DEFAULT_POLE)!;
+      expect(mine[0]).toBeCloseTo(view.x, 9);
+      expect(mine[1]).toBeCloseTo(view.y, 9);
+      expect(mine[2]).toBeCloseTo(view.z, 9);
+    }), RUNS);
+  });
+
+  it('the top lands on 0, the equator stays where it is, the pole lands nowhere', () => {
+    expect(projectFromBottom([0, 1])).toEqual([0]);
+    expect(projectFromBottom([0, 0, 1])).toEqual([0, 0]);
+    expect(projectFromBottom([1, 0])).toEqual([1]);
+    expect(projectFromBottom([-1, 0])).toEqual([-1]);
+    const equator = projectFromBottom([Math.cos(1), Math.sin(1), 0])!;
+    expect(Math.hypot(equator[0]!, equator[1]!)).toBeCloseTo(1, 15);
+    expect(projectFromBottom([0, -1])).toBeNull();
+    expect(projectFromBottom([0, 0, 0, -1])).toBeNull();
+  });
+
+  it('u at angle α from the top lands tan(α/2) out in every step; in step 3 that is tan(θ/4) for the turn θ = 2α about x', () => {
+    fc.assert(fc.property(fc.constantFrom('1', '2', '3' as const), fc.double({ min: -179, max: 179, noNaN: true }), (step, alpha) => {
+      const w = warmup(step, alpha);
+      expect(w.dimension).toBe(Number(step));
+      expect(w.current.point).toHaveLength(w.dimension + 1);
+      expect(w.current.image![0]).toBeCloseTo(Math.tan((alpha * DEG) / 2), 9);
+      for (const c of w.current.image!.slice(1)) expect(c).toBe(0);
+    }), RUNS);
+    const turn = warmup('3', 60).current.point;
+    expect(turnAlongPath(IDENTITY, quat(turn[0]!, turn[1]!, turn[2]!, turn[3]!)) / DEG).toBeCloseTo(120, 9);
+    expect(warmup('3', 120).current.image![0]).toBeCloseTo(Math.sqrt(3), 12);
+    expect(warmup('1', 180).current.image).toBeNull();
+    expect(warmup('2', -180).current.image).toBeNull();
+  });
+
+  it('marks every 30° from −150° to 150°, the pole left out', () => {
+    const { marks } = warmup('2', 0);
+    expect(marks.map((m) => Math.round(m.alpha / DEG))).toEqual([-150, -120, -90, -60, -30, 0, 30, 60, 90, 120, 150]);
+    expect(WARM_MARK_DEG).toBe(30);
+    for (const m of marks) expect(m.image).not.toBeNull();
   });
 });

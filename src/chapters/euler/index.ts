@@ -2,13 +2,13 @@
  * Chapter "Euler transforms": a teapot turned by three angles in any of the 12
  * orders, the concatenated matrix as the product of its factors, a step-by-step
  * replay of the three rotations in either reading, and a second teapot with the
- * same angles in another order.
+ * same angles in another order; both with their own axes (and, if asked, each
+ * matrix column at its axis's tip), their two views orbiting together.
  */
 import { defineChapter } from '../../app/chapter';
-import { isExtrinsic } from '../../math/euler';
 import { eulerLocal, eulerModel, params } from './model';
 import { createEulerScene } from './scene';
-import { angleSection, compareSection, matrixSection, orderSection, stepSection } from './sections';
+import { angleSection, compareSection, matrixSection, orderSection, stepSection, viewSection } from './sections';
 import { playSteps } from './steps';
 import en from './text.en';
 import ko from './text.ko';
@@ -28,7 +28,7 @@ export default defineChapter({
   model: eulerModel,
   publish: (model) => ({ matrix: model.matrix, compareMatrix: model.compareMatrix }),
   mount(kit) {
-    const scene = createEulerScene(kit.t);
+    const scene = createEulerScene(kit.t, kit.state.link);
     kit.stage.append(scene.element);
     kit.region('main', scene.regions.main);
     kit.region('compare', scene.regions.compare);
@@ -37,13 +37,15 @@ export default defineChapter({
       scene.update({
         pose: model.pose,
         ghosts: model.ghosts,
-        bodyAxes: !isExtrinsic(state.order),
         compare: model.compareMatrix,
         order: state.order,
         compareOrder: state.compare,
+        columns: state.columns,
+        linked: state.link,
       }),
     );
     stepSection(kit);
+    viewSection(kit);
     angleSection(kit);
     orderSection(kit);
     matrixSection(kit);

@@ -5,7 +5,7 @@
  * comparison teapot's matrix.
  */
 import type { KitOf } from '../../app/chapter';
-import { EULER_ANGLE_RANGE, enumParam, numberParam, type StateOf } from '../../app/params';
+import { EULER_ANGLE_RANGE, boolParam, enumParam, numberParam, type StateOf } from '../../app/params';
 import {
   EULER_ORDERS,
   anglesToRadians,
@@ -31,6 +31,10 @@ export const params = [
   enumParam('compare', EULER_ORDERS, 'yxz'),
   /** Rotations shown, 0–3: the step-through stops here. */
   numberParam('step', { default: 3, min: 0, max: 3, decimals: 0, integer: true }),
+  /** The two views orbit together (link=0: each on its own). */
+  boolParam('link', true),
+  /** Each body axis carries its matrix column at its tip. */
+  boolParam('columns', false),
 ] as const;
 
 /** Not in the URL: how far the step-through is (fractional while a rotation animates), and whether it left faint copies. */

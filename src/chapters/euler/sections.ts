@@ -95,6 +95,16 @@ export function stepSection(kit: EulerKit): void {
   });
 }
 
+/** Beside the views: what they show (each column at its axis's tip) and whether they orbit together. */
+export function viewSection(kit: EulerKit): void {
+  const { t } = kit;
+  kit.section('primary', null, (root) => {
+    root.classList.add('euler-view-options');
+    kit.checkbox(root, 'columns', t('euler.view.columns'), { hint: t('euler.view.columnsHint') });
+    kit.checkbox(root, 'link', t('euler.view.link'));
+  });
+}
+
 /** The concatenated matrix, factor by factor. */
 export function matrixSection(kit: EulerKit): void {
   const { t } = kit;

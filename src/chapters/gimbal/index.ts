@@ -9,6 +9,7 @@
  * drives the same teapot smoothly through the lock, for contrast.
  */
 import { defineChapter } from '../../app/chapter';
+import { exact } from '../../app/runtime';
 import { dragTurn, gimbalModel, params, publish } from './model';
 import { autoplay } from './play';
 import { createGimbalScene } from './scene';
@@ -39,7 +40,8 @@ export default defineChapter({
     { id: 'quat', label: (t) => t('gimbal.view.quat') },
   ],
   model: gimbalModel,
-  publish,
+  // quatExact: the pose's quaternion unrounded, so that `npm run soak` can hold its unit norm to 1e-12 while it plays.
+  publish: (model) => ({ ...publish(model), quatExact: exact(model.quat) }),
   mount(kit) {
     // Dragging the quaternion view turns the pose shown; the Euler angles read back from it then drive.
     const scene = createGimbalScene(kit.t, (axis, angle) => {

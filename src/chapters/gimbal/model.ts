@@ -34,7 +34,7 @@ import {
   type EulerOrder,
   type LockCombination,
 } from '../../math/euler';
-import { applyMat3, rotationX, rotationY, rotationZ, type Mat3 } from '../../math/matrix';
+import { applyMat3, multiplyMat3, rotationX, rotationY, rotationZ, type Mat3 } from '../../math/matrix';
 import { angleBetween, fromAxisAngle, multiply, normalize, rotateVector, slerp, type Quat } from '../../math/quaternion';
 import { degToRad, radToDeg, type Vec3 } from '../../math/vector';
 import { roundShown } from '../../ui/format';
@@ -237,6 +237,21 @@ export interface RingAxes {
    * middle angle of 0). Out of lock the inner ring does have a share of it.
    */
   readonly blocked: Vec3;
+}
+
+/**
+ * The normals of the three ring planes in the world, outermost first, as
+ * src/scene/gimbal.ts builds the rig: ring n lies in the plane of its own
+ * axis and its child's (the innermost: its own and the outermost's), so its
+ * normal is the order's third axis carried by ring n's frame — for the
+ * outer ring R_l(a)·e_r, the middle R_l(a)R_m(b)·e_l, the inner M·e_m. A
+ * ring is seen edge-on from a direction perpendicular to its normal.
+ */
+export function ringNormals(anglesDeg: EulerAngles, order: EulerOrder): [Vec3, Vec3, Vec3] {
+  const [l, m, r] = factorAxes(order);
+  const outerRot = ROTATIONS[l](degToRad(anglesDeg[l]));
+  const middleFrame = multiplyMat3(outerRot, ROTATIONS[m](degToRad(anglesDeg[m])));
+  return [applyMat3(outerRot, UNIT[r]), applyMat3(middleFrame, UNIT[l]), applyMat3(orientation(anglesDeg, order), UNIT[m])];
 }
 
 /** Where the three ring axes point in the world, and the blocked axis. */

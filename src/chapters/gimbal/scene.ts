@@ -4,7 +4,8 @@
  * lock the one line the outer and inner axes now share and the blocked axis
  * no ring turns about), and the same teapot driven by a quaternion, which the
  * student can drag, with the inner ring's axis, the two lock directions it
- * must not point along, and its trace along the slerp path.
+ * must not point along, and its trace along the slerp path (a legend in the
+ * view says what those are). Labels run outward, clear of the rings.
  */
 import { Group, Vector3 } from 'three';
 import type { Translate } from '../../i18n';
@@ -13,8 +14,10 @@ import type { Quat } from '../../math/quaternion';
 import type { Vec3 } from '../../math/vector';
 import { createGimbal, createRing, createRod, type Gimbal } from '../../scene/gimbal';
 import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, pointAlong, setPolylinePoints, setQuaternion } from '../../scene/objects';
+import { anchorLabelsOutward, anchorOutward } from '../../scene/labels';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
+import { QUAT_CAMERA, RIG_CAMERA } from './camera';
 import { GREEK, unit } from './model';
 import type { GimbalKey } from './text.en';
 
@@ -22,10 +25,12 @@ import type { GimbalKey } from './text.en';
 const LOCK_COLOR = 0xb3261e;
 const blockedColor = () => (document.documentElement.classList.contains('present') ? 0xd0d5de : 0x2d3440);
 const TRACE_RADIUS = 1.25;
-const RIG_CAMERA = [3.7, 2.75, 5.2] as const;
-const QUAT_CAMERA = [3.6, 2.6, 4.6] as const;
+/** The rings' tube: thick enough to read as a ring when one turns nearly edge-on. */
+const RING_TUBE = 0.045;
+/** Long labels in the rig start beyond this radius on screen: outside the outermost ring (1.6) and its tube. */
+const RIG_CLEAR = 1.72;
 /** Below these width/height ratios a view widens its field, so that the rig's sides (and their labels) stay in view. */
-const MIN_ASPECT = { rig: 1.0, quat: 0.75 } as const;
+const MIN_ASPECT = { rig: 1.15, quat: 0.85 } as const;
 
 export interface GimbalSceneState {
   readonly order: EulerOrder;
@@ -67,8 +72,12 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
   // Two rods side by side in the colours of the two axes that now coincide (made in build, per order).
   const lostRods = new Group();
   lostGroup.add(lostRods);
+  // Two short lines ("x ≡ z" over "one axis"), so that it fits beside the rig in a narrow view.
   const lostLabel = createLabel('', 'axis-label gimbal-lost-label');
-  lostLabel.position.set(0, -2.15, 0);
+  const lostAxes = el('span');
+  lostLabel.element.append(lostAxes, el('span', { text: t('gimbal.scene.lostNote') }));
+  lostLabel.position.set(0, -2.05, 0);
+  anchorOutward(lostLabel, { clear: RIG_CLEAR });
   lostGroup.add(lostLabel);
   const blockedGroup = new Group();
   blockedGroup.add(createArrow({ x: 0, y: 1, z: 0 }, 1.85, BLOCKED_COLOR, 0.025));
@@ -76,7 +85,8 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
   turnMark.position.set(0, 1.45, 0);
   blockedGroup.add(turnMark);
   const blockedLabel = createLabel(t('gimbal.scene.blocked'), 'axis-label gimbal-blocked-label');
-  blockedLabel.position.set(0, 2.02, 0);
+  blockedLabel.position.set(0, 1.9, 0);
+  anchorOutward(blockedLabel, { clear: RIG_CLEAR });
   blockedGroup.add(blockedLabel);
   rigView.scene.add(lostGroup, blockedGroup);
 
@@ -87,7 +97,8 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
     const arrow = createArrow(unit(axis), TRACE_RADIUS, AXIS_COLORS[axis], 0.02);
     // The teapot's own axis (upper case, as body axes are written); the arrow group points along its own +y.
     const label = createLabel(axis.toUpperCase(), `axis-label axis-${axis}`);
-    label.position.set(0, TRACE_RADIUS + 0.14, 0);
+    label.position.set(0, TRACE_RADIUS + 0.06, 0);
+    anchorOutward(label);
     arrow.add(label);
     bodyArrows.set(axis, arrow);
     quatTeapot.add(arrow);
@@ -99,17 +110,19 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
     group.add(ring);
     return group;
   });
-  const poleLabel = createLabel(t('gimbal.scene.pole'), 'axis-label gimbal-pole-label');
-  // Beside the marker, not on it: the inner axis's own label arrives there in lock.
-  poleLabel.position.set(0.32, TRACE_RADIUS + 0.1, 0.32);
-  poles[0]!.add(poleLabel);
   const trace = createPolyline([{ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 0 }], ROLE_COLORS.s);
-  quatView.scene.add(createAxes({ length: 1.5, radius: 0.01 }), quatTeapot, trace, ...poles);
+  const worldAxes = createAxes({ length: 1.5, radius: 0.01 });
+  anchorLabelsOutward(worldAxes);
+  quatView.scene.add(worldAxes, quatTeapot, trace, ...poles);
 
   const rigCaption = el('p', { className: 'view-caption' });
   const quatCaption = el('p', { className: 'view-caption' });
   rigView.element.append(rigCaption);
-  quatView.element.append(quatCaption);
+  // What the red rings and the teal line of the quaternion view are: the rig locks when the inner axis reaches a ring.
+  const lockKey = el('span', { className: 'gimbal-key gimbal-key-lock' });
+  const traceKey = el('span', { className: 'gimbal-key gimbal-key-trace' });
+  const legend = el('p', { className: 'gimbal-legend', 'data-text': 'legend' }, lockKey, traceKey);
+  quatView.element.append(quatCaption, legend);
 
   // Drag to turn the quaternion view's teapot (a trackball about the camera's up and right axes).
   const region = quatView.element;
@@ -145,7 +158,11 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
   function build(order: EulerOrder) {
     if (gimbal) disposeTree(rigHolder);
     const axes = factorAxes(order);
-    gimbal = createGimbal({ axes, labels: [axes[0], axes[1], axes[2]].map((a) => `${a} · ${GREEK[a]}`) as [string, string, string] });
+    gimbal = createGimbal({ axes, tube: RING_TUBE, labels: [axes[0], axes[1], axes[2]].map((a) => `${a} · ${GREEK[a]}`) as [string, string, string] });
+    // Each ring's letter runs outward from its pivot, off the ring it names.
+    anchorLabelsOutward(gimbal.root);
+    lockKey.textContent = t('gimbal.scene.legendLock', { inner: axes[2].toUpperCase(), outer: axes[0] });
+    traceKey.textContent = t('gimbal.scene.legendTrace', { inner: axes[2].toUpperCase() });
     gimbal.payload.add(createTeapot({ size: 0.42 }));
     rigHolder.add(gimbal.root);
     builtFor = order;
@@ -181,7 +198,7 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
         pointAlong(lostGroup, s.lostAxis);
         pointAlong(blockedGroup, s.blockedAxis);
         const [outer, , inner] = factorAxes(s.order);
-        lostLabel.element.textContent = t('gimbal.scene.lost', { a: outer, b: inner });
+        lostAxes.textContent = `${outer} ≡ ${inner}`;
       }
       setQuaternion(quatTeapot, s.quat);
       // The trace changes with the path, not with t: not rebuilt on every frame of the slerp.

@@ -12,9 +12,10 @@ const ko: Texts<GimbalKey> = {
   'gimbal.view.rigCaption': '{order} · 오일러 각',
   'gimbal.view.rigCaptionQuat': '{order} · q에서 다시 구한 각',
   'gimbal.view.quatCaption': '{q}',
-  'gimbal.scene.lost': '{a} ≡ {b}: 축 하나',
+  'gimbal.scene.lostNote': '축 하나',
   'gimbal.scene.blocked': '어느 고리로도 돌릴 수 없는 축',
-  'gimbal.scene.pole': '락',
+  'gimbal.scene.legendLock': '빨간 고리: {inner}축이 이 고리를 가리키면(±{outer}축 방향) 짐벌 락이 걸립니다',
+  'gimbal.scene.legendTrace': '청록색 선: slerp를 따라 {inner}축이 지나가는 길',
   'gimbal.rig': '짐벌 구성',
   'gimbal.order': '회전 순서',
   'gimbal.ring.0': '가장 바깥 고리: 고정된 월드 {axis}축을 중심으로 {angle} = {value}',
@@ -38,7 +39,7 @@ const ko: Texts<GimbalKey> = {
   'gimbal.turn': '{angle}를 {delta} 돌리기',
   'gimbal.turn.same': '락 상태에서는 두 버튼이 주전자를 완전히 똑같이 움직입니다. 고리 하나가 남는 셈입니다.',
   'gimbal.turn.different': '락이 아닐 때는 두 버튼이 주전자를 서로 다른 축으로 돌립니다.',
-  'gimbal.blocked': '어느 고리로도 짙은 회색 축({axis} 방향)을 중심으로 주전자를 돌릴 수 없습니다. 이 축으로 {probe}만 돌리려 해도 오일러 각이 크게 튀어야 합니다. 짐벌이 어느 쪽을 택하든 바깥 각이 최소 {least} 바뀌어야 합니다.',
+  'gimbal.blocked': '짐벌 그림에 화살표로 표시한 축의 방향은 {axis}입니다. 어느 고리로도 이 축을 중심으로 주전자를 돌릴 수 없습니다. 이 축으로 {probe}만 돌리려 해도 오일러 각이 크게 튀어야 합니다. 짐벌이 어느 쪽을 택하든 바깥 각이 최소 {least} 바뀌어야 합니다.',
   'gimbal.table.angle': '각',
   'gimbal.table.now': '현재',
   'gimbal.table.after': '회전 후',
@@ -69,7 +70,7 @@ const ko: Texts<GimbalKey> = {
   'gimbal.prose1': '강의 예제는 R = Rx(α)·Ry(β)·Rz(γ)입니다. β = 90°를 넣으면 cos β = 0, sin β = 1이 되어 가운데 행렬이 고정된 행렬이 되고, 곱을 전개하면 sin(α + γ)와 cos(α + γ)만 남습니다. α를 10° 바꾸든 γ를 10° 바꾸든 같은 행렬이 나옵니다.',
   'gimbal.prose2': '짐벌을 보면 이유가 보입니다. β = 90°에서 가운데 고리가 안쪽 고리의 축을 바깥 고리의 축 위로 옮겨 놓습니다. 바깥 고리와 가운데 고리가 한 평면에 놓이고, 바깥 고리를 돌리든 안쪽 고리를 돌리든 주전자는 같은 직선을 중심으로 돕니다.',
   'gimbal.prose3': '어떤 조합이 남는지는 회전 순서와 가운데 각의 부호에 달려 있습니다. XYZ, YZX, ZXY에서는 +90°에서 합, −90°에서 차가 남고, 나머지 세 순서는 반대입니다. 어느 순서든 락이 걸리는 것은 가운데 행렬의 각입니다. YXZ라면 x축 회전각 α입니다.',
-  'gimbal.prose4': '방향 자체에는 아무 문제가 없고, 세 각으로 나타내는 방법만 무너집니다. 사원수는 특별한 자세 없이 같은 방향들을 나타내므로, slerp는 주전자를 락을 지나 매끄럽게 움직이고 그 사원수에서 다시 구한 오일러 각만 튑니다.',
+  'gimbal.prose4': '자세 자체에는 아무 문제가 없고, 세 각으로 나타내는 방법만 무너집니다. 사원수는 특별한 자세 없이 같은 자세들을 나타내므로, slerp는 주전자를 락을 지나 매끄럽게 움직이고 그 사원수에서 다시 구한 오일러 각만 튑니다.',
 };
 
 export default ko;

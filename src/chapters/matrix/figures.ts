@@ -73,12 +73,16 @@ export function quatToMatrixFigure(kit: MatrixKit): void {
   }, { view: 'matrix', className: FIGURE });
 }
 
-/** The lecture's way back, M → q, every number shown, and whether it got q right. */
+/** The lecture's way back, M → q, every number shown (a typed matrix made a rotation first), and whether it got q right. */
 export function lectureFigure(kit: MatrixKit): void {
   const { t } = kit;
   kit.section('figures', t('matrix.steps.heading'), (root) => {
     const source = richText();
     const sourceMatrix = texBox('source');
+    const correctText = richText();
+    const corrected = texBox('corrected');
+    const correctSize = richText('matrix-text correct-size');
+    const correctStep = el('li', { 'data-step': 'correct' }, correctText.element, corrected.element, correctSize.element);
     const sum = texBox('sum');
     const trace = richText();
     const rootFormula = texBox('root');
@@ -90,6 +94,7 @@ export function lectureFigure(kit: MatrixKit): void {
     const steps = el(
       'ol',
       { className: 'matrix-steps' },
+      correctStep,
       el('li', { 'data-step': 'sum' }, richText('matrix-text', t('matrix.steps.sum')).element, sum.element, trace.element),
       el('li', { 'data-step': 'root' }, richText('matrix-text', t('matrix.steps.root')).element, rootFormula.element),
       el('li', { 'data-step': 'z' }, richText('matrix-text', t('matrix.steps.z')).element, z.element),
@@ -107,8 +112,19 @@ export function lectureFigure(kit: MatrixKit): void {
     );
     return (model) => {
       const s = model.lecture;
-      source.set(t(model.typed ? 'matrix.steps.fromTyped' : 'matrix.steps.fromQ'));
-      sourceMatrix.set(`${model.typed ? '\\mathbf M_{\\text{typed}}' : '\\mathbf M'} = ${matrixTex(model.source, { rows: 4, cols: 4, className: 'c-entry', highlight: [0, 5, 10, 15] })}`);
+      const { correction } = model;
+      const diagonal = { rows: 4, cols: 4, className: 'c-entry', highlight: [0, 5, 10, 15] } as const;
+      source.set(t(correction ? 'matrix.steps.fromTyped' : 'matrix.steps.fromQ'));
+      // A typed matrix is shown as typed; what the steps convert is its nearest rotation, in the step that makes it one.
+      sourceMatrix.set(correction ? `\\mathbf M = ${matrixTex(correction.typed, { rows: 3, cols: 3, className: 't-entry' })}` : `\\mathbf M = ${matrixTex(model.source, diagonal)}`);
+      correctStep.hidden = !correction;
+      if (correction) {
+        const exact = correction.correction === 0;
+        correctText.set(exact ? t('matrix.steps.correctExact') : t('matrix.steps.correct', { error: fmtPow10(correction.orthonormalError) }));
+        corrected.set(`\\mathbf R = ${matrixTex(model.source, diagonal)}`);
+        correctSize.element.hidden = exact;
+        if (!exact) correctSize.set(t('matrix.steps.correctSize', { size: numTex(correction.correction, 'correction-size'), change: fmtPow10(correction.largestChange) }));
+      }
       sum.set(sumTex(s));
       trace.set(t('matrix.steps.trace', { trace: fmtPow10(s.trace) }));
       rootFormula.set(rootTex(s));

@@ -2,15 +2,18 @@
  * Chapter "Quaternion and Matrix": the lecture's 4×4 matrix of q with each
  * entry's formula and number, the teapot turned by it; the lecture's way back
  * from a matrix to q, step by step, and where it breaks (near 180°); the
- * robust way with the branch it takes; and the derivation q p q* =
- * (M_{q*} N_q) p of eq. (11.29) filled in. q is set by Euler angles, axis and
- * angle, components, or a typed 3×3 matrix.
+ * robust way with the branch it takes; a sweep towards 180° that plots both
+ * ways back on a rounded matrix; and the derivation q p q* = (M_{q*} N_q) p
+ * of eq. (11.29) filled in. q is set by Euler angles, axis and angle,
+ * components, or a typed 3×3 matrix (made its nearest rotation first).
  */
+import { exact } from '../../app/runtime';
 import { defineChapter } from '../../app/chapter';
 import { derivationFigure, lectureFigure, quatToMatrixFigure, robustFigure } from './figures';
 import { linkPatch, matrixLocal, matrixModel, params } from './model';
 import { createMatrixScene } from './scene';
 import { examplesSection, linkNotice, rotationSection, typedMatrixSection } from './sections';
+import { sweepFigure } from './sweep';
 import en from './text.en';
 import ko from './text.ko';
 import './style.css';
@@ -26,12 +29,14 @@ export default defineChapter({
     { id: 'matrix', label: (t) => t('matrix.view.matrix') },
     { id: 'steps', label: (t) => t('matrix.view.steps') },
     { id: 'robust', label: (t) => t('matrix.view.robust') },
+    { id: 'sweep', label: (t) => t('matrix.view.sweep') },
     { id: 'derivation', label: (t) => t('matrix.view.derivation') },
   ],
   model: matrixModel,
   publish: (model) => ({
     matrix: model.matrix,
     typed: model.typed,
+    correction: model.correction && { size: exact(model.correction.correction), largest: exact(model.correction.largestChange) },
     branch: model.robust.branch,
     lecture: {
       status: model.lecture.status,
@@ -43,6 +48,7 @@ export default defineChapter({
       error: model.lecture.error,
     },
     robust: model.robust.result,
+    sweep: { lecture: exact(model.sweep.at.lecture), robust: exact(model.sweep.at.robust) },
   }),
   mount(kit) {
     // A typed matrix in the link defines the rotation when it is one; otherwise q stays and the link is rewritten.
@@ -60,6 +66,7 @@ export default defineChapter({
     quatToMatrixFigure(kit);
     lectureFigure(kit);
     robustFigure(kit);
+    sweepFigure(kit);
     derivationFigure(kit);
   },
 });

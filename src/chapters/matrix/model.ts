@@ -3,17 +3,19 @@
  * from its state: the lecture's 4×4 matrix of q with each entry's formula,
  * the lecture's step-by-step way back from a matrix to q (and where it breaks
  * down), the robust way with the branch it takes, the derivation
- * q p q* = (M_{q*} N_q) p of eq. (11.29), and the check of a typed 3×3 matrix;
- * and the chapter's state (its URL parameters and local values).
+ * q p q* = (M_{q*} N_q) p of eq. (11.29), the check of a typed 3×3 matrix and
+ * its correction to the nearest rotation, and the sweep towards 180° that
+ * sets the two ways back against each other on a matrix written with a few
+ * decimals; and the chapter's state (its URL parameters and local values).
  *
  * Indices in names and in what the student reads are the lecture's, 1-based
  * (m21 is row 2, column 1); the arrays are row-major and 0-based as in
  * src/math (m21 of a Mat4 is `m[4 * 1 + 0]`).
  */
 import type { KitOf } from '../../app/chapter';
-import { enumParam, numbersParam, parseNumber, quatParam, type StateOf } from '../../app/params';
+import { enumParam, numberParam, numbersParam, parseNumber, quatParam, type StateOf } from '../../app/params';
 import { anglesToRadians, eulerToQuat } from '../../math/euler';
-import { checkRotation, mat3FromMat4, mat4FromMat3, multiplyMat4, ROTATION_TOLERANCE, type Mat3, type Mat4 } from '../../math/matrix';
+import { checkRotation, mat3FromMat4, mat4FromMat3, multiplyMat4, nearestRotation, type Mat3, type Mat4 } from '../../math/matrix';
 import {
   conjugate,
   fromAxisAngle,
@@ -42,8 +44,18 @@ export const COMPONENTS: readonly Component[] = ['x', 'y', 'z', 'w'];
  */
 export const VISIBLE_ERROR = 5e-5;
 
-/** Decimals of a typed matrix as it is written to the URL and the input fields (ROTATION_TOLERANCE accepts them). */
+/** Decimals of a typed matrix as it is written to the URL and the input fields. */
 export const MATRIX_DECIMALS = 6;
+
+/**
+ * How far a typed matrix may be from a rotation and still be taken for one,
+ * in both the largest entry of MMᵀ − I and |det M − 1|. A rotation copied
+ * with the 4 decimals the page prints has each entry off by up to 5·10⁻⁵,
+ * which moves MMᵀ by less than 2√3·5·10⁻⁵ ≈ 1.8·10⁻⁴ and det M by less than
+ * 3√3·5·10⁻⁵ ≈ 2.6·10⁻⁴ (the cofactors of a rotation are its entries); so
+ * 5·10⁻⁴ takes any such copy, and still refuses a slip of 0.001.
+ */
+export const TYPED_TOLERANCE = 5e-4;
 
 /** Row i, column j (1-based, as the lecture) of a Mat4. */
 export function at4(m: Mat4, i: number, j: number): number {
@@ -272,6 +284,12 @@ export const SQUARE_SIGNS: Readonly<Record<Component, readonly [1 | -1, 1 | -1, 
  * `m` must be a rotation (as the chapter's state always is).
  */
 export function robustSteps(m: Mat3 | Mat4): RobustSteps {
+  const parts = robustParts(m);
+  return { ...parts, flipped: parts.raw.w < 0, result: fromRotationMatrix(m) };
+}
+
+/** The robust method's steps up to its raw result; they need no rotation (the sweep runs them on a rounded one). */
+function robustParts(m: Mat3 | Mat4): Omit<RobustSteps, 'flipped' | 'result'> {
   const m4 = m.length === 9 ? mat4FromMat3(m) : m;
   const d = [at4(m4, 1, 1), at4(m4, 2, 2), at4(m4, 3, 3)] as const;
   // Added in the lecture's order (diagonal first, then the 1), so 4q_w² is the lecture's sum to the last bit.
@@ -289,8 +307,7 @@ export function robustSteps(m: Mat3 | Mat4): RobustSteps {
   const values: Record<Component, number> = { x: 0, y: 0, z: 0, w: 0 };
   values[branch] = root;
   for (const term of terms) values[term.component] = term.value;
-  const raw = { x: values.x, y: values.y, z: values.z, w: values.w };
-  return { squares, branch, root, divisor, terms, raw, flipped: raw.w < 0, result: fromRotationMatrix(m) };
+  return { squares, branch, root, divisor, terms, raw: { x: values.x, y: values.y, z: values.z, w: values.w } };
 }
 
 /** Row-major indices in a Mat3 of the diagonal entries the branch is chosen by (all three for w: the trace). */
@@ -340,16 +357,42 @@ export function derivation(q: Quat): Derivation {
 
 export type TypedMatrix =
   | { readonly kind: 'notNumber'; readonly row: number; readonly col: number }
+  /** The rows are not orthonormal (within TYPED_TOLERANCE), whatever the determinant. */
   | { readonly kind: 'notOrthonormal'; readonly orthonormalError: number; readonly determinant: number }
+  /** Orthonormal rows, det M near −1: a mirror image. */
   | { readonly kind: 'reflection'; readonly orthonormalError: number; readonly determinant: number }
-  | { readonly kind: 'rotation'; readonly matrix: Mat3; readonly q: Quat; readonly orthonormalError: number; readonly determinant: number };
+  /** Nearly orthonormal rows, but det M further than TYPED_TOLERANCE from +1 (every row a little too long or short). */
+  | { readonly kind: 'determinant'; readonly orthonormalError: number; readonly determinant: number }
+  | {
+      readonly kind: 'rotation';
+      /** The nine numbers as typed (rounded to MATRIX_DECIMALS). */
+      readonly typed: Mat3;
+      /** The rotation nearest to them (polar decomposition): what is converted and shown. */
+      readonly matrix: Mat3;
+      readonly q: Quat;
+      readonly orthonormalError: number;
+      readonly determinant: number;
+      /** ‖R − M‖ (Frobenius): how far the correction moved the typed matrix (0 for a rotation). */
+      readonly correction: number;
+      /** The largest change of one entry, |R − M| at its largest. */
+      readonly largestChange: number;
+    };
 
-/** Checks nine numbers (row by row) as a rotation: orthonormal rows within ROTATION_TOLERANCE, and det +1 (det −1 is a reflection). */
+/**
+ * Checks nine numbers (row by row) as a rotation, within TYPED_TOLERANCE in
+ * both MMᵀ = I and det M = +1 (det −1 is a reflection). A rotation is
+ * replaced by its nearest rotation (nearestRotation, the polar decomposition:
+ * unlike Gram–Schmidt it is the closest one, and it treats the three rows
+ * alike), and the size of that correction is kept to be shown.
+ */
 export function checkTypedMatrix(values: readonly number[]): TypedMatrix {
-  const { ok, orthonormalError, determinant } = checkRotation(values);
-  if (ok) return { kind: 'rotation', matrix: values, q: fromRotationMatrix(values), orthonormalError, determinant };
-  if (orthonormalError <= ROTATION_TOLERANCE && determinant < 0) return { kind: 'reflection', orthonormalError, determinant };
-  return { kind: 'notOrthonormal', orthonormalError, determinant };
+  const { orthonormalError, determinant } = checkRotation(values, TYPED_TOLERANCE);
+  if (!(orthonormalError <= TYPED_TOLERANCE)) return { kind: 'notOrthonormal', orthonormalError, determinant };
+  if (determinant < 0) return { kind: 'reflection', orthonormalError, determinant };
+  const nearest = Math.abs(determinant - 1) <= TYPED_TOLERANCE ? nearestRotation(values) : null;
+  if (!nearest) return { kind: 'determinant', orthonormalError, determinant };
+  const largestChange = Math.max(...nearest.rotation.map((v, k) => Math.abs(v - values[k]!)));
+  return { kind: 'rotation', typed: values, matrix: nearest.rotation, q: fromRotationMatrix(nearest.rotation), orthonormalError, determinant, correction: nearest.correction, largestChange };
 }
 
 /**
@@ -385,18 +428,12 @@ export const LECTURE_EULER = { x: 45, y: 60, z: -45 } as const;
 
 /** The axis of the two half-turn examples: (1, 2, 2), length 3, so u = (1/3, 2/3, 2/3). */
 export const HALF_TURN_AXIS = { x: 1, y: 2, z: 2 } as const;
-/** The angle of the "near 180°" example. */
-export const NEAR_HALF_TURN_DEGREES = 179.98;
-
 /**
- * A 179.98° turn about (1, 2, 2), as a student would type or link it: its
- * matrix to 6 decimals. A rotation within ROTATION_TOLERANCE, but its true
- * 4q_w² ≈ 1.2·10⁻⁷ is below the rounding of its entries, so the lecture's
- * method gives nonsense while the robust method is right.
+ * The angle of the "near 180°" example. Its true 4q_w² ≈ 1.2·10⁻⁷ is below
+ * the rounding of its matrix written with 6 decimals, so from that matrix the
+ * lecture's method gives nonsense while the robust method is right.
  */
-export function nearHalfTurnMatrix(): Mat3 {
-  return roundMatrix(mat3FromMat4(toMatrix4(fromAxisAngle(HALF_TURN_AXIS, degToRad(NEAR_HALF_TURN_DEGREES)))));
-}
+export const NEAR_HALF_TURN_DEGREES = 179.98;
 
 /** Exactly 180° about (1, 2, 2): q_w = 0, so the lecture's method divides 0 by 0. */
 export function halfTurnQuat(): Quat {
@@ -405,6 +442,101 @@ export function halfTurnQuat(): Quat {
 
 /** The lecture's Euler example as a quaternion: the default, so the chapter opens on a familiar rotation. */
 export const LECTURE_Q: Quat = eulerToQuat(anglesToRadians(LECTURE_EULER), 'xyz');
+
+// ---------------------------------------------------------------------------
+// Sweeping towards 180°
+
+/** The axes the sweep turns about: the principal axes, and the examples' (1, 2, 2)/3. */
+export const SWEEP_AXES = {
+  x: { x: 1, y: 0, z: 0 },
+  y: { x: 0, y: 1, z: 0 },
+  z: { x: 0, y: 0, z: 1 },
+  '122': { x: HALF_TURN_AXIS.x / 3, y: HALF_TURN_AXIS.y / 3, z: HALF_TURN_AXIS.z / 3 },
+} as const satisfies Record<string, Vec3>;
+export type SweepAxis = keyof typeof SWEEP_AXES;
+export const SWEEP_AXIS_IDS = Object.keys(SWEEP_AXES) as SweepAxis[];
+/** The decimals the swept matrix is written with: as the page prints it, or as a link keeps it. */
+export const SWEEP_DIGITS = ['4', '6'] as const;
+export type SweepDigits = (typeof SWEEP_DIGITS)[number];
+/** The sweep's angles, degrees: from a quarter turn to the half turn. */
+export const SWEEP_RANGE = { min: 90, max: 180 } as const;
+/** The plot's nearest approach to 180° short of the half turn itself (the sweep's 0.01° step), degrees. */
+export const SWEEP_CLOSEST = 0.01;
+/** Samples for each tenfold step towards 180° in the plot. */
+const SAMPLES_PER_DECADE = 40;
+
+/** The matrix of a turn by `degrees` about the unit `axis`, written with `digits` decimals, as one copies it from a page. */
+export function writtenMatrix(degrees: number, axis: Vec3, digits: number): Mat3 {
+  return roundMatrix(mat3FromMat4(toMatrix4(fromAxisAngle(axis, degToRad(degrees)))), digits);
+}
+
+/** How far each way back lands from the exact q of a turn, from its matrix written with a few decimals. */
+export interface SweepPoint {
+  readonly degrees: number;
+  /** Largest component error of the lecture's q as its steps give it (quatDistance); NaN when they give no number. */
+  readonly lecture: number;
+  /** The same for the robust method's q (before normalizing, after the sign rule). */
+  readonly robust: number;
+}
+
+/** The sweep at one angle: the numbers behind its point, shown beside the plot. */
+export interface SweepAt extends SweepPoint {
+  /** The exact q of the turn (q_w ≥ 0 up to 180°). */
+  readonly truth: Quat;
+  /** The turn's matrix as written. */
+  readonly matrix: Mat3;
+  readonly lectureQ: Quat;
+  readonly robustQ: Quat;
+  /** 4q_w as the lecture's method finds it in the written matrix: what it divides by. */
+  readonly divisor: number;
+}
+
+/**
+ * Both ways back from the matrix of a turn by `degrees` (≤ 180) about the
+ * unit `axis`, written with `digits` decimals, set against the exact q. The
+ * lecture's divides the rounding of the entries by 4q_w, which goes to 0 at
+ * 180°; the robust one never divides by less than 2.
+ */
+export function sweepAt(degrees: number, axis: Vec3, digits: number): SweepAt {
+  const truth = fromAxisAngle(axis, degToRad(degrees));
+  const matrix = writtenMatrix(degrees, axis, digits);
+  const lecture = lectureSteps(matrix);
+  const { raw } = robustParts(matrix);
+  const robustQ = raw.w < 0 ? { x: -raw.x, y: -raw.y, z: -raw.z, w: -raw.w } : raw;
+  return {
+    degrees,
+    truth,
+    matrix,
+    lectureQ: lecture.result,
+    robustQ,
+    divisor: lecture.divisor,
+    lecture: quatDistance(lecture.result, truth),
+    robust: quatDistance(robustQ, truth),
+  };
+}
+
+/**
+ * The sweep's curve: from 90° towards 180°, evenly spaced in the logarithm of
+ * 180° − θ (so each tenfold step closer gets as much room) down to
+ * SWEEP_CLOSEST, then the half turn itself.
+ */
+export function sweepCurve(axis: Vec3, digits: number): SweepPoint[] {
+  const farthest = 180 - SWEEP_RANGE.min;
+  const steps = Math.ceil(Math.log10(farthest / SWEEP_CLOSEST) * SAMPLES_PER_DECADE);
+  const degrees = Array.from({ length: steps + 1 }, (_, k) => 180 - farthest * (SWEEP_CLOSEST / farthest) ** (k / steps));
+  return [...degrees, 180].map((d) => {
+    const { lecture, robust } = sweepAt(d, axis, digits);
+    return { degrees: d, lecture, robust };
+  });
+}
+
+// The curve depends on the axis and the decimals only: kept while the angle moves.
+let lastCurve: { readonly key: string; readonly curve: readonly SweepPoint[] } | null = null;
+function curveFor(axis: SweepAxis, digits: SweepDigits): readonly SweepPoint[] {
+  const key = `${axis} ${digits}`;
+  if (lastCurve?.key !== key) lastCurve = { key, curve: sweepCurve(SWEEP_AXES[axis], Number(digits)) };
+  return lastCurve.curve;
+}
 
 // ---------------------------------------------------------------------------
 // The whole chapter
@@ -428,21 +560,27 @@ export interface MatrixModel {
   /** Its 3×3 block (the typed matrix itself, or the rotation part of M). */
   readonly source3: Mat3;
   readonly typed: boolean;
+  /** The typed matrix in use, checked: as typed, its nearest rotation (the source above) and the size of the correction. */
+  readonly correction: TypedRotation | null;
   readonly lecture: LectureSteps;
   readonly robust: RobustSteps;
   readonly derivation: Derivation;
+  /** The sweep towards 180° at its angle, and its curve. */
+  readonly sweep: { readonly at: SweepAt; readonly curve: readonly SweepPoint[] };
 }
 
 /**
- * Everything shown, from the state's q and typed matrix m (a rotation, or null). q is
- * normalized first: the URL lets a quaternion off unit length by up to 1e-5
- * through, and the lecture's matrix is that of a unit q.
+ * Everything shown, from the state's q, typed matrix m (a rotation within
+ * TYPED_TOLERANCE, or null) and sweep. q is normalized first: the URL lets a
+ * quaternion off unit length by up to 1e-5 through, and the lecture's matrix
+ * is that of a unit q. A typed m is converted as its nearest rotation.
  */
-export function matrixModel(state: Pick<MatrixState, 'q' | 'm'>): MatrixModel {
-  const { m } = state;
+export function matrixModel(state: Pick<MatrixState, 'q' | 'm' | 'sweep' | 'about' | 'digits'>): MatrixModel {
+  const check = state.m ? checkTypedMatrix(state.m) : null;
+  const correction = check?.kind === 'rotation' ? check : null;
   const q = normalize(state.q);
   const matrix = toMatrix4(q);
-  const source = m ? mat4FromMat3(m) : matrix;
+  const source = correction ? mat4FromMat3(correction.matrix) : matrix;
   const { axis, angle } = toAxisAngle(q);
   const rotating = angle > NO_ROTATION && angle < 2 * Math.PI - NO_ROTATION;
   return {
@@ -454,10 +592,12 @@ export function matrixModel(state: Pick<MatrixState, 'q' | 'm'>): MatrixModel {
     entries: entryFormulas(q),
     source,
     source3: mat3FromMat4(source),
-    typed: m !== null,
+    typed: correction !== null,
+    correction,
     lecture: lectureSteps(source),
     robust: robustSteps(source),
     derivation: derivation(q),
+    sweep: { at: sweepAt(state.sweep, SWEEP_AXES[state.about], Number(state.digits)), curve: curveFor(state.about, state.digits) },
   };
 }
 
@@ -478,6 +618,10 @@ export const params = [
   numbersParam('m', 9, null, MATRIX_DECIMALS),
   enumParam('entry', ENTRIES, '11'),
   enumParam('mode', MODES, 'euler'),
+  /** The sweep's angle (degrees), the axis it turns about, and the decimals its matrix is written with. */
+  numberParam('sweep', { default: 170, ...SWEEP_RANGE, decimals: 2 }),
+  enumParam('about', SWEEP_AXIS_IDS, '122'),
+  enumParam('digits', SWEEP_DIGITS, '4'),
 ] as const;
 
 export type TypedRotation = Extract<TypedMatrix, { kind: 'rotation' }>;
@@ -534,8 +678,14 @@ export function quatPatch(q: Quat): Partial<MatrixState> {
   return { q, m: null, typedNote: null, typedFields: matrixOf(q) };
 }
 
-/** A typed (or example) matrix: a rotation is applied; anything else changes nothing but the message. */
+/** A typed matrix: a rotation is applied (the URL keeps it as typed); anything else changes nothing but the message. */
 export function typedPatch(check: TypedMatrix): Partial<MatrixState> {
   if (check.kind !== 'rotation') return { typedNote: { kind: 'kept', check } };
-  return { m: check.matrix, q: check.q, typedNote: { kind: 'applied', check }, typedFields: check.matrix };
+  return { m: check.typed, q: check.q, typedNote: { kind: 'applied', check }, typedFields: check.typed };
+}
+
+/** An example near or at the half turn about (1, 2, 2): q, and the sweep at the same angle and axis. */
+export function halfTurnExamplePatch(degrees: number, digits?: SweepDigits): Partial<MatrixState> {
+  const q = degrees === 180 ? halfTurnQuat() : fromAxisAngle(HALF_TURN_AXIS, degToRad(degrees));
+  return { ...quatPatch(q), sweep: degrees, about: '122', ...(digits ? { digits } : {}) };
 }

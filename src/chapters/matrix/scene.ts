@@ -1,12 +1,16 @@
 /**
  * The matrix chapter's 3D view: the teapot turned by the lecture's matrix of
  * q, with the world axes, the teapot's own axes (the matrix's columns are
- * where x, y and z go) and the rotation axis u of q. The runtime hides it in
- * embed mode while a figure is the view.
+ * where x, y and z go) and the rotation axis u of q. The three sets of arrows
+ * have three lengths, the teapot's own the longest and out past its body, so
+ * that their letters stay apart when the arrows line up. The runtime hides
+ * it in embed mode while a figure is the view.
  */
 import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
 import type { Vec3 } from '../../math/vector';
+import { createBodyAxes } from '../../scene/bodyAxes';
+import { anchorLabelsOutward, anchorOutward } from '../../scene/labels';
 import { createArrow, createAxes, createLabel, createTeapot, pointAlong, ROLE_COLORS, setRotationMatrix } from '../../scene/objects';
 import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
@@ -22,19 +26,26 @@ export interface MatrixSceneState {
   readonly angle: number;
 }
 
-const AXIS_LENGTH = 1.7;
+/** The teapot reaches 1.31 from its centre (its spout); the world axes, u and its own axes end further and further out. */
+const TEAPOT_SIZE = 0.6;
+const WORLD_AXES_LENGTH = 1.45;
+const AXIS_LENGTH = 1.75;
+const BODY_AXES_LENGTH = 2.05;
 
 export function createMatrixScene(t: Translate<MatrixKey>) {
-  const viewport = createViewport([{ id: 'teapot', label: t('matrix.view.teapotLabel'), cameraPosition: [3.7, 2.7, 4.7] }], t);
+  const viewport = createViewport([{ id: 'teapot', label: t('matrix.view.teapotLabel'), cameraPosition: [3.8, 2.8, 4.8] }], t);
   const view = viewport.view('teapot');
 
-  const teapot = createTeapot({ size: 0.75 });
-  teapot.add(createAxes({ length: 1.15, upper: true, radius: 0.012 }));
+  const teapot = createTeapot({ size: TEAPOT_SIZE });
+  teapot.add(createBodyAxes({ length: BODY_AXES_LENGTH }).group);
   const axisArrow = createArrow({ x: 0, y: 1, z: 0 }, AXIS_LENGTH, ROLE_COLORS.q, 0.018);
   const axisLabel = createLabel('u', 'axis-label matrix-axis-label');
-  axisLabel.position.set(0, AXIS_LENGTH + 0.15, 0);
+  axisLabel.position.set(0, AXIS_LENGTH + 0.06, 0);
+  anchorOutward(axisLabel);
   axisArrow.add(axisLabel);
-  view.scene.add(createAxes(), teapot, axisArrow);
+  const worldAxes = createAxes({ length: WORLD_AXES_LENGTH, radius: 0.012 });
+  anchorLabelsOutward(worldAxes);
+  view.scene.add(worldAxes, teapot, axisArrow);
 
   const caption = el('p', { className: 'view-caption matrix-caption' });
   view.element.append(caption);

@@ -6,20 +6,19 @@
  * four figures are figures.ts.
  */
 import { formatUrlNumber } from '../../app/params';
-import { ROTATION_TOLERANCE } from '../../math/matrix';
 import type { Translate } from '../../i18n';
 import { el, nextId } from '../../ui/dom';
 import { fmt, fmtPow10 } from '../../ui/format';
 import {
   ENTRIES,
-  halfTurnQuat,
+  halfTurnExamplePatch,
   LECTURE_Q,
   MATRIX_DECIMALS,
-  nearHalfTurnMatrix,
+  NEAR_HALF_TURN_DEGREES,
   parseTypedMatrix,
   quatPatch,
+  TYPED_TOLERANCE,
   typedPatch,
-  checkTypedMatrix,
   type MatrixKit,
   type TypedNote,
   type TypedProblem,
@@ -30,14 +29,14 @@ import type { MatrixKey } from './text.en';
 export const entryName = (rc: string): string => `m${subscript(rc[0]!)}${subscript(rc[1]!)}`;
 const subscript = (digit: string) => '₀₁₂₃₄₅₆₇₈₉'[Number(digit)]!;
 
-/** Beside the view: the lecture's rotation, and the two half turns where the lecture's way back breaks. */
+/** Beside the view: the lecture's rotation, and the two half turns where the lecture's way back breaks (the sweep goes there too). */
 export function examplesSection(kit: MatrixKit): void {
   const { t } = kit;
   kit.section('primary', t('matrix.examples'), (root) => {
     const examples: { action: string; label: MatrixKey; hint: MatrixKey; apply: () => void }[] = [
       { action: 'lecture', label: 'matrix.example.lecture', hint: 'matrix.example.lectureHint', apply: () => kit.input(quatPatch(LECTURE_Q)) },
-      { action: 'near-half-turn', label: 'matrix.example.near', hint: 'matrix.example.nearHint', apply: () => kit.input(typedPatch(checkTypedMatrix(nearHalfTurnMatrix()))) },
-      { action: 'half-turn', label: 'matrix.example.half', hint: 'matrix.example.halfHint', apply: () => kit.input(quatPatch(halfTurnQuat())) },
+      { action: 'near-half-turn', label: 'matrix.example.near', hint: 'matrix.example.nearHint', apply: () => kit.input(halfTurnExamplePatch(NEAR_HALF_TURN_DEGREES, '6')) },
+      { action: 'half-turn', label: 'matrix.example.half', hint: 'matrix.example.halfHint', apply: () => kit.input(halfTurnExamplePatch(180)) },
     ];
     const list = el('ul', { className: 'matrix-examples' });
     for (const example of examples) {
@@ -122,7 +121,7 @@ export function linkNotice(kit: MatrixKit): void {
 function noteMessage(t: Translate<MatrixKey>, note: TypedNote): { kind: string; text: string } {
   switch (note.kind) {
     case 'applied':
-      return { kind: 'ok', text: t('matrix.typed.applied', { error: fmtPow10(note.check.orthonormalError), det: fmt(note.check.determinant, 6) }) };
+      return { kind: 'ok', text: t('matrix.typed.applied', { error: fmtPow10(note.check.orthonormalError), det: fmt(note.check.determinant, 6), change: fmtPow10(note.check.largestChange) }) };
     case 'active':
       return { kind: 'ok', text: t('matrix.typed.active') };
     case 'kept':
@@ -138,7 +137,10 @@ function problemText(t: Translate<MatrixKey>, problem: TypedProblem): string {
     case 'notNumber':
       return t('matrix.typed.notNumber', { row: problem.row, col: problem.col });
     case 'notOrthonormal':
-      return t('matrix.typed.notOrthonormal', { error: fmtPow10(problem.orthonormalError), tolerance: formatUrlNumber(ROTATION_TOLERANCE, 6), det: fmt(problem.determinant) });
+      // The tolerance in the same notation as the error, so that the two compare at a glance.
+      return t('matrix.typed.notOrthonormal', { error: fmtPow10(problem.orthonormalError), tolerance: fmtPow10(TYPED_TOLERANCE), det: fmt(problem.determinant) });
+    case 'determinant':
+      return t('matrix.typed.determinant', { tolerance: fmtPow10(TYPED_TOLERANCE), det: fmt(problem.determinant, 6) });
     case 'reflection':
       return t('matrix.typed.reflection', { det: fmt(problem.determinant) });
   }

@@ -5,6 +5,7 @@
 import { el } from '../../ui/dom';
 import { fmt, powerOfTen } from '../../ui/format';
 import { matrixTex, renderTex } from '../../ui/formula';
+import { productMatrixName, productMatrixSymbolsTex } from '../../ui/tex';
 import type { Mat4 } from '../../math/matrix';
 import type { Quat } from '../../math/quaternion';
 import { COMPONENTS, SQUARE_SIGNS, type Component, type Difference, type EntryFormula, type LectureSteps, type RobustSteps } from './model';
@@ -129,8 +130,8 @@ export function robustTermsTex(r: RobustSteps): string {
 export const CHAIN_TEX =
   '\\mathbf q\\mathbf p\\mathbf q^* = (\\mathbf q\\mathbf p)\\mathbf q^* = M_{\\mathbf q^*}(\\mathbf q\\mathbf p) = M_{\\mathbf q^*}(N_{\\mathbf q}\\mathbf p) = (M_{\\mathbf q^*}N_{\\mathbf q})\\,\\mathbf p';
 
-export const SYMBOLIC_PRODUCT_TEX =
-  'M_{\\mathbf q^*}N_{\\mathbf q} = \\begin{pmatrix} q_w & -q_z & q_y & -q_x \\\\ q_z & q_w & -q_x & -q_y \\\\ -q_y & q_x & q_w & -q_z \\\\ q_x & q_y & q_z & q_w \\end{pmatrix} \\begin{pmatrix} q_w & -q_z & q_y & q_x \\\\ q_z & q_w & -q_x & q_y \\\\ -q_y & q_x & q_w & q_z \\\\ -q_x & -q_y & -q_z & q_w \\end{pmatrix}';
+/** M_{q*} N_q in symbols: eq. (11.27) built on q* times eq. (11.28) built on q (the symbolic matrices are shared with the algebra chapter). */
+export const SYMBOLIC_PRODUCT_TEX = `${productMatrixName('M', 'q', true)}${productMatrixName('N', 'q')} = ${productMatrixSymbolsTex('M', 'q', true)} ${productMatrixSymbolsTex('N', 'q')}`;
 
 /** M_{q*}, eq. (11.27) built on q*. */
 export function leftFactorTex(left: Mat4): string {

@@ -24,9 +24,15 @@ export interface CircleViewState {
 
 /** Half the width of the figure, in units of the circle's radius. */
 const EXTENT = 1.3;
-/** Room above the circle for the legend lines. */
+/** Room above the circle for the legend lines, and below it for the key to the tick marks. */
 const LEGEND_ROOM = 0.3;
+const KEY_ROOM = 0.2;
+const KEY_LINE = 0.115;
 const LABEL_GAP = 0.13;
+/** How far a name's middle stays inside the figure's side edges. */
+const LABEL_INSET = 0.12;
+/** Names of points closer than this (in the figure's units) are pushed apart along the circle. */
+const LABEL_ROOM = 0.24;
 /** Angles (radians) below which an angle mark has no room for its label. */
 const MIN_LABELLED_ANGLE = 0.2;
 
@@ -52,7 +58,7 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
   element.dataset.view = 'circle';
   const root = svg('svg', {
     class: 'slerp-circle',
-    viewBox: `${-EXTENT} ${-EXTENT - LEGEND_ROOM} ${2 * EXTENT} ${2 * EXTENT + LEGEND_ROOM}`,
+    viewBox: `${-EXTENT} ${-EXTENT - LEGEND_ROOM} ${2 * EXTENT} ${2 * EXTENT + LEGEND_ROOM + KEY_ROOM}`,
     role: 'img',
     'aria-label': t('slerp.circle.label'),
     preserveAspectRatio: 'xMidYMid meet',
@@ -112,7 +118,8 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
     return svg('line', { x1: n(x1), y1: n(y1), x2: n(x2), y2: n(y2), class: cls, 'marker-end': marker ? `url(#${markerIds[marker]})` : undefined });
   }
   function label(at: Point2, text: string, cls: string) {
-    const [x, y] = screen(at);
+    // Kept inside the figure: a side l₁p longer than the radius (φ > 90°) reaches past its edge.
+    const [x, y] = screen([Math.max(-EXTENT + LABEL_INSET, Math.min(EXTENT - LABEL_INSET, at[0])), at[1]]);
     return svg('text', { x: n(x), y: n(y), class: `lbl ${cls}`, 'text-anchor': 'middle', 'dominant-baseline': 'central', text });
   }
   function dot(at: Point2, r: number, cls: string, data: Record<string, string> = {}) {
@@ -214,13 +221,14 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       parts.push(line([0, 0], c.s, 'vec vec-s', 's'));
       const main: Point2[] = [c.p, c.target, c.s];
       const near = (a: Point2) => main.some((b) => Math.hypot(a[0] - b[0], a[1] - b[1]) < 0.12);
+      const [negPAt, otherAt] = apart(add(c.negP, unit(c.negP), LABEL_GAP), add(c.other, unit(c.other), LABEL_GAP), LABEL_ROOM);
       if (!near(c.negP)) {
         parts.push(dot(c.negP, 0.025, 'pt faint pt-p'));
-        parts.push(label(add(c.negP, unit(c.negP), LABEL_GAP), '−p', 'pt-label faint pt-label-p'));
+        parts.push(label(negPAt, '−p', 'pt-label faint pt-label-p'));
       }
       if (!near(c.other)) {
         parts.push(dot(c.other, 0.025, 'pt faint pt-q'));
-        parts.push(label(add(c.other, unit(c.other), LABEL_GAP), path.flipped ? 'q' : '−q', 'pt-label faint pt-label-q'));
+        parts.push(label(otherAt, path.flipped ? 'q' : '−q', 'pt-label faint pt-label-q'));
       }
       parts.push(dot(c.p, 0.035, 'pt pt-p', { role: 'p' }));
       parts.push(dot(c.target, 0.035, 'pt pt-q', { role: 'q' }));
@@ -236,6 +244,22 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       s.legend.forEach((text, i) => {
         parts.push(svg('text', { x: n(-EXTENT + 0.05), y: n(-EXTENT - LEGEND_ROOM + 0.13 + i * 0.13), class: 'legend', text }));
       });
+      // The key to the tick marks, under the circle on the right (an embed's drawer button takes the left
+      // corner): what each kind is, then a sample of it.
+      const keys: [string, string][] = [
+        ['tick tick-s', t('slerp.circle.keySlerp')],
+        ...(s.showNlerp ? [['tick tick-n', t('slerp.circle.keyNlerp')] as [string, string]] : []),
+        ...(s.showLerp ? [['lerp-dot', t('slerp.circle.keyLerp')] as [string, string]] : []),
+      ];
+      const keyTop = EXTENT + KEY_ROOM - keys.length * KEY_LINE + 0.05;
+      keys.forEach(([cls, text], i) => {
+        const y = keyTop + i * KEY_LINE;
+        const x = EXTENT - 0.06;
+        parts.push(
+          svg('text', { x: n(x - 0.06), y: n(y), class: 'key', 'text-anchor': 'end', 'dominant-baseline': 'central', text }),
+          cls === 'lerp-dot' ? svg('circle', { cx: n(x), cy: n(y), r: 0.016, class: cls }) : svg('line', { x1: n(x), y1: n(y - 0.04), x2: n(x), y2: n(y + 0.04), class: cls }),
+        );
+      });
       drawing.replaceChildren(...parts);
     },
     dispose() {
@@ -246,6 +270,20 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       element.remove();
     },
   };
+}
+
+/**
+ * Two label positions pushed apart to at least `room`, each moving half the way along the line
+ * between them (along the circle's tangent at the first when they coincide), so that −p and −q
+ * stay readable when their points are close.
+ */
+function apart(a: Point2, b: Point2, room: number): [Point2, Point2] {
+  const d: Point2 = [b[0] - a[0], b[1] - a[1]];
+  const gap = len(d);
+  if (gap >= room) return [a, b];
+  const dir = gap > 1e-9 ? unit(d) : unit([-a[1], a[0]]);
+  const push = (room - gap) / 2;
+  return [add(a, dir, -push), add(b, dir, push)];
 }
 
 /** The name of the point the path ends at: q, or −q when slerp flipped it. */

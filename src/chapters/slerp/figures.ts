@@ -4,11 +4,13 @@
  * elements once and returns how it redraws from the model.
  */
 import { SLERP_LINEAR_THRESHOLD } from '../../math/quaternion';
+import { radToDeg } from '../../math/vector';
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtSci, fmtSmall } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
-import type { SlerpKit } from './model';
+import { PLAIN_GAP, WIDE_PRESET, type SlerpKit } from './model';
 import { createSpeedPlots } from './plots';
+import { presetButton } from './sections';
 import { proofTex, sumTex } from './tex';
 
 /** The lecture's proof (11.23–11.25): cos φ, l1 and l2 from the heights, and s = l1·p + l2·q. */
@@ -34,9 +36,21 @@ export function speedSection(kit: SlerpKit): void {
     const plots = createSpeedPlots(t);
     const now = el('p', { className: 'slerp-readout-line', 'data-readout': 'speed' });
     const norm = el('p', { className: 'slerp-readout-line', 'data-readout': 'norm' });
-    root.append(el('div', { className: 'slerp-plots' }, plots.turnPlot, plots.normPlot), plots.legend, now, norm, el('p', { className: 'hint', text: t('slerp.speed.hint') }));
+    // How big nlerp's bend is on this path, and a path where it is plain when it is not.
+    const gap = el('p', { className: 'slerp-gap-text', 'data-readout': 'gap' });
+    const wide = presetButton(kit, WIDE_PRESET);
+    const gapRow = el('div', { className: 'panel-row slerp-gap' }, gap, wide);
+    root.append(el('div', { className: 'slerp-plots' }, plots.turnPlot, plots.normPlot), plots.legend, gapRow, now, norm, el('p', { className: 'hint', text: t('slerp.speed.hint') }));
     return (model, state) => {
       const { point, speed } = model;
+      const plain = model.gap.share >= PLAIN_GAP;
+      gapRow.hidden = !model.showNlerp;
+      gap.textContent = t(plain ? 'slerp.speed.gapPlain' : 'slerp.speed.gapSmall', {
+        gap: fmtDeg(radToDeg(model.gap.turn)),
+        t: fmt(model.gap.t),
+        share: `${fmt(100 * model.gap.share, 1)}%`,
+      });
+      wide.hidden = plain;
       plots.update({ curves: model.curves, t: state.t, turn: model.path.turn, turnSlerp: point.turnSlerp, turnNlerp: point.turnNlerp, lerpNorm: point.lerpNorm, showNlerp: model.showNlerp, showLerp: model.showLerp });
       const orUndefined = (v: number | null) => (v === null ? t('slerp.speed.undefined') : fmtDeg(v));
       now.textContent = model.showNlerp

@@ -2,20 +2,23 @@
  * Chapter "slerp on the 4D unit sphere": three linked views of the same p, q
  * and t — the great circle of the lecture's proof (Fig. 11.11 b) with the
  * parallelogram s = l1·p + l2·q, the unit quaternions as S³ in stereographic
- * projection, and a teapot turned by s — with the shortest-path rule, the
- * speed of slerp against nlerp and lerp, and what slerp does when p ≈ q.
+ * projection (framed on the p–q arc, or the whole picture), and a teapot
+ * turned by s — with a warm-up that flattens a circle, a sphere and S³ from a
+ * pole, the shortest-path rule, the speed of slerp against nlerp and lerp,
+ * and what slerp does when p ≈ q.
  */
 import { defineChapter } from '../../app/chapter';
 import { el } from '../../ui/dom';
-import { fmt, fmtDeg, roundShown } from '../../ui/format';
+import { fmt, fmtDeg, fmtQuat, roundShown } from '../../ui/format';
 import { createCircleView } from './circle';
 import { nearSection, proofSection, speedSection } from './figures';
-import { params, publishSlerp, slerpModel } from './model';
+import { params, publishSlerp, slerpLocal, slerpModel } from './model';
 import { playT } from './play';
 import { createSlerpScene } from './scene';
 import { keySection, projectionSection, shortSection, tSection } from './sections';
 import en from './text.en';
 import ko from './text.ko';
+import { warmupSection } from './warmup';
 import './style.css';
 
 export default defineChapter({
@@ -28,13 +31,15 @@ export default defineChapter({
     { id: 'circle', label: (t) => t('slerp.view.circle') },
     { id: 'sphere', label: (t) => t('slerp.view.sphere') },
     { id: 'teapot', label: (t) => t('slerp.view.teapot') },
+    { id: 'warmup', label: (t) => t('slerp.view.warmup') },
   ],
+  local: slerpLocal,
   model: slerpModel,
   publish: publishSlerp,
   mount(kit) {
     // The views: the SVG great circle beside one 3D viewport (sphere above teapot). Dragging on the circle scrubs t.
     const circle = createCircleView(kit.t, (t) => kit.input({ t: roundShown(t) }));
-    const scene = createSlerpScene(kit.t);
+    const scene = createSlerpScene(kit.t, kit.present);
     kit.stage.append(el('div', { className: 'slerp-views' }, circle.element, scene.element));
     kit.region('circle', circle.element);
     kit.region('sphere', scene.regions.sphere);
@@ -51,7 +56,7 @@ export default defineChapter({
         legend: [`φ = ${fmtDeg(model.phiDeg)}   t = ${fmt(state.t)}`, `l₁ = ${fmt(model.point.l1)}   l₂ = ${fmt(model.point.l2)}`],
       }),
     );
-    kit.draw((model) =>
+    kit.draw((model, state) =>
       scene.update({
         grid: model.grid,
         picture: model.picture,
@@ -61,12 +66,21 @@ export default defineChapter({
         q: model.path.q,
         showNlerp: model.showNlerp,
         sphereCaption: kit.t('slerp.sphere.caption', { pole: model.poleText }),
+        frame: state.frame,
+        reframe: state.reframe,
+        legend: {
+          other: model.path.farSide ? (model.path.flipped ? 'q' : '−q') : null,
+          pole: model.centreText
+            ? kit.t('slerp.legend.pole', { pole: model.poleText, centre: model.centreText })
+            : kit.t('slerp.legend.poleValue', { value: fmtQuat(model.pole, 1) }),
+        },
       }),
     );
     tSection(kit);
     keySection(kit);
     shortSection(kit);
     projectionSection(kit);
+    warmupSection(kit);
     proofSection(kit);
     speedSection(kit);
     nearSection(kit);

@@ -1,20 +1,23 @@
 /**
  * Everything the slerp chapter shows, derived in one place from its state
- * (p, q, t, the pole, the long way): the great circle of the lecture's
- * Fig. 11.11 (b) in its own 2D coordinates, the parallelogram s = l1·p + l2·q
- * and the heights h1, h2 of the proof, the stereographic picture of S³ (with
- * points near the pole turned into arrows to infinity), and the speed curves
- * of slerp, nlerp and lerp. `slerpModel` gathers them for one state (the
- * chapter's URL parameters are declared here too). Pure: no DOM, no three.js.
+ * (p, q, t, the pole, the long way, the framing, the warm-up): the great
+ * circle of the lecture's Fig. 11.11 (b) in its own 2D coordinates, the
+ * parallelogram s = l1·p + l2·q and the heights h1, h2 of the proof, the
+ * stereographic picture of S³ (with points near the pole turned into arrows
+ * to infinity, ±1, ±i, ±j, ±k where they land, and what the camera frames),
+ * the speed curves of slerp, nlerp and lerp with how far nlerp falls behind,
+ * and the warm-up's projections of a circle, a sphere and S³. `slerpModel`
+ * gathers them for one state (the chapter's URL parameters are declared here
+ * too). Pure: no DOM, no three.js.
  */
 import type { KitOf } from '../../app/chapter';
 import { boolParam, enumParam, listParam, numberParam, quatParam, type StateOf } from '../../app/params';
 import {
-  IDENTITY, SLERP_LINEAR_THRESHOLD, angleBetween, dot, lerp, negate, nlerp, norm, normalize, slerpDetails,
+  IDENTITY, angleBetween, dot, lerp, negate, nlerp, norm, normalize, slerpDetails,
   type Quat, type Vec3,
 } from '../../math/quaternion';
 import { choosePole, greatCircleBasis, stereographicProject } from '../../math/sphere';
-import { radToDeg } from '../../math/vector';
+import { degToRad, radToDeg } from '../../math/vector';
 import type { QuatEditMode } from '../../ui/quatEditor';
 import type { SlerpKey } from './text.en';
 
@@ -64,6 +67,9 @@ export function poleName(pole: Quat): Exclude<PoleName, 'auto'> | null {
   }
   return null;
 }
+
+/** A name as the page writes it: the minus sign, not the URL's hyphen. */
+export const shownName = (name: string): string => name.replace('-', '−');
 
 /** Where a point of S³ appears in the 3D picture. */
 export type Placed =
@@ -316,6 +322,31 @@ export function speedCurves(path: SlerpPath, samples = SPEED_SAMPLES): SpeedCurv
   };
 }
 
+/**
+ * How far nlerp falls behind slerp: the largest lead of slerp's turn over nlerp's on the first
+ * half of the path (the second half mirrors it), in radians, and the t where it is.
+ */
+export interface NlerpGap {
+  readonly turn: number;
+  readonly t: number;
+  /** The lead as a share of the whole turn 2φ: how plainly the plot shows the bend. */
+  readonly share: number;
+}
+
+export function nlerpGap(curves: SpeedCurves, turn: number): NlerpGap {
+  let best = { turn: 0, t: 0 };
+  curves.t.forEach((t, i) => {
+    const nl = curves.nlerp[i];
+    if (t > 0.5 || nl === null || nl === undefined) return;
+    const lead = curves.slerp[i]! - nl;
+    if (lead > best.turn) best = { turn: lead, t };
+  });
+  return { ...best, share: turn > 0 ? best.turn / turn : 0 };
+}
+
+/** A bend of at least this share of the whole turn is plain on the plot (φ above about 75°). */
+export const PLAIN_GAP = 0.03;
+
 /** A tick mark on the 3D arc: where, and the arc's direction there (to thread a ring on it). */
 export interface Tick {
   readonly t: number;
@@ -332,9 +363,76 @@ export interface SpherePicture {
   readonly rest: Vec3[][];
   /** The way not taken, from p to the other representative of q (shown when p·q < 0). */
   readonly otherArc: Vec3[][];
+  /** The arc ends at −q (the short way when p·q < 0). */
+  readonly flipped: boolean;
   readonly slerpTicks: readonly Tick[];
   readonly nlerpTicks: readonly Tick[];
   readonly points: { readonly p: Placed; readonly q: Placed; readonly negP: Placed; readonly negQ: Placed };
+  /** What the camera frames: the p–q arc by default, or the whole picture. */
+  readonly framing: SphereFraming;
+}
+
+/** The two framings of the S³ view. */
+export const FRAMES = ['arc', 'all'] as const;
+export type FrameName = (typeof FRAMES)[number];
+
+export interface SphereFraming {
+  /** The slerp arc with p and the target: the camera's default subject. */
+  readonly arc: readonly Vec3[];
+  /** Everything with a name: the arc, ±p, ±q and ±1, ±i, ±j, ±k where they land finitely. */
+  readonly all: readonly Vec3[];
+  /** The radius of the ball around each set's box (scene units): how big it comes out framed, so markers can keep their size on screen. */
+  readonly arcRadius: number;
+  readonly allRadius: number;
+  /**
+   * The unit normal of the plane the arc's image lies in (a great circle projects to a circle),
+   * so that the camera can face it; null when the image is a straight line (the circle passes
+   * through the pole) and any direction across the line will do.
+   */
+  readonly normal: Vec3 | null;
+}
+
+/** Three image points of the great circle closer to collinear than this (relative) make a line, not a circle. */
+const COLLINEAR = 1e-9;
+
+/**
+ * The normal of the plane of the great circle's image, from three of its points 60° apart around
+ * the arc's middle (a circle in space lies in one plane). null for a line.
+ */
+export function arcNormal(path: SlerpPath, pole: Quat): Vec3 | null {
+  const middle = path.phi / 2;
+  const images = [-Math.PI / 3, 0, Math.PI / 3].map((d) => stereographicProject(onCircle(path.e1, path.e2, middle + d), pole));
+  const [a, b, c] = images;
+  if (!a || !b || !c) return null;
+  const u = { x: b.x - a.x, y: b.y - a.y, z: b.z - a.z };
+  const v = { x: c.x - a.x, y: c.y - a.y, z: c.z - a.z };
+  const n = { x: u.y * v.z - u.z * v.y, y: u.z * v.x - u.x * v.z, z: u.x * v.y - u.y * v.x };
+  const size = Math.hypot(n.x, n.y, n.z);
+  if (size <= COLLINEAR * Math.hypot(u.x, u.y, u.z) * Math.hypot(v.x, v.y, v.z)) return null;
+  return { x: n.x / size, y: n.y / size, z: n.z / size };
+}
+
+/** The eight quaternions ±1, ±i, ±j, ±k and where they land from `pole` (the pole itself, at infinity, included). */
+export interface BasisPoint {
+  readonly name: string;
+  readonly placed: Placed;
+}
+
+export function basisPoints(pole: Quat): readonly BasisPoint[] {
+  return (Object.entries(NAMED_POLES) as [string, Quat][]).map(([name, u]) => ({ name: shownName(name), placed: placePoint(u, pole) }));
+}
+
+const finitePositions = (placed: readonly Placed[]): Vec3[] => placed.flatMap((x) => (x.kind === 'finite' ? [x.position] : []));
+
+/** The farthest of `points` from the centre of their bounding box (0 for none). */
+export function ballRadius(points: readonly Vec3[]): number {
+  if (points.length === 0) return 0;
+  const mid = (axis: 'x' | 'y' | 'z') => {
+    const values = points.map((p) => p[axis]);
+    return (Math.min(...values) + Math.max(...values)) / 2;
+  };
+  const c = { x: mid('x'), y: mid('y'), z: mid('z') };
+  return Math.max(...points.map((p) => Math.hypot(p.x - c.x, p.y - c.y, p.z - c.z)));
 }
 
 function tickAt(u: Quat, next: Quat, pole: Quat, t: number): Tick | null {
@@ -363,14 +461,21 @@ export function spherePicture(path: SlerpPath, pole: Quat): SpherePicture {
       // No nlerp point where the chord passes through 0.
     }
   }
+  const arc = clippedPolylines(arcPoints(e1, e2, 0, phi), pole);
+  const points = { p: placePoint(p, pole), q: placePoint(q, pole), negP: placePoint(negate(p), pole), negQ: placePoint(negate(q), pole) };
+  const ends = finitePositions([points.p, placePoint(path.target, pole)]);
+  const framedArc = [...arc.flat(), ...ends];
+  const all = [...framedArc, ...finitePositions(Object.values(points)), ...finitePositions(basisPoints(pole).map((b) => b.placed))];
   return {
     pole,
-    arc: clippedPolylines(arcPoints(e1, e2, 0, phi), pole),
+    arc,
     rest: clippedPolylines(arcPoints(e1, e2, phi, 2 * Math.PI), pole),
     otherArc: path.farSide ? clippedPolylines(arcPoints(e1, e2, 0, phi - Math.PI), pole) : [],
+    flipped: path.flipped,
     slerpTicks,
     nlerpTicks,
-    points: { p: placePoint(p, pole), q: placePoint(q, pole), negP: placePoint(negate(p), pole), negQ: placePoint(negate(q), pole) },
+    points,
+    framing: { arc: framedArc, all, arcRadius: ballRadius(framedArc), allRadius: ballRadius(all), normal: arcNormal(path, pole) },
   };
 }
 
@@ -380,6 +485,8 @@ export interface ReferenceGrid {
   readonly axes: { readonly axis: 'x' | 'y' | 'z'; readonly lines: Vec3[][] }[];
   /** The great sphere w = 0, every half turn, drawn as its three coordinate circles and two latitudes. */
   readonly halfTurns: Vec3[][];
+  /** ±1, ±i, ±j, ±k, labelled where they land. */
+  readonly basis: readonly BasisPoint[];
 }
 
 const E = {
@@ -404,6 +511,7 @@ export function referenceGrid(pole: Quat): ReferenceGrid {
   return {
     axes: (['x', 'y', 'z'] as const).map((axis) => ({ axis, lines: full(E.w, E[axis]) })),
     halfTurns,
+    basis: basisPoints(pole),
   };
 }
 
@@ -434,6 +542,70 @@ export function circleTicks(path: SlerpPath, steps = TICK_STEPS): CircleTicks {
   return { slerp: slerpMarks, nlerp: nlerpMarks, lerp: lerpMarks };
 }
 
+// --- The warm-up: the same pole idea, one dimension at a time.
+
+/** Its steps: a circle onto a line, a sphere onto a plane, S³ into space. */
+export const WARM_STEPS = ['1', '2', '3'] as const;
+export type WarmStep = (typeof WARM_STEPS)[number];
+/** The warm-up's marks stand every this many degrees from the top. */
+export const WARM_MARK_DEG = 30;
+
+/**
+ * Stereographic projection of a point u of the unit n-sphere (n + 1 coordinates, u assumed unit)
+ * from the pole at the bottom, N = (0, …, 0, −1), onto the flat space through the centre:
+ * u ↦ (u₁, …, uₙ) / (1 + uₙ₊₁). The top goes to 0, the equator stays, N has no image (null).
+ * For a quaternion (x, y, z, w) it is the S³ view's projection from the pole −1 (stereographicProject).
+ */
+export function projectFromBottom(u: readonly number[]): number[] | null {
+  const head = u.slice(0, -1);
+  const last = u[u.length - 1] ?? 0;
+  // 1 + uₙ₊₁ = |u − N|²/2 for unit u: the sum keeps its digits next to the pole.
+  const denom = (head.reduce((sum, c) => sum + c * c, 0) + (last + 1) ** 2) / 2;
+  return denom === 0 ? null : head.map((c) => c / denom);
+}
+
+/** A point of the warm-up's sphere and where it lands. */
+export interface WarmPoint {
+  /** Its angle from the top (radians); ±π is the pole. */
+  readonly alpha: number;
+  /** (sin α, 0, …, 0, cos α): in step 3 the quaternion (sin α, 0, 0, cos α), a turn by 2α about x. */
+  readonly point: readonly number[];
+  /** Where it lands, tan(α/2) along the first axis; null at the pole. */
+  readonly image: readonly number[] | null;
+}
+
+export interface Warmup {
+  readonly step: WarmStep;
+  /** The dimension of the sphere: 1 (circle), 2 (sphere), 3 (S³). */
+  readonly dimension: 1 | 2 | 3;
+  readonly current: WarmPoint;
+  /** Marks every WARM_MARK_DEG from the top, on both sides (the pole left out). */
+  readonly marks: readonly WarmPoint[];
+}
+
+/** sin and cos of an angle in degrees, exact at multiples of 90°: at 180° u is the pole itself, not 10⁻¹⁶ beside it. */
+function sinCosDeg(deg: number): [number, number] {
+  const quarter = ((deg % 360) + 360) % 360;
+  const exact: Record<number, [number, number]> = { 0: [0, 1], 90: [1, 0], 180: [0, -1], 270: [-1, 0] };
+  if (quarter in exact) return exact[quarter]!;
+  const a = degToRad(deg);
+  return [Math.sin(a), Math.cos(a)];
+}
+
+/** The warm-up's point at `alphaDeg` (degrees) from the top of the sphere of `dimension`, and where it lands. */
+export function warmPoint(dimension: number, alphaDeg: number): WarmPoint {
+  const [sin, cos] = sinCosDeg(alphaDeg);
+  const point = [sin, ...Array.from({ length: dimension - 1 }, () => 0), cos];
+  return { alpha: degToRad(alphaDeg), point, image: projectFromBottom(point) };
+}
+
+export function warmup(step: WarmStep, alphaDeg: number): Warmup {
+  const dimension = Number(step) as 1 | 2 | 3;
+  const count = 180 / WARM_MARK_DEG - 1;
+  const marks = Array.from({ length: 2 * count + 1 }, (_, i) => warmPoint(dimension, (i - count) * WARM_MARK_DEG));
+  return { step, dimension, current: warmPoint(dimension, alphaDeg), marks };
+}
+
 // --- The chapter's state and its model.
 
 /** What the comparisons can add to slerp. */
@@ -452,12 +624,31 @@ export const params = [
   listParam('show', COMPARISONS, ['nlerp']),
   enumParam('pmode', EDIT_MODES, 'euler'),
   enumParam('qmode', EDIT_MODES, 'euler'),
+  enumParam('frame', FRAMES, 'arc'),
+  enumParam('warm', WARM_STEPS, '1'),
+  numberParam('warmangle', { default: 60, min: -180, max: 180, decimals: 2 }),
 ] as const;
-export type SlerpState = StateOf<typeof params>;
-export type SlerpKit = KitOf<typeof params, SlerpModel, SlerpKey>;
+
+/** Not in the URL: bumped to aim the S³ camera again when the framing asked for is the one in use. */
+export interface SlerpLocal {
+  readonly reframe: number;
+}
+export const slerpLocal = (): SlerpLocal => ({ reframe: 0 });
+
+export type SlerpState = StateOf<typeof params> & SlerpLocal;
+export type SlerpKit = KitOf<typeof params, SlerpModel, SlerpKey, SlerpLocal>;
+
+/** A starting point: p, q, t and the way. */
+export interface Preset {
+  readonly id: 'default' | 'half' | 'far' | 'near' | 'wide';
+  readonly p: Quat;
+  readonly q: Quat;
+  readonly t: number;
+  readonly long?: boolean;
+}
 
 /** Starting points worth a look, declared as data. */
-export const PRESETS = [
+export const PRESETS: readonly Preset[] = [
   { id: 'default', p: IDENTITY, q: DEFAULT_Q, t: 0.3 },
   // The example of the issue: 90° about y, halfway: s = (0, sin 22.5°, 0, cos 22.5°).
   { id: 'half', p: IDENTITY, q: { x: 0, y: 0.7071068, z: 0, w: 0.7071068 }, t: 0.5 },
@@ -465,7 +656,15 @@ export const PRESETS = [
   { id: 'far', p: IDENTITY, q: { x: 0, y: 0, z: 0.866025, w: -0.5 }, t: 0.5 },
   // 2·10⁻⁶ rad about z: p·q > 1 − 10⁻¹², inside slerp's fallback.
   { id: 'near', p: IDENTITY, q: { x: 0, y: 0, z: 0.000001, w: 1 }, t: 0.5 },
-] as const;
+  // 300° about z the long way: φ = 150°, where nlerp's curve bends plainly away from slerp's line.
+  { id: 'wide', p: IDENTITY, q: { x: 0, y: 0, z: 0.5, w: -0.8660254 }, t: 0.25, long: true },
+];
+
+/** What choosing a preset changes: p, q, t and the way (the short one unless it says otherwise). */
+export const presetPatch = (preset: Preset): Partial<SlerpState> => ({ p: preset.p, q: preset.q, t: preset.t, long: preset.long ?? false });
+
+/** The preset where nlerp's bend is plain, named where the speed plot shows too little of it. */
+export const WIDE_PRESET = PRESETS.find((preset) => preset.id === 'wide')!;
 
 /** The naive acos(p·q) is worth pointing out once it has lost this much of φ (relative). */
 export const NAIVE_VISIBLE_ERROR = 1e-12;
@@ -510,6 +709,11 @@ export interface SlerpModel {
   /** How much of φ the naive acos version loses (relative). */
   readonly naiveError: number;
   readonly proof: ProofCase;
+  /** How far nlerp lags behind slerp on this path. */
+  readonly gap: NlerpGap;
+  /** The name of the point opposite the pole, which lands at the centre ('' when it has none). */
+  readonly centreText: string;
+  readonly warmup: Warmup;
 }
 
 /** Remembers the last result of `compute`, by a key of its inputs (the path, the picture and the grid cost thousands of points). */
@@ -526,17 +730,19 @@ const pathOf = lastOf(
   (p: Quat, q: Quat, long: boolean) => JSON.stringify([p, q, long]),
   (p: Quat, q: Quat, long: boolean) => {
     const path = slerpPath(p, q, long);
-    return { path, curves: speedCurves(path), ticks: circleTicks(path) };
+    const curves = speedCurves(path);
+    return { path, curves, ticks: circleTicks(path), gap: nlerpGap(curves, path.turn) };
   },
 );
 const pictureOf = lastOf((path: SlerpPath, pole: Quat) => JSON.stringify([path.p, path.q, path.long, pole]), spherePicture);
 const gridOf = lastOf((pole: Quat) => JSON.stringify(pole), referenceGrid);
+const warmupOf = lastOf((step: WarmStep, alphaDeg: number) => `${step} ${alphaDeg}`, warmup);
 
 const placedNames = (points: Readonly<Record<string, Placed>>, kind: Placed['kind']) =>
   Object.entries(points).filter(([, placed]) => placed.kind === kind).map(([name]) => name);
 
 export function slerpModel(state: SlerpState): SlerpModel {
-  const { path, curves, ticks } = pathOf(state.p, state.q, state.long);
+  const { path, curves, ticks, gap } = pathOf(state.p, state.q, state.long);
   const pole = resolvePole(state.pole, path.p, path.q);
   const picture = pictureOf(path, pole);
   const point = slerpPoint(path, state.t);
@@ -550,7 +756,8 @@ export function slerpModel(state: SlerpState): SlerpModel {
     curves,
     ticks,
     pole,
-    poleText: (poleName(pole) ?? '').replace('-', '−'),
+    poleText: shownName(poleName(pole) ?? ''),
+    centreText: shownName(poleName(negate(pole)) ?? ''),
     picture,
     grid: gridOf(pole),
     sPlaced,
@@ -572,6 +779,8 @@ export function slerpModel(state: SlerpState): SlerpModel {
     naive: !(Number.isFinite(naive.l1) && Number.isFinite(naive.l2)) ? 'nan' : naiveError > NAIVE_VISIBLE_ERROR ? 'digits' : 'same',
     naiveError,
     proof: point.linearFallback ? 'fallback' : point.antipodal ? 'antipodal' : path.planeArbitrary ? 'arbitrary' : null,
+    gap,
+    warmup: warmupOf(state.warm, state.warmangle),
   };
 }
 
@@ -592,5 +801,7 @@ export function publishSlerp(model: SlerpModel): Readonly<Record<string, unknown
     poleUsed: q4(model.pole),
     teapotQuat: q4(model.teapot),
     circleS: model.point.circle.s,
+    gap: radToDeg(model.gap.turn),
+    warmImage: model.warmup.current.image,
   };
 }

@@ -1,20 +1,22 @@
 /**
  * The slerp chapter's two 3D views, drawn by one renderer: the unit
  * quaternions as the 3-sphere S³ seen by stereographic projection (p, q, −p,
- * −q, the slerp arc with tick marks at equal steps of t, the current s, and a
- * faint reference grid), and a teapot turned by s with faint copies at p and q.
- * Each view's element is a region of the chapter (the embed shows one alone).
+ * −q, the slerp arc with tick marks at equal steps of t, the current s, a
+ * faint reference grid with ±1, ±i, ±j, ±k named where they land, and a
+ * legend), framed on the p–q arc or on the whole picture; and a teapot turned
+ * by s with faint copies at p and q. Each view's element is a region of the
+ * chapter (the embed shows one alone).
  */
 import { Group, type Object3D } from 'three';
 import type { Translate } from '../../i18n';
 import type { Quat, Vec3 } from '../../math/quaternion';
-import { frameView } from '../../scene/framing';
+import { frameView, frameViewFacing } from '../../scene/framing';
 import { createDot, createRing, createTube } from '../../scene/markers';
 import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, setPosition, setQuaternion } from '../../scene/objects';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { fmt } from '../../ui/format';
-import { FAR_RADIUS, type Placed, type ReferenceGrid, type SpherePicture } from './model';
+import { FAR_RADIUS, type FrameName, type Placed, type ReferenceGrid, type SpherePicture } from './model';
 import type { SlerpKey } from './text.en';
 
 export interface SlerpSceneState {
@@ -29,23 +31,62 @@ export interface SlerpSceneState {
   readonly showNlerp: boolean;
   /** Text of the caption of the sphere view (the pole in use). */
   readonly sphereCaption: string;
+  /** What the camera frames; a new `reframe` aims it again. */
+  readonly frame: FrameName;
+  readonly reframe: number;
+  /** The legend's variable lines: the name of the other way's end (when p·q < 0), and where the pole and its opposite land. */
+  readonly legend: { readonly other: string | null; readonly pole: string };
 }
+
+/** The legend's lines, in the order shown; each has a swatch of what it names. */
+type LegendKey = 'arc' | 'rings' | 'other' | 'axes' | 'half' | 'pole';
 
 const GHOST_OPACITY = 0.45;
 const GHOST_SIZE = 0.36;
 /** How far beside the teapot at s the copies at p and q stand. */
 const GHOST_OFFSET = 1.45;
-const ARC_RADIUS = 0.022;
-const OTHER_ARC_RADIUS = 0.012;
-const TICK_RADIUS = 0.036;
-const RING_RADIUS = 0.075;
-const POINT_RADIUS = 0.065;
-const S_RADIUS = 0.085;
+/**
+ * Marker sizes (scene units) for a picture whose framed ball is MARKER_REFERENCE_RADIUS across the
+ * view; framed closer or farther they scale with it, so that they keep their size on screen.
+ */
+const MARKERS = {
+  arc: 0.022,
+  otherArc: 0.012,
+  tick: 0.036,
+  ring: 0.075,
+  ringThickness: 0.012,
+  point: 0.065,
+  s: 0.085,
+  basis: 0.03,
+  /** How far a point's name stands from its dot, away from its partner at the other end of the arc. */
+  labelOffset: 0.21,
+} as const;
+const MARKER_REFERENCE_RADIUS = 2;
 const ARROW_LENGTH = 0.6;
 const OTHER_ARC_COLOR = 0xb3261e;
-const NLERP_COLOR = 0x39404d;
+/** Dark marks on the light stage, light ones on the presenter's dark stage (the colour of text in each theme). */
+const INK = { light: 0x39404d, present: 0xdde3ec } as const;
+/** The camera faces the arc's circle, tilted this far up (radians) so that the picture keeps its depth. */
+const TILT = 0.4;
+/**
+ * What the view reaches from its centre, for a framed ball of radius r: r (at least the minimum)
+ * times the room that the names around the arc need, in scene units. The arc is framed however
+ * small it is (p and q 10° apart still part), the whole picture at least the unit sphere.
+ */
+const FIT = { arc: { min: 0.1, room: 1.55 }, all: { min: 1, room: 1.2 } } as const;
+/** The most of the view's height the legend may take from the framed picture (a small view hides lines instead). */
+const MAX_LEGEND_SHARE = 0.4;
 
-export function createSlerpScene(t: Translate<SlerpKey>) {
+/** How far the view reaches from its centre once `frame` is framed (before the legend takes its share). */
+function framedRadius(picture: SpherePicture, frame: FrameName): number {
+  const { arcRadius, allRadius } = picture.framing;
+  const fit = FIT[frame];
+  return Math.max(fit.min, frame === 'arc' ? arcRadius : allRadius) * fit.room;
+}
+
+export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
+  // nlerp's rings and the dots of ±1, ±i, ±j, ±k.
+  const ink = present ? INK.present : INK.light;
   const viewport = createViewport(
     [
       { id: 'sphere', label: t('slerp.sphere.label'), cameraPosition: [3.3, 2.4, 4.5], fov: 40 },
@@ -78,55 +119,113 @@ export function createSlerpScene(t: Translate<SlerpKey>) {
   labelS.position.set(0, -0.95, 0);
   teapotView.scene.add(createAxes({ length: 0.95 }), teapot, ghostP, ghostQ, labelP, labelQ, labelS);
 
-  const sphereCaption = el('p', { className: 'view-caption' });
+  // The caption heads the legend, in one box at the bottom, so that the top of the view is the picture's.
+  // The box lets orbiting through it: it is no control, only words (pointer-events: none in style.css).
+  const sphereCaption = el('p', { className: 'view-caption slerp-legend-title' });
+  const legendLines = el('ul');
+  const legend = el('div', { className: 'slerp-legend', 'data-legend': 'sphere' }, sphereCaption, legendLines);
   const teapotCaption = el('p', { className: 'view-caption bottom', text: t('slerp.teapot.caption') });
-  sphere.element.append(sphereCaption);
+  sphere.element.append(legend);
   teapotView.element.append(teapotCaption);
 
-  let lastGrid: ReferenceGrid | null = null;
-  let lastPicture: SpherePicture | null = null;
-  let lastNlerp: boolean | null = null;
+  // What the groups were last built from: each is rebuilt only when its inputs change (t alone moves s only).
+  let built: { grid: ReferenceGrid; picture: SpherePicture; showNlerp: boolean; size: number; frame: FrameName; reframe: number } | null = null;
+  /** The marker scale in use: framedRadius / MARKER_REFERENCE_RADIUS. */
+  let size = 1;
+  /** The legend's lines as last written (they change with the comparisons and the way, not with t). */
+  let legendKey = '';
 
   function rebuildGrid(grid: ReferenceGrid) {
     disposeTree(gridGroup);
     for (const { axis, lines } of grid.axes) for (const line of lines) gridGroup.add(createPolyline(line, AXIS_COLORS[axis], 0.5));
     for (const line of grid.halfTurns) gridGroup.add(createPolyline(line, ROLE_COLORS.neutral, 0.35));
+    // ±1, ±i, ±j, ±k where they land (the pole's own point is at infinity: the legend says so).
+    for (const { name, placed } of grid.basis) {
+      if (placed.kind !== 'finite') continue;
+      const dot = createDot(MARKERS.basis * size, ink, 0.8);
+      setPosition(dot, placed.position);
+      const label = createLabel(name, 'slerp-basis');
+      setPosition(label, placed.position);
+      gridGroup.add(dot, label);
+    }
+  }
+
+  /**
+   * Aims the sphere view face-on to the p–q arc's circle (when its image is a circle, not a line),
+   * close around the arc or back far enough for every named point, above the legend.
+   */
+  function aim(picture: SpherePicture, frame: FrameName) {
+    const points = frame === 'arc' ? picture.framing.arc : picture.framing.all;
+    const ball = frame === 'arc' ? picture.framing.arcRadius : picture.framing.allRadius;
+    // The legend covers part of the height: the picture is fitted into the rest.
+    const height = sphere.element.clientHeight;
+    const share = height > 0 ? Math.min(MAX_LEGEND_SHARE, legend.offsetHeight / height) : 0;
+    // frameView adds its margin to the ball's radius: the margin that makes it reach framedRadius, over the share left.
+    const margin = framedRadius(picture, frame) / (1 - share) - ball;
+    const { normal } = picture.framing;
+    if (normal) frameViewFacing(sphere, points, normal, TILT, margin, 0);
+    else frameView(sphere, points, margin, 0);
+    // Shown above the legend, or below it where it stands at the top (embedded alone, clear of the drawer's button).
+    const legendAtTop = legend.offsetTop < height / 2;
+    sphere.camera.setViewOffset(1, 1, 0, ((legendAtTop ? -1 : 1) * share) / 2, 1, 1);
+  }
+
+  function drawLegend(s: SlerpSceneState) {
+    const lines: [LegendKey, string][] = [
+      ['arc', t('slerp.legend.arc')],
+      ...(s.showNlerp ? [['rings', t('slerp.legend.rings')] as [LegendKey, string]] : []),
+      ...(s.legend.other ? [['other', t('slerp.legend.other', { name: s.legend.other })] as [LegendKey, string]] : []),
+      ['axes', t('slerp.legend.axes')],
+      ['half', t('slerp.legend.half')],
+      ['pole', s.legend.pole],
+    ];
+    const key = JSON.stringify(lines);
+    if (key === legendKey) return;
+    legendKey = key;
+    legendLines.replaceChildren(...lines.map(([key, text]) => el('li', { 'data-key': key }, el('span', { className: `swatch swatch-${key}`, 'aria-hidden': 'true' }), el('span', { text }))));
   }
 
   function rebuildPath(picture: SpherePicture, showNlerp: boolean) {
     disposeTree(pathGroup);
     for (const line of picture.rest) pathGroup.add(createPolyline(line, ROLE_COLORS.neutral, 0.8));
-    for (const line of picture.otherArc) pathGroup.add(createTube(line, OTHER_ARC_RADIUS, OTHER_ARC_COLOR, 0.75));
-    for (const line of picture.arc) pathGroup.add(createTube(line, ARC_RADIUS, ROLE_COLORS.s));
+    for (const line of picture.otherArc) pathGroup.add(createTube(line, MARKERS.otherArc * size, OTHER_ARC_COLOR, 0.75));
+    for (const line of picture.arc) pathGroup.add(createTube(line, MARKERS.arc * size, ROLE_COLORS.s));
     for (const tick of picture.slerpTicks) {
-      const dot = createDot(TICK_RADIUS, ROLE_COLORS.s);
+      const dot = createDot(MARKERS.tick * size, ROLE_COLORS.s);
       setPosition(dot, tick.position);
       pathGroup.add(dot);
     }
     if (showNlerp) {
       for (const tick of picture.nlerpTicks) {
-        const ring = createRing(RING_RADIUS, 0.012, NLERP_COLOR, tick.tangent);
+        const ring = createRing(MARKERS.ring * size, MARKERS.ringThickness * size, ink, tick.tangent);
         setPosition(ring, tick.position);
         pathGroup.add(ring);
       }
     }
-    // p, q, −p, −q.
+    // p, q, −p, −q: each name stands beyond its dot, away from the point at the other end of its arc
+    // (p from the target, −p from the other representative), so that names of close points part.
     disposeTree(pointGroup);
     const { p, q, negP, negQ } = picture.points;
-    addPoint(pointGroup, p, 'p', ROLE_COLORS.p, 1);
-    addPoint(pointGroup, q, 'q', ROLE_COLORS.q, 1);
-    addPoint(pointGroup, negP, '−p', ROLE_COLORS.p, 0.45);
-    addPoint(pointGroup, negQ, '−q', ROLE_COLORS.q, 0.45);
+    const flipped = picture.flipped;
+    const [target, other] = flipped ? [negQ, q] : [q, negQ];
+    addPoint(pointGroup, p, 'p', ROLE_COLORS.p, 1, MARKERS.point, { partner: target, alone: UP });
+    addPoint(pointGroup, q, 'q', ROLE_COLORS.q, 1, MARKERS.point, { partner: flipped ? negP : p, alone: DOWN });
+    addPoint(pointGroup, negP, '−p', ROLE_COLORS.p, 0.45, MARKERS.point, { partner: other, alone: UP });
+    addPoint(pointGroup, negQ, '−q', ROLE_COLORS.q, 0.45, MARKERS.point, { partner: flipped ? p : negP, alone: DOWN });
   }
 
-  /** Draws a point as a dot with its name, or as an arrow off to infinity when its image is too far out. */
-  function addPoint(group: Group, placed: Placed, name: string, color: number, opacity: number, radius = POINT_RADIUS): Object3D | null {
+  /**
+   * Draws a point as a dot of `radius` (before the marker scale) with its name, or as an arrow off to
+   * infinity when its image is too far out. The name stands beyond the dot, away from its partner
+   * (towards `alone` when the two coincide), or beside it without one (s, between p and q on the arc).
+   */
+  function addPoint(group: Group, placed: Placed, name: string, color: number, opacity: number, radius: number, away: { partner: Placed; alone: Vec3 } | null = null): Object3D | null {
     const role = name.replace('−', 'neg-');
     if (placed.kind === 'finite') {
-      const dot = createDot(radius, color, opacity);
+      const dot = createDot(radius * size, color, opacity);
       setPosition(dot, placed.position);
-      const label = createLabel(name, `slerp-label slerp-label-${role}${opacity < 1 ? ' faint' : ''}`);
-      label.position.set(placed.position.x, placed.position.y + radius + 0.13, placed.position.z);
+      const label = createLabel(name, `slerp-label slerp-label-${role}${opacity < 1 ? ' faint' : ''}${away ? '' : ' beside'}`);
+      setPosition(label, away ? awayFrom(placed.position, away.partner, away.alone, (MARKERS.labelOffset + radius) * size) : placed.position);
       group.add(dot, label);
       return dot;
     }
@@ -148,16 +247,19 @@ export function createSlerpScene(t: Translate<SlerpKey>) {
     regions: { sphere: sphere.element, teapot: teapotView.element },
     /** Redraws both views; what they show is read back from the three.js objects into data attributes (for the tests). */
     update(s: SlerpSceneState): void {
-      if (s.grid !== lastGrid) rebuildGrid(s.grid);
-      if (s.picture !== lastPicture || s.showNlerp !== lastNlerp) rebuildPath(s.picture, s.showNlerp);
-      // A new path or pole: fit ±p, ±q and the arc into the view (the orbit direction stays).
-      if (s.picture !== lastPicture) frameView(sphere, framePoints(s.picture), 0.35, 1);
-      lastGrid = s.grid;
-      lastPicture = s.picture;
-      lastNlerp = s.showNlerp;
+      size = framedRadius(s.picture, s.frame) / MARKER_REFERENCE_RADIUS;
+      const resized = size !== built?.size;
+      if (s.grid !== built?.grid || resized) rebuildGrid(s.grid);
+      if (s.picture !== built?.picture || s.showNlerp !== built.showNlerp || resized) rebuildPath(s.picture, s.showNlerp);
+      sphereCaption.textContent = s.sphereCaption;
+      drawLegend(s);
+      // A new path, pole or framing asked for: aim the camera again (moving t alone leaves an orbited camera be).
+      if (s.picture !== built?.picture || s.frame !== built.frame || s.reframe !== built.reframe) aim(s.picture, s.frame);
+      built = { grid: s.grid, picture: s.picture, showNlerp: s.showNlerp, size, frame: s.frame, reframe: s.reframe };
+      sphere.element.dataset.frame = s.frame;
 
       disposeTree(sGroup);
-      const sDot = addPoint(sGroup, s.sPlaced, 's', ROLE_COLORS.s, 1, S_RADIUS);
+      const sDot = addPoint(sGroup, s.sPlaced, 's', ROLE_COLORS.s, 1, MARKERS.s);
       const sPosition = sDot ? { x: sDot.position.x, y: sDot.position.y, z: sDot.position.z } : null;
       sphere.element.dataset.sPosition = sPosition ? JSON.stringify([sPosition.x, sPosition.y, sPosition.z]) : s.sPlaced.kind;
 
@@ -167,16 +269,21 @@ export function createSlerpScene(t: Translate<SlerpKey>) {
       const o = teapot.quaternion;
       teapotView.element.dataset.teapotQuat = [o.x, o.y, o.z, o.w].map((c) => fmt(c)).join(',');
 
-      sphereCaption.textContent = s.sphereCaption;
       viewport.requestRender();
     },
     dispose: () => viewport.dispose(),
   };
 }
 
-/** What the sphere view frames: the points shown as dots and the slerp arc. */
-function framePoints(picture: SpherePicture): Vec3[] {
-  const points: Vec3[] = picture.arc.flat();
-  for (const placed of Object.values(picture.points)) if (placed.kind === 'finite') points.push(placed.position);
-  return points;
+const UP: Vec3 = { x: 0, y: 1, z: 0 };
+const DOWN: Vec3 = { x: 0, y: -1, z: 0 };
+/** Closer than this (scene units), two points count as one: their names go `alone` ways. */
+const SAME_POINT = 1e-4;
+
+/** `from` moved `distance` away from `partner` (along `alone` when they coincide or the partner is not a finite point). */
+function awayFrom(from: Vec3, partner: Placed, alone: Vec3, distance: number): Vec3 {
+  const d = partner.kind === 'finite' ? { x: from.x - partner.position.x, y: from.y - partner.position.y, z: from.z - partner.position.z } : { x: 0, y: 0, z: 0 };
+  const size = Math.hypot(d.x, d.y, d.z);
+  const u = size > SAME_POINT ? { x: d.x / size, y: d.y / size, z: d.z / size } : alone;
+  return { x: from.x + distance * u.x, y: from.y + distance * u.y, z: from.z + distance * u.z };
 }

@@ -7,37 +7,48 @@
 
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
-import { COMPARISONS, POLES, PRESETS, type SlerpKit } from './model';
+import { COMPARISONS, FRAMES, POLES, PRESETS, presetPatch, type Preset, type SlerpKit } from './model';
 import { pressPlay } from './play';
 
-/** Beside the view: t (slider, Play, the live s and its coefficients) and the starting points. */
+/** A button that starts from a preset (p, q, t and the way). */
+export function presetButton(kit: SlerpKit, preset: Preset): HTMLButtonElement {
+  const button = el('button', { type: 'button', className: 'button', text: kit.t(`slerp.preset.${preset.id}`), 'data-preset': preset.id });
+  button.addEventListener('click', () => kit.input(presetPatch(preset)));
+  return button;
+}
+
+/** Beside the view: t (slider, Play, the live s and its coefficients), the starting points and the S³ camera. */
 export function tSection(kit: SlerpKit): void {
   const { t } = kit;
-  kit.section('primary', t('slerp.t.section'), (root) => {
+  // No title: the slider says what t is, and the stage keeps its height for the views.
+  kit.section('primary', null, (root) => {
     kit.sliders(root, [{ key: 't', label: t('slerp.t.label'), step: 0.001 }]);
     const play = el('button', { type: 'button', className: 'button primary', 'data-action': 'play' });
     play.addEventListener('click', () => pressPlay(kit));
     const s = el('output', { className: 'slerp-readout', 'data-readout': 's' });
     const coefficients = el('p', { className: 'slerp-readout-line', 'data-readout': 'coefficients' });
-    const presets = el('div', { className: 'panel-row slerp-presets' }, el('p', { className: 'hint', text: t('slerp.presets') }));
-    for (const preset of PRESETS) {
-      const button = el('button', { type: 'button', className: 'button', text: t(`slerp.preset.${preset.id}`), 'data-preset': preset.id });
-      button.addEventListener('click', () => kit.input({ p: preset.p, q: preset.q, t: preset.t, long: false }));
-      presets.append(button);
-    }
+    const presets = el('div', { className: 'panel-row slerp-presets' }, el('p', { className: 'hint', text: t('slerp.presets') }), ...PRESETS.map((preset) => presetButton(kit, preset)));
+    // The S³ camera: pressing the framing in use aims it again (after an orbit), hence buttons rather than a radio group.
+    const frames = FRAMES.map((frame) => {
+      const button = el('button', { type: 'button', className: 'button', text: t(`slerp.frame.${frame}`), 'data-frame': frame });
+      button.addEventListener('click', () => kit.input({ frame, reframe: kit.state.reframe + 1 }));
+      return button;
+    });
     root.append(
       el('div', { className: 'panel-row slerp-play' }, play, el('p', { className: 'hint', text: t(kit.reducedMotion ? 'slerp.play.reducedHint' : 'slerp.play.hint') })),
       // Notation, the same in every language.
       el('p', { className: 'slerp-readout-line' }, el('span', { text: 's = slerp(p, q, t) =' }), ' ', s),
       coefficients,
       presets,
+      el('div', { className: 'panel-row slerp-frames', role: 'group', 'aria-label': t('slerp.frame.legend') }, el('p', { className: 'hint', text: t('slerp.frame.legend') }), ...frames),
     );
-    return (model) => {
+    return (model, state) => {
       const playing = kit.player.playing !== null;
       play.textContent = t(playing ? 'slerp.pause' : kit.reducedMotion ? 'slerp.step' : 'slerp.play');
       play.setAttribute('aria-pressed', String(playing));
       s.textContent = fmtQuat(model.point.s);
       coefficients.textContent = `φ = ${fmtDeg(model.phiDeg)} · l₁ = ${fmt(model.point.l1)} · l₂ = ${fmt(model.point.l2)}`;
+      frames.forEach((button, i) => button.setAttribute('aria-pressed', String(FRAMES[i] === state.frame)));
     };
   });
 }

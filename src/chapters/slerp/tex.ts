@@ -7,7 +7,7 @@ import type { Quat } from '../../math/quaternion';
 import { radToDeg } from '../../math/vector';
 import { fmt } from '../../ui/format';
 import { matrixTex } from '../../ui/formula';
-import type { SlerpPath, SlerpPoint } from './model';
+import type { SlerpPath, SlerpPoint, Warmup } from './model';
 
 const deg = (radians: number) => `${fmt(radToDeg(radians), 2)}^\\circ`;
 
@@ -40,8 +40,34 @@ export function sumTex(path: SlerpPath, point: SlerpPoint): string {
   const col = (u: Quat, cls = 'v-entry') => matrixTex([u.x, u.y, u.z, u.w], { rows: 4, cols: 1, className: cls });
   const s = col(point.s, 's-entry');
   if (point.linearFallback) {
-    return `\\mathbf{s} = \\frac{(1-t)\\,\\mathbf{p} + t\\,${path.flipped ? '(-\\mathbf{q})' : '\\mathbf{q}'}}{\\lVert\\cdot\\rVert} = \\frac{${fmt(point.l1)}${col(path.p)} + ${fmt(point.l2)}${col(path.target)}}{${fmt(point.lerpNorm)}} = ${s}`;
+    // Normalized lerp: the length divided by is written out, the same sum as above the bar.
+    const sum = `(1-t)\\,\\mathbf{p} + t\\,${path.flipped ? '(-\\mathbf{q})' : '\\mathbf{q}'}`;
+    return `\\mathbf{s} = \\frac{${sum}}{\\lVert ${sum} \\rVert} = \\frac{${fmt(point.l1)}${col(path.p)} + ${fmt(point.l2)}${col(path.target)}}{${fmt(point.lerpNorm)}} = ${s}`;
   }
   const second = point.antipodal ? '\\mathbf{e}_2' : path.flipped ? '(-\\mathbf{q})' : '\\mathbf{q}';
   return `\\mathbf{s} = l_1\\mathbf{p} + l_2${second} = ${fmt(point.l1)}${col(path.p)} + ${fmt(point.l2)}${col(point.side2)} = ${s}`;
+}
+
+/** The coordinates of the warm-up's u in each step, and the one rule: divide the rest by 1 + the last. */
+const WARM_NAMES = {
+  1: { u: ['x', 'y'], image: ["x'"] },
+  2: { u: ['x', 'y', 'z'], image: ["x'", "y'"] },
+  3: { u: ['x', 'y', 'z', 'w'], image: ["x'", "y'", "z'"] },
+} as const;
+
+/** u = (…) ↦ u′ = (…)/(1 + last) with the warm-up's live numbers; "∞" at the pole. */
+export function warmupTex(w: Warmup): string {
+  const names = WARM_NAMES[w.dimension];
+  const tuple = (items: readonly string[]) => (items.length === 1 ? items[0]! : `(${items.join(', ')})`);
+  const { point, image } = w.current;
+  const last = names.u.at(-1)!;
+  const rule = `\\frac{${tuple(names.u.slice(0, -1))}}{1 + ${last}}`;
+  const numbers = `\\frac{${tuple(point.slice(0, -1).map((c) => fmt(c)))}}{${fmt(1 + point.at(-1)!)}}`;
+  // Three short lines rather than one long one: the rule, then its numbers (a phone's width).
+  const lines = [
+    `\\mathbf u &= ${tuple(names.u)} = ${tuple(point.map((c) => fmt(c)))}`,
+    `${tuple(names.image)} &= ${rule}`,
+    `&= ${image === null ? '\\infty' : `${numbers} = ${tuple(image.map((c) => fmt(c)))}`}`,
+  ];
+  return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
 }
