@@ -35,8 +35,10 @@ async function visibleRegionShare(page: Page): Promise<number> {
   });
 }
 
-/** Waits for two animation frames: the runtime redraws in the next one. */
+/** Waits for two animation frames: the runtime redraws in the next one, and layout settles after it. */
 const frames = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+/** Waits for the next animation frame: its callbacks run after the runtime's redraw, which an input has queued first. */
+const nextFrame = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
 
 /**
  * Terms a Korean page writes in Latin letters on purpose (glossary: 구면 선형 보간(slerp)), and
@@ -75,6 +77,13 @@ async function seriousAxeViolations(page: Page): Promise<string[]> {
     .map((v) => `${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }
 
+/**
+ * Cycles of the leak test. The counts are exact, so one leaked context, observer or listener a cycle shows
+ * after the first cycle: `npm test` runs 5 to stay quick; `npm run test:leaks` (which CI runs after it)
+ * runs the full 50, where a leak would also reach Chromium's limit of 16 live WebGL contexts.
+ */
+const LEAK_CYCLES = Number(process.env.LEAK_CYCLES) || 5;
+
 /** A value in [min, max] with two decimals, negative where the range allows: the kind a student types. */
 function typedValue(min: number, max: number): number {
   const value = min < 0 ? -Math.min(-min, max - min) * 0.37 : min + (max - min) * 0.37;
@@ -85,7 +94,7 @@ for (const id of CHAPTER_IDS) {
   test.describe(`contract: ${id}`, () => {
     const page0 = `./#/${id}?lang=en`;
 
-    test('loads clean, then requests no animation frames, and the full page shows every view for each view=', async ({ page }) => {
+    test('loads clean and idles; the full page shows every view for each view=; every slider field takes a value typed key by key; a hostile URL throws nothing and becomes no HTML', async ({ page }) => {
       await open(page, page0);
       await expect(page.locator(`.chapter-${id}`)).toBeVisible();
       await expect.poll(() => countAnimationFrames(page, 1000), { timeout: 20_000, message: 'frames in 1 s once settled' }).toBe(0);
@@ -102,6 +111,54 @@ for (const id of CHAPTER_IDS) {
         if (index === 0) expect(await named.count(), view).toBe(0);
         else await expect(named.first(), `${view} marked and scrolled into sight`).toBeInViewport();
       }
+
+      // Back to the first view: its slider fields, typed into key by key, negative and decimal values included.
+      if (views.length > 1) {
+        await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);
+        await expect(page.locator('.chapter')).toHaveAttribute('data-state', new RegExp(`"view":"${views[0]}"`));
+      }
+      const sliders = page.locator('.slider-field:visible');
+      const count = await sliders.count();
+      expect(count, 'slider fields').toBeGreaterThanOrEqual(0);
+      for (let i = 0; i < count; i++) {
+        const slider = sliders.nth(i);
+        const field = slider.locator('input.number-field');
+        const range = slider.locator('input[type="range"]');
+        const [min, max] = [Number(await range.getAttribute('min')), Number(await range.getAttribute('max'))];
+        const value = typedValue(min, max);
+        // The lecture writes −45 with the Unicode minus; every other field gets the ASCII one.
+        const text = i === 0 && value < 0 ? `\u2212${-value}` : String(value);
+        await field.click();
+        await page.keyboard.press('Control+A');
+        let typed = '';
+        for (const key of text) {
+          await page.keyboard.type(key);
+          typed += key;
+          await nextFrame(page);
+          expect(await field.inputValue(), `field ${i} after typing "${typed}"`).toBe(typed);
+        }
+        await page.keyboard.press('Enter');
+        await frames(page);
+        expect(Number((await field.inputValue()).replace('\u2212', '-')), `field ${i} after Enter`).toBeCloseTo(value, 9);
+        await expect(slider.locator('.field-error')).toBeHidden();
+        const key = await field.getAttribute('data-key');
+        const state = await chapterState<Record<string, unknown>>(page);
+        if (key && typeof state[key] === 'number') expect(state[key], `data-state ${key}`).toBeCloseTo(value, 9);
+      }
+
+      // Last, since it leaves notices behind: every parameter at once set to junk or markup.
+      const keys = Object.keys(await chapterState(page)).filter((k) => k !== 'playing');
+      const values = ['<img src=x onerror="window.__pwned=1">', 'NaN', '1e308', '-Infinity', '1,2', '', '"><svg onload="window.__pwned=1">'];
+      const query = keys.map((k, i) => `${k}=${encodeURIComponent(values[i % values.length]!)}`).join('&');
+      // A fresh load: a URL write the typing left pending cannot overwrite the hostile one.
+      await page.goto('about:blank');
+      await open(page, `./#/${id}?${query}&lang=en`);
+      await expect(page.locator(`.chapter-${id}[data-state]`)).toBeVisible();
+      await expect(page.locator('.notices .notice').first()).toBeVisible();
+      expect(await page.locator('img[src="x"], svg[onload]').count()).toBe(0);
+      expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
+      // The URL now holds only values in use.
+      expect(await page.evaluate(() => location.hash)).not.toMatch(/%3C|<|NaN|Infinity/);
     });
 
     test('embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room', async ({ page }) => {
@@ -134,67 +191,20 @@ for (const id of CHAPTER_IDS) {
       }
     });
 
-    test('a hostile URL throws nothing and becomes no HTML', async ({ page }) => {
-      await open(page, page0);
-      const keys = Object.keys(await chapterState(page)).filter((k) => k !== 'playing');
-      const values = ['<img src=x onerror="window.__pwned=1">', 'NaN', '1e308', '-Infinity', '1,2', '', '"><svg onload="window.__pwned=1">'];
-      const query = keys.map((k, i) => `${k}=${encodeURIComponent(values[i % values.length]!)}`).join('&');
-      await page.evaluate((hash) => (location.hash = hash), `#/${id}?${query}&lang=en`);
-      await expect(page.locator(`.chapter-${id}[data-state]`)).toBeVisible();
-      await expect(page.locator('.notices .notice').first()).toBeVisible();
-      expect(await page.locator('img[src="x"], svg[onload]').count()).toBe(0);
-      expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
-      // The URL now holds only values in use.
-      expect(await page.evaluate(() => location.hash)).not.toMatch(/%3C|<|NaN|Infinity/);
-    });
-
-    test('every slider field takes a value typed key by key, negative and decimal ones included', async ({ page }) => {
-      await open(page, page0);
-      const sliders = page.locator('.slider-field:visible');
-      const count = await sliders.count();
-      expect(count, 'slider fields').toBeGreaterThanOrEqual(0);
-      for (let i = 0; i < count; i++) {
-        const slider = sliders.nth(i);
-        const field = slider.locator('input.number-field');
-        const range = slider.locator('input[type="range"]');
-        const [min, max] = [Number(await range.getAttribute('min')), Number(await range.getAttribute('max'))];
-        const value = typedValue(min, max);
-        // The lecture writes −45 with the Unicode minus; every other field gets the ASCII one.
-        const text = i === 0 && value < 0 ? `\u2212${-value}` : String(value);
-        await field.click();
-        await page.keyboard.press('Control+A');
-        let typed = '';
-        for (const key of text) {
-          await page.keyboard.type(key);
-          typed += key;
-          await frames(page);
-          expect(await field.inputValue(), `field ${i} after typing "${typed}"`).toBe(typed);
-        }
-        await page.keyboard.press('Enter');
-        await frames(page);
-        expect(Number((await field.inputValue()).replace('\u2212', '-')), `field ${i} after Enter`).toBeCloseTo(value, 9);
-        await expect(slider.locator('.field-error')).toBeHidden();
-        const key = await field.getAttribute('data-key');
-        const state = await chapterState<Record<string, unknown>>(page);
-        if (key && typeof state[key] === 'number') expect(state[key], `data-state ${key}`).toBeCloseTo(value, 9);
-      }
-    });
-
-    test('axe finds no serious violation in English', async ({ page }) => {
+    test('axe finds no serious violation in English, nor in Korean, where no English sentence is shown either', async ({ page }) => {
+      // Two scans, one per page: room for both on a busy machine.
+      test.setTimeout(120_000);
       await open(page, page0);
       expect(await seriousAxeViolations(page)).toEqual([]);
-    });
-
-    test('in Korean no English sentence is shown, and axe finds no serious violation', async ({ page }) => {
       await open(page, `./#/${id}?lang=ko`);
       expect(await englishSentences(page)).toEqual([]);
       expect(await seriousAxeViolations(page)).toEqual([]);
     });
 
-    test('50 cycles of entering and leaving leave no WebGL context, observer or listener behind', async ({ page }) => {
+    test(`${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind`, async ({ page }) => {
       // Each cycle mounts the chapter and draws its first frame (shaders compile in software here): about
-      // 0.4 s on an idle 2-core machine, twice that when it is busy, so this one test gets room for 50 of them.
-      test.setTimeout(150_000);
+      // 0.4 s on an idle 2-core machine, twice that when it is busy, so 50 of them get room of their own.
+      test.setTimeout(30_000 + LEAK_CYCLES * 2_400);
       await page.setViewportSize({ width: 320, height: 240 });
       await page.addInitScript(() => {
         const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
@@ -254,10 +264,10 @@ for (const id of CHAPTER_IDS) {
         });
       await open(page, './#/?lang=en');
       const before = await counts();
-      // Once in, to load the chapter's code; then 50 cycles driven inside the page by hash changes.
+      // Once in, to load the chapter's code; then the cycles driven inside the page by hash changes.
       await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);
       await page.locator(`.chapter-${id}[data-state]`).waitFor();
-      await page.evaluate(async (chapterId) => {
+      await page.evaluate(async ([chapterId, cycles]) => {
         const until = (selector: string) =>
           new Promise<void>((resolve) => {
             if (document.querySelector(selector)) return resolve();
@@ -268,7 +278,7 @@ for (const id of CHAPTER_IDS) {
             });
             observer.observe(document.body, { childList: true, subtree: true, attributes: true });
           });
-        for (let i = 0; i < 50; i++) {
+        for (let i = 0; i < cycles; i++) {
           location.hash = '#/?lang=en';
           await until('.toc');
           location.hash = `#/${chapterId}?lang=en&cycle=${i}`;
@@ -276,7 +286,7 @@ for (const id of CHAPTER_IDS) {
         }
         location.hash = '#/?lang=en';
         await until('.toc');
-      }, id);
+      }, [id, LEAK_CYCLES] as const);
       await frames(page);
       expect(await counts()).toEqual(before);
     });

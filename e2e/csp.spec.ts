@@ -1,17 +1,10 @@
 /**
- * The built site's Content-Security-Policy (vite.config.ts) lets every chapter do all it does: no
- * `securitypolicyviolation` in English, Korean or embedded, and the policy is really there.
+ * The built site's Content-Security-Policy (vite.config.ts) is really there and strict. That it lets
+ * every chapter do all it does is checked by the shared fixture (fixtures.ts) in every test: no
+ * `securitypolicyviolation` event in any page, and the contract spec opens each chapter in English,
+ * in Korean and embedded.
  */
-import { CHAPTER_IDS } from '../src/app/registry';
-import { test, expect, open } from './fixtures';
-
-test.beforeEach(async ({ page }) => {
-  await page.addInitScript(() => {
-    const seen: string[] = [];
-    (window as unknown as { __csp: string[] }).__csp = seen;
-    document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.violatedDirective} ${e.blockedURI}`));
-  });
-});
+import { test, expect } from './fixtures';
 
 test('the built page carries a strict policy, and an inline script is refused', async ({ browser, baseURL }) => {
   // Its own page: the refusal is logged as a console error, which the shared fixture would count against it.
@@ -29,15 +22,3 @@ test('the built page carries a strict policy, and an inline script is refused', 
   expect(ran).toBeUndefined();
   await page.close();
 });
-
-for (const id of CHAPTER_IDS) {
-  test(`${id} breaks no rule of the policy, in English, in Korean and embedded`, async ({ page }) => {
-    for (const url of [`./#/${id}?lang=en`, `./#/${id}?lang=ko`, `./?embed=1#/${id}?lang=en`]) {
-      await open(page, url);
-      await expect(page.locator(`.chapter-${id}[data-state]`)).toBeVisible();
-      // Fonts arrive after the first layout: let the formulas and their fonts load before reading.
-      await page.evaluate(() => document.fonts.ready);
-      expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp), url).toEqual([]);
-    }
-  });
-}

@@ -1,6 +1,8 @@
 /**
  * The page fixture every e2e test uses: it fails the test on any console
- * error, uncaught exception, or request that leaves the page's own origin.
+ * error, uncaught exception, request that leaves the page's own origin, or
+ * breach of the built page's Content-Security-Policy (so every chapter, in
+ * every language and mode some test opens it in, is checked against the policy).
  */
 import { test as base, expect, type Locator, type Page } from '@playwright/test';
 
@@ -9,11 +11,19 @@ export interface PageProblems {
   readonly foreignRequests: string[];
 }
 
+/** Violations of the Content-Security-Policy seen in the page, recorded from its first script on. */
+const recordPolicyViolations = () => {
+  const seen: string[] = [];
+  (window as unknown as { __csp: string[] }).__csp = seen;
+  document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.violatedDirective} ${e.blockedURI}`));
+};
+
 // `auto`: every test gets these checks, whether or not it names the fixture.
 export const test = base.extend<{ problems: PageProblems }>({
   problems: [async ({ page, baseURL }, use) => {
     const problems: PageProblems = { consoleErrors: [], foreignRequests: [] };
     const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
+    await page.addInitScript(recordPolicyViolations);
     page.on('console', (message) => {
       if (message.type() === 'error') problems.consoleErrors.push(message.text());
     });
@@ -23,6 +33,10 @@ export const test = base.extend<{ problems: PageProblems }>({
       if (!url.startsWith('data:') && !url.startsWith('blob:') && new URL(url).origin !== origin) problems.foreignRequests.push(url);
     });
     await use(problems);
+    const policyViolations = page.isClosed()
+      ? []
+      : await page.evaluate(() => (window as unknown as { __csp?: string[] }).__csp ?? []).catch(() => []);
+    expect(policyViolations, 'Content-Security-Policy violations').toEqual([]);
     expect(problems.consoleErrors, 'console errors').toEqual([]);
     expect(problems.foreignRequests, 'requests to other origins').toEqual([]);
   }, { auto: true }],

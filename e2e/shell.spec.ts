@@ -73,8 +73,9 @@ test('an invalid common parameter gets a notice and is rewritten', async ({ page
   expect(hash).not.toContain('lang=fr');
 });
 
-test('accessibility: no serious violations on the contents and the Euler chapter', async ({ page }) => {
-  for (const url of ['./#/?lang=en', './#/euler?lang=en', './#/euler?lang=ko&embed=1']) {
+// The contract spec scans every chapter's full page in both languages; here the contents and an embed.
+test('accessibility: no serious violations on the contents and an embedded chapter in Korean', async ({ page }) => {
+  for (const url of ['./#/?lang=en', './?embed=1#/euler?lang=ko']) {
     await open(page, url);
     const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
     const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
