@@ -9,6 +9,7 @@ export default defineConfig({
   workers: 1,
   timeout: 300_000,
   reporter: [['list']],
-  use: { baseURL: BASE_URL, launchOptions: chromiumLaunchOptions(), deviceScaleFactor: 1 },
+  // bypassCSP: the thumbnails hide the embed controls with an injected style, which the site's own policy refuses.
+  use: { baseURL: BASE_URL, launchOptions: chromiumLaunchOptions(), deviceScaleFactor: 1, bypassCSP: true, serviceWorkers: 'block' },
   webServer,
 });
