@@ -1,0 +1,372 @@
+/**
+ * What the keyframe chapters share about time: an SVG timeline (the keys as
+ * dots, the in-between frames as ticks, the sampled times as marks, the
+ * current segment and a draggable t), the state changes an animator makes to
+ * a track (a key put in at the current t, the chosen key taken out, moved
+ * along the track or given a new value) and playing t along the track.
+ *
+ * The timeline is drawn in percentages of its width, so it needs no resize
+ * observer and keys stay round at any width. Its pointer input (scrub t, pick a
+ * key, drag it along the track) has keyboard equivalents in every chapter:
+ * the t slider, the step buttons and the key's own fields.
+ */
+import { evenTimes, type KeysParam } from '../app/params';
+import type { Player } from '../app/player';
+import { evenlySpaced, insertKey, moveKeyTime, removeKey, stepTime } from '../math/keyframes';
+import { el } from './dom';
+import { fmt, roundShown } from './format';
+import { svg } from './svg';
+import './timeline.css';
+
+/** Decimals of t and of key times, as the URL writes them. */
+export const TIME_DECIMALS = 4;
+/** Half a unit in the last written decimal of t: a t read back from the URL is "at" a time this close. */
+export const TIME_TOLERANCE = 5e-5;
+/** The least time between neighbouring keys moved along the track (a typed time may come closer, down to 0.0001). */
+export const KEY_DRAG_GAP = 0.01;
+/** The least time between neighbouring keys at all: one unit of the last written decimal. */
+export const KEY_GAP = 1e-4;
+
+/** The part of a chapter's state that is a keyframe track and its time. */
+export interface KeyframeState {
+  readonly keys: readonly (readonly number[])[];
+  /** Key times on the whole track; null: evenly spaced. */
+  readonly times: readonly number[] | null;
+  /** Time on the whole track, 0 to 1. */
+  readonly t: number;
+  /** The key chosen for editing (clamped to the keys there are). */
+  readonly key: number;
+}
+
+/** The key times in use: the state's own, or evenly spaced. */
+export const keyTimesOf = (state: Pick<KeyframeState, 'keys' | 'times'>): readonly number[] => state.times ?? evenTimes(state.keys.length);
+
+/**
+ * The time the track is read at: t itself, or the key's own time when t is at
+ * a key as the URL writes it (1/3 is written 0.3333): at a key, the segment
+ * that starts there is current and the key's own value is shown.
+ */
+export function trackTime(times: readonly number[], t: number): number {
+  return times.find((time) => Math.abs(time - t) <= TIME_TOLERANCE) ?? t;
+}
+
+/** The chosen key, within the keys there are. */
+export const chosenKey = (state: Pick<KeyframeState, 'keys' | 'key'>): number => Math.min(Math.max(0, Math.round(state.key)), state.keys.length - 1);
+
+/** Times as the URL writes them (4 decimals), or null when they are evenly spaced (the URL leaves them out). */
+export function timesForState(times: readonly number[]): readonly number[] | null {
+  const rounded = times.map((v) => roundShown(v, TIME_DECIMALS));
+  if (evenlySpaced(rounded, TIME_TOLERANCE)) return null;
+  // Rounding can make two close keys one: then the keys are spread evenly instead.
+  return rounded.every((v, i) => i === 0 || v > rounded[i - 1]!) ? rounded : null;
+}
+
+/** A key's numbers as the URL writes them (each component's decimals). */
+export function roundKey(values: readonly number[], spec: KeysParam): number[] {
+  return values.map((v, i) => roundShown(v, spec.components[i]?.decimals ?? 6));
+}
+
+/** Why no key can go in at t now, or null when one can. */
+export function addKeyBlock(state: KeyframeState, spec: KeysParam): 'full' | 'atKey' | null {
+  if (state.keys.length >= spec.maxKeys) return 'full';
+  const times = keyTimesOf(state);
+  return times.some((time) => Math.abs(time - state.t) <= TIME_TOLERANCE) ? 'atKey' : null;
+}
+
+/** A key with `value` put in at the current t, and chosen; null when addKeyBlock says no. */
+export function addKeyPatch(state: KeyframeState, value: readonly number[], spec: KeysParam): Pick<KeyframeState, 'keys' | 'times' | 'key'> | null {
+  if (addKeyBlock(state, spec)) return null;
+  const inserted = insertKey(state.keys, keyTimesOf(state), state.t, roundKey(value, spec), TIME_TOLERANCE);
+  return inserted && { keys: inserted.keys, times: timesForState(inserted.times), key: inserted.index };
+}
+
+/** The chosen key taken out (its neighbour chosen next); null when only the fewest keys are left. */
+export function removeKeyPatch(state: KeyframeState, spec: KeysParam): Pick<KeyframeState, 'keys' | 'times' | 'key'> | null {
+  const index = chosenKey(state);
+  const removed = removeKey(state.keys, keyTimesOf(state), index, spec.minKeys);
+  return removed && { keys: removed.keys, times: timesForState(removed.times), key: Math.min(index, removed.keys.length - 1) };
+}
+
+/** Key `index` moved to `time` on the track, kept `gap` from its neighbours (the ends stay at 0 and 1). */
+export function keyTimePatch(state: KeyframeState, index: number, time: number, gap = KEY_GAP): Pick<KeyframeState, 'times'> {
+  return { times: timesForState(moveKeyTime(keyTimesOf(state), index, roundShown(time, TIME_DECIMALS), gap)) };
+}
+
+/** Component `component` of key `index` set to `value` (rounded as the URL writes it). */
+export function keyValuePatch(state: KeyframeState, index: number, component: number, value: number, spec: KeysParam): Pick<KeyframeState, 'keys'> {
+  return { keys: state.keys.map((key, i) => (i === index ? roundKey(key.map((v, c) => (c === component ? value : v)), spec) : key)) };
+}
+
+/** A whole key replaced (rounded as the URL writes it). */
+export function keyPatch(state: KeyframeState, index: number, values: readonly number[], spec: KeysParam): Pick<KeyframeState, 'keys'> {
+  return { keys: state.keys.map((key, i) => (i === index ? roundKey(values, spec) : key)) };
+}
+
+/** What playing t needs of a chapter's kit. */
+export interface PlayHost {
+  readonly state: { readonly t: number };
+  readonly player: Player;
+  update(patch: { t?: number }): void;
+}
+
+/**
+ * Plays t from where it is (from 0 when it is at the end) to 1, at the pace
+ * of the whole track in `seconds`; `shown` maps the time to the t shown (e.g.
+ * the in-between frame at or before it, so that a low frame rate is seen
+ * stepping). Stopped part way, t stays where it is.
+ */
+export function playTrack(kit: PlayHost, seconds: number, shown: (t: number) => number = (t) => t): void {
+  const from = kit.state.t >= 1 - TIME_TOLERANCE ? 0 : kit.state.t;
+  kit.player.play('t', (1 - from) * seconds, (p) => kit.update({ t: p >= 1 ? 1 : roundShown(shown(from + (1 - from) * p), TIME_DECIMALS) }), {
+    onStop: () => kit.update({}),
+  });
+}
+
+/** What the Play button does: pause what plays, else play t (see playTrack). */
+export function togglePlay(kit: PlayHost, seconds: number, shown?: (t: number) => number): void {
+  if (kit.player.playing) kit.player.stop();
+  else playTrack(kit, seconds, shown);
+}
+
+/** The texts of the track's buttons, in the chapter's language. */
+export interface TrackControlLabels {
+  readonly play: string;
+  readonly pause: string;
+  readonly prevKey: string;
+  readonly nextKey: string;
+  /** Stepping to the previous/next in-between frame or sample. */
+  readonly prevStep: string;
+  readonly nextStep: string;
+  readonly addKey: string;
+  /** "Remove k₁", for the chosen key's name. */
+  readonly removeKey: (name: string) => string;
+  /** Why no key can go in at t now. */
+  readonly full: string;
+  readonly atKey: string;
+  /** Why the chosen key cannot be taken out. */
+  readonly fewest: string;
+}
+
+export interface TrackControlsOptions {
+  readonly labels: TrackControlLabels;
+  /** Play (or pause, while playing). */
+  readonly onPlay: () => void;
+  /** The student sent t here (a step). */
+  readonly onSeek: (t: number) => void;
+  readonly onAddKey: () => void;
+  readonly onRemoveKey: () => void;
+}
+
+/** What the track's buttons show. */
+export interface TrackControlsState {
+  readonly playing: boolean;
+  readonly t: number;
+  readonly times: readonly number[];
+  /** The frames or samples the step buttons go to. */
+  readonly steps: readonly number[];
+  readonly addBlock: 'full' | 'atKey' | null;
+  readonly canRemove: boolean;
+  readonly chosenName: string;
+}
+
+/**
+ * The buttons that drive a track, built from data: play, to the previous or
+ * next key, to the previous or next frame (or sample), a key in at t, the
+ * chosen key out; with a line saying why a key cannot go in or out.
+ */
+export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemoveKey }: TrackControlsOptions) {
+  let shown: TrackControlsState | null = null;
+  const target = (list: (s: TrackControlsState) => readonly number[], direction: 1 | -1) => () => {
+    const next = shown && stepTime(list(shown), shown.t, direction, TIME_TOLERANCE);
+    if (next !== null && next !== undefined) onSeek(roundShown(next, TIME_DECIMALS));
+  };
+  const specs = [
+    { action: 'play', primary: true, run: onPlay },
+    { action: 'prev-key', text: labels.prevKey, run: target((s) => s.times, -1) },
+    { action: 'prev-step', text: labels.prevStep, run: target((s) => s.steps, -1) },
+    { action: 'next-step', text: labels.nextStep, run: target((s) => s.steps, 1) },
+    { action: 'next-key', text: labels.nextKey, run: target((s) => s.times, 1) },
+  ] as const;
+  const button = (action: string, text = '', primary = false) => el('button', { type: 'button', className: primary ? 'button primary' : 'button', 'data-action': action, text });
+  const buttons = new Map<string, HTMLButtonElement>();
+  const steps = el('div', { className: 'panel-row track-steps' });
+  for (const spec of specs) {
+    const b = button(spec.action, 'text' in spec ? spec.text : '', 'primary' in spec);
+    b.addEventListener('click', spec.run);
+    buttons.set(spec.action, b);
+    steps.append(b);
+  }
+  const add = button('add-key', labels.addKey);
+  const remove = button('remove-key');
+  add.addEventListener('click', onAddKey);
+  remove.addEventListener('click', onRemoveKey);
+  const why = el('p', { className: 'hint track-why', 'aria-live': 'polite' });
+  const element = el('div', { className: 'track-controls' }, steps, el('div', { className: 'panel-row track-keys' }, add, remove), why);
+
+  return {
+    element,
+    update(state: TrackControlsState) {
+      shown = state;
+      const play = buttons.get('play')!;
+      play.textContent = state.playing ? labels.pause : labels.play;
+      play.setAttribute('aria-pressed', String(state.playing));
+      const can = (list: readonly number[], direction: 1 | -1) => stepTime(list, state.t, direction, TIME_TOLERANCE) !== null;
+      buttons.get('prev-key')!.disabled = !can(state.times, -1);
+      buttons.get('next-key')!.disabled = !can(state.times, 1);
+      buttons.get('prev-step')!.disabled = !can(state.steps, -1);
+      buttons.get('next-step')!.disabled = !can(state.steps, 1);
+      add.disabled = state.addBlock !== null;
+      remove.disabled = !state.canRemove;
+      remove.textContent = labels.removeKey(state.chosenName);
+      const reasons = [state.addBlock === 'full' ? labels.full : state.addBlock === 'atKey' ? labels.atKey : '', state.canRemove ? '' : labels.fewest];
+      why.textContent = reasons.filter(Boolean).join(' ');
+    },
+  };
+}
+
+/** What the timeline shows. */
+export interface TimelineMarks {
+  /** Key times, 0 to 1. */
+  readonly times: readonly number[];
+  readonly t: number;
+  /** The current segment (between key `segment` and the next), highlighted. */
+  readonly segment: number;
+  /** The chosen key, ringed. */
+  readonly chosen: number;
+  /** The in-between frames, as ticks (null: none drawn). */
+  readonly frames: readonly number[] | null;
+  /** Sampled times, as marks above the track (null: none). */
+  readonly samples: readonly number[] | null;
+}
+
+export interface TimelineOptions {
+  /** The timeline's accessible name. */
+  readonly label: string;
+  /** A key's name under its dot, e.g. "k₀". */
+  readonly keyName: (index: number) => string;
+  /** The student scrubbed t (rounded as the URL writes it; snapped to a key nearby). */
+  readonly onScrub: (t: number) => void;
+  /** The student pressed on key `index`: it is chosen, and t goes to it. */
+  readonly onKey: (index: number) => void;
+  /** The student dragged key `index` along the track to `time` (inner keys only). */
+  readonly onKeyTime: (index: number, time: number) => void;
+}
+
+export interface Timeline {
+  readonly element: HTMLElement;
+  update(marks: TimelineMarks): void;
+  dispose(): void;
+}
+
+/** Scrubbing within this many pixels of a key lands on the key. */
+const SNAP_PIXELS = 7;
+const TRACK_Y = 24;
+const pct = (t: number) => `${(100 * Math.min(1, Math.max(0, t))).toFixed(3)}%`;
+const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
+/** "k₁₂": a letter with an index as subscript digits (a key's name). */
+export const subscripted = (letter: string, index: number): string => letter + String(index).replace(/\d/g, (d) => SUBSCRIPTS[Number(d)]!);
+
+export function createTimeline(options: TimelineOptions): Timeline {
+  const root = svg('svg', { class: 'timeline-svg', role: 'img', 'aria-label': options.label });
+  const track = svg('line', { x1: '0%', x2: '100%', y1: TRACK_Y, y2: TRACK_Y, class: 'timeline-track' });
+  const segment = svg('line', { y1: TRACK_Y, y2: TRACK_Y, class: 'timeline-segment' });
+  const frames = svg('g', { class: 'timeline-frames' });
+  const samples = svg('g', { class: 'timeline-samples' });
+  const keys = svg('g', { class: 'timeline-keys' });
+  const head = svg('line', { y1: TRACK_Y - 19, y2: TRACK_Y + 10, class: 'timeline-head' });
+  const knob = svg('circle', { cy: TRACK_Y - 19, r: 5, class: 'timeline-knob' });
+  root.append(track, frames, segment, samples, head, keys, knob);
+  const element = document.createElement('div');
+  element.className = 'timeline';
+  element.append(root);
+
+  let current: TimelineMarks | null = null;
+  let drawnFrames: readonly number[] | null | undefined;
+  let drawnSamples: readonly number[] | null | undefined;
+  let drawnKeys = '';
+  let drag: { kind: 'scrub' } | { kind: 'key'; index: number } | null = null;
+
+  const timeAt = (event: PointerEvent): number => {
+    const rect = root.getBoundingClientRect();
+    return rect.width > 0 ? Math.min(1, Math.max(0, (event.clientX - rect.left) / rect.width)) : 0;
+  };
+  const snapped = (t: number): number => {
+    const width = root.getBoundingClientRect().width;
+    const near = current?.times.find((time) => Math.abs(time - t) * width <= SNAP_PIXELS);
+    return roundShown(near ?? t, TIME_DECIMALS);
+  };
+
+  const onDown = (event: PointerEvent) => {
+    if (!current || event.button > 0) return;
+    const hit = (event.target as Element).closest('[data-key]');
+    root.setPointerCapture?.(event.pointerId);
+    event.preventDefault();
+    if (hit) {
+      const index = Number(hit.getAttribute('data-key'));
+      options.onKey(index);
+      drag = index > 0 && index < current.times.length - 1 ? { kind: 'key', index } : null;
+      return;
+    }
+    drag = { kind: 'scrub' };
+    options.onScrub(snapped(timeAt(event)));
+  };
+  const onMove = (event: PointerEvent) => {
+    if (!drag) return;
+    if (drag.kind === 'scrub') options.onScrub(snapped(timeAt(event)));
+    else options.onKeyTime(drag.index, timeAt(event));
+  };
+  const onUp = () => {
+    drag = null;
+  };
+  root.addEventListener('pointerdown', onDown);
+  root.addEventListener('pointermove', onMove);
+  root.addEventListener('pointerup', onUp);
+  root.addEventListener('pointercancel', onUp);
+
+  const ticks = (list: readonly number[], y1: number, y2: number, cls: string) =>
+    list.map((time) => svg('line', { x1: pct(time), x2: pct(time), y1, y2, class: cls }));
+
+  return {
+    element,
+    update(marks) {
+      current = marks;
+      if (marks.frames !== drawnFrames) {
+        drawnFrames = marks.frames;
+        frames.replaceChildren(...ticks(marks.frames ?? [], TRACK_Y - 6, TRACK_Y + 6, 'timeline-frame'));
+      }
+      if (marks.samples !== drawnSamples) {
+        drawnSamples = marks.samples;
+        samples.replaceChildren(...(marks.samples ?? []).map((time) => svg('circle', { cx: pct(time), cy: TRACK_Y - 12, r: 3.5, class: 'timeline-sample' })));
+      }
+      const { times } = marks;
+      segment.setAttribute('x1', pct(times[marks.segment] ?? 0));
+      segment.setAttribute('x2', pct(times[marks.segment + 1] ?? 1));
+      head.setAttribute('x1', pct(marks.t));
+      head.setAttribute('x2', pct(marks.t));
+      knob.setAttribute('cx', pct(marks.t));
+      // The keys are drawn again only when they, the segment or the chosen key change (not as t plays).
+      const keysShown = `${times.join(' ')}|${marks.segment}|${marks.chosen}`;
+      if (keysShown === drawnKeys) return;
+      drawnKeys = keysShown;
+      keys.replaceChildren(
+        ...times.flatMap((time, i) => {
+          const inSegment = i === marks.segment || i === marks.segment + 1;
+          const cls = `timeline-key${inSegment ? ' in-segment' : ''}${i === marks.chosen ? ' chosen' : ''}`;
+          return [
+            svg('circle', { cx: pct(time), cy: TRACK_Y, r: 7, class: cls, 'data-key': i, 'data-time': fmt(time) }),
+            // A bigger, invisible target around each dot, for fingers.
+            svg('circle', { cx: pct(time), cy: TRACK_Y, r: 14, class: 'timeline-key-target', 'data-key': i }),
+            svg('text', { x: pct(time), y: TRACK_Y + 23, class: 'timeline-key-name', 'text-anchor': 'middle', text: options.keyName(i) }),
+          ];
+        }),
+      );
+    },
+    dispose() {
+      root.removeEventListener('pointerdown', onDown);
+      root.removeEventListener('pointermove', onMove);
+      root.removeEventListener('pointerup', onUp);
+      root.removeEventListener('pointercancel', onUp);
+      element.remove();
+    },
+  };
+}
