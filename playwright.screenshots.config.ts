@@ -10,6 +10,12 @@ export default defineConfig({
   timeout: 300_000,
   reporter: [['list']],
   // bypassCSP: the thumbnails hide the embed controls with an injected style, which the site's own policy refuses.
-  use: { baseURL: BASE_URL, launchOptions: chromiumLaunchOptions(), deviceScaleFactor: 1, bypassCSP: true, serviceWorkers: 'block' },
+  use: {
+    baseURL: BASE_URL,
+    launchOptions: chromiumLaunchOptions(),
+    deviceScaleFactor: 1,
+    bypassCSP: true,
+    serviceWorkers: 'block',
+  },
   webServer,
 });

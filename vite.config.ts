@@ -30,7 +30,13 @@ function contentSecurityPolicy(): Plugin {
   return {
     name: 'content-security-policy',
     apply: 'build',
-    transformIndexHtml: () => [{ tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY }, injectTo: 'head-prepend' }],
+    transformIndexHtml: () => [
+      {
+        tag: 'meta',
+        attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY },
+        injectTo: 'head-prepend',
+      },
+    ],
   };
 }
 
@@ -49,7 +55,8 @@ export default defineConfig({
       manifest: {
         name: 'Quaternion Lab',
         short_name: 'Quaternion Lab',
-        description: 'Interactive lessons on 3D rotation: Euler transforms, quaternions, slerp, rotation matrices and gimbal lock.',
+        description:
+          'Interactive lessons on 3D rotation: Euler transforms, quaternions, slerp, rotation matrices and gimbal lock.',
         start_url: './',
         scope: './',
         display: 'standalone',

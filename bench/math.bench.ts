@@ -25,7 +25,15 @@ import { mat3 as glMat3, mat4 as glMat4, quat as glQuat, vec3 as glVec3 } from '
 import * as THREE from 'three';
 import { eulerToQuat, type EulerAngles } from '../src/math/euler';
 import type { Mat3 } from '../src/math/matrix';
-import { fromRotationMatrix, multiply, rotateVector, slerp, toMatrix4, type Quat, type Vec3 } from '../src/math/quaternion';
+import {
+  fromRotationMatrix,
+  multiply,
+  rotateVector,
+  slerp,
+  toMatrix4,
+  type Quat,
+  type Vec3,
+} from '../src/math/quaternion';
 
 const N = 1024; // inputs per operation (a power of two, cycled with & MASK)
 const MASK = N - 1;
@@ -41,23 +49,39 @@ function random(): number {
   return seed / 4294967296;
 }
 function randomQuat(): Quat {
-  const u1 = random(), u2 = 2 * Math.PI * random(), u3 = 2 * Math.PI * random();
-  const a = Math.sqrt(1 - u1), b = Math.sqrt(u1);
+  const u1 = random(),
+    u2 = 2 * Math.PI * random(),
+    u3 = 2 * Math.PI * random();
+  const a = Math.sqrt(1 - u1),
+    b = Math.sqrt(u1);
   return { x: a * Math.sin(u2), y: a * Math.cos(u2), z: b * Math.sin(u3), w: b * Math.cos(u3) };
 }
 
 const qa: Quat[] = Array.from({ length: N }, randomQuat);
 const qb: Quat[] = Array.from({ length: N }, randomQuat);
 const ts: number[] = Array.from({ length: N }, random);
-const vs: Vec3[] = Array.from({ length: N }, () => ({ x: random() * 10 - 5, y: random() * 10 - 5, z: random() * 10 - 5 }));
-const eulers: EulerAngles[] = Array.from({ length: N }, () => ({ x: (random() - 0.5) * 2 * Math.PI, y: (random() - 0.5) * 2 * Math.PI, z: (random() - 0.5) * 2 * Math.PI }));
-const mats: Mat3[] = qa.map((q) => { const m = toMatrix4(q); return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!]; });
+const vs: Vec3[] = Array.from({ length: N }, () => ({
+  x: random() * 10 - 5,
+  y: random() * 10 - 5,
+  z: random() * 10 - 5,
+}));
+const eulers: EulerAngles[] = Array.from({ length: N }, () => ({
+  x: (random() - 0.5) * 2 * Math.PI,
+  y: (random() - 0.5) * 2 * Math.PI,
+  z: (random() - 0.5) * 2 * Math.PI,
+}));
+const mats: Mat3[] = qa.map((q) => {
+  const m = toMatrix4(q);
+  return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
+});
 
 const tqa = qa.map((q) => new THREE.Quaternion(q.x, q.y, q.z, q.w));
 const tqb = qb.map((q) => new THREE.Quaternion(q.x, q.y, q.z, q.w));
 const tvs = vs.map((v) => new THREE.Vector3(v.x, v.y, v.z));
 const teulers = eulers.map((e) => new THREE.Euler(e.x, e.y, e.z, 'XYZ'));
-const tmats = mats.map((m) => new THREE.Matrix4().set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1));
+const tmats = mats.map((m) =>
+  new THREE.Matrix4().set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1),
+);
 
 // gl-matrix's default array type (Float32Array), as it is normally used.
 const gqa = qa.map((q) => glQuat.fromValues(q.x, q.y, q.z, q.w));
@@ -72,8 +96,12 @@ const gmats = mats.map((m) => glMat3.fromValues(m[0]!, m[3]!, m[6]!, m[1]!, m[4]
 type Variant = (n: number) => number;
 type Peer = 'src/math' | 'three.js' | 'gl-matrix';
 
-const tq = new THREE.Quaternion(), tv = new THREE.Vector3(), tm = new THREE.Matrix4();
-const gq = glQuat.create(), gv = glVec3.create(), gm = glMat4.create();
+const tq = new THREE.Quaternion(),
+  tv = new THREE.Vector3(),
+  tm = new THREE.Matrix4();
+const gq = glQuat.create(),
+  gv = glVec3.create(),
+  gm = glMat4.create();
 let cursor = 0; // advances across batches, so consecutive batches see different inputs
 
 function loop(body: (i: number) => number): Variant {
@@ -108,7 +136,10 @@ const operations: Record<string, Record<Peer, Variant>> = {
   eulerToQuat: {
     'src/math': loop((i) => eulerToQuat(eulers[i]!, 'XYZ').x),
     'three.js': loop((i) => tq.setFromEuler(teulers[i]!).x),
-    'gl-matrix': loop((i) => { const d = gdeg[i]!; return glQuat.fromEuler(gq, d[0], d[1], d[2], 'xyz')[0]!; }),
+    'gl-matrix': loop((i) => {
+      const d = gdeg[i]!;
+      return glQuat.fromEuler(gq, d[0], d[1], d[2], 'xyz')[0]!;
+    }),
   },
   toMatrix4: {
     'src/math': loop((i) => toMatrix4(qa[i]!)[1]!),
@@ -131,7 +162,10 @@ let checksum = 0;
  * batch) does not land in the figures; GC threads count, as they should for
  * code that allocates.
  */
-const cpuNow = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
+const cpuNow = () => {
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1000;
+};
 const now = () => performance.now();
 
 /** Iterations that take about `ms`, found by doubling; also the warm-up. */
@@ -152,7 +186,13 @@ const batch = new Map<string, number>();
 const samples = new Map<string, number[]>();
 const key = (op: string, peer: Peer) => `${op}|${peer}`;
 
-const loadBefore = (() => { try { return readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { return '?'; } })();
+const loadBefore = (() => {
+  try {
+    return readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
+  } catch {
+    return '?';
+  }
+})();
 const started = now();
 for (const op of names) {
   for (const peer of peers) {
@@ -177,7 +217,10 @@ for (let r = 0; r < ROUNDS; r++) {
 }
 const elapsed = (now() - started) / 1000;
 
-const quantile = (xs: number[], q: number) => { const s = [...xs].sort((a, b) => a - b); return s[Math.round(q * (s.length - 1))]!; };
+const quantile = (xs: number[], q: number) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.round(q * (s.length - 1))]!;
+};
 const median = (xs: number[]) => quantile(xs, 0.5);
 /** The interquartile range relative to the median: how much the rounds disagreed. */
 const spread = (xs: number[]) => (quantile(xs, 0.75) - quantile(xs, 0.25)) / median(xs);
@@ -185,13 +228,17 @@ const fmt = (opsPerSec: number) => `${(opsPerSec / 1e6).toFixed(1)} M`;
 
 /** Correctness check of the peers on the same inputs: the sums of one component agree. */
 function agreement(op: string): string {
-  const sums = peers.map((peer) => { cursor = 0; return operations[op]![peer](N); });
+  const sums = peers.map((peer) => {
+    cursor = 0;
+    return operations[op]![peer](N);
+  });
   const spread = Math.max(...sums) - Math.min(...sums);
   checksum += sums[0]!;
   return spread < 1e-3 ? 'agree' : `DIFFER by ${spread.toExponential(1)}`;
 }
 
-const header = '| operation | src/math (ops/s) | three.js (ops/s) | gl-matrix (ops/s) | src/math ÷ fastest peer | round-to-round spread | results |';
+const header =
+  '| operation | src/math (ops/s) | three.js (ops/s) | gl-matrix (ops/s) | src/math ÷ fastest peer | round-to-round spread | results |';
 const rule = '|---|---:|---:|---:|---:|---:|---|';
 const rows = names.map((op) => {
   const m = peers.map((peer) => median(samples.get(key(op, peer))!));
@@ -201,11 +248,19 @@ const rows = names.map((op) => {
 });
 const table = [header, rule, ...rows].join('\n');
 
-const sh = (cmd: string) => { try { return execSync(cmd, { encoding: 'utf8' }).trim(); } catch { return '?'; } };
+const sh = (cmd: string) => {
+  try {
+    return execSync(cmd, { encoding: 'utf8' }).trim();
+  } catch {
+    return '?';
+  }
+};
 const cpuModel = (() => {
   try {
     return /model name\s*:\s*(.*)/.exec(readFileSync('/proc/cpuinfo', 'utf8'))?.[1]?.trim() ?? cpus()[0]?.model ?? '?';
-  } catch { return cpus()[0]?.model ?? '?'; }
+  } catch {
+    return cpus()[0]?.model ?? '?';
+  }
 })();
 const machine = [
   `- date: ${sh('date')}`,
@@ -223,7 +278,13 @@ console.log(`- checksum: ${checksum}`);
 
 if (process.argv.includes('--write')) {
   const path = new URL('./RESULTS.md', import.meta.url);
-  const previous = (() => { try { return readFileSync(path, 'utf8'); } catch { return ''; } })();
+  const previous = (() => {
+    try {
+      return readFileSync(path, 'utf8');
+    } catch {
+      return '';
+    }
+  })();
   // Keep the hand-written notes below the marker; replace the measured part above it.
   const marker = '<!-- notes -->';
   const notes = previous.includes(marker) ? previous.slice(previous.indexOf(marker)) : `${marker}\n`;

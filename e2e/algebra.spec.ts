@@ -38,7 +38,8 @@ interface AlgebraState {
 }
 
 const equation = (page: Page) => page.locator('.algebra-equation');
-const field = (page: Page, name: 'p' | 'q', component: 'x' | 'y' | 'z' | 'w') => page.locator(`[data-quat="${name}"] input[data-component="${component}"]`);
+const field = (page: Page, name: 'p' | 'q', component: 'x' | 'y' | 'z' | 'w') =>
+  page.locator(`[data-quat="${name}"] input[data-component="${component}"]`);
 const message = (page: Page, name: 'p' | 'q') => page.locator(`[data-quat="${name}"] .general-quat-message`);
 const numbersOf = (page: Page, formula: string, cls: string) => matrixEntries(page, `[data-formula="${formula}"]`, cls);
 /** Empties a field as a person does: select all, delete. */
@@ -48,17 +49,23 @@ async function clear(page: Page, input: ReturnType<typeof field>) {
   await page.keyboard.press('Backspace');
 }
 
-test('the table: ij = k with the arrows, ji = −k against them, by click and by keyboard, and the cell in the URL', async ({ page }) => {
+test('the table: ij = k with the arrows, ji = −k against them, by click and by keyboard, and the cell in the URL', async ({
+  page,
+}) => {
   await open(page, './#/algebra?lang=en');
   await expect(equation(page)).toHaveText('ij = k');
-  await expect(page.locator('.algebra-rule')).toHaveText('From i to j follows the arrows, so the third unit comes with a plus sign.');
+  await expect(page.locator('.algebra-rule')).toHaveText(
+    'From i to j follows the arrows, so the third unit comes with a plus sign.',
+  );
   // The path drawn from i to j goes with the arrows, and k is the result.
   await expect(page.locator('.algebra-cycle .path-forward')).toHaveCount(1);
   await expect(page.locator('.algebra-cycle [data-unit="k"]')).toHaveClass(/result/);
 
   await page.locator('input[data-cell="ji"]').click();
   await expect(equation(page)).toHaveText('ji = −k');
-  await expect(page.locator('.algebra-rule')).toHaveText('From j to i goes against the arrows, so the third unit comes with a minus sign.');
+  await expect(page.locator('.algebra-rule')).toHaveText(
+    'From j to i goes against the arrows, so the third unit comes with a minus sign.',
+  );
   await expect(page.locator('.algebra-cycle .path-backward')).toHaveCount(1);
   await expect(page.locator('.algebra-cycle [data-unit="k"] text')).toHaveText('−k');
   await expect.poll(async () => (await hashParams(page)).toString()).toContain('a=j&b=i');
@@ -80,7 +87,9 @@ test('the table: ij = k with the arrows, ji = −k against them, by click and by
   await expect(page.locator('tr[data-feeds="x"] .term.chosen')).toHaveCount(1);
 });
 
-test('pq term by term beside qp, from the URL and from typed components; the URL follows and a reload keeps it', async ({ page }) => {
+test('pq term by term beside qp, from the URL and from typed components; the URL follows and a reload keeps it', async ({
+  page,
+}) => {
   const p: Q = [1, 2, 3, 4];
   const q: Q = [5, 6, 7, 8];
   await open(page, `./#/algebra?p=${p.join(',')}&q=${q.join(',')}&lang=en`);
@@ -122,7 +131,9 @@ test('pq term by term beside qp, from the URL and from typed components; the URL
   expect(await numbersOf(page, 'compare', 'pq-entry')).toEqual(lectureProduct(q, typed).map(f4));
 });
 
-test('bad components get a message naming the field, and p stays as it was; the zero quaternion is taken', async ({ page }) => {
+test('bad components get a message naming the field, and p stays as it was; the zero quaternion is taken', async ({
+  page,
+}) => {
   await open(page, './#/algebra?lang=en');
   const before = await chapterState<AlgebraState>(page);
   const pqBefore = await numbersOf(page, 'compare', 'pq-entry');
@@ -147,7 +158,9 @@ test('bad components get a message naming the field, and p stays as it was; the 
   await typeInto(page, field(page, 'q', 'y'), 'x', { enter: false });
   await clear(page, field(page, 'q', 'w'));
   await page.locator('[data-action="apply-q"]').click();
-  await expect(message(page, 'q')).toHaveText('q_y is not a number: “x”. q_w is empty. Kept q = (0.0000, 1.0000, 1.0000, 2.0000).');
+  await expect(message(page, 'q')).toHaveText(
+    'q_y is not a number: “x”. q_w is empty. Kept q = (0.0000, 1.0000, 1.0000, 2.0000).',
+  );
 
   // A good value clears the message. The zero quaternion is a number: taken, but it cannot be normalized.
   for (const c of ['x', 'y', 'z'] as const) await typeInto(page, field(page, 'p', c), '0', { enter: false });
@@ -155,7 +168,9 @@ test('bad components get a message naming the field, and p stays as it was; the 
   await expect(message(page, 'p')).toHaveText('');
   await expect(field(page, 'p', 'x')).not.toHaveAttribute('aria-invalid', 'true');
   await expect.poll(async () => (await hashParams(page)).get('p')).toBe('0,0,0,0');
-  await expect(page.locator('[data-unit-status="p"]')).toHaveText('p is the zero quaternion: it has no direction, so it cannot be normalized.');
+  await expect(page.locator('[data-unit-status="p"]')).toHaveText(
+    'p is the zero quaternion: it has no direction, so it cannot be normalized.',
+  );
   await expect(page.locator('[data-action="normalize-p"]')).toBeDisabled();
   expect(await numbersOf(page, 'compare', 'pq-entry')).toEqual(['0.0000', '0.0000', '0.0000', '0.0000']);
 });
@@ -166,7 +181,9 @@ test('conjugate and magnitude: normalize p, then (pq)* = q*p* and ‖pq‖ = ‖
   await open(page, './#/algebra?lang=en');
   expect(await numbersOf(page, 'p-conjugate', 'pc-entry')).toEqual(conj(p).map(f4));
   await expect(page.locator('[data-formula="p-norm"] .p-norm')).toHaveText(f4(Math.sqrt(6)));
-  await expect(page.locator('[data-unit-status="p"]')).toHaveText('‖p‖ ≠ 1: not a unit quaternion. Normalizing divides it by its magnitude.');
+  await expect(page.locator('[data-unit-status="p"]')).toHaveText(
+    '‖p‖ ≠ 1: not a unit quaternion. Normalizing divides it by its magnitude.',
+  );
 
   // (pq)* and q*p* computed on their own agree; p*q* does not.
   const pq = lectureProduct(p, q);
@@ -180,7 +197,9 @@ test('conjugate and magnitude: normalize p, then (pq)* = q*p* and ‖pq‖ = ‖
 
   await page.locator('[data-action="normalize-p"]').click();
   const n = Math.sqrt(6);
-  await expect.poll(async () => (await hashParams(page)).get('p')).toBe([1 / n, 2 / n, 0, 1 / n].map((v) => Number(v.toFixed(6))).join(','));
+  await expect
+    .poll(async () => (await hashParams(page)).get('p'))
+    .toBe([1 / n, 2 / n, 0, 1 / n].map((v) => Number(v.toFixed(6))).join(','));
   await expect(page.locator('[data-unit-status="p"]')).toHaveText('‖p‖ = 1: a unit quaternion.');
   await expect(page.locator('[data-action="normalize-p"]')).toBeDisabled();
   await expect(field(page, 'p', 'y')).toHaveValue('0.816497');
@@ -189,7 +208,9 @@ test('conjugate and magnitude: normalize p, then (pq)* = q*p* and ‖pq‖ = ‖
   expect((await chapterState<AlgebraState>(page)).unit).toEqual({ p: true, q: false });
 });
 
-test('pq as M_q p (11.27) and N_p q (11.28): the matrices filled in with the lecture’s pattern, both giving pq', async ({ page }) => {
+test('pq as M_q p (11.27) and N_p q (11.28): the matrices filled in with the lecture’s pattern, both giving pq', async ({
+  page,
+}) => {
   const p: Q = [2, -1, 0.5, 3];
   const q: Q = [-4, 1.5, 2, -0.25];
   await open(page, `./#/algebra?p=${p.join(',')}&q=${q.join(',')}&lang=en`);

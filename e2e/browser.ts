@@ -12,10 +12,18 @@ const DIST = process.env.E2E_DIST || 'dist';
 export const BASE_URL = `http://127.0.0.1:${PREVIEW_PORT}/`;
 
 export function chromiumLaunchOptions(): LaunchOptions {
-  const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+  const executablePath =
+    process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
   return {
     ...(executablePath ? { executablePath } : {}),
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', ...(process.env.E2E_EXTRA_ARGS ?? '').split(' ').filter(Boolean)],
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+      ...(process.env.E2E_EXTRA_ARGS ?? '').split(' ').filter(Boolean),
+    ],
   };
 }
 

@@ -145,7 +145,12 @@ test('typing p and θ moves pq, the formulas and the URL; text, empty, NaN and o
   expect(kept.angle).toBe(-120);
   expect(kept.pq).toEqual(expected.map(Number));
   // The URL is written throttled: it catches up with the kept state.
-  await expect.poll(async () => { const url = await hashParams(page); return [url.get('p'), url.get('angle')]; }).toEqual(['3,-4', '-120']);
+  await expect
+    .poll(async () => {
+      const url = await hashParams(page);
+      return [url.get('p'), url.get('angle')];
+    })
+    .toEqual(['3,-4', '-120']);
   // A good value clears the message.
   await typeInto(page, field(page, 'px'), '2.5');
   await expect(fieldError(page, 'px')).toBeHidden();

@@ -36,15 +36,34 @@ async function visibleRegionShare(page: Page): Promise<number> {
 }
 
 /** Waits for two animation frames: the runtime redraws in the next one, and layout settles after it. */
-const frames = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+const frames = (page: Page) =>
+  page.evaluate(
+    () => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))),
+  );
 /** Waits for the next animation frame: its callbacks run after the runtime's redraw, which an input has queued first. */
-const nextFrame = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
+const nextFrame = (page: Page) =>
+  page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
 
 /**
  * Terms a Korean page writes in Latin letters on purpose (glossary: 구면 선형 보간(slerp)), and
  * names of things; they are not English sentences.
  */
-const LATIN_TERMS = ['slerp', 'nlerp', 'lerp', 'squad', 'Catmull', 'Rom', 'three', 'js', 'Unity', 'WebGL', 'KaTeX', 'Quaternion', 'Lab', 'fps'];
+const LATIN_TERMS = [
+  'slerp',
+  'nlerp',
+  'lerp',
+  'squad',
+  'Catmull',
+  'Rom',
+  'three',
+  'js',
+  'Unity',
+  'WebGL',
+  'KaTeX',
+  'Quaternion',
+  'Lab',
+  'fps',
+];
 
 /** Visible text (and accessible names) with three or more English words in a row, outside the formulas. */
 async function englishSentences(page: Page): Promise<string[]> {
@@ -94,18 +113,26 @@ for (const id of CHAPTER_IDS) {
   test.describe(`contract: ${id}`, () => {
     const page0 = `./#/${id}?lang=en`;
 
-    test('loads clean and idles; the full page shows every view for each view=; every slider field takes a value typed key by key; a hostile URL throws nothing and becomes no HTML', async ({ page }) => {
+    test('loads clean and idles; the full page shows every view for each view=; every slider field takes a value typed key by key; a hostile URL throws nothing and becomes no HTML', async ({
+      page,
+    }) => {
       await open(page, page0);
       await expect(page.locator(`.chapter-${id}`)).toBeVisible();
-      await expect.poll(() => countAnimationFrames(page, 1000), { timeout: 20_000, message: 'frames in 1 s once settled' }).toBe(0);
+      await expect
+        .poll(() => countAnimationFrames(page, 1000), { timeout: 20_000, message: 'frames in 1 s once settled' })
+        .toBe(0);
       const views = await viewIds(page);
       expect(views.length).toBeGreaterThan(0);
       for (const [index, view] of views.entries()) {
         if (views.length > 1) await page.evaluate((hash) => (location.hash = hash), `#/${id}?view=${view}&lang=en`);
-        await expect(page.locator('.chapter')).toHaveAttribute('data-state', new RegExp(views.length > 1 ? `"view":"${view}"` : '"playing"'));
+        await expect(page.locator('.chapter')).toHaveAttribute(
+          'data-state',
+          new RegExp(views.length > 1 ? `"view":"${view}"` : '"playing"'),
+        );
         const regions = page.locator('[data-region]');
         expect(await regions.count(), 'regions').toBeGreaterThan(0);
-        for (const region of await regions.all()) await expect(region, `${view}: ${await region.getAttribute('data-region')}`).toBeVisible();
+        for (const region of await regions.all())
+          await expect(region, `${view}: ${await region.getAttribute('data-region')}`).toBeVisible();
         // Only a view other than the primary one is marked, and the page is taken to it.
         const named = page.locator('.view-named');
         if (index === 0) expect(await named.count(), view).toBe(0);
@@ -139,7 +166,10 @@ for (const id of CHAPTER_IDS) {
         }
         await page.keyboard.press('Enter');
         await frames(page);
-        expect(Number((await field.inputValue()).replace('\u2212', '-')), `field ${i} after Enter`).toBeCloseTo(value, 9);
+        expect(Number((await field.inputValue()).replace('\u2212', '-')), `field ${i} after Enter`).toBeCloseTo(
+          value,
+          9,
+        );
         await expect(slider.locator('.field-error')).toBeHidden();
         const key = await field.getAttribute('data-key');
         const state = await chapterState<Record<string, unknown>>(page);
@@ -148,7 +178,15 @@ for (const id of CHAPTER_IDS) {
 
       // Last, since it leaves notices behind: every parameter at once set to junk or markup.
       const keys = Object.keys(await chapterState(page)).filter((k) => k !== 'playing');
-      const values = ['<img src=x onerror="window.__pwned=1">', 'NaN', '1e308', '-Infinity', '1,2', '', '"><svg onload="window.__pwned=1">'];
+      const values = [
+        '<img src=x onerror="window.__pwned=1">',
+        'NaN',
+        '1e308',
+        '-Infinity',
+        '1,2',
+        '',
+        '"><svg onload="window.__pwned=1">',
+      ];
       const query = keys.map((k, i) => `${k}=${encodeURIComponent(values[i % values.length]!)}`).join('&');
       // A fresh load: a URL write the typing left pending cannot overwrite the hostile one.
       await page.goto('about:blank');
@@ -161,7 +199,9 @@ for (const id of CHAPTER_IDS) {
       expect(await page.evaluate(() => location.hash)).not.toMatch(/%3C|<|NaN|Infinity/);
     });
 
-    test('embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room', async ({ page }) => {
+    test('embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room', async ({
+      page,
+    }) => {
       await page.setViewportSize(EMBED_SIZES[0]!);
       await open(page, `./?embed=1#/${id}?lang=en`);
       await expect(page.locator('.app-header, .chapter-header, .chapter-prose')).toHaveCount(0);
@@ -179,7 +219,9 @@ for (const id of CHAPTER_IDS) {
       await frames(page);
       const drawer = (await page.locator('.embed-drawer').boundingBox())!;
       const stage = (await page.locator('.chapter-stage').boundingBox())!;
-      const overlap = Math.max(0, Math.min(drawer.x + drawer.width, stage.x + stage.width) - Math.max(drawer.x, stage.x)) * Math.max(0, Math.min(drawer.y + drawer.height, stage.y + stage.height) - Math.max(drawer.y, stage.y));
+      const overlap =
+        Math.max(0, Math.min(drawer.x + drawer.width, stage.x + stage.width) - Math.max(drawer.x, stage.x)) *
+        Math.max(0, Math.min(drawer.y + drawer.height, stage.y + stage.height) - Math.max(drawer.y, stage.y));
       expect(overlap, 'drawer over the view (px²)').toBe(0);
       expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
       // Each view alone, with the switch set to it.
@@ -191,7 +233,9 @@ for (const id of CHAPTER_IDS) {
       }
     });
 
-    test('axe finds no serious violation in English, nor in Korean, where no English sentence is shown either', async ({ page }) => {
+    test('axe finds no serious violation in English, nor in Korean, where no English sentence is shown either', async ({
+      page,
+    }) => {
       // Two scans, one per page: room for both on a busy machine.
       test.setTimeout(120_000);
       await open(page, page0);
@@ -201,7 +245,9 @@ for (const id of CHAPTER_IDS) {
       expect(await seriousAxeViolations(page)).toEqual([]);
     });
 
-    test(`${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind`, async ({ page }) => {
+    test(`${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind`, async ({
+      page,
+    }) => {
       // Each cycle mounts the chapter and draws its first frame (shaders compile in software here): about
       // 0.4 s on an idle 2-core machine, twice that when it is busy, so 50 of them get room of their own.
       test.setTimeout(30_000 + LEAK_CYCLES * 2_400);
@@ -210,7 +256,11 @@ for (const id of CHAPTER_IDS) {
         const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
         (window as unknown as { __live: typeof live }).__live = live;
         const getContext = HTMLCanvasElement.prototype.getContext;
-        HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement & { __counted?: boolean }, type: string, ...rest: unknown[]) {
+        HTMLCanvasElement.prototype.getContext = function (
+          this: HTMLCanvasElement & { __counted?: boolean },
+          type: string,
+          ...rest: unknown[]
+        ) {
           const context = (getContext as (...args: unknown[]) => unknown).call(this, type, ...rest);
           if (context && /webgl/.test(type) && !this.__counted) {
             this.__counted = true;
@@ -219,7 +269,10 @@ for (const id of CHAPTER_IDS) {
           }
           return context;
         } as typeof getContext;
-        for (const [name, field] of [['ResizeObserver', 'resizeObservers'], ['IntersectionObserver', 'intersectionObservers']] as const) {
+        for (const [name, field] of [
+          ['ResizeObserver', 'resizeObservers'],
+          ['IntersectionObserver', 'intersectionObservers'],
+        ] as const) {
           const Original = window[name] as unknown as new (...args: never[]) => { disconnect(): void };
           class Counted extends Original {
             private done = false;
@@ -239,18 +292,31 @@ for (const id of CHAPTER_IDS) {
         let next = 0;
         const keyOf = (target: string, type: string, listener: unknown, options: unknown) => {
           if (!ids.has(listener as object)) ids.set(listener as object, next++);
-          const capture = typeof options === 'boolean' ? options : Boolean((options as { capture?: boolean } | undefined)?.capture);
+          const capture =
+            typeof options === 'boolean' ? options : Boolean((options as { capture?: boolean } | undefined)?.capture);
           return `${target}:${type}:${ids.get(listener as object)}:${capture}`;
         };
-        for (const [target, name] of [[window, 'window'], [document, 'document']] as const) {
+        for (const [target, name] of [
+          [window, 'window'],
+          [document, 'document'],
+        ] as const) {
           const add = target.addEventListener.bind(target);
           const remove = target.removeEventListener.bind(target);
-          target.addEventListener = (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions) => {
+          target.addEventListener = (
+            type: string,
+            listener: EventListenerOrEventListenerObject | null,
+            options?: boolean | AddEventListenerOptions,
+          ) => {
             if (!listener) return;
-            if (!(typeof options === 'object' && options.once)) live.listeners.add(keyOf(name, type, listener, options));
+            if (!(typeof options === 'object' && options.once))
+              live.listeners.add(keyOf(name, type, listener, options));
             add(type, listener, options);
           };
-          target.removeEventListener = (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions) => {
+          target.removeEventListener = (
+            type: string,
+            listener: EventListenerOrEventListenerObject | null,
+            options?: boolean | EventListenerOptions,
+          ) => {
             if (!listener) return;
             live.listeners.delete(keyOf(name, type, listener, options));
             remove(type, listener, options);
@@ -259,34 +325,47 @@ for (const id of CHAPTER_IDS) {
       });
       const counts = () =>
         page.evaluate(() => {
-          const live = (window as unknown as { __live: { webgl: number; resizeObservers: number; intersectionObservers: number; listeners: Set<string> } }).__live;
-          return { webgl: live.webgl, resizeObservers: live.resizeObservers, intersectionObservers: live.intersectionObservers, listeners: live.listeners.size, canvases: document.querySelectorAll('canvas').length };
+          const live = (
+            window as unknown as {
+              __live: { webgl: number; resizeObservers: number; intersectionObservers: number; listeners: Set<string> };
+            }
+          ).__live;
+          return {
+            webgl: live.webgl,
+            resizeObservers: live.resizeObservers,
+            intersectionObservers: live.intersectionObservers,
+            listeners: live.listeners.size,
+            canvases: document.querySelectorAll('canvas').length,
+          };
         });
       await open(page, './#/?lang=en');
       const before = await counts();
       // Once in, to load the chapter's code; then the cycles driven inside the page by hash changes.
       await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);
       await page.locator(`.chapter-${id}[data-state]`).waitFor();
-      await page.evaluate(async ([chapterId, cycles]) => {
-        const until = (selector: string) =>
-          new Promise<void>((resolve) => {
-            if (document.querySelector(selector)) return resolve();
-            const observer = new MutationObserver(() => {
-              if (!document.querySelector(selector)) return;
-              observer.disconnect();
-              resolve();
+      await page.evaluate(
+        async ([chapterId, cycles]) => {
+          const until = (selector: string) =>
+            new Promise<void>((resolve) => {
+              if (document.querySelector(selector)) return resolve();
+              const observer = new MutationObserver(() => {
+                if (!document.querySelector(selector)) return;
+                observer.disconnect();
+                resolve();
+              });
+              observer.observe(document.body, { childList: true, subtree: true, attributes: true });
             });
-            observer.observe(document.body, { childList: true, subtree: true, attributes: true });
-          });
-        for (let i = 0; i < cycles; i++) {
+          for (let i = 0; i < cycles; i++) {
+            location.hash = '#/?lang=en';
+            await until('.toc');
+            location.hash = `#/${chapterId}?lang=en&cycle=${i}`;
+            await until(`.chapter-${chapterId}[data-state]`);
+          }
           location.hash = '#/?lang=en';
           await until('.toc');
-          location.hash = `#/${chapterId}?lang=en&cycle=${i}`;
-          await until(`.chapter-${chapterId}[data-state]`);
-        }
-        location.hash = '#/?lang=en';
-        await until('.toc');
-      }, [id, LEAK_CYCLES] as const);
+        },
+        [id, LEAK_CYCLES] as const,
+      );
       await frames(page);
       expect(await counts()).toEqual(before);
     });

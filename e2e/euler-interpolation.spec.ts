@@ -35,9 +35,11 @@ const DEFAULT = './#/euler-interpolation?lang=en';
 
 const row = (page: Page, method: string) => page.locator(`.ei-table tr[data-method="${method}"]`);
 const cells = (page: Page, method: string) => row(page, method).locator('td');
-const caption = (page: Page, method: string) => page.locator(`.viewport-view[data-view="${method}"] .ei-caption-detail`);
+const caption = (page: Page, method: string) =>
+  page.locator(`.viewport-view[data-view="${method}"] .ei-caption-detail`);
 const tSlider = (page: Page) => page.locator('input[type="range"][data-key="t"]');
-const keyField = (page: Page, key: 'from' | 'to', axis: 'x' | 'y' | 'z') => page.locator(`[data-keyframe="${key}"] input.number-field[data-key="${axis}"]`);
+const keyField = (page: Page, key: 'from' | 'to', axis: 'x' | 'y' | 'z') =>
+  page.locator(`[data-keyframe="${key}"] input.number-field[data-key="${axis}"]`);
 
 /** The same orientation: q = ±r, componentwise to the 4 decimals shown. */
 function expectSameRotation(q: readonly number[] | null, r: readonly number[]) {
@@ -46,7 +48,9 @@ function expectSameRotation(q: readonly number[] | null, r: readonly number[]) {
   expect(Math.min(diff(1), diff(-1)), `${JSON.stringify(q)} vs ±${JSON.stringify(r)}`).toBeLessThanOrEqual(1e-4);
 }
 
-test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° off it, the blend at det ½', async ({ page }) => {
+test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° off it, the blend at det ½', async ({
+  page,
+}) => {
   await open(page, DEFAULT);
   await expect(page.locator('.ei-table caption')).toHaveText('Each method at t = 0.5000 (angular speed per unit of t)');
   await expect(cells(page, 'slerp')).toHaveText(['(0.0000, 0.3827, 0.0000, 0.9239)', '0.00°', '90.00°']);
@@ -58,9 +62,29 @@ test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° 
   await expect(page.locator('[data-readout="matrix-note"]')).toContainText('det M = 0.5000');
   await expect(page.locator('[data-formula="matrix"] .det-entry').first()).toHaveText('0.5000');
   // The lerped angles halfway, typeset: (45°, 45°, 45°) between (0, 0, 0) and (90°, 90°, 90°).
-  await expect(page.locator('[data-formula="euler"] .katex-html .a-entry')).toHaveText(['0.00', '0.00', '0.00', '90.00', '90.00', '90.00', '45.00', '45.00', '45.00']);
+  await expect(page.locator('[data-formula="euler"] .katex-html .a-entry')).toHaveText([
+    '0.00',
+    '0.00',
+    '0.00',
+    '90.00',
+    '90.00',
+    '90.00',
+    '45.00',
+    '45.00',
+    '45.00',
+  ]);
   // M(½) = (I + Ry(90°))/2, entry by entry.
-  expect(await matrixEntries(page, '[data-formula="matrix"]')).toEqual(['0.5000', '0.0000', '0.5000', '0.0000', '1.0000', '0.0000', '-0.5000', '0.0000', '0.5000']);
+  expect(await matrixEntries(page, '[data-formula="matrix"]')).toEqual([
+    '0.5000',
+    '0.0000',
+    '0.5000',
+    '0.0000',
+    '1.0000',
+    '0.0000',
+    '-0.5000',
+    '0.0000',
+    '0.5000',
+  ]);
   const now = await state(page);
   expect(now.matrix.det).toBe(0.5);
   expect(now.euler.off).toBeCloseTo(33.68, 2);
@@ -70,11 +94,14 @@ test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° 
   await expect(page.locator('.katex-error')).toHaveCount(0);
 });
 
-test('slerp’s angular speed is constant to 1e-6 across the samples; the Euler lerp’s and the blend’s are not', async ({ page }) => {
+test('slerp’s angular speed is constant to 1e-6 across the samples; the Euler lerp’s and the blend’s are not', async ({
+  page,
+}) => {
   await open(page, DEFAULT);
   const { speeds, keys } = await state(page);
   expect(speeds.slerp).toHaveLength(100);
-  const spread = (values: readonly (number | null)[]) => Math.max(...values.map(Number)) - Math.min(...values.map(Number));
+  const spread = (values: readonly (number | null)[]) =>
+    Math.max(...values.map(Number)) - Math.min(...values.map(Number));
   expect(spread(speeds.slerp)).toBeLessThan(1e-6);
   expect(speeds.slerp[0]).toBeCloseTo(keys.theta, 6);
   expect(spread(speeds.euler)).toBeGreaterThan(50);
@@ -112,7 +139,9 @@ test('at each key every method shows that key’s orientation, and det M = 1', a
   expect(between.matrix.det).toBeGreaterThan(0.5);
 });
 
-test('170° → −170°: the Euler lerp turns 340° the long way, half a turn from slerp halfway; slerp flips q and says so', async ({ page }) => {
+test('170° → −170°: the Euler lerp turns 340° the long way, half a turn from slerp halfway; slerp flips q and says so', async ({
+  page,
+}) => {
   await open(page, DEFAULT);
   await page.getByRole('button', { name: 'Wrapping: 170° → −170°' }).click();
   await expect.poll(async () => (await hashParams(page)).get('from')).toBe('0,40,170');
@@ -136,7 +165,9 @@ test('170° → −170°: the Euler lerp turns 340° the long way, half a turn f
   expect(now.matrix.q![3]).toBeGreaterThanOrEqual(0);
 });
 
-test('across gimbal lock and half a turn apart: the Euler lerp swings 180° off; the blend collapses to “—”', async ({ page }) => {
+test('across gimbal lock and half a turn apart: the Euler lerp swings 180° off; the blend collapses to “—”', async ({
+  page,
+}) => {
   await open(page, DEFAULT);
   await page.getByRole('button', { name: 'Across gimbal lock' }).click();
   await expect.poll(async () => (await hashParams(page)).get('to')).toBe('180,80,-150');
@@ -158,7 +189,9 @@ test('across gimbal lock and half a turn apart: the Euler lerp swings 180° off;
   expect((await state(page)).matrix.det).toBeLessThan(1e-5);
 });
 
-test('typing a key’s angle moves that key and the URL; a bad entry is refused and the last good value stays', async ({ page }) => {
+test('typing a key’s angle moves that key and the URL; a bad entry is refused and the last good value stays', async ({
+  page,
+}) => {
   await open(page, DEFAULT);
   const field = keyField(page, 'to', 'x');
   await typeInto(page, field, '45');
@@ -170,15 +203,21 @@ test('typing a key’s angle moves that key and the URL; a bad entry is refused 
   // The halfway angles follow: x is lerped from 0 to 45.
   await expect(page.locator('[data-formula="euler"] .katex-html .a-entry').nth(6)).toHaveText('22.50');
   await typeInto(page, field, 'abc');
-  await expect(page.locator('[data-keyframe="to"] .slider-field[data-field="x"] .field-error')).toHaveText('Type a number. Kept 45.00.');
+  await expect(page.locator('[data-keyframe="to"] .slider-field[data-field="x"] .field-error')).toHaveText(
+    'Type a number. Kept 45.00.',
+  );
   await typeInto(page, keyField(page, 'from', 'z'), '200');
-  await expect(page.locator('[data-keyframe="from"] .slider-field[data-field="z"] .field-error')).toHaveText('Use a value from -180 to 180. Kept 0.00.');
+  await expect(page.locator('[data-keyframe="from"] .slider-field[data-field="z"] .field-error')).toHaveText(
+    'Use a value from -180 to 180. Kept 0.00.',
+  );
   const now = await state(page);
   expect(now.to).toEqual({ x: 45, y: 90, z: 90 });
   expect(now.from).toEqual({ x: 0, y: 0, z: 0 });
 });
 
-test('the order and the methods shown are in the URL; a method left out leaves the views, the table and the plots', async ({ page }) => {
+test('the order and the methods shown are in the URL; a method left out leaves the views, the table and the plots', async ({
+  page,
+}) => {
   await open(page, DEFAULT);
   await page.locator('.segment', { hasText: /^XYZ$/ }).click();
   await expect.poll(async () => (await hashParams(page)).get('order')).toBe('XYZ');
@@ -192,7 +231,8 @@ test('the order and the methods shown are in the URL; a method left out leaves t
   await expect(page.locator('[data-plot="det"]')).toBeHidden();
   await expect(page.locator('[data-plot="speed"] .curve-matrix')).toHaveCount(0);
   await expect(page.locator('[data-plot="speed"] polyline.curve-euler')).not.toHaveCount(0);
-  for (const name of ['Euler angles, lerped', 'Quaternions, slerped']) await page.getByRole('checkbox', { name }).uncheck();
+  for (const name of ['Euler angles, lerped', 'Quaternions, slerped'])
+    await page.getByRole('checkbox', { name }).uncheck();
   await expect(page.locator('.ei-empty')).toBeVisible();
   await expect.poll(async () => (await hashParams(page)).get('show')).toBe('');
   await page.getByRole('checkbox', { name: 'Quaternions, slerped' }).check();
@@ -206,7 +246,8 @@ test('Play runs t to 1, and a change of t by hand stops it', async ({ page }) =>
   // What the page says and shows at one moment: whether it plays, and what the button offers.
   const snapshot = () =>
     page.evaluate(() => ({
-      playing: (JSON.parse(document.querySelector<HTMLElement>('.chapter')!.dataset.state!) as { playing: boolean }).playing,
+      playing: (JSON.parse(document.querySelector<HTMLElement>('.chapter')!.dataset.state!) as { playing: boolean })
+        .playing,
       label: document.querySelector('[data-action="play"]')!.textContent,
     }));
   await play.click();
@@ -225,7 +266,13 @@ test('Play runs t to 1, and a change of t by hand stops it', async ({ page }) =>
 test('the URL reopens the view: order, keys, t and the methods shown', async ({ page }) => {
   await open(page, './#/euler-interpolation?order=zyx&from=10,20,30&to=-40,50,60&t=0.25&show=slerp,matrix&lang=en');
   const now = await state(page);
-  expect(now).toMatchObject({ order: 'zyx', from: { x: 10, y: 20, z: 30 }, to: { x: -40, y: 50, z: 60 }, t: 0.25, show: ['slerp', 'matrix'] });
+  expect(now).toMatchObject({
+    order: 'zyx',
+    from: { x: 10, y: 20, z: 30 },
+    to: { x: -40, y: 50, z: 60 },
+    t: 0.25,
+    show: ['slerp', 'matrix'],
+  });
   await expect(keyField(page, 'to', 'x')).toHaveValue('-40.00');
   await expect(page.locator('input.number-field[data-key="t"]')).toHaveValue('0.2500');
   await expect(row(page, 'euler')).toBeHidden();

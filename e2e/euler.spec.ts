@@ -1,4 +1,13 @@
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, typeInto } from './fixtures';
+import {
+  test,
+  expect,
+  open,
+  chapterState,
+  hashParams,
+  matrixEntries,
+  countAnimationFrames,
+  typeInto,
+} from './fixtures';
 
 const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
 // √2/4, (2+√3)/4, (−2+√3)/4, −√2/4, (2−√3)/4, (−2−√3)/4, −√3/2, √2/4, √2/4 — the slide's matrix, to 4 decimals.
@@ -10,8 +19,28 @@ test('the lecture URL shows the slide matrix and its three factors', async ({ pa
   expect(await matrixEntries(page, MAIN)).toEqual(SLIDE);
   // Rz(−45°) first on the left, then Ry(60°), then Rx(45°).
   const factors = await matrixEntries(page, MAIN, 'f-entry');
-  expect(factors.slice(0, 9)).toEqual(['0.7071', '0.7071', '0.0000', '-0.7071', '0.7071', '0.0000', '0.0000', '0.0000', '1.0000']);
-  expect(factors.slice(9, 18)).toEqual(['0.5000', '0.0000', '0.8660', '0.0000', '1.0000', '0.0000', '-0.8660', '0.0000', '0.5000']);
+  expect(factors.slice(0, 9)).toEqual([
+    '0.7071',
+    '0.7071',
+    '0.0000',
+    '-0.7071',
+    '0.7071',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '1.0000',
+  ]);
+  expect(factors.slice(9, 18)).toEqual([
+    '0.5000',
+    '0.0000',
+    '0.8660',
+    '0.0000',
+    '1.0000',
+    '0.0000',
+    '-0.8660',
+    '0.0000',
+    '0.5000',
+  ]);
   await expect(page.locator('[data-reading="fixed"]')).toHaveText('About the fixed axes: x, then y, then z');
   await expect(page.locator('[data-reading="body"]')).toHaveText('About the teapot’s own axes: Z, then Y′, then X″');
 });
@@ -40,7 +69,9 @@ test('moving a slider with the keyboard changes the matrix and the URL, and a re
   expect(await matrixEntries(page, MAIN)).toEqual(after);
 });
 
-test('a bad typed angle gets a message and the last good value stays; a good one, typed key by key, applies', async ({ page }) => {
+test('a bad typed angle gets a message and the last good value stays; a good one, typed key by key, applies', async ({
+  page,
+}) => {
   await open(page, LECTURE);
   const field = page.locator('input.number-field[data-key="y"]');
   await typeInto(page, field, 'abc');
@@ -58,11 +89,15 @@ test('a bad typed angle gets a message and the last good value stays; a good one
   await expect.poll(async () => (await chapterState<{ y: number }>(page)).y).toBe(30);
 });
 
-test('the order matters: a second teapot in order yxz has another matrix, and the order can be changed', async ({ page }) => {
+test('the order matters: a second teapot in order yxz has another matrix, and the order can be changed', async ({
+  page,
+}) => {
   await open(page, LECTURE);
   const compare = await matrixEntries(page, '[data-formula="compare"]');
   expect(compare).not.toEqual(SLIDE);
-  await expect(page.locator('.compare-note')).toHaveText('The two matrices differ: the order of the rotations matters.');
+  await expect(page.locator('.compare-note')).toHaveText(
+    'The two matrices differ: the order of the rotations matters.',
+  );
   // ZYX is the same matrix as xyz, read about the body axes.
   await page.locator('[data-control="euler-compare"] label', { hasText: /^ZYX$/ }).click();
   expect(await matrixEntries(page, '[data-formula="compare"]')).toEqual(SLIDE);
@@ -128,7 +163,9 @@ test('embed with view= shows one teapot, the switch changes it, and its labels f
   await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
   // "Open the full chapter" keeps the view, and the full page shows both teapots with the named one marked.
   await page.locator('.view-switch label', { hasText: 'yxz' }).click();
-  await expect.poll(async () => (await page.getByRole('link', { name: 'Open the full chapter' }).getAttribute('href')) ?? '').toContain('view=compare');
+  await expect
+    .poll(async () => (await page.getByRole('link', { name: 'Open the full chapter' }).getAttribute('href')) ?? '')
+    .toContain('view=compare');
   await page.goto((await page.getByRole('link', { name: 'Open the full chapter' }).getAttribute('href'))!);
   await expect(page.locator('.viewport-view[data-view="main"]')).toBeVisible();
   await expect(page.locator('.viewport-view[data-view="compare"]')).toHaveClass(/view-named/);
@@ -136,12 +173,16 @@ test('embed with view= shows one teapot, the switch changes it, and its labels f
 
 test('play=1 replays the three rotations on load and then stops', async ({ page }) => {
   await open(page, './#/euler?order=xyz&x=45&y=60&z=-45&play=1&lang=en');
-  await expect(page.locator('.step-status')).toHaveText('Step 3 of 3: -45.00° about the fixed z axis.', { timeout: 15_000 });
+  await expect(page.locator('.step-status')).toHaveText('Step 3 of 3: -45.00° about the fixed z axis.', {
+    timeout: 15_000,
+  });
   await page.waitForTimeout(500);
   expect(await countAnimationFrames(page, 1500)).toBe(0);
 });
 
-test('the teapot’s own axes show for every order, lowercase too, and carry their matrix columns at the tips when asked', async ({ page }) => {
+test('the teapot’s own axes show for every order, lowercase too, and carry their matrix columns at the tips when asked', async ({
+  page,
+}) => {
   await open(page, LECTURE);
   const axes = (view: string) => page.locator(`[data-view="${view}"] .body-axis-label`);
   // xyz is a lowercase order (about the fixed axes): the teapot's own X, Y, Z are drawn all the same.
@@ -151,7 +192,8 @@ test('the teapot’s own axes show for every order, lowercase too, and carry the
   await page.getByLabel('Show each column of the matrix at the tip of its axis').check();
   await expect.poll(async () => (await hashParams(page)).get('columns')).toBe('1');
   // Column j of M at axis j's tip: X is (√2/4, −√2/4, −√3/2), the slide's first column.
-  const column = (view: string, axis: string) => page.locator(`[data-view="${view}"] .body-axis-label.axis-${axis} .axis-column span`);
+  const column = (view: string, axis: string) =>
+    page.locator(`[data-view="${view}"] .body-axis-label.axis-${axis} .axis-column span`);
   await expect(column('main', 'x')).toHaveText([SLIDE[0]!, SLIDE[3]!, SLIDE[6]!]);
   await expect(column('main', 'y')).toHaveText([SLIDE[1]!, SLIDE[4]!, SLIDE[7]!]);
   await expect(column('main', 'z')).toHaveText([SLIDE[2]!, SLIDE[5]!, SLIDE[8]!]);
@@ -163,7 +205,9 @@ test('the teapot’s own axes show for every order, lowercase too, and carry the
   await expect(column('main', 'z')).toHaveText(['0.0000', '0.0000', '1.0000']);
 });
 
-test('linked cameras: orbiting one teapot’s view turns the other alike; unlinked, the other stays where it was', async ({ page }) => {
+test('linked cameras: orbiting one teapot’s view turns the other alike; unlinked, the other stays where it was', async ({
+  page,
+}) => {
   await open(page, './#/euler?lang=en');
   const region = (view: string) => page.locator(`.viewport-view[data-view="${view}"]`);
   // Where the world's x letter is in a view: it moves on screen as that view's camera orbits (y's would not, for a turn about y).
@@ -180,7 +224,8 @@ test('linked cameras: orbiting one teapot’s view turns the other alike; unlink
   const orbit = async (view: string, dx: number, dy: number) => {
     await region(view).scrollIntoViewIfNeeded();
     const box = (await region(view).boundingBox())!;
-    const x = box.x + box.width / 2, y = box.y + box.height / 2;
+    const x = box.x + box.width / 2,
+      y = box.y + box.height / 2;
     await page.mouse.move(x, y);
     await page.mouse.down();
     await page.mouse.move(x + dx, y + dy, { steps: 8 });

@@ -20,26 +20,30 @@ const recordPolicyViolations = () => {
 
 // `auto`: every test gets these checks, whether or not it names the fixture.
 export const test = base.extend<{ problems: PageProblems }>({
-  problems: [async ({ page, baseURL }, use) => {
-    const problems: PageProblems = { consoleErrors: [], foreignRequests: [] };
-    const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
-    await page.addInitScript(recordPolicyViolations);
-    page.on('console', (message) => {
-      if (message.type() === 'error') problems.consoleErrors.push(message.text());
-    });
-    page.on('pageerror', (error) => problems.consoleErrors.push(`uncaught: ${error.message}`));
-    page.on('request', (request) => {
-      const url = request.url();
-      if (!url.startsWith('data:') && !url.startsWith('blob:') && new URL(url).origin !== origin) problems.foreignRequests.push(url);
-    });
-    await use(problems);
-    const policyViolations = page.isClosed()
-      ? []
-      : await page.evaluate(() => (window as unknown as { __csp?: string[] }).__csp ?? []).catch(() => []);
-    expect(policyViolations, 'Content-Security-Policy violations').toEqual([]);
-    expect(problems.consoleErrors, 'console errors').toEqual([]);
-    expect(problems.foreignRequests, 'requests to other origins').toEqual([]);
-  }, { auto: true }],
+  problems: [
+    async ({ page, baseURL }, use) => {
+      const problems: PageProblems = { consoleErrors: [], foreignRequests: [] };
+      const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
+      await page.addInitScript(recordPolicyViolations);
+      page.on('console', (message) => {
+        if (message.type() === 'error') problems.consoleErrors.push(message.text());
+      });
+      page.on('pageerror', (error) => problems.consoleErrors.push(`uncaught: ${error.message}`));
+      page.on('request', (request) => {
+        const url = request.url();
+        if (!url.startsWith('data:') && !url.startsWith('blob:') && new URL(url).origin !== origin)
+          problems.foreignRequests.push(url);
+      });
+      await use(problems);
+      const policyViolations = page.isClosed()
+        ? []
+        : await page.evaluate(() => (window as unknown as { __csp?: string[] }).__csp ?? []).catch(() => []);
+      expect(policyViolations, 'Content-Security-Policy violations').toEqual([]);
+      expect(problems.consoleErrors, 'console errors').toEqual([]);
+      expect(problems.foreignRequests, 'requests to other origins').toEqual([]);
+    },
+    { auto: true },
+  ],
 });
 export { expect };
 
@@ -67,17 +71,22 @@ export async function hashParams(page: Page): Promise<URLSearchParams> {
  * by row, matrix after matrix, with KaTeX's typographic minus (U+2212) read as "-".
  */
 export async function matrixEntries(page: Page, formulaSelector: string, entryClass = 'm-entry'): Promise<string[]> {
-  return page.locator(`${formulaSelector} .katex-html`).first().evaluate((root, cls) => {
-    const entries = [...root.querySelectorAll<HTMLElement>(`.${cls}`)];
-    // Entries of one matrix share a parent table; KaTeX emits them column by column.
-    const groups = new Map<Element, HTMLElement[]>();
-    for (const e of entries) {
-      const table = e.closest('.mtable') ?? root;
-      groups.set(table, [...(groups.get(table) ?? []), e]);
-    }
-    const index = (e: HTMLElement) => Number([...e.classList].find((c) => /^i-\d+$/.test(c))?.slice(2) ?? 0);
-    return [...groups.values()].flatMap((g) => g.sort((a, b) => index(a) - index(b)).map((e) => (e.textContent ?? '').replace(/\u2212/g, '-')));
-  }, entryClass);
+  return page
+    .locator(`${formulaSelector} .katex-html`)
+    .first()
+    .evaluate((root, cls) => {
+      const entries = [...root.querySelectorAll<HTMLElement>(`.${cls}`)];
+      // Entries of one matrix share a parent table; KaTeX emits them column by column.
+      const groups = new Map<Element, HTMLElement[]>();
+      for (const e of entries) {
+        const table = e.closest('.mtable') ?? root;
+        groups.set(table, [...(groups.get(table) ?? []), e]);
+      }
+      const index = (e: HTMLElement) => Number([...e.classList].find((c) => /^i-\d+$/.test(c))?.slice(2) ?? 0);
+      return [...groups.values()].flatMap((g) =>
+        g.sort((a, b) => index(a) - index(b)).map((e) => (e.textContent ?? '').replace(/\u2212/g, '-')),
+      );
+    }, entryClass);
 }
 
 /** Counts requestAnimationFrame calls over a fixed window (never waits for a count to be reached). */

@@ -7,7 +7,16 @@
  * is the contract spec's.
  */
 import type { Page } from '@playwright/test';
-import { test, expect, open, chapterState, hashParams, matrixEntries, countAnimationFrames, typeInto as typeIntoField } from './fixtures';
+import {
+  test,
+  expect,
+  open,
+  chapterState,
+  hashParams,
+  matrixEntries,
+  countAnimationFrames,
+  typeInto as typeIntoField,
+} from './fixtures';
 
 const LOCK = './#/gimbal?order=XYZ&x=30&y=90&z=20&lang=en';
 // The lecture's R at β = 90° with α + γ = 50°: [[0, 0, 1], [sin 50°, cos 50°, 0], [−cos 50°, sin 50°, 0]].
@@ -18,11 +27,22 @@ const BADGE = '.gimbal-badge';
 const COLLAPSED = '[data-formula="collapsed"]';
 const MATRIX = '[data-formula="matrix"]';
 
-type State = { x: number; y: number; z: number; t: number; drive: string; order: string; view: string; lock: string; playing: boolean };
+type State = {
+  x: number;
+  y: number;
+  z: number;
+  t: number;
+  drive: string;
+  order: string;
+  view: string;
+  lock: string;
+  playing: boolean;
+};
 const state = (page: Page) => chapterState<State>(page);
 
 /** Types a value into the number field of a state key, key by key as a student does, and commits it with Enter. */
-const typeInto = (page: Page, key: string, text: string) => typeIntoField(page, page.locator(`input.number-field[data-key="${key}"]`), text);
+const typeInto = (page: Page, key: string, text: string) =>
+  typeIntoField(page, page.locator(`input.number-field[data-key="${key}"]`), text);
 
 test('the lecture’s case shows the lock badge and the collapsed matrix with sin 50° and cos 50°', async ({ page }) => {
   await open(page, LOCK);
@@ -31,19 +51,25 @@ test('the lecture’s case shows the lock badge and the collapsed matrix with si
   expect(await matrixEntries(page, COLLAPSED)).toEqual(COLLAPSED_50);
   // The full product gives the same numbers, after the lecture's R = Rx(α) Ry(β) Rz(γ) = Rx(30.00°) Ry(90.00°) Rz(20.00°).
   expect(await matrixEntries(page, MATRIX)).toEqual(COLLAPSED_50);
-  await expect(page.locator(`${MATRIX} .katex-mathml annotation`)).toContainText('R &= R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma) \\\\ &= R_x(30.00^\\circ)\\,R_y(90.00^\\circ)\\,R_z(20.00^\\circ)');
+  await expect(page.locator(`${MATRIX} .katex-mathml annotation`)).toContainText(
+    'R &= R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma) \\\\ &= R_x(30.00^\\circ)\\,R_y(90.00^\\circ)\\,R_z(20.00^\\circ)',
+  );
   await expect(page.locator('.gimbal-collapsed-value')).toHaveText(
     'α + γ = 30.00° + 20.00° = 50.00°; sin(α + γ) = sin(50.00°) = 0.7660; cos(α + γ) = cos(50.00°) = 0.6428',
   );
   // Symbolically, the lecture's last line: sin(α+γ) and cos(α+γ) entries.
   await expect(page.locator(`${COLLAPSED} .katex-mathml`)).toContainText('sin');
-  await expect(page.locator('[data-text="lock"]')).toHaveText('The outer ring (x) and the inner ring (z) now turn about the same line. α and γ no longer count one by one: only α + γ = 50.00° does.');
+  await expect(page.locator('[data-text="lock"]')).toHaveText(
+    'The outer ring (x) and the inner ring (z) now turn about the same line. α and γ no longer count one by one: only α + γ = 50.00° does.',
+  );
   // The turn no ring can make: 1° about the blocked axis needs a 90° jump of α and γ.
   const row = (i: number) => page.locator('[data-table="jump"] tbody tr').nth(i).locator('th, td');
   await expect(row(0)).toHaveText(['α (x)', '30.00°', '-60.00°', '-90.00°']);
   await expect(row(1)).toHaveText(['β (y)', '90.00°', '89.00°', '-1.00°']);
   await expect(row(2)).toHaveText(['γ (z)', '20.00°', '110.00°', '+90.00°']);
-  await expect(page.locator('[data-text="blocked"]')).toHaveText('No ring can turn the teapot about the axis marked by an arrow in the rig, (0.0000, -0.5000, 0.8660). To turn it just 1° about that axis, the Euler angles must jump: at least 90.00° in the outer angles, whichever way the rig chooses.');
+  await expect(page.locator('[data-text="blocked"]')).toHaveText(
+    'No ring can turn the teapot about the axis marked by an arrow in the rig, (0.0000, -0.5000, 0.8660). To turn it just 1° about that axis, the Euler angles must jump: at least 90.00° in the outer angles, whichever way the rig chooses.',
+  );
   expect(await state(page)).toMatchObject({ lock: 'locked', playing: false });
 });
 
@@ -59,8 +85,12 @@ test('moving β away from 90° removes the badge: near lock at 89°, free at 60�
   await expect.poll(async () => (await hashParams(page)).get('y')).toBe('89');
   await typeInto(page, 'y', '60');
   await expect(page.locator(BADGE)).toBeHidden();
-  await expect(page.locator('[data-status="lock"]')).toHaveText('Free: the middle angle β is 30.00° from ±90°, and the three rings turn about three different axes.');
-  await expect(page.locator('[data-text="collapsedHint"]')).toHaveText('Not in lock. When β reaches +90°, this matrix depends only on α + γ; at −90°, only on α − γ.');
+  await expect(page.locator('[data-status="lock"]')).toHaveText(
+    'Free: the middle angle β is 30.00° from ±90°, and the three rings turn about three different axes.',
+  );
+  await expect(page.locator('[data-text="collapsedHint"]')).toHaveText(
+    'Not in lock. When β reaches +90°, this matrix depends only on α + γ; at −90°, only on α − γ.',
+  );
   await expect.poll(async () => (await state(page)).lock).toBe('free');
   await expect.poll(async () => (await hashParams(page)).get('y')).toBe('60');
 });
@@ -90,7 +120,9 @@ test('"Drive into lock" turns β to 90°; then turning α or turning γ gives th
   await expect(page.locator('.gimbal-collapsed-value')).toContainText('sin(α + γ) = sin(80.00°) = 0.9848');
 });
 
-test('a playing drive shows Stop; Stop leaves β where it is, and a slider moved while the slerp plays stops it', async ({ page }) => {
+test('a playing drive shows Stop; Stop leaves β where it is, and a slider moved while the slerp plays stops it', async ({
+  page,
+}) => {
   await open(page, './#/gimbal?x=30&y=-90&z=20&lang=en');
   // 180° at 50°/s: 3.6 s, time enough to stop it part way.
   await page.getByRole('button', { name: 'Drive into lock (β → 90°)' }).click();
@@ -130,7 +162,17 @@ test('at β = −90° the difference survives, and the inner ring’s button tur
   await expect(page.locator('.gimbal-collapsed-value')).toHaveText(
     'α − γ = 30.00° − 20.00° = 10.00°; sin(α − γ) = sin(10.00°) = 0.1736; cos(α − γ) = cos(10.00°) = 0.9848',
   );
-  expect(await matrixEntries(page, COLLAPSED)).toEqual(['0.0000', '0.0000', '-1.0000', '-0.1736', '0.9848', '0.0000', '0.9848', '0.1736', '0.0000']);
+  expect(await matrixEntries(page, COLLAPSED)).toEqual([
+    '0.0000',
+    '0.0000',
+    '-1.0000',
+    '-0.1736',
+    '0.9848',
+    '0.0000',
+    '0.9848',
+    '0.1736',
+    '0.0000',
+  ]);
   await page.getByRole('button', { name: 'Turn γ by -30°' }).click();
   await expect.poll(async () => (await state(page)).z).toBe(-10);
   // α − γ went up by 30°, as turning α by +30° would have done.
@@ -142,7 +184,9 @@ test('every order: in YXZ the angle about x locks and β − γ survives; xyz is
   await expect(page.locator(BADGE)).toHaveText('Gimbal lock');
   await expect(page.locator('[data-ring="0"]')).toHaveText('Outermost ring: about the fixed world y axis, β = 70.00°');
   await expect(page.locator('[data-ring="1"]')).toContainText('Middle ring: about x');
-  await expect(page.locator('.gimbal-collapsed-value')).toContainText('β − γ = 70.00° − 20.00° = 50.00°; sin(β − γ) = sin(50.00°) = 0.7660');
+  await expect(page.locator('.gimbal-collapsed-value')).toContainText(
+    'β − γ = 70.00° − 20.00° = 50.00°; sin(β − γ) = sin(50.00°) = 0.7660',
+  );
   await expect(page.getByRole('button', { name: 'Drive into lock (α → 90°)' })).toBeDisabled();
   // y = 90 locks XYZ but not YXZ.
   await page.locator('[data-control="gimbal-order"] label', { hasText: /^XYZ$/ }).click();
@@ -150,7 +194,9 @@ test('every order: in YXZ the angle about x locks and β − γ survives; xyz is
   await expect.poll(async () => (await hashParams(page)).get('order')).toBe(null);
   await page.locator('[data-control="gimbal-order"] label', { hasText: /^xyz$/ }).click();
   await expect(page.locator('[data-ring="0"]')).toHaveText('Outermost ring: about the fixed world z axis, γ = 20.00°');
-  await expect(page.locator('[data-note="extrinsic"]')).toHaveText('xyz turns about the fixed world axes. It is the same matrix Rz·Ry·Rx as ZYX, so the rig is built as ZYX: the outermost ring is still the leftmost factor.');
+  await expect(page.locator('[data-note="extrinsic"]')).toHaveText(
+    'xyz turns about the fixed world axes. It is the same matrix Rz·Ry·Rx as ZYX, so the rig is built as ZYX: the outermost ring is still the leftmost factor.',
+  );
   await expect.poll(async () => (await hashParams(page)).get('order')).toBe('xyz');
   // In lock, a lowercase order's read-back says where SciPy's rule differs.
   await page.goto('about:blank');
@@ -174,7 +220,9 @@ test('the quaternion slerps smoothly through the lock while the Euler angles rea
   await typeInto(page, 't', '0.51');
   await expect(readBack).toHaveText(['-60.00°', '89.10°', '110.00°']);
   // The chart's samples: the quaternion's step is constant, the outer Euler angles' is not.
-  await expect(page.locator('[data-text="chart"]')).toHaveText('The quaternion turns the same 0.50° from one sample to the next. The outer Euler angles change by as much as 110.00° between two samples: a jump at the lock, a fast swing near it.');
+  await expect(page.locator('[data-text="chart"]')).toHaveText(
+    'The quaternion turns the same 0.50° from one sample to the next. The outer Euler angles change by as much as 110.00° between two samples: a jump at the lock, a fast swing near it.',
+  );
   await expect.poll(async () => (await hashParams(page)).get('t')).toBe('0.51');
 
   // Played from there, it ends at t = 1 with the quaternion driving.
@@ -188,7 +236,9 @@ test('the quaternion slerps smoothly through the lock while the Euler angles rea
   await expect.poll(async () => (await hashParams(page)).get('drive')).toBe(null);
 });
 
-test('dragging the quaternion view turns the teapot, and the rig follows with the angles read back', async ({ page }) => {
+test('dragging the quaternion view turns the teapot, and the rig follows with the angles read back', async ({
+  page,
+}) => {
   await open(page, './#/gimbal?x=0&y=0&z=0&lang=en');
   const view = page.locator('.viewport-view[data-view="quat"]');
   // Below the header (which grows with the chapters) the view may start low on a small screen: bring it into sight first.
@@ -198,10 +248,12 @@ test('dragging the quaternion view turns the teapot, and the rig follows with th
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 6 });
   await page.mouse.up();
-  await expect.poll(async () => {
-    const s = await state(page);
-    return Math.abs(s.x) + Math.abs(s.y) + Math.abs(s.z);
-  }).toBeGreaterThan(10);
+  await expect
+    .poll(async () => {
+      const s = await state(page);
+      return Math.abs(s.x) + Math.abs(s.y) + Math.abs(s.z);
+    })
+    .toBeGreaterThan(10);
   const s = await state(page);
   expect(s.drive).toBe('euler');
   await expect.poll(async () => (await hashParams(page)).get('y')).toBe(String(s.y));
@@ -248,10 +300,12 @@ test('embed view=rig: the rig alone with its badge; the controls drawer scrolls 
   await expect(page.getByRole('button', { name: 'Drive into lock (β → 90°)' })).toBeVisible();
   // The drawer's content scrolls within it, with the wheel: the chart at the end can be reached, and the view stays.
   await page.locator('.drawer-content').hover();
-  await expect.poll(async () => {
-    await page.mouse.wheel(0, 600);
-    return page.locator('.drawer-content').evaluate((e) => e.scrollTop + e.clientHeight >= e.scrollHeight - 1);
-  }).toBe(true);
+  await expect
+    .poll(async () => {
+      await page.mouse.wheel(0, 600);
+      return page.locator('.drawer-content').evaluate((e) => e.scrollTop + e.clientHeight >= e.scrollHeight - 1);
+    })
+    .toBe(true);
   await expect(page.locator('.gimbal-chart')).toBeInViewport();
   const view = (await page.locator('.viewport').boundingBox())!;
   expect(view.x).toBe(0);
@@ -270,10 +324,14 @@ test('embed view switch: the quaternion view alone, then both', async ({ page })
   expect((await state(page)).view).toBe('both');
 });
 
-test('the quaternion view says what its red rings and teal line are, for the order’s axes; the shared line is labelled in lock', async ({ page }) => {
+test('the quaternion view says what its red rings and teal line are, for the order’s axes; the shared line is labelled in lock', async ({
+  page,
+}) => {
   await open(page, LOCK);
   const legend = page.locator('[data-view="quat"] [data-text="legend"]');
-  await expect(legend.locator('.gimbal-key-lock')).toHaveText('Red rings: the rig locks when Z points at one, along ±x');
+  await expect(legend.locator('.gimbal-key-lock')).toHaveText(
+    'Red rings: the rig locks when Z points at one, along ±x',
+  );
   await expect(legend.locator('.gimbal-key-trace')).toHaveText('Teal line: where Z goes along the slerp');
   // In lock the rig names the one line the outer and inner axes now share, in two short lines.
   await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x ≡ z', 'one axis']);
@@ -283,5 +341,7 @@ test('the quaternion view says what its red rings and teal line are, for the ord
   await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x ≡ z', 'one axis']);
   // In YXZ the outermost ring turns about y and the innermost about z: the legend follows.
   await page.locator('[data-control="gimbal-order"] label', { hasText: /^YXZ$/ }).click();
-  await expect(legend.locator('.gimbal-key-lock')).toHaveText('Red rings: the rig locks when Z points at one, along ±y');
+  await expect(legend.locator('.gimbal-key-lock')).toHaveText(
+    'Red rings: the rig locks when Z points at one, along ±y',
+  );
 });

@@ -25,11 +25,14 @@ const readout = (page: Page, name: string) => page.locator(`[data-readout="${nam
 
 /** Where a point of the plane (x, y; y up) is on the screen. */
 async function planeToScreen(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
-  return page.locator('svg.kf2d-plane').evaluate((root, [px, py]) => {
-    const m = (root as SVGSVGElement).getScreenCTM()!;
-    const p = new DOMPoint(px, -py).matrixTransform(m);
-    return { x: p.x, y: p.y };
-  }, [x, y] as const);
+  return page.locator('svg.kf2d-plane').evaluate(
+    (root, [px, py]) => {
+      const m = (root as SVGSVGElement).getScreenCTM()!;
+      const p = new DOMPoint(px, -py).matrixTransform(m);
+      return { x: p.x, y: p.y };
+    },
+    [x, y] as const,
+  );
 }
 async function centreOf(page: Page, selector: string) {
   const box = (await page.locator(selector).boundingBox())!;
@@ -42,7 +45,9 @@ async function drag(page: Page, from: { x: number; y: number }, to: { x: number;
   await page.mouse.up();
 }
 
-test('θ(t) is halfway between its keys at the segment’s midpoint, with u and the formulas’ numbers; stepping by key and by frame', async ({ page }) => {
+test('θ(t) is halfway between its keys at the segment’s midpoint, with u and the formulas’ numbers; stepping by key and by frame', async ({
+  page,
+}) => {
   await open(page, './#/keyframes-2d?t=0.25&lang=en');
   await expect(readout(page, 'theta')).toHaveText('45.00°');
   await expect(readout(page, 'p')).toHaveText('(-4.0000, -0.5000)');
@@ -66,7 +71,9 @@ test('θ(t) is halfway between its keys at the segment’s midpoint, with u and 
   await expect.poll(async () => (await state(page)).t).toBe(0.5);
 });
 
-test('dragging a key’s knob turns it and its centre moves it; θ(t) at the midpoint follows, and the URL keeps the keys', async ({ page }) => {
+test('dragging a key’s knob turns it and its centre moves it; θ(t) at the midpoint follows, and the URL keeps the keys', async ({
+  page,
+}) => {
   await open(page, './#/keyframes-2d?t=0.25&lang=en');
   // As a student would, first scroll the whole plane into sight (at 800×600 its lower edge is below the fold).
   await page.locator('svg.kf2d-plane').evaluate((plane) => plane.scrollIntoView({ block: 'center' }));
@@ -86,7 +93,9 @@ test('dragging a key’s knob turns it and its centre moves it; θ(t) at the mid
   await expect(readout(page, 'p')).toHaveText('(-2.0000, 0.5000)');
 });
 
-test('a key goes in at the current t without changing the motion, and comes out again; the times follow in the URL', async ({ page }) => {
+test('a key goes in at the current t without changing the motion, and comes out again; the times follow in the URL', async ({
+  page,
+}) => {
   await open(page, './#/keyframes-2d?t=0.25&lang=en');
   await page.getByRole('button', { name: 'Add a key at t' }).click();
   await expect.poll(async () => (await state(page)).keys).toHaveLength(4);
@@ -96,7 +105,9 @@ test('a key goes in at the current t without changing the motion, and comes out 
   expect((await hashParams(page)).get('times')).toBe('0,0.25,0.5,1');
   // t is on the new key now: no second key there.
   await expect(page.getByRole('button', { name: 'Add a key at t' })).toBeDisabled();
-  await expect(page.locator('.track-why')).toHaveText('There is a key at this t already; move t between two keys to add one.');
+  await expect(page.locator('.track-why')).toHaveText(
+    'There is a key at this t already; move t between two keys to add one.',
+  );
 
   await page.getByRole('button', { name: 'Remove k₁' }).click();
   await expect.poll(async () => (await state(page)).keys).toHaveLength(3);
@@ -105,7 +116,9 @@ test('a key goes in at the current t without changing the motion, and comes out 
   await expect(readout(page, 'theta')).toHaveText('45.00°');
 });
 
-test('the timeline: a press on an inner key chooses it and goes to it, dragging moves it in time; a scrub moves t', async ({ page }) => {
+test('the timeline: a press on an inner key chooses it and goes to it, dragging moves it in time; a scrub moves t', async ({
+  page,
+}) => {
   await open(page, './#/keyframes-2d?lang=en');
   await page.locator('svg.timeline-svg').scrollIntoViewIfNeeded();
   const track = (await page.locator('svg.timeline-svg').boundingBox())!;
@@ -133,7 +146,9 @@ test('typed key values: a bad one gets a message and the last good one stays; a 
   await expect(page.locator('[data-field="key-angle"] .field-error')).toHaveText('Type a number. Kept -45.00.');
   expect((await state(page)).keys[2]![2]).toBe(-45);
   await typeInto(page, angle, '900');
-  await expect(page.locator('[data-field="key-angle"] .field-error')).toHaveText('Use a value from -720 to 720. Kept -45.00.');
+  await expect(page.locator('[data-field="key-angle"] .field-error')).toHaveText(
+    'Use a value from -720 to 720. Kept -45.00.',
+  );
   await typeInto(page, angle, '450');
   await expect.poll(async () => (await state(page)).keys[2]![2]).toBe(450);
   // Half way from 90° to 450°: the shape makes a full turn in between, and is at 270° here.
@@ -142,7 +157,9 @@ test('typed key values: a bad one gets a message and the last good one stays; a 
   await page.getByRole('radio', { name: 'k₁' }).check();
   const time = page.locator('input.number-field[data-key="key-time"]');
   await typeInto(page, time, '1.2');
-  await expect(page.locator('[data-field="key-time"] .field-error')).toHaveText('Use a value from 0.0001 to 0.9999. Kept 0.5000.');
+  await expect(page.locator('[data-field="key-time"] .field-error')).toHaveText(
+    'Use a value from 0.0001 to 0.9999. Kept 0.5000.',
+  );
   await typeInto(page, time, '0.6');
   await expect.poll(async () => (await hashParams(page)).get('times')).toBe('0,0.6,1');
 });
@@ -151,13 +168,18 @@ test('played at 2 fps, t only ever shows the in-between frames, and ends at 1', 
   await open(page, './#/keyframes-2d?duration=4&lang=en');
   await typeInto(page, page.locator('input.number-field[data-key="fps"]'), '2');
   await expect.poll(async () => (await state(page)).frames).toBe(9);
-  await expect(readout(page, 'count')).toHaveText('2.00 fps for 4.00 s makes 9 frames, every one of them interpolated from just 3 keys.');
+  await expect(readout(page, 'count')).toHaveText(
+    '2.00 fps for 4.00 s makes 9 frames, every one of them interpolated from just 3 keys.',
+  );
   // Every t the chapter shows while it plays, collected in the page as it publishes them.
   await page.evaluate(() => {
     const seen: number[] = [];
     (window as unknown as { __seen: number[] }).__seen = seen;
     const root = document.querySelector('.chapter')!;
-    new MutationObserver(() => seen.push(JSON.parse(root.getAttribute('data-state')!).t)).observe(root, { attributes: true, attributeFilter: ['data-state'] });
+    new MutationObserver(() => seen.push(JSON.parse(root.getAttribute('data-state')!).t)).observe(root, {
+      attributes: true,
+      attributeFilter: ['data-state'],
+    });
   });
   await page.getByRole('button', { name: 'Play' }).click();
   await expect.poll(async () => (await state(page)).playing).toBe(true);
@@ -165,7 +187,10 @@ test('played at 2 fps, t only ever shows the in-between frames, and ends at 1', 
   const seen = await page.evaluate(() => (window as unknown as { __seen: number[] }).__seen);
   const frames = [0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1];
   expect(new Set(seen.filter((t) => !frames.includes(t)))).toEqual(new Set());
-  expect(seen.some((t) => t > 0 && t < 1), 'an in-between frame was shown on the way').toBe(true);
+  expect(
+    seen.some((t) => t > 0 && t < 1),
+    'an in-between frame was shown on the way',
+  ).toBe(true);
 });
 
 test('a wrong times list falls back to even spacing with a notice; too many keys are cut to 8', async ({ page }) => {

@@ -23,9 +23,12 @@ interface Kf3dState {
 }
 const state = (page: Page) => chapterState<Kf3dState>(page);
 const readout = (page: Page, name: string) => page.locator(`[data-readout="${name}"]`);
-const curveOf = (page: Page, channel: string) => page.locator(`svg.kf3d-graph[data-channel="${channel}"] .graph-curve`).getAttribute('points');
+const curveOf = (page: Page, channel: string) =>
+  page.locator(`svg.kf3d-graph[data-channel="${channel}"] .graph-curve`).getAttribute('points');
 
-test('the pose at t is read off the six graphs; Catmull–Rom changes the graphs, the samples and the pose, and keeps the keys', async ({ page }) => {
+test('the pose at t is read off the six graphs; Catmull–Rom changes the graphs, the samples and the pose, and keeps the keys', async ({
+  page,
+}) => {
   await open(page, './#/keyframes-3d?times=0,0.25,0.5,1&t=0.125&lang=en');
   await expect(readout(page, 'segment')).toHaveText('Current segment k₀ → k₁, its own u = 0.5000');
   await expect(readout(page, 'position')).toHaveText('(-2.0000, 0.7500, 0.2500)');
@@ -40,7 +43,9 @@ test('the pose at t is read off the six graphs; Catmull–Rom changes the graphs
   expect(cubic.now).not.toEqual(linear.now);
   expect(cubic.samplePoses[1]).not.toEqual(linear.samplePoses[1]);
   expect(await curveOf(page, 'y')).not.toBe(linearCurve);
-  await expect(page.locator('[data-formula="weights"] .w-entry')).toHaveText(['0.5000', '0.1250', '0.5000', '-0.1250'].map((v) => v.replace('-', '−')));
+  await expect(page.locator('[data-formula="weights"] .w-entry')).toHaveText(
+    ['0.5000', '0.1250', '0.5000', '-0.1250'].map((v) => v.replace('-', '−')),
+  );
   // The keys stay where they are: at a key the pose is that key.
   await page.getByRole('button', { name: 'Next key' }).click();
   await expect.poll(async () => (await state(page)).t).toBe(0.25);
@@ -48,7 +53,9 @@ test('the pose at t is read off the six graphs; Catmull–Rom changes the graphs
   await expect(readout(page, 'position')).toHaveText('(-1.0000, 1.5000, 0.5000)');
 });
 
-test('N samples: on the timeline, on every graph and as the teapots; stepping goes from sample to sample', async ({ page }) => {
+test('N samples: on the timeline, on every graph and as the teapots; stepping goes from sample to sample', async ({
+  page,
+}) => {
   await open(page, './#/keyframes-3d?lang=en');
   await expect(page.locator('.timeline-sample')).toHaveCount(7);
   await expect(page.locator('svg.kf3d-graph[data-channel="ax"] .graph-sample')).toHaveCount(7);
@@ -79,7 +86,8 @@ test('dragging a key’s dot on a graph changes that channel of that key, and on
   const graph = page.locator('svg.kf3d-graph[data-channel="y"]');
   await graph.scrollIntoViewIfNeeded();
   const dot = (await graph.locator('.graph-key-target[data-key="1"]').boundingBox())!;
-  const x = dot.x + dot.width / 2, y = dot.y + dot.height / 2;
+  const x = dot.x + dot.width / 2,
+    y = dot.y + dot.height / 2;
   await page.mouse.move(x, y);
   await page.mouse.down();
   await page.mouse.move(x, y + 25, { steps: 5 });
@@ -105,7 +113,9 @@ test('a key in at t and out again, by the buttons; typed values are checked', as
 
   const angle = page.locator('input.number-field[data-key="key-az"]');
   await typeInto(page, angle, '200');
-  await expect(page.locator('[data-field="key-az"] .field-error')).toHaveText(`Use a value from -180 to 180. Kept ${added.keys[1]![5]!.toFixed(2)}.`);
+  await expect(page.locator('[data-field="key-az"] .field-error')).toHaveText(
+    `Use a value from -180 to 180. Kept ${added.keys[1]![5]!.toFixed(2)}.`,
+  );
   await typeInto(page, angle, '-90');
   await expect.poll(async () => (await state(page)).keys[1]![5]).toBe(-90);
   await expect(readout(page, 'angles')).toContainText('-90.00°)');
@@ -115,7 +125,9 @@ test('a key in at t and out again, by the buttons; typed values are checked', as
   expect((await state(page)).times).toBeNull();
 });
 
-test('the order turns the teapot differently from the same angles; Play runs t and Pause holds it', async ({ page }) => {
+test('the order turns the teapot differently from the same angles; Play runs t and Pause holds it', async ({
+  page,
+}) => {
   await open(page, './#/keyframes-3d?t=0.4&lang=en');
   const xyz = await matrixEntries(page, '[data-formula="rotation"]');
   // ZYX is xyz read about the body's axes, the same matrix; XYZ is not.

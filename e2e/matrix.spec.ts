@@ -21,10 +21,22 @@ const f4 = (v: number) => {
 function lectureMatrix(q: readonly number[]): number[] {
   const [x, y, z, w] = q as [number, number, number, number];
   return [
-    1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 0,
-    2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 0,
-    2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), 0,
-    0, 0, 0, 1,
+    1 - 2 * (y * y + z * z),
+    2 * (x * y - w * z),
+    2 * (x * z + w * y),
+    0,
+    2 * (x * y + w * z),
+    1 - 2 * (x * x + z * z),
+    2 * (y * z - w * x),
+    0,
+    2 * (x * z - w * y),
+    2 * (y * z + w * x),
+    1 - 2 * (x * x + y * y),
+    0,
+    0,
+    0,
+    0,
+    1,
   ];
 }
 
@@ -63,7 +75,8 @@ async function typeMatrix(page: Page, values: readonly (number | string)[]) {
   const entries = ['11', '12', '13', '21', '22', '23', '31', '32', '33'];
   for (const [k, rc] of entries.entries()) {
     const field = page.locator(`input[data-entry="${rc}"]`);
-    if ((await field.inputValue()) !== String(values[k])) await typeInto(page, field, String(values[k]), { enter: false });
+    if ((await field.inputValue()) !== String(values[k]))
+      await typeInto(page, field, String(values[k]), { enter: false });
   }
   await page.locator('[data-action="apply-matrix"]').click();
 }
@@ -96,7 +109,12 @@ function sweepErrors(degrees: number, axis: readonly number[], digits: number): 
   };
   // The lecture: 4q_w² is the sum of the 4×4 diagonal; then m32 − m23, m13 − m31, m21 − m12 over 4q_w.
   const w = Math.sqrt(at(1, 1) + at(2, 2) + at(3, 3) + at(4, 4)) / 2;
-  const lecture = [(at(3, 2) - at(2, 3)) / (4 * w), (at(1, 3) - at(3, 1)) / (4 * w), (at(2, 1) - at(1, 2)) / (4 * w), w];
+  const lecture = [
+    (at(3, 2) - at(2, 3)) / (4 * w),
+    (at(1, 3) - at(3, 1)) / (4 * w),
+    (at(2, 1) - at(1, 2)) / (4 * w),
+    w,
+  ];
   // The robust method: the root of the largest of 4q_w², 4q_x², 4q_y², 4q_z², the rest from off-diagonal sums and differences.
   const [a, b, c] = [at(1, 1), at(2, 2), at(3, 3)];
   const squares = [1 + a - b - c, 1 - a + b - c, 1 - a - b + c, 1 + a + b + c];
@@ -113,9 +131,12 @@ function sweepErrors(degrees: number, axis: readonly number[], digits: number): 
 }
 
 /** The nine typed fields' texts. */
-const typedFields = (page: Page) => page.locator('input[data-entry]').evaluateAll((fields) => fields.map((f) => (f as HTMLInputElement).value));
+const typedFields = (page: Page) =>
+  page.locator('input[data-entry]').evaluateAll((fields) => fields.map((f) => (f as HTMLInputElement).value));
 
-test('#/matrix?q=… shows the lecture’s matrix with its numbers, the steps, and the branch the robust method uses', async ({ page }) => {
+test('#/matrix?q=… shows the lecture’s matrix with its numbers, the steps, and the branch the robust method uses', async ({
+  page,
+}) => {
   await open(page, `./#/matrix?q=${Q170_URL}&lang=en`);
   const expected = lectureMatrix(Q170).map(f4);
   expect(await matrixEntries(page, MATRIX)).toEqual(expected);
@@ -131,7 +152,9 @@ test('#/matrix?q=… shows the lecture’s matrix with its numbers, the steps, a
   expect((await chapterState<MatrixState>(page)).branch).toBe('z');
   await expect(page.locator('[data-region="robust"]')).toHaveAttribute('data-branch', 'z');
   expect(await numbers(page, '[data-formula="robust-matrix"] .katex-html .boxpad .r-entry')).toEqual([expected[10]!]);
-  expect(await numbers(page, '[data-formula="squares"] .katex-html .boxpad .square-z')).toEqual([f4(4 * Q170[2]! ** 2)]);
+  expect(await numbers(page, '[data-formula="squares"] .katex-html .boxpad .square-z')).toEqual([
+    f4(4 * Q170[2]! ** 2),
+  ]);
   expect(await numbers(page, '[data-formula="robust-result"] .katex-html .robust-q')).toEqual(Q170.map(f4));
   await noKatexErrors(page);
 });
@@ -157,10 +180,14 @@ test('eq. 11.29: M_{q*}·N_q is filled in and equals the rotation matrix', async
   expect(right.slice(0, 4)).toEqual([w, -z, y, x].map(f4));
   expect(await matrixEntries(page, '[data-formula="product"]', 'd-product')).toEqual(await matrixEntries(page, MATRIX));
   await expect(page.locator('.deriv-equal')).toContainText('It is the matrix M above');
-  expect(await numbers(page, '[data-formula="first"] .katex-html .first-expanded')).toEqual([f4(1 - 2 * (y * y + z * z))]);
+  expect(await numbers(page, '[data-formula="first"] .katex-html .first-expanded')).toEqual([
+    f4(1 - 2 * (y * y + z * z)),
+  ]);
 });
 
-test('“Near 180°”: the lecture’s method divides by a tiny 4q_w; written with 6 decimals its q blows up, the robust one is right', async ({ page }) => {
+test('“Near 180°”: the lecture’s method divides by a tiny 4q_w; written with 6 decimals its q blows up, the robust one is right', async ({
+  page,
+}) => {
   await open(page, './#/matrix?lang=en');
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'ok');
   await page.getByRole('button', { name: 'Near 180°' }).click();
@@ -168,22 +195,38 @@ test('“Near 180°”: the lecture’s method divides by a tiny 4q_w; written w
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'ok');
   await expect(page.locator('.lecture-status')).toContainText(/grows 1432\.\d{4} times/);
   await expect.poll(async () => (await chapterState<MatrixState>(page)).branch).toBe('y');
-  expect(await numbers(page, '[data-formula="robust-result"] .katex-html .robust-q')).toEqual(['0.3333', '0.6667', '0.6667', '1.75×10-4']);
+  expect(await numbers(page, '[data-formula="robust-result"] .katex-html .robust-q')).toEqual([
+    '0.3333',
+    '0.6667',
+    '0.6667',
+    '1.75×10-4',
+  ]);
   // The sweep is at the same turn, its matrix written with 6 decimals: the lecture's q_z is in the ten thousands.
-  await expect.poll(async () => hashParams(page).then((p) => [p.get('sweep'), p.get('digits'), p.has('about'), p.has('m')])).toEqual(['179.98', '6', false, false]);
+  await expect
+    .poll(async () => hashParams(page).then((p) => [p.get('sweep'), p.get('digits'), p.has('about'), p.has('m')]))
+    .toEqual(['179.98', '6', false, false]);
   const lecture = page.locator('[data-table="sweep"] tr[data-row="lecture"] td');
   // Its cells: the error, then q_x, q_y, q_z, q_w.
   await expect(lecture.nth(3)).toHaveText(/^2\d{4}\.\d{4}$/);
-  await expect(page.locator('[data-table="sweep"] tr[data-row="robust"] td')).toHaveText([/^\d\.\d\d×10⁻⁷$/, '0.3333', '0.6667', '0.6667', /^1\.7\d×10⁻⁴$/]);
+  await expect(page.locator('[data-table="sweep"] tr[data-row="robust"] td')).toHaveText([
+    /^\d\.\d\d×10⁻⁷$/,
+    '0.3333',
+    '0.6667',
+    '0.6667',
+    /^1\.7\d×10⁻⁴$/,
+  ]);
   await expect(page.locator('.sweep-verdict[data-method="lecture"]')).toHaveAttribute('data-verdict', 'wrong');
   await expect(page.locator('.sweep-verdict[data-method="robust"]')).toHaveAttribute('data-verdict', 'ok');
   await noKatexErrors(page);
 });
 
-test('the sweep towards 180°: both errors at a few angles, from the slider’s field, the axis and the decimals', async ({ page }) => {
+test('the sweep towards 180°: both errors at a few angles, from the slider’s field, the axis and the decimals', async ({
+  page,
+}) => {
   await open(page, './#/matrix?lang=en');
   const errorCell = (method: string) => page.locator(`[data-table="sweep"] td[data-error="${method}"]`);
-  const published = async () => (await chapterState<{ sweep: { lecture: number | null; robust: number | null } }>(page)).sweep;
+  const published = async () =>
+    (await chapterState<{ sweep: { lecture: number | null; robust: number | null } }>(page)).sweep;
   const u = [1, 2, 2];
   const check = async (degrees: number, axis: readonly number[], digits: number) => {
     const expected = sweepErrors(degrees, axis, digits);
@@ -204,7 +247,9 @@ test('the sweep towards 180°: both errors at a few angles, from the slider’s 
   // 170° about (1, 2, 2), 4 decimals (the defaults): the lecture's q is already wrong in the digits shown.
   const at170 = await check(170, u, 4);
   expect(at170.lecture).toBeGreaterThan(5e-5);
-  await expect(page.locator('.sweep-verdict[data-method="lecture"]')).toHaveText(`Lecture’s: wrong in the 4 decimals shown (error ${pow10(at170.lecture)}).`);
+  await expect(page.locator('.sweep-verdict[data-method="lecture"]')).toHaveText(
+    `Lecture’s: wrong in the 4 decimals shown (error ${pow10(at170.lecture)}).`,
+  );
   const field = page.locator('input.number-field[data-key="sweep"]');
   const markerX = () => page.locator('.sweep-marker').getAttribute('x1').then(Number);
   const before = await markerX();
@@ -225,7 +270,9 @@ test('the sweep towards 180°: both errors at a few angles, from the slider’s 
   await typeInto(page, field, '90');
   await check(90, [1, 0, 0], 6);
   await expect(errorCell('lecture')).toHaveText('0.0000');
-  await expect.poll(async () => hashParams(page).then((p) => [p.get('sweep'), p.get('about'), p.get('digits'), p.has('q')])).toEqual(['90', 'x', '6', false]);
+  await expect
+    .poll(async () => hashParams(page).then((p) => [p.get('sweep'), p.get('about'), p.get('digits'), p.has('q')]))
+    .toEqual(['90', 'x', '6', false]);
   // A reload shows the same.
   await page.reload();
   await page.locator('.chapter[data-state]').waitFor();
@@ -234,7 +281,9 @@ test('the sweep towards 180°: both errors at a few angles, from the slider’s 
   await noKatexErrors(page);
 });
 
-test('the slide’s matrix typed with the 4 decimals the page prints is accepted: made its nearest rotation, the correction shown', async ({ page }) => {
+test('the slide’s matrix typed with the 4 decimals the page prints is accepted: made its nearest rotation, the correction shown', async ({
+  page,
+}) => {
   await open(page, './#/matrix?lang=en');
   // The matrix M the page shows for the lecture example, as a student copies it.
   const shown = (await matrixEntries(page, MATRIX)).filter((_, k) => k % 4 !== 3 && k < 12);
@@ -243,11 +292,19 @@ test('the slide’s matrix typed with the 4 decimals the page prints is accepted
   const typed = shown.map(Number);
   // How far it is from orthonormal, worked out here: the largest entry of M Mᵀ − I.
   const rows = [0, 1, 2].map((i) => typed.slice(3 * i, 3 * i + 3));
-  const orthonormal = Math.max(...rows.flatMap((a, i) => rows.map((b, j) => Math.abs(a.reduce((s, v, k) => s + v * b[k]!, 0) - (i === j ? 1 : 0)))));
+  const orthonormal = Math.max(
+    ...rows.flatMap((a, i) =>
+      rows.map((b, j) => Math.abs(a.reduce((s, v, k) => s + v * b[k]!, 0) - (i === j ? 1 : 0))),
+    ),
+  );
   expect(orthonormal).toBeGreaterThan(1e-5);
   await expect(page.locator('.typed-message')).toHaveAttribute('data-kind', 'ok');
-  await expect(page.locator('.typed-message')).toContainText(`Applied: a rotation up to rounding (largest entry of M Mᵀ − I: ${pow10(orthonormal)}, det M = 1.0000`);
-  await expect(page.locator('.typed-message')).toContainText('It was replaced by its nearest rotation, which moves no entry by more than');
+  await expect(page.locator('.typed-message')).toContainText(
+    `Applied: a rotation up to rounding (largest entry of M Mᵀ − I: ${pow10(orthonormal)}, det M = 1.0000`,
+  );
+  await expect(page.locator('.typed-message')).toContainText(
+    'It was replaced by its nearest rotation, which moves no entry by more than',
+  );
   // The correction is the first step of the way back, with its size.
   const step = page.locator('[data-step="correct"]');
   await expect(step).toBeVisible();
@@ -259,28 +316,43 @@ test('the slide’s matrix typed with the 4 decimals the page prints is accepted
   expect(correction.size).toBeGreaterThan(0);
   expect(correction.size).toBeLessThanOrEqual(Math.hypot(...typed.map((v, k) => v - exact[k]!)));
   const [mantissa, exponent] = correction.size.toExponential(2).split('e');
-  expect(await numbers(page, '[data-step="correct"] .katex-html .correction-size')).toEqual([`${mantissa}×10${Number(exponent)}`]);
+  expect(await numbers(page, '[data-step="correct"] .katex-html .correction-size')).toEqual([
+    `${mantissa}×10${Number(exponent)}`,
+  ]);
   // The steps go on from that rotation, and get the lecture's q.
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'ok');
-  expect(await numbers(page, '[data-formula="lecture-result"] .katex-html .lecture-q')).toEqual(['0.4830', '0.2999', '-0.4830', '0.6660']);
-  await expect.poll(async () => (await hashParams(page)).get('m')).toBe('0.3536,0.933,-0.067,-0.3536,0.067,-0.933,-0.866,0.3536,0.3536');
+  expect(await numbers(page, '[data-formula="lecture-result"] .katex-html .lecture-q')).toEqual([
+    '0.4830',
+    '0.2999',
+    '-0.4830',
+    '0.6660',
+  ]);
+  await expect
+    .poll(async () => (await hashParams(page)).get('m'))
+    .toBe('0.3536,0.933,-0.067,-0.3536,0.067,-0.933,-0.866,0.3536,0.3536');
   await noKatexErrors(page);
 });
 
-test('a typed matrix just beyond the tolerance is refused with the specific message, and the last rotation stays', async ({ page }) => {
+test('a typed matrix just beyond the tolerance is refused with the specific message, and the last rotation stays', async ({
+  page,
+}) => {
   // From the matrix of a quarter turn about z, one entry at a time.
   await open(page, './#/matrix?q=0,0,0.707107,0.707107&lang=en');
   const before = await matrixEntries(page, MATRIX);
   const message = page.locator('.typed-message');
   // m33 three parts in ten thousand long: its row's length² is off by 6·10⁻⁴, above the 5·10⁻⁴ accepted.
   await typeMatrix(page, [0, -1, 0, 1, 0, 0, 0, 0, 1.0003]);
-  await expect(message).toHaveText('Not a rotation: the rows are not orthonormal. The largest entry of M Mᵀ − I is 6.00×10⁻⁴ (a rotation has 0; up to 5.00×10⁻⁴ is accepted), and det M = 1.0003. Kept the last rotation.');
+  await expect(message).toHaveText(
+    'Not a rotation: the rows are not orthonormal. The largest entry of M Mᵀ − I is 6.00×10⁻⁴ (a rotation has 0; up to 5.00×10⁻⁴ is accepted), and det M = 1.0003. Kept the last rotation.',
+  );
   await expect(message).toHaveAttribute('data-kind', 'notOrthonormal');
   expect(await matrixEntries(page, MATRIX)).toEqual(before);
   expect((await hashParams(page)).has('m')).toBe(false);
   // Every row 1.0002 long: nearly orthonormal, but det M = 1.0006.
   await typeMatrix(page, [0, -1.0002, 0, 1.0002, 0, 0, 0, 0, 1.0002]);
-  await expect(message).toHaveText('Not a rotation: det M = 1.000600, further than 5.00×10⁻⁴ from +1. The rows are nearly orthonormal but all a little too long or too short. Kept the last rotation.');
+  await expect(message).toHaveText(
+    'Not a rotation: det M = 1.000600, further than 5.00×10⁻⁴ from +1. The rows are nearly orthonormal but all a little too long or too short. Kept the last rotation.',
+  );
   await expect(message).toHaveAttribute('data-kind', 'determinant');
   // Just inside, it is taken: made the nearest rotation, the quarter turn itself with m33 = 1.
   await typeMatrix(page, [0, -1, 0, 1, 0, 0, 0, 0, 1.0002]);
@@ -294,24 +366,35 @@ test('“Exactly 180°”: q_w = 0 and the lecture’s method divides by zero', 
   await page.getByRole('button', { name: 'Exactly 180°' }).click();
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'fails');
   await expect(page.locator('.lecture-status')).toContainText('division by zero');
-  expect(await numbers(page, '[data-formula="lecture-result"] .katex-html .lecture-q')).toEqual(['NaN', 'NaN', 'NaN', '0.0000']);
+  expect(await numbers(page, '[data-formula="lecture-result"] .katex-html .lecture-q')).toEqual([
+    'NaN',
+    'NaN',
+    'NaN',
+    '0.0000',
+  ]);
   await expect.poll(async () => (await chapterState<MatrixState>(page)).branch).toBe('y');
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0.333333,0.666667,0.666667,0');
   await noKatexErrors(page);
 });
 
-test('a typed matrix that is not a rotation gets a message saying which and by how much, and the last rotation stays', async ({ page }) => {
+test('a typed matrix that is not a rotation gets a message saying which and by how much, and the last rotation stays', async ({
+  page,
+}) => {
   await open(page, `./#/matrix?q=${Q170_URL}&lang=en`);
   const before = await matrixEntries(page, MATRIX);
   const shown = await typedFields(page);
   const message = page.locator('.typed-message');
 
   await typeMatrix(page, [1, 0, 0, 0, 1, 0, 0, 0, -1]);
-  await expect(message).toHaveText('Not a rotation: det M = -1.0000. This matrix is a reflection (a mirror image); a rotation has det M = +1. Kept the last rotation.');
+  await expect(message).toHaveText(
+    'Not a rotation: det M = -1.0000. This matrix is a reflection (a mirror image); a rotation has det M = +1. Kept the last rotation.',
+  );
   await expect(message).toHaveAttribute('data-kind', 'reflection');
 
   await typeMatrix(page, [2, 0, 0, 0, 2, 0, 0, 0, 2]);
-  await expect(message).toHaveText('Not a rotation: the rows are not orthonormal. The largest entry of M Mᵀ − I is 3.0000 (a rotation has 0; up to 5.00×10⁻⁴ is accepted), and det M = 8.0000. Kept the last rotation.');
+  await expect(message).toHaveText(
+    'Not a rotation: the rows are not orthonormal. The largest entry of M Mᵀ − I is 3.0000 (a rotation has 0; up to 5.00×10⁻⁴ is accepted), and det M = 8.0000. Kept the last rotation.',
+  );
 
   await typeMatrix(page, [1, 0, 0, 0, 1, 0.01, 0, 0, 1]);
   await expect(message).toContainText('The largest entry of M Mᵀ − I is 0.0100');
@@ -341,7 +424,24 @@ test('a typed rotation is applied: its q, its matrix, the URL, and a reload', as
   await open(page, `./#/matrix?q=${Q170_URL}&lang=en`);
   await typeMatrix(page, [0, -1, 0, 1, 0, 0, 0, 0, 1]);
   await expect(page.locator('.typed-message')).toContainText('Applied: a rotation');
-  expect(await matrixEntries(page, MATRIX)).toEqual(['0.0000', '-1.0000', '0.0000', '0.0000', '1.0000', '0.0000', '0.0000', '0.0000', '0.0000', '0.0000', '1.0000', '0.0000', '0.0000', '0.0000', '0.0000', '1.0000']);
+  expect(await matrixEntries(page, MATRIX)).toEqual([
+    '0.0000',
+    '-1.0000',
+    '0.0000',
+    '0.0000',
+    '1.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '1.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '1.0000',
+  ]);
   await expect.poll(async () => (await hashParams(page)).get('m')).toBe('0,-1,0,1,0,0,0,0,1');
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0,0,0.707107,0.707107');
   // The quaternion editor shows the new q too.
@@ -363,7 +463,9 @@ test('a link whose m is not a rotation says so, falls back to q and is rewritten
   await open(page, `./#/matrix?m=1,0,0,0,1,0,0,0,-1&q=${Q170_URL}&lang=en`);
   const notice = page.locator('.matrix-link-notice');
   await expect(notice).toBeVisible();
-  await expect(notice).toHaveText('Not a rotation: det M = -1.0000. This matrix is a reflection (a mirror image); a rotation has det M = +1. The matrix m in the link was not used; q is shown instead.');
+  await expect(notice).toHaveText(
+    'Not a rotation: det M = -1.0000. This matrix is a reflection (a mirror image); a rotation has det M = +1. The matrix m in the link was not used; q is shown instead.',
+  );
   expect(await matrixEntries(page, MATRIX)).toEqual(lectureMatrix(Q170).map(f4));
   await expect.poll(async () => (await hashParams(page)).has('m')).toBe(false);
   expect((await hashParams(page)).get('q')).toBe(Q170_URL);
@@ -384,7 +486,9 @@ test('q by Euler angles: the matrix and the URL follow', async ({ page }) => {
   await expect.poll(() => typedFields(page)).not.toEqual(shown);
 });
 
-test('q by components: typed key by key, applied on Enter or Apply, a non-unit q normalized with a note', async ({ page }) => {
+test('q by components: typed key by key, applied on Enter or Apply, a non-unit q normalized with a note', async ({
+  page,
+}) => {
   // From q = (0, 0, 0.6, 0.8), q_w = 0.6 gives length 0.8485.
   await open(page, './#/matrix?q=0,0,0.6,0.8&lang=en');
   await page.locator('.quat-editor label', { hasText: 'Components' }).click();
@@ -393,8 +497,12 @@ test('q by components: typed key by key, applied on Enter or Apply, a non-unit q
   await typeInto(page, w, '0.6', { enter: false });
   await expect(w).toHaveValue('0.6');
   await page.keyboard.press('Enter');
-  await expect(page.locator('.quat-message')).toHaveText('Normalized: the typed quaternion had length 0.8485, so it was divided by it.');
-  await expect.poll(() => matrixEntries(page, MATRIX)).toEqual(lectureMatrix([0, 0, Math.SQRT1_2, Math.SQRT1_2]).map(f4));
+  await expect(page.locator('.quat-message')).toHaveText(
+    'Normalized: the typed quaternion had length 0.8485, so it was divided by it.',
+  );
+  await expect
+    .poll(() => matrixEntries(page, MATRIX))
+    .toEqual(lectureMatrix([0, 0, Math.SQRT1_2, Math.SQRT1_2]).map(f4));
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0,0,0.707107,0.707107');
   await expect(page.locator('.lecture-status')).toHaveAttribute('data-status', 'ok');
 
@@ -402,18 +510,32 @@ test('q by components: typed key by key, applied on Enter or Apply, a non-unit q
   // the note stays, and the rounded numbers the fields show afterwards are not applied again.
   await typeInto(page, page.locator('input[data-component="x"]'), '2', { enter: false });
   await page.locator('[data-action="apply-components"]').click();
-  await expect(page.locator('.quat-message')).toHaveText('Normalized: the typed quaternion had length 2.2361, so it was divided by it.');
+  await expect(page.locator('.quat-message')).toHaveText(
+    'Normalized: the typed quaternion had length 2.2361, so it was divided by it.',
+  );
   await expect.poll(async () => (await hashParams(page)).get('q')).toBe('0.894429,0,0.316225,0.316225');
 });
 
 test('a negative q_w: the way back returns −q, the same rotation', async ({ page }) => {
   await open(page, './#/matrix?q=0,0,-0.6,-0.8&lang=en');
   await expect(page.locator('.matrix-sign')).toBeVisible();
-  expect(await numbers(page, '[data-formula="lecture-result"] .katex-html .lecture-q')).toEqual(['0.0000', '0.0000', '0.6000', '0.8000']);
-  expect(await numbers(page, '[data-formula="robust-result"] .katex-html .robust-q')).toEqual(['0.0000', '0.0000', '0.6000', '0.8000']);
+  expect(await numbers(page, '[data-formula="lecture-result"] .katex-html .lecture-q')).toEqual([
+    '0.0000',
+    '0.0000',
+    '0.6000',
+    '0.8000',
+  ]);
+  expect(await numbers(page, '[data-formula="robust-result"] .katex-html .robust-q')).toEqual([
+    '0.0000',
+    '0.0000',
+    '0.6000',
+    '0.8000',
+  ]);
 });
 
-test('embedded, each figure is a view of its own: view= picks it, the switch changes it, and it scrolls inside the frame', async ({ page }) => {
+test('embedded, each figure is a view of its own: view= picks it, the switch changes it, and it scrolls inside the frame', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 640, height: 400 });
   await open(page, './#/matrix?embed=1&view=steps&lang=en');
   const region = (id: string) => page.locator(`[data-region="${id}"]`);
@@ -436,7 +558,9 @@ test('embedded, each figure is a view of its own: view= picks it, the switch cha
   await page.getByText('Controls').click();
   await page.getByRole('button', { name: 'Exactly 180°' }).click();
   await expect.poll(async () => (await chapterState<MatrixState>(page)).branch).toBe('y');
-  expect(await matrixEntries(page, '[data-formula="product"]', 'd-product')).toEqual(lectureMatrix([1 / 3, 2 / 3, 2 / 3, 0]).map(f4));
+  expect(await matrixEntries(page, '[data-formula="product"]', 'd-product')).toEqual(
+    lectureMatrix([1 / 3, 2 / 3, 2 / 3, 0]).map(f4),
+  );
   expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
 });
 
@@ -455,17 +579,26 @@ test('in Korean: the chapter, its steps and its messages', async ({ page }) => {
   await expect(page.locator('[data-step="sum"]')).toContainText('대각합(트레이스)');
   await expect(page.locator('.lecture-status')).toContainText('맞습니다');
   await page.getByRole('button', { name: '180° 근처' }).click();
-  await expect(page.locator('.sweep-verdict[data-method="lecture"]')).toContainText('강의의 방법: 표시된 소수점 4자리에서 틀립니다');
-  await expect(page.locator('.sweep-verdict[data-method="robust"]')).toContainText('강건한 방법: 표시된 소수점 4자리까지 맞습니다');
+  await expect(page.locator('.sweep-verdict[data-method="lecture"]')).toContainText(
+    '강의의 방법: 표시된 소수점 4자리에서 틀립니다',
+  );
+  await expect(page.locator('.sweep-verdict[data-method="robust"]')).toContainText(
+    '강건한 방법: 표시된 소수점 4자리까지 맞습니다',
+  );
   await expect(page.getByRole('button', { name: '행렬 적용' })).toBeVisible();
   await typeMatrix(page, [1, 0, 0, 0, 1, 0, 0, 0, -1]);
-  await expect(page.locator('.typed-message')).toHaveText('회전 행렬이 아닙니다. det M = -1.0000이므로 이 행렬은 반사(거울상)입니다. 회전 행렬은 det M = +1입니다. 마지막 회전을 그대로 유지했습니다.');
+  await expect(page.locator('.typed-message')).toHaveText(
+    '회전 행렬이 아닙니다. det M = -1.0000이므로 이 행렬은 반사(거울상)입니다. 회전 행렬은 det M = +1입니다. 마지막 회전을 그대로 유지했습니다.',
+  );
   await noKatexErrors(page);
 });
 
 // One scan per test: a scan of the whole chapter takes a good part of a minute on a busy machine.
 for (const [state, url] of [
-  ['a typed 4-decimal matrix made a rotation, and the sweep where the lecture’s method gives no number', './#/matrix?lang=en&m=0.3536,0.933,-0.067,-0.3536,0.067,-0.933,-0.866,0.3536,0.3536&sweep=179.9'],
+  [
+    'a typed 4-decimal matrix made a rotation, and the sweep where the lecture’s method gives no number',
+    './#/matrix?lang=en&m=0.3536,0.933,-0.067,-0.3536,0.067,-0.933,-0.866,0.3536,0.3536&sweep=179.9',
+  ],
   ['a bad link over the embedded sweep in Korean', './?embed=1#/matrix?lang=ko&view=sweep&m=1,0,0,0,1,0,0,0,-1'],
 ] as const) {
   test(`no serious accessibility problems in the chapter’s own state: ${state}`, async ({ page }) => {

@@ -11,12 +11,18 @@ import type { AddressInfo } from 'node:net';
 import { CHAPTER_IDS } from '../src/app/registry';
 import { test, expect } from '@playwright/test';
 
-
 const DIST = process.env.E2E_DIST || 'dist';
 const SUB_PATH = '/courses/graphics/quaternion-lab/';
 const TYPES: Record<string, string> = {
-  '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png',
-  '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.webmanifest': 'application/manifest+json',
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+  '.webmanifest': 'application/manifest+json',
 };
 
 /** A static server for dist/ under a sub-path, like a university web folder. */
@@ -64,10 +70,12 @@ test('after one visit, every chapter works with the server gone', async ({ brows
     await expect(page.locator('.error')).toHaveCount(0);
   }
   // KaTeX's fonts came from the cache too.
-  expect(await page.evaluate(async () => {
-    await document.fonts.ready;
-    return [...document.fonts].some((f) => f.family.includes('KaTeX') && f.status === 'loaded');
-  })).toBe(true);
+  expect(
+    await page.evaluate(async () => {
+      await document.fonts.ready;
+      return [...document.fonts].some((f) => f.family.includes('KaTeX') && f.status === 'loaded');
+    }),
+  ).toBe(true);
   expect(errors).toEqual([]);
   await context.close();
 });

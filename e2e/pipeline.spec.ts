@@ -33,7 +33,9 @@ const state = (page: Page) => chapterState<PipelineState>(page);
 const readout = (page: Page, name: string) => page.locator(`[data-readout="${name}"]`);
 const spread = (v: readonly number[]) => Math.max(...v) - Math.min(...v);
 
-test('at a key the quaternion is that key, step 2 and step 3 show it, and the segment that starts there is current', async ({ page }) => {
+test('at a key the quaternion is that key, step 2 and step 3 show it, and the segment that starts there is current', async ({
+  page,
+}) => {
   await open(page, './#/pipeline?lang=en');
   await page.getByRole('button', { name: 'Next key' }).click();
   await expect.poll(async () => (await state(page)).t).toBe(0.3333);
@@ -41,15 +43,41 @@ test('at a key the quaternion is that key, step 2 and step 3 show it, and the se
   expect(now.q).toEqual(now.used[1]);
   expect(now.segment).toBe(1);
   await expect(readout(page, 'q')).toHaveText('(0.0000, 0.0000, 0.7071, 0.7071)');
-  await expect(page.locator('[data-formula="interpolated"] .katex-html .q-entry')).toHaveText(['0.0000', '0.0000', '0.7071', '0.7071']);
+  await expect(page.locator('[data-formula="interpolated"] .katex-html .q-entry')).toHaveText([
+    '0.0000',
+    '0.0000',
+    '0.7071',
+    '0.7071',
+  ]);
   // The lecture's matrix of 90° about z.
-  expect(await matrixEntries(page, '[data-formula="matrix"]')).toEqual(['0.0000', '-1.0000', '0.0000', '0.0000', '1.0000', '0.0000', '0.0000', '0.0000', '0.0000', '0.0000', '1.0000', '0.0000', '0.0000', '0.0000', '0.0000', '1.0000']);
-  await expect(readout(page, 'determinant')).toHaveText('Its determinant is 1.0000: every in-between matrix is a rotation.');
+  expect(await matrixEntries(page, '[data-formula="matrix"]')).toEqual([
+    '0.0000',
+    '-1.0000',
+    '0.0000',
+    '0.0000',
+    '1.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '1.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '0.0000',
+    '1.0000',
+  ]);
+  await expect(readout(page, 'determinant')).toHaveText(
+    'Its determinant is 1.0000: every in-between matrix is a rotation.',
+  );
   // k₁ and k₂ are the current segment's keys in step 1.
   await expect(page.locator('table.pipe-keys tr.current th')).toHaveText(['q₁', 'q₂']);
 });
 
-test('slerp turns at a constant angular speed to 1e-6 across the segment’s samples; squad does not, and still meets the keys', async ({ page }) => {
+test('slerp turns at a constant angular speed to 1e-6 across the segment’s samples; squad does not, and still meets the keys', async ({
+  page,
+}) => {
   await open(page, './#/pipeline?t=0.5&lang=en');
   const slerp = await state(page);
   expect(slerp.speeds.length).toBeGreaterThan(10);
@@ -67,7 +95,9 @@ test('slerp turns at a constant angular speed to 1e-6 across the segment’s sam
   expect((await state(page)).q).toEqual((await state(page)).used[2]);
 });
 
-test('blending the key matrices instead: its determinant falls below 1 in the middle of a segment, and the teapot’s stays 1', async ({ page }) => {
+test('blending the key matrices instead: its determinant falls below 1 in the middle of a segment, and the teapot’s stays 1', async ({
+  page,
+}) => {
   await open(page, './#/pipeline?t=0.1667&lang=en');
   await page.getByRole('checkbox', { name: /Show the key matrices blended/ }).check();
   await expect.poll(async () => (await hashParams(page)).get('mlerp')).toBe('1');
@@ -86,8 +116,12 @@ test('a key with a negative dot product is negated for the short way, with a not
   await open(page, './#/pipeline?lang=en');
   await page.getByRole('button', { name: 'A key with the other sign' }).click();
   await expect.poll(async () => (await state(page)).negated).toEqual([false, false, true]);
-  await expect(page.locator('[data-flip="2"]')).toHaveText('q₁·q₂ = -0.9239 < 0: q₂ is used as −q₂, the same orientation, so the path between them takes the short way, as slerp does with −q.');
-  await expect(page.locator('table.pipe-keys tr[data-key="2"] .pipe-q')).toHaveText('−q₂ = (0.0000, 0.9239, 0.0000, 0.3827)');
+  await expect(page.locator('[data-flip="2"]')).toHaveText(
+    'q₁·q₂ = -0.9239 < 0: q₂ is used as −q₂, the same orientation, so the path between them takes the short way, as slerp does with −q.',
+  );
+  await expect(page.locator('table.pipe-keys tr[data-key="2"] .pipe-q')).toHaveText(
+    '−q₂ = (0.0000, 0.9239, 0.0000, 0.3827)',
+  );
   await page.getByRole('button', { name: 'Next key' }).click();
   await page.getByRole('button', { name: 'Next key' }).click();
   await expect.poll(async () => (await state(page)).t).toBe(1);
@@ -108,14 +142,17 @@ test('a key set by axis and angle, and by dragging the gizmo; a key in at t and 
   await expect.poll(async () => (await state(page)).keys[2]).toEqual([0, 0.707107, 0, 0.707107]);
   // A zero axis is no direction: a message, and the key stays.
   await typeInto(page, editor.getByLabel('Axis y'), '0');
-  await expect(editor.locator('.quat-message')).toHaveText('An axis of length zero names no direction; kept the last quaternion.');
+  await expect(editor.locator('.quat-message')).toHaveText(
+    'An axis of length zero names no direction; kept the last quaternion.',
+  );
   expect((await state(page)).keys[2]).toEqual([0, 0.707107, 0, 0.707107]);
 
   // The gizmo's free rotation: drag across the key's teapot.
   await page.getByRole('radio', { name: 'k₀' }).check();
   await page.locator('.viewport').scrollIntoViewIfNeeded();
   const keyView = (await page.locator('.viewport-view[data-view="key"]').boundingBox())!;
-  const cx = keyView.x + keyView.width / 2, cy = keyView.y + keyView.height / 2;
+  const cx = keyView.x + keyView.width / 2,
+    cy = keyView.y + keyView.height / 2;
   await page.mouse.move(cx, cy);
   await page.mouse.down();
   await page.mouse.move(cx + 40, cy + 10, { steps: 6 });
@@ -138,6 +175,10 @@ test('a non-unit key in the URL is normalized with a notice', async ({ page }) =
   await open(page, './#/pipeline?keys=0,0,0,2;0,0,1,1;1,0,0,0&lang=en');
   await expect(page.locator('.notices .notice')).toContainText('“keys” was not a unit quaternion; normalized');
   const now = await state(page);
-  expect(now.keys).toEqual([[0, 0, 0, 1], [0, 0, 0.707107, 0.707107], [1, 0, 0, 0]]);
+  expect(now.keys).toEqual([
+    [0, 0, 0, 1],
+    [0, 0, 0.707107, 0.707107],
+    [1, 0, 0, 0],
+  ]);
   await expect(page.locator('table.pipe-keys tbody tr')).toHaveCount(3);
 });

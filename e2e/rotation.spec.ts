@@ -27,10 +27,18 @@ interface RotationState {
 const state = (page: Page) => chapterState<RotationState>(page);
 const readout = (page: Page, name: string) => page.locator(`[data-readout="${name}"]`);
 /** A vector's three fields (the axis u, p or the axis of r). */
-const field = (page: Page, vector: string, component: 'x' | 'y' | 'z') => page.locator(`input[data-vector="${vector}"][data-component="${component}"]`);
+const field = (page: Page, vector: string, component: 'x' | 'y' | 'z') =>
+  page.locator(`input[data-vector="${vector}"][data-component="${component}"]`);
 /** The numbers a formula shows under a class prefix, components x, y, z, w, with KaTeX's minus read as "-". */
-async function texNumbers(page: Page, formula: string, cls: string, components = ['x', 'y', 'z', 'w']): Promise<string[]> {
-  const texts = await Promise.all(components.map((c) => page.locator(`[data-formula="${formula}"] .katex-html .${cls}-${c}`).first().textContent()));
+async function texNumbers(
+  page: Page,
+  formula: string,
+  cls: string,
+  components = ['x', 'y', 'z', 'w'],
+): Promise<string[]> {
+  const texts = await Promise.all(
+    components.map((c) => page.locator(`[data-formula="${formula}"] .katex-html .${cls}-${c}`).first().textContent()),
+  );
   return texts.map((t) => (t ?? '').replace(/\u2212/g, '-'));
 }
 /** Empties a field as a person does (select all, delete) and commits it with Enter. */
@@ -41,7 +49,9 @@ async function emptyField(page: Page, input: Locator) {
   await page.keyboard.press('Enter');
 }
 
-test('the brief’s link: 90° about z gives q = (0, 0, 0.7071, 0.7071) and turns (1, 0, 0) into (0, 1, 0)', async ({ page }) => {
+test('the brief’s link: 90° about z gives q = (0, 0, 0.7071, 0.7071) and turns (1, 0, 0) into (0, 1, 0)', async ({
+  page,
+}) => {
   await open(page, EXAMPLE);
   await expect(readout(page, 'q')).toHaveText('q = (0.0000, 0.0000, 0.7071, 0.7071)');
   await expect(readout(page, 'result')).toHaveText('p′ = (0.0000, 1.0000, 0.0000)');
@@ -53,9 +63,16 @@ test('the brief’s link: 90° about z gives q = (0, 0, 0.7071, 0.7071) and turn
   // q p q* step by step: (q p) q* = (0, 1, 0, 0), whose imaginary part is p′.
   expect(await texNumbers(page, 'product', 'qp')).toEqual(['0.7071', '0.7071', '0.0000', '0.0000']);
   expect(await texNumbers(page, 'product', 'qpq')).toEqual(['0.0000', '1.0000', '0.0000', '0.0000']);
-  await expect(page.locator('[data-text="real"]')).toHaveText('Its real part is 0.0000: q p q* is a pure quaternion again, and its imaginary part (marked) is the rotated vector p′ = (0.0000, 1.0000, 0.0000).');
+  await expect(page.locator('[data-text="real"]')).toHaveText(
+    'Its real part is 0.0000: q p q* is a pure quaternion again, and its imaginary part (marked) is the rotated vector p′ = (0.0000, 1.0000, 0.0000).',
+  );
   await expect(page.locator('[data-note="axis"]')).toHaveText('u is already a unit vector.');
-  expect(await state(page)).toMatchObject({ q: [0, 0, 0.7071, 0.7071], pPrime: [0, 1, 0], turn: 'less', playing: false });
+  expect(await state(page)).toMatchObject({
+    q: [0, 0, 0.7071, 0.7071],
+    pPrime: [0, 1, 0],
+    turn: 'less',
+    playing: false,
+  });
 
   // θ typed key by key: 180° about z turns (1, 0, 0) into (−1, 0, 0), and the URL follows.
   await typeInto(page, page.locator('input.number-field[data-key="angle"]'), '180');
@@ -64,12 +81,16 @@ test('the brief’s link: 90° about z gives q = (0, 0, 0.7071, 0.7071) and turn
   await expect.poll(async () => (await hashParams(page)).get('angle')).toBe('180');
 });
 
-test('a typed axis is divided by its length with a note; a zero, empty or non-number one gets a message and the last good axis stays', async ({ page }) => {
+test('a typed axis is divided by its length with a note; a zero, empty or non-number one gets a message and the last good axis stays', async ({
+  page,
+}) => {
   await open(page, EXAMPLE);
   const z = field(page, 'axis', 'z');
   const error = page.locator('[data-error="axis"]');
   await typeInto(page, z, '2');
-  await expect(page.locator('[data-note="axis"]')).toHaveText('This axis has length 2.0000, not 1. It is divided by its length: u = (0.0000, 0.0000, 1.0000).');
+  await expect(page.locator('[data-note="axis"]')).toHaveText(
+    'This axis has length 2.0000, not 1. It is divided by its length: u = (0.0000, 0.0000, 1.0000).',
+  );
   await expect(readout(page, 'q')).toHaveText('q = (0.0000, 0.0000, 0.7071, 0.7071)');
   await expect.poll(async () => (await hashParams(page)).get('axis')).toBe('0,0,2');
   expect(await texNumbers(page, 'q', 'qu', ['x', 'y', 'z'])).toEqual(['0.0000', '0.0000', '1.0000']);
@@ -97,7 +118,9 @@ test('a typed axis is divided by its length with a note; a zero, empty or non-nu
   await expect.poll(async () => (await hashParams(page)).get('axis')).toBe('0,2,0');
 });
 
-test('p is typed component by component; out of range, zero or not a number it keeps the last good p', async ({ page }) => {
+test('p is typed component by component; out of range, zero or not a number it keeps the last good p', async ({
+  page,
+}) => {
   await open(page, EXAMPLE);
   const x = field(page, 'p', 'x');
   const error = page.locator('[data-error="p"]');
@@ -124,7 +147,9 @@ test('p is typed component by component; out of range, zero or not a number it k
   await expect(readout(page, 'result')).toHaveText('p′ = (0.0000, 0.0000, 3.0000)');
 });
 
-test('dragging the tip of u with the mouse turns the axis; dragging anywhere else orbits the view', async ({ page }) => {
+test('dragging the tip of u with the mouse turns the axis; dragging anywhere else orbits the view', async ({
+  page,
+}) => {
   await open(page, EXAMPLE);
   const view = page.locator('.viewport-view[data-view="scene"]');
   await view.scrollIntoViewIfNeeded();
@@ -159,7 +184,9 @@ test('dragging the tip of u with the mouse turns the axis; dragging anywhere els
   await expect.poll(async () => (await hashParams(page)).get('axis')).not.toBe('0,0,1');
 });
 
-test('a second rotation r composes to rq; the swapped qr is another rotation; a reload keeps it all', async ({ page }) => {
+test('a second rotation r composes to rq; the swapped qr is another rotation; a reload keeps it all', async ({
+  page,
+}) => {
   await open(page, EXAMPLE);
   await expect(page.locator('[data-region="compose"]')).toContainText('There is no second rotation yet.');
   await page.getByLabel('Turn again by r after q').check();
@@ -168,8 +195,11 @@ test('a second rotation r composes to rq; the swapped qr is another rotation; a 
   expect(await texNumbers(page, 'r', 'r')).toEqual(['0.7071', '0.0000', '0.0000', '0.7071']);
   expect(await texNumbers(page, 'rq', 'rq')).toEqual(['0.5000', '-0.5000', '0.5000', '0.5000']);
   expect(await texNumbers(page, 'rq', 'qcrc')).toEqual(['-0.5000', '0.5000', '-0.5000', '0.5000']);
-  for (const step of ['step1', 'step2', 'step3']) expect(await texNumbers(page, 'steps', step)).toEqual(['0.0000', '0.0000', '1.0000', '0.0000']);
-  await expect(page.locator('[data-text="composed"]')).toHaveText('One quaternion, rq, does both: it turns p to p″ = (0.0000, 0.0000, 1.0000), with q acting first.');
+  for (const step of ['step1', 'step2', 'step3'])
+    expect(await texNumbers(page, 'steps', step)).toEqual(['0.0000', '0.0000', '1.0000', '0.0000']);
+  await expect(page.locator('[data-text="composed"]')).toHaveText(
+    'One quaternion, rq, does both: it turns p to p″ = (0.0000, 0.0000, 1.0000), with q acting first.',
+  );
   await expect(readout(page, 'result')).toHaveText('p″ = (rq) p (rq)* = (0.0000, 0.0000, 1.0000)');
 
   // Angle 0 for r: still a second rotation, so rangle stays in the link.
@@ -180,9 +210,17 @@ test('a second rotation r composes to rq; the swapped qr is another rotation; a 
 
   await page.locator('[data-control="rotation-order"] label', { hasText: 'qr: r first, then q' }).click();
   await expect.poll(async () => (await hashParams(page)).get('order')).toBe('qr');
-  await expect(page.locator('[data-table="compare"] tr[data-row="rq"] td')).toHaveText(['(0.5000, -0.5000, 0.5000, 0.5000)', '(0.0000, 0.0000, 1.0000)']);
-  await expect(page.locator('[data-table="compare"] tr[data-row="qr"] td')).toHaveText(['(0.5000, 0.5000, 0.5000, 0.5000)', '(0.0000, 1.0000, 0.0000)']);
-  await expect(page.locator('[data-text="verdict"]')).toHaveText(/^rq and qr are different rotations: the teapot’s two poses are 120\.00° apart\./);
+  await expect(page.locator('[data-table="compare"] tr[data-row="rq"] td')).toHaveText([
+    '(0.5000, -0.5000, 0.5000, 0.5000)',
+    '(0.0000, 0.0000, 1.0000)',
+  ]);
+  await expect(page.locator('[data-table="compare"] tr[data-row="qr"] td')).toHaveText([
+    '(0.5000, 0.5000, 0.5000, 0.5000)',
+    '(0.0000, 1.0000, 0.0000)',
+  ]);
+  await expect(page.locator('[data-text="verdict"]')).toHaveText(
+    /^rq and qr are different rotations: the teapot’s two poses are 120\.00° apart\./,
+  );
   await expect(readout(page, 'result')).toHaveText('p″ = (qr) p (qr)* = (0.0000, 1.0000, 0.0000)');
   await expect(page.locator('.rotation-caption')).toHaveText('teapot: qr = (0.5000, 0.5000, 0.5000, 0.5000)');
 
@@ -194,7 +232,9 @@ test('a second rotation r composes to rq; the swapped qr is another rotation; a 
   await expect(readout(page, 'result')).toHaveText('p′ = (0.0000, 1.0000, 0.0000)');
 });
 
-test('the double cover: (−u, −θ) gives the same q, a full turn gives −q and the same p′, and 360° gives q = −1', async ({ page }) => {
+test('the double cover: (−u, −θ) gives the same q, a full turn gives −q and the same p′, and 360° gives q = −1', async ({
+  page,
+}) => {
   await open(page, EXAMPLE);
   await page.getByRole('button', { name: 'Flip to (−u, −θ)' }).click();
   await expect.poll(async () => (await hashParams(page)).get('axis')).toBe('0,0,-1');
@@ -202,24 +242,32 @@ test('the double cover: (−u, −θ) gives the same q, a full turn gives −q a
   await expect(readout(page, 'q')).toHaveText('q = (0.0000, 0.0000, 0.7071, 0.7071)');
   await expect(readout(page, 'result')).toHaveText('p′ = (0.0000, 1.0000, 0.0000)');
   // Read back from q alone, it is 90° about +z again.
-  await expect(page.locator('[data-text="readBack"]')).toContainText('the rotation is 90.00° about (0.0000, 0.0000, 1.0000)');
+  await expect(page.locator('[data-text="readBack"]')).toContainText(
+    'the rotation is 90.00° about (0.0000, 0.0000, 1.0000)',
+  );
 
   await page.getByRole('button', { name: 'Change θ by a full turn (θ = -450.00°)' }).click();
   await expect(readout(page, 'q')).toHaveText('q = (0.0000, 0.0000, -0.7071, -0.7071)');
   await expect(readout(page, 'result')).toHaveText('p′ = (0.0000, 1.0000, 0.0000)');
-  await expect(readout(page, 'turn')).toHaveText('More than a full turn: the teapot is where θ = -90.00° puts it, but q is the negative of that angle’s quaternion.');
+  await expect(readout(page, 'turn')).toHaveText(
+    'More than a full turn: the teapot is where θ = -90.00° puts it, but q is the negative of that angle’s quaternion.',
+  );
   expect(await texNumbers(page, 'neg', 'negq')).toEqual(['0.0000', '0.0000', '0.7071', '0.7071']);
   expect(await texNumbers(page, 'neg', 'negp', ['x', 'y', 'z'])).toEqual(['0.0000', '1.0000', '0.0000']);
 
   await typeInto(page, page.locator('input.number-field[data-key="angle"]'), '360');
   await expect(readout(page, 'q')).toHaveText('q = (0.0000, 0.0000, 0.0000, -1.0000)');
   await expect(readout(page, 'result')).toHaveText('p′ = (1.0000, 0.0000, 0.0000)');
-  await expect(readout(page, 'turn')).toHaveText('One full turn: the teapot and p are back where they started, yet q = −1. Both 1 and −1 mean no rotation.');
+  await expect(readout(page, 'turn')).toHaveText(
+    'One full turn: the teapot and p are back where they started, yet q = −1. Both 1 and −1 mean no rotation.',
+  );
   await expect(readout(page, 'w')).toHaveText('-1.0000');
   expect((await state(page)).turn).toBe('full');
 });
 
-test('two full turns play to 720°, q back to 1; Stop and a moved slider stop them where they are; then no frames', async ({ page }) => {
+test('two full turns play to 720°, q back to 1; Stop and a moved slider stop them where they are; then no frames', async ({
+  page,
+}) => {
   await open(page, EXAMPLE);
   const twice = page.getByRole('button', { name: 'Two full turns, 0° to 720°' });
   await twice.click();
@@ -252,7 +300,9 @@ test('play=1 turns p from 0° to θ on load, then stops', async ({ page }) => {
   expect(await countAnimationFrames(page, 1000)).toBe(0);
 });
 
-test('embedded, the views switch between the rotation and the figures, and the composition’s label follows the order', async ({ page }) => {
+test('embedded, the views switch between the rotation and the figures, and the composition’s label follows the order', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 640, height: 400 });
   await open(page, './?embed=1#/rotation?rangle=90&order=qr&view=compose&lang=en');
   await expect(page.locator('.view-switch label')).toHaveText(['Rotation', 'q p q*', 'rq and qr', 'Double cover']);

@@ -54,7 +54,12 @@ test('the issue’s URL shows s = (0, 0.3827, 0, 0.9239) with l1 = l2 in every v
   expect(now.l1).toBe(0.5412);
   // The proof typesets the same numbers: l1 and l2 and the column of s.
   await expect(page.locator('[data-formula="proof"] .katex-html .l-entry')).toHaveText(['0.5412', '0.5412']);
-  await expect(page.locator('[data-formula="sum"] .katex-html .s-entry')).toHaveText(['0.0000', '0.3827', '0.0000', '0.9239']);
+  await expect(page.locator('[data-formula="sum"] .katex-html .s-entry')).toHaveText([
+    '0.0000',
+    '0.3827',
+    '0.0000',
+    '0.9239',
+  ]);
   await expect(page.locator('[data-readout="coefficients"]')).toHaveText('φ = 45.00° · l₁ = 0.5412 · l₂ = 0.5412');
   // The great circle puts s at angle φt = 22.5°, the teapot uses s itself.
   const sDot = page.locator('.slerp-circle [data-role="s"]');
@@ -64,7 +69,9 @@ test('the issue’s URL shows s = (0, 0.3827, 0, 0.9239) with l1 = l2 in every v
   await expect(page.locator('.katex-error')).toHaveCount(0);
 });
 
-test('moving t moves s in the readout, the state, the teapot and the URL; a bad typed t keeps the last good one', async ({ page }) => {
+test('moving t moves s in the readout, the state, the teapot and the URL; a bad typed t keeps the last good one', async ({
+  page,
+}) => {
   await open(page, `${ISSUE}&lang=en`);
   await setT(page, 0.25);
   // 90° about y at t = ¼ is 22.5° about y: (0, sin 11.25°, 0, cos 11.25°).
@@ -74,15 +81,22 @@ test('moving t moves s in the readout, the state, the teapot and the URL; a bad 
   await expect.poll(async () => (await state(page)).s).toEqual(expected.map((v) => Number(f4(v))));
   expect(await teapotQuat(page)).toBe(expected.map(f4).join(','));
   // l1 ≠ l2 now: sin(33.75°)/sin 45° and sin(11.25°)/sin 45°.
-  await expect(page.locator('[data-formula="proof"] .katex-html .l-entry')).toHaveText([f4(Math.sin((33.75 * Math.PI) / 180) / Math.SQRT1_2), f4(Math.sin((11.25 * Math.PI) / 180) / Math.SQRT1_2)]);
+  await expect(page.locator('[data-formula="proof"] .katex-html .l-entry')).toHaveText([
+    f4(Math.sin((33.75 * Math.PI) / 180) / Math.SQRT1_2),
+    f4(Math.sin((11.25 * Math.PI) / 180) / Math.SQRT1_2),
+  ]);
   // Typed key by key: a good value is taken as it is typed, one out of range gets a message on Enter and t stays.
   const field = page.locator('input.number-field[data-key="t"]');
   await typeInto(page, field, '0.75', { enter: false });
   await expect.poll(async () => (await state(page)).t).toBe(0.75);
   await page.keyboard.press('Enter');
-  await expect(page.locator('[data-readout="coefficients"]')).toContainText(`l₂ = ${f4(Math.sin((33.75 * Math.PI) / 180) / Math.SQRT1_2)}`);
+  await expect(page.locator('[data-readout="coefficients"]')).toContainText(
+    `l₂ = ${f4(Math.sin((33.75 * Math.PI) / 180) / Math.SQRT1_2)}`,
+  );
   await typeInto(page, field, '2');
-  await expect(page.locator('.slider-field[data-field="t"] .field-error')).toHaveText('Use a value from 0 to 1. Kept 0.7500.');
+  await expect(page.locator('.slider-field[data-field="t"] .field-error')).toHaveText(
+    'Use a value from 0 to 1. Kept 0.7500.',
+  );
   expect((await state(page)).t).toBe(0.75);
   await expect.poll(async () => (await hashParams(page)).get('t')).toBe('0.75');
 });
@@ -93,7 +107,9 @@ test('scrubbing along the arc of the circle sets t', async ({ page }) => {
   await page.locator('svg.slerp-circle').scrollIntoViewIfNeeded();
   const box = (await page.locator('svg.slerp-circle').boundingBox())!;
   const circle = (await page.locator('svg.slerp-circle circle.great-circle').boundingBox())!;
-  const cx = circle.x + circle.width / 2, cy = circle.y + circle.height / 2, r = circle.width / 2;
+  const cx = circle.x + circle.width / 2,
+    cy = circle.y + circle.height / 2,
+    r = circle.width / 2;
   expect(box.width).toBeGreaterThan(100);
   await page.mouse.move(cx + r, cy);
   await page.mouse.down();
@@ -133,7 +149,10 @@ test('p·q < 0: the flip notice, both arcs, and the long way turning 360° − �
   await setT(page, 1);
   await expect(page.locator('[data-readout="speed"]')).toContainText('turned 240.00° by slerp');
   // Same orientation at the end either way: the teapot shows q (or −q).
-  await expect(page.locator('.viewport-view[data-view="teapot"]')).toHaveAttribute('data-teapot-quat', '0.0000,0.0000,0.8660,-0.5000');
+  await expect(page.locator('.viewport-view[data-view="teapot"]')).toHaveAttribute(
+    'data-teapot-quat',
+    '0.0000,0.0000,0.8660,-0.5000',
+  );
 });
 
 test('the three views agree on s at any t, the sphere included (unprojected from its pole)', async ({ page }) => {
@@ -145,9 +164,14 @@ test('the three views agree on s at any t, the sphere included (unprojected from
     expect(await readout(page, 's')).toBe(sText(now.s));
     expect(await teapotQuat(page)).toBe(now.s.map(f4).join(','));
     expect(now.teapotQuat).toEqual(now.s);
-    const position = JSON.parse((await page.locator('.viewport-view[data-view="sphere"]').getAttribute('data-s-position'))!) as number[];
+    const position = JSON.parse(
+      (await page.locator('.viewport-view[data-view="sphere"]').getAttribute('data-s-position'))!,
+    ) as number[];
     const [px, py, pz, pw] = now.poleUsed as [number, number, number, number];
-    const u = stereographicUnproject({ x: position[0]!, y: position[1]!, z: position[2]! }, { x: px, y: py, z: pz, w: pw });
+    const u = stereographicUnproject(
+      { x: position[0]!, y: position[1]!, z: position[2]! },
+      { x: px, y: py, z: pz, w: pw },
+    );
     expect([u.x, u.y, u.z, u.w].map(f4).join(',')).toBe(now.s.map(f4).join(','));
   }
 });
@@ -158,9 +182,13 @@ test('the pole is selectable; the classic −1 sends −p to infinity, and the U
   await expect(page.locator('[data-readout="far"]')).toHaveText('Every point shown is well away from the pole.');
   await page.locator('[data-control="slerp-pole"] label', { hasText: '−1' }).click();
   await expect.poll(async () => (await hashParams(page)).get('pole')).toBe('-1');
-  await expect(page.locator('.viewport-view[data-view="sphere"] .view-caption')).toHaveText('S³ projected from the pole −1');
+  await expect(page.locator('.viewport-view[data-view="sphere"] .view-caption')).toHaveText(
+    'S³ projected from the pole −1',
+  );
   // p = 1 is at the centre; −p = −1 is the pole itself.
-  await expect(page.locator('[data-readout="far"]')).toHaveText('At the pole itself (its image is the point at infinity): −p.');
+  await expect(page.locator('[data-readout="far"]')).toHaveText(
+    'At the pole itself (its image is the point at infinity): −p.',
+  );
   await expect.poll(async () => (await state(page)).poleUsed).toEqual([0, 0, 0, -1]);
   // A point near the pole is an arrow off to infinity with its name (in the whole picture: the arc framed alone is far from it).
   await open(page, './#/slerp?q=0,0,0.087156,-0.996195&pole=-1&frame=all&lang=en');
@@ -179,7 +207,9 @@ test('p ≈ q: slerp says it uses its fallback instead of dividing by sin φ', a
   await expect.poll(async () => (await state(page)).linearFallback).toBe(true);
   expect((await state(page)).s).toEqual([0, 0, 0, 1]);
   await expect(page.locator('[data-readout="proof-note"]')).toContainText('fallback');
-  await expect(page.locator('[data-readout="near"]')).toHaveText('p·q = 0.999999999999 · φ = 1.000e-6 rad · sin φ = 1.000e-6');
+  await expect(page.locator('[data-readout="near"]')).toHaveText(
+    'p·q = 0.999999999999 · φ = 1.000e-6 rad · sin φ = 1.000e-6',
+  );
   // The fallback divides by the length of the very sum above the bar, written out.
   const sum = page.locator('[data-formula="sum"] .katex-html');
   await expect(sum).toContainText('∥(1−t)p+tq∥');
@@ -209,7 +239,9 @@ test('comparisons: nlerp and lerp are shown on request, and the URL says which',
   await expect(page.getByLabel('nlerp: the same arc at uneven speed (rings)')).not.toBeChecked();
 });
 
-test('typed components are normalized with a note, kept while Play runs, and a preset shows in the editor', async ({ page }) => {
+test('typed components are normalized with a note, kept while Play runs, and a preset shows in the editor', async ({
+  page,
+}) => {
   await open(page, './#/slerp?t=0&lang=en');
   const editor = page.locator('[data-quat="q"]');
   await editor.locator('label', { hasText: 'Components' }).click();
@@ -267,7 +299,9 @@ test('with reduced motion nothing plays by itself, and Play steps t by 0.1', asy
   await expect(page.locator('.chapter-primary .hint').first()).toContainText('reduced motion');
   await page.getByRole('button', { name: 'Step t by 0.1' }).click();
   await expect.poll(async () => (await state(page)).t).toBe(0.4);
-  await expect(page.locator('[data-readout="coefficients"]')).toContainText(`l₂ = ${f4(Math.sin((24 * Math.PI) / 180) / Math.sin(Math.PI / 3))}`);
+  await expect(page.locator('[data-readout="coefficients"]')).toContainText(
+    `l₂ = ${f4(Math.sin((24 * Math.PI) / 180) / Math.sin(Math.PI / 3))}`,
+  );
   expect((await state(page)).playing).toBe(false);
   // Past 1 it starts over at 0.
   await open(page, './#/slerp?t=1&lang=en');
@@ -275,7 +309,9 @@ test('with reduced motion nothing plays by itself, and Play steps t by 0.1', asy
   await expect.poll(async () => (await state(page)).t).toBe(0);
 });
 
-test('embedded, the switch shows one view at a time: the circle alone takes the frame, the S³ alone too', async ({ page }) => {
+test('embedded, the switch shows one view at a time: the circle alone takes the frame, the S³ alone too', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 640, height: 400 });
   await open(page, `${ISSUE}&embed=1&lang=en`);
   const circle = page.locator('.slerp-circle-view');
@@ -316,7 +352,9 @@ test('in Korean: the chapter, the flip notice and the readouts', async ({ page }
   await expect(page.locator('[data-notice="flip"]')).toContainText('같은 자세를 나타내는 −q로 가고');
   await expect(page.locator('[data-readout="turns"]')).toContainText('360° − θ = 240.00°');
   await expect(page.getByRole('button', { name: '재생' })).toBeVisible();
-  await expect(page.locator('.viewport-view[data-view="teapot"] .view-caption')).toHaveText('s 자세의 주전자 (왼쪽 p, 오른쪽 q)');
+  await expect(page.locator('.viewport-view[data-view="teapot"] .view-caption')).toHaveText(
+    's 자세의 주전자 (왼쪽 p, 오른쪽 q)',
+  );
   await expect(page.locator('[data-readout="s"]')).toHaveText('(0.0000, 0.0000, -0.5000, 0.8660)');
 });
 
@@ -327,8 +365,10 @@ async function middle(locator: Locator): Promise<[number, number]> {
   return [box.x + box.width / 2, box.y + box.height / 2];
 }
 const apart = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!);
-const inside = (box: Box, [x, y]: readonly number[]) => x! >= box.x && x! <= box.x + box.width && y! >= box.y && y! <= box.y + box.height;
-const overlap = (a: Box, b: Box) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+const inside = (box: Box, [x, y]: readonly number[]) =>
+  x! >= box.x && x! <= box.x + box.width && y! >= box.y && y! <= box.y + box.height;
+const overlap = (a: Box, b: Box) =>
+  a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 /** slerp's turn from p minus nlerp's at t (degrees), for the angle φ on S³: nlerp's point in the plane is at atan2(t sin φ, 1 − t + t cos φ). */
 const lead = (phiDeg: number, t: number) => {
   const phi = (phiDeg * Math.PI) / 180;
@@ -336,9 +376,14 @@ const lead = (phiDeg: number, t: number) => {
 };
 /** The largest lead at the speed plot's samples on the first half (t = 0, 0.01, …, 0.5), and where. */
 const largestLead = (phiDeg: number) =>
-  Array.from({ length: 51 }, (_, k) => k / 100).reduce((best, t) => (lead(phiDeg, t) > best.gap ? { gap: lead(phiDeg, t), t } : best), { gap: 0, t: 0 });
+  Array.from({ length: 51 }, (_, k) => k / 100).reduce(
+    (best, t) => (lead(phiDeg, t) > best.gap ? { gap: lead(phiDeg, t), t } : best),
+    { gap: 0, t: 0 },
+  );
 
-test('the S³ view frames the p–q arc: p, s and q stand apart; the whole picture backs off to every named point; a framing pressed again aims back after an orbit', async ({ page }) => {
+test('the S³ view frames the p–q arc: p, s and q stand apart; the whole picture backs off to every named point; a framing pressed again aims back after an orbit', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 1280, height: 800 });
   await open(page, `${ISSUE}&lang=en`);
   const sphere = page.locator('.viewport-view[data-view="sphere"]');
@@ -348,7 +393,12 @@ test('the S³ view frames the p–q arc: p, s and q stand apart; the whole pictu
   type Point = [number, number];
   const labels = async (): Promise<[Point, Point, Point]> => [await at('p'), await at('q'), await at('s')];
   // The issue: 90° about y drew p, s and q in a clump about 30 px wide. Framed on the arc they stand apart, above the legend.
-  await expect.poll(async () => { const [p, q] = await labels(); return apart(p, q); }).toBeGreaterThan(0.3 * view.width);
+  await expect
+    .poll(async () => {
+      const [p, q] = await labels();
+      return apart(p, q);
+    })
+    .toBeGreaterThan(0.3 * view.width);
   const framed = await labels();
   for (const at of framed) {
     expect(inside(view, at)).toBe(true);
@@ -363,12 +413,26 @@ test('the S³ view frames the p–q arc: p, s and q stand apart; the whole pictu
   await expect.poll(async () => (await hashParams(page)).get('frame')).toBe('all');
   await expect(whole).toHaveAttribute('aria-pressed', 'true');
   await expect(page.getByRole('button', { name: 'Frame the p–q arc' })).toHaveAttribute('aria-pressed', 'false');
-  expect((await sphere.locator('.slerp-basis').allTextContents()).sort()).toEqual(['1', 'j', 'k', '−1', '−i', '−j', '−k']);
+  expect((await sphere.locator('.slerp-basis').allTextContents()).sort()).toEqual([
+    '1',
+    'j',
+    'k',
+    '−1',
+    '−i',
+    '−j',
+    '−k',
+  ]);
   await expect(sphere.locator('[data-legend="sphere"] li[data-key="pole"]')).toHaveText('i → ∞, −i at the centre');
-  await expect.poll(async () => { const [p, q] = await labels(); return apart(p, q); }).toBeLessThan(0.75 * apart(framed[0], framed[1]));
+  await expect
+    .poll(async () => {
+      const [p, q] = await labels();
+      return apart(p, q);
+    })
+    .toBeLessThan(0.75 * apart(framed[0], framed[1]));
   // (Pressing the button below the views scrolled the page: the view is measured again.)
   const shown = (await sphere.boundingBox())!;
-  for (const name of await sphere.locator('.slerp-basis, .slerp-label').all()) expect(inside(shown, await middle(name)), (await name.textContent()) ?? '').toBe(true);
+  for (const name of await sphere.locator('.slerp-basis, .slerp-label').all())
+    expect(inside(shown, await middle(name)), (await name.textContent()) ?? '').toBe(true);
   const backed = await labels();
 
   // An orbit moves the picture; pressing the framing in use aims the camera back.
@@ -382,12 +446,17 @@ test('the S³ view frames the p–q arc: p, s and q stand apart; the whole pictu
   await page.getByRole('button', { name: 'Frame the p–q arc' }).click();
   await expect.poll(async () => (await hashParams(page)).has('frame')).toBe(false);
   // Back where it was framed, within the view (the page itself has scrolled since).
-  const inView = async (point: Point): Promise<Point> => { const box = (await sphere.boundingBox())!; return [point[0] - box.x, point[1] - box.y]; };
+  const inView = async (point: Point): Promise<Point> => {
+    const box = (await sphere.boundingBox())!;
+    return [point[0] - box.x, point[1] - box.y];
+  };
   const framedInView: Point = [framed[1][0] - view.x, framed[1][1] - view.y];
   await expect.poll(async () => apart(await inView((await labels())[1]), framedInView)).toBeLessThan(1);
 });
 
-test('the legends say what is drawn: the S³ view’s follows the comparisons and the way not taken, the circle’s names its tick marks', async ({ page }) => {
+test('the legends say what is drawn: the S³ view’s follows the comparisons and the way not taken, the circle’s names its tick marks', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 1280, height: 800 });
   await open(page, `${FAR}&lang=en`);
   const legend = page.locator('[data-legend="sphere"] li');
@@ -418,15 +487,22 @@ test('the legends say what is drawn: the S³ view’s follows the comparisons an
 test('−p and −q keep their names apart when the two points are close, on the circle and in S³', async ({ page }) => {
   // 10° about z: −p and −q are 5° apart on S³.
   await open(page, './#/slerp?q=0,0,0.087156,0.996195&frame=all&lang=en');
-  const circleName = (name: string) => page.locator('.slerp-circle text.pt-label', { hasText: new RegExp(`^${name}$`) });
+  const circleName = (name: string) =>
+    page.locator('.slerp-circle text.pt-label', { hasText: new RegExp(`^${name}$`) });
   expect(overlap((await circleName('−p').boundingBox())!, (await circleName('−q').boundingBox())!)).toBe(false);
   const sphere = page.locator('.viewport-view[data-view="sphere"]');
-  const names = ['.slerp-label-neg-p', '.slerp-label-neg-q', '.slerp-label-p', '.slerp-label-q'].map((name) => sphere.locator(name));
-  await expect.poll(async () => overlap((await names[0]!.boundingBox())!, (await names[1]!.boundingBox())!)).toBe(false);
+  const names = ['.slerp-label-neg-p', '.slerp-label-neg-q', '.slerp-label-p', '.slerp-label-q'].map((name) =>
+    sphere.locator(name),
+  );
+  await expect
+    .poll(async () => overlap((await names[0]!.boundingBox())!, (await names[1]!.boundingBox())!))
+    .toBe(false);
   expect(overlap((await names[2]!.boundingBox())!, (await names[3]!.boundingBox())!)).toBe(false);
 });
 
-test('the warm-up steps from a circle to S³ with the same rule and live numbers; typed, dragged, and tied to the S³ view’s pole', async ({ page }) => {
+test('the warm-up steps from a circle to S³ with the same rule and live numbers; typed, dragged, and tied to the S³ view’s pole', async ({
+  page,
+}) => {
   await open(page, './#/slerp?view=warmup&lang=en');
   const warm = page.locator('.slerp-warm');
   const where = warm.locator('[data-readout="warm"]');
@@ -456,7 +532,9 @@ test('the warm-up steps from a circle to S³ with the same rule and live numbers
   await typeInto(page, field, '120');
   await expect(where).toHaveText('u turns by θ = 2α = 240.00° about x, and lands tan(θ/4) = 1.7321 out along x.');
   await expect(formula).toContainText('(1.7321,0.0000,0.0000)');
-  await expect(warm.locator('[data-readout="warm-pole"]')).toHaveText('The S³ view above uses the pole i, so −i sits at its centre. From the pole −1 it is this very picture.');
+  await expect(warm.locator('[data-readout="warm-pole"]')).toHaveText(
+    'The S³ view above uses the pole i, so −i sits at its centre. From the pole −1 it is this very picture.',
+  );
   await warm.getByRole('button', { name: 'Use the pole −1 in the S³ view' }).click();
   await expect.poll(async () => (await hashParams(page)).get('pole')).toBe('-1');
   await expect(warm.locator('[data-readout="warm-pole"]')).toContainText('uses the pole −1, so 1 sits at its centre');
@@ -471,7 +549,9 @@ test('the warm-up steps from a circle to S³ with the same rule and live numbers
   await page.mouse.down();
   await page.mouse.move(circle.x + circle.width, circle.y + circle.height / 2, { steps: 5 });
   await page.mouse.up();
-  await expect.poll(async () => Math.abs((await state(page) as unknown as { warmangle: number }).warmangle - 90)).toBeLessThan(2);
+  await expect
+    .poll(async () => Math.abs(((await state(page)) as unknown as { warmangle: number }).warmangle - 90))
+    .toBeLessThan(2);
   await expect(field).toHaveValue(/^(8[89]|9[01])\.\d\d$/);
 });
 
@@ -481,16 +561,22 @@ test('the speed plot says when nlerp’s bend is too small to see, and its prese
   const wide = page.locator('.slerp-gap [data-preset="wide"]');
   // The default φ = 60°: nlerp lags by about 2°, under 2% of the 120° turn.
   const small = largestLead(60);
-  await expect(gap).toContainText(`at most ${small.gap.toFixed(2)}° (at t = ${small.t.toFixed(4)}), ${((100 * small.gap) / 120).toFixed(1)}% of the whole turn: too little to see`);
+  await expect(gap).toContainText(
+    `at most ${small.gap.toFixed(2)}° (at t = ${small.t.toFixed(4)}), ${((100 * small.gap) / 120).toFixed(1)}% of the whole turn: too little to see`,
+  );
   await expect(wide).toBeVisible();
   await wide.click();
   const params = await hashParams(page);
   expect([params.get('q'), params.get('long'), params.get('t')]).toEqual(['0,0,0.5,-0.866025', '1', '0.25']);
   const plain = largestLead(150);
-  await expect(gap).toContainText(`up to ${plain.gap.toFixed(2)}° (at t = ${plain.t.toFixed(4)}), ${((100 * plain.gap) / 300).toFixed(1)}% of the whole turn: the bend is plain`);
+  await expect(gap).toContainText(
+    `up to ${plain.gap.toFixed(2)}° (at t = ${plain.t.toFixed(4)}), ${((100 * plain.gap) / 300).toFixed(1)}% of the whole turn: the bend is plain`,
+  );
   await expect(wide).toBeHidden();
   // At t = ¼ slerp has turned a quarter of 300°; nlerp lags well behind.
-  await expect(page.locator('[data-readout="speed"]')).toContainText(`turned 75.00° by slerp and ${(75 - lead(150, 0.25)).toFixed(2)}° by nlerp`);
+  await expect(page.locator('[data-readout="speed"]')).toContainText(
+    `turned 75.00° by slerp and ${(75 - lead(150, 0.25)).toFixed(2)}° by nlerp`,
+  );
   // Without nlerp drawn there is no bend to speak of.
   await page.getByLabel('nlerp: the same arc at uneven speed (rings)').uncheck();
   await expect(gap).toBeHidden();

@@ -48,14 +48,20 @@ for (const [id, hash] of CHAPTER_VIEWS) {
     await shoot(page, `./${hash}${sep}lang=en`, `${SHOTS}/${id}-phone-en.png`, { width: 390, height: 844 }, true);
     await shoot(page, `./${hash}${sep}lang=ko`, `${SHOTS}/${id}-phone-ko.png`, { width: 390, height: 844 });
     await shoot(page, `./${hash}${sep}embed=1`, `${SHOTS}/${id}-embed-640x400.png`, { width: 640, height: 400 });
-    await shoot(page, `./${hash}${sep}embed=1&lang=ko`, `${SHOTS}/${id}-embed-320x240-ko.png`, { width: 320, height: 240 });
+    await shoot(page, `./${hash}${sep}embed=1&lang=ko`, `${SHOTS}/${id}-embed-320x240-ko.png`, {
+      width: 320,
+      height: 240,
+    });
     // Thumbnail for the table of contents: the chapter's view alone, without the embed controls.
     await page.setViewportSize({ width: 640, height: 400 });
     await page.goto(`./${hash}${sep}embed=1&lang=en`);
     await settle(page);
-    await page.addStyleTag({ content: '.embed-drawer, .open-full, .view-switch, .notices { display: none !important; }' });
+    await page.addStyleTag({
+      content: '.embed-drawer, .open-full, .view-switch, .notices { display: none !important; }',
+    });
     await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
     await page.screenshot({ path: `public/thumbs/${id}.png` });
-    if (id === 'euler') await shoot(page, `./${hash}${sep}lang=en`, 'docs/screenshot.png', { width: 1280, height: 800 });
+    if (id === 'euler')
+      await shoot(page, `./${hash}${sep}lang=en`, 'docs/screenshot.png', { width: 1280, height: 800 });
   });
 }

@@ -86,7 +86,12 @@ export interface Kit<S, M, K extends string> {
   /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
   region(id: string, element: HTMLElement): void;
   /** A box in an area, titled unless `title` is null; `build` fills it and may return how it redraws. */
-  section(area: Area, title: string | null, build: (root: HTMLElement) => Draw<S, M> | void, options?: SectionOptions): HTMLElement;
+  section(
+    area: Area,
+    title: string | null,
+    build: (root: HTMLElement) => Draw<S, M> | void,
+    options?: SectionOptions,
+  ): HTMLElement;
   /** Redraws something (a view, a readout) on every change, and once at mount. */
   draw(draw: Draw<S, M>): void;
   /** Runs when the chapter is disposed, last registered first (listeners, observers, renderers). */
@@ -102,9 +107,19 @@ export interface Kit<S, M, K extends string> {
     options?: { readonly legendHidden?: boolean },
   ): HTMLElement;
   /** Checkboxes bound to a list-valued state key. */
-  toggles<P extends keyof S & string>(container: HTMLElement, key: P, legend: string, specs: readonly ToggleSpec<ListItem<S[P]>>[]): HTMLElement;
+  toggles<P extends keyof S & string>(
+    container: HTMLElement,
+    key: P,
+    legend: string,
+    specs: readonly ToggleSpec<ListItem<S[P]>>[],
+  ): HTMLElement;
   /** One checkbox bound to a boolean state key. */
-  checkbox<P extends BoolKey<S>>(container: HTMLElement, key: P, label: string, options?: { readonly hint?: string }): HTMLElement;
+  checkbox<P extends BoolKey<S>>(
+    container: HTMLElement,
+    key: P,
+    label: string,
+    options?: { readonly hint?: string },
+  ): HTMLElement;
   /**
    * A unit-quaternion editor (Euler angles, axis and angle, or components) bound to a Quat state key, and its
    * mode to `modeKey`. It is told of a new value only when one comes from elsewhere, so that its own note
@@ -124,7 +139,12 @@ type QuatKey<S> = { [P in keyof S]: S[P] extends Quat ? P : never }[keyof S] & s
 type ListItem<T> = T extends readonly (infer V extends string)[] ? V : never;
 
 /** A chapter, as its folder declares it. `L` is local state that is not in the URL (e.g. an animation's progress). */
-export interface Chapter<Ps extends readonly ParamSpec[] = readonly ParamSpec[], K extends string = string, M = unknown, L extends object = object> {
+export interface Chapter<
+  Ps extends readonly ParamSpec[] = readonly ParamSpec[],
+  K extends string = string,
+  M = unknown,
+  L extends object = object,
+> {
   readonly params: Ps;
   readonly texts: { readonly en: Texts<K>; readonly ko: Texts<K> };
   /** Paragraphs under the title. */
@@ -154,5 +174,8 @@ export function defineChapter<const Ps extends readonly ParamSpec[], K extends s
 }
 
 /** The kit type of a chapter, for its section files: `type EulerKit = KitOf<typeof params, EulerModel, EulerKey, Local>`. */
-export type KitOf<Ps extends readonly ParamSpec[], M, K extends string, L extends object = object> = Kit<StateOf<Ps> & L, M, K>;
-
+export type KitOf<Ps extends readonly ParamSpec[], M, K extends string, L extends object = object> = Kit<
+  StateOf<Ps> & L,
+  M,
+  K
+>;

@@ -15,7 +15,13 @@ export function registerOffline(): void {
       const t = translator((document.documentElement.lang === 'ko' ? 'ko' : 'en') as Lang);
       const reload = el('button', { type: 'button', className: 'button primary', text: t('update.reload') });
       const later = el('button', { type: 'button', className: 'button', text: t('update.later') });
-      const notice = el('div', { className: 'update-notice', role: 'status' }, el('span', { text: t('update.ready') }), reload, later);
+      const notice = el(
+        'div',
+        { className: 'update-notice', role: 'status' },
+        el('span', { text: t('update.ready') }),
+        reload,
+        later,
+      );
       reload.addEventListener('click', () => void updateNow(true));
       later.addEventListener('click', () => notice.remove());
       document.body.append(notice);

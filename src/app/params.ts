@@ -118,27 +118,28 @@ export interface Component extends Range {
   readonly decimals: number;
 }
 
-type ValueOf<P> = P extends NumberParam<string, infer D>
-  ? D extends null
-    ? number | null
-    : number
-  : P extends EnumParam<string, infer V>
-    ? V
-    : P extends BoolParam
-      ? boolean
-      : P extends QuatParam
-        ? Quat
-        : P extends Vec3Param
-          ? Vec3
-          : P extends NumberListParam
-            ? readonly number[] | null
-            : P extends ListParam<string, infer V>
-              ? readonly V[]
-              : P extends KeysParam
-                ? readonly (readonly number[])[]
-                : P extends TimesParam
-                  ? readonly number[] | null
-                  : never;
+type ValueOf<P> =
+  P extends NumberParam<string, infer D>
+    ? D extends null
+      ? number | null
+      : number
+    : P extends EnumParam<string, infer V>
+      ? V
+      : P extends BoolParam
+        ? boolean
+        : P extends QuatParam
+          ? Quat
+          : P extends Vec3Param
+            ? Vec3
+            : P extends NumberListParam
+              ? readonly number[] | null
+              : P extends ListParam<string, infer V>
+                ? readonly V[]
+                : P extends KeysParam
+                  ? readonly (readonly number[])[]
+                  : P extends TimesParam
+                    ? readonly number[] | null
+                    : never;
 
 /** The state object described by a list of parameter specs. */
 export type StateOf<Ps extends readonly ParamSpec[]> = {
@@ -153,14 +154,50 @@ export const numberParam = <K extends string, const D extends number | null = nu
   key: K,
   o: Omit<NumberParam<K, D>, 'kind' | 'key'>,
 ): NumberParam<K, D> => ({ kind: 'number', key, ...o });
-export const enumParam = <K extends string, V extends string>(key: K, values: readonly V[], def: NoInfer<V>): EnumParam<K, V> => ({ kind: 'enum', key, values, default: def });
-export const boolParam = <K extends string>(key: K, def: boolean): BoolParam<K> => ({ kind: 'bool', key, default: def });
-export const quatParam = <K extends string>(key: K, def: Quat, o: { general?: Range } = {}): QuatParam<K> => ({ kind: 'quat', key, default: def, ...o });
-export const vec3Param = <K extends string>(key: K, def: Vec3, o: { nonZero?: boolean; range?: Range; decimals?: number } = {}): Vec3Param<K> => ({ kind: 'vec3', key, default: def, ...o });
-export const numbersParam = <K extends string>(key: K, length: number, def: readonly number[] | null, decimals: number, range?: Range): NumberListParam<K> => ({ kind: 'numbers', key, length, default: def, decimals, ...(range ? { range } : {}) });
-export const listParam = <K extends string, V extends string>(key: K, values: readonly V[], def: readonly NoInfer<V>[]): ListParam<K, V> => ({ kind: 'list', key, values, default: def });
-export const keysParam = <K extends string>(key: K, o: Omit<KeysParam<K>, 'kind' | 'key'>): KeysParam<K> => ({ kind: 'keys', key, ...o });
-export const timesParam = <K extends string>(key: K, of: string): TimesParam<K> => ({ kind: 'times', key, of, default: null });
+export const enumParam = <K extends string, V extends string>(
+  key: K,
+  values: readonly V[],
+  def: NoInfer<V>,
+): EnumParam<K, V> => ({ kind: 'enum', key, values, default: def });
+export const boolParam = <K extends string>(key: K, def: boolean): BoolParam<K> => ({
+  kind: 'bool',
+  key,
+  default: def,
+});
+export const quatParam = <K extends string>(key: K, def: Quat, o: { general?: Range } = {}): QuatParam<K> => ({
+  kind: 'quat',
+  key,
+  default: def,
+  ...o,
+});
+export const vec3Param = <K extends string>(
+  key: K,
+  def: Vec3,
+  o: { nonZero?: boolean; range?: Range; decimals?: number } = {},
+): Vec3Param<K> => ({ kind: 'vec3', key, default: def, ...o });
+export const numbersParam = <K extends string>(
+  key: K,
+  length: number,
+  def: readonly number[] | null,
+  decimals: number,
+  range?: Range,
+): NumberListParam<K> => ({ kind: 'numbers', key, length, default: def, decimals, ...(range ? { range } : {}) });
+export const listParam = <K extends string, V extends string>(
+  key: K,
+  values: readonly V[],
+  def: readonly NoInfer<V>[],
+): ListParam<K, V> => ({ kind: 'list', key, values, default: def });
+export const keysParam = <K extends string>(key: K, o: Omit<KeysParam<K>, 'kind' | 'key'>): KeysParam<K> => ({
+  kind: 'keys',
+  key,
+  ...o,
+});
+export const timesParam = <K extends string>(key: K, of: string): TimesParam<K> => ({
+  kind: 'times',
+  key,
+  of,
+  default: null,
+});
 
 /** Evenly spaced key times from 0 to 1 for `count` keys (what `times` means when absent). */
 export function evenTimes(count: number): number[] {
@@ -187,7 +224,10 @@ const NUMBER_PATTERN = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
  * The minus sign may also be U+2212 (−45), as the lecture and the app's own formulas write it.
  */
 export function parseNumber(text: string): number | null {
-  const trimmed = text.trim().replace(/^\u2212/, '-').replace(/([eE])\u2212/, '$1-');
+  const trimmed = text
+    .trim()
+    .replace(/^\u2212/, '-')
+    .replace(/([eE])\u2212/, '$1-');
   if (!NUMBER_PATTERN.test(trimmed)) return null;
   const value = Number(trimmed);
   return Number.isFinite(value) ? value : null;
@@ -240,7 +280,9 @@ export function formatParam(spec: ParamSpec, value: unknown): string {
     case 'list':
       return (value as readonly string[]).join(',');
     case 'keys':
-      return (value as readonly (readonly number[])[]).map((key) => formatList(key, (i) => spec.components[i]!.decimals)).join(';');
+      return (value as readonly (readonly number[])[])
+        .map((key) => formatList(key, (i) => spec.components[i]!.decimals))
+        .join(';');
     case 'times':
       return value === null ? '' : formatList(value as readonly number[], TIME_DECIMALS);
   }
@@ -249,7 +291,10 @@ export function formatParam(spec: ParamSpec, value: unknown): string {
 type Parsed = { value: unknown; notice?: NoticeKind };
 
 /** Clamps each number into the range; says whether any had to be. */
-function clampAll(values: readonly number[], range: (i: number) => Range | undefined): { values: number[]; clamped: boolean } {
+function clampAll(
+  values: readonly number[],
+  range: (i: number) => Range | undefined,
+): { values: number[]; clamped: boolean } {
   let clamped = false;
   const out = values.map((v, i) => {
     const r = range(i);
@@ -279,13 +324,16 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
   switch (spec.kind) {
     case 'number': {
       const value = parseNumber(raw);
-      if (value === null || (spec.integer && !Number.isInteger(value))) return { value: spec.default, notice: 'invalid' };
+      if (value === null || (spec.integer && !Number.isInteger(value)))
+        return { value: spec.default, notice: 'invalid' };
       if (value < spec.min) return { value: spec.min, notice: 'clamped' };
       if (value > spec.max) return { value: spec.max, notice: 'clamped' };
       return { value };
     }
     case 'enum':
-      return (spec.values as readonly string[]).includes(raw) ? { value: raw } : { value: spec.default, notice: 'invalid' };
+      return (spec.values as readonly string[]).includes(raw)
+        ? { value: raw }
+        : { value: spec.default, notice: 'invalid' };
     case 'bool':
       if (raw === '1') return { value: true };
       if (raw === '0') return { value: false };
@@ -295,7 +343,10 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
       if (!c) return { value: spec.default, notice: 'invalid' };
       if (spec.general) {
         const { values, clamped } = clampAll(c, () => spec.general);
-        return { value: quat(values[0]!, values[1]!, values[2]!, values[3]!), ...(clamped ? { notice: 'clamped' } : {}) };
+        return {
+          value: quat(values[0]!, values[1]!, values[2]!, values[3]!),
+          ...(clamped ? { notice: 'clamped' } : {}),
+        };
       }
       const unit = parseUnitQuat(c);
       if (!unit) return { value: spec.default, notice: 'invalid' };
@@ -348,7 +399,8 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
       const keys = state[spec.of];
       const count = Array.isArray(keys) ? keys.length : 0;
       const times = raw.split(',').map(parseNumber);
-      if (times.some((t) => t === null) || !validTimes(times as number[], count)) return { value: null, notice: 'invalid' };
+      if (times.some((t) => t === null) || !validTimes(times as number[], count))
+        return { value: null, notice: 'invalid' };
       return { value: times };
     }
   }

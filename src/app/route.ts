@@ -55,7 +55,8 @@ export function looksLikeChapterId(id: string): boolean {
 
 /** Builds the hash for a chapter: `#/<id>` plus `?k=v&…` when there are pairs. */
 export function buildHash(chapterId: string | null, pairs: readonly (readonly [string, string])[]): string {
-  const query = new URLSearchParams(pairs.map(([k, v]) => [k, v] as [string, string])).toString()
+  const query = new URLSearchParams(pairs.map(([k, v]) => [k, v] as [string, string]))
+    .toString()
     // Commas are safe in a hash and keep quaternions readable: q=0,0,0.7071068,0.7071068
     .replace(/%2C/g, ',');
   return `#/${chapterId ?? ''}${query ? `?${query}` : ''}`;

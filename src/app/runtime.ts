@@ -155,7 +155,11 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     const model = currentModel();
     showView();
     for (const draw of draws) draw(model, state);
-    root.dataset.state = JSON.stringify({ ...publishedState(specs, state), playing: player.playing !== null, ...(rounded(publish?.(model, state) ?? {}) as State) });
+    root.dataset.state = JSON.stringify({
+      ...publishedState(specs, state),
+      playing: player.playing !== null,
+      ...(rounded(publish?.(model, state) ?? {}) as State),
+    });
   }
 
   const kit: Kit<State, unknown, string> = {
@@ -191,7 +195,12 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       element.dataset.region = id;
       regions.set(id, [...(regions.get(id) ?? []), element]);
     },
-    section(area: Area, title: string | null, build: (root: HTMLElement) => Draw<State, unknown> | void, sectionOptions: SectionOptions = {}) {
+    section(
+      area: Area,
+      title: string | null,
+      build: (root: HTMLElement) => Draw<State, unknown> | void,
+      sectionOptions: SectionOptions = {},
+    ) {
       const section = panelSection(title, sectionOptions.className);
       const target = sectionOptions.view ? (embed ? layout.views : layout[area]) : layout[area];
       target.append(section);
@@ -221,14 +230,26 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       }
     },
     choice(container, key, legend, choices, choiceOptions = {}) {
-      const control = createSegmented(legend, choices, state[key] as string, (value) => kit.input({ [key]: value }), `${options.id}-${key}`);
+      const control = createSegmented(
+        legend,
+        choices,
+        state[key] as string,
+        (value) => kit.input({ [key]: value }),
+        `${options.id}-${key}`,
+      );
       if (choiceOptions.legendHidden) control.element.querySelector('legend')?.classList.add('visually-hidden');
       container.append(control.element);
       draws.push((_model, s) => control.set(s[key] as string));
       return control.element;
     },
     checkbox(container, key, label, checkboxOptions = {}) {
-      const control = createToggles(label, [{ value: 'on', label, hint: checkboxOptions.hint }], state[key] ? ['on'] : [], (values) => kit.input({ [key]: values.includes('on') }), `${options.id}-${key}`);
+      const control = createToggles(
+        label,
+        [{ value: 'on', label, hint: checkboxOptions.hint }],
+        state[key] ? ['on'] : [],
+        (values) => kit.input({ [key]: values.includes('on') }),
+        `${options.id}-${key}`,
+      );
       // The label says it; a legend with the same words would be read twice.
       control.element.querySelector('legend')?.classList.add('visually-hidden');
       container.append(control.element);
@@ -256,7 +277,13 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       });
     },
     toggles(container, key, legend, toggleSpecs) {
-      const control = createToggles(legend, toggleSpecs, state[key] as readonly string[], (values) => kit.input({ [key]: values }), `${options.id}-${key}`);
+      const control = createToggles(
+        legend,
+        toggleSpecs,
+        state[key] as readonly string[],
+        (values) => kit.input({ [key]: values }),
+        `${options.id}-${key}`,
+      );
       container.append(control.element);
       draws.push((_model, s) => control.set(s[key] as readonly string[]));
       return control.element;
@@ -322,7 +349,9 @@ function publishedParam(spec: ParamSpec, value: unknown): unknown {
     case 'quat':
       return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, 6)]));
     case 'vec3':
-      return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, spec.decimals ?? 6)]));
+      return Object.fromEntries(
+        Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, spec.decimals ?? 6)]),
+      );
     case 'numbers':
       return value === null ? null : (value as number[]).map((v) => round(v, spec.decimals));
     case 'keys':
@@ -339,7 +368,7 @@ function rounded(value: unknown): unknown {
   if (value instanceof Exact) return value.value;
   if (typeof value === 'number') return Number.isFinite(value) ? roundShown(value) : value;
   if (Array.isArray(value)) return value.map(rounded);
-  if (value !== null && typeof value === 'object') return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, rounded(v)]));
+  if (value !== null && typeof value === 'object')
+    return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, rounded(v)]));
   return value;
 }
-

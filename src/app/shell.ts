@@ -41,7 +41,10 @@ export function startShell(root: HTMLElement): void {
     const common = parseParams(COMMON_SPECS, route.params);
     const langRaw = route.params.get('lang');
     const langParsed = langRaw === null ? null : parseParams([LANG_SPEC], route.params);
-    const lang: Lang = chooseLang(langParsed && langParsed.notices.length === 0 ? langRaw : null, navigator.languages ?? []);
+    const lang: Lang = chooseLang(
+      langParsed && langParsed.notices.length === 0 ? langRaw : null,
+      navigator.languages ?? [],
+    );
     const t = translator(lang);
     const { embed, present, play } = common.state;
     const notices: Notice[] = [...common.notices, ...(langParsed?.notices ?? []).map((n) => ({ ...n, used: lang }))];
@@ -56,7 +59,8 @@ export function startShell(root: HTMLElement): void {
     const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
     const main = el('main', { id: 'main', className: 'app-main', tabIndex: -1 });
     root.append(noticeBox, main);
-    const showNotices = (extra: readonly Notice[] = [], unknownChapter?: string) => renderNotices(noticeBox, t, [...notices, ...extra], unknownChapter);
+    const showNotices = (extra: readonly Notice[] = [], unknownChapter?: string) =>
+      renderNotices(noticeBox, t, [...notices, ...extra], unknownChapter);
 
     const id = route.chapterId;
     const entry = id === null ? undefined : findChapter(id);
@@ -85,7 +89,9 @@ export function startShell(root: HTMLElement): void {
     showNotices(parsed.notices);
     document.title = `${entry.meta.title[lang]} · ${t('app.title')}`;
 
-    const openFull = embed ? el('a', { className: 'open-full', target: '_blank', rel: 'noopener', text: t('embed.openFull') }) : null;
+    const openFull = embed
+      ? el('a', { className: 'open-full', target: '_blank', rel: 'noopener', text: t('embed.openFull') })
+      : null;
     // Common parameters as used (invalid ones dropped), kept where they were given.
     const commonUsed: [string, string][] = [];
     if (embed) commonUsed.push(['embed', '1']);
@@ -135,14 +141,21 @@ export function startShell(root: HTMLElement): void {
   void render();
 }
 
-function chapterUrl(route: Route, specs: readonly ParamSpec[], state: Record<string, unknown>, id: string, common: readonly [string, string][]): string {
+function chapterUrl(
+  route: Route,
+  specs: readonly ParamSpec[],
+  state: Record<string, unknown>,
+  id: string,
+  common: readonly [string, string][],
+): string {
   const inQuery = (key: string) => route.queryOnlyKeys.has(key);
   const pairs = [...serializeParams(specs, state as never), ...common.filter(([key]) => !inQuery(key))];
   // Chapter keys given in the page's query string would override a default left out of the hash: drop them there,
   // and so are invalid common ones; valid common ones stay where the author of the link put them.
   const search = new URLSearchParams(location.search);
   for (const spec of specs) search.delete(spec.key);
-  for (const key of ['embed', 'lang', 'play', 'present']) if (inQuery(key) && !common.some(([k]) => k === key)) search.delete(key);
+  for (const key of ['embed', 'lang', 'play', 'present'])
+    if (inQuery(key) && !common.some(([k]) => k === key)) search.delete(key);
   const query = search.toString();
   return `${location.pathname}${query ? `?${query}` : ''}${buildHash(id, pairs)}`;
 }
@@ -168,7 +181,10 @@ function header(t: Translate, lang: Lang, route: Route): HTMLElement {
   nav.append(list);
 
   const select = el('select', { id: 'lang-switch', 'aria-label': t('nav.language') });
-  for (const [value, label] of [['en', 'English'], ['ko', '한국어']] as const) {
+  for (const [value, label] of [
+    ['en', 'English'],
+    ['ko', '한국어'],
+  ] as const) {
     select.append(el('option', { value, text: label, selected: value === lang }));
   }
   select.addEventListener('change', () => {
@@ -179,7 +195,11 @@ function header(t: Translate, lang: Lang, route: Route): HTMLElement {
     const search = new URLSearchParams(location.search);
     search.delete('lang');
     const query = search.toString();
-    history.replaceState(history.state, '', `${location.pathname}${query ? `?${query}` : ''}${buildHash(current.chapterId, pairs)}`);
+    history.replaceState(
+      history.state,
+      '',
+      `${location.pathname}${query ? `?${query}` : ''}${buildHash(current.chapterId, pairs)}`,
+    );
     select.dispatchEvent(new CustomEvent('quaternion-lab:rerender', { bubbles: true }));
   });
 
@@ -194,7 +214,10 @@ function header(t: Translate, lang: Lang, route: Route): HTMLElement {
 
 /** A link inside the app keeps the language and presenter mode the user chose. */
 function linkTo(id: string | null, route: Route): string {
-  return buildHash(id, commonPairs(route).filter(([key]) => key === 'lang' || key === 'present'));
+  return buildHash(
+    id,
+    commonPairs(route).filter(([key]) => key === 'lang' || key === 'present'),
+  );
 }
 
 function tableOfContents(t: Translate, lang: Lang, route: Route): HTMLElement {
@@ -214,7 +237,15 @@ function tableOfContents(t: Translate, lang: Lang, route: Route): HTMLElement {
       ),
     );
   }
-  return el('section', { className: 'toc' }, el('h1', { text: t('app.title') }), el('p', { className: 'tagline', text: t('app.tagline') }), el('h2', { text: t('toc.heading') }), el('p', { text: t('toc.intro') }), list);
+  return el(
+    'section',
+    { className: 'toc' },
+    el('h1', { text: t('app.title') }),
+    el('p', { className: 'tagline', text: t('app.tagline') }),
+    el('h2', { text: t('toc.heading') }),
+    el('p', { text: t('toc.intro') }),
+    list,
+  );
 }
 
 function renderNotices(box: HTMLElement, t: Translate, notices: readonly Notice[], unknownChapter?: string): void {
@@ -227,7 +258,12 @@ function renderNotices(box: HTMLElement, t: Translate, notices: readonly Notice[
   }
   for (const message of messages) {
     const item = el('p', { className: 'notice' }, el('span', { text: message }));
-    const dismiss = el('button', { type: 'button', className: 'notice-dismiss', text: '×', 'aria-label': t('notice.dismiss') });
+    const dismiss = el('button', {
+      type: 'button',
+      className: 'notice-dismiss',
+      text: '×',
+      'aria-label': t('notice.dismiss'),
+    });
     dismiss.addEventListener('click', () => item.remove());
     item.append(dismiss);
     box.append(item);

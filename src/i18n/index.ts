@@ -12,7 +12,10 @@ export type Lang = (typeof LANGS)[number];
 /** Keys of the shell's own text (header, notices, shared controls). */
 export type ShellKey = keyof typeof shellEn;
 /** A lookup for the shell's keys and, in a chapter, its own keys `K`; `{name}` placeholders are filled from `vars`. */
-export type Translate<K extends string = never> = (key: ShellKey | K, vars?: Readonly<Record<string, string | number>>) => string;
+export type Translate<K extends string = never> = (
+  key: ShellKey | K,
+  vars?: Readonly<Record<string, string | number>>,
+) => string;
 
 const SHELL: Record<Lang, Readonly<Record<string, string>>> = { en: shellEn, ko: shellKo };
 

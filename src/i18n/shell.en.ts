@@ -5,7 +5,8 @@ export const shellEn = {
   'nav.contents': 'Contents',
   'nav.language': 'Language',
   'toc.heading': 'Chapters',
-  'toc.intro': 'Each chapter follows one part of the lecture. Drag, type, and share the link: the address keeps what is on screen.',
+  'toc.intro':
+    'Each chapter follows one part of the lecture. Drag, type, and share the link: the address keeps what is on screen.',
   'notice.unknownChapter': 'There is no chapter called “{id}”. Here are the chapters that exist.',
   'notice.invalid': '“{name}” could not use “{value}”; showing {used} instead.',
   'notice.clamped': '“{name}” = {value} is out of range; clamped to {used}.',
@@ -15,7 +16,8 @@ export const shellEn = {
   'embed.openFull': 'Open the full chapter',
   'embed.controls': 'Controls',
   'embed.view': 'View',
-  'webgl.unavailable': 'This view needs WebGL, which this browser or device does not offer. The numbers and formulas beside it still work.',
+  'webgl.unavailable':
+    'This view needs WebGL, which this browser or device does not offer. The numbers and formulas beside it still work.',
   'webgl.lost': 'The 3D view lost its graphics context. It comes back by itself when the browser allows.',
   'field.invalidNumber': 'Type a number.',
   'field.outOfRange': 'Use a value from {min} to {max}.',
@@ -46,7 +48,6 @@ export const shellEn = {
   'update.ready': 'A new version of Quaternion Lab is ready.',
   'update.reload': 'Reload',
   'update.later': 'Later',
-  'loading': 'Loading…',
-  'loadFailed': 'This chapter could not be loaded. Reload the page to try again.',
+  loading: 'Loading…',
+  loadFailed: 'This chapter could not be loaded. Reload the page to try again.',
 } as const;
-

@@ -7,7 +7,8 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
   'nav.contents': '목차',
   'nav.language': '언어',
   'toc.heading': '단원',
-  'toc.intro': '각 단원은 강의의 한 부분을 따라갑니다. 끌어 보고, 값을 입력하고, 링크를 공유해 보세요. 주소에 화면 상태가 그대로 담깁니다.',
+  'toc.intro':
+    '각 단원은 강의의 한 부분을 따라갑니다. 끌어 보고, 값을 입력하고, 링크를 공유해 보세요. 주소에 화면 상태가 그대로 담깁니다.',
   'notice.unknownChapter': '“{id}”라는 단원은 없습니다. 아래에서 단원을 골라 주세요.',
   'notice.invalid': '“{name}” 값 “{value}”은(는) 쓸 수 없어 {used}(으)로 보여 줍니다.',
   'notice.clamped': '“{name}” = {value}은(는) 범위를 벗어나 {used}(으)로 맞췄습니다.',
@@ -17,7 +18,8 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
   'embed.openFull': '전체 단원 열기',
   'embed.controls': '조작',
   'embed.view': '보기',
-  'webgl.unavailable': '이 화면은 WebGL이 필요한데, 지금 브라우저나 기기에서는 쓸 수 없습니다. 옆의 숫자와 수식은 그대로 동작합니다.',
+  'webgl.unavailable':
+    '이 화면은 WebGL이 필요한데, 지금 브라우저나 기기에서는 쓸 수 없습니다. 옆의 숫자와 수식은 그대로 동작합니다.',
   'webgl.lost': '3D 화면의 그래픽 컨텍스트가 끊어졌습니다. 브라우저가 허용하면 저절로 다시 나타납니다.',
   'field.invalidNumber': '숫자를 입력해 주세요.',
   'field.outOfRange': '{min}부터 {max}까지의 값을 입력해 주세요.',
@@ -48,6 +50,6 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
   'update.ready': '사원수 실험실의 새 버전이 준비되었습니다.',
   'update.reload': '새로 고치기',
   'update.later': '나중에',
-  'loading': '불러오는 중…',
-  'loadFailed': '단원을 불러오지 못했습니다. 페이지를 새로 고쳐 다시 시도해 주세요.',
+  loading: '불러오는 중…',
+  loadFailed: '단원을 불러오지 못했습니다. 페이지를 새로 고쳐 다시 시도해 주세요.',
 };

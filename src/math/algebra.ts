@@ -68,7 +68,12 @@ export function unitProduct(a: QuatUnit, b: QuatUnit): UnitProduct {
 /** A unit as a quaternion: i = (1, 0, 0, 0), j = (0, 1, 0, 0), k = (0, 0, 1, 0), 1 = (0, 0, 0, 1). */
 export function unitQuaternion(unit: QuatUnit): Quat {
   const component = COMPONENT_OF_UNIT[unit];
-  return { x: component === 'x' ? 1 : 0, y: component === 'y' ? 1 : 0, z: component === 'z' ? 1 : 0, w: component === 'w' ? 1 : 0 };
+  return {
+    x: component === 'x' ? 1 : 0,
+    y: component === 'y' ? 1 : 0,
+    z: component === 'z' ? 1 : 0,
+    w: component === 'w' ? 1 : 0,
+  };
 }
 
 /** One of the 16 terms of pq in eq. (11.8): ±p_a q_b, added to one component of pq. */

@@ -24,14 +24,22 @@ import { requireFiniteVec3 } from './validate';
 import { degToRad, radToDeg } from './vector';
 
 /** The 12 orders: lowercase extrinsic, UPPERCASE intrinsic; `xyz` ≡ `ZYX`. */
-export type EulerOrder =
-  | 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx'
-  | 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX';
+export type EulerOrder = 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx' | 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX';
 
 /** All 12 orders, lowercase first. */
 export const EULER_ORDERS: readonly EulerOrder[] = [
-  'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx',
-  'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX',
+  'xyz',
+  'xzy',
+  'yxz',
+  'yzx',
+  'zxy',
+  'zyx',
+  'XYZ',
+  'XZY',
+  'YXZ',
+  'YZX',
+  'ZXY',
+  'ZYX',
 ];
 
 /** Euler angles in radians, one per axis whatever the order. */
@@ -86,7 +94,9 @@ export function isEulerOrder(s: string): s is EulerOrder {
 function spec(where: string, order: EulerOrder): OrderSpec {
   const s = SPECS[order];
   if (s?.order !== order) {
-    throw new RangeError(`${where}: unknown Euler order ${JSON.stringify(order)}; expected one of ${EULER_ORDERS.join(', ')}`);
+    throw new RangeError(
+      `${where}: unknown Euler order ${JSON.stringify(order)}; expected one of ${EULER_ORDERS.join(', ')}`,
+    );
   }
   return s;
 }
@@ -98,7 +108,9 @@ function angleOf(angles: EulerAngles, axis: number): number {
 /** The angles object with angle a on axis i, b on j, c on k. */
 function anglesFrom(s: OrderSpec, a: number, b: number, c: number): EulerAngles {
   const v = [0, 0, 0];
-  v[s.i] = a; v[s.j] = b; v[s.k] = c;
+  v[s.i] = a;
+  v[s.j] = b;
+  v[s.k] = c;
   return { x: v[0]!, y: v[1]!, z: v[2]! };
 }
 
@@ -158,7 +170,11 @@ export interface EulerFactor {
 export function eulerFactors(angles: EulerAngles, order: EulerOrder): readonly [EulerFactor, EulerFactor, EulerFactor] {
   const s = spec('eulerFactors', order);
   requireFiniteVec3('eulerFactors', 'angles', angles);
-  const factor = (i: number): EulerFactor => ({ axis: AXES[i]!, angle: angleOf(angles, i), matrix: ROTATIONS[i]!(angleOf(angles, i)) });
+  const factor = (i: number): EulerFactor => ({
+    axis: AXES[i]!,
+    angle: angleOf(angles, i),
+    matrix: ROTATIONS[i]!(angleOf(angles, i)),
+  });
   return [factor(s.i), factor(s.j), factor(s.k)];
 }
 
@@ -198,8 +214,15 @@ export function eulerToMatrix(angles: EulerAngles, order: EulerOrder): Mat3 {
 export function eulerToQuat(angles: EulerAngles, order: EulerOrder): Quat {
   const s = spec('eulerToQuat', order);
   requireFiniteVec3('eulerToQuat', 'angles', angles);
-  const a = angleOf(angles, s.i) / 2, b = angleOf(angles, s.j) / 2, c = angleOf(angles, s.k) / 2;
-  const sa = Math.sin(a), ca = Math.cos(a), sb = Math.sin(b), cb = Math.cos(b), sc = Math.sin(c), cc = Math.cos(c);
+  const a = angleOf(angles, s.i) / 2,
+    b = angleOf(angles, s.j) / 2,
+    c = angleOf(angles, s.k) / 2;
+  const sa = Math.sin(a),
+    ca = Math.cos(a),
+    sb = Math.sin(b),
+    cb = Math.cos(b),
+    sc = Math.sin(c),
+    cc = Math.cos(c);
   const p = s.parity;
   const qi = sa * cb * cc + p * ca * sb * sc;
   const qj = ca * sb * cc - p * sa * cb * sc;
@@ -321,6 +344,7 @@ export function collapsedAngle(angles: EulerAngles, order: EulerOrder): number |
   if (Math.abs(sinMiddle) < GIMBAL_LOCK_THRESHOLD) return null;
   const info = lockInfo(order);
   const combination = sinMiddle > 0 ? info.atPlus90 : info.atMinus90;
-  const left = angleOf(angles, s.i), right = angleOf(angles, s.k);
+  const left = angleOf(angles, s.i),
+    right = angleOf(angles, s.k);
   return combination === 'sum' ? left + right : left - right;
 }

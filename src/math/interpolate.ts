@@ -30,7 +30,8 @@ export function lerpVec3(a: Vec3, b: Vec3, t: number): Vec3 {
 
 /** The cubic Hermite basis at u: the weights of p0, m0, p1, m1. */
 function hermiteBasis(u: number): [number, number, number, number] {
-  const u2 = u * u, u3 = u2 * u;
+  const u2 = u * u,
+    u3 = u2 * u;
   return [2 * u3 - 3 * u2 + 1, u3 - 2 * u2 + u, -2 * u3 + 3 * u2, u3 - u2];
 }
 
@@ -70,7 +71,9 @@ function requireKeys(where: string, times: readonly number[], count: number): vo
   for (let i = 0; i < times.length; i++) {
     requireFinite(where, 'times', times[i]!, i);
     if (i > 0 && !(times[i]! > times[i - 1]!)) {
-      throw new RangeError(`${where}: times must be strictly increasing, but times[${i}] = ${times[i]} follows ${times[i - 1]}`);
+      throw new RangeError(
+        `${where}: times must be strictly increasing, but times[${i}] = ${times[i]} follows ${times[i - 1]}`,
+      );
     }
   }
 }
@@ -83,10 +86,12 @@ function locate(times: readonly number[], time: number): { k: number; u: number 
   const n = times.length;
   if (!(time > times[0]!)) return { k: 0, u: 0 };
   if (time >= times[n - 1]!) return { k: n - 1, u: 0 };
-  let lo = 0, hi = n - 1; // times[lo] < time < times[hi] … up to equality at lo
+  let lo = 0,
+    hi = n - 1; // times[lo] < time < times[hi] … up to equality at lo
   while (hi - lo > 1) {
     const mid = (lo + hi) >> 1;
-    if (times[mid]! <= time) lo = mid; else hi = mid;
+    if (times[mid]! <= time) lo = mid;
+    else hi = mid;
   }
   return { k: lo, u: (time - times[lo]!) / (times[lo + 1]! - times[lo]!) };
 }
@@ -103,11 +108,19 @@ function catmullRomWeights(times: readonly number[], k: number, u: number): [num
   const h = times[k + 1]! - times[k]!;
   const [h00, h10, h01, h11] = hermiteBasis(u);
   // The neighbours the two tangents are taken from (the key itself at an end: one-sided).
-  const before = Math.max(k - 1, 0), after = Math.min(k + 2, times.length - 1);
+  const before = Math.max(k - 1, 0),
+    after = Math.min(k + 2, times.length - 1);
   const c0 = (h10 * h) / (times[k + 1]! - times[before]!);
   const c1 = (h11 * h) / (times[after]! - times[k]!);
   // An index may appear twice: the weighted sum is linear, so that is fine.
-  return [[k, h00], [k + 1, h01], [k + 1, c0], [before, -c0], [after, c1], [k, -c1]];
+  return [
+    [k, h00],
+    [k + 1, h01],
+    [k + 1, c0],
+    [before, -c0],
+    [after, c1],
+    [k, -c1],
+  ];
 }
 
 /**
@@ -122,7 +135,11 @@ export function catmullRom(times: readonly number[], values: readonly number[], 
 }
 
 /** The weighted sum Σ w·values[i] for scalars and vectors alike. */
-function weightedSum<T>(values: readonly T[], weights: readonly [number, number][], add: (acc: T | null, v: T, w: number) => T): T {
+function weightedSum<T>(
+  values: readonly T[],
+  weights: readonly [number, number][],
+  add: (acc: T | null, v: T, w: number) => T,
+): T {
   let acc: T | null = null;
   for (const [i, w] of weights) acc = add(acc, values[i]!, w);
   return acc!;
@@ -133,7 +150,9 @@ const QUAT_MODES: readonly string[] = ['slerp', 'nlerp', 'squad', 'euler-lerp'] 
 
 function requireMode(where: string, mode: string, modes: readonly string[]): void {
   if (!modes.includes(mode)) {
-    throw new RangeError(`${where}: unknown interpolation ${JSON.stringify(mode)}; expected one of ${modes.join(', ')}`);
+    throw new RangeError(
+      `${where}: unknown interpolation ${JSON.stringify(mode)}; expected one of ${modes.join(', ')}`,
+    );
   }
 }
 
@@ -149,13 +168,21 @@ function sampleLinearSpace<T>(
   requireFinite(where, 'time', time);
   const { k, u } = locate(times, time);
   if (u === 0 || interpolation === 'step') return values[k]!;
-  const weights: [number, number][] = interpolation === 'linear' ? [[k, 1 - u], [k + 1, u]] : catmullRomWeights(times, k, u);
+  const weights: [number, number][] =
+    interpolation === 'linear'
+      ? [
+          [k, 1 - u],
+          [k + 1, u],
+        ]
+      : catmullRomWeights(times, k, u);
   return weightedSum(values, weights, add);
 }
 
 const addScalar = (acc: number | null, v: number, w: number) => (acc ?? 0) + w * v;
 const addVec3 = (acc: Vec3 | null, v: Vec3, w: number): Vec3 =>
-  acc === null ? { x: w * v.x, y: w * v.y, z: w * v.z } : { x: acc.x + w * v.x, y: acc.y + w * v.y, z: acc.z + w * v.z };
+  acc === null
+    ? { x: w * v.x, y: w * v.y, z: w * v.z }
+    : { x: acc.x + w * v.x, y: acc.y + w * v.y, z: acc.z + w * v.z };
 
 /**
  * A number track at `time`: 'step' holds each key's value until the next
@@ -250,12 +277,14 @@ export function sampleQuatTrack(track: QuatTrack, time: number): Quat {
   requireKeys(where, times, values.length);
   for (let i = 0; i < values.length; i++) requireFiniteQuat(where, 'values', values[i]!, i);
   requireMode(where, interpolation, QUAT_MODES);
-  if (interpolation === 'euler-lerp' && order === undefined) throw new RangeError(`${where}: 'euler-lerp' needs the track's order`);
+  if (interpolation === 'euler-lerp' && order === undefined)
+    throw new RangeError(`${where}: 'euler-lerp' needs the track's order`);
   requireFinite(where, 'time', time);
   const keys = alignHemispheres(values);
   const { k, u } = locate(times, time);
   if (u === 0) return keys[k]!;
-  const p = keys[k]!, q = keys[k + 1]!;
+  const p = keys[k]!,
+    q = keys[k + 1]!;
   switch (interpolation) {
     case 'slerp':
       return slerp(p, q, u);
@@ -263,11 +292,13 @@ export function sampleQuatTrack(track: QuatTrack, time: number): Quat {
       return nlerp(p, q, u);
     case 'squad': {
       const last = keys.length - 1;
-      const control = (i: number) => squadControlPoint(keys[Math.max(i - 1, 0)]!, keys[i]!, keys[Math.min(i + 1, last)]!);
+      const control = (i: number) =>
+        squadControlPoint(keys[Math.max(i - 1, 0)]!, keys[i]!, keys[Math.min(i + 1, last)]!);
       return squad(p, control(k), control(k + 1), q, u);
     }
     case 'euler-lerp': {
-      const a = quatToEuler(p, order!).angles, b = quatToEuler(q, order!).angles;
+      const a = quatToEuler(p, order!).angles,
+        b = quatToEuler(q, order!).angles;
       return eulerToQuat(lerpVec3(a, b, u), order!);
     }
   }
@@ -306,7 +337,8 @@ export function segmentAt(times: readonly number[], t: number): Segment {
 export function frameTimes(fps: number, duration: number): number[] {
   requireFinite('frameTimes', 'fps', fps);
   requireFinite('frameTimes', 'duration', duration);
-  if (!(fps > 0) || !(duration > 0)) throw new RangeError(`frameTimes: fps (${fps}) and duration (${duration}) must be positive`);
+  if (!(fps > 0) || !(duration > 0))
+    throw new RangeError(`frameTimes: fps (${fps}) and duration (${duration}) must be positive`);
   const frames = fps * duration;
   const times: number[] = [];
   for (let k = 0; k / frames < 1 - 1e-12; k++) times.push(k / frames);
@@ -332,6 +364,7 @@ export function sampleTimes(n: number): number[] {
 export function angularSpeeds(orientations: readonly Quat[], times: readonly number[]): number[] {
   requireKeys('angularSpeeds', times, orientations.length);
   const speeds: number[] = [];
-  for (let i = 0; i + 1 < orientations.length; i++) speeds.push(angleBetween(orientations[i]!, orientations[i + 1]!) / (times[i + 1]! - times[i]!));
+  for (let i = 0; i + 1 < orientations.length; i++)
+    speeds.push(angleBetween(orientations[i]!, orientations[i + 1]!) / (times[i + 1]! - times[i]!));
   return speeds;
 }

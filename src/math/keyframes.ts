@@ -39,8 +39,11 @@ export function channel(keys: readonly (readonly number[])[], c: number): number
 export function sampleChannels(track: ChannelTrack, t: number): number[] {
   const { times, keys, interpolation } = track;
   const width = keys[0]?.length ?? 0;
-  if (keys.some((key) => key.length !== width)) throw new RangeError('sampleChannels: every key needs the same number of channels');
-  return Array.from({ length: width }, (_, c) => sampleScalarTrack({ times, values: channel(keys, c), interpolation }, t));
+  if (keys.some((key) => key.length !== width))
+    throw new RangeError('sampleChannels: every key needs the same number of channels');
+  return Array.from({ length: width }, (_, c) =>
+    sampleScalarTrack({ times, values: channel(keys, c), interpolation }, t),
+  );
 }
 
 /**
@@ -53,7 +56,8 @@ export function sampleChannels(track: ChannelTrack, t: number): number[] {
 export function catmullRomTangents(times: readonly number[], values: readonly number[]): number[] {
   const last = times.length - 1;
   return values.map((_, i) => {
-    const before = Math.max(i - 1, 0), after = Math.min(i + 1, last);
+    const before = Math.max(i - 1, 0),
+      after = Math.min(i + 1, last);
     return (values[after]! - values[before]!) / (times[after]! - times[before]!);
   });
 }
@@ -90,12 +94,22 @@ export function stepTime(list: readonly number[], t: number, direction: 1 | -1, 
  * already there): the keys and times with it, and its index. null when t is at
  * a key time (within `tolerance`) or outside (0, 1).
  */
-export function insertKey<K>(keys: readonly K[], times: readonly number[], t: number, key: K, tolerance = 0): { keys: K[]; times: number[]; index: number } | null {
+export function insertKey<K>(
+  keys: readonly K[],
+  times: readonly number[],
+  t: number,
+  key: K,
+  tolerance = 0,
+): { keys: K[]; times: number[]; index: number } | null {
   if (!(t > tolerance && t < 1 - tolerance)) return null;
   if (times.some((time) => Math.abs(time - t) <= tolerance)) return null;
   const index = times.findIndex((time) => time > t);
   if (index < 0) return null;
-  return { keys: [...keys.slice(0, index), key, ...keys.slice(index)], times: [...times.slice(0, index), t, ...times.slice(index)], index };
+  return {
+    keys: [...keys.slice(0, index), key, ...keys.slice(index)],
+    times: [...times.slice(0, index), t, ...times.slice(index)],
+    index,
+  };
 }
 
 /**
@@ -104,10 +118,16 @@ export function insertKey<K>(keys: readonly K[], times: readonly number[], t: nu
  * stretched back onto [0, 1] (the animation keeps its shape, on the shorter
  * track). null when fewer than `minKeys` would be left, or for no such key.
  */
-export function removeKey<K>(keys: readonly K[], times: readonly number[], index: number, minKeys = 2): { keys: K[]; times: number[] } | null {
+export function removeKey<K>(
+  keys: readonly K[],
+  times: readonly number[],
+  index: number,
+  minKeys = 2,
+): { keys: K[]; times: number[] } | null {
   if (!Number.isInteger(index) || index < 0 || index >= keys.length || keys.length - 1 < minKeys) return null;
   const left = times.filter((_, i) => i !== index);
-  const from = left[0]!, to = left[left.length - 1]!;
+  const from = left[0]!,
+    to = left[left.length - 1]!;
   return { keys: keys.filter((_, i) => i !== index), times: left.map((time) => (time - from) / (to - from)) };
 }
 
@@ -117,7 +137,8 @@ export function removeKey<K>(keys: readonly K[], times: readonly number[], index
  */
 export function moveKeyTime(times: readonly number[], index: number, time: number, gap: number): number[] {
   if (index <= 0 || index >= times.length - 1 || !Number.isFinite(time)) return [...times];
-  const lo = times[index - 1]! + gap, hi = times[index + 1]! - gap;
+  const lo = times[index - 1]! + gap,
+    hi = times[index + 1]! - gap;
   const moved = Math.min(hi, Math.max(lo, time));
   return times.map((v, i) => (i === index ? moved : v));
 }

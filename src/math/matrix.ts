@@ -46,19 +46,22 @@ export const IDENTITY4: Mat4 = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
  * lecture's R_x. Assumes a finite angle.
  */
 export function rotationX(a: number): Mat3 {
-  const c = Math.cos(a), s = Math.sin(a);
+  const c = Math.cos(a),
+    s = Math.sin(a);
   return [1, 0, 0, 0, c, -s, 0, s, c];
 }
 
 /** Rotation by `a` radians about y (z towards x), as the lecture's R_y. Assumes a finite angle. */
 export function rotationY(a: number): Mat3 {
-  const c = Math.cos(a), s = Math.sin(a);
+  const c = Math.cos(a),
+    s = Math.sin(a);
   return [c, 0, s, 0, 1, 0, -s, 0, c];
 }
 
 /** Rotation by `a` radians about z (x towards y), as the lecture's R_z. Assumes a finite angle. */
 export function rotationZ(a: number): Mat3 {
-  const c = Math.cos(a), s = Math.sin(a);
+  const c = Math.cos(a),
+    s = Math.sin(a);
   return [c, -s, 0, s, c, 0, 0, 0, 1];
 }
 
@@ -96,7 +99,17 @@ export function determinantMat3(m: Mat3): number {
 }
 
 /** The 3×3 determinant of the rows (a b c), (d e f), (g h i). */
-function det3(a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number): number {
+function det3(
+  a: number,
+  b: number,
+  c: number,
+  d: number,
+  e: number,
+  f: number,
+  g: number,
+  h: number,
+  i: number,
+): number {
   return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }
 
@@ -158,16 +171,49 @@ const MATRIX_LENGTHS = [9, 16] as const;
  */
 function orthonormalErrorOf(m: Mat3 | Mat4): number {
   const n = m.length === 16 ? 4 : 3;
-  const err = orthonormalError3(m[0]!, m[1]!, m[2]!, m[n]!, m[n + 1]!, m[n + 2]!, m[2 * n]!, m[2 * n + 1]!, m[2 * n + 2]!);
+  const err = orthonormalError3(
+    m[0]!,
+    m[1]!,
+    m[2]!,
+    m[n]!,
+    m[n + 1]!,
+    m[n + 2]!,
+    m[2 * n]!,
+    m[2 * n + 1]!,
+    m[2 * n + 2]!,
+  );
   if (n === 3) return err;
-  return Math.max(err, Math.abs(m[3]!), Math.abs(m[7]!), Math.abs(m[11]!), Math.abs(m[12]!), Math.abs(m[13]!), Math.abs(m[14]!), Math.abs(m[15]! - 1));
+  return Math.max(
+    err,
+    Math.abs(m[3]!),
+    Math.abs(m[7]!),
+    Math.abs(m[11]!),
+    Math.abs(m[12]!),
+    Math.abs(m[13]!),
+    Math.abs(m[14]!),
+    Math.abs(m[15]! - 1),
+  );
 }
 
 /** The largest |entry| of MMᵀ − I for the rows (a b c), (d e f), (g h i): row lengths minus 1, dots of distinct rows. */
-function orthonormalError3(a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number): number {
+function orthonormalError3(
+  a: number,
+  b: number,
+  c: number,
+  d: number,
+  e: number,
+  f: number,
+  g: number,
+  h: number,
+  i: number,
+): number {
   return Math.max(
-    Math.abs(a * a + b * b + c * c - 1), Math.abs(d * d + e * e + f * f - 1), Math.abs(g * g + h * h + i * i - 1),
-    Math.abs(a * d + b * e + c * f), Math.abs(a * g + b * h + c * i), Math.abs(d * g + e * h + f * i),
+    Math.abs(a * a + b * b + c * c - 1),
+    Math.abs(d * d + e * e + f * f - 1),
+    Math.abs(g * g + h * h + i * i - 1),
+    Math.abs(a * d + b * e + c * f),
+    Math.abs(a * g + b * h + c * i),
+    Math.abs(d * g + e * h + f * i),
   );
 }
 
@@ -191,7 +237,8 @@ function isWithin(orthonormalError: number, determinant: number, tolerance: numb
 export function checkRotation(m: Mat3 | Mat4, tolerance: number = ROTATION_TOLERANCE): RotationCheck {
   requireMatrix('checkRotation', m, MATRIX_LENGTHS);
   requireFinite('checkRotation', 'tolerance', tolerance);
-  const orthonormalError = orthonormalErrorOf(m), determinant = upperDeterminant(m);
+  const orthonormalError = orthonormalErrorOf(m),
+    determinant = upperDeterminant(m);
   return { ok: isWithin(orthonormalError, determinant, tolerance), orthonormalError, determinant };
 }
 
@@ -205,7 +252,8 @@ export function requireRotation(where: string, m: Mat3 | Mat4): void {
   // Fast path first: a NaN or ±Infinity entry makes the errors NaN or Infinity, so
   // `ok` is false, and the full entry-by-entry check then only runs to word the message.
   if (!Array.isArray(m) || (m.length !== 9 && m.length !== 16)) requireMatrix(where, m, MATRIX_LENGTHS);
-  const orthonormalError = orthonormalErrorOf(m), determinant = upperDeterminant(m);
+  const orthonormalError = orthonormalErrorOf(m),
+    determinant = upperDeterminant(m);
   if (!isWithin(orthonormalError, determinant, ROTATION_TOLERANCE)) {
     requireMatrix(where, m, MATRIX_LENGTHS);
     throw new RangeError(
@@ -227,9 +275,15 @@ export function inverseMat3(m: Mat3): Mat3 | null {
   if (!(Math.abs(det) >= SINGULAR_DETERMINANT)) return null;
   const k = 1 / det;
   return [
-    (e * i - f * h) * k, (c * h - b * i) * k, (b * f - c * e) * k,
-    (f * g - d * i) * k, (a * i - c * g) * k, (c * d - a * f) * k,
-    (d * h - e * g) * k, (b * g - a * h) * k, (a * e - b * d) * k,
+    (e * i - f * h) * k,
+    (c * h - b * i) * k,
+    (b * f - c * e) * k,
+    (f * g - d * i) * k,
+    (a * i - c * g) * k,
+    (c * d - a * f) * k,
+    (d * h - e * g) * k,
+    (b * g - a * h) * k,
+    (a * e - b * d) * k,
   ];
 }
 

@@ -103,7 +103,9 @@ function divide(q: Quat, d: number): Quat {
 function direction(v: Vec3): { length: number; unit: Vec3 | null } {
   const m = Math.max(Math.abs(v.x), Math.abs(v.y), Math.abs(v.z));
   if (m === 0) return { length: 0, unit: null };
-  const x = v.x / m, y = v.y / m, z = v.z / m;
+  const x = v.x / m,
+    y = v.y / m,
+    z = v.z / m;
   const n = Math.sqrt(x * x + y * y + z * z);
   return { length: m * n, unit: { x: x / n, y: y / n, z: z / n } };
 }
@@ -148,7 +150,8 @@ export function fromAxisAngle(axis: Vec3, angle: number): Quat {
   requireFiniteVec3('fromAxisAngle', 'axis', axis);
   requireFinite('fromAxisAngle', 'angle', angle);
   const u = direction(axis).unit;
-  if (u === null) throw new RangeError(`fromAxisAngle: the axis ${showVec(axis)} has zero length, so it names no direction`);
+  if (u === null)
+    throw new RangeError(`fromAxisAngle: the axis ${showVec(axis)} has zero length, so it names no direction`);
   const s = Math.sin(angle / 2);
   return { x: u.x * s, y: u.y * s, z: u.z * s, w: Math.cos(angle / 2) };
 }
@@ -244,7 +247,10 @@ function orthogonalDirection(p: Quat, q: Quat): Quat | null {
   // q − (p·q)p equals v − (v·p)p for v = q ∓ p; the smaller of the two is exact
   // in floating point when q is near ±p, so the direction keeps its digits.
   const s = dot(p, q) >= 0 ? -1 : 1;
-  const vx = q.x + s * p.x, vy = q.y + s * p.y, vz = q.z + s * p.z, vw = q.w + s * p.w;
+  const vx = q.x + s * p.x,
+    vy = q.y + s * p.y,
+    vz = q.z + s * p.z,
+    vw = q.w + s * p.w;
   const vp = vx * p.x + vy * p.y + vz * p.z + vw * p.w;
   const r = { x: vx - vp * p.x, y: vy - vp * p.y, z: vz - vp * p.z, w: vw - vp * p.w };
   const m = Math.max(Math.abs(r.x), Math.abs(r.y), Math.abs(r.z), Math.abs(r.w));
@@ -276,7 +282,8 @@ export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOp
   const q1 = flipped ? negate(q) : q;
 
   if (cosPhi > SLERP_LINEAR_THRESHOLD) {
-    const l1 = 1 - t, l2 = t;
+    const l1 = 1 - t,
+      l2 = t;
     const result = t === 0 ? copy(p) : normalize(combine(p, l1, q1, l2));
     return { result, phi, l1, l2, flipped, linearFallback: true, antipodal: false };
   }
@@ -291,7 +298,8 @@ export function slerpDetails(p: Quat, q: Quat, t: number, opts?: InterpolationOp
   // φ → π; the same point, written as cos(tφ)·p + sin(tφ)·e2, keeps unit length.
   const along = orthogonalDirection(p, q1);
   const antipodal = along === null;
-  const c1 = Math.cos(phi * t), c2 = Math.sin(phi * t);
+  const c1 = Math.cos(phi * t),
+    c2 = Math.sin(phi * t);
   const result = t === 0 ? copy(p) : combine(p, c1, along ?? perpendicular(p), c2);
   if (antipodal) return { result, phi, l1: c1, l2: c2, flipped, linearFallback: false, antipodal };
   return { result, phi, l1, l2, flipped, linearFallback: false, antipodal };
@@ -311,7 +319,10 @@ const ACOS_ACCURATE_BELOW = 0.9;
  */
 function halfChord(p: Quat, q: Quat, sign: number, cosPhi: number): number {
   const e = cosPhi >= 0 ? -sign : sign;
-  const dx = p.x + e * q.x, dy = p.y + e * q.y, dz = p.z + e * q.z, dw = p.w + e * q.w;
+  const dx = p.x + e * q.x,
+    dy = p.y + e * q.y,
+    dz = p.z + e * q.z,
+    dw = p.w + e * q.w;
   return Math.min(1, Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw) / 2);
 }
 
@@ -440,15 +451,35 @@ export function pow(q: Quat, s: number): Quat {
  */
 export function toMatrix4(q: Quat): Mat4 {
   const { x, y, z, w } = q;
-  const x2 = x + x, y2 = y + y, z2 = z + z;
-  const xx = x * x2, yy = y * y2, zz = z * z2;
-  const xy = x * y2, xz = x * z2, yz = y * z2;
-  const wx = w * x2, wy = w * y2, wz = w * z2;
+  const x2 = x + x,
+    y2 = y + y,
+    z2 = z + z;
+  const xx = x * x2,
+    yy = y * y2,
+    zz = z * z2;
+  const xy = x * y2,
+    xz = x * z2,
+    yz = y * z2;
+  const wx = w * x2,
+    wy = w * y2,
+    wz = w * z2;
   return [
-    1 - (yy + zz), xy - wz, xz + wy, 0,
-    xy + wz, 1 - (xx + zz), yz - wx, 0,
-    xz - wy, yz + wx, 1 - (xx + yy), 0,
-    0, 0, 0, 1,
+    1 - (yy + zz),
+    xy - wz,
+    xz + wy,
+    0,
+    xy + wz,
+    1 - (xx + zz),
+    yz - wx,
+    0,
+    xz - wy,
+    yz + wx,
+    1 - (xx + yy),
+    0,
+    0,
+    0,
+    0,
+    1,
   ];
 }
 
@@ -487,19 +518,45 @@ function branchOf(m00: number, m11: number, m22: number): RotationMatrixBranch {
 export function fromRotationMatrix(m: Mat3 | Mat4): Quat {
   requireRotation('fromRotationMatrix', m);
   const n = m.length === 16 ? 4 : 3;
-  const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!;
-  const m10 = m[n]!, m11 = m[n + 1]!, m12 = m[n + 2]!;
-  const m20 = m[2 * n]!, m21 = m[2 * n + 1]!, m22 = m[2 * n + 2]!;
+  const m00 = m[0]!,
+    m01 = m[1]!,
+    m02 = m[2]!;
+  const m10 = m[n]!,
+    m11 = m[n + 1]!,
+    m12 = m[n + 2]!;
+  const m20 = m[2 * n]!,
+    m21 = m[2 * n + 1]!,
+    m22 = m[2 * n + 2]!;
   // Each branch forms 4q_c·(q_x, q_y, q_z, q_w) for its component c: e.g. for w,
   // (m21 − m12, m02 − m20, m10 − m01, 1 + tr) = 4q_w·q. Normalizing then gives q
   // with one square root and one division, and makes a nearly-orthonormal typed
   // matrix give a unit quaternion.
   let x: number, y: number, z: number, w: number;
   switch (branchOf(m00, m11, m22)) {
-    case 'w': w = 1 + m00 + m11 + m22; x = m21 - m12; y = m02 - m20; z = m10 - m01; break;
-    case 'x': x = 1 + m00 - m11 - m22; w = m21 - m12; y = m01 + m10; z = m02 + m20; break;
-    case 'y': y = 1 - m00 + m11 - m22; w = m02 - m20; x = m01 + m10; z = m12 + m21; break;
-    case 'z': z = 1 - m00 - m11 + m22; w = m10 - m01; x = m02 + m20; y = m12 + m21; break;
+    case 'w':
+      w = 1 + m00 + m11 + m22;
+      x = m21 - m12;
+      y = m02 - m20;
+      z = m10 - m01;
+      break;
+    case 'x':
+      x = 1 + m00 - m11 - m22;
+      w = m21 - m12;
+      y = m01 + m10;
+      z = m02 + m20;
+      break;
+    case 'y':
+      y = 1 - m00 + m11 - m22;
+      w = m02 - m20;
+      x = m01 + m10;
+      z = m12 + m21;
+      break;
+    case 'z':
+      z = 1 - m00 - m11 + m22;
+      w = m10 - m01;
+      x = m02 + m20;
+      y = m12 + m21;
+      break;
   }
   const k = (w < 0 ? -1 : 1) / Math.sqrt(x * x + y * y + z * z + w * w);
   return { x: x * k, y: y * k, z: z * k, w: w * k };
@@ -511,12 +568,7 @@ export function fromRotationMatrix(m: Mat3 | Mat4): Quat {
  */
 export function rightMultiplyMatrix(q: Quat): Mat4 {
   const { x, y, z, w } = q;
-  return [
-    w, z, -y, x,
-    -z, w, x, y,
-    y, -x, w, z,
-    -x, -y, -z, w,
-  ];
+  return [w, z, -y, x, -z, w, x, y, y, -x, w, z, -x, -y, -z, w];
 }
 
 /**
@@ -525,10 +577,5 @@ export function rightMultiplyMatrix(q: Quat): Mat4 {
  */
 export function leftMultiplyMatrix(p: Quat): Mat4 {
   const { x, y, z, w } = p;
-  return [
-    w, -z, y, x,
-    z, w, -x, y,
-    -y, x, w, z,
-    -x, -y, -z, w,
-  ];
+  return [w, -z, y, x, z, w, -x, y, -y, x, w, z, -x, -y, -z, w];
 }

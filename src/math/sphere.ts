@@ -46,7 +46,10 @@ export function stereographicProject(u: Quat, pole: Quat = DEFAULT_POLE): Vec3 |
   const n = unitPole('stereographicProject', pole);
   const r = toSouthPole(u, n);
   // 1 − u·N = |u − N|²/2 for unit u, N: the difference keeps its digits next to the pole.
-  const dx = u.x - n.x, dy = u.y - n.y, dz = u.z - n.z, dw = u.w - n.w;
+  const dx = u.x - n.x,
+    dy = u.y - n.y,
+    dz = u.z - n.z,
+    dw = u.w - n.w;
   const denom = (dx * dx + dy * dy + dz * dz + dw * dw) / 2;
   if (denom === 0) return null;
   return { x: r.x / denom, y: r.y / denom, z: r.z / denom };
@@ -75,10 +78,14 @@ export function stereographicUnproject(v: Vec3, pole: Quat = DEFAULT_POLE): Quat
  */
 export const POLE_CANDIDATES: readonly Quat[] = (() => {
   const axes: Quat[] = [
-    DEFAULT_POLE, { x: 0, y: 0, z: 0, w: 1 },
-    { x: 1, y: 0, z: 0, w: 0 }, { x: -1, y: 0, z: 0, w: 0 },
-    { x: 0, y: 1, z: 0, w: 0 }, { x: 0, y: -1, z: 0, w: 0 },
-    { x: 0, y: 0, z: 1, w: 0 }, { x: 0, y: 0, z: -1, w: 0 },
+    DEFAULT_POLE,
+    { x: 0, y: 0, z: 0, w: 1 },
+    { x: 1, y: 0, z: 0, w: 0 },
+    { x: -1, y: 0, z: 0, w: 0 },
+    { x: 0, y: 1, z: 0, w: 0 },
+    { x: 0, y: -1, z: 0, w: 0 },
+    { x: 0, y: 0, z: 1, w: 0 },
+    { x: 0, y: 0, z: -1, w: 0 },
   ];
   const halves: Quat[] = [];
   for (let bits = 0; bits < 16; bits++) {

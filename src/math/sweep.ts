@@ -38,7 +38,8 @@ export function sweepCircle(axis: Vec3, p: Vec3): SweepCircle {
   requireFiniteVec3('sweepCircle', 'axis', axis);
   requireFiniteVec3('sweepCircle', 'p', p);
   const length = Math.hypot(axis.x, axis.y, axis.z);
-  if (!(length > 0)) throw new RangeError(`sweepCircle: the axis ${showVec(axis)} has zero length, so it names no direction`);
+  if (!(length > 0))
+    throw new RangeError(`sweepCircle: the axis ${showVec(axis)} has zero length, so it names no direction`);
   const u = { x: axis.x / length, y: axis.y / length, z: axis.z / length };
   const along = p.x * u.x + p.y * u.y + p.z * u.z;
   const centre = { x: along * u.x, y: along * u.y, z: along * u.z };
@@ -54,9 +55,14 @@ export function sweepCircle(axis: Vec3, p: Vec3): SweepCircle {
  */
 export function pointOnSweep(circle: SweepCircle, angle: number): Vec3 {
   requireFinite('pointOnSweep', 'angle', angle);
-  const c = Math.cos(angle), s = Math.sin(angle);
+  const c = Math.cos(angle),
+    s = Math.sin(angle);
   const { centre, start, side } = circle;
-  return { x: centre.x + c * start.x + s * side.x, y: centre.y + c * start.y + s * side.y, z: centre.z + c * start.z + s * side.z };
+  return {
+    x: centre.x + c * start.x + s * side.x,
+    y: centre.y + c * start.y + s * side.y,
+    z: centre.z + c * start.z + s * side.z,
+  };
 }
 
 /**

@@ -49,12 +49,23 @@ const QUAT_FIELDS = ['x', 'y', 'z', 'w'] as const;
 // times slower); only a failure goes through requireFiniteFields for the message.
 
 /** requireFiniteFields for a Vec3 (or Euler angles). */
-export function requireFiniteVec3(where: string, what: string, v: { readonly x: number; readonly y: number; readonly z: number }, index?: number): void {
-  if (!(Number.isFinite(v.x) && Number.isFinite(v.y) && Number.isFinite(v.z))) requireFiniteFields(where, what, v, VEC3_FIELDS, index);
+export function requireFiniteVec3(
+  where: string,
+  what: string,
+  v: { readonly x: number; readonly y: number; readonly z: number },
+  index?: number,
+): void {
+  if (!(Number.isFinite(v.x) && Number.isFinite(v.y) && Number.isFinite(v.z)))
+    requireFiniteFields(where, what, v, VEC3_FIELDS, index);
 }
 
 /** requireFiniteFields for a Quat. */
-export function requireFiniteQuat(where: string, what: string, q: { readonly x: number; readonly y: number; readonly z: number; readonly w: number }, index?: number): void {
+export function requireFiniteQuat(
+  where: string,
+  what: string,
+  q: { readonly x: number; readonly y: number; readonly z: number; readonly w: number },
+  index?: number,
+): void {
   if (!(Number.isFinite(q.x) && Number.isFinite(q.y) && Number.isFinite(q.z) && Number.isFinite(q.w))) {
     requireFiniteFields(where, what, q, QUAT_FIELDS, index);
   }
@@ -85,7 +96,9 @@ export function requireMatrix(where: string, m: readonly number[], lengths: read
   for (let i = 0; i < m.length; i++) {
     const v = m[i];
     if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new RangeError(`${where}: matrix entry ${i} (row ${Math.floor(i / Math.sqrt(m.length))}) is ${String(v)}; every entry must be a finite number`);
+      throw new RangeError(
+        `${where}: matrix entry ${i} (row ${Math.floor(i / Math.sqrt(m.length))}) is ${String(v)}; every entry must be a finite number`,
+      );
     }
   }
 }

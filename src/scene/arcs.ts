@@ -28,10 +28,20 @@ export interface ArcSpec {
 }
 
 /** The arc as a tube of `color`; null when there is no arc to draw (no angle or no radius). */
-export function createArc({ centre, start, quarter, radius, angle, tube }: ArcSpec, color: number, opacity = 1): Mesh | null {
+export function createArc(
+  { centre, start, quarter, radius, angle, tube }: ArcSpec,
+  color: number,
+  opacity = 1,
+): Mesh | null {
   const sweep = Math.min(Math.abs(angle), 2 * Math.PI);
   if (!(sweep > 0) || !(radius > 0)) return null;
-  const geometry = new TorusGeometry(radius, tube, TUBE_SEGMENTS, Math.max(4, Math.ceil((sweep / (2 * Math.PI)) * SEGMENTS_PER_TURN)), sweep);
+  const geometry = new TorusGeometry(
+    radius,
+    tube,
+    TUBE_SEGMENTS,
+    Math.max(4, Math.ceil((sweep / (2 * Math.PI)) * SEGMENTS_PER_TURN)),
+    sweep,
+  );
   const mesh = new Mesh(geometry, surfaceMaterial(color, opacity));
   // TorusGeometry runs from +x towards +y about +z: map those onto start, the way the angle turns, and the normal.
   const e1 = new Vector3(start.x, start.y, start.z).normalize();

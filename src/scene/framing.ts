@@ -46,7 +46,14 @@ export function frameView(view: View, points: readonly Vec3[], margin = 0.3, min
  * radians towards the world's up so that the picture keeps some depth, then frames `points` as
  * frameView does. (A circle in that plane is then seen as a circle, not edge-on.)
  */
-export function frameViewFacing(view: View, points: readonly Vec3[], normal: Vec3, tilt: number, margin = 0.3, minRadius = 0.8): void {
+export function frameViewFacing(
+  view: View,
+  points: readonly Vec3[],
+  normal: Vec3,
+  tilt: number,
+  margin = 0.3,
+  minRadius = 0.8,
+): void {
   const target = view.controls?.target ?? new Vector3();
   const n = new Vector3(normal.x, normal.y, normal.z).normalize();
   if (n.dot(view.camera.position.clone().sub(target)) < 0) n.negate();

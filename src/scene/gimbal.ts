@@ -6,7 +6,16 @@
  * and the outermost's), so at rest the three rings are mutually perpendicular
  * and the pivots of each child sit on its parent.
  */
-import { CylinderGeometry, Group, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, TorusGeometry, type Object3D } from 'three';
+import {
+  CylinderGeometry,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  MeshStandardMaterial,
+  SphereGeometry,
+  TorusGeometry,
+  type Object3D,
+} from 'three';
 import { fromAxisAngle, type Vec3 } from '../math/quaternion';
 import { AXIS_COLORS, createLabel, pointAlong, setQuaternion, type Axis } from './objects';
 
@@ -28,7 +37,14 @@ export function createRing({ radius, tube = 0.035, color, normal, opacity = 1 }:
   const geometry = new TorusGeometry(radius, tube, 12, 120);
   // TorusGeometry lies in the xy plane; turn its normal (+z) to +y, the direction pointAlong aims.
   geometry.rotateX(-Math.PI / 2);
-  const material = new MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.2, transparent: opacity < 1, opacity, depthWrite: opacity >= 1 });
+  const material = new MeshStandardMaterial({
+    color,
+    roughness: 0.5,
+    metalness: 0.2,
+    transparent: opacity < 1,
+    opacity,
+    depthWrite: opacity >= 1,
+  });
   const mesh = new Mesh(geometry, material);
   pointAlong(mesh, normal);
   return mesh;
@@ -74,7 +90,10 @@ export function createGimbal({ axes, radii = [1.6, 1.32, 1.04], tube = 0.035, la
 
   // The fixed stand: bearings on the outermost axis, which is a fixed world axis.
   for (const side of [1, -1]) {
-    const bearing = new Mesh(new SphereGeometry(0.07, 16, 10), new MeshStandardMaterial({ color: PIVOT_COLOR, roughness: 0.6 }));
+    const bearing = new Mesh(
+      new SphereGeometry(0.07, 16, 10),
+      new MeshStandardMaterial({ color: PIVOT_COLOR, roughness: 0.6 }),
+    );
     const u = UNIT[axes[0]];
     bearing.position.set(u.x * side * standRadius, u.y * side * standRadius, u.z * side * standRadius);
     root.add(bearing);

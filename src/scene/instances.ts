@@ -31,8 +31,15 @@ export interface TeapotInstancesOptions {
   readonly segments?: number;
 }
 
-export function createTeapotInstances(max: number, { size, color, segments = 5 }: TeapotInstancesOptions): TeapotInstances {
-  const mesh = new InstancedMesh(new TeapotGeometry(size, segments, true, true, true, true, true), surfaceMaterial(color), max);
+export function createTeapotInstances(
+  max: number,
+  { size, color, segments = 5 }: TeapotInstancesOptions,
+): TeapotInstances {
+  const mesh = new InstancedMesh(
+    new TeapotGeometry(size, segments, true, true, true, true, true),
+    surfaceMaterial(color),
+    max,
+  );
   // The instances move about the scene: one bounding sphere for all of them would go stale.
   mesh.frustumCulled = false;
   mesh.count = 0;

@@ -37,7 +37,8 @@ export function anchorOutward(label: CSS2DObject, { centre = ORIGIN, clear = 0 }
   let measured: { text: string; width: number; height: number } | null = null;
   const sizeOf = (element: HTMLElement) => {
     const text = element.textContent ?? '';
-    if (measured?.text !== text && element.isConnected) measured = { text, width: element.offsetWidth, height: element.offsetHeight };
+    if (measured?.text !== text && element.isConnected)
+      measured = { text, width: element.offsetWidth, height: element.offsetHeight };
     return measured?.text === text ? measured : null;
   };
   label.onBeforeRender = (renderer, _scene, camera) => {

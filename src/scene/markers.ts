@@ -28,7 +28,11 @@ export function createRing(radius: number, thickness: number, color: number, dir
 
 /** A tube of `radius` through `points` (at least 2), following them closely. */
 export function createTube(points: readonly Vec3[], radius: number, color: number, opacity = 1): Mesh {
-  const curve = new CatmullRomCurve3(points.map((p) => new Vector3(p.x, p.y, p.z)), false, 'centripetal');
+  const curve = new CatmullRomCurve3(
+    points.map((p) => new Vector3(p.x, p.y, p.z)),
+    false,
+    'centripetal',
+  );
   const geometry = new TubeGeometry(curve, Math.max(8, points.length * 2), radius, 8, false);
   return new Mesh(geometry, material(color, opacity));
 }

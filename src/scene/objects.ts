@@ -151,7 +151,10 @@ export function setPosition(object: Object3D, v: Vec3): void {
  * `count` teapots of one size sharing one geometry, each with its own material: several views of one lesson cost
  * one tessellation.
  */
-export function createTeapots(count: number, { size = 0.8, color = 0xc9a227, opacity = 1 }: TeapotOptions = {}): Mesh[] {
+export function createTeapots(
+  count: number,
+  { size = 0.8, color = 0xc9a227, opacity = 1 }: TeapotOptions = {},
+): Mesh[] {
   const geometry = new TeapotGeometry(size, 8, true, true, true, true, true);
   return Array.from({ length: count }, () => new Mesh(geometry, surfaceMaterial(color, opacity)));
 }

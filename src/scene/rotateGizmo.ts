@@ -24,7 +24,11 @@ export interface RotateGizmoOptions {
   readonly size?: number;
 }
 
-export function createRotateGizmo(view: View, object: Object3D, { onRotate, onChange, size = 0.9 }: RotateGizmoOptions): RotateGizmo {
+export function createRotateGizmo(
+  view: View,
+  object: Object3D,
+  { onRotate, onChange, size = 0.9 }: RotateGizmoOptions,
+): RotateGizmo {
   const controls = new TransformControls(view.camera, view.element);
   controls.setMode('rotate');
   controls.setSpace('world');

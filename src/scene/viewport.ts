@@ -87,7 +87,12 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   });
 
   const views: (View & { labels: CSS2DRenderer; minAspect: number })[] = specs.map((spec) => {
-    const region = el('div', { className: 'viewport-view', role: 'img', 'aria-label': spec.label, 'data-view': spec.id });
+    const region = el('div', {
+      className: 'viewport-view',
+      role: 'img',
+      'aria-label': spec.label,
+      'data-view': spec.id,
+    });
     regions.append(region);
     const scene = new Scene();
     addLights(scene);
@@ -106,7 +111,15 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       controls.update();
       controls.addEventListener('change', () => scheduler.request());
     }
-    return { id: spec.id, scene, camera, element: region, controls, labels, minAspect: spec.minAspect ?? DEFAULT_MIN_ASPECT };
+    return {
+      id: spec.id,
+      scene,
+      camera,
+      element: region,
+      controls,
+      labels,
+      minAspect: spec.minAspect ?? DEFAULT_MIN_ASPECT,
+    };
   });
 
   let frameCount = 0;
@@ -216,7 +229,8 @@ export function disposeTree(root: Object3D): void {
     mesh.geometry?.dispose();
     const materials = Array.isArray(mesh.material) ? mesh.material : mesh.material ? [mesh.material] : [];
     for (const material of materials) {
-      for (const value of Object.values(material)) if ((value as Texture | null)?.isTexture) (value as Texture).dispose();
+      for (const value of Object.values(material))
+        if ((value as Texture | null)?.isTexture) (value as Texture).dispose();
       material.dispose();
     }
     if (object instanceof CSS2DObject) object.element.remove();
@@ -239,7 +253,9 @@ export interface OrbitLink {
  * out. The link starts as `linked` says.
  */
 export function linkOrbits(viewport: Viewport, ids: readonly string[], linked = true): OrbitLink {
-  const views = ids.map((id) => viewport.view(id)).filter((view): view is View & { controls: OrbitControls } => view.controls !== null);
+  const views = ids
+    .map((id) => viewport.view(id))
+    .filter((view): view is View & { controls: OrbitControls } => view.controls !== null);
   let on = linked;
   let following = false;
   const follow = (leader: View & { controls: OrbitControls }) => {

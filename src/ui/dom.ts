@@ -4,13 +4,18 @@
  */
 type Props = Record<string, string | number | boolean | undefined>;
 
-export function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Props = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
+export function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  props: Props = {},
+  ...children: (Node | string)[]
+): HTMLElementTagNameMap[K] {
   const element = document.createElement(tag);
   for (const [key, value] of Object.entries(props)) {
     if (value === undefined) continue;
     if (key === 'text') element.textContent = String(value);
     else if (key === 'className') element.className = String(value);
-    else if (key.startsWith('aria-') || key.startsWith('data-') || key === 'role' || key === 'for') element.setAttribute(key, String(value));
+    else if (key.startsWith('aria-') || key.startsWith('data-') || key === 'role' || key === 'for')
+      element.setAttribute(key, String(value));
     else if (key in element) (element as unknown as Record<string, unknown>)[key] = value;
     else element.setAttribute(key, String(value));
   }

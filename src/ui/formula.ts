@@ -48,7 +48,10 @@ export interface MatrixTexOptions {
 }
 
 /** A row-major matrix with live numbers as a TeX string. */
-export function matrixTex(m: readonly number[], { rows, cols, highlight = [], className = 'm-entry', env = 'pmatrix' }: MatrixTexOptions): string {
+export function matrixTex(
+  m: readonly number[],
+  { rows, cols, highlight = [], className = 'm-entry', env = 'pmatrix' }: MatrixTexOptions,
+): string {
   const lines: string[] = [];
   for (let i = 0; i < rows; i++) {
     const cells: string[] = [];

@@ -34,7 +34,14 @@ export interface GeneralQuatEditor {
   set(q: Quat): void;
 }
 
-export function createGeneralQuatEditor({ name, value, range, decimals, t, onChange }: GeneralQuatEditorOptions): GeneralQuatEditor {
+export function createGeneralQuatEditor({
+  name,
+  value,
+  range,
+  decimals,
+  t,
+  onChange,
+}: GeneralQuatEditorOptions): GeneralQuatEditor {
   let current = value;
   // A field typed in since the value was last shown: Apply takes the fields only then, so that a field
   // merely showing the value (to `decimals`) never replaces the exact value it shows.
@@ -42,19 +49,38 @@ export function createGeneralQuatEditor({ name, value, range, decimals, t, onCha
   const id = nextId(`gquat-${name}`);
   const root = el('fieldset', { className: 'quat-editor general-quat', 'data-quat': name });
   root.append(el('legend', { text: t('quat.legend', { name }) }));
-  const message = el('p', { className: 'quat-message general-quat-message', id: `${id}-message`, 'aria-live': 'polite' });
+  const message = el('p', {
+    className: 'quat-message general-quat-message',
+    id: `${id}-message`,
+    'aria-live': 'polite',
+  });
 
   const fields = QUAT_COMPONENTS.map((component) => {
     const input = el('input', {
-      type: 'text', id: `${id}-${component}`, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false,
-      'data-component': component, 'aria-describedby': message.id,
+      type: 'text',
+      id: `${id}-${component}`,
+      inputMode: 'decimal',
+      className: 'number-field',
+      autocomplete: 'off',
+      spellcheck: false,
+      'data-component': component,
+      'aria-describedby': message.id,
     });
     const label = `${name}_${component}`;
     const wrap = el('span', { className: 'quat-field' }, el('label', { for: input.id, text: label }), input);
     return { component, input, label, wrap };
   });
-  const apply = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': `apply-${name}` });
-  root.append(el('div', { className: 'quat-fields' }, ...fields.map((f) => f.wrap)), el('div', { className: 'panel-row' }, apply), message);
+  const apply = el('button', {
+    type: 'button',
+    className: 'button',
+    text: t('quat.apply'),
+    'data-action': `apply-${name}`,
+  });
+  root.append(
+    el('div', { className: 'quat-fields' }, ...fields.map((f) => f.wrap)),
+    el('div', { className: 'panel-row' }, apply),
+    message,
+  );
 
   const written = (v: number) => formatUrlNumber(v, decimals);
   const markInvalid = (field: (typeof fields)[number], invalid: boolean) => {
@@ -79,7 +105,10 @@ export function createGeneralQuatEditor({ name, value, range, decimals, t, onCha
       const echo = text.length > MAX_ECHO ? `${text.slice(0, MAX_ECHO)}…` : text;
       return { problem: t('gquat.notNumber', { field: field.label, text: echo }) };
     }
-    if (parsed < range.min || parsed > range.max) return { problem: t('gquat.outOfRange', { field: field.label, value: text.trim(), min: range.min, max: range.max }) };
+    if (parsed < range.min || parsed > range.max)
+      return {
+        problem: t('gquat.outOfRange', { field: field.label, value: text.trim(), min: range.min, max: range.max }),
+      };
     return { value: Number(written(parsed)) };
   }
 
@@ -94,7 +123,12 @@ export function createGeneralQuatEditor({ name, value, range, decimals, t, onCha
       message.textContent = `${problems.join(' ')} ${t('gquat.kept', { name, value: fmtQuat(current) })}`;
       return;
     }
-    const [x, y, z, w] = read4.map(({ result }) => (result as { value: number }).value) as [number, number, number, number];
+    const [x, y, z, w] = read4.map(({ result }) => (result as { value: number }).value) as [
+      number,
+      number,
+      number,
+      number,
+    ];
     current = { x, y, z, w };
     edited = false;
     message.textContent = '';

@@ -78,13 +78,16 @@ export function createKeyEditor({ t, name, labels, fields = [], onChoose, onValu
 
       const { times } = state;
       const last = times.length - 1;
-      const range = chosen === 0 || chosen === last ? `end ${chosen === 0}` : `${chosen} ${times[chosen - 1]} ${times[chosen + 1]}`;
+      const range =
+        chosen === 0 || chosen === last ? `end ${chosen === 0}` : `${chosen} ${times[chosen - 1]} ${times[chosen + 1]}`;
       const focused = timeBox.contains(document.activeElement);
       if (range !== timeRange && !focused) {
         timeRange = range;
         timeField = null;
         if (chosen === 0 || chosen === last) {
-          timeBox.replaceChildren(el('p', { className: 'hint', text: chosen === 0 ? labels.firstTime : labels.lastTime }));
+          timeBox.replaceChildren(
+            el('p', { className: 'hint', text: chosen === 0 ? labels.firstTime : labels.lastTime }),
+          );
         } else {
           const index = chosen;
           const spec: SliderSpec = {

@@ -34,7 +34,10 @@ export interface ChapterLayout {
   readonly figures: HTMLElement;
 }
 
-export function createLayout(host: HTMLElement, { id, title, intro, proseHeading, prose, embed, t }: LayoutOptions): ChapterLayout {
+export function createLayout(
+  host: HTMLElement,
+  { id, title, intro, proseHeading, prose, embed, t }: LayoutOptions,
+): ChapterLayout {
   const root = el('article', { className: `chapter chapter-${id}`, 'data-chapter': id });
   const views = el('div', { className: 'chapter-views' });
   const primary = el('div', { className: 'chapter-primary' });

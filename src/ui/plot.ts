@@ -40,20 +40,53 @@ export interface LinePlot {
 }
 
 /** A plot with its accessible name, the x axis' label and the y axis' label. */
-export function createLinePlot({ label, xLabel, yLabel, name }: { label: string; xLabel: string; yLabel: string; name: string }): LinePlot {
-  const element = svg('svg', { class: 'line-plot', viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': label, 'data-plot': name });
+export function createLinePlot({
+  label,
+  xLabel,
+  yLabel,
+  name,
+}: {
+  label: string;
+  xLabel: string;
+  yLabel: string;
+  name: string;
+}): LinePlot {
+  const element = svg('svg', {
+    class: 'line-plot',
+    viewBox: `0 0 ${W} ${H}`,
+    role: 'img',
+    'aria-label': label,
+    'data-plot': name,
+  });
   const clipId = nextId(`plot-${name}`);
   const x = (t: number) => M.left + t * (W - M.left - M.right);
   const y0 = H - M.bottom;
   element.append(
-    svg('defs', {}, svg('clipPath', { id: clipId }, svg('rect', { x: M.left, y: M.top, width: W - M.left - M.right, height: y0 - M.top }))),
+    svg(
+      'defs',
+      {},
+      svg(
+        'clipPath',
+        { id: clipId },
+        svg('rect', { x: M.left, y: M.top, width: W - M.left - M.right, height: y0 - M.top }),
+      ),
+    ),
   );
   const fixed = svg('g');
-  fixed.append(svg('line', { x1: x(0), y1: y0, x2: x(1), y2: y0, class: 'plot-axis' }), svg('line', { x1: x(0), y1: M.top, x2: x(0), y2: y0, class: 'plot-axis' }));
+  fixed.append(
+    svg('line', { x1: x(0), y1: y0, x2: x(1), y2: y0, class: 'plot-axis' }),
+    svg('line', { x1: x(0), y1: M.top, x2: x(0), y2: y0, class: 'plot-axis' }),
+  );
   for (const t of [0, 0.5, 1]) {
     fixed.append(
       svg('line', { x1: n(x(t)), y1: y0, x2: n(x(t)), y2: y0 + 4, class: 'plot-axis' }),
-      svg('text', { x: n(x(t)), y: y0 + 14, class: 'plot-tick', 'text-anchor': 'middle', text: t === 0.5 ? '½' : String(t) }),
+      svg('text', {
+        x: n(x(t)),
+        y: y0 + 14,
+        class: 'plot-tick',
+        'text-anchor': 'middle',
+        text: t === 0.5 ? '½' : String(t),
+      }),
     );
   }
   fixed.append(
@@ -74,25 +107,55 @@ export function createLinePlot({ label, xLabel, yLabel, name }: { label: string;
       // Far beyond the top is drawn just beyond it: the clip hides it the same, and no coordinate is huge.
       const y = (v: number) => y0 - (Math.min(v, 1.5 * top) / top) * (y0 - M.top);
       const ticks = JSON.stringify([state.yTicks, state.guides]);
-      const sameCurves = drawn !== null && drawn.curves.length === state.curves.length && state.curves.every((c, i) => c.values === drawn!.curves[i]!.values && c.className === drawn!.curves[i]!.className);
+      const sameCurves =
+        drawn !== null &&
+        drawn.curves.length === state.curves.length &&
+        state.curves.every(
+          (c, i) => c.values === drawn!.curves[i]!.values && c.className === drawn!.curves[i]!.className,
+        );
       if (drawn?.top !== top || drawn.ticks !== ticks) {
         scale.replaceChildren(
           ...state.yTicks.flatMap((tick) => [
-            svg('line', { x1: x(0) - 4, y1: n(y(tick.value)), x2: x(1), y2: n(y(tick.value)), class: tick.value === 0 ? 'plot-axis' : 'plot-grid' }),
-            svg('text', { x: x(0) - 6, y: n(y(tick.value) + 3.5), class: 'plot-tick', 'text-anchor': 'end', text: tick.text }),
+            svg('line', {
+              x1: x(0) - 4,
+              y1: n(y(tick.value)),
+              x2: x(1),
+              y2: n(y(tick.value)),
+              class: tick.value === 0 ? 'plot-axis' : 'plot-grid',
+            }),
+            svg('text', {
+              x: x(0) - 6,
+              y: n(y(tick.value) + 3.5),
+              class: 'plot-tick',
+              'text-anchor': 'end',
+              text: tick.text,
+            }),
           ]),
-          ...(state.guides ?? []).map((g) => svg('line', { x1: x(0), y1: n(y(g)), x2: x(1), y2: n(y(g)), class: 'plot-guide' })),
+          ...(state.guides ?? []).map((g) =>
+            svg('line', { x1: x(0), y1: n(y(g)), x2: x(1), y2: n(y(g)), class: 'plot-guide' }),
+          ),
         );
       }
       if (drawn?.top !== top || !sameCurves) {
-        lines.replaceChildren(...state.curves.flatMap((curve) => pieces(curve).map((points) => svg('polyline', { points: pointsAttr(points.map(([t, v]) => [x(t), y(v)])), class: `plot-curve ${curve.className}` }))));
+        lines.replaceChildren(
+          ...state.curves.flatMap((curve) =>
+            pieces(curve).map((points) =>
+              svg('polyline', {
+                points: pointsAttr(points.map(([t, v]) => [x(t), y(v)])),
+                class: `plot-curve ${curve.className}`,
+              }),
+            ),
+          ),
+        );
       }
       drawn = { top, ticks, curves: state.curves };
       const xt = n(x(state.t));
       marks.replaceChildren(
         svg('line', { x1: xt, y1: M.top, x2: xt, y2: y0, class: 'plot-now' }),
         ...state.curves.flatMap((curve) =>
-          curve.now === null || curve.now === undefined || curve.now > top ? [] : [svg('circle', { cx: xt, cy: n(y(curve.now)), r: 3.5, class: `plot-dot ${curve.className}` })],
+          curve.now === null || curve.now === undefined || curve.now > top
+            ? []
+            : [svg('circle', { cx: xt, cy: n(y(curve.now)), r: 3.5, class: `plot-dot ${curve.className}` })],
         ),
       );
     },

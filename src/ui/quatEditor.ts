@@ -83,8 +83,16 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   const axisPane = el('div', { className: 'quat-pane', 'data-pane': 'axis' });
   const axisFields = (['x', 'y', 'z'] as const).map((c) => numberInput(`${id}-axis-${c}`, t(`quat.axis.${c}`)));
   const angleField = numberInput(`${id}-angle`, t('quat.angle'));
-  const applyAxis = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': 'apply-axis' });
-  axisPane.append(el('div', { className: 'quat-fields' }, ...axisFields.map((f) => f.wrap), angleField.wrap), applyAxis);
+  const applyAxis = el('button', {
+    type: 'button',
+    className: 'button',
+    text: t('quat.apply'),
+    'data-action': 'apply-axis',
+  });
+  axisPane.append(
+    el('div', { className: 'quat-fields' }, ...axisFields.map((f) => f.wrap), angleField.wrap),
+    applyAxis,
+  );
   // Typed fields apply together, on Apply or Enter (not on leaving a field, so Tab moves on to the
   // next component without rewriting the others). Fields merely showing the current value (rounded
   // to 4 decimals) are not applied again, or the note and the exact value would be lost.
@@ -94,9 +102,10 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     if (!axisEdited) return;
     const [ax, ay, az] = axisFields.map((f) => parseNumber(f.input.value));
     const angle = parseNumber(angleField.input.value);
-    if (ax == null || ay == null || az == null || angle == null) return message.textContent = t('quat.notNumbers'), undefined;
-    if (Math.hypot(ax, ay, az) < 1e-12) return message.textContent = t('quat.zeroAxis'), undefined;
-    if (Math.abs(angle) > 720) return message.textContent = t('quat.angleRange'), undefined;
+    if (ax == null || ay == null || az == null || angle == null)
+      return ((message.textContent = t('quat.notNumbers')), undefined);
+    if (Math.hypot(ax, ay, az) < 1e-12) return ((message.textContent = t('quat.zeroAxis')), undefined);
+    if (Math.abs(angle) > 720) return ((message.textContent = t('quat.angleRange')), undefined);
     axisEdited = false;
     commit(fromAxisAngle({ x: ax, y: ay, z: az }, degToRad(angle)));
   };
@@ -108,16 +117,23 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
 
   // Components, normalized with a note.
   const componentPane = el('div', { className: 'quat-pane', 'data-pane': 'components' });
-  const componentFields = (['x', 'y', 'z', 'w'] as const).map((c) => numberInput(`${id}-${c}`, `${name}${c === 'w' ? '_w' : `_${c}`}`, c));
-  const applyComponents = el('button', { type: 'button', className: 'button', text: t('quat.apply'), 'data-action': 'apply-components' });
+  const componentFields = (['x', 'y', 'z', 'w'] as const).map((c) =>
+    numberInput(`${id}-${c}`, `${name}${c === 'w' ? '_w' : `_${c}`}`, c),
+  );
+  const applyComponents = el('button', {
+    type: 'button',
+    className: 'button',
+    text: t('quat.apply'),
+    'data-action': 'apply-components',
+  });
   componentPane.append(el('div', { className: 'quat-fields' }, ...componentFields.map((f) => f.wrap)), applyComponents);
   const fromComponents = () => {
     if (!componentsEdited) return;
     const c = componentFields.map((f) => parseNumber(f.input.value));
-    if (c.some((v) => v === null)) return message.textContent = t('quat.notNumbers'), undefined;
+    if (c.some((v) => v === null)) return ((message.textContent = t('quat.notNumbers')), undefined);
     const q = quat(c[0]!, c[1]!, c[2]!, c[3]!);
     const n = norm(q);
-    if (!(n > 1e-12) || !Number.isFinite(n)) return message.textContent = t('quat.zero'), undefined;
+    if (!(n > 1e-12) || !Number.isFinite(n)) return ((message.textContent = t('quat.zero')), undefined);
     const unit = quat(q.x / n, q.y / n, q.z / n, q.w / n);
     componentsEdited = false;
     commit(unit, Math.abs(n - 1) > UNIT_NOTE_TOLERANCE ? t('quat.normalized', { norm: fmt(n) }) : null);
@@ -141,7 +157,9 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     if (except !== 'euler') {
       // Keep the slider angles the student chose when they still give this rotation.
       const again = eulerToQuat(anglesToRadians(eulerShown), 'xyz');
-      const same = Math.abs(Math.abs(again.x * current.x + again.y * current.y + again.z * current.z + again.w * current.w) - 1) < 1e-9;
+      const same =
+        Math.abs(Math.abs(again.x * current.x + again.y * current.y + again.z * current.z + again.w * current.w) - 1) <
+        1e-9;
       if (!same) {
         eulerShown = eulerDegrees(current);
         eulerSliders.set(eulerShown);
@@ -171,7 +189,15 @@ function eulerDegrees(q: Quat) {
 }
 
 function numberInput(id: string, label: string, key?: string) {
-  const input = el('input', { type: 'text', id, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false, 'data-component': key ?? '' });
+  const input = el('input', {
+    type: 'text',
+    id,
+    inputMode: 'decimal',
+    className: 'number-field',
+    autocomplete: 'off',
+    spellcheck: false,
+    'data-component': key ?? '',
+  });
   const wrap = el('span', { className: 'quat-field' }, el('label', { for: id, text: label }), input);
   return { input, wrap };
 }

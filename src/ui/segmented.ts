@@ -15,7 +15,13 @@ export interface Segmented<V extends string> {
   relabel(labels: readonly string[]): void;
 }
 
-export function createSegmented<V extends string>(legend: string, choices: readonly Choice<V>[], initial: V, onChange: (value: V) => void, name = nextId('choice')): Segmented<V> {
+export function createSegmented<V extends string>(
+  legend: string,
+  choices: readonly Choice<V>[],
+  initial: V,
+  onChange: (value: V) => void,
+  name = nextId('choice'),
+): Segmented<V> {
   const fieldset = el('fieldset', { className: 'segmented', 'data-control': name });
   fieldset.append(el('legend', { text: legend }));
   const inputs = new Map<V, HTMLInputElement>();

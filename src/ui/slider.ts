@@ -28,13 +28,36 @@ export interface SliderField {
   readonly value: number;
 }
 
-export function createSlider(spec: SliderSpec, initial: number, onChange: (value: number) => void, t: Translate): SliderField {
+export function createSlider(
+  spec: SliderSpec,
+  initial: number,
+  onChange: (value: number) => void,
+  t: Translate,
+): SliderField {
   const id = nextId(`field-${spec.key}`);
   const decimals = spec.decimals ?? (spec.step >= 1 ? 0 : Math.max(0, Math.ceil(-Math.log10(spec.step))));
   let value = initial;
 
-  const range = el('input', { type: 'range', id: `${id}-range`, min: spec.min, max: spec.max, step: spec.step, value: String(initial), 'aria-label': spec.label, 'data-key': spec.key });
-  const number = el('input', { type: 'text', id, inputMode: 'decimal', className: 'number-field', value: fmt(initial, decimals), 'data-key': spec.key, autocomplete: 'off', spellcheck: false });
+  const range = el('input', {
+    type: 'range',
+    id: `${id}-range`,
+    min: spec.min,
+    max: spec.max,
+    step: spec.step,
+    value: String(initial),
+    'aria-label': spec.label,
+    'data-key': spec.key,
+  });
+  const number = el('input', {
+    type: 'text',
+    id,
+    inputMode: 'decimal',
+    className: 'number-field',
+    value: fmt(initial, decimals),
+    'data-key': spec.key,
+    autocomplete: 'off',
+    spellcheck: false,
+  });
   const error = el('span', { className: 'field-error', id: `${id}-error`, 'aria-live': 'polite' });
   number.setAttribute('aria-describedby', error.id);
   const label = el('label', { for: id, text: spec.label });
@@ -94,7 +117,17 @@ export function createSlider(spec: SliderSpec, initial: number, onChange: (value
     'div',
     { className: 'slider-field', 'data-field': spec.key },
     label,
-    el('div', { className: 'slider-row' }, range, el('span', { className: 'number-wrap' }, number, spec.unit ? el('span', { className: 'unit', text: spec.unit }) : '')),
+    el(
+      'div',
+      { className: 'slider-row' },
+      range,
+      el(
+        'span',
+        { className: 'number-wrap' },
+        number,
+        spec.unit ? el('span', { className: 'unit', text: spec.unit }) : '',
+      ),
+    ),
     error,
   );
   return {
@@ -129,7 +162,8 @@ export function createSliders<K extends string>(
   }
   return {
     set(next) {
-      for (const [key, v] of Object.entries(next) as [K, number | undefined][]) if (v !== undefined) fields.get(key)?.set(v);
+      for (const [key, v] of Object.entries(next) as [K, number | undefined][])
+        if (v !== undefined) fields.get(key)?.set(v);
     },
   };
 }

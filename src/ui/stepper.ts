@@ -29,14 +29,41 @@ export interface Stepper {
   set(value: number): void;
 }
 
-export function createStepper(spec: StepperSpec, initial: number, onChange: (value: number) => void, t: Translate): Stepper {
+export function createStepper(
+  spec: StepperSpec,
+  initial: number,
+  onChange: (value: number) => void,
+  t: Translate,
+): Stepper {
   const id = nextId(`stepper-${spec.key}`);
   let value = initial;
-  const input = el('input', { type: 'number', id, className: 'number-field stepper-field', min: spec.min, max: spec.max, step: 1, value: String(initial), 'data-key': spec.key, inputMode: 'numeric' });
+  const input = el('input', {
+    type: 'number',
+    id,
+    className: 'number-field stepper-field',
+    min: spec.min,
+    max: spec.max,
+    step: 1,
+    value: String(initial),
+    'data-key': spec.key,
+    inputMode: 'numeric',
+  });
   const error = el('span', { className: 'field-error', id: `${id}-error`, 'aria-live': 'polite' });
   input.setAttribute('aria-describedby', error.id);
-  const less = el('button', { type: 'button', className: 'button stepper-button', text: '−', 'aria-label': spec.less, 'data-action': `${spec.key}-less` });
-  const more = el('button', { type: 'button', className: 'button stepper-button', text: '+', 'aria-label': spec.more, 'data-action': `${spec.key}-more` });
+  const less = el('button', {
+    type: 'button',
+    className: 'button stepper-button',
+    text: '−',
+    'aria-label': spec.less,
+    'data-action': `${spec.key}-less`,
+  });
+  const more = el('button', {
+    type: 'button',
+    className: 'button stepper-button',
+    text: '+',
+    'aria-label': spec.more,
+    'data-action': `${spec.key}-more`,
+  });
 
   const show = () => {
     if (document.activeElement !== input) input.value = String(value);
@@ -60,7 +87,8 @@ export function createStepper(spec: StepperSpec, initial: number, onChange: (val
     const kept = t('field.keptValue', { value });
     if (parsed === null) setError(`${t('field.invalidNumber')} ${kept}`);
     else if (!Number.isInteger(parsed)) setError(`${spec.wholeNumber} ${kept}`);
-    else if (parsed < spec.min || parsed > spec.max) setError(`${t('field.outOfRange', { min: spec.min, max: spec.max })} ${kept}`);
+    else if (parsed < spec.min || parsed > spec.max)
+      setError(`${t('field.outOfRange', { min: spec.min, max: spec.max })} ${kept}`);
     else return accept(parsed);
     input.value = String(value);
   });

@@ -6,7 +6,11 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 
 type Attrs = Record<string, string | number | undefined>;
 
-export function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Attrs = {}, ...children: (Node | string)[]): SVGElementTagNameMap[K] {
+export function svg<K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attrs: Attrs = {},
+  ...children: (Node | string)[]
+): SVGElementTagNameMap[K] {
   const element = document.createElementNS(SVG_NS, tag);
   for (const [key, value] of Object.entries(attrs)) {
     if (value === undefined) continue;
@@ -21,4 +25,5 @@ export function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Attrs =
 export const n = (value: number): string => (Math.abs(value) < 5e-5 ? '0' : value.toFixed(4));
 
 /** A polyline's `points` attribute. */
-export const pointsAttr = (points: readonly (readonly [number, number])[]): string => points.map(([x, y]) => `${n(x)},${n(y)}`).join(' ');
+export const pointsAttr = (points: readonly (readonly [number, number])[]): string =>
+  points.map(([x, y]) => `${n(x)},${n(y)}`).join(' ');

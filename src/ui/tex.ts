@@ -21,10 +21,17 @@ export interface EulerProductOptions {
  * "R_z(−45°) R_y(60°) R_x(45°) = (factors) = (M)": an Euler product in the
  * order its factors multiply, its angles in degrees, and its matrix.
  */
-export function eulerProductTex(factors: readonly EulerFactor[], matrix: Mat3, { symbols, showFactors = false }: EulerProductOptions = {}): string {
+export function eulerProductTex(
+  factors: readonly EulerFactor[],
+  matrix: Mat3,
+  { symbols, showFactors = false }: EulerProductOptions = {},
+): string {
   const numeric = factors.map((f) => `R_${f.axis}(${fmt(radToDeg(f.angle), 2)}^\\circ)`).join('\\,');
-  const lines = symbols ? [`R &= ${factors.map((f) => `R_${f.axis}(${symbols[f.axis]})`).join('\\,')}`, `&= ${numeric}`] : [`& ${numeric}`];
-  if (showFactors) lines.push(`&= ${factors.map((f) => matrixTex(f.matrix, { rows: 3, cols: 3, className: 'f-entry' })).join('')}`);
+  const lines = symbols
+    ? [`R &= ${factors.map((f) => `R_${f.axis}(${symbols[f.axis]})`).join('\\,')}`, `&= ${numeric}`]
+    : [`& ${numeric}`];
+  if (showFactors)
+    lines.push(`&= ${factors.map((f) => matrixTex(f.matrix, { rows: 3, cols: 3, className: 'f-entry' })).join('')}`);
   lines.push(`&= ${matrixTex(matrix, { rows: 3, cols: 3 })}`);
   return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
 }
@@ -32,7 +39,10 @@ export function eulerProductTex(factors: readonly EulerFactor[], matrix: Mat3, {
 /** The two 4×4 matrices of a product pq: M of eq. (11.27), built on q (pq = M_q p), and N of eq. (11.28), built on p (pq = N_p q). */
 export type ProductMatrixKind = 'M' | 'N';
 
-const PRODUCT_MATRIX: Readonly<Record<ProductMatrixKind, (of: Quat) => Mat4>> = { M: rightMultiplyMatrix, N: leftMultiplyMatrix };
+const PRODUCT_MATRIX: Readonly<Record<ProductMatrixKind, (of: Quat) => Mat4>> = {
+  M: rightMultiplyMatrix,
+  N: leftMultiplyMatrix,
+};
 
 /** "M_{\mathbf q}", "N_{\mathbf p}", or "M_{\mathbf q^*}" when it is built on the conjugate (eq. 11.29). */
 export function productMatrixName(kind: ProductMatrixKind, letter: string, conjugated = false): string {
@@ -48,7 +58,10 @@ export function productMatrixName(kind: ProductMatrixKind, letter: string, conju
  */
 export function productMatrixSymbolsTex(kind: ProductMatrixKind, letter: string, conjugated = false): string {
   const build = PRODUCT_MATRIX[kind];
-  const byComponent = QUAT_COMPONENTS.map((component) => ({ component, matrix: build(unitQuaternion(UNIT_OF_COMPONENT[component])) }));
+  const byComponent = QUAT_COMPONENTS.map((component) => ({
+    component,
+    matrix: build(unitQuaternion(UNIT_OF_COMPONENT[component])),
+  }));
   const rows: string[] = [];
   for (let i = 0; i < 4; i++) {
     const cells: string[] = [];
@@ -62,4 +75,3 @@ export function productMatrixSymbolsTex(kind: ProductMatrixKind, letter: string,
   }
   return `\\begin{pmatrix} ${rows.join(' \\\\ ')} \\end{pmatrix}`;
 }
-

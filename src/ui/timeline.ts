@@ -39,7 +39,8 @@ export interface KeyframeState {
 }
 
 /** The key times in use: the state's own, or evenly spaced. */
-export const keyTimesOf = (state: Pick<KeyframeState, 'keys' | 'times'>): readonly number[] => state.times ?? evenTimes(state.keys.length);
+export const keyTimesOf = (state: Pick<KeyframeState, 'keys' | 'times'>): readonly number[] =>
+  state.times ?? evenTimes(state.keys.length);
 
 /**
  * The time the track is read at: t itself, or the key's own time when t is at
@@ -51,7 +52,8 @@ export function trackTime(times: readonly number[], t: number): number {
 }
 
 /** The chosen key, within the keys there are. */
-export const chosenKey = (state: Pick<KeyframeState, 'keys' | 'key'>): number => Math.min(Math.max(0, Math.round(state.key)), state.keys.length - 1);
+export const chosenKey = (state: Pick<KeyframeState, 'keys' | 'key'>): number =>
+  Math.min(Math.max(0, Math.round(state.key)), state.keys.length - 1);
 
 /** Times as the URL writes them (4 decimals), or null when they are evenly spaced (the URL leaves them out). */
 export function timesForState(times: readonly number[]): readonly number[] | null {
@@ -74,31 +76,69 @@ export function addKeyBlock(state: KeyframeState, spec: KeysParam): 'full' | 'at
 }
 
 /** A key with `value` put in at the current t, and chosen; null when addKeyBlock says no. */
-export function addKeyPatch(state: KeyframeState, value: readonly number[], spec: KeysParam): Pick<KeyframeState, 'keys' | 'times' | 'key'> | null {
+export function addKeyPatch(
+  state: KeyframeState,
+  value: readonly number[],
+  spec: KeysParam,
+): Pick<KeyframeState, 'keys' | 'times' | 'key'> | null {
   if (addKeyBlock(state, spec)) return null;
   const inserted = insertKey(state.keys, keyTimesOf(state), state.t, roundKey(value, spec), TIME_TOLERANCE);
   return inserted && { keys: inserted.keys, times: timesForState(inserted.times), key: inserted.index };
 }
 
 /** The chosen key taken out (its neighbour chosen next); null when only the fewest keys are left. */
-export function removeKeyPatch(state: KeyframeState, spec: KeysParam): Pick<KeyframeState, 'keys' | 'times' | 'key'> | null {
+export function removeKeyPatch(
+  state: KeyframeState,
+  spec: KeysParam,
+): Pick<KeyframeState, 'keys' | 'times' | 'key'> | null {
   const index = chosenKey(state);
   const removed = removeKey(state.keys, keyTimesOf(state), index, spec.minKeys);
-  return removed && { keys: removed.keys, times: timesForState(removed.times), key: Math.min(index, removed.keys.length - 1) };
+  return (
+    removed && {
+      keys: removed.keys,
+      times: timesForState(removed.times),
+      key: Math.min(index, removed.keys.length - 1),
+    }
+  );
 }
 
 /** Key `index` moved to `time` on the track, kept `gap` from its neighbours (the ends stay at 0 and 1). */
-export function keyTimePatch(state: KeyframeState, index: number, time: number, gap = KEY_GAP): Pick<KeyframeState, 'times'> {
+export function keyTimePatch(
+  state: KeyframeState,
+  index: number,
+  time: number,
+  gap = KEY_GAP,
+): Pick<KeyframeState, 'times'> {
   return { times: timesForState(moveKeyTime(keyTimesOf(state), index, roundShown(time, TIME_DECIMALS), gap)) };
 }
 
 /** Component `component` of key `index` set to `value` (rounded as the URL writes it). */
-export function keyValuePatch(state: KeyframeState, index: number, component: number, value: number, spec: KeysParam): Pick<KeyframeState, 'keys'> {
-  return { keys: state.keys.map((key, i) => (i === index ? roundKey(key.map((v, c) => (c === component ? value : v)), spec) : key)) };
+export function keyValuePatch(
+  state: KeyframeState,
+  index: number,
+  component: number,
+  value: number,
+  spec: KeysParam,
+): Pick<KeyframeState, 'keys'> {
+  return {
+    keys: state.keys.map((key, i) =>
+      i === index
+        ? roundKey(
+            key.map((v, c) => (c === component ? value : v)),
+            spec,
+          )
+        : key,
+    ),
+  };
 }
 
 /** A whole key replaced (rounded as the URL writes it). */
-export function keyPatch(state: KeyframeState, index: number, values: readonly number[], spec: KeysParam): Pick<KeyframeState, 'keys'> {
+export function keyPatch(
+  state: KeyframeState,
+  index: number,
+  values: readonly number[],
+  spec: KeysParam,
+): Pick<KeyframeState, 'keys'> {
   return { keys: state.keys.map((key, i) => (i === index ? roundKey(values, spec) : key)) };
 }
 
@@ -117,9 +157,14 @@ export interface PlayHost {
  */
 export function playTrack(kit: PlayHost, seconds: number, shown: (t: number) => number = (t) => t): void {
   const from = kit.state.t >= 1 - TIME_TOLERANCE ? 0 : kit.state.t;
-  kit.player.play('t', (1 - from) * seconds, (p) => kit.update({ t: p >= 1 ? 1 : roundShown(shown(from + (1 - from) * p), TIME_DECIMALS) }), {
-    onStop: () => kit.update({}),
-  });
+  kit.player.play(
+    't',
+    (1 - from) * seconds,
+    (p) => kit.update({ t: p >= 1 ? 1 : roundShown(shown(from + (1 - from) * p), TIME_DECIMALS) }),
+    {
+      onStop: () => kit.update({}),
+    },
+  );
 }
 
 /** What the Play button does: pause what plays, else play t (see playTrack). */
@@ -187,7 +232,8 @@ export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemove
     { action: 'next-step', text: labels.nextStep, run: target((s) => s.steps, 1) },
     { action: 'next-key', text: labels.nextKey, run: target((s) => s.times, 1) },
   ] as const;
-  const button = (action: string, text = '', primary = false) => el('button', { type: 'button', className: primary ? 'button primary' : 'button', 'data-action': action, text });
+  const button = (action: string, text = '', primary = false) =>
+    el('button', { type: 'button', className: primary ? 'button primary' : 'button', 'data-action': action, text });
   const buttons = new Map<string, HTMLButtonElement>();
   const steps = el('div', { className: 'panel-row track-steps' });
   for (const spec of specs) {
@@ -201,7 +247,13 @@ export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemove
   add.addEventListener('click', onAddKey);
   remove.addEventListener('click', onRemoveKey);
   const why = el('p', { className: 'hint track-why', 'aria-live': 'polite' });
-  const element = el('div', { className: 'track-controls' }, steps, el('div', { className: 'panel-row track-keys' }, add, remove), why);
+  const element = el(
+    'div',
+    { className: 'track-controls' },
+    steps,
+    el('div', { className: 'panel-row track-keys' }, add, remove),
+    why,
+  );
 
   return {
     element,
@@ -210,7 +262,8 @@ export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemove
       const play = buttons.get('play')!;
       play.textContent = state.playing ? labels.pause : labels.play;
       play.setAttribute('aria-pressed', String(state.playing));
-      const can = (list: readonly number[], direction: 1 | -1) => stepTime(list, state.t, direction, TIME_TOLERANCE) !== null;
+      const can = (list: readonly number[], direction: 1 | -1) =>
+        stepTime(list, state.t, direction, TIME_TOLERANCE) !== null;
       buttons.get('prev-key')!.disabled = !can(state.times, -1);
       buttons.get('next-key')!.disabled = !can(state.times, 1);
       buttons.get('prev-step')!.disabled = !can(state.steps, -1);
@@ -218,7 +271,10 @@ export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemove
       add.disabled = state.addBlock !== null;
       remove.disabled = !state.canRemove;
       remove.textContent = labels.removeKey(state.chosenName);
-      const reasons = [state.addBlock === 'full' ? labels.full : state.addBlock === 'atKey' ? labels.atKey : '', state.canRemove ? '' : labels.fewest];
+      const reasons = [
+        state.addBlock === 'full' ? labels.full : state.addBlock === 'atKey' ? labels.atKey : '',
+        state.canRemove ? '' : labels.fewest,
+      ];
       why.textContent = reasons.filter(Boolean).join(' ');
     },
   };
@@ -264,7 +320,8 @@ const TRACK_Y = 24;
 const pct = (t: number) => `${(100 * Math.min(1, Math.max(0, t))).toFixed(3)}%`;
 const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
 /** "k₁₂": a letter with an index as subscript digits (a key's name). */
-export const subscripted = (letter: string, index: number): string => letter + String(index).replace(/\d/g, (d) => SUBSCRIPTS[Number(d)]!);
+export const subscripted = (letter: string, index: number): string =>
+  letter + String(index).replace(/\d/g, (d) => SUBSCRIPTS[Number(d)]!);
 
 export function createTimeline(options: TimelineOptions): Timeline {
   const root = svg('svg', { class: 'timeline-svg', role: 'img', 'aria-label': options.label });
@@ -336,7 +393,11 @@ export function createTimeline(options: TimelineOptions): Timeline {
       }
       if (marks.samples !== drawnSamples) {
         drawnSamples = marks.samples;
-        samples.replaceChildren(...(marks.samples ?? []).map((time) => svg('circle', { cx: pct(time), cy: TRACK_Y - 12, r: 3.5, class: 'timeline-sample' })));
+        samples.replaceChildren(
+          ...(marks.samples ?? []).map((time) =>
+            svg('circle', { cx: pct(time), cy: TRACK_Y - 12, r: 3.5, class: 'timeline-sample' }),
+          ),
+        );
       }
       const { times } = marks;
       segment.setAttribute('x1', pct(times[marks.segment] ?? 0));
@@ -356,7 +417,13 @@ export function createTimeline(options: TimelineOptions): Timeline {
             svg('circle', { cx: pct(time), cy: TRACK_Y, r: 7, class: cls, 'data-key': i, 'data-time': fmt(time) }),
             // A bigger, invisible target around each dot, for fingers.
             svg('circle', { cx: pct(time), cy: TRACK_Y, r: 14, class: 'timeline-key-target', 'data-key': i }),
-            svg('text', { x: pct(time), y: TRACK_Y + 23, class: 'timeline-key-name', 'text-anchor': 'middle', text: options.keyName(i) }),
+            svg('text', {
+              x: pct(time),
+              y: TRACK_Y + 23,
+              class: 'timeline-key-name',
+              'text-anchor': 'middle',
+              text: options.keyName(i),
+            }),
           ];
         }),
       );

@@ -18,14 +18,28 @@ export interface Toggles<V extends string> {
   set(values: readonly V[]): void;
 }
 
-export function createToggles<V extends string>(legend: string, specs: readonly ToggleSpec<V>[], initial: readonly V[], onChange: (values: V[]) => void, name = nextId('toggles')): Toggles<V> {
+export function createToggles<V extends string>(
+  legend: string,
+  specs: readonly ToggleSpec<V>[],
+  initial: readonly V[],
+  onChange: (values: V[]) => void,
+  name = nextId('toggles'),
+): Toggles<V> {
   const fieldset = el('fieldset', { className: 'toggles', 'data-control': name });
   fieldset.append(el('legend', { text: legend }));
   const inputs = new Map<V, HTMLInputElement>();
   for (const spec of specs) {
     const id = nextId(`${name}-${spec.value}`);
-    const input = el('input', { type: 'checkbox', id, value: spec.value, checked: initial.includes(spec.value), 'data-toggle': spec.value });
-    input.addEventListener('change', () => onChange(specs.filter((s) => inputs.get(s.value)?.checked).map((s) => s.value)));
+    const input = el('input', {
+      type: 'checkbox',
+      id,
+      value: spec.value,
+      checked: initial.includes(spec.value),
+      'data-toggle': spec.value,
+    });
+    input.addEventListener('change', () =>
+      onChange(specs.filter((s) => inputs.get(s.value)?.checked).map((s) => s.value)),
+    );
     inputs.set(spec.value, input);
     const label = el('label', { for: id, text: spec.label });
     const row = el('div', { className: 'toggle' }, input, label);

@@ -10,7 +10,10 @@ import { parseParams, serializeParams, type ParamSpec } from '../../src/app/para
 import { CHAPTER_IDS } from '../../src/app/registry';
 import { chapterParams } from '../../src/app/runtime';
 
-const folders = (glob: Record<string, unknown>) => Object.keys(glob).map((path) => path.split('/').at(-2)!).sort();
+const folders = (glob: Record<string, unknown>) =>
+  Object.keys(glob)
+    .map((path) => path.split('/').at(-2)!)
+    .sort();
 const metaFiles = import.meta.glob('../../src/chapters/*/meta.ts');
 const indexFiles = import.meta.glob('../../src/chapters/*/index.ts');
 
@@ -52,7 +55,12 @@ function isUsable(spec: ParamSpec, value: unknown): boolean {
   switch (spec.kind) {
     case 'number':
       if (value === null) return spec.default === null;
-      return finite(value) && (value as number) >= spec.min && (value as number) <= spec.max && (!spec.integer || Number.isInteger(value));
+      return (
+        finite(value) &&
+        (value as number) >= spec.min &&
+        (value as number) <= spec.max &&
+        (!spec.integer || Number.isInteger(value))
+      );
     case 'enum':
       return (spec.values as readonly unknown[]).includes(value);
     case 'bool':
@@ -76,7 +84,16 @@ function isUsable(spec: ParamSpec, value: unknown): boolean {
         Array.isArray(value) &&
         value.length >= spec.minKeys &&
         value.length <= spec.maxKeys &&
-        value.every((key: unknown) => Array.isArray(key) && key.length === spec.components.length && key.every((c: unknown, i) => finite(c) && (spec.unit || ((c as number) >= spec.components[i]!.min && (c as number) <= spec.components[i]!.max))))
+        value.every(
+          (key: unknown) =>
+            Array.isArray(key) &&
+            key.length === spec.components.length &&
+            key.every(
+              (c: unknown, i) =>
+                finite(c) &&
+                (spec.unit || ((c as number) >= spec.components[i]!.min && (c as number) <= spec.components[i]!.max)),
+            ),
+        )
       );
     case 'times':
       return value === null || (Array.isArray(value) && value.every(finite));
@@ -110,7 +127,8 @@ describe.each(CHAPTER_IDS)('chapter %s', (id) => {
     const keys = chapterParams(c).map((s) => s.key);
     expect(new Set(keys).size, `parameter keys ${keys.join(', ')}`).toBe(keys.length);
     for (const key of keys) expect(['embed', 'lang', 'play', 'present'], `${key} is the shell's`).not.toContain(key);
-    for (const key of [...c.intro, ...c.prose, ...(c.proseHeading ? [c.proseHeading] : [])]) expect(c.texts.en, key).toHaveProperty(key);
+    for (const key of [...c.intro, ...c.prose, ...(c.proseHeading ? [c.proseHeading] : [])])
+      expect(c.texts.en, key).toHaveProperty(key);
   });
 
   it('parses every hostile value of every parameter into a usable state, with a notice, and never throws', async () => {
@@ -130,8 +148,13 @@ describe.each(CHAPTER_IDS)('chapter %s', (id) => {
           (spec.kind === 'vec3' && !spec.nonZero && raw === '0,0,0') ||
           (spec.kind === 'quat' && spec.general !== undefined && raw === '0,0,0,0') ||
           (spec.kind === 'numbers' && spec.length === 2 && raw === '1,2');
-        if (!accepted) expect(notices.map((n) => n.name), label).toEqual([spec.key]);
-        for (const notice of notices) expect(notice.value.length, `${label}: the echo is shortened`).toBeLessThanOrEqual(41);
+        if (!accepted)
+          expect(
+            notices.map((n) => n.name),
+            label,
+          ).toEqual([spec.key]);
+        for (const notice of notices)
+          expect(notice.value.length, `${label}: the echo is shortened`).toBeLessThanOrEqual(41);
         // What is written back reads back the same, silently.
         const again = parseParams(specs, new URLSearchParams(serializeParams(specs, state)));
         expect(again.notices, `${label} round trip`).toEqual([]);

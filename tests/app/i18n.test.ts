@@ -11,7 +11,11 @@ const folder = (path: string) => path.split('/').at(-2)!;
 /** Every room's text: the shell's and each chapter's, English beside Korean. */
 const rooms: [string, Texts, Texts | undefined][] = [
   ['shell', shellEn, shellKo],
-  ...Object.entries(english).map(([path, en]): [string, Texts, Texts | undefined] => [folder(path), en, korean[path.replace('text.en', 'text.ko')]]),
+  ...Object.entries(english).map(([path, en]): [string, Texts, Texts | undefined] => [
+    folder(path),
+    en,
+    korean[path.replace('text.en', 'text.ko')],
+  ]),
 ];
 const placeholders = (s: string) => [...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();
 
@@ -60,6 +64,8 @@ describe('translator', () => {
 
   it('fills placeholders as text', () => {
     const t = translator('en');
-    expect(t('notice.clamped', { name: 'x', value: '<b>500</b>', used: '180' })).toBe('“x” = <b>500</b> is out of range; clamped to 180.');
+    expect(t('notice.clamped', { name: 'x', value: '<b>500</b>', used: '180' })).toBe(
+      '“x” = <b>500</b> is out of range; clamped to 180.',
+    );
   });
 });

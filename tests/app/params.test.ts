@@ -1,5 +1,20 @@
 import { describe, expect, it } from 'vitest';
-import { boolParam, enumParam, evenTimes, formatUrlNumber, keysParam, listParam, numberParam, numbersParam, parseNumber, parseParams, quatParam, serializeParams, timesParam, vec3Param } from '../../src/app/params';
+import {
+  boolParam,
+  enumParam,
+  evenTimes,
+  formatUrlNumber,
+  keysParam,
+  listParam,
+  numberParam,
+  numbersParam,
+  parseNumber,
+  parseParams,
+  quatParam,
+  serializeParams,
+  timesParam,
+  vec3Param,
+} from '../../src/app/params';
 import { quat } from '../../src/math/quaternion';
 
 const specs = [
@@ -23,19 +38,31 @@ describe('parseNumber', () => {
     expect(parseNumber('1e-3')).toBe(0.001);
   });
   it('rejects what Number() would quietly accept', () => {
-    for (const text of ['', ' ', '0x10', 'Infinity', '-Infinity', 'NaN', '1,5', '12abc', '1e400', '--1']) expect(parseNumber(text), text).toBeNull();
+    for (const text of ['', ' ', '0x10', 'Infinity', '-Infinity', 'NaN', '1,5', '12abc', '1e400', '--1'])
+      expect(parseNumber(text), text).toBeNull();
   });
 });
 
 describe('parseParams', () => {
   it('gives every default, silently, when nothing is in the URL', () => {
     const { state, notices } = parse('');
-    expect(state).toEqual({ order: 'xyz', x: 30, step: 3, long: false, q: quat(0, 0, 0, 1), axis: { x: 0, y: 0, z: 1 }, m: null, show: ['nlerp'] });
+    expect(state).toEqual({
+      order: 'xyz',
+      x: 30,
+      step: 3,
+      long: false,
+      q: quat(0, 0, 0, 1),
+      axis: { x: 0, y: 0, z: 1 },
+      m: null,
+      show: ['nlerp'],
+    });
     expect(notices).toEqual([]);
   });
 
   it('reads good values of every kind', () => {
-    const { state, notices } = parse('order=XYZ&x=-45.25&step=0&long=1&q=0,0,0.7071068,0.7071068&axis=1,2,3&m=1,0,0,0,1,0,0,0,1&show=lerp,nlerp');
+    const { state, notices } = parse(
+      'order=XYZ&x=-45.25&step=0&long=1&q=0,0,0.7071068,0.7071068&axis=1,2,3&m=1,0,0,0,1,0,0,0,1&show=lerp,nlerp',
+    );
     expect(notices).toEqual([]);
     expect(state.order).toBe('XYZ');
     expect(state.x).toBe(-45.25);
@@ -114,7 +141,9 @@ describe('serializeParams', () => {
   });
 
   it('round-trips: parse(serialize(state)) is the same state', () => {
-    const { state } = parse('order=XYZ&x=-45.25&step=1&long=1&q=0.5,0.5,0.5,0.5&axis=1,2,3&m=0,-1,0,1,0,0,0,0,1&show=lerp');
+    const { state } = parse(
+      'order=XYZ&x=-45.25&step=1&long=1&q=0.5,0.5,0.5,0.5&axis=1,2,3&m=0,-1,0,1,0,0,0,0,1&show=lerp',
+    );
     const again = parseParams(specs, new URLSearchParams(serializeParams(specs, state)));
     expect(again.notices).toEqual([]);
     expect(again.state).toEqual(state);
@@ -123,9 +152,30 @@ describe('serializeParams', () => {
 
 describe('keyframes, times and the other kinds the later chapters use', () => {
   const kf = [
-    keysParam('keys', { components: [{ min: -10, max: 10, decimals: 4 }, { min: -10, max: 10, decimals: 4 }, { min: -720, max: 720, decimals: 2 }], minKeys: 2, maxKeys: 8, default: [[0, 0, 0], [5, 0, 90]] }),
+    keysParam('keys', {
+      components: [
+        { min: -10, max: 10, decimals: 4 },
+        { min: -10, max: 10, decimals: 4 },
+        { min: -720, max: 720, decimals: 2 },
+      ],
+      minKeys: 2,
+      maxKeys: 8,
+      default: [
+        [0, 0, 0],
+        [5, 0, 90],
+      ],
+    }),
     timesParam('times', 'keys'),
-    keysParam('quats', { components: [0, 1, 2, 3].map(() => ({ min: -1, max: 1, decimals: 6 })), minKeys: 2, maxKeys: 8, default: [[0, 0, 0, 1], [0, 0, 1, 0]], unit: true }),
+    keysParam('quats', {
+      components: [0, 1, 2, 3].map(() => ({ min: -1, max: 1, decimals: 6 })),
+      minKeys: 2,
+      maxKeys: 8,
+      default: [
+        [0, 0, 0, 1],
+        [0, 0, 1, 0],
+      ],
+      unit: true,
+    }),
     quatParam('p', quat(1, 2, 3, 4), { general: { min: -1000, max: 1000 } }),
     vec3Param('from', { x: 0, y: 0, z: 0 }, { range: { min: -180, max: 180 }, decimals: 2 }),
     numbersParam('pt', 2, [1, 0], 4, { min: -10, max: 10 }),
@@ -134,16 +184,29 @@ describe('keyframes, times and the other kinds the later chapters use', () => {
   const read = (query: string) => parseParams(kf, new URLSearchParams(query));
 
   it('reads keys as lists of numbers, clamps each component to its range, and keeps at most maxKeys', () => {
-    expect(read('keys=1,2,30;-3,4,-45.5;0,0,720').state.keys).toEqual([[1, 2, 30], [-3, 4, -45.5], [0, 0, 720]]);
+    expect(read('keys=1,2,30;-3,4,-45.5;0,0,720').state.keys).toEqual([
+      [1, 2, 30],
+      [-3, 4, -45.5],
+      [0, 0, 720],
+    ]);
     const clamped = read('keys=11,2,30;0,0,800');
-    expect(clamped.state.keys).toEqual([[10, 2, 30], [0, 0, 720]]);
+    expect(clamped.state.keys).toEqual([
+      [10, 2, 30],
+      [0, 0, 720],
+    ]);
     expect(clamped.notices).toMatchObject([{ kind: 'clamped', name: 'keys', used: '10,2,30;0,0,720' }]);
     const nine = Array.from({ length: 9 }, (_, i) => `${i},0,0`).join(';');
     expect(read(`keys=${nine}`).state.keys).toHaveLength(8);
     for (const bad of ['1,2,30', '1,2;3,4', '1,2,3;a,b,c', '', ';', '1,2,3;;4,5,6']) {
       const { state, notices } = read(`keys=${bad}`);
-      expect(state.keys, bad).toEqual([[0, 0, 0], [5, 0, 90]]);
-      expect(notices.map((n) => n.kind), bad).toEqual(['invalid']);
+      expect(state.keys, bad).toEqual([
+        [0, 0, 0],
+        [5, 0, 90],
+      ]);
+      expect(
+        notices.map((n) => n.kind),
+        bad,
+      ).toEqual(['invalid']);
     }
   });
 
@@ -160,7 +223,10 @@ describe('keyframes, times and the other kinds the later chapters use', () => {
 
   it('normalizes quaternion keys with a notice and refuses a zero one', () => {
     const scaled = read('quats=0,0,0,2;0,3,0,0');
-    expect(scaled.state.quats).toEqual([[0, 0, 0, 1], [0, 1, 0, 0]]);
+    expect(scaled.state.quats).toEqual([
+      [0, 0, 0, 1],
+      [0, 1, 0, 0],
+    ]);
     expect(scaled.notices).toMatchObject([{ kind: 'normalized', name: 'quats' }]);
     expect(read('quats=0,0,0,0;0,1,0,0').notices).toMatchObject([{ kind: 'invalid', name: 'quats' }]);
   });
@@ -188,7 +254,9 @@ describe('keyframes, times and the other kinds the later chapters use', () => {
   });
 
   it('round-trips every new kind', () => {
-    const { state } = read('keys=1.5,2,30;-3,4,-45.5&times=0,1&quats=0,0,0.707107,0.707107;0,1,0,0&p=1,0,0,0&from=10,20,30&pt=0.5,0.25&rangle=-30');
+    const { state } = read(
+      'keys=1.5,2,30;-3,4,-45.5&times=0,1&quats=0,0,0.707107,0.707107;0,1,0,0&p=1,0,0,0&from=10,20,30&pt=0.5,0.25&rangle=-30',
+    );
     const again = parseParams(kf, new URLSearchParams(serializeParams(kf, state)));
     expect(again.notices).toEqual([]);
     expect(again.state).toEqual(state);

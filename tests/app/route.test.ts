@@ -34,7 +34,12 @@ describe('parseRoute', () => {
 
 describe('buildHash and commonPairs', () => {
   it('writes readable commas and leaves out an empty query', () => {
-    expect(buildHash('slerp', [['q', '0,0,0.707107,0.707107'], ['t', '0.5']])).toBe('#/slerp?q=0,0,0.707107,0.707107&t=0.5');
+    expect(
+      buildHash('slerp', [
+        ['q', '0,0,0.707107,0.707107'],
+        ['t', '0.5'],
+      ]),
+    ).toBe('#/slerp?q=0,0,0.707107,0.707107&t=0.5');
     expect(buildHash('euler', [])).toBe('#/euler');
     expect(buildHash(null, [])).toBe('#/');
   });

@@ -8,14 +8,37 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
 import { describe, expect, it } from 'vitest';
-import { EULER_ORDERS, anglesToRadians, eulerToQuat, factorAxes, quatToEuler, type EulerAngles, type EulerOrder } from '../../src/math/euler';
+import {
+  EULER_ORDERS,
+  anglesToRadians,
+  eulerToQuat,
+  factorAxes,
+  quatToEuler,
+  type EulerAngles,
+  type EulerOrder,
+} from '../../src/math/euler';
 import { sampleQuatTrack } from '../../src/math/interpolate';
 import { applyMat3, determinantMat3 } from '../../src/math/matrix';
 import { angleBetween, dot, negate, type Quat } from '../../src/math/quaternion';
 import { radToDeg } from '../../src/math/vector';
 import {
-  METHODS, PRESETS, SAMPLES, SPOUT_TIP, SPOUT_TIP_UNIT, TEAPOT_SIZE, eulerInterpolationModel, eulerPose, keysOf, matrixPose,
-  presetOf, slerpPose, speedAt, speedsWithGaps, tracksOf, type EulerInterpolationState, type PresetId,
+  METHODS,
+  PRESETS,
+  SAMPLES,
+  SPOUT_TIP,
+  SPOUT_TIP_UNIT,
+  TEAPOT_SIZE,
+  eulerInterpolationModel,
+  eulerPose,
+  keysOf,
+  matrixPose,
+  presetOf,
+  slerpPose,
+  speedAt,
+  speedsWithGaps,
+  tracksOf,
+  type EulerInterpolationState,
+  type PresetId,
 } from '../../src/chapters/euler-interpolation/model';
 import { DEG, expectQuatClose, expectSameRotation, expectVecClose } from '../math/helpers';
 
@@ -50,22 +73,28 @@ describe('the spout tip', () => {
 
 describe('every method at and between the keys', () => {
   it('starts at p and ends at q: Euler and slerp exactly (up to sign), the blend with det 1', () => {
-    fc.assert(fc.property(orderArb, anglesArb, anglesArb, (order, from, to) => {
-      const keys = keysOf(order, from, to);
-      expectQuatClose(eulerPose(keys, order, 0).quat, keys.p, 1e-12);
-      expectQuatClose(eulerPose(keys, order, 1).quat, keys.q, 1e-12);
-      // slerp ends at the q it heads for: −q when it flipped.
-      expectQuatClose(slerpPose(keys, 0).quat, keys.p, 1e-12);
-      expectQuatClose(slerpPose(keys, 1).quat, keys.qAligned, 1e-12);
-      for (const [t, key] of [[0, keys.p], [1, keys.q]] as const) {
-        const blend = matrixPose(keys, t);
-        expect(blend.det).toBeCloseTo(1, 12);
-        expect(blend.correction!).toBeLessThan(1e-9);
-        expectSameRotation(blend.quat!, key, 1e-9);
-        // Read from a matrix: w ≥ 0.
-        expect(blend.quat!.w).toBeGreaterThanOrEqual(0);
-      }
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, anglesArb, anglesArb, (order, from, to) => {
+        const keys = keysOf(order, from, to);
+        expectQuatClose(eulerPose(keys, order, 0).quat, keys.p, 1e-12);
+        expectQuatClose(eulerPose(keys, order, 1).quat, keys.q, 1e-12);
+        // slerp ends at the q it heads for: −q when it flipped.
+        expectQuatClose(slerpPose(keys, 0).quat, keys.p, 1e-12);
+        expectQuatClose(slerpPose(keys, 1).quat, keys.qAligned, 1e-12);
+        for (const [t, key] of [
+          [0, keys.p],
+          [1, keys.q],
+        ] as const) {
+          const blend = matrixPose(keys, t);
+          expect(blend.det).toBeCloseTo(1, 12);
+          expect(blend.correction!).toBeLessThan(1e-9);
+          expectSameRotation(blend.quat!, key, 1e-9);
+          // Read from a matrix: w ≥ 0.
+          expect(blend.quat!.w).toBeGreaterThanOrEqual(0);
+        }
+      }),
+      RUNS,
+    );
   });
 
   it('lerps the angles as given, per axis: θ(t) = (1 − t)θ₀ + tθ₁, halfway at t = ½', () => {
@@ -85,58 +114,95 @@ describe('every method at and between the keys', () => {
         const [a, b, c] = factorAxes(order);
         return { [a]: outer1, [b]: middle, [c]: outer2 } as unknown as EulerAngles;
       });
-    fc.assert(fc.property(orderArb.chain((order) => fc.tuple(fc.constant(order), canonical(order), canonical(order), t01)), ([order, from, to, t]) => {
-      const keys = keysOf(order, from, to);
-      const track = sampleQuatTrack({ times: [0, 1], values: [keys.p, keys.q], interpolation: 'euler-lerp', order }, t);
-      expectSameRotation(eulerPose(keys, order, t).quat, track, 1e-9);
-    }), RUNS);
+    fc.assert(
+      fc.property(
+        orderArb.chain((order) => fc.tuple(fc.constant(order), canonical(order), canonical(order), t01)),
+        ([order, from, to, t]) => {
+          const keys = keysOf(order, from, to);
+          const track = sampleQuatTrack(
+            { times: [0, 1], values: [keys.p, keys.q], interpolation: 'euler-lerp', order },
+            t,
+          );
+          expectSameRotation(eulerPose(keys, order, t).quat, track, 1e-9);
+        },
+      ),
+      RUNS,
+    );
   });
 
   it('slerps on the short side: q is flipped to −q when p·q < 0, and the pose is slerp’s', () => {
-    fc.assert(fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
-      const keys = keysOf(order, from, to);
-      expect(keys.flipped).toBe(dot(keys.p, keys.q) < 0);
-      expect(dot(keys.p, keys.qAligned)).toBeGreaterThanOrEqual(0);
-      const pose = slerpPose(keys, t);
-      // On the arc: θt from p and θ(1 − t) from q.
-      expect(angleBetween(keys.p, pose.quat)).toBeCloseTo(keys.theta * t, 8);
-      expect(angleBetween(pose.quat, keys.q)).toBeCloseTo(keys.theta * (1 - t), 8);
-      // The lecture's coefficients give the same s.
-      const s = pose.quat, q = keys.qAligned, p = keys.p;
-      expectQuatClose(s, { x: pose.l1 * p.x + pose.l2 * q.x, y: pose.l1 * p.y + pose.l2 * q.y, z: pose.l1 * p.z + pose.l2 * q.z, w: pose.l1 * p.w + pose.l2 * q.w }, 1e-9);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
+        const keys = keysOf(order, from, to);
+        expect(keys.flipped).toBe(dot(keys.p, keys.q) < 0);
+        expect(dot(keys.p, keys.qAligned)).toBeGreaterThanOrEqual(0);
+        const pose = slerpPose(keys, t);
+        // On the arc: θt from p and θ(1 − t) from q.
+        expect(angleBetween(keys.p, pose.quat)).toBeCloseTo(keys.theta * t, 8);
+        expect(angleBetween(pose.quat, keys.q)).toBeCloseTo(keys.theta * (1 - t), 8);
+        // The lecture's coefficients give the same s.
+        const s = pose.quat,
+          q = keys.qAligned,
+          p = keys.p;
+        expectQuatClose(
+          s,
+          {
+            x: pose.l1 * p.x + pose.l2 * q.x,
+            y: pose.l1 * p.y + pose.l2 * q.y,
+            z: pose.l1 * p.z + pose.l2 * q.z,
+            w: pose.l1 * p.w + pose.l2 * q.w,
+          },
+          1e-9,
+        );
+      }),
+      RUNS,
+    );
   });
 });
 
 describe('the matrix blend', () => {
   it('has det M(t) = 1 − 2t(1 − t)(1 − cos θ): below 1 between keys, cos²(θ/2) halfway', () => {
-    fc.assert(fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
-      const keys = keysOf(order, from, to);
-      const blend = matrixPose(keys, t);
-      expect(blend.det).toBeCloseTo(determinantMat3(blend.matrix), 14);
-      expect(blend.det).toBeCloseTo(1 - 2 * t * (1 - t) * (1 - Math.cos(keys.theta)), 9);
-      expect(blend.det).toBeLessThanOrEqual(1 + 1e-12);
-      expect(matrixPose(keys, 0.5).det).toBeCloseTo(Math.cos(keys.theta / 2) ** 2, 9);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
+        const keys = keysOf(order, from, to);
+        const blend = matrixPose(keys, t);
+        expect(blend.det).toBeCloseTo(determinantMat3(blend.matrix), 14);
+        expect(blend.det).toBeCloseTo(1 - 2 * t * (1 - t) * (1 - Math.cos(keys.theta)), 9);
+        expect(blend.det).toBeLessThanOrEqual(1 + 1e-12);
+        expect(matrixPose(keys, 0.5).det).toBeCloseTo(Math.cos(keys.theta / 2) ** 2, 9);
+      }),
+      RUNS,
+    );
   });
 
   it('has its nearest rotation on slerp’s path, at the same place only at ½', () => {
-    fc.assert(fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
-      const keys = keysOf(order, from, to);
-      fc.pre(keys.theta < 170 * DEG);
-      const { quat } = matrixPose(keys, t);
-      // On the geodesic from p to q: the two angles add up to θ.
-      expect(angleBetween(keys.p, quat!) + angleBetween(quat!, keys.q)).toBeCloseTo(keys.theta, 7);
-      expect(angleBetween(matrixPose(keys, 0.5).quat!, slerpPose(keys, 0.5).quat)).toBeLessThan(1e-7);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
+        const keys = keysOf(order, from, to);
+        fc.pre(keys.theta < 170 * DEG);
+        const { quat } = matrixPose(keys, t);
+        // On the geodesic from p to q: the two angles add up to θ.
+        expect(angleBetween(keys.p, quat!) + angleBetween(quat!, keys.q)).toBeCloseTo(keys.theta, 7);
+        expect(angleBetween(matrixPose(keys, 0.5).quat!, slerpPose(keys, 0.5).quat)).toBeLessThan(1e-7);
+      }),
+      RUNS,
+    );
   });
 
   it('moves the spout tip along the straight chord between its key positions', () => {
-    fc.assert(fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
-      const keys = keysOf(order, from, to);
-      const a = applyMat3(keys.rp, SPOUT_TIP), b = applyMat3(keys.rq, SPOUT_TIP);
-      expectVecClose(matrixPose(keys, t).tip, { x: (1 - t) * a.x + t * b.x, y: (1 - t) * a.y + t * b.y, z: (1 - t) * a.z + t * b.z }, 1e-12);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
+        const keys = keysOf(order, from, to);
+        const a = applyMat3(keys.rp, SPOUT_TIP),
+          b = applyMat3(keys.rq, SPOUT_TIP);
+        expectVecClose(
+          matrixPose(keys, t).tip,
+          { x: (1 - t) * a.x + t * b.x, y: (1 - t) * a.y + t * b.y, z: (1 - t) * a.z + t * b.z },
+          1e-12,
+        );
+      }),
+      RUNS,
+    );
   });
 
   it('collapses halfway for keys half a turn apart: no nearest rotation, no quaternion, no speed beside it', () => {
@@ -160,13 +226,16 @@ describe('the matrix blend', () => {
 
 describe('angular speed (angleBetween of neighbouring samples over their step in t)', () => {
   it('is constant for slerp, θ per unit of t, to 1e-9, on every pair of keys', () => {
-    fc.assert(fc.property(orderArb, anglesArb, anglesArb, (order, from, to) => {
-      const keys = keysOf(order, from, to);
-      const { slerp } = tracksOf(keys, order);
-      expect(slerp.speeds).toHaveLength(SAMPLES - 1);
-      for (const speed of slerp.speeds) expect(speed!).toBeCloseTo(keys.theta, 9);
-      expect(speedAt((u) => slerpPose(keys, u).quat, 0.37)!).toBeCloseTo(keys.theta, 9);
-    }), { numRuns: 40 });
+    fc.assert(
+      fc.property(orderArb, anglesArb, anglesArb, (order, from, to) => {
+        const keys = keysOf(order, from, to);
+        const { slerp } = tracksOf(keys, order);
+        expect(slerp.speeds).toHaveLength(SAMPLES - 1);
+        for (const speed of slerp.speeds) expect(speed!).toBeCloseTo(keys.theta, 9);
+        expect(speedAt((u) => slerpPose(keys, u).quat, 0.37)!).toBeCloseTo(keys.theta, 9);
+      }),
+      { numRuns: 40 },
+    );
   });
 
   it('is not constant for the Euler lerp on the detour, nor for the blend', () => {
@@ -230,7 +299,13 @@ describe('the speed plot’s scale', () => {
     expect([1, 2, 2.5, 5]).toContain(detour.speedTopDeg / 10 ** Math.floor(Math.log10(detour.speedTopDeg)));
     expect(detour.speedClipped).toBe(false);
     // 179° apart: the blend turns about 2·tan(89.5°) ≈ 229 rad per unit of t near the middle, far above the rest.
-    const near: EulerInterpolationState = { order: 'xyz', from: { x: 0, y: 0, z: 0 }, to: { x: 0, y: 179, z: 0 }, t: 0.5, show: ALL };
+    const near: EulerInterpolationState = {
+      order: 'xyz',
+      from: { x: 0, y: 0, z: 0 },
+      to: { x: 0, y: 179, z: 0 },
+      t: 0.5,
+      show: ALL,
+    };
     const model = eulerInterpolationModel(near);
     expect(model.speedClipped).toBe(true);
     expect(radToDeg(model.matrixTopSpeed!)).toBeGreaterThan(3 * model.speedTopDeg);

@@ -20,13 +20,15 @@ describe('euler chapter model', () => {
   });
 
   it('shows the lecture matrix for order xyz, x = 45, y = 60, z = −45', () => {
-    const r2 = Math.SQRT2, r3 = Math.sqrt(3);
+    const r2 = Math.SQRT2,
+      r3 = Math.sqrt(3);
     const slide = [r2 / 4, (2 + r3) / 4, (-2 + r3) / 4, -r2 / 4, (2 - r3) / 4, (-2 - r3) / 4, -r3 / 2, r2 / 4, r2 / 4];
     expectMatClose(orientation(lecture, 'xyz'), slide);
   });
 
   it('ends every step-through at the concatenated matrix, in every order', () => {
-    for (const order of EULER_ORDERS) expectMatClose(poseAfter(lecture, order, 3), eulerToMatrix(anglesToRadians(lecture), order));
+    for (const order of EULER_ORDERS)
+      expectMatClose(poseAfter(lecture, order, 3), eulerToMatrix(anglesToRadians(lecture), order));
   });
 
   it('passes through different poses in the two readings of one matrix', () => {
@@ -41,7 +43,15 @@ describe('euler chapter model', () => {
   });
 
   it('derives the pose, the faint copies on the way and the comparison from one state', () => {
-    const base = { order: 'xyz', ...lecture, compare: 'ZYX', step: 3, trail: true, link: true, columns: false } as const;
+    const base = {
+      order: 'xyz',
+      ...lecture,
+      compare: 'ZYX',
+      step: 3,
+      trail: true,
+      link: true,
+      columns: false,
+    } as const;
     const halfway = eulerModel({ ...base, progress: 2.5 });
     expect(halfway.ghosts).toHaveLength(2);
     expectMatClose(halfway.ghosts[1]!, poseAfter(lecture, 'xyz', 2));

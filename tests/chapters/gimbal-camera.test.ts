@@ -18,7 +18,11 @@ const unit = (v: readonly [number, number, number]): Vec3 => {
   return { x: v[0] / length, y: v[1] / length, z: v[2] / length };
 };
 const dot = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
-const cross = (a: Vec3, b: Vec3): Vec3 => ({ x: a.y * b.z - a.z * b.y, y: a.z * b.x - a.x * b.z, z: a.x * b.y - a.y * b.x });
+const cross = (a: Vec3, b: Vec3): Vec3 => ({
+  x: a.y * b.z - a.z * b.y,
+  y: a.z * b.x - a.x * b.z,
+  z: a.x * b.y - a.y * b.x,
+});
 /** How far from edge-on a ring looks: |cos| of the angle between its normal and the line of sight (0: edge-on, 1: face-on). */
 const openness = (normal: Vec3, camera: Vec3) => Math.abs(dot(normal, camera));
 
@@ -26,7 +30,9 @@ const openness = (normal: Vec3, camera: Vec3) => Math.abs(dot(normal, camera));
 function lecturePoses(): EulerAngles[] {
   const poses: EulerAngles[] = [];
   for (let beta = 45; beta <= 90; beta += 1) poses.push({ x: 30, y: beta, z: 20 });
-  for (let i = 0; i < 360 / TURN_DEGREES; i++) for (let j = 0; j < 360 / TURN_DEGREES; j++) poses.push({ x: 30 + TURN_DEGREES * i, y: 90, z: 20 + TURN_DEGREES * j });
+  for (let i = 0; i < 360 / TURN_DEGREES; i++)
+    for (let j = 0; j < 360 / TURN_DEGREES; j++)
+      poses.push({ x: 30 + TURN_DEGREES * i, y: 90, z: 20 + TURN_DEGREES * j });
   return poses;
 }
 
@@ -34,11 +40,14 @@ describe('the gimbal’s cameras', () => {
   it('see every ring at least 9° off edge-on in the lecture’s poses, and after any number of turns in lock', () => {
     const camera = unit(RIG_CAMERA);
     let least = 1;
-    for (const pose of lecturePoses()) for (const normal of ringNormals(pose, 'XYZ')) least = Math.min(least, openness(normal, camera));
+    for (const pose of lecturePoses())
+      for (const normal of ringNormals(pose, 'XYZ')) least = Math.min(least, openness(normal, camera));
     expect(least).toBeGreaterThan(Math.sin(degToRad(9)));
     // The old camera saw the outer and middle rings within 2° of edge-on after "Turn α by +30°" in lock (issue 12).
     const old = unit([3.7, 2.75, 5.2]);
-    expect(Math.min(...ringNormals({ x: 60, y: 90, z: 20 }, 'XYZ').map((n) => openness(n, old)))).toBeLessThan(Math.sin(degToRad(2)));
+    expect(Math.min(...ringNormals({ x: 60, y: 90, z: 20 }, 'XYZ').map((n) => openness(n, old)))).toBeLessThan(
+      Math.sin(degToRad(2)),
+    );
   });
 
   it('look at the rig and its teapot from one side: the quaternion view’s camera has the rig’s direction', () => {
@@ -50,21 +59,29 @@ describe('the gimbal’s cameras', () => {
   it('checks the ring normals the rig has: each ring lies in the plane of its axis and its child’s', () => {
     const turn = { x: rotationX, y: rotationY, z: rotationZ };
     const e = { x: { x: 1, y: 0, z: 0 }, y: { x: 0, y: 1, z: 0 }, z: { x: 0, y: 0, z: 1 } };
-    fc.assert(fc.property(fc.constantFrom(...EULER_ORDERS), fc.double({ min: -180, max: 180, noNaN: true }), fc.double({ min: -180, max: 180, noNaN: true }), fc.double({ min: -180, max: 180, noNaN: true }), (order, x, y, z) => {
-      const angles = { x, y, z };
-      const [l, m, r] = factorAxes(order);
-      const normals = ringNormals(angles, order);
-      const axes = ringAxes(angles, order);
-      // Ring frames, outermost first, built as src/scene/gimbal.ts nests them.
-      const outer = turn[l](degToRad(angles[l]));
-      const middle = multiplyMat3(outer, turn[m](degToRad(angles[m])));
-      const inner = multiplyMat3(middle, turn[r](degToRad(angles[r])));
-      // A normal is a line: its sign does not matter (e_l × e_m is ±e_r, by the order's parity).
-      const sameLine = (a: Vec3, b: Vec3) => expect(Math.abs(dot(a, b))).toBeCloseTo(1, 12);
-      sameLine(normals[0], cross(axes.outer, axes.middle));
-      sameLine(normals[1], cross(axes.middle, axes.inner));
-      sameLine(normals[2], cross(applyMat3(inner, e[r]), applyMat3(inner, e[l])));
-      expectVecClose(axes.middle, applyMat3(middle, e[m]), 1e-12);
-    }));
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...EULER_ORDERS),
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        (order, x, y, z) => {
+          const angles = { x, y, z };
+          const [l, m, r] = factorAxes(order);
+          const normals = ringNormals(angles, order);
+          const axes = ringAxes(angles, order);
+          // Ring frames, outermost first, built as src/scene/gimbal.ts nests them.
+          const outer = turn[l](degToRad(angles[l]));
+          const middle = multiplyMat3(outer, turn[m](degToRad(angles[m])));
+          const inner = multiplyMat3(middle, turn[r](degToRad(angles[r])));
+          // A normal is a line: its sign does not matter (e_l × e_m is ±e_r, by the order's parity).
+          const sameLine = (a: Vec3, b: Vec3) => expect(Math.abs(dot(a, b))).toBeCloseTo(1, 12);
+          sameLine(normals[0], cross(axes.outer, axes.middle));
+          sameLine(normals[1], cross(axes.middle, axes.inner));
+          sameLine(normals[2], cross(applyMat3(inner, e[r]), applyMat3(inner, e[l])));
+          expectVecClose(axes.middle, applyMat3(middle, e[m]), 1e-12);
+        },
+      ),
+    );
   });
 });

@@ -1,6 +1,15 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { EULER_ORDERS, anglesToRadians, eulerToMatrix, factorAxes, quatToEuler, twinOrder, type EulerAngles, type EulerOrder } from '../../src/math/euler';
+import {
+  EULER_ORDERS,
+  anglesToRadians,
+  eulerToMatrix,
+  factorAxes,
+  quatToEuler,
+  twinOrder,
+  type EulerAngles,
+  type EulerOrder,
+} from '../../src/math/euler';
 import { multiplyMat3, rotationX, rotationY, rotationZ } from '../../src/math/matrix';
 import { angleBetween, conjugate, dot, multiply, rotateVector } from '../../src/math/quaternion';
 import { degToRad, radToDeg, type Vec3 } from '../../src/math/vector';
@@ -62,14 +71,17 @@ describe('the rig follows the order', () => {
 
   it('the rings multiply out to the order’s matrix: R(outer)·R(middle)·R(inner) = eulerToMatrix', () => {
     const R = { x: rotationX, y: rotationY, z: rotationZ } as const;
-    fc.assert(fc.property(orderArb, deg, deg, deg, (order, x, y, z) => {
-      const a = { x, y, z };
-      const [o, m, i] = factorAxes(order);
-      const [ao, am, ai] = ringAngles(a, order);
-      expect([ao, am, ai]).toEqual([a[o], a[m], a[i]]);
-      const product = multiplyMat3(multiplyMat3(R[o](degToRad(ao)), R[m](degToRad(am))), R[i](degToRad(ai)));
-      expectMatClose(product, eulerToMatrix(anglesToRadians(a), order));
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, deg, deg, deg, (order, x, y, z) => {
+        const a = { x, y, z };
+        const [o, m, i] = factorAxes(order);
+        const [ao, am, ai] = ringAngles(a, order);
+        expect([ao, am, ai]).toEqual([a[o], a[m], a[i]]);
+        const product = multiplyMat3(multiplyMat3(R[o](degToRad(ao)), R[m](degToRad(am))), R[i](degToRad(ai)));
+        expectMatClose(product, eulerToMatrix(anglesToRadians(a), order));
+      }),
+      RUNS,
+    );
   });
 });
 
@@ -86,7 +98,11 @@ describe('lock detection per order', () => {
     for (const order of EULER_ORDERS) {
       for (const sign of [1, -1] as const) {
         const [o, m, i] = factorAxes(order);
-        expect(lockStatus(anglesFor(order, 40, sign * 90, -25), order)).toMatchObject({ state: 'locked', middle: m, sign });
+        expect(lockStatus(anglesFor(order, 40, sign * 90, -25), order)).toMatchObject({
+          state: 'locked',
+          middle: m,
+          sign,
+        });
         // The outer angles at 90° do not lock.
         const outerAt90 = { x: 0, y: 0, z: 0, [o]: 90, [i]: -90, [m]: 10 } as EulerAngles;
         expect(lockStatus(outerAt90, order).state).toBe('free');
@@ -96,11 +112,19 @@ describe('lock detection per order', () => {
 
   it('lock within GIMBAL_LOCK_THRESHOLD: 89.98° is locked, 89.97° is only near, and it agrees with quatToEuler', () => {
     for (const order of EULER_ORDERS) {
-      for (const [middle, expected] of [[89.98, 'locked'], [-89.98, 'locked'], [90.02, 'locked'], [89.97, 'near'], [-90.03, 'near']] as const) {
+      for (const [middle, expected] of [
+        [89.98, 'locked'],
+        [-89.98, 'locked'],
+        [90.02, 'locked'],
+        [89.97, 'near'],
+        [-90.03, 'near'],
+      ] as const) {
         const a = anglesFor(order, 30, middle, 20);
         expect(lockStatus(a, order).state, `${order} ${middle}`).toBe(expected);
         // The badge means what quatToEuler reports.
-        expect(quatToEuler(orientationQuat(a, order), order).gimbalLock, `${order} ${middle}`).toBe(expected === 'locked');
+        expect(quatToEuler(orientationQuat(a, order), order).gimbalLock, `${order} ${middle}`).toBe(
+          expected === 'locked',
+        );
       }
     }
   });
@@ -121,12 +145,19 @@ describe('the collapsed matrix', () => {
   it('the lecture’s XYZ case at β = +90°: [[0, 0, 1], [sin(α+γ), cos(α+γ), 0], [−cos(α+γ), sin(α+γ), 0]]', () => {
     const form = collapsedForm({ x: 30, y: 90, z: 20 }, 'XYZ')!;
     expect(form).toMatchObject({ combination: 'sum', sign: 1, left: 'x', right: 'z', middle: 'y', degrees: 50 });
-    const s = Math.sin(degToRad(50)), c = Math.cos(degToRad(50));
+    const s = Math.sin(degToRad(50)),
+      c = Math.cos(degToRad(50));
     expectMatClose(form.matrix, [0, 0, 1, s, c, 0, -c, s, 0]);
     expect(form.symbolic).toEqual([
-      { coef: 0, term: 'one' }, { coef: 0, term: 'one' }, { coef: 1, term: 'one' },
-      { coef: 1, term: 'sin' }, { coef: 1, term: 'cos' }, { coef: 0, term: 'one' },
-      { coef: -1, term: 'cos' }, { coef: 1, term: 'sin' }, { coef: 0, term: 'one' },
+      { coef: 0, term: 'one' },
+      { coef: 0, term: 'one' },
+      { coef: 1, term: 'one' },
+      { coef: 1, term: 'sin' },
+      { coef: 1, term: 'cos' },
+      { coef: 0, term: 'one' },
+      { coef: -1, term: 'cos' },
+      { coef: 1, term: 'sin' },
+      { coef: 0, term: 'one' },
     ]);
     expect(form.sin.toFixed(4)).toBe('0.7660');
     expect(form.cos.toFixed(4)).toBe('0.6428');
@@ -146,18 +177,24 @@ describe('the collapsed matrix', () => {
   });
 
   it('for all 12 orders at ±90°, the collapsed matrix equals eulerToMatrix for any outer angles', () => {
-    fc.assert(fc.property(orderArb, signArb, deg, deg, (order, sign, left, right) => {
-      const a = anglesFor(order, left, sign * 90, right);
-      const form = collapsedForm(a, order)!;
-      expect(form).not.toBeNull();
-      const truth = eulerToMatrix(anglesToRadians(a), order);
-      expectMatClose(form.matrix, truth, 1e-12);
-      expectMatClose(evaluateSymbolic(form.symbolic, degToRad(form.degrees)), truth, 1e-12);
-      // Only the combination matters: shifting both outer angles so that it stays gives the same matrix.
-      const shift = 37;
-      const same = form.combination === 'sum' ? anglesFor(order, left + shift, sign * 90, right - shift) : anglesFor(order, left + shift, sign * 90, right + shift);
-      expectMatClose(eulerToMatrix(anglesToRadians(same), order), truth, 1e-12);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, signArb, deg, deg, (order, sign, left, right) => {
+        const a = anglesFor(order, left, sign * 90, right);
+        const form = collapsedForm(a, order)!;
+        expect(form).not.toBeNull();
+        const truth = eulerToMatrix(anglesToRadians(a), order);
+        expectMatClose(form.matrix, truth, 1e-12);
+        expectMatClose(evaluateSymbolic(form.symbolic, degToRad(form.degrees)), truth, 1e-12);
+        // Only the combination matters: shifting both outer angles so that it stays gives the same matrix.
+        const shift = 37;
+        const same =
+          form.combination === 'sum'
+            ? anglesFor(order, left + shift, sign * 90, right - shift)
+            : anglesFor(order, left + shift, sign * 90, right + shift);
+        expectMatClose(eulerToMatrix(anglesToRadians(same), order), truth, 1e-12);
+      }),
+      RUNS,
+    );
   });
 
   it('DESIGN’s rule: sum at +90° for XYZ, YZX, ZXY (and their lowercase twins), difference for the others; −90° the other way', () => {
@@ -178,7 +215,12 @@ describe('the collapsed matrix', () => {
         expect(entries.filter((e) => e.term === 'sin' && e.coef !== 0)).toHaveLength(2);
         expect(entries.filter((e) => e.term === 'cos' && e.coef !== 0)).toHaveLength(2);
         expect(entries.filter((e) => e.term === 'one' && e.coef !== 0)).toHaveLength(1);
-        fc.assert(fc.property(fc.double({ min: -7, max: 7, noNaN: true }), (phi) => expectMatClose(evaluateSymbolic(entries, phi), collapsedMatrix(phi, order, sign), 1e-12)), { numRuns: 20 });
+        fc.assert(
+          fc.property(fc.double({ min: -7, max: 7, noNaN: true }), (phi) =>
+            expectMatClose(evaluateSymbolic(entries, phi), collapsedMatrix(phi, order, sign), 1e-12),
+          ),
+          { numRuns: 20 },
+        );
       }
     }
   });
@@ -192,32 +234,41 @@ describe('the collapsed matrix', () => {
 
 describe('the lost axis and the blocked one', () => {
   it('in lock the inner ring’s axis lies on the outer ring’s axis: same direction for the sum, opposite for the difference', () => {
-    fc.assert(fc.property(orderArb, signArb, deg, deg, (order, sign, left, right) => {
-      const a = anglesFor(order, left, sign * 90, right);
-      const axes = ringAxes(a, order);
-      const along = dot3(axes.inner, axes.outer);
-      expect(Math.abs(Math.abs(along) - 1), `inner·outer = ${along}`).toBeLessThan(1e-12);
-      expect(Math.sign(along)).toBe(collapsedForm(a, order)!.combination === 'sum' ? 1 : -1);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, signArb, deg, deg, (order, sign, left, right) => {
+        const a = anglesFor(order, left, sign * 90, right);
+        const axes = ringAxes(a, order);
+        const along = dot3(axes.inner, axes.outer);
+        expect(Math.abs(Math.abs(along) - 1), `inner·outer = ${along}`).toBeLessThan(1e-12);
+        expect(Math.sign(along)).toBe(collapsedForm(a, order)!.combination === 'sum' ? 1 : -1);
+      }),
+      RUNS,
+    );
   });
 
   it('the blocked axis is perpendicular to every ring axis in lock, and to the outer and middle ones always', () => {
-    fc.assert(fc.property(orderArb, deg, deg, deg, (order, l, m, r) => {
-      const axes = ringAxes(anglesFor(order, l, m, r), order);
-      expect(Math.abs(dot3(axes.blocked, axes.outer)), 'blocked·outer').toBeLessThan(1e-12);
-      expect(Math.abs(dot3(axes.blocked, axes.middle)), 'blocked·middle').toBeLessThan(1e-12);
-      const locked = ringAxes(anglesFor(order, l, 90, r), order);
-      expect(Math.abs(dot3(locked.blocked, locked.inner)), 'blocked·inner in lock').toBeLessThan(1e-12);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, deg, deg, deg, (order, l, m, r) => {
+        const axes = ringAxes(anglesFor(order, l, m, r), order);
+        expect(Math.abs(dot3(axes.blocked, axes.outer)), 'blocked·outer').toBeLessThan(1e-12);
+        expect(Math.abs(dot3(axes.blocked, axes.middle)), 'blocked·middle').toBeLessThan(1e-12);
+        const locked = ringAxes(anglesFor(order, l, 90, r), order);
+        expect(Math.abs(dot3(locked.blocked, locked.inner)), 'blocked·inner in lock').toBeLessThan(1e-12);
+      }),
+      RUNS,
+    );
   });
 
   it('the ring axes are where the rig puts them: the inner axis is the teapot’s own axis of the innermost factor', () => {
-    fc.assert(fc.property(orderArb, deg, deg, deg, (order, x, y, z) => {
-      const a = { x, y, z };
-      const inner = ringAxes(a, order).inner;
-      const viaQuat = innerAxisOf(orientationQuat(a, order), order);
-      expectVecClose(inner, viaQuat, 1e-12);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, deg, deg, deg, (order, x, y, z) => {
+        const a = { x, y, z };
+        const inner = ringAxes(a, order).inner;
+        const viaQuat = innerAxisOf(orientationQuat(a, order), order);
+        expectVecClose(inner, viaQuat, 1e-12);
+      }),
+      RUNS,
+    );
   });
 
   it(`in lock, a ${PROBE_DEGREES}° turn about the blocked axis needs a 90° jump of the outer angles (XYZ, α = 30°, γ = 20°)`, () => {
@@ -231,15 +282,18 @@ describe('the lost axis and the blocked one', () => {
   });
 
   it('in every order and sign, the read-back after the probe reproduces the turned pose, and both Euler solutions jump ≈ 90°', () => {
-    fc.assert(fc.property(orderArb, signArb, deg, deg, (order, sign, left, right) => {
-      const a = anglesFor(order, left, sign * 90, right);
-      const jump = jumpForTurn(a, order);
-      const turned = orientationQuat(jump.after, order);
-      // The turned pose is 1° from the locked one, about the blocked axis.
-      expect(radToDeg(angleBetween(turned, orientationQuat(a, order)))).toBeCloseTo(PROBE_DEGREES, 6);
-      expect(jump.leastOuterChange).toBeGreaterThan(89);
-      expect(jump.leastOuterChange).toBeLessThan(91);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, signArb, deg, deg, (order, sign, left, right) => {
+        const a = anglesFor(order, left, sign * 90, right);
+        const jump = jumpForTurn(a, order);
+        const turned = orientationQuat(jump.after, order);
+        // The turned pose is 1° from the locked one, about the blocked axis.
+        expect(radToDeg(angleBetween(turned, orientationQuat(a, order)))).toBeCloseTo(PROBE_DEGREES, 6);
+        expect(jump.leastOuterChange).toBeGreaterThan(89);
+        expect(jump.leastOuterChange).toBeLessThan(91);
+      }),
+      RUNS,
+    );
   });
 
   it('out of lock, the same probe costs little (the inner ring has a share of that axis)', () => {
@@ -250,20 +304,26 @@ describe('the lost axis and the blocked one', () => {
 
 describe('the quaternion path', () => {
   it('passes the current pose at t = 0.5, turning at a constant rate about the blocked axis', () => {
-    fc.assert(fc.property(orderArb, deg, deg, deg, (order, x, y, z) => {
-      const a = { x, y, z };
-      const path = slerpPath(a, order);
-      const mid = pathAt(path, 0.5);
-      expect(angleBetween(mid, orientationQuat(a, order))).toBeLessThan(1e-9);
-      expect(radToDeg(angleBetween(path.from, path.to))).toBeCloseTo(2 * SLERP_SPAN_DEGREES, 9);
-      // From any t to any other the turn is about the blocked axis: the relative rotation leaves that axis where it is.
-      const relative = multiply(pathAt(path, 0.8), conjugate(pathAt(path, 0.2)));
-      const moved = rotateVector(relative, path.axis);
-      expectVecClose(moved, path.axis, 1e-12);
-      expect(radToDeg(angleBetween(pathAt(path, 0.8), pathAt(path, 0.2)))).toBeCloseTo(0.6 * 2 * SLERP_SPAN_DEGREES, 9);
-      const steps = largestStep(samplePath(path, order, 41), order);
-      expect(steps.quaternion).toBeCloseTo((2 * SLERP_SPAN_DEGREES) / 40, 9);
-    }), { numRuns: 60 });
+    fc.assert(
+      fc.property(orderArb, deg, deg, deg, (order, x, y, z) => {
+        const a = { x, y, z };
+        const path = slerpPath(a, order);
+        const mid = pathAt(path, 0.5);
+        expect(angleBetween(mid, orientationQuat(a, order))).toBeLessThan(1e-9);
+        expect(radToDeg(angleBetween(path.from, path.to))).toBeCloseTo(2 * SLERP_SPAN_DEGREES, 9);
+        // From any t to any other the turn is about the blocked axis: the relative rotation leaves that axis where it is.
+        const relative = multiply(pathAt(path, 0.8), conjugate(pathAt(path, 0.2)));
+        const moved = rotateVector(relative, path.axis);
+        expectVecClose(moved, path.axis, 1e-12);
+        expect(radToDeg(angleBetween(pathAt(path, 0.8), pathAt(path, 0.2)))).toBeCloseTo(
+          0.6 * 2 * SLERP_SPAN_DEGREES,
+          9,
+        );
+        const steps = largestStep(samplePath(path, order, 41), order);
+        expect(steps.quaternion).toBeCloseTo((2 * SLERP_SPAN_DEGREES) / 40, 9);
+      }),
+      { numRuns: 60 },
+    );
   });
 
   it('the Euler angles read back reproduce each pose, but jump by 180° at the lock', () => {
@@ -276,7 +336,8 @@ describe('the quaternion path', () => {
     expect(Math.abs(wrapDegrees(after.x - before.x))).toBeGreaterThan(179);
     expect(largestStep(samples, order).euler).toBeGreaterThan(100);
     // The quaternion itself changes by the same 0.5° at every step.
-    for (let i = 1; i < samples.length; i++) expect(radToDeg(angleBetween(samples[i - 1]!.q, samples[i]!.q))).toBeCloseTo(0.5, 9);
+    for (let i = 1; i < samples.length; i++)
+      expect(radToDeg(angleBetween(samples[i - 1]!.q, samples[i]!.q))).toBeCloseTo(0.5, 9);
     // Its components are continuous: no sample jumps in 4D.
     for (let i = 1; i < samples.length; i++) expect(dot(samples[i - 1]!.q, samples[i]!.q)).toBeGreaterThan(0.9999);
   });
@@ -315,12 +376,15 @@ describe('drag to turn', () => {
   });
 
   it('the rounded angles give the turned pose to within the rounding', () => {
-    fc.assert(fc.property(orderArb, deg, deg, deg, fc.double({ min: -1, max: 1, noNaN: true }), (order, x, y, z, angle) => {
-      const start = orientationQuat({ x, y, z }, order);
-      const turned = dragTurn(start, { x: 0.3, y: -0.5, z: 0.8 }, angle, order);
-      if (!turned) return;
-      expect(angleBetween(orientationQuat(turned.angles, order), turned.q)).toBeLessThan(1e-3);
-    }), RUNS);
+    fc.assert(
+      fc.property(orderArb, deg, deg, deg, fc.double({ min: -1, max: 1, noNaN: true }), (order, x, y, z, angle) => {
+        const start = orientationQuat({ x, y, z }, order);
+        const turned = dragTurn(start, { x: 0.3, y: -0.5, z: 0.8 }, angle, order);
+        if (!turned) return;
+        expect(angleBetween(orientationQuat(turned.angles, order), turned.q)).toBeLessThan(1e-3);
+      }),
+      RUNS,
+    );
   });
 });
 
@@ -335,7 +399,15 @@ describe('helpers', () => {
 });
 
 describe('the chapter model', () => {
-  const state = (patch: Partial<GimbalState> = {}): GimbalState => ({ order: 'XYZ', x: 30, y: 90, z: 20, drive: 'euler', t: 0, ...patch });
+  const state = (patch: Partial<GimbalState> = {}): GimbalState => ({
+    order: 'XYZ',
+    x: 30,
+    y: 90,
+    z: 20,
+    drive: 'euler',
+    t: 0,
+    ...patch,
+  });
 
   it('the lecture’s case: locked, the collapsed form, the jump, and the inner ring’s turn that matches the outer one', () => {
     const model = gimbalModel(state());
@@ -384,16 +456,26 @@ describe('the chapter model', () => {
   it('prints the product as the lecture writes it: R = R_x(α) R_y(β) R_z(γ) = R_x(30.00°)… = (M)', () => {
     const model = gimbalModel(state());
     const tex = productTex(model.factors, model.matrix);
-    expect(tex.startsWith('\\begin{aligned} R &= R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma) \\\\ &= R_x(30.00^\\circ)\\,R_y(90.00^\\circ)\\,R_z(20.00^\\circ) \\\\ &= \\begin{pmatrix}')).toBe(true);
+    expect(
+      tex.startsWith(
+        '\\begin{aligned} R &= R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma) \\\\ &= R_x(30.00^\\circ)\\,R_y(90.00^\\circ)\\,R_z(20.00^\\circ) \\\\ &= \\begin{pmatrix}',
+      ),
+    ).toBe(true);
     expect(tex.endsWith('\\end{pmatrix} \\end{aligned}')).toBe(true);
     // A lowercase order multiplies its factors the other way: xyz is Rz·Ry·Rx.
     const xyz = gimbalModel(state({ order: 'xyz' }));
-    expect(productTex(xyz.factors, xyz.matrix)).toContain('R &= R_z(\\gamma)\\,R_y(\\beta)\\,R_x(\\alpha) \\\\ &= R_z(20.00^\\circ)\\,R_y(90.00^\\circ)\\,R_x(30.00^\\circ)');
+    expect(productTex(xyz.factors, xyz.matrix)).toContain(
+      'R &= R_z(\\gamma)\\,R_y(\\beta)\\,R_x(\\alpha) \\\\ &= R_z(20.00^\\circ)\\,R_y(90.00^\\circ)\\,R_x(30.00^\\circ)',
+    );
   });
 
   it('publishes what the tests read: lock, the middle axis, the matrix, the read-back', () => {
     const published = publish(gimbalModel(state()));
-    expect(published).toMatchObject({ lock: 'locked', middle: 'y', collapsed: { combination: 'sum', sign: 1, degrees: 50 } });
+    expect(published).toMatchObject({
+      lock: 'locked',
+      middle: 'y',
+      collapsed: { combination: 'sum', sign: 1, degrees: 50 },
+    });
     expect(publish(gimbalModel(state({ y: 10 })))).toMatchObject({ lock: 'free', collapsed: null, jump: null });
   });
 });

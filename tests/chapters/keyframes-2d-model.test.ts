@@ -2,9 +2,23 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseParams } from '../../src/app/params';
-import { keyframes2dModel, keysSpec, params, publishKeyframes2d, type Keyframes2dState } from '../../src/chapters/keyframes-2d/model';
+import {
+  keyframes2dModel,
+  keysSpec,
+  params,
+  publishKeyframes2d,
+  type Keyframes2dState,
+} from '../../src/chapters/keyframes-2d/model';
 import { sampleChannels } from '../../src/math/keyframes';
-import { addKeyBlock, addKeyPatch, keyTimePatch, keyValuePatch, removeKeyPatch, timesForState, trackTime } from '../../src/ui/timeline';
+import {
+  addKeyBlock,
+  addKeyPatch,
+  keyTimePatch,
+  keyValuePatch,
+  removeKeyPatch,
+  timesForState,
+  trackTime,
+} from '../../src/ui/timeline';
 
 const DEFAULTS = parseParams(params, new URLSearchParams()).state;
 const state = (patch: Partial<Keyframes2dState> = {}): Keyframes2dState => ({ ...DEFAULTS, ...patch });
@@ -26,7 +40,15 @@ describe('the in-between at t', () => {
   });
 
   it('reads t as the URL writes it: 0.3333 is the key at 1/3', () => {
-    const four = state({ keys: [[0, 0, 0], [3, 0, 30], [6, 0, 60], [9, 0, 90]], t: 0.3333 });
+    const four = state({
+      keys: [
+        [0, 0, 0],
+        [3, 0, 30],
+        [6, 0, 60],
+        [9, 0, 90],
+      ],
+      t: 0.3333,
+    });
     expect(keyframes2dModel(four).segment).toEqual({ index: 1, u: 0 });
     expect(keyframes2dModel(four).now).toEqual({ x: 3, y: 0, angle: 30 });
     expect(trackTime([0, 1 / 3, 1], 0.33335)).toBe(1 / 3);
@@ -47,10 +69,16 @@ describe('the in-between at t', () => {
       fc.property(fc.double({ min: 0, max: 1, noNaN: true }), (t) => {
         const model = keyframes2dModel(state({ t }));
         const { index, u } = model.segment;
-        const a = model.keys[index]!, b = model.keys[index + 1]!;
+        const a = model.keys[index]!,
+          b = model.keys[index + 1]!;
         expect(model.now.angle).toBeCloseTo((1 - u) * a.angle + u * b.angle, 9);
-        const sampled = sampleChannels({ times: model.times, keys: DEFAULTS.keys, interpolation: 'linear' }, trackTime(model.times, t));
-        expect([model.now.x, model.now.y, model.now.angle].map((v, c) => v - sampled[c]!).every((d) => Math.abs(d) < 1e-9)).toBe(true);
+        const sampled = sampleChannels(
+          { times: model.times, keys: DEFAULTS.keys, interpolation: 'linear' },
+          trackTime(model.times, t),
+        );
+        expect(
+          [model.now.x, model.now.y, model.now.angle].map((v, c) => v - sampled[c]!).every((d) => Math.abs(d) < 1e-9),
+        ).toBe(true);
       }),
     );
   });
@@ -89,7 +117,16 @@ describe('track edits', () => {
     const s = state({ t: 0.25 });
     const model = keyframes2dModel(s);
     const patch = addKeyPatch(s, [model.now.x, model.now.y, model.now.angle], keysSpec)!;
-    expect(patch).toEqual({ keys: [[-7, -4, 0], [-4, -0.5, 45], [-1, 3, 90], [7, -1, -45]], times: [0, 0.25, 0.5, 1], key: 1 });
+    expect(patch).toEqual({
+      keys: [
+        [-7, -4, 0],
+        [-4, -0.5, 45],
+        [-1, 3, 90],
+        [7, -1, -45],
+      ],
+      times: [0, 0.25, 0.5, 1],
+      key: 1,
+    });
     const after = keyframes2dModel(state({ ...patch, t: 0.6 }));
     expect(after.now).toEqual(keyframes2dModel(state({ t: 0.6 })).now);
   });
@@ -103,14 +140,49 @@ describe('track edits', () => {
   });
 
   it('remove the chosen key, keeping at least two, and keep the times even when they were', () => {
-    expect(removeKeyPatch(state({ key: 1 }), keysSpec)).toEqual({ keys: [[-7, -4, 0], [7, -1, -45]], times: null, key: 1 });
-    expect(removeKeyPatch(state({ key: 0, times: [0, 0.2, 0.6, 1], keys: [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]] }), keysSpec)).toEqual({
-      keys: [[1, 0, 0], [2, 0, 0], [3, 0, 0]],
+    expect(removeKeyPatch(state({ key: 1 }), keysSpec)).toEqual({
+      keys: [
+        [-7, -4, 0],
+        [7, -1, -45],
+      ],
+      times: null,
+      key: 1,
+    });
+    expect(
+      removeKeyPatch(
+        state({
+          key: 0,
+          times: [0, 0.2, 0.6, 1],
+          keys: [
+            [0, 0, 0],
+            [1, 0, 0],
+            [2, 0, 0],
+            [3, 0, 0],
+          ],
+        }),
+        keysSpec,
+      ),
+    ).toEqual({
+      keys: [
+        [1, 0, 0],
+        [2, 0, 0],
+        [3, 0, 0],
+      ],
       // Stretched back onto [0, 1], the three keys left are at 0, ½ and 1: evenly spaced.
       times: null,
       key: 0,
     });
-    expect(removeKeyPatch(state({ keys: [[0, 0, 0], [1, 1, 1]] }), keysSpec)).toBeNull();
+    expect(
+      removeKeyPatch(
+        state({
+          keys: [
+            [0, 0, 0],
+            [1, 1, 1],
+          ],
+        }),
+        keysSpec,
+      ),
+    ).toBeNull();
   });
 
   it('move a key in time with the URL’s 4 decimals, and set a value with its own', () => {
@@ -121,6 +193,13 @@ describe('track edits', () => {
   });
 
   it('publishes the segment, u, p(t) and θ(t)', () => {
-    expect(publishKeyframes2d(keyframes2dModel(state({ t: 0.25 })))).toMatchObject({ segment: 0, u: 0.5, p: [-4, -0.5], theta: 45, frame: 15, frames: 61 });
+    expect(publishKeyframes2d(keyframes2dModel(state({ t: 0.25 })))).toMatchObject({
+      segment: 0,
+      u: 0.5,
+      p: [-4, -0.5],
+      theta: 45,
+      frame: 15,
+      frames: 61,
+    });
   });
 });

@@ -2,14 +2,21 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseParams } from '../../src/app/params';
-import { CURVE_SAMPLES, keyframes3dModel, params, publishKeyframes3d, type Keyframes3dState } from '../../src/chapters/keyframes-3d/model';
+import {
+  CURVE_SAMPLES,
+  keyframes3dModel,
+  params,
+  publishKeyframes3d,
+  type Keyframes3dState,
+} from '../../src/chapters/keyframes-3d/model';
 import { anglesToRadians, eulerToMatrix } from '../../src/math/euler';
 import { sampleChannels } from '../../src/math/keyframes';
 import { trackTime } from '../../src/ui/timeline';
 
 const DEFAULTS = parseParams(params, new URLSearchParams()).state;
 const state = (patch: Partial<Keyframes3dState> = {}): Keyframes3dState => ({ ...DEFAULTS, ...patch });
-const close = (a: readonly number[], b: readonly number[], digits = 9) => a.forEach((v, i) => expect(v).toBeCloseTo(b[i]!, digits));
+const close = (a: readonly number[], b: readonly number[], digits = 9) =>
+  a.forEach((v, i) => expect(v).toBeCloseTo(b[i]!, digits));
 
 describe('the lecture’s seven teapots', () => {
   it('sample the six graphs at i/6, both ends included, and the ends are the first and last keys', () => {
@@ -66,7 +73,11 @@ describe('higher-order interpolation', () => {
     const linear = keyframes3dModel(state({ t: 0.125, times: [0, 0.25, 0.5, 1] }));
     const cubic = keyframes3dModel(state({ t: 0.125, times: [0, 0.25, 0.5, 1], interp: 'cubic' }));
     expect(cubic.now.values).not.toEqual(linear.now.values);
-    [0, 0.25, 0.5, 1].forEach((t, i) => expect(keyframes3dModel(state({ t, times: [0, 0.25, 0.5, 1], interp: 'cubic' })).now.values).toEqual(DEFAULTS.keys[i]));
+    [0, 0.25, 0.5, 1].forEach((t, i) =>
+      expect(keyframes3dModel(state({ t, times: [0, 0.25, 0.5, 1], interp: 'cubic' })).now.values).toEqual(
+        DEFAULTS.keys[i],
+      ),
+    );
     // Both the graphs and the teapots change.
     expect(cubic.curves.samples[1]!.values).not.toEqual(linear.curves.samples[1]!.values);
   });
@@ -76,10 +87,24 @@ describe('higher-order interpolation', () => {
       fc.property(fc.double({ min: 0, max: 1, noNaN: true }), (t) => {
         const model = keyframes3dModel(state({ t, interp: 'cubic' }));
         if (model.form.kind !== 'cubic') throw new Error('cubic expected');
-        const { from, to, h, tangentFrom, tangentTo, weights: [w0, w1, w2, w3] } = model.form;
+        const {
+          from,
+          to,
+          h,
+          tangentFrom,
+          tangentTo,
+          weights: [w0, w1, w2, w3],
+        } = model.form;
         const hermite = from.map((a, c) => w0 * a + w1 * h * tangentFrom[c]! + w2 * to[c]! + w3 * h * tangentTo[c]!);
         close(hermite, model.now.values, 9);
-        close(model.now.values, sampleChannels({ times: model.times, keys: DEFAULTS.keys, interpolation: 'cubic' }, trackTime(model.times, t)), 12);
+        close(
+          model.now.values,
+          sampleChannels(
+            { times: model.times, keys: DEFAULTS.keys, interpolation: 'cubic' },
+            trackTime(model.times, t),
+          ),
+          12,
+        );
       }),
     );
   });
@@ -88,7 +113,14 @@ describe('higher-order interpolation', () => {
     const model = keyframes3dModel(state({ t: 0.5, interp: 'cubic' }));
     if (model.form.kind !== 'cubic') throw new Error('cubic expected');
     // Segment k₁ → k₂ (t = ½ is inside it): the tangent at k₁ spans k₀ to k₂, two thirds of the track.
-    close(model.form.tangentFrom, [(1 - -3) / (2 / 3), (-0.5 - 0) / (2 / 3), (-0.5 - 0) / (2 / 3), 45 * 1.5, 120 * 1.5, 0]);
+    close(model.form.tangentFrom, [
+      (1 - -3) / (2 / 3),
+      (-0.5 - 0) / (2 / 3),
+      (-0.5 - 0) / (2 / 3),
+      45 * 1.5,
+      120 * 1.5,
+      0,
+    ]);
   });
 });
 

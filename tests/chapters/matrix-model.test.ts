@@ -1,7 +1,24 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { checkRotation, determinantMat3, mat3FromMat4, multiplyMat3, nearestRotation, transposeMat3, type Mat3 } from '../../src/math/matrix';
-import { conjugate, fromAxisAngle, fromRotationMatrix, multiply, quat, rotationMatrixBranch, toMatrix4, type Quat } from '../../src/math/quaternion';
+import {
+  checkRotation,
+  determinantMat3,
+  mat3FromMat4,
+  multiplyMat3,
+  nearestRotation,
+  transposeMat3,
+  type Mat3,
+} from '../../src/math/matrix';
+import {
+  conjugate,
+  fromAxisAngle,
+  fromRotationMatrix,
+  multiply,
+  quat,
+  rotationMatrixBranch,
+  toMatrix4,
+  type Quat,
+} from '../../src/math/quaternion';
 import {
   at4,
   branchDiagonal,
@@ -42,7 +59,10 @@ const nearHalfTurnMatrix = () => writtenMatrix(NEAR_HALF_TURN_DEGREES, SWEEP_AXE
 const SWEEP = { sweep: 170, about: '122', digits: '4' } as const;
 const model = (q: Quat, m: readonly number[] | null = null) => matrixModel({ q, m, ...SWEEP });
 /** The largest |entry| of MMᵀ − I, and det M − 1, for a rotation to be checked to the last bits. */
-const orthonormality = (m: Mat3) => ({ rows: Math.max(...multiplyMat3(m, transposeMat3(m)).map((v, k) => Math.abs(v - (k % 4 === 0 ? 1 : 0)))), det: determinantMat3(m) - 1 });
+const orthonormality = (m: Mat3) => ({
+  rows: Math.max(...multiplyMat3(m, transposeMat3(m)).map((v, k) => Math.abs(v - (k % 4 === 0 ? 1 : 0)))),
+  det: determinantMat3(m) - 1,
+});
 const frobenius = (a: readonly number[], b: readonly number[]) => Math.hypot(...a.map((v, k) => v - b[k]!));
 
 /** q with q_w ≥ 0: the one both methods return. */
@@ -51,12 +71,14 @@ const lectureQ = LECTURE_Q;
 
 describe('quaternion → matrix: each entry and its formula', () => {
   it('every entry formula, evaluated with q, is the entry of toMatrix4(q)', () => {
-    fc.assert(fc.property(unitQuat(), (q) => {
-      for (const e of entryFormulas(q)) {
-        expect(e.value).toBe(at4(toMatrix4(q), e.row, e.col));
-        expect(evaluateShape(e.shape, q)).toBeCloseTo(e.value, 14);
-      }
-    }));
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        for (const e of entryFormulas(q)) {
+          expect(e.value).toBe(at4(toMatrix4(q), e.row, e.col));
+          expect(evaluateShape(e.shape, q)).toBeCloseTo(e.value, 14);
+        }
+      }),
+    );
   });
 
   it('has the lecture’s shapes: 1 − 2(q_y² + q_z²) at m11, 2(q_x q_y − q_w q_z) at m12, 2(q_y q_z + q_w q_x) at m32', () => {
@@ -67,36 +89,50 @@ describe('quaternion → matrix: each entry and its formula', () => {
   });
 
   it('gives the Euler slide’s matrix for the lecture example (√2/4, (2+√3)/4, …)', () => {
-    const r2 = Math.SQRT2, r3 = Math.sqrt(3);
+    const r2 = Math.SQRT2,
+      r3 = Math.sqrt(3);
     const slide = [r2 / 4, (2 + r3) / 4, (-2 + r3) / 4, -r2 / 4, (2 - r3) / 4, (-2 - r3) / 4, -r3 / 2, r2 / 4, r2 / 4];
-    expectMatClose(entryFormulas(lectureQ).map((e) => e.value), slide, 1e-15 * 4);
+    expectMatClose(
+      entryFormulas(lectureQ).map((e) => e.value),
+      slide,
+      1e-15 * 4,
+    );
   });
 });
 
 describe('matrix → quaternion: the lecture’s method step by step', () => {
   it('the 4×4 diagonal adds up to 4q_w², the 3×3 trace is 4q_w² − 1, and m21 − m12 = 4q_w q_z (and likewise)', () => {
-    fc.assert(fc.property(unitQuat(), (q) => {
-      const s = lectureSteps(toMatrix4(q));
-      expect(s.sum).toBeCloseTo(4 * q.w ** 2, 14);
-      expect(s.trace).toBeCloseTo(4 * q.w ** 2 - 1, 14);
-      expect(s.diagonal[3]).toBe(1);
-      expect(s.differences.z.value).toBeCloseTo(4 * q.w * q.z, 14);
-      expect(s.differences.x.value).toBeCloseTo(4 * q.w * q.x, 14);
-      expect(s.differences.y.value).toBeCloseTo(4 * q.w * q.y, 14);
-      expect([s.differences.z.plus.row, s.differences.z.plus.col, s.differences.z.minus.row, s.differences.z.minus.col]).toEqual([2, 1, 1, 2]);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        const s = lectureSteps(toMatrix4(q));
+        expect(s.sum).toBeCloseTo(4 * q.w ** 2, 14);
+        expect(s.trace).toBeCloseTo(4 * q.w ** 2 - 1, 14);
+        expect(s.diagonal[3]).toBe(1);
+        expect(s.differences.z.value).toBeCloseTo(4 * q.w * q.z, 14);
+        expect(s.differences.x.value).toBeCloseTo(4 * q.w * q.x, 14);
+        expect(s.differences.y.value).toBeCloseTo(4 * q.w * q.y, 14);
+        expect([
+          s.differences.z.plus.row,
+          s.differences.z.plus.col,
+          s.differences.z.minus.row,
+          s.differences.z.minus.col,
+        ]).toEqual([2, 1, 1, 2]);
+      }),
+    );
   });
 
   it('recovers q (with q_w ≥ 0) wherever q_w is not small, and says so', () => {
-    fc.assert(fc.property(unitQuat(), (q) => {
-      fc.pre(Math.abs(q.w) > 0.1);
-      const s = lectureSteps(mat3FromMat4(toMatrix4(q)));
-      expect(s.w).toBeCloseTo(Math.abs(q.w), 14);
-      expectQuatClose(s.result, canonical(q), 1e-13);
-      expect(s.result.w).toBeGreaterThan(0);
-      expect(s.status).toBe('ok');
-      expect(s.amplification).toBeCloseTo(1 / (4 * Math.abs(q.w)), 12);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        fc.pre(Math.abs(q.w) > 0.1);
+        const s = lectureSteps(mat3FromMat4(toMatrix4(q)));
+        expect(s.w).toBeCloseTo(Math.abs(q.w), 14);
+        expectQuatClose(s.result, canonical(q), 1e-13);
+        expect(s.result.w).toBeGreaterThan(0);
+        expect(s.status).toBe('ok');
+        expect(s.amplification).toBeCloseTo(1 / (4 * Math.abs(q.w)), 12);
+      }),
+    );
   });
 
   it('near 180°, typed with 6 decimals, it blows up: a q of length in the thousands, while the robust method is right', () => {
@@ -148,23 +184,25 @@ describe('matrix → quaternion: the lecture’s method step by step', () => {
 
 describe('matrix → quaternion: the robust method', () => {
   it('the four squares from the diagonal are 4q_c², the largest is chosen, and the result is fromRotationMatrix', () => {
-    fc.assert(fc.property(unitQuat(), (q) => {
-      const m = toMatrix4(q);
-      const r = robustSteps(m);
-      for (const c of ['x', 'y', 'z', 'w'] as const) expect(r.squares[c]).toBeCloseTo(4 * q[c] ** 2, 14);
-      expect(r.branch).toBe(rotationMatrixBranch(m));
-      // 4q_w² is the lecture's sum of the diagonal, to the last bit (both are shown side by side).
-      expect(r.squares.w).toBe(lectureSteps(m).sum);
-      expect(r.squares[r.branch]).toBe(Math.max(r.squares.x, r.squares.y, r.squares.z, r.squares.w));
-      expect(r.root).toBeGreaterThanOrEqual(0.5 - 1e-15);
-      expect(r.divisor).toBeGreaterThanOrEqual(2 - 1e-14);
-      // Before the sign rule the chosen component is positive; the others follow from it.
-      expectSameRotation(r.raw, q, 1e-14);
-      expect(r.flipped).toBe(r.raw.w < 0);
-      expect(r.result).toEqual(fromRotationMatrix(m));
-      expectSameRotation(r.result, q, 1e-14);
-      expect(r.result.w).toBeGreaterThanOrEqual(0);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        const m = toMatrix4(q);
+        const r = robustSteps(m);
+        for (const c of ['x', 'y', 'z', 'w'] as const) expect(r.squares[c]).toBeCloseTo(4 * q[c] ** 2, 14);
+        expect(r.branch).toBe(rotationMatrixBranch(m));
+        // 4q_w² is the lecture's sum of the diagonal, to the last bit (both are shown side by side).
+        expect(r.squares.w).toBe(lectureSteps(m).sum);
+        expect(r.squares[r.branch]).toBe(Math.max(r.squares.x, r.squares.y, r.squares.z, r.squares.w));
+        expect(r.root).toBeGreaterThanOrEqual(0.5 - 1e-15);
+        expect(r.divisor).toBeGreaterThanOrEqual(2 - 1e-14);
+        // Before the sign rule the chosen component is positive; the others follow from it.
+        expectSameRotation(r.raw, q, 1e-14);
+        expect(r.flipped).toBe(r.raw.w < 0);
+        expect(r.result).toEqual(fromRotationMatrix(m));
+        expectSameRotation(r.result, q, 1e-14);
+        expect(r.result.w).toBeGreaterThanOrEqual(0);
+      }),
+    );
   });
 
   it('takes the branch of the largest component at 180°, and marks the diagonal entries that chose it', () => {
@@ -191,35 +229,47 @@ describe('matrix → quaternion: the robust method', () => {
 
 describe('the derivation q p q* = (M_{q*} N_q) p, eq. (11.29)', () => {
   it('M_{q*} N_q is toMatrix4(q) for a unit q', () => {
-    fc.assert(fc.property(unitQuat(), (q) => {
-      const d = derivation(q);
-      expect(d.maxDifference).toBeLessThan(1e-15 * 8);
-      expect(d.first.expanded).toBeCloseTo(d.first.unitForm, 14);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        const d = derivation(q);
+        expect(d.maxDifference).toBeLessThan(1e-15 * 8);
+        expect(d.first.expanded).toBeCloseTo(d.first.unitForm, 14);
+      }),
+    );
   });
 
   it('its two factors are the lecture’s printed matrices, and applied to p they give q p q*', () => {
-    fc.assert(fc.property(unitQuat(), unitQuat(), (q, p) => {
-      const { left, right } = derivation(q);
-      const { x, y, z, w } = q;
-      expectMatClose(left, [w, -z, y, -x, z, w, -x, -y, -y, x, w, -z, x, y, z, w], 0);
-      expectMatClose(right, [w, -z, y, x, z, w, -x, y, -y, x, w, z, -x, -y, -z, w], 0);
-      const apply = (m: readonly number[], v: Quat): Quat => {
-        const c = [v.x, v.y, v.z, v.w];
-        const r = [0, 1, 2, 3].map((i) => c.reduce((s, cj, j) => s + m[4 * i + j]! * cj, 0));
-        return { x: r[0]!, y: r[1]!, z: r[2]!, w: r[3]! };
-      };
-      const qpqc = multiply(multiply(q, p), conjugate(q));
-      expectMatClose(Object.values(apply(left, apply(right, p))), Object.values(qpqc), 1e-14);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), unitQuat(), (q, p) => {
+        const { left, right } = derivation(q);
+        const { x, y, z, w } = q;
+        expectMatClose(left, [w, -z, y, -x, z, w, -x, -y, -y, x, w, -z, x, y, z, w], 0);
+        expectMatClose(right, [w, -z, y, x, z, w, -x, y, -y, x, w, z, -x, -y, -z, w], 0);
+        const apply = (m: readonly number[], v: Quat): Quat => {
+          const c = [v.x, v.y, v.z, v.w];
+          const r = [0, 1, 2, 3].map((i) => c.reduce((s, cj, j) => s + m[4 * i + j]! * cj, 0));
+          return { x: r[0]!, y: r[1]!, z: r[2]!, w: r[3]! };
+        };
+        const qpqc = multiply(multiply(q, p), conjugate(q));
+        expectMatClose(Object.values(apply(left, apply(right, p))), Object.values(qpqc), 1e-14);
+      }),
+    );
   });
 });
 
 describe('a typed 3×3 matrix', () => {
   it('names the first entry that is not a number', () => {
-    expect(parseTypedMatrix(['1', '0', '0', '0', 'abc', '0', '0', '0', '1'])).toEqual({ kind: 'notNumber', row: 2, col: 2 });
+    expect(parseTypedMatrix(['1', '0', '0', '0', 'abc', '0', '0', '0', '1'])).toEqual({
+      kind: 'notNumber',
+      row: 2,
+      col: 2,
+    });
     expect(parseTypedMatrix(['1', '0', '0', '0', '1', '0', '0', '0'])).toEqual({ kind: 'notNumber', row: 3, col: 3 });
-    expect(parseTypedMatrix(['1', '0', '0', '0', '1', '0', '0', '0', 'Infinity'])).toEqual({ kind: 'notNumber', row: 3, col: 3 });
+    expect(parseTypedMatrix(['1', '0', '0', '0', '1', '0', '0', '0', 'Infinity'])).toEqual({
+      kind: 'notNumber',
+      row: 3,
+      col: 3,
+    });
   });
 
   it('says by how much a matrix is not orthonormal', () => {
@@ -231,7 +281,11 @@ describe('a typed 3×3 matrix', () => {
   });
 
   it('calls an orthonormal matrix with determinant −1 a reflection', () => {
-    expect(checkTypedMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1])).toEqual({ kind: 'reflection', orthonormalError: 0, determinant: -1 });
+    expect(checkTypedMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1])).toEqual({
+      kind: 'reflection',
+      orthonormalError: 0,
+      determinant: -1,
+    });
     // Not orthonormal and negative: reported as not orthonormal, with its determinant.
     expect(checkTypedMatrix([-2, 0, 0, 0, 1, 0, 0, 0, 1])).toMatchObject({ kind: 'notOrthonormal', determinant: -2 });
   });
@@ -255,7 +309,11 @@ describe('a typed 3×3 matrix', () => {
     expect(typed.source3).toEqual(check.matrix);
     // Made a rotation first, the lecture's method gets it right: the rounding it would divide by 4q_w is gone.
     expect(typed.lecture.status).toBe('ok');
-    expectSameRotation(typed.lecture.result, fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(NEAR_HALF_TURN_DEGREES)), 1e-6);
+    expectSameRotation(
+      typed.lecture.result,
+      fromAxisAngle({ x: 1, y: 2, z: 2 }, degToRad(NEAR_HALF_TURN_DEGREES)),
+      1e-6,
+    );
     const fromQ = model(check.q);
     expect(fromQ.typed).toBe(false);
     expect(fromQ.correction).toBeNull();
@@ -274,55 +332,69 @@ describe('a typed 3×3 matrix', () => {
   });
 
   it('accepts any rotation written with 4 decimals: rounding stays under 1.8·10⁻⁴ in MMᵀ and 2.6·10⁻⁴ in det M', () => {
-    fc.assert(fc.property(unitQuat(), (q) => {
-      const m = roundMatrix(matrixOf(q), 4);
-      const { orthonormalError, determinant } = checkRotation(m, TYPED_TOLERANCE);
-      expect(orthonormalError).toBeLessThan(1.8e-4);
-      expect(Math.abs(determinant - 1)).toBeLessThan(2.6e-4);
-      const check = checkTypedMatrix(m);
-      expect(check.kind).toBe('rotation');
-      if (check.kind === 'rotation') expectSameRotation(check.q, q, 2e-4);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        const m = roundMatrix(matrixOf(q), 4);
+        const { orthonormalError, determinant } = checkRotation(m, TYPED_TOLERANCE);
+        expect(orthonormalError).toBeLessThan(1.8e-4);
+        expect(Math.abs(determinant - 1)).toBeLessThan(2.6e-4);
+        const check = checkTypedMatrix(m);
+        expect(check.kind).toBe('rotation');
+        if (check.kind === 'rotation') expectSameRotation(check.q, q, 2e-4);
+      }),
+    );
   });
 
   it('makes a typed matrix its nearest rotation: a rotation to the last bits, no farther than the rotation it was copied from', () => {
-    fc.assert(fc.property(unitQuat(), fc.constantFrom(4, 5, 6), (q, digits) => {
-      const m = roundMatrix(matrixOf(q), digits);
-      const check = checkTypedMatrix(m);
-      if (check.kind !== 'rotation') throw new Error('a rotation');
-      const { rows, det } = orthonormality(check.matrix);
-      expect(rows).toBeLessThan(1e-14);
-      expect(Math.abs(det)).toBeLessThan(1e-14);
-      // The size shown is the distance moved, and no other rotation is nearer: not even the one it was rounded from.
-      expect(check.correction).toBeCloseTo(frobenius(check.matrix, m), 15);
-      expect(check.largestChange).toBe(Math.max(...check.matrix.map((v, k) => Math.abs(v - m[k]!))));
-      expect(check.correction).toBeLessThanOrEqual(frobenius(matrixOf(q), m) + 1e-15);
-      expectSameRotation(check.q, fromRotationMatrix(check.matrix), 1e-15);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), fc.constantFrom(4, 5, 6), (q, digits) => {
+        const m = roundMatrix(matrixOf(q), digits);
+        const check = checkTypedMatrix(m);
+        if (check.kind !== 'rotation') throw new Error('a rotation');
+        const { rows, det } = orthonormality(check.matrix);
+        expect(rows).toBeLessThan(1e-14);
+        expect(Math.abs(det)).toBeLessThan(1e-14);
+        // The size shown is the distance moved, and no other rotation is nearer: not even the one it was rounded from.
+        expect(check.correction).toBeCloseTo(frobenius(check.matrix, m), 15);
+        expect(check.largestChange).toBe(Math.max(...check.matrix.map((v, k) => Math.abs(v - m[k]!))));
+        expect(check.correction).toBeLessThanOrEqual(frobenius(matrixOf(q), m) + 1e-15);
+        expectSameRotation(check.q, fromRotationMatrix(check.matrix), 1e-15);
+      }),
+    );
   });
 
   it('leaves a rotation as it is, and reports a correction of 0', () => {
     const quarter = [0, -1, 0, 1, 0, 0, 0, 0, 1];
-    expect(checkTypedMatrix(quarter)).toMatchObject({ kind: 'rotation', matrix: quarter, correction: 0, largestChange: 0 });
-    fc.assert(fc.property(unitQuat(), (q) => {
-      const m = matrixOf(q);
-      const check = checkTypedMatrix(m);
-      if (check.kind !== 'rotation') throw new Error('a rotation');
-      expect(check.correction).toBeLessThan(1e-15);
-      expectMatClose(check.matrix, m, 1e-15);
-    }));
+    expect(checkTypedMatrix(quarter)).toMatchObject({
+      kind: 'rotation',
+      matrix: quarter,
+      correction: 0,
+      largestChange: 0,
+    });
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        const m = matrixOf(q);
+        const check = checkTypedMatrix(m);
+        if (check.kind !== 'rotation') throw new Error('a rotation');
+        expect(check.correction).toBeLessThan(1e-15);
+        expectMatClose(check.matrix, m, 1e-15);
+      }),
+    );
   });
 
   it('treats the rows alike (unlike Gram–Schmidt): reordering the rows of the typed matrix reorders those of its rotation', () => {
     // A cyclic reordering of the rows is a rotation P, and the nearest rotation to P·M is P times the nearest to M.
     const cycle = (m: readonly number[]) => [...m.slice(3, 9), ...m.slice(0, 3)];
-    fc.assert(fc.property(unitQuat(), (q) => {
-      const m = roundMatrix(matrixOf(q), 4);
-      const a = checkTypedMatrix(m), b = checkTypedMatrix(cycle(m));
-      if (a.kind !== 'rotation' || b.kind !== 'rotation') throw new Error('rotations');
-      expectMatClose(b.matrix, cycle(a.matrix), 1e-14);
-      expect(b.correction).toBeCloseTo(a.correction, 14);
-    }));
+    fc.assert(
+      fc.property(unitQuat(), (q) => {
+        const m = roundMatrix(matrixOf(q), 4);
+        const a = checkTypedMatrix(m),
+          b = checkTypedMatrix(cycle(m));
+        if (a.kind !== 'rotation' || b.kind !== 'rotation') throw new Error('rotations');
+        expectMatClose(b.matrix, cycle(a.matrix), 1e-14);
+        expect(b.correction).toBeCloseTo(a.correction, 14);
+      }),
+    );
   });
 
   it('refuses a matrix just beyond the tolerance, saying which check failed', () => {
@@ -331,9 +403,15 @@ describe('a typed 3×3 matrix', () => {
     expect(long.kind).toBe('notOrthonormal');
     if (long.kind === 'notOrthonormal') expect(long.orthonormalError).toBeCloseTo(6.0009e-4, 12);
     // Every row 1.0002 long: MMᵀ within the tolerance, but det M = 1.0006 is not.
-    expect(checkTypedMatrix([1.0002, 0, 0, 0, 1.0002, 0, 0, 0, 1.0002])).toMatchObject({ kind: 'determinant', determinant: 1.0002 ** 3 });
+    expect(checkTypedMatrix([1.0002, 0, 0, 0, 1.0002, 0, 0, 0, 1.0002])).toMatchObject({
+      kind: 'determinant',
+      determinant: 1.0002 ** 3,
+    });
     // Just inside: accepted, and corrected.
-    expect(checkTypedMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1.0002])).toMatchObject({ kind: 'rotation', matrix: [1, 0, 0, 0, 1, 0, 0, 0, 1] });
+    expect(checkTypedMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1.0002])).toMatchObject({
+      kind: 'rotation',
+      matrix: [1, 0, 0, 0, 1, 0, 0, 0, 1],
+    });
     // The nearest rotation of the polar decomposition is the math module's, with its size.
     expect(nearestRotation([1, 0, 0, 0, 1, 0, 0, 0, 1.0002])!.correction).toBeCloseTo(2e-4, 15);
   });
@@ -374,7 +452,10 @@ describe('the chapter’s state and model', () => {
 
     const mirror = [1, 0, 0, 0, 1, 0, 0, 0, -1];
     const reflection = matrixLocal({ ...base, m: mirror });
-    expect(reflection.typedNote).toEqual({ kind: 'fromLink', check: { kind: 'reflection', orthonormalError: 0, determinant: -1 } });
+    expect(reflection.typedNote).toEqual({
+      kind: 'fromLink',
+      check: { kind: 'reflection', orthonormalError: 0, determinant: -1 },
+    });
     // The fields show what the link had, so that it can be corrected.
     expect(reflection.typedFields).toBe(mirror);
     expect(linkPatch(reflection.link)).toEqual({ m: null });
@@ -412,7 +493,9 @@ describe('the sweep towards 180°', () => {
   const truthOf = (degrees: number) => fromAxisAngle(SWEEP_AXES['122'], degToRad(degrees));
 
   it('writes the turn’s matrix with the decimals asked for: 179.98° about (1, 2, 2) with 6', () => {
-    expect(nearHalfTurnMatrix()).toEqual([-0.777778, 0.444212, 0.444677, 0.444677, -0.111111, 0.888773, 0.444212, 0.889005, -0.111111]);
+    expect(nearHalfTurnMatrix()).toEqual([
+      -0.777778, 0.444212, 0.444677, 0.444677, -0.111111, 0.888773, 0.444212, 0.889005, -0.111111,
+    ]);
     expect(writtenMatrix(90, SWEEP_AXES.x, 4)).toEqual([1, 0, 0, 0, 0, -1, 0, 1, 0]);
   });
 
@@ -456,6 +539,8 @@ describe('the sweep towards 180°', () => {
     for (const r of ratios) expect(r).toBeCloseTo(ratios[0]!, 10);
     expect(curve[curve.length - 1]!.degrees).toBe(180);
     // The model keeps one curve while only the angle moves.
-    expect(matrixModel({ q: LECTURE_Q, m: null, ...SWEEP }).sweep.curve).toBe(matrixModel({ q: LECTURE_Q, m: null, ...SWEEP, sweep: 100 }).sweep.curve);
+    expect(matrixModel({ q: LECTURE_Q, m: null, ...SWEEP }).sweep.curve).toBe(
+      matrixModel({ q: LECTURE_Q, m: null, ...SWEEP, sweep: 100 }).sweep.curve,
+    );
   });
 });

@@ -2,7 +2,14 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseParams } from '../../src/app/params';
-import { PRESETS, SPEED_SAMPLES, params, pipelineModel, publishPipeline, type PipelineState } from '../../src/chapters/pipeline/model';
+import {
+  PRESETS,
+  SPEED_SAMPLES,
+  params,
+  pipelineModel,
+  publishPipeline,
+  type PipelineState,
+} from '../../src/chapters/pipeline/model';
 import { determinantMat3, mat3FromMat4 } from '../../src/math/matrix';
 import { angleBetween, fromAxisAngle, negate, toMatrix4, type Quat } from '../../src/math/quaternion';
 import { DEG, unitQuat } from '../math/helpers';
@@ -62,7 +69,10 @@ describe('step 1: the keys on one hemisphere', () => {
     expect(row.dotBefore).toBeCloseTo(-0.92388 * 0.707107 - 0.382683 * 0.707107, 5);
     closeQ(row.used, negate(row.given), 12);
     // From 90° to 135° about y, the short way: 45° over the segment, not 315°.
-    const ends = [pipelineModel(state({ keys: PRESETS[1].keys, t: 0.5 })).q, pipelineModel(state({ keys: PRESETS[1].keys, t: 1 })).q];
+    const ends = [
+      pipelineModel(state({ keys: PRESETS[1].keys, t: 0.5 })).q,
+      pipelineModel(state({ keys: PRESETS[1].keys, t: 1 })).q,
+    ];
     expect(angleBetween(ends[0]!, ends[1]!) / DEG).toBeCloseTo(45, 3);
     const speeds = model.speeds.map((s) => s / DEG);
     // 45° over half the track: 90° per unit of t, at every sample.

@@ -10,7 +10,11 @@ describe('pointOnSphere: where a pointer ray puts a dragged tip', () => {
     expectVecClose(pointOnSphere({ x: 0, y: 0, z: 5 }, down, 1, { x: 0, y: 0, z: 1 })!, { x: 0, y: 0, z: 1 }, 1e-15);
     expectVecClose(pointOnSphere({ x: 0, y: 0, z: 5 }, down, 1, { x: 0, y: 0, z: -1 })!, { x: 0, y: 0, z: -1 }, 1e-15);
     // The direction's length does not matter.
-    expectVecClose(pointOnSphere({ x: 0.6, y: 0, z: 5 }, { x: 0, y: 0, z: -7 }, 1, { x: 0, y: 0, z: 1 })!, { x: 0.6, y: 0, z: 0.8 }, 1e-15);
+    expectVecClose(
+      pointOnSphere({ x: 0.6, y: 0, z: 5 }, { x: 0, y: 0, z: -7 }, 1, { x: 0, y: 0, z: 1 })!,
+      { x: 0.6, y: 0, z: 0.8 },
+      1e-15,
+    );
   });
 
   it('follows a pointer off the sphere along its outline', () => {
@@ -23,7 +27,11 @@ describe('pointOnSphere: where a pointer ray puts a dragged tip', () => {
   });
 
   it('takes a ray pointing away from the sphere to the sphere’s point nearest its origin', () => {
-    expectVecClose(pointOnSphere({ x: 0, y: 0, z: 5 }, { x: 0, y: 0, z: 1 }, 1, { x: 0, y: 0, z: -1 })!, { x: 0, y: 0, z: 1 }, 1e-15);
+    expectVecClose(
+      pointOnSphere({ x: 0, y: 0, z: 5 }, { x: 0, y: 0, z: 1 }, 1, { x: 0, y: 0, z: -1 })!,
+      { x: 0, y: 0, z: 1 },
+      1e-15,
+    );
   });
 
   it('gives null for a ray of no direction or a sphere of no radius', () => {
@@ -34,11 +42,17 @@ describe('pointOnSphere: where a pointer ray puts a dragged tip', () => {
 
   it('always lands on the sphere', () => {
     fc.assert(
-      fc.property(vec3(10), vec3(1).filter((d) => Math.hypot(d.x, d.y, d.z) > 1e-3), fc.double({ min: 0.1, max: 5, noNaN: true }), vec3(1), (origin, direction, radius, near) => {
-        const point = pointOnSphere(origin, direction, radius, near);
-        if (point === null) return;
-        expect(Math.hypot(point.x, point.y, point.z)).toBeCloseTo(radius, 9);
-      }),
+      fc.property(
+        vec3(10),
+        vec3(1).filter((d) => Math.hypot(d.x, d.y, d.z) > 1e-3),
+        fc.double({ min: 0.1, max: 5, noNaN: true }),
+        vec3(1),
+        (origin, direction, radius, near) => {
+          const point = pointOnSphere(origin, direction, radius, near);
+          if (point === null) return;
+          expect(Math.hypot(point.x, point.y, point.z)).toBeCloseTo(radius, 9);
+        },
+      ),
       { numRuns: 300 },
     );
   });

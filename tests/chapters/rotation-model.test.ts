@@ -29,7 +29,11 @@ const degrees = (max = 720) => fc.double({ min: -max, max, noNaN: true });
 const pVector = () => vec3(5).filter((v) => Math.hypot(v.x, v.y, v.z) > 1e-3);
 const defaults = (): RotationState => parseParams(params, new URLSearchParams()).state;
 const state = (patch: Partial<RotationState>): RotationState => ({ ...defaults(), ...patch });
-const cross = (a: Vec3, b: Vec3): Vec3 => ({ x: a.y * b.z - a.z * b.y, y: a.z * b.x - a.x * b.z, z: a.x * b.y - a.y * b.x });
+const cross = (a: Vec3, b: Vec3): Vec3 => ({
+  x: a.y * b.z - a.z * b.y,
+  y: a.z * b.x - a.x * b.z,
+  z: a.x * b.y - a.y * b.x,
+});
 const dot = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
 const pure = (v: Vec3): Quat => ({ ...v, w: 0 });
 
@@ -129,7 +133,11 @@ describe('the double cover', () => {
         const c = cover(rotation, p);
         expectQuatClose(c.flipped.q, rotation.q, 1e-15);
         expect(c.flipped.angle).toBe(-theta);
-        expectVecClose(c.flipped.axis.unit, { x: -rotation.axis.unit.x, y: -rotation.axis.unit.y, z: -rotation.axis.unit.z }, 0);
+        expectVecClose(
+          c.flipped.axis.unit,
+          { x: -rotation.axis.unit.x, y: -rotation.axis.unit.y, z: -rotation.axis.unit.z },
+          0,
+        );
       }),
       RUNS,
     );
@@ -157,11 +165,23 @@ describe('the double cover', () => {
       }),
       RUNS,
     );
-    expect([0, 90, -90, 359, 360, 400, -400, 720, -720].map(fullTurnAway)).toEqual([360, 450, -450, 719, 0, 40, -40, 360, -360]);
+    expect([0, 90, -90, 359, 360, 400, -400, 720, -720].map(fullTurnAway)).toEqual([
+      360, 450, -450, 719, 0, 40, -40, 360, -360,
+    ]);
   });
 
   it('says where θ stands against full turns', () => {
-    expect([0, 120, -359.99, 360, -360, 361, 719.99, 720, -720].map(turnState)).toEqual(['zero', 'less', 'less', 'full', 'full', 'past', 'past', 'double', 'double']);
+    expect([0, 120, -359.99, 360, -360, 361, 719.99, 720, -720].map(turnState)).toEqual([
+      'zero',
+      'less',
+      'less',
+      'full',
+      'full',
+      'past',
+      'past',
+      'double',
+      'double',
+    ]);
   });
 
   it('at θ = 360° q = −1 and p is back where it started; at 720° q = 1 again', () => {
@@ -246,12 +266,20 @@ describe('the model of a state', () => {
     expect(one.legs[0]!.angle).toBeCloseTo(Math.PI / 2, 15);
     const base = { ...EXAMPLE, raxis: { x: 1, y: 0, z: 0 }, rangle: 90 };
     const lecture = rotationModel(state(base)).picture;
-    expect(lecture.legs.map((l) => [l.style, l.by])).toEqual([['main', 'q'], ['main', 'r']]);
+    expect(lecture.legs.map((l) => [l.style, l.by])).toEqual([
+      ['main', 'q'],
+      ['main', 'r'],
+    ]);
     expect(lecture.arrows.map((a) => a.label)).toEqual(['p', 'p′', 'p″']);
     expectVecClose(lecture.legs[1]!.from, { x: 0, y: 1, z: 0 }, 1e-15);
     expectVecClose(lecture.legs[1]!.to, { x: 0, y: 0, z: 1 }, 1e-15);
     const swapped = rotationModel(state({ ...base, order: 'qr' })).picture;
-    expect(swapped.legs.map((l) => [l.style, l.by])).toEqual([['main', 'r'], ['main', 'q'], ['other', 'q'], ['other', 'r']]);
+    expect(swapped.legs.map((l) => [l.style, l.by])).toEqual([
+      ['main', 'r'],
+      ['main', 'q'],
+      ['other', 'q'],
+      ['other', 'r'],
+    ]);
     expect(swapped.arrows.map((a) => a.role)).toEqual(['p', 'mid', 'end', 'otherMid', 'otherEnd']);
     expectVecClose(swapped.arrows[2]!.vector, { x: 0, y: 1, z: 0 }, 1e-15);
   });
@@ -271,14 +299,26 @@ describe('the model of a state', () => {
   it('has no turn markers at θ = 0; otherwise (u, θ) and (−u, −θ) curve the same way round', () => {
     expect(rotationModel(state({ angle: 0 })).picture.markers).toEqual([]);
     fc.assert(
-      fc.property(axis(), degrees().filter((a) => Math.abs(a) > 1e-6), (u, theta) => {
-        const { markers, u: unit } = rotationModel(state({ axis: u, angle: theta })).picture;
-        expect(markers.map((m) => m.role)).toEqual(['u', 'negU']);
-        // (point − centre) × direction of travel, along u: positive for a counter-clockwise turn seen from u's tip.
-        const sense = markers.map((m) => dot(cross({ x: m.end.x - m.circle.centre.x, y: m.end.y - m.circle.centre.y, z: m.end.z - m.circle.centre.z }, m.tangent), unit));
-        expect(Math.sign(sense[0]!)).toBe(Math.sign(theta));
-        expect(Math.sign(sense[1]!)).toBe(Math.sign(theta));
-      }),
+      fc.property(
+        axis(),
+        degrees().filter((a) => Math.abs(a) > 1e-6),
+        (u, theta) => {
+          const { markers, u: unit } = rotationModel(state({ axis: u, angle: theta })).picture;
+          expect(markers.map((m) => m.role)).toEqual(['u', 'negU']);
+          // (point − centre) × direction of travel, along u: positive for a counter-clockwise turn seen from u's tip.
+          const sense = markers.map((m) =>
+            dot(
+              cross(
+                { x: m.end.x - m.circle.centre.x, y: m.end.y - m.circle.centre.y, z: m.end.z - m.circle.centre.z },
+                m.tangent,
+              ),
+              unit,
+            ),
+          );
+          expect(Math.sign(sense[0]!)).toBe(Math.sign(theta));
+          expect(Math.sign(sense[1]!)).toBe(Math.sign(theta));
+        },
+      ),
       RUNS,
     );
   });
@@ -292,7 +332,10 @@ describe('the model of a state', () => {
       expect(Math.hypot(point.x, point.y)).toBeCloseTo(0.2, 15);
     }
     expect(m.sweep).toBeCloseTo((250 * Math.PI) / 180, 15);
-    expect(turnMarker('u', { x: 0, y: 0, z: 1 }, { x: 0, y: 0, z: 1 }, 0.2, -45).sweep).toBeCloseTo((-250 * Math.PI) / 180, 15);
+    expect(turnMarker('u', { x: 0, y: 0, z: 1 }, { x: 0, y: 0, z: 1 }, 0.2, -45).sweep).toBeCloseTo(
+      (-250 * Math.PI) / 180,
+      15,
+    );
   });
 
   it('publishes the numbers it shows, rounded as they are shown by the runtime', () => {
@@ -309,7 +352,14 @@ describe('the URL', () => {
   it('takes axis, angle, p, raxis, rangle and order, and writes back only what is not default', () => {
     const { state: s, notices } = read('axis=0,0,1&angle=90&p=1,2,3&raxis=0,1,0&rangle=0&order=qr');
     expect(notices).toEqual([]);
-    expect(s).toMatchObject({ axis: { x: 0, y: 0, z: 1 }, angle: 90, p: { x: 1, y: 2, z: 3 }, raxis: { x: 0, y: 1, z: 0 }, rangle: 0, order: 'qr' });
+    expect(s).toMatchObject({
+      axis: { x: 0, y: 0, z: 1 },
+      angle: 90,
+      p: { x: 1, y: 2, z: 3 },
+      raxis: { x: 0, y: 1, z: 0 },
+      rangle: 0,
+      order: 'qr',
+    });
     expect(serializeParams(params, s)).toEqual([
       ['axis', '0,0,1'],
       ['p', '1,2,3'],

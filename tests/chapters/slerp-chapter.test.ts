@@ -7,13 +7,24 @@ import { describe, expect, it } from 'vitest';
 import { ChapterPlayer } from '../../src/app/player';
 import { parseParams } from '../../src/app/params';
 import { IDENTITY } from '../../src/math/quaternion';
-import { NAMED_POLES, params, publishSlerp, slerpLocal, slerpModel, type SlerpKit, type SlerpState } from '../../src/chapters/slerp/model';
+import {
+  NAMED_POLES,
+  params,
+  publishSlerp,
+  slerpLocal,
+  slerpModel,
+  type SlerpKit,
+  type SlerpState,
+} from '../../src/chapters/slerp/model';
 import { PLAY_SECONDS, playT, pressPlay, stepT } from '../../src/chapters/slerp/play';
 import { sumTex, warmupTex } from '../../src/chapters/slerp/tex';
 import { DEG, expectQuatClose } from '../math/helpers';
 
 /** The state a URL's query gives the chapter. */
-const stateOf = (query: string): SlerpState => ({ ...parseParams(params, new URLSearchParams(query)).state, ...slerpLocal() });
+const stateOf = (query: string): SlerpState => ({
+  ...parseParams(params, new URLSearchParams(query)).state,
+  ...slerpLocal(),
+});
 /** |a − b|, named in the failure message. */
 const expectNear = (actual: number, expected: number, eps: number, what: string) =>
   expect(Math.abs(actual - expected), `${what}: ${actual} vs ${expected}`).toBeLessThan(eps);
@@ -37,7 +48,13 @@ describe('slerpModel', () => {
     // The teapot shows s, normalized (equal to the last bit or so).
     const [x, y, z, w] = published.teapotQuat as number[];
     expectQuatClose({ x: x!, y: y!, z: z!, w: w! }, model.point.s, 1e-15);
-    expect(published).toMatchObject({ farSide: false, flipped: false, linearFallback: false, l1: model.point.l1, l2: model.point.l2 });
+    expect(published).toMatchObject({
+      farSide: false,
+      flipped: false,
+      linearFallback: false,
+      l1: model.point.l1,
+      l2: model.point.l2,
+    });
     expect(published.circleS).toBe(model.point.circle.s);
   });
 
@@ -130,7 +147,9 @@ describe('the S³ view, the warm-up and the formulas from the URL', () => {
   it('p ≈ q: the fallback’s formula divides by the length of the same sum, written out (no empty ‖·‖)', () => {
     const near = slerpModel(stateOf('q=0,0,0.000001,1&t=0.5'));
     const tex = sumTex(near.path, near.point);
-    expect(tex).toContain('\\frac{(1-t)\\,\\mathbf{p} + t\\,\\mathbf{q}}{\\lVert (1-t)\\,\\mathbf{p} + t\\,\\mathbf{q} \\rVert}');
+    expect(tex).toContain(
+      '\\frac{(1-t)\\,\\mathbf{p} + t\\,\\mathbf{q}}{\\lVert (1-t)\\,\\mathbf{p} + t\\,\\mathbf{q} \\rVert}',
+    );
     expect(tex).not.toContain('\\cdot');
   });
 

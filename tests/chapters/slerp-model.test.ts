@@ -1,17 +1,57 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { IDENTITY, angleBetween, dot, fromAxisAngle, negate, norm, quat, slerp, type Quat, type Vec3 } from '../../src/math/quaternion';
+import {
+  IDENTITY,
+  angleBetween,
+  dot,
+  fromAxisAngle,
+  negate,
+  norm,
+  quat,
+  slerp,
+  type Quat,
+  type Vec3,
+} from '../../src/math/quaternion';
 import { DEFAULT_POLE, choosePole, stereographicProject, stereographicUnproject } from '../../src/math/sphere';
 import {
-  FAR_RADIUS, NAMED_POLES, PLAIN_GAP, POLES, PRESETS, TICK_STEPS, WARM_MARK_DEG, WIDE_PRESET, arcNormal, arcPoints, ballRadius, basisPoints,
-  circleTicks, clippedPolylines, nlerpGap, placePoint, poleName, presetPatch, projectFromBottom, referenceGrid, resolvePole, slerpPath,
-  slerpPoint, speedCurves, spherePicture, turnAlongPath, warmup,
+  FAR_RADIUS,
+  NAMED_POLES,
+  PLAIN_GAP,
+  POLES,
+  PRESETS,
+  TICK_STEPS,
+  WARM_MARK_DEG,
+  WIDE_PRESET,
+  arcNormal,
+  arcPoints,
+  ballRadius,
+  basisPoints,
+  circleTicks,
+  clippedPolylines,
+  nlerpGap,
+  placePoint,
+  poleName,
+  presetPatch,
+  projectFromBottom,
+  referenceGrid,
+  resolvePole,
+  slerpPath,
+  slerpPoint,
+  speedCurves,
+  spherePicture,
+  turnAlongPath,
+  warmup,
 } from '../../src/chapters/slerp/model';
 import { DEG, unitQuat } from '../math/helpers';
 
 const RUNS = { numRuns: 200 };
 const t01 = fc.double({ min: 0, max: 1, noNaN: true });
-const combine = (a: number, p: Quat, b: number, q: Quat): Quat => ({ x: a * p.x + b * q.x, y: a * p.y + b * q.y, z: a * p.z + b * q.z, w: a * p.w + b * q.w });
+const combine = (a: number, p: Quat, b: number, q: Quat): Quat => ({
+  x: a * p.x + b * q.x,
+  y: a * p.y + b * q.y,
+  z: a * p.z + b * q.z,
+  w: a * p.w + b * q.w,
+});
 const dist4 = (a: Quat, b: Quat) => norm(combine(1, a, -1, b));
 const len3 = (v: Vec3) => Math.hypot(v.x, v.y, v.z);
 
@@ -37,46 +77,55 @@ describe('the issue example: p = 1, q = 90° about y, t = ½', () => {
 
 describe('the great-circle picture (Fig. 11.11 b)', () => {
   it('p is at (1, 0), the target at (cos φ, sin φ), s at (cos φt, sin φt), on the short and the long way', () => {
-    fc.assert(fc.property(pair, t01, fc.boolean(), ([p, q], t, long) => {
-      const path = slerpPath(p, q, long);
-      const c = slerpPoint(path, t).circle;
-      expect(c.p[0]).toBeCloseTo(1, 12);
-      expect(c.p[1]).toBeCloseTo(0, 12);
-      expect(c.target[0]).toBeCloseTo(Math.cos(path.phi), 10);
-      expect(c.target[1]).toBeCloseTo(Math.sin(path.phi), 10);
-      expect(c.s[0]).toBeCloseTo(Math.cos(path.phi * t), 10);
-      expect(c.s[1]).toBeCloseTo(Math.sin(path.phi * t), 10);
-      // −p and the other representative of q sit opposite.
-      expect(c.negP[0]).toBeCloseTo(-1, 12);
-      expect(c.other[0]).toBeCloseTo(-c.target[0], 12);
-      expect(c.other[1]).toBeCloseTo(-c.target[1], 12);
-    }), RUNS);
+    fc.assert(
+      fc.property(pair, t01, fc.boolean(), ([p, q], t, long) => {
+        const path = slerpPath(p, q, long);
+        const c = slerpPoint(path, t).circle;
+        expect(c.p[0]).toBeCloseTo(1, 12);
+        expect(c.p[1]).toBeCloseTo(0, 12);
+        expect(c.target[0]).toBeCloseTo(Math.cos(path.phi), 10);
+        expect(c.target[1]).toBeCloseTo(Math.sin(path.phi), 10);
+        expect(c.s[0]).toBeCloseTo(Math.cos(path.phi * t), 10);
+        expect(c.s[1]).toBeCloseTo(Math.sin(path.phi * t), 10);
+        // −p and the other representative of q sit opposite.
+        expect(c.negP[0]).toBeCloseTo(-1, 12);
+        expect(c.other[0]).toBeCloseTo(-c.target[0], 12);
+        expect(c.other[1]).toBeCloseTo(-c.target[1], 12);
+      }),
+      RUNS,
+    );
   });
 
   it('the parallelogram closes: l1·p + l2·q = s in 4D and in the picture', () => {
-    fc.assert(fc.property(pair, t01, fc.boolean(), ([p, q], t, long) => {
-      const path = slerpPath(p, q, long);
-      const point = slerpPoint(path, t);
-      expect(dist4(combine(point.l1, path.p, point.l2, path.target), point.s)).toBeLessThan(1e-9);
-      const c = point.circle;
-      expect(c.l1p[0] + c.l2q[0]).toBeCloseTo(c.s[0], 9);
-      expect(c.l1p[1] + c.l2q[1]).toBeCloseTo(c.s[1], 9);
-      expect(norm(point.s)).toBeCloseTo(1, 12);
-    }), RUNS);
+    fc.assert(
+      fc.property(pair, t01, fc.boolean(), ([p, q], t, long) => {
+        const path = slerpPath(p, q, long);
+        const point = slerpPoint(path, t);
+        expect(dist4(combine(point.l1, path.p, point.l2, path.target), point.s)).toBeLessThan(1e-9);
+        const c = point.circle;
+        expect(c.l1p[0] + c.l2q[0]).toBeCloseTo(c.s[0], 9);
+        expect(c.l1p[1] + c.l2q[1]).toBeCloseTo(c.s[1], 9);
+        expect(norm(point.s)).toBeCloseTo(1, 12);
+      }),
+      RUNS,
+    );
   });
 
   it('the heights of the proof: h1 = l1 sin φ is s’s distance from the line of q, h2 = l2 sin φ from the line of p', () => {
-    fc.assert(fc.property(pair, t01, ([p, q], t) => {
-      const point = slerpPoint(slerpPath(p, q, false), t);
-      const c = point.circle;
-      expect(point.h1).toBeCloseTo(point.l1 * point.sinPhi, 10);
-      expect(point.h2).toBeCloseTo(point.l2 * point.sinPhi, 10);
-      expect(Math.hypot(c.s[0] - c.foot1[0], c.s[1] - c.foot1[1])).toBeCloseTo(point.h1, 9);
-      expect(Math.hypot(c.s[0] - c.foot2[0], c.s[1] - c.foot2[1])).toBeCloseTo(point.h2, 9);
-      // The feet lie on their lines: foot2 on the line of p (the horizontal), foot1 on the line of the target.
-      expect(c.foot2[1]).toBe(0);
-      expect(c.foot1[0] * c.target[1] - c.foot1[1] * c.target[0]).toBeCloseTo(0, 10);
-    }), RUNS);
+    fc.assert(
+      fc.property(pair, t01, ([p, q], t) => {
+        const point = slerpPoint(slerpPath(p, q, false), t);
+        const c = point.circle;
+        expect(point.h1).toBeCloseTo(point.l1 * point.sinPhi, 10);
+        expect(point.h2).toBeCloseTo(point.l2 * point.sinPhi, 10);
+        expect(Math.hypot(c.s[0] - c.foot1[0], c.s[1] - c.foot1[1])).toBeCloseTo(point.h1, 9);
+        expect(Math.hypot(c.s[0] - c.foot2[0], c.s[1] - c.foot2[1])).toBeCloseTo(point.h2, 9);
+        // The feet lie on their lines: foot2 on the line of p (the horizontal), foot1 on the line of the target.
+        expect(c.foot2[1]).toBe(0);
+        expect(c.foot1[0] * c.target[1] - c.foot1[1] * c.target[0]).toBeCloseTo(0, 10);
+      }),
+      RUNS,
+    );
   });
 
   it('the marks at equal steps: slerp’s are equally spaced on the circle, nlerp’s are lerp’s points normalized', () => {
@@ -122,19 +171,34 @@ describe('shortest path and the long way', () => {
   });
 
   it('for any far-side pair, the long way turns 2π − θ and the short way θ', () => {
-    fc.assert(fc.property(pair.filter(([p, q]) => dot(p, q) < -0.01), ([p, q]) => {
-      const short = slerpPath(p, q, false);
-      const long = slerpPath(p, q, true);
-      expect(short.turn).toBeCloseTo(short.theta, 9);
-      expect(long.turn).toBeCloseTo(2 * Math.PI - long.theta, 9);
-      expect(slerpPoint(long, 1).turnSlerp).toBeCloseTo(2 * Math.PI - long.theta, 6);
-    }), RUNS);
+    fc.assert(
+      fc.property(
+        pair.filter(([p, q]) => dot(p, q) < -0.01),
+        ([p, q]) => {
+          const short = slerpPath(p, q, false);
+          const long = slerpPath(p, q, true);
+          expect(short.turn).toBeCloseTo(short.theta, 9);
+          expect(long.turn).toBeCloseTo(2 * Math.PI - long.theta, 9);
+          expect(slerpPoint(long, 1).turnSlerp).toBeCloseTo(2 * Math.PI - long.theta, 6);
+        },
+      ),
+      RUNS,
+    );
   });
 
   it('p·q ≥ 0: the long way is the same path', () => {
-    fc.assert(fc.property(pair.filter(([p, q]) => dot(p, q) >= 0), t01, ([p, q], t) => {
-      expect(dist4(slerpPoint(slerpPath(p, q, true), t).s, slerpPoint(slerpPath(p, q, false), t).s)).toBeLessThan(1e-12);
-    }), RUNS);
+    fc.assert(
+      fc.property(
+        pair.filter(([p, q]) => dot(p, q) >= 0),
+        t01,
+        ([p, q], t) => {
+          expect(dist4(slerpPoint(slerpPath(p, q, true), t).s, slerpPoint(slerpPath(p, q, false), t).s)).toBeLessThan(
+            1e-12,
+          );
+        },
+      ),
+      RUNS,
+    );
   });
 
   it('turnAlongPath is angleBetween on p’s side and 2π − angleBetween past it', () => {
@@ -164,16 +228,19 @@ describe('speed', () => {
   });
 
   it('the speed now: slerp’s is 2φ at every t; nlerp’s is 2 sin φ / ‖lerp‖², its derivative', () => {
-    fc.assert(fc.property(pair, fc.double({ min: 0.01, max: 0.99, noNaN: true }), ([p, q], t) => {
-      const path = slerpPath(p, q, false);
-      const point = slerpPoint(path, t);
-      expect(point.speedSlerp).toBeCloseTo(2 * path.phi, 12);
-      const h = 1e-6;
-      const numeric = (slerpPoint(path, t + h).turnNlerp! - slerpPoint(path, t - h).turnNlerp!) / (2 * h);
-      expect(point.speedNlerp!).toBeCloseTo(numeric, 4);
-      const slerpNumeric = (slerpPoint(path, t + h).turnSlerp - slerpPoint(path, t - h).turnSlerp) / (2 * h);
-      expect(point.speedSlerp).toBeCloseTo(slerpNumeric, 4);
-    }), RUNS);
+    fc.assert(
+      fc.property(pair, fc.double({ min: 0.01, max: 0.99, noNaN: true }), ([p, q], t) => {
+        const path = slerpPath(p, q, false);
+        const point = slerpPoint(path, t);
+        expect(point.speedSlerp).toBeCloseTo(2 * path.phi, 12);
+        const h = 1e-6;
+        const numeric = (slerpPoint(path, t + h).turnNlerp! - slerpPoint(path, t - h).turnNlerp!) / (2 * h);
+        expect(point.speedNlerp!).toBeCloseTo(numeric, 4);
+        const slerpNumeric = (slerpPoint(path, t + h).turnSlerp - slerpPoint(path, t - h).turnSlerp) / (2 * h);
+        expect(point.speedSlerp).toBeCloseTo(slerpNumeric, 4);
+      }),
+      RUNS,
+    );
   });
 
   it('nlerp is undefined only where the chord passes through 0 (q = −p the long way, t = ½)', () => {
@@ -256,35 +323,48 @@ describe('the stereographic picture', () => {
       expect(resolvePole(name, IDENTITY, IDENTITY)).toBe(NAMED_POLES[name]);
       expect(poleName(NAMED_POLES[name])).toBe(name);
     }
-    expect(resolvePole('auto', IDENTITY, quat(0.5, 0.5, 0.5, 0.5))).toEqual(choosePole([IDENTITY, quat(0.5, 0.5, 0.5, 0.5)]));
+    expect(resolvePole('auto', IDENTITY, quat(0.5, 0.5, 0.5, 0.5))).toEqual(
+      choosePole([IDENTITY, quat(0.5, 0.5, 0.5, 0.5)]),
+    );
     expect(poleName(resolvePole('auto', IDENTITY, quat(0.5, 0.5, 0.5, 0.5)))).toBe('i');
-    fc.assert(fc.property(unitQuat(), unitQuat(), (p, q) => {
-      const picture = spherePicture(slerpPath(p, q, false), resolvePole('auto', p, q));
-      for (const placed of Object.values(picture.points)) expect(placed.kind).toBe('finite');
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), unitQuat(), (p, q) => {
+        const picture = spherePicture(slerpPath(p, q, false), resolvePole('auto', p, q));
+        for (const placed of Object.values(picture.points)) expect(placed.kind).toBe('finite');
+      }),
+      RUNS,
+    );
   });
 
   it('the slerp arc projects into one plane (a great circle becomes a circle or a line), back to the same points', () => {
-    fc.assert(fc.property(pair, unitQuat(), ([p, q], n) => {
-      const path = slerpPath(p, q, false);
-      const pieces = clippedPolylines(arcPoints(path.e1, path.e2, 0, 2 * Math.PI, 60), n, 50);
-      const points = pieces.flat();
-      fc.pre(points.length >= 4);
-      // Every point's unprojection lies on the great circle: no component outside the plane of e1, e2.
-      for (const v of points) {
-        const u = stereographicUnproject(v, n);
-        const inPlane = combine(dot(u, path.e1), path.e1, dot(u, path.e2), path.e2);
-        expect(dist4(u, inPlane)).toBeLessThan(1e-9);
-      }
-      // Coplanar: the normal from three points is orthogonal to the rest.
-      const [a, b, c] = [points[0]!, points[Math.floor(points.length / 3)]!, points[Math.floor((2 * points.length) / 3)]!];
-      const u1 = { x: b.x - a.x, y: b.y - a.y, z: b.z - a.z };
-      const u2 = { x: c.x - a.x, y: c.y - a.y, z: c.z - a.z };
-      const nrm = { x: u1.y * u2.z - u1.z * u2.y, y: u1.z * u2.x - u1.x * u2.z, z: u1.x * u2.y - u1.y * u2.x };
-      const l = len3(nrm);
-      fc.pre(l > 1e-3);
-      for (const v of points) expect(Math.abs(((v.x - a.x) * nrm.x + (v.y - a.y) * nrm.y + (v.z - a.z) * nrm.z) / l)).toBeLessThan(1e-6);
-    }), RUNS);
+    fc.assert(
+      fc.property(pair, unitQuat(), ([p, q], n) => {
+        const path = slerpPath(p, q, false);
+        const pieces = clippedPolylines(arcPoints(path.e1, path.e2, 0, 2 * Math.PI, 60), n, 50);
+        const points = pieces.flat();
+        fc.pre(points.length >= 4);
+        // Every point's unprojection lies on the great circle: no component outside the plane of e1, e2.
+        for (const v of points) {
+          const u = stereographicUnproject(v, n);
+          const inPlane = combine(dot(u, path.e1), path.e1, dot(u, path.e2), path.e2);
+          expect(dist4(u, inPlane)).toBeLessThan(1e-9);
+        }
+        // Coplanar: the normal from three points is orthogonal to the rest.
+        const [a, b, c] = [
+          points[0]!,
+          points[Math.floor(points.length / 3)]!,
+          points[Math.floor((2 * points.length) / 3)]!,
+        ];
+        const u1 = { x: b.x - a.x, y: b.y - a.y, z: b.z - a.z };
+        const u2 = { x: c.x - a.x, y: c.y - a.y, z: c.z - a.z };
+        const nrm = { x: u1.y * u2.z - u1.z * u2.y, y: u1.z * u2.x - u1.x * u2.z, z: u1.x * u2.y - u1.y * u2.x };
+        const l = len3(nrm);
+        fc.pre(l > 1e-3);
+        for (const v of points)
+          expect(Math.abs(((v.x - a.x) * nrm.x + (v.y - a.y) * nrm.y + (v.z - a.z) * nrm.z) / l)).toBeLessThan(1e-6);
+      }),
+      RUNS,
+    );
   });
 
   it('clipping: a circle through the pole comes out as pieces that stay within the radius', () => {
@@ -307,7 +387,10 @@ describe('the stereographic picture', () => {
     const back = picture.slerpTicks.map((tick) => stereographicUnproject(tick.position, picture.pole));
     back.forEach((u, k) => expect(turnAlongPath(IDENTITY, u)).toBeCloseTo((k / TICK_STEPS) * path.turn, 9));
     expect(picture.otherArc).toEqual([]);
-    expect(spherePicture(slerpPath(IDENTITY, fromAxisAngle({ x: 0, y: 0, z: 1 }, 240 * DEG), false), NAMED_POLES.i).otherArc.length).toBeGreaterThan(0);
+    expect(
+      spherePicture(slerpPath(IDENTITY, fromAxisAngle({ x: 0, y: 0, z: 1 }, 240 * DEG), false), NAMED_POLES.i).otherArc
+        .length,
+    ).toBeGreaterThan(0);
   });
 
   it('the reference grid from −1: the circles of turns about x, y, z are the coordinate axes; w = 0 is the unit sphere', () => {
@@ -327,16 +410,22 @@ describe('framing the S³ view on the p–q arc', () => {
   const poleArb = fc.constantFrom(...(Object.values(NAMED_POLES) as Quat[]));
 
   it('arcNormal: every point of the great circle’s image lies in the plane it is the normal of', () => {
-    fc.assert(fc.property(pair, fc.boolean(), poleArb, ([p, q], long, pole) => {
-      const path = slerpPath(p, q, long);
-      const normal = arcNormal(path, pole);
-      const images = clippedPolylines(arcPoints(path.e1, path.e2, 0, 2 * Math.PI, 90), pole, 20).flat();
-      fc.pre(normal !== null && images.length > 3);
-      expect(len3(normal!)).toBeCloseTo(1, 12);
-      const a = images[0]!;
-      const scale = Math.max(1, ...images.map(len3));
-      for (const v of images) expect(Math.abs((v.x - a.x) * normal!.x + (v.y - a.y) * normal!.y + (v.z - a.z) * normal!.z) / scale).toBeLessThan(1e-9);
-    }), RUNS);
+    fc.assert(
+      fc.property(pair, fc.boolean(), poleArb, ([p, q], long, pole) => {
+        const path = slerpPath(p, q, long);
+        const normal = arcNormal(path, pole);
+        const images = clippedPolylines(arcPoints(path.e1, path.e2, 0, 2 * Math.PI, 90), pole, 20).flat();
+        fc.pre(normal !== null && images.length > 3);
+        expect(len3(normal!)).toBeCloseTo(1, 12);
+        const a = images[0]!;
+        const scale = Math.max(1, ...images.map(len3));
+        for (const v of images)
+          expect(
+            Math.abs((v.x - a.x) * normal!.x + (v.y - a.y) * normal!.y + (v.z - a.z) * normal!.z) / scale,
+          ).toBeLessThan(1e-9);
+      }),
+      RUNS,
+    );
   });
 
   it('arcNormal: null when the great circle passes through the pole (its image is a straight line)', () => {
@@ -354,7 +443,8 @@ describe('framing the S³ view on the p–q arc', () => {
     expect(Math.abs(n.x)).toBeCloseTo(0, 6);
     expect(Math.abs(n.y)).toBeCloseTo(1, 6);
     expect(Math.abs(n.z)).toBeCloseTo(0, 6);
-    for (const v of picture.arc.flat()) expect([Math.hypot(v.x, v.z), v.y]).toEqual([expect.closeTo(1, 12), expect.closeTo(0, 12)]);
+    for (const v of picture.arc.flat())
+      expect([Math.hypot(v.x, v.z), v.y]).toEqual([expect.closeTo(1, 12), expect.closeTo(0, 12)]);
     // p and q land on the unit circle 45° apart; the arc's ball is half its chord, 2 sin(22.5°) / 2.
     expect(picture.framing.arcRadius).toBeCloseTo(Math.sin(22.5 * DEG), 3);
     expect(picture.framing.allRadius).toBeCloseTo(1, 12);
@@ -362,29 +452,51 @@ describe('framing the S³ view on the p–q arc', () => {
   });
 
   it('the arc’s framing holds the arc and both its ends; the whole picture holds that and every finite named point', () => {
-    fc.assert(fc.property(pair, fc.boolean(), poleArb, ([p, q], long, pole) => {
-      const path = slerpPath(p, q, long);
-      const { framing, arc, points } = spherePicture(path, pole);
-      expect(framing.arc.slice(0, arc.flat().length)).toEqual(arc.flat());
-      const key = (v: Vec3) => `${v.x},${v.y},${v.z}`;
-      const all = new Set(framing.all.map(key));
-      for (const v of framing.arc) expect(all.has(key(v))).toBe(true);
-      const arcKeys = new Set(framing.arc.map(key));
-      for (const end of [points.p, path.flipped ? points.negQ : points.q]) if (end.kind === 'finite') expect(arcKeys.has(key(end.position))).toBe(true);
-      for (const placed of [...Object.values(points), ...basisPoints(pole).map((b) => b.placed)]) {
-        if (placed.kind === 'finite') expect(all.has(key(placed.position)), key(placed.position)).toBe(true);
-      }
-      expect(framing.arcRadius).toBeLessThanOrEqual(framing.allRadius + 1e-12);
-    }), RUNS);
+    fc.assert(
+      fc.property(pair, fc.boolean(), poleArb, ([p, q], long, pole) => {
+        const path = slerpPath(p, q, long);
+        const { framing, arc, points } = spherePicture(path, pole);
+        expect(framing.arc.slice(0, arc.flat().length)).toEqual(arc.flat());
+        const key = (v: Vec3) => `${v.x},${v.y},${v.z}`;
+        const all = new Set(framing.all.map(key));
+        for (const v of framing.arc) expect(all.has(key(v))).toBe(true);
+        const arcKeys = new Set(framing.arc.map(key));
+        for (const end of [points.p, path.flipped ? points.negQ : points.q])
+          if (end.kind === 'finite') expect(arcKeys.has(key(end.position))).toBe(true);
+        for (const placed of [...Object.values(points), ...basisPoints(pole).map((b) => b.placed)]) {
+          if (placed.kind === 'finite') expect(all.has(key(placed.position)), key(placed.position)).toBe(true);
+        }
+        expect(framing.arcRadius).toBeLessThanOrEqual(framing.allRadius + 1e-12);
+      }),
+      RUNS,
+    );
   });
 
   it('ballRadius is the farthest point from the middle of the bounding box', () => {
     expect(ballRadius([])).toBe(0);
     expect(ballRadius([{ x: 1, y: 2, z: 3 }])).toBe(0);
-    expect(ballRadius([{ x: -1, y: 0, z: 0 }, { x: 3, y: 0, z: 0 }, { x: 1, y: 1, z: 0 }, { x: 1, y: -1, z: 0 }])).toBeCloseTo(2, 12);
+    expect(
+      ballRadius([
+        { x: -1, y: 0, z: 0 },
+        { x: 3, y: 0, z: 0 },
+        { x: 1, y: 1, z: 0 },
+        { x: 1, y: -1, z: 0 },
+      ]),
+    ).toBeCloseTo(2, 12);
     // The middle of the box, not of the points: (1, ½, 0) here.
-    expect(ballRadius([{ x: -1, y: 0, z: 0 }, { x: 3, y: 0, z: 0 }, { x: 1, y: 1, z: 0 }])).toBeCloseTo(Math.hypot(2, 0.5), 12);
-    expect(ballRadius([{ x: 0, y: 0, z: 0 }, { x: 2, y: 2, z: 2 }])).toBeCloseTo(Math.sqrt(3), 12);
+    expect(
+      ballRadius([
+        { x: -1, y: 0, z: 0 },
+        { x: 3, y: 0, z: 0 },
+        { x: 1, y: 1, z: 0 },
+      ]),
+    ).toBeCloseTo(Math.hypot(2, 0.5), 12);
+    expect(
+      ballRadius([
+        { x: 0, y: 0, z: 0 },
+        { x: 2, y: 2, z: 2 },
+      ]),
+    ).toBeCloseTo(Math.sqrt(3), 12);
   });
 });
 
@@ -396,7 +508,8 @@ describe('±1, ±i, ±j, ±k in the picture', () => {
       for (const { name: shown, placed } of basis) {
         const u = NAMED_POLES[shown.replace('−', '-') as keyof typeof NAMED_POLES];
         if (dot(u, pole) === 1) expect(placed, `${shown} from ${name}`).toEqual({ kind: 'pole' });
-        else if (dot(u, pole) === -1) expect(placed.kind === 'finite' && placed.distance, `${shown} from ${name}`).toBe(0);
+        else if (dot(u, pole) === -1)
+          expect(placed.kind === 'finite' && placed.distance, `${shown} from ${name}`).toBe(0);
         else expect(placed.kind === 'finite' && placed.distance, `${shown} from ${name}`).toBeCloseTo(1, 12);
       }
     }
@@ -406,7 +519,8 @@ describe('±1, ±i, ±j, ±k in the picture', () => {
     const basis = basisPoints(quat(0.5, 0.5, 0.5, 0.5));
     for (const { placed } of basis) {
       expect(placed.kind).toBe('finite');
-      if (placed.kind === 'finite') expect([Math.sqrt(3), 1 / Math.sqrt(3)].some((d) => Math.abs(d - placed.distance) < 1e-12)).toBe(true);
+      if (placed.kind === 'finite')
+        expect([Math.sqrt(3), 1 / Math.sqrt(3)].some((d) => Math.abs(d - placed.distance) < 1e-12)).toBe(true);
     }
     expect(referenceGrid(NAMED_POLES.k).basis).toEqual(basisPoints(NAMED_POLES.k));
   });
@@ -417,7 +531,11 @@ describe('how far nlerp falls behind slerp', () => {
   const lead = (phi: number, t: number) => 2 * (phi * t - Math.atan2(t * Math.sin(phi), 1 - t + t * Math.cos(phi)));
 
   it('the largest lead on the first half, where it is, and its share of the turn, for the sampled t', () => {
-    for (const [q, long] of [[quat(0, 0.7071068, 0, 0.7071068), false], [WIDE_PRESET.q, true], [quat(0.5, 0.5, 0.5, 0.5), false]] as const) {
+    for (const [q, long] of [
+      [quat(0, 0.7071068, 0, 0.7071068), false],
+      [WIDE_PRESET.q, true],
+      [quat(0.5, 0.5, 0.5, 0.5), false],
+    ] as const) {
       const path = slerpPath(IDENTITY, q, long);
       const curves = speedCurves(path);
       const gap = nlerpGap(curves, path.turn);
@@ -450,20 +568,24 @@ describe('how far nlerp falls behind slerp', () => {
   });
 
   it('presets take the short way unless they say otherwise; the wide one takes the long way', () => {
-    for (const preset of PRESETS) expect(presetPatch(preset)).toEqual({ p: preset.p, q: preset.q, t: preset.t, long: preset.id === 'wide' });
+    for (const preset of PRESETS)
+      expect(presetPatch(preset)).toEqual({ p: preset.p, q: preset.q, t: preset.t, long: preset.id === 'wide' });
   });
 });
 
 describe('the warm-up: one pole, three dimensions', () => {
   it('projectFromBottom of a quaternion is the S³ view’s projection from the pole −1', () => {
-    fc.assert(fc.property(unitQuat(), (u) => {
-      fc.pre(u.w > -0.999);
-      const mine = projectFromBottom([u.x, u.y, u.z, u.w])!;
-      const view = stereographicProject(u, DEFAULT_POLE)!;
-      expect(mine[0]).toBeCloseTo(view.x, 9);
-      expect(mine[1]).toBeCloseTo(view.y, 9);
-      expect(mine[2]).toBeCloseTo(view.z, 9);
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), (u) => {
+        fc.pre(u.w > -0.999);
+        const mine = projectFromBottom([u.x, u.y, u.z, u.w])!;
+        const view = stereographicProject(u, DEFAULT_POLE)!;
+        expect(mine[0]).toBeCloseTo(view.x, 9);
+        expect(mine[1]).toBeCloseTo(view.y, 9);
+        expect(mine[2]).toBeCloseTo(view.z, 9);
+      }),
+      RUNS,
+    );
   });
 
   it('the top lands on 0, the equator stays where it is, the pole lands nowhere', () => {
@@ -478,13 +600,20 @@ describe('the warm-up: one pole, three dimensions', () => {
   });
 
   it('u at angle α from the top lands tan(α/2) out in every step; in step 3 that is tan(θ/4) for the turn θ = 2α about x', () => {
-    fc.assert(fc.property(fc.constantFrom('1', '2', '3' as const), fc.double({ min: -179, max: 179, noNaN: true }), (step, alpha) => {
-      const w = warmup(step, alpha);
-      expect(w.dimension).toBe(Number(step));
-      expect(w.current.point).toHaveLength(w.dimension + 1);
-      expect(w.current.image![0]).toBeCloseTo(Math.tan((alpha * DEG) / 2), 9);
-      for (const c of w.current.image!.slice(1)) expect(c).toBe(0);
-    }), RUNS);
+    fc.assert(
+      fc.property(
+        fc.constantFrom('1', '2', '3' as const),
+        fc.double({ min: -179, max: 179, noNaN: true }),
+        (step, alpha) => {
+          const w = warmup(step, alpha);
+          expect(w.dimension).toBe(Number(step));
+          expect(w.current.point).toHaveLength(w.dimension + 1);
+          expect(w.current.image![0]).toBeCloseTo(Math.tan((alpha * DEG) / 2), 9);
+          for (const c of w.current.image!.slice(1)) expect(c).toBe(0);
+        },
+      ),
+      RUNS,
+    );
     const turn = warmup('3', 60).current.point;
     expect(turnAlongPath(IDENTITY, quat(turn[0]!, turn[1]!, turn[2]!, turn[3]!)) / DEG).toBeCloseTo(120, 9);
     expect(warmup('3', 120).current.image![0]).toBeCloseTo(Math.sqrt(3), 12);

@@ -15,7 +15,15 @@ import { quatDiff } from '../math/helpers';
 
 /** Any quaternion the algebra chapter accepts: components in [−1000, 1000], zero included. */
 const generalQuat = (r = 1000): fc.Arbitrary<Quat> =>
-  fc.tuple(...[0, 1, 2, 3].map(() => fc.double({ min: -r, max: r, noNaN: true })) as [fc.Arbitrary<number>, fc.Arbitrary<number>, fc.Arbitrary<number>, fc.Arbitrary<number>])
+  fc
+    .tuple(
+      ...([0, 1, 2, 3].map(() => fc.double({ min: -r, max: r, noNaN: true })) as [
+        fc.Arbitrary<number>,
+        fc.Arbitrary<number>,
+        fc.Arbitrary<number>,
+        fc.Arbitrary<number>,
+      ]),
+    )
     .map(([x, y, z, w]) => ({ x, y, z, w }));
 
 const product = (a: QuatUnit, b: QuatUnit) => {
@@ -94,17 +102,21 @@ describe('the 16 terms of pq (eq. 11.8)', () => {
   });
 
   it('add up to multiply(p, q) to the last bit, for any p and q', () => {
-    fc.assert(fc.property(generalQuat(), generalQuat(), (p, q) => {
-      const sum = sumTerms(productTerms(p, q));
-      const pq = multiply(p, q);
-      for (const c of QUAT_COMPONENTS) expect(Object.is(sum[c], pq[c]), `${c}: ${sum[c]} vs ${pq[c]}`).toBe(true);
-    }));
+    fc.assert(
+      fc.property(generalQuat(), generalQuat(), (p, q) => {
+        const sum = sumTerms(productTerms(p, q));
+        const pq = multiply(p, q);
+        for (const c of QUAT_COMPONENTS) expect(Object.is(sum[c], pq[c]), `${c}: ${sum[c]} vs ${pq[c]}`).toBe(true);
+      }),
+    );
   });
 
   it('each are ±p_a q_b', () => {
-    fc.assert(fc.property(generalQuat(), generalQuat(), (p, q) => {
-      for (const t of productTerms(p, q)) expect(t.value).toBe(t.sign * (p[t.a] * q[t.b]));
-    }));
+    fc.assert(
+      fc.property(generalQuat(), generalQuat(), (p, q) => {
+        for (const t of productTerms(p, q)) expect(t.value).toBe(t.sign * (p[t.a] * q[t.b]));
+      }),
+    );
   });
 
   it('of the zero quaternion are all zero, and so is pq', () => {
@@ -117,19 +129,23 @@ describe('the 16 terms of pq (eq. 11.8)', () => {
 
 describe('pq as a matrix times a column', () => {
   it('M_q p (eq. 11.27) is pq to the last bit', () => {
-    fc.assert(fc.property(generalQuat(), generalQuat(), (p, q) => {
-      const mp = applyMat4(rightMultiplyMatrix(q), p);
-      const pq = multiply(p, q);
-      for (const c of QUAT_COMPONENTS) expect(Object.is(mp[c], pq[c]), c).toBe(true);
-    }));
+    fc.assert(
+      fc.property(generalQuat(), generalQuat(), (p, q) => {
+        const mp = applyMat4(rightMultiplyMatrix(q), p);
+        const pq = multiply(p, q);
+        for (const c of QUAT_COMPONENTS) expect(Object.is(mp[c], pq[c]), c).toBe(true);
+      }),
+    );
   });
 
   it('N_p q (eq. 11.28) is pq, up to the rounding of a different order of sums', () => {
-    fc.assert(fc.property(generalQuat(), generalQuat(), (p, q) => {
-      const nq = applyMat4(leftMultiplyMatrix(p), q);
-      const scale = Math.max(1, Math.hypot(p.x, p.y, p.z, p.w) * Math.hypot(q.x, q.y, q.z, q.w));
-      expect(quatDiff(nq, multiply(p, q))).toBeLessThanOrEqual(4 * Number.EPSILON * scale);
-    }));
+    fc.assert(
+      fc.property(generalQuat(), generalQuat(), (p, q) => {
+        const nq = applyMat4(leftMultiplyMatrix(p), q);
+        const scale = Math.max(1, Math.hypot(p.x, p.y, p.z, p.w) * Math.hypot(q.x, q.y, q.z, q.w));
+        expect(quatDiff(nq, multiply(p, q))).toBeLessThanOrEqual(4 * Number.EPSILON * scale);
+      }),
+    );
   });
 
   it('reads the column in the order x, y, z, w', () => {

@@ -13,7 +13,12 @@ export const angle = (max = 2 * Math.PI) => fc.double({ min: -max, max, noNaN: t
 
 /** A vector with components in [−r, r]. */
 export const vec3 = (r = 10): fc.Arbitrary<Vec3> =>
-  fc.tuple(fc.double({ min: -r, max: r, noNaN: true }), fc.double({ min: -r, max: r, noNaN: true }), fc.double({ min: -r, max: r, noNaN: true }))
+  fc
+    .tuple(
+      fc.double({ min: -r, max: r, noNaN: true }),
+      fc.double({ min: -r, max: r, noNaN: true }),
+      fc.double({ min: -r, max: r, noNaN: true }),
+    )
     .map(([x, y, z]) => ({ x, y, z }));
 
 /** A direction: a vector of length ≥ 0.1 (so normalizing it is well conditioned). */
@@ -21,7 +26,15 @@ export const axis = (): fc.Arbitrary<Vec3> => vec3(1).filter((v) => Math.hypot(v
 
 /** Any quaternion with components in [−r, r] and norm ≥ 0.1. */
 export const anyQuat = (r = 2): fc.Arbitrary<Quat> =>
-  fc.tuple(...[0, 1, 2, 3].map(() => fc.double({ min: -r, max: r, noNaN: true })) as [fc.Arbitrary<number>, fc.Arbitrary<number>, fc.Arbitrary<number>, fc.Arbitrary<number>])
+  fc
+    .tuple(
+      ...([0, 1, 2, 3].map(() => fc.double({ min: -r, max: r, noNaN: true })) as [
+        fc.Arbitrary<number>,
+        fc.Arbitrary<number>,
+        fc.Arbitrary<number>,
+        fc.Arbitrary<number>,
+      ]),
+    )
     .map(([x, y, z, w]) => ({ x, y, z, w }))
     .filter((q) => Math.hypot(q.x, q.y, q.z, q.w) > 0.1);
 
@@ -47,8 +60,11 @@ export function rng(seed: number): () => number {
 
 /** A uniformly random unit quaternion (Shoemake's method) from a seeded generator. */
 export function randomUnitQuat(r: () => number): Quat {
-  const u1 = r(), u2 = 2 * Math.PI * r(), u3 = 2 * Math.PI * r();
-  const a = Math.sqrt(1 - u1), b = Math.sqrt(u1);
+  const u1 = r(),
+    u2 = 2 * Math.PI * r(),
+    u3 = 2 * Math.PI * r();
+  const a = Math.sqrt(1 - u1),
+    b = Math.sqrt(u1);
   return { x: a * Math.sin(u2), y: a * Math.cos(u2), z: b * Math.sin(u3), w: b * Math.cos(u3) };
 }
 

@@ -25,15 +25,27 @@ const keys = [
 const t01 = fc.double({ min: 0, max: 1, noNaN: true });
 /** 2 to 6 keys of 3 channels at strictly increasing times from 0 to 1. */
 const track = fc
-  .array(fc.tuple(fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -720, max: 720, noNaN: true })), { minLength: 2, maxLength: 6 })
+  .array(
+    fc.tuple(
+      fc.double({ min: -10, max: 10, noNaN: true }),
+      fc.double({ min: -10, max: 10, noNaN: true }),
+      fc.double({ min: -720, max: 720, noNaN: true }),
+    ),
+    { minLength: 2, maxLength: 6 },
+  )
   .chain((values) =>
-    fc.array(fc.double({ min: 0.05, max: 1, noNaN: true }), { minLength: values.length - 1, maxLength: values.length - 1 }).map((gaps) => {
-      const total = gaps.reduce((a, b) => a + b, 0);
-      let sum = 0;
-      const ts = [0, ...gaps.map((g) => (sum += g) / total)];
-      ts[ts.length - 1] = 1;
-      return { times: ts, keys: values.map((v) => [...v]) };
-    }),
+    fc
+      .array(fc.double({ min: 0.05, max: 1, noNaN: true }), {
+        minLength: values.length - 1,
+        maxLength: values.length - 1,
+      })
+      .map((gaps) => {
+        const total = gaps.reduce((a, b) => a + b, 0);
+        let sum = 0;
+        const ts = [0, ...gaps.map((g) => (sum += g) / total)];
+        ts[ts.length - 1] = 1;
+        return { times: ts, keys: values.map((v) => [...v]) };
+      }),
   );
 
 describe('sampleChannels', () => {
@@ -55,13 +67,17 @@ describe('sampleChannels', () => {
     fc.assert(
       fc.property(track, t01, fc.constantFrom('linear' as const, 'cubic' as const), (tr, t, interpolation) => {
         const sample = sampleChannels({ ...tr, interpolation }, t);
-        sample.forEach((v, c) => expect(v).toBe(sampleScalarTrack({ times: tr.times, values: channel(tr.keys, c), interpolation }, t)));
+        sample.forEach((v, c) =>
+          expect(v).toBe(sampleScalarTrack({ times: tr.times, values: channel(tr.keys, c), interpolation }, t)),
+        );
       }),
     );
   });
 
   it('refuses keys of different lengths', () => {
-    expect(() => sampleChannels({ times: [0, 1], keys: [[1, 2], [3]], interpolation: 'linear' }, 0.5)).toThrow(RangeError);
+    expect(() => sampleChannels({ times: [0, 1], keys: [[1, 2], [3]], interpolation: 'linear' }, 0.5)).toThrow(
+      RangeError,
+    );
   });
 });
 
@@ -117,7 +133,11 @@ describe('stepping along a track', () => {
 
 describe('key edits', () => {
   it('puts a new key in at t, in time order, but not on a key or outside (0, 1)', () => {
-    expect(insertKey(['a', 'b', 'c'], times, 0.5, 'new')).toEqual({ keys: ['a', 'b', 'new', 'c'], times: [0, 0.25, 0.5, 1], index: 2 });
+    expect(insertKey(['a', 'b', 'c'], times, 0.5, 'new')).toEqual({
+      keys: ['a', 'b', 'new', 'c'],
+      times: [0, 0.25, 0.5, 1],
+      index: 2,
+    });
     expect(insertKey(['a', 'b', 'c'], times, 0.1, 'new')?.index).toBe(1);
     expect(insertKey(['a', 'b', 'c'], times, 0.25, 'new')).toBeNull();
     expect(insertKey(['a', 'b', 'c'], times, 0.25004, 'new', 5e-5)).toBeNull();
@@ -140,8 +160,14 @@ describe('key edits', () => {
 
   it('takes a key out, stretching the times back onto [0, 1] when it was an end key', () => {
     expect(removeKey(['a', 'b', 'c'], times, 1)).toEqual({ keys: ['a', 'c'], times: [0, 1] });
-    expect(removeKey(['a', 'b', 'c', 'd'], [0, 0.25, 0.5, 1], 0)).toEqual({ keys: ['b', 'c', 'd'], times: [0, 1 / 3, 1] });
-    expect(removeKey(['a', 'b', 'c', 'd'], [0, 0.5, 0.75, 1], 3)).toEqual({ keys: ['a', 'b', 'c'], times: [0, 0.5 / 0.75, 1] });
+    expect(removeKey(['a', 'b', 'c', 'd'], [0, 0.25, 0.5, 1], 0)).toEqual({
+      keys: ['b', 'c', 'd'],
+      times: [0, 1 / 3, 1],
+    });
+    expect(removeKey(['a', 'b', 'c', 'd'], [0, 0.5, 0.75, 1], 3)).toEqual({
+      keys: ['a', 'b', 'c'],
+      times: [0, 0.5 / 0.75, 1],
+    });
     expect(removeKey(['a', 'b'], [0, 1], 0)).toBeNull();
     expect(removeKey(['a', 'b', 'c'], times, 3)).toBeNull();
     expect(removeKey(['a', 'b', 'c'], times, 1, 3)).toBeNull();

@@ -2,7 +2,16 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { angularSpeeds, frameTimes, sampleTimes, segmentAt } from '../../src/math/interpolate';
-import { determinantMat3, lerpMat3, multiplyMat3, nearestRotation, rotationX, rotationY, transposeMat3, type Mat3 } from '../../src/math/matrix';
+import {
+  determinantMat3,
+  lerpMat3,
+  multiplyMat3,
+  nearestRotation,
+  rotationX,
+  rotationY,
+  transposeMat3,
+  type Mat3,
+} from '../../src/math/matrix';
 import { eulerToMatrix } from '../../src/math/euler';
 import { fromAxisAngle, slerp, type Quat } from '../../src/math/quaternion';
 import { expectMatClose, matDiff, unitQuat, DEG } from './helpers';
@@ -56,7 +65,7 @@ describe('frameTimes and sampleTimes', () => {
 });
 
 describe('angularSpeeds', () => {
-  it("is constant for slerp (to 1e-12) and equals the angle over the time", () => {
+  it('is constant for slerp (to 1e-12) and equals the angle over the time', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), (p, q) => {
         const times = sampleTimes(11);
@@ -98,17 +107,21 @@ describe('lerpMat3 and nearestRotation', () => {
 
   it('turns any non-singular matrix with det > 0 into a rotation, no farther than the rotation it came from', () => {
     fc.assert(
-      fc.property(unitQuat(), fc.array(fc.double({ min: -0.3, max: 0.3, noNaN: true }), { minLength: 9, maxLength: 9 }), (q, noise) => {
-        const r = mat3(toMatrix4(q));
-        const m = r.map((v, k) => v + noise[k]!);
-        const nearest = nearestRotation(m);
-        if (!nearest) return expect(determinantMat3(m)).toBeLessThan(1e-9);
-        const { rotation, correction } = nearest;
-        expect(matDiff(multiplyMat3(rotation, transposeMat3(rotation)), IDENTITY3)).toBeLessThan(1e-12);
-        expect(determinantMat3(rotation)).toBeCloseTo(1, 12);
-        // The nearest: at most as far from M as the rotation M was made from.
-        expect(correction).toBeLessThanOrEqual(frob(r.map((v, k) => v - m[k]!)) + 1e-12);
-      }),
+      fc.property(
+        unitQuat(),
+        fc.array(fc.double({ min: -0.3, max: 0.3, noNaN: true }), { minLength: 9, maxLength: 9 }),
+        (q, noise) => {
+          const r = mat3(toMatrix4(q));
+          const m = r.map((v, k) => v + noise[k]!);
+          const nearest = nearestRotation(m);
+          if (!nearest) return expect(determinantMat3(m)).toBeLessThan(1e-9);
+          const { rotation, correction } = nearest;
+          expect(matDiff(multiplyMat3(rotation, transposeMat3(rotation)), IDENTITY3)).toBeLessThan(1e-12);
+          expect(determinantMat3(rotation)).toBeCloseTo(1, 12);
+          // The nearest: at most as far from M as the rotation M was made from.
+          expect(correction).toBeLessThanOrEqual(frob(r.map((v, k) => v - m[k]!)) + 1e-12);
+        },
+      ),
     );
   });
 

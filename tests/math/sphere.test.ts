@@ -2,7 +2,12 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { IDENTITY, dot, negate, norm, perpendicular, quat, slerp, type Quat } from '../../src/math/quaternion';
 import {
-  DEFAULT_POLE, POLE_CANDIDATES, choosePole, greatCircleBasis, stereographicProject, stereographicUnproject,
+  DEFAULT_POLE,
+  POLE_CANDIDATES,
+  choosePole,
+  greatCircleBasis,
+  stereographicProject,
+  stereographicUnproject,
 } from '../../src/math/sphere';
 import { expectQuatClose, expectVecClose, unitQuat, vec3 } from './helpers';
 
@@ -12,36 +17,53 @@ const poles = fc.constantFrom(...POLE_CANDIDATES);
 describe('stereographic projection', () => {
   it('from (0,0,0,−1): (x, y, z, w) ↦ (x, y, z)/(1 + w); the identity is the centre', () => {
     expectVecClose(stereographicProject(IDENTITY)!, { x: 0, y: 0, z: 0 }, 0);
-    fc.assert(fc.property(unitQuat(), (u) => {
-      fc.pre(u.w > -0.99);
-      const v = stereographicProject(u)!;
-      expectVecClose(v, { x: u.x / (1 + u.w), y: u.y / (1 + u.w), z: u.z / (1 + u.w) }, 1e-12);
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), (u) => {
+        fc.pre(u.w > -0.99);
+        const v = stereographicProject(u)!;
+        expectVecClose(v, { x: u.x / (1 + u.w), y: u.y / (1 + u.w), z: u.z / (1 + u.w) }, 1e-12);
+      }),
+      RUNS,
+    );
     // The equator w = 0 lands on the unit sphere.
     expectVecClose(stereographicProject(quat(0, 1, 0, 0))!, { x: 0, y: 1, z: 0 }, 0);
   });
 
   it('is (u − (u·N)N)/(1 − u·N) in an orthonormal basis of N⊥, for any pole', () => {
-    fc.assert(fc.property(unitQuat(), unitQuat(), (u, n) => {
-      fc.pre(dot(u, n) < 0.9);
-      const v = stereographicProject(u, n)!;
-      const un = dot(u, n);
-      const w4 = { x: (u.x - un * n.x) / (1 - un), y: (u.y - un * n.y) / (1 - un), z: (u.z - un * n.z) / (1 - un), w: (u.w - un * n.w) / (1 - un) };
-      // An isometry onto N⊥ keeps lengths.
-      expect(Math.hypot(v.x, v.y, v.z)).toBeCloseTo(norm(w4), 11);
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), unitQuat(), (u, n) => {
+        fc.pre(dot(u, n) < 0.9);
+        const v = stereographicProject(u, n)!;
+        const un = dot(u, n);
+        const w4 = {
+          x: (u.x - un * n.x) / (1 - un),
+          y: (u.y - un * n.y) / (1 - un),
+          z: (u.z - un * n.z) / (1 - un),
+          w: (u.w - un * n.w) / (1 - un),
+        };
+        // An isometry onto N⊥ keeps lengths.
+        expect(Math.hypot(v.x, v.y, v.z)).toBeCloseTo(norm(w4), 11);
+      }),
+      RUNS,
+    );
   });
 
   it('round trip unproject(project(u)) = u to 1e-12, for every candidate pole and any unit pole', () => {
-    fc.assert(fc.property(unitQuat(), fc.oneof(poles, unitQuat()), (u, n) => {
-      fc.pre(dot(u, n) < 0.99);
-      expectQuatClose(stereographicUnproject(stereographicProject(u, n)!, n), u, 1e-12);
-    }), RUNS);
-    fc.assert(fc.property(vec3(5), fc.oneof(poles, unitQuat()), (v, n) => {
-      const u = stereographicUnproject(v, n);
-      expect(norm(u)).toBeCloseTo(1, 15);
-      expectVecClose(stereographicProject(u, n)!, v, 1e-12 * (1 + v.x * v.x + v.y * v.y + v.z * v.z));
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), fc.oneof(poles, unitQuat()), (u, n) => {
+        fc.pre(dot(u, n) < 0.99);
+        expectQuatClose(stereographicUnproject(stereographicProject(u, n)!, n), u, 1e-12);
+      }),
+      RUNS,
+    );
+    fc.assert(
+      fc.property(vec3(5), fc.oneof(poles, unitQuat()), (v, n) => {
+        const u = stereographicUnproject(v, n);
+        expect(norm(u)).toBeCloseTo(1, 15);
+        expectVecClose(stereographicProject(u, n)!, v, 1e-12 * (1 + v.x * v.x + v.y * v.y + v.z * v.z));
+      }),
+      RUNS,
+    );
   });
 
   it('the pole itself has no image (null); points next to it go far out, accurately', () => {
@@ -70,20 +92,26 @@ describe('choosePole', () => {
   });
 
   it('maximizes the smallest distance to ±points among the candidates, deterministically', () => {
-    fc.assert(fc.property(fc.array(unitQuat(), { minLength: 1, maxLength: 6 }), (pts) => {
-      const pole = choosePole(pts);
-      const worst = (c: Quat) => Math.max(...pts.map((p) => Math.abs(dot(c, p))));
-      for (const c of POLE_CANDIDATES) expect(worst(pole)).toBeLessThanOrEqual(worst(c));
-      expect(choosePole(pts)).toBe(pole);
-      expect(choosePole(pts.map(negate))).toBe(pole);
-      for (const p of pts) expect(stereographicProject(p, pole)).not.toBeNull();
-    }), RUNS);
+    fc.assert(
+      fc.property(fc.array(unitQuat(), { minLength: 1, maxLength: 6 }), (pts) => {
+        const pole = choosePole(pts);
+        const worst = (c: Quat) => Math.max(...pts.map((p) => Math.abs(dot(c, p))));
+        for (const c of POLE_CANDIDATES) expect(worst(pole)).toBeLessThanOrEqual(worst(c));
+        expect(choosePole(pts)).toBe(pole);
+        expect(choosePole(pts.map(negate))).toBe(pole);
+        for (const p of pts) expect(stereographicProject(p, pole)).not.toBeNull();
+      }),
+      RUNS,
+    );
   });
 
   it('for one point the pole is at least 60° away from ±p', () => {
-    fc.assert(fc.property(unitQuat(), (p) => {
-      expect(Math.abs(dot(choosePole([p]), p))).toBeLessThanOrEqual(0.5 + 1e-15);
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), (p) => {
+        expect(Math.abs(dot(choosePole([p]), p))).toBeLessThanOrEqual(0.5 + 1e-15);
+      }),
+      RUNS,
+    );
   });
 
   it('keeps the default pole when it is fine, and moves off a point sitting on it', () => {
@@ -96,30 +124,47 @@ describe('choosePole', () => {
 
 describe('greatCircleBasis', () => {
   it('e1 = p, e2 ⟂ p, unit, with q = cos φ e1 + sin φ e2', () => {
-    fc.assert(fc.property(unitQuat(), unitQuat(), (p, q) => {
-      const { e1, e2 } = greatCircleBasis(p, q);
-      expect(e1).toBe(p);
-      expect(norm(e2)).toBeCloseTo(1, 15);
-      expect(Math.abs(dot(e1, e2))).toBeLessThan(1e-15);
-      const c = dot(p, q), s = dot(q, e2);
-      expect(s).toBeGreaterThanOrEqual(-1e-15); // q lies on e2's side (to rounding)
-      expectQuatClose({ x: c * e1.x + s * e2.x, y: c * e1.y + s * e2.y, z: c * e1.z + s * e2.z, w: c * e1.w + s * e2.w }, q, 1e-14);
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), unitQuat(), (p, q) => {
+        const { e1, e2 } = greatCircleBasis(p, q);
+        expect(e1).toBe(p);
+        expect(norm(e2)).toBeCloseTo(1, 15);
+        expect(Math.abs(dot(e1, e2))).toBeLessThan(1e-15);
+        const c = dot(p, q),
+          s = dot(q, e2);
+        expect(s).toBeGreaterThanOrEqual(-1e-15); // q lies on e2's side (to rounding)
+        expectQuatClose(
+          { x: c * e1.x + s * e2.x, y: c * e1.y + s * e2.y, z: c * e1.z + s * e2.z, w: c * e1.w + s * e2.w },
+          q,
+          1e-14,
+        );
+      }),
+      RUNS,
+    );
   });
 
   it('slerp stays on that circle, at θ = tφ', () => {
-    fc.assert(fc.property(unitQuat(), unitQuat(), (p, q0) => {
-      const q = dot(p, q0) < 0 ? negate(q0) : q0;
-      const { e1, e2 } = greatCircleBasis(p, q);
-      const phi = Math.atan2(dot(q, e2), dot(q, e1));
-      for (const t of [0.2, 0.5, 1.5]) {
-        const s = slerp(p, q, t);
-        expectQuatClose(s, {
-          x: Math.cos(t * phi) * e1.x + Math.sin(t * phi) * e2.x, y: Math.cos(t * phi) * e1.y + Math.sin(t * phi) * e2.y,
-          z: Math.cos(t * phi) * e1.z + Math.sin(t * phi) * e2.z, w: Math.cos(t * phi) * e1.w + Math.sin(t * phi) * e2.w,
-        }, 1e-12);
-      }
-    }), RUNS);
+    fc.assert(
+      fc.property(unitQuat(), unitQuat(), (p, q0) => {
+        const q = dot(p, q0) < 0 ? negate(q0) : q0;
+        const { e1, e2 } = greatCircleBasis(p, q);
+        const phi = Math.atan2(dot(q, e2), dot(q, e1));
+        for (const t of [0.2, 0.5, 1.5]) {
+          const s = slerp(p, q, t);
+          expectQuatClose(
+            s,
+            {
+              x: Math.cos(t * phi) * e1.x + Math.sin(t * phi) * e2.x,
+              y: Math.cos(t * phi) * e1.y + Math.sin(t * phi) * e2.y,
+              z: Math.cos(t * phi) * e1.z + Math.sin(t * phi) * e2.z,
+              w: Math.cos(t * phi) * e1.w + Math.sin(t * phi) * e2.w,
+            },
+            1e-12,
+          );
+        }
+      }),
+      RUNS,
+    );
   });
 
   it('q = ±p: e2 = perpendicular(p), orthonormal; q ≈ p (1e-12 apart) still gives an accurate e2', () => {

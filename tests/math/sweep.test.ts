@@ -28,14 +28,22 @@ describe('sweepCircle: the circle p sweeps about u', () => {
         const unit = { x: u.x / n, y: u.y / n, z: u.z / n };
         expectVecClose(c.axis, unit, 1e-15);
         // The centre is (p·u)u, and p = centre + start.
-        expectVecClose(c.centre, { x: dot(p, unit) * unit.x, y: dot(p, unit) * unit.y, z: dot(p, unit) * unit.z }, 1e-13);
+        expectVecClose(
+          c.centre,
+          { x: dot(p, unit) * unit.x, y: dot(p, unit) * unit.y, z: dot(p, unit) * unit.z },
+          1e-13,
+        );
         expectVecClose({ x: c.centre.x + c.start.x, y: c.centre.y + c.start.y, z: c.centre.z + c.start.z }, p, 1e-13);
         expect(Math.abs(dot(c.start, c.axis))).toBeLessThan(1e-12);
         expect(Math.abs(dot(c.side, c.axis))).toBeLessThan(1e-12);
         expect(Math.abs(dot(c.side, c.start))).toBeLessThan(1e-12);
         expect(len(c.side)).toBeCloseTo(c.radius, 12);
         // |p × u| for the unit u.
-        const cross = { x: p.y * unit.z - p.z * unit.y, y: p.z * unit.x - p.x * unit.z, z: p.x * unit.y - p.y * unit.x };
+        const cross = {
+          x: p.y * unit.z - p.z * unit.y,
+          y: p.z * unit.x - p.x * unit.z,
+          z: p.x * unit.y - p.y * unit.x,
+        };
         expect(c.radius).toBeCloseTo(len(cross), 12);
       }),
       RUNS,

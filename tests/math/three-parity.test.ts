@@ -4,13 +4,35 @@
  */
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { EULER_ORDERS, eulerToMatrix, eulerToQuat, quatToEuler, twinOrder, type EulerOrder } from '../../src/math/euler';
 import {
-  angleBetween, fromAxisAngle, fromRotationMatrix, multiply, rotateVector, slerp, toMatrix4,
+  EULER_ORDERS,
+  eulerToMatrix,
+  eulerToQuat,
+  quatToEuler,
+  twinOrder,
+  type EulerOrder,
+} from '../../src/math/euler';
+import {
+  angleBetween,
+  fromAxisAngle,
+  fromRotationMatrix,
+  multiply,
+  rotateVector,
+  slerp,
+  toMatrix4,
 } from '../../src/math/quaternion';
 import {
-  expectMatClose, expectQuatClose, expectSameRotation, expectVecClose, fromThree, fromThreeMatrix4, randomUnitQuat, rng,
-  toThree, toThreeMatrix4, upper3,
+  expectMatClose,
+  expectQuatClose,
+  expectSameRotation,
+  expectVecClose,
+  fromThree,
+  fromThreeMatrix4,
+  randomUnitQuat,
+  rng,
+  toThree,
+  toThreeMatrix4,
+  upper3,
 } from './helpers';
 
 const N = 500;
@@ -25,9 +47,15 @@ describe('quaternion ops match three.js', () => {
     const r = rng(1);
     for (let n = 0; n < N; n++) {
       // Non-unit inputs too: the product is bilinear, nothing may normalize.
-      const p = randomUnitQuat(r), q = randomUnitQuat(r), s = 0.5 + 2 * r();
+      const p = randomUnitQuat(r),
+        q = randomUnitQuat(r),
+        s = 0.5 + 2 * r();
       const ps = { x: p.x * s, y: p.y * s, z: p.z * s, w: p.w * s };
-      expectQuatClose(multiply(ps, q), fromThree(new THREE.Quaternion().multiplyQuaternions(toThree(ps), toThree(q))), 1e-14);
+      expectQuatClose(
+        multiply(ps, q),
+        fromThree(new THREE.Quaternion().multiplyQuaternions(toThree(ps), toThree(q))),
+        1e-14,
+      );
     }
   });
 
@@ -56,7 +84,8 @@ describe('quaternion ops match three.js', () => {
     const r = rng(4);
     let compared = 0;
     for (let n = 0; n < N; n++) {
-      const p = randomUnitQuat(r), q = randomUnitQuat(r);
+      const p = randomUnitQuat(r),
+        q = randomUnitQuat(r);
       const d = Math.abs(p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w);
       // Above 0.9995 three.js switches to nlerp, which is off slerp by up to ~1e-7:
       // that band is tested against exact slerp in quaternion.test.ts instead.
@@ -74,7 +103,8 @@ describe('quaternion ops match three.js', () => {
   it('angleBetween = angleTo', () => {
     const r = rng(5);
     for (let n = 0; n < N; n++) {
-      const p = randomUnitQuat(r), q = randomUnitQuat(r);
+      const p = randomUnitQuat(r),
+        q = randomUnitQuat(r);
       // three.js's acos form is accurate to ~1e-8 only near 0 and π; random pairs are well inside.
       expect(angleBetween(p, q)).toBeCloseTo(toThree(p).angleTo(toThree(q)), 10);
     }
@@ -92,7 +122,14 @@ describe('quaternion ops match three.js', () => {
     const r = rng(7);
     const cases = Array.from({ length: N }, () => randomUnitQuat(r));
     // Half turns about the axes and oblique axes: q_w = 0, where the trace method fails.
-    for (const a of [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -2, 3], [-1, -1, -1]] as const) {
+    for (const a of [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+      [1, 1, 0],
+      [1, -2, 3],
+      [-1, -1, -1],
+    ] as const) {
       cases.push(fromAxisAngle({ x: a[0], y: a[1], z: a[2] }, Math.PI));
     }
     for (const q of cases) {

@@ -30,7 +30,13 @@ const GROUPS = [...QUAT_COMPONENTS, 'norm'] as const;
 const GROUP_LABELS: Readonly<Record<(typeof GROUPS)[number], string>> = { x: 'x', y: 'y', z: 'z', w: 'w', norm: '‖·‖' };
 
 export function createBarsFigure(t: Translate<AlgebraKey>) {
-  const root = svg('svg', { class: 'algebra-bars', viewBox: `0 0 ${WIDTH} ${HEIGHT}`, role: 'img', 'aria-label': t('algebra.bars.label'), preserveAspectRatio: 'xMidYMid meet' });
+  const root = svg('svg', {
+    class: 'algebra-bars',
+    viewBox: `0 0 ${WIDTH} ${HEIGHT}`,
+    role: 'img',
+    'aria-label': t('algebra.bars.label'),
+    preserveAspectRatio: 'xMidYMid meet',
+  });
   const groupWidth = (PLOT.right - PLOT.left) / GROUPS.length;
   const barsWidth = SERIES.length * BAR + (SERIES.length - 1) * BAR_GAP;
   // The frame, the zero line and the group labels do not change: drawn once.
@@ -38,14 +44,47 @@ export function createBarsFigure(t: Translate<AlgebraKey>) {
     svg('line', { x1: PLOT.left, y1: PLOT.top, x2: PLOT.right, y2: PLOT.top, class: 'bars-grid' }),
     svg('line', { x1: PLOT.left, y1: PLOT.bottom, x2: PLOT.right, y2: PLOT.bottom, class: 'bars-grid' }),
     svg('line', { x1: PLOT.left, y1: ZERO, x2: PLOT.right, y2: ZERO, class: 'bars-zero' }),
-    svg('line', { x1: PLOT.left + 4 * groupWidth, y1: PLOT.top, x2: PLOT.left + 4 * groupWidth, y2: PLOT.bottom, class: 'bars-grid' }),
-    svg('text', { x: PLOT.left - 4, y: ZERO, class: 'bars-tick', 'text-anchor': 'end', 'dominant-baseline': 'central', text: '0' }),
+    svg('line', {
+      x1: PLOT.left + 4 * groupWidth,
+      y1: PLOT.top,
+      x2: PLOT.left + 4 * groupWidth,
+      y2: PLOT.bottom,
+      class: 'bars-grid',
+    }),
+    svg('text', {
+      x: PLOT.left - 4,
+      y: ZERO,
+      class: 'bars-tick',
+      'text-anchor': 'end',
+      'dominant-baseline': 'central',
+      text: '0',
+    }),
   );
   GROUPS.forEach((group, g) => {
-    root.append(svg('text', { x: n(PLOT.left + (g + 0.5) * groupWidth), y: PLOT.bottom + 16, class: 'bars-group', 'text-anchor': 'middle', text: GROUP_LABELS[group] }));
+    root.append(
+      svg('text', {
+        x: n(PLOT.left + (g + 0.5) * groupWidth),
+        y: PLOT.bottom + 16,
+        class: 'bars-group',
+        'text-anchor': 'middle',
+        text: GROUP_LABELS[group],
+      }),
+    );
   });
-  const top = svg('text', { x: PLOT.left - 4, y: PLOT.top, class: 'bars-tick', 'text-anchor': 'end', 'dominant-baseline': 'central' });
-  const bottom = svg('text', { x: PLOT.left - 4, y: PLOT.bottom, class: 'bars-tick', 'text-anchor': 'end', 'dominant-baseline': 'central' });
+  const top = svg('text', {
+    x: PLOT.left - 4,
+    y: PLOT.top,
+    class: 'bars-tick',
+    'text-anchor': 'end',
+    'dominant-baseline': 'central',
+  });
+  const bottom = svg('text', {
+    x: PLOT.left - 4,
+    y: PLOT.bottom,
+    class: 'bars-tick',
+    'text-anchor': 'end',
+    'dominant-baseline': 'central',
+  });
   const bars = svg('g');
   root.append(top, bottom, bars);
 
@@ -58,9 +97,23 @@ export function createBarsFigure(t: Translate<AlgebraKey>) {
   }
   const productValue = el('span', { className: 'legend-value', 'data-norm': 'product' });
   legendValues.set('product', productValue);
-  legend.append(el('li', {}, el('span', { className: 'swatch swatch-dashed', 'aria-hidden': 'true' }), el('span', { className: 'visually-hidden', text: t('algebra.bars.dashed') }), productValue));
+  legend.append(
+    el(
+      'li',
+      {},
+      el('span', { className: 'swatch swatch-dashed', 'aria-hidden': 'true' }),
+      el('span', { className: 'visually-hidden', text: t('algebra.bars.dashed') }),
+      productValue,
+    ),
+  );
 
-  const element = el('figure', { className: 'algebra-bars-view' }, el('figcaption', { className: 'algebra-bars-caption', text: t('algebra.bars.caption') }), root, legend);
+  const element = el(
+    'figure',
+    { className: 'algebra-bars-view' },
+    el('figcaption', { className: 'algebra-bars-caption', text: t('algebra.bars.caption') }),
+    root,
+    legend,
+  );
 
   return {
     element,
@@ -73,11 +126,21 @@ export function createBarsFigure(t: Translate<AlgebraKey>) {
         SERIES.forEach((series, s) => {
           const v = group === 'norm' ? model.norms[series] : values[series][group];
           const h = height(v);
-          parts.push(svg('rect', { x: n(start + s * (BAR + BAR_GAP)), y: n(h >= 0 ? ZERO - h : ZERO), width: BAR, height: n(Math.abs(h)), class: `bar bar-${series}` }));
+          parts.push(
+            svg('rect', {
+              x: n(start + s * (BAR + BAR_GAP)),
+              y: n(h >= 0 ? ZERO - h : ZERO),
+              width: BAR,
+              height: n(Math.abs(h)),
+              class: `bar bar-${series}`,
+            }),
+          );
         });
         if (group === 'norm') {
           const y = ZERO - height(model.normCheck.product);
-          parts.push(svg('line', { x1: n(start - 3), y1: n(y), x2: n(start + barsWidth + 3), y2: n(y), class: 'bars-product' }));
+          parts.push(
+            svg('line', { x1: n(start - 3), y1: n(y), x2: n(start + barsWidth + 3), y2: n(y), class: 'bars-product' }),
+          );
         }
       });
       bars.replaceChildren(...parts);

@@ -37,25 +37,61 @@ function arcPath(radius: number, from: number, to: number): string {
 export function createCycleFigure(t: Translate<AlgebraKey>) {
   const markerIds = { fixed: nextId('algebra-arrow'), path: nextId('algebra-path-arrow') };
   const marker = (id: string, cls: string) =>
-    svg('marker', { id, viewBox: '0 0 10 10', refX: 8, refY: 5, markerWidth: 4.5, markerHeight: 4.5, orient: 'auto-start-reverse', markerUnits: 'strokeWidth' },
-      svg('path', { d: 'M0,0 L10,5 L0,10 z', class: cls }));
+    svg(
+      'marker',
+      {
+        id,
+        viewBox: '0 0 10 10',
+        refX: 8,
+        refY: 5,
+        markerWidth: 4.5,
+        markerHeight: 4.5,
+        orient: 'auto-start-reverse',
+        markerUnits: 'strokeWidth',
+      },
+      svg('path', { d: 'M0,0 L10,5 L0,10 z', class: cls }),
+    );
 
-  const root = svg('svg', { class: 'algebra-cycle', viewBox: '-1.62 -1.62 3.24 2.78', role: 'img', 'aria-label': t('algebra.cycle.label'), preserveAspectRatio: 'xMidYMid meet' });
+  const root = svg('svg', {
+    class: 'algebra-cycle',
+    viewBox: '-1.62 -1.62 3.24 2.78',
+    role: 'img',
+    'aria-label': t('algebra.cycle.label'),
+    preserveAspectRatio: 'xMidYMid meet',
+  });
   root.append(svg('defs', {}, marker(markerIds.fixed, 'mk-fixed'), marker(markerIds.path, 'mk-path')));
 
   // The circle of arrows does not change: drawn once.
   for (const [k, from] of UNIT_CYCLE.entries()) {
     const to = UNIT_CYCLE[(k + 1) % 3]!;
     const end = ANGLE[to] + (ANGLE[to] < ANGLE[from] ? 2 * Math.PI : 0);
-    root.append(svg('path', { d: arcPath(1, ANGLE[from] + ARROW_GAP, end - ARROW_GAP), class: 'cycle-arrow', 'marker-end': `url(#${markerIds.fixed})` }));
+    root.append(
+      svg('path', {
+        d: arcPath(1, ANGLE[from] + ARROW_GAP, end - ARROW_GAP),
+        class: 'cycle-arrow',
+        'marker-end': `url(#${markerIds.fixed})`,
+      }),
+    );
   }
   const overlay = svg('g');
   root.append(overlay);
   const nodes = new Map<QuatUnit, { group: SVGGElement; label: SVGTextElement }>();
   for (const unit of ['1', ...UNIT_CYCLE] as const) {
     const [x, y] = position(unit);
-    const disc = svg('circle', { cx: n(x), cy: n(y), r: unit === '1' ? NODE_RADIUS * 0.85 : NODE_RADIUS, class: 'node' });
-    const label = svg('text', { x: n(x), y: n(y), class: `node-label${unit === '1' ? ' real' : ''}`, 'text-anchor': 'middle', 'dominant-baseline': 'central', text: unit });
+    const disc = svg('circle', {
+      cx: n(x),
+      cy: n(y),
+      r: unit === '1' ? NODE_RADIUS * 0.85 : NODE_RADIUS,
+      class: 'node',
+    });
+    const label = svg('text', {
+      x: n(x),
+      y: n(y),
+      class: `node-label${unit === '1' ? ' real' : ''}`,
+      'text-anchor': 'middle',
+      'dominant-baseline': 'central',
+      text: unit,
+    });
     const group = svg('g', { 'data-unit': unit }, disc, label);
     nodes.set(unit, { group, label });
     root.append(group);
@@ -63,7 +99,13 @@ export function createCycleFigure(t: Translate<AlgebraKey>) {
 
   const equation = el('p', { className: 'algebra-equation', 'data-product': '' });
   const rule = el('p', { className: 'algebra-rule' });
-  const element = el('figure', { className: 'algebra-cycle-view' }, equation, root, el('figcaption', {}, rule, el('span', { className: 'algebra-facts', text: 'i² = j² = k² = ijk = −1' })));
+  const element = el(
+    'figure',
+    { className: 'algebra-cycle-view' },
+    equation,
+    root,
+    el('figcaption', {}, rule, el('span', { className: 'algebra-facts', text: 'i² = j² = k² = ijk = −1' })),
+  );
 
   /** A ring around a unit, in the colour of the factor it is (a: p's, b: q's); `outer` for the second ring of a square. */
   function ring(unit: QuatUnit, role: 'a' | 'b', outer = false) {
@@ -82,9 +124,24 @@ export function createCycleFigure(t: Translate<AlgebraKey>) {
         const from = ANGLE[a as 'i' | 'j' | 'k'];
         const to = from + (product.rule === 'forward' ? 1 : -1) * ((2 * Math.PI) / 3);
         const gap = product.rule === 'forward' ? ARROW_GAP : -ARROW_GAP;
-        parts.push(svg('path', { d: arcPath(PATH_RADIUS, from + gap, to - gap), class: `path path-${product.rule}`, 'marker-end': `url(#${markerIds.path})` }));
+        parts.push(
+          svg('path', {
+            d: arcPath(PATH_RADIUS, from + gap, to - gap),
+            class: `path path-${product.rule}`,
+            'marker-end': `url(#${markerIds.path})`,
+          }),
+        );
         const [sx, sy] = at(SIGN_RADIUS, (from + to) / 2);
-        parts.push(svg('text', { x: n(sx), y: n(sy), class: 'path-sign', 'text-anchor': 'middle', 'dominant-baseline': 'central', text: product.sign > 0 ? '+' : '−' }));
+        parts.push(
+          svg('text', {
+            x: n(sx),
+            y: n(sy),
+            class: 'path-sign',
+            'text-anchor': 'middle',
+            'dominant-baseline': 'central',
+            text: product.sign > 0 ? '+' : '−',
+          }),
+        );
       } else if (product.rule === 'square') {
         // A loop out of the unit and back: a times itself.
         const angle = ANGLE[a as 'i' | 'j' | 'k'];

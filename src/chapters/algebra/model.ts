@@ -21,7 +21,15 @@ import {
   type UnitProduct,
 } from '../../math/algebra';
 import type { Mat4 } from '../../math/matrix';
-import { conjugate, leftMultiplyMatrix, multiply, norm, quat, rightMultiplyMatrix, type Quat } from '../../math/quaternion';
+import {
+  conjugate,
+  leftMultiplyMatrix,
+  multiply,
+  norm,
+  quat,
+  rightMultiplyMatrix,
+  type Quat,
+} from '../../math/quaternion';
 import type { AlgebraKey } from './text.en';
 
 /** What p and q may hold: any number from −1000 to 1000 in each component (not normalized; 0 is a number too). */
@@ -116,7 +124,13 @@ export interface AlgebraModel {
   /** ‖pq‖ = ‖p‖‖q‖: the left side from the components of pq, the right from the two magnitudes. */
   readonly normCheck: { readonly pqNorm: number; readonly product: number; readonly difference: number };
   /** pq = M_q p (eq. 11.27) = N_p q (eq. 11.28). */
-  readonly matrices: { readonly m: Mat4; readonly n: Mat4; readonly mp: Quat; readonly nq: Quat; readonly difference: number };
+  readonly matrices: {
+    readonly m: Mat4;
+    readonly n: Mat4;
+    readonly mp: Quat;
+    readonly nq: Quat;
+    readonly difference: number;
+  };
   /** ‖p‖, ‖q‖, ‖pq‖ and ‖qp‖ (the last two are equal in exact arithmetic). */
   readonly norms: { readonly p: number; readonly q: number; readonly pq: number; readonly qp: number };
   /** The largest size the bars draw: the largest magnitude, or 1 when everything is zero. */
@@ -134,7 +148,8 @@ export function algebraModel(state: AlgebraState): AlgebraModel {
   const qp = multiply(state.q, state.p);
   const tolerance = RELATIVE_TOLERANCE * Math.max(1, p.norm * q.norm);
 
-  const termOf = (a: QuatUnit, b: QuatUnit) => terms.find((t) => t.a === COMPONENT_OF_UNIT[a] && t.b === COMPONENT_OF_UNIT[b])!;
+  const termOf = (a: QuatUnit, b: QuatUnit) =>
+    terms.find((t) => t.a === COMPONENT_OF_UNIT[a] && t.b === COMPONENT_OF_UNIT[b])!;
   const commutator = { x: pq.x - qp.x, y: pq.y - qp.y, z: pq.z - qp.z, w: pq.w - qp.w };
 
   const pqConjugate = conjugate(pq);
@@ -191,4 +206,5 @@ export function productEquation(a: QuatUnit, b: QuatUnit): string {
 }
 
 /** The change the student makes to one of p and q. */
-export const operandPatch = (key: Operand, value: Quat): Partial<AlgebraState> => (key === 'p' ? { p: value } : { q: value });
+export const operandPatch = (key: Operand, value: Quat): Partial<AlgebraState> =>
+  key === 'p' ? { p: value } : { q: value };

@@ -10,7 +10,17 @@ import { normalize, type Quat } from '../../math/quaternion';
 import { el, nextId } from '../../ui/dom';
 import { renderTex } from '../../ui/formula';
 import { createGeneralQuatEditor } from '../../ui/generalQuatEditor';
-import { COMPONENT_DECIMALS, COMPONENT_RANGE, OPERANDS, operandPatch, signedUnit, type AlgebraKit, type AlgebraModel, type AlgebraState, type Operand } from './model';
+import {
+  COMPONENT_DECIMALS,
+  COMPONENT_RANGE,
+  OPERANDS,
+  operandPatch,
+  signedUnit,
+  type AlgebraKit,
+  type AlgebraModel,
+  type AlgebraState,
+  type Operand,
+} from './model';
 import { conjugateTex, normTex } from './tex';
 
 /** Beside the view: the 16 products of 1, i, j, k as one radio group (rows a, columns b), and a way to put them into p and q. */
@@ -27,17 +37,39 @@ export function tableSection(kit: AlgebraKit): void {
       kit.model.table[i]!.forEach((product, j) => {
         const b = QUAT_UNITS[j]!;
         const text = signedUnit(product);
-        const input = el('input', { type: 'radio', name: group, value: `${a},${b}`, 'aria-label': t('algebra.table.cell', { a, b, product: text }), 'data-cell': `${a}${b}` });
+        const input = el('input', {
+          type: 'radio',
+          name: group,
+          value: `${a},${b}`,
+          'aria-label': t('algebra.table.cell', { a, b, product: text }),
+          'data-cell': `${a}${b}`,
+        });
         input.addEventListener('change', () => {
           if (input.checked) kit.input({ a, b });
         });
         cells.set(`${a}${b}`, input);
-        row.append(el('td', { 'data-sign': product.sign > 0 ? 'plus' : 'minus' }, el('label', { className: 'algebra-cell' }, input, el('span', { text }))));
+        row.append(
+          el(
+            'td',
+            { 'data-sign': product.sign > 0 ? 'plus' : 'minus' },
+            el('label', { className: 'algebra-cell' }, input, el('span', { text })),
+          ),
+        );
       });
       body.append(row);
     });
-    const table = el('table', { className: 'algebra-table' }, el('thead', {}, el('tr', {}, el('th', { className: 'corner', text: 'a·b' }), ...columns)), body);
-    const use = el('button', { type: 'button', className: 'button', text: t('algebra.table.use'), 'data-action': 'use-cell' });
+    const table = el(
+      'table',
+      { className: 'algebra-table' },
+      el('thead', {}, el('tr', {}, el('th', { className: 'corner', text: 'a·b' }), ...columns)),
+      body,
+    );
+    const use = el('button', {
+      type: 'button',
+      className: 'button',
+      text: t('algebra.table.use'),
+      'data-action': 'use-cell',
+    });
     use.addEventListener('click', () => kit.input({ p: unitQuaternion(kit.state.a), q: unitQuaternion(kit.state.b) }));
     root.append(
       el('fieldset', { className: 'algebra-table-group' }, el('legend', { text: t('algebra.table.legend') }), table),
@@ -86,12 +118,24 @@ function operandCard(kit: AlgebraKit, key: Operand) {
   const conjugate = el('div', { className: 'formula', 'data-formula': `${key}-conjugate` });
   const magnitude = el('div', { className: 'formula', 'data-formula': `${key}-norm` });
   const status = el('p', { className: 'algebra-unit', 'data-unit-status': key });
-  const normalizeButton = el('button', { type: 'button', className: 'button', text: t('algebra.normalize', { name: key }), 'data-action': `normalize-${key}` });
+  const normalizeButton = el('button', {
+    type: 'button',
+    className: 'button',
+    text: t('algebra.normalize', { name: key }),
+    'data-action': `normalize-${key}`,
+  });
   normalizeButton.addEventListener('click', () => {
     const value = kit.state[key];
     if (!kit.model[key].zero) kit.input(operandPatch(key, normalize(value)));
   });
-  const element = el('div', { className: `algebra-operand algebra-operand-${key}` }, editor.element, conjugate, magnitude, el('div', { className: 'panel-row' }, normalizeButton, status));
+  const element = el(
+    'div',
+    { className: `algebra-operand algebra-operand-${key}` },
+    editor.element,
+    conjugate,
+    magnitude,
+    el('div', { className: 'panel-row' }, normalizeButton, status),
+  );
   return {
     element,
     draw(model: AlgebraModel, state: AlgebraState) {
@@ -102,7 +146,9 @@ function operandCard(kit: AlgebraKit, key: Operand) {
       const facts = model[key];
       renderTex(conjugate, conjugateTex(key, facts.conjugate));
       renderTex(magnitude, normTex(key, facts.value, facts.norm));
-      status.textContent = t(facts.zero ? 'algebra.unit.zero' : facts.unit ? 'algebra.unit.yes' : 'algebra.unit.no', { name: key });
+      status.textContent = t(facts.zero ? 'algebra.unit.zero' : facts.unit ? 'algebra.unit.yes' : 'algebra.unit.no', {
+        name: key,
+      });
       status.dataset.unit = facts.zero ? 'zero' : facts.unit ? 'yes' : 'no';
       normalizeButton.disabled = facts.zero || facts.unit;
     },

@@ -22,7 +22,10 @@ export function tupleTex(q: Quat, className: string): string {
 
 /** A quaternion as a column, entries tagged `className`. */
 const columnTex = (q: Quat, className: string, highlight: readonly number[] = []) =>
-  matrixTex(QUAT_COMPONENTS.map((c) => q[c]), { rows: 4, cols: 1, className, highlight });
+  matrixTex(
+    QUAT_COMPONENTS.map((c) => q[c]),
+    { rows: 4, cols: 1, className, highlight },
+  );
 
 /** A number squared as a term: in parentheses when negative. */
 const squared = (v: number) => (v < 0 ? `(${fmt(v)})^2` : `${fmt(v)}^2`);
@@ -76,7 +79,8 @@ export function normTex(name: Operand, q: Quat, norm: number): string {
 /** (pq)* from pq, beside q*p* and p*q*, each from its own product: one short line per step, so that it fits a side column. */
 export function conjugateCheckTex(model: AlgebraModel): string {
   const { conjugateCheck: c, p, q } = model;
-  const product = (first: Quat, second: Quat) => `${tupleTex(first, 'factor-plain')} \\\\ &\\quad\\cdot ${tupleTex(second, 'factor-plain')}`;
+  const product = (first: Quat, second: Quat) =>
+    `${tupleTex(first, 'factor-plain')} \\\\ &\\quad\\cdot ${tupleTex(second, 'factor-plain')}`;
   return `\\begin{aligned} (\\mathbf{pq})^* &= ${tupleTex(model.pq, 'pq-plain')}^* \\\\ &= ${tupleTex(c.pqConjugate, 'pqc-entry')} \\\\[0.6em] ${bold('q', true)}${bold('p', true)} &= ${product(q.conjugate, p.conjugate)} \\\\ &= ${tupleTex(c.reversed, 'qcpc-entry')} \\\\[0.6em] ${bold('p', true)}${bold('q', true)} &= ${product(p.conjugate, q.conjugate)} \\\\ &= ${tupleTex(c.sameOrder, 'pcqc-entry')} \\end{aligned}`;
 }
 
@@ -85,4 +89,3 @@ export function normCheckTex(model: AlgebraModel): string {
   const { pq, p, q, normCheck } = model;
   return `\\begin{aligned} \\lVert\\mathbf{pq}\\rVert &= \\sqrt{${QUAT_COMPONENTS.map((c) => squared(pq[c])).join(' + ')}} = ${texNumber(normCheck.pqNorm, 'pq-norm')} \\\\ \\lVert\\mathbf p\\rVert\\,\\lVert\\mathbf q\\rVert &= ${fmt(p.norm)} \\times ${fmt(q.norm)} = ${texNumber(normCheck.product, 'pnqn')} \\end{aligned}`;
 }
-

@@ -26,54 +26,109 @@ const curveClass = (method: Method) => `curve-${method}`;
 /** The plots over t: how fast each method turns, how far it is from slerp, and what the matrix blend's det does. */
 export function plotsSection(kit: EulerInterpolationKit): void {
   const { t } = kit;
-  kit.section('figures', t('euler-interpolation.plots.section'), (root) => {
-    const xLabel = 't';
-    const speedPlot = createLinePlot({ name: 'speed', label: t('euler-interpolation.plot.speed.label'), xLabel, yLabel: t('euler-interpolation.plot.speed.axis') });
-    const offPlot = createLinePlot({ name: 'off', label: t('euler-interpolation.plot.off.label'), xLabel, yLabel: t('euler-interpolation.plot.off.axis') });
-    // Notation, the same in every language.
-    const detPlot = createLinePlot({ name: 'det', label: t('euler-interpolation.plot.det.label'), xLabel, yLabel: 'det M(t)' });
-    const legend = el('p', { className: 'ei-legend' });
-    const keys = METHODS.map((method) => {
-      const key = el('span', { className: `ei-key-line ${curveClass(method)}`, text: t(`euler-interpolation.short.${method}`) });
-      legend.append(key);
-      return key;
-    });
-    const now = el('p', { 'data-readout': 'speeds' });
-    const clipped = el('p', { className: 'hint', 'data-readout': 'clipped' });
-    const hint = el('p', { className: 'hint' });
-    root.append(legend, el('div', { className: 'ei-plots' }, speedPlot.element, offPlot.element, detPlot.element), now, clipped, hint);
-    return (model, state) => {
-      const { tracks, shown } = model;
-      const top = model.speedTopDeg;
-      const shownMethods = METHODS.filter((m) => shown[m]);
-      METHODS.forEach((method, i) => (keys[i]!.hidden = !shown[method]));
-      speedPlot.update({
-        yMax: top,
-        yTicks: [0, top / 2, top].map((value) => ({ value, text: fmtDeg(value, value === Math.round(value) ? 0 : 1) })),
-        curves: shownMethods.map((m) => ({ className: curveClass(m), xs: tracks.midTimes, values: inDegrees(tracks[m].speeds), now: model[m].speed === null ? null : radToDeg(model[m].speed!) })),
-        t: state.t,
+  kit.section(
+    'figures',
+    t('euler-interpolation.plots.section'),
+    (root) => {
+      const xLabel = 't';
+      const speedPlot = createLinePlot({
+        name: 'speed',
+        label: t('euler-interpolation.plot.speed.label'),
+        xLabel,
+        yLabel: t('euler-interpolation.plot.speed.axis'),
       });
-      offPlot.update({
-        yMax: 180,
-        yTicks: [0, 90, 180].map((value) => ({ value, text: fmtDeg(value, 0) })),
-        curves: shownMethods.map((m) => ({ className: curveClass(m), xs: tracks.times, values: inDegrees(tracks[m].offSlerp), now: model[m].offSlerp === null ? null : radToDeg(model[m].offSlerp!) })),
-        t: state.t,
+      const offPlot = createLinePlot({
+        name: 'off',
+        label: t('euler-interpolation.plot.off.label'),
+        xLabel,
+        yLabel: t('euler-interpolation.plot.off.axis'),
       });
-      detPlot.element.toggleAttribute('hidden', !shown.matrix);
-      detPlot.update({
-        yMax: 1,
-        yTicks: [0, 0.5, 1].map((value) => ({ value, text: String(value) })),
-        curves: [{ className: curveClass('matrix'), xs: tracks.times, values: tracks.dets, now: model.matrix.pose.det }],
-        t: state.t,
-        guides: [1],
+      // Notation, the same in every language.
+      const detPlot = createLinePlot({
+        name: 'det',
+        label: t('euler-interpolation.plot.det.label'),
+        xLabel,
+        yLabel: 'det M(t)',
       });
-      const list = shownMethods.map((m) => `${t(`euler-interpolation.short.${m}`)} ${model[m].speed === null ? NONE : fmtDeg(radToDeg(model[m].speed!))}`);
-      now.textContent = list.length ? t('euler-interpolation.plots.now', { t: fmt(state.t), list: list.join(', ') }) : t('euler-interpolation.plots.nothing');
-      clipped.hidden = !model.speedClipped;
-      clipped.textContent = model.speedClipped && model.matrixTopSpeed !== null ? t('euler-interpolation.plots.clipped', { max: fmtDeg(radToDeg(model.matrixTopSpeed)) }) : '';
-      hint.textContent = t('euler-interpolation.plots.hint', { samples: SAMPLES, theta: fmtDeg(radToDeg(model.keys.theta)) });
-    };
-  }, { view: 'plots', className: 'ei-plots-section' });
+      const legend = el('p', { className: 'ei-legend' });
+      const keys = METHODS.map((method) => {
+        const key = el('span', {
+          className: `ei-key-line ${curveClass(method)}`,
+          text: t(`euler-interpolation.short.${method}`),
+        });
+        legend.append(key);
+        return key;
+      });
+      const now = el('p', { 'data-readout': 'speeds' });
+      const clipped = el('p', { className: 'hint', 'data-readout': 'clipped' });
+      const hint = el('p', { className: 'hint' });
+      root.append(
+        legend,
+        el('div', { className: 'ei-plots' }, speedPlot.element, offPlot.element, detPlot.element),
+        now,
+        clipped,
+        hint,
+      );
+      return (model, state) => {
+        const { tracks, shown } = model;
+        const top = model.speedTopDeg;
+        const shownMethods = METHODS.filter((m) => shown[m]);
+        METHODS.forEach((method, i) => (keys[i]!.hidden = !shown[method]));
+        speedPlot.update({
+          yMax: top,
+          yTicks: [0, top / 2, top].map((value) => ({
+            value,
+            text: fmtDeg(value, value === Math.round(value) ? 0 : 1),
+          })),
+          curves: shownMethods.map((m) => ({
+            className: curveClass(m),
+            xs: tracks.midTimes,
+            values: inDegrees(tracks[m].speeds),
+            now: model[m].speed === null ? null : radToDeg(model[m].speed!),
+          })),
+          t: state.t,
+        });
+        offPlot.update({
+          yMax: 180,
+          yTicks: [0, 90, 180].map((value) => ({ value, text: fmtDeg(value, 0) })),
+          curves: shownMethods.map((m) => ({
+            className: curveClass(m),
+            xs: tracks.times,
+            values: inDegrees(tracks[m].offSlerp),
+            now: model[m].offSlerp === null ? null : radToDeg(model[m].offSlerp!),
+          })),
+          t: state.t,
+        });
+        detPlot.element.toggleAttribute('hidden', !shown.matrix);
+        detPlot.update({
+          yMax: 1,
+          yTicks: [0, 0.5, 1].map((value) => ({ value, text: String(value) })),
+          curves: [
+            { className: curveClass('matrix'), xs: tracks.times, values: tracks.dets, now: model.matrix.pose.det },
+          ],
+          t: state.t,
+          guides: [1],
+        });
+        const list = shownMethods.map(
+          (m) =>
+            `${t(`euler-interpolation.short.${m}`)} ${model[m].speed === null ? NONE : fmtDeg(radToDeg(model[m].speed!))}`,
+        );
+        now.textContent = list.length
+          ? t('euler-interpolation.plots.now', { t: fmt(state.t), list: list.join(', ') })
+          : t('euler-interpolation.plots.nothing');
+        clipped.hidden = !model.speedClipped;
+        clipped.textContent =
+          model.speedClipped && model.matrixTopSpeed !== null
+            ? t('euler-interpolation.plots.clipped', { max: fmtDeg(radToDeg(model.matrixTopSpeed)) })
+            : '';
+        hint.textContent = t('euler-interpolation.plots.hint', {
+          samples: SAMPLES,
+          theta: fmtDeg(radToDeg(model.keys.theta)),
+        });
+      };
+    },
+    { view: 'plots', className: 'ei-plots-section' },
+  );
 }
 
 /** The three formulas at t: the angles lerped, slerp with the lecture's coefficients, the matrices blended and det M. */
@@ -99,7 +154,9 @@ export function formulasSection(kit: EulerInterpolationKit): void {
       renderTex(slerp.formula, slerpTex(model.keys, model.slerp.pose));
       renderTex(matrix.formula, matrixTex(model.matrix.pose, model.keys.theta, state.t));
       const { nearest: rotation } = model.matrix.pose;
-      nearest.text.textContent = t(rotation ? 'euler-interpolation.formulas.nearest' : 'euler-interpolation.formulas.collapsed');
+      nearest.text.textContent = t(
+        rotation ? 'euler-interpolation.formulas.nearest' : 'euler-interpolation.formulas.collapsed',
+      );
       nearest.formula.hidden = rotation === null;
       if (rotation) renderTex(nearest.formula, nearestTex(rotation, model.matrix.pose.quat!));
       euler.box.hidden = !model.shown.euler;

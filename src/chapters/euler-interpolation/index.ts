@@ -26,14 +26,22 @@ function publish(model: EulerInterpolationModel) {
   const q4 = (q: { x: number; y: number; z: number; w: number } | null) => (q ? [q.x, q.y, q.z, q.w] : null);
   const deg = (radians: number | null) => (radians === null ? null : radToDeg(radians));
   const degs = (values: readonly (number | null)[]) => values.map(deg);
-  const method = (m: Method) => ({ q: q4(model[m].pose.quat), off: deg(model[m].offSlerp), speed: deg(model[m].speed) });
+  const method = (m: Method) => ({
+    q: q4(model[m].pose.quat),
+    off: deg(model[m].offSlerp),
+    speed: deg(model[m].speed),
+  });
   return {
     keys: { p: q4(model.keys.p), q: q4(model.keys.q), flipped: model.keys.flipped, theta: deg(model.keys.theta) },
     euler: { ...method('euler'), angles: model.euler.pose.angles },
     slerp: method('slerp'),
     matrix: { ...method('matrix'), det: model.matrix.pose.det, correction: model.matrix.pose.correction },
     // The plotted speeds, degrees per unit of t; slerp's unrounded, so that its constancy can be held to 1e-6.
-    speeds: { euler: degs(model.tracks.euler.speeds), slerp: exact(degs(model.tracks.slerp.speeds)), matrix: degs(model.tracks.matrix.speeds) },
+    speeds: {
+      euler: degs(model.tracks.euler.speeds),
+      slerp: exact(degs(model.tracks.slerp.speeds)),
+      matrix: degs(model.tracks.matrix.speeds),
+    },
     preset: model.preset,
   };
 }
@@ -42,7 +50,12 @@ export default defineChapter({
   params,
   texts: { en, ko },
   intro: ['euler-interpolation.intro1', 'euler-interpolation.intro2'],
-  prose: ['euler-interpolation.prose1', 'euler-interpolation.prose2', 'euler-interpolation.prose3', 'euler-interpolation.prose4'],
+  prose: [
+    'euler-interpolation.prose1',
+    'euler-interpolation.prose2',
+    'euler-interpolation.prose3',
+    'euler-interpolation.prose4',
+  ],
   views: [
     { id: 'teapots', label: (t) => t('euler-interpolation.view.teapots'), regions: [...METHODS] },
     { id: 'plots', label: (t) => t('euler-interpolation.view.plots') },
@@ -56,17 +69,29 @@ export default defineChapter({
     for (const method of METHODS) kit.region(method, scene.regions[method]);
     kit.cleanup(scene.dispose);
     kit.draw((model) => {
-      const view = (m: Method, detail: string): MethodView => ({ matrix: model[m].pose.matrix, tip: model[m].pose.tip, name: t(`euler-interpolation.method.${m}`), short: t(`euler-interpolation.short.${m}`), detail });
+      const view = (m: Method, detail: string): MethodView => ({
+        matrix: model[m].pose.matrix,
+        tip: model[m].pose.tip,
+        name: t(`euler-interpolation.method.${m}`),
+        short: t(`euler-interpolation.short.${m}`),
+        detail,
+      });
       const off = model.euler.offSlerp;
       const { det, quat } = model.matrix.pose;
       scene.update({
         tracks: model.tracks,
         shown: model.shown,
         methods: {
-          euler: view('euler', t('euler-interpolation.caption.off', { angle: off === null ? '—' : fmtDeg(radToDeg(off)) })),
+          euler: view(
+            'euler',
+            t('euler-interpolation.caption.off', { angle: off === null ? '—' : fmtDeg(radToDeg(off)) }),
+          ),
           slerp: view('slerp', t('euler-interpolation.caption.speed', { speed: fmtDeg(radToDeg(model.keys.theta)) })),
           // det M = … is notation, the same in every language.
-          matrix: view('matrix', quat ? `det M = ${fmt(det)}` : t('euler-interpolation.caption.collapsed', { det: fmt(det) })),
+          matrix: view(
+            'matrix',
+            quat ? `det M = ${fmt(det)}` : t('euler-interpolation.caption.collapsed', { det: fmt(det) }),
+          ),
         },
         emptyText: t('euler-interpolation.empty'),
       });

@@ -15,10 +15,25 @@
  */
 import type { KitOf } from '../../app/chapter';
 import { EULER_ANGLE_RANGE, enumParam, listParam, numberParam, vec3Param, type StateOf } from '../../app/params';
-import { EULER_ORDERS, anglesToRadians, eulerToMatrix, eulerToQuat, type EulerAngles, type EulerOrder } from '../../math/euler';
+import {
+  EULER_ORDERS,
+  anglesToRadians,
+  eulerToMatrix,
+  eulerToQuat,
+  type EulerAngles,
+  type EulerOrder,
+} from '../../math/euler';
 import { angularSpeeds, lerpVec3, sampleQuatTrack, sampleTimes } from '../../math/interpolate';
 import { applyMat3, determinantMat3, lerpMat3, mat3FromMat4, nearestRotation, type Mat3 } from '../../math/matrix';
-import { angleBetween, dot, fromRotationMatrix, negate, slerpDetails, toMatrix4, type Quat } from '../../math/quaternion';
+import {
+  angleBetween,
+  dot,
+  fromRotationMatrix,
+  negate,
+  slerpDetails,
+  toMatrix4,
+  type Quat,
+} from '../../math/quaternion';
 import { radToDeg, type Vec3 } from '../../math/vector';
 import { niceCeiling } from '../../ui/plot';
 import type { EulerInterpolationKey } from './text.en';
@@ -68,7 +83,11 @@ export const TEAPOT_SIZE = 0.5;
  */
 export const SPOUT_TIP_UNIT: Vec3 = { x: 2.1798, y: 0.5688, z: 0 };
 /** The marked point whose path is traced, in the teapot's own coordinates. */
-export const SPOUT_TIP: Vec3 = { x: SPOUT_TIP_UNIT.x * TEAPOT_SIZE, y: SPOUT_TIP_UNIT.y * TEAPOT_SIZE, z: SPOUT_TIP_UNIT.z * TEAPOT_SIZE };
+export const SPOUT_TIP: Vec3 = {
+  x: SPOUT_TIP_UNIT.x * TEAPOT_SIZE,
+  y: SPOUT_TIP_UNIT.y * TEAPOT_SIZE,
+  z: SPOUT_TIP_UNIT.z * TEAPOT_SIZE,
+};
 /**
  * The speed plot's axis stops at this many times the larger of slerp's speed and the Euler lerp's fastest, so
  * that the matrix lerp's spike near a collapse (its speed grows without bound as the keys near 180°) does not
@@ -100,7 +119,11 @@ export function keysOf(order: EulerOrder, from: EulerAngles, to: EulerAngles): K
   const q = eulerToQuat(anglesToRadians(to), order);
   const flipped = dot(p, q) < 0;
   return {
-    from, to, p, q, flipped,
+    from,
+    to,
+    p,
+    q,
+    flipped,
     qAligned: flipped ? negate(q) : q,
     rp: eulerToMatrix(anglesToRadians(from), order),
     rq: eulerToMatrix(anglesToRadians(to), order),
@@ -206,7 +229,8 @@ export interface Tracks {
 export function speedsWithGaps(quats: readonly (Quat | null)[], times: readonly number[]): (number | null)[] {
   const speeds: (number | null)[] = [];
   for (let i = 0; i + 1 < quats.length; i++) {
-    const a = quats[i], b = quats[i + 1];
+    const a = quats[i],
+      b = quats[i + 1];
     speeds.push(a && b ? angularSpeeds([a, b], [times[i]!, times[i + 1]!])[0]! : null);
   }
   return speeds;
@@ -246,8 +270,11 @@ const SPEED_HALF_STEP = 1e-4;
  * that step (the plot's measure, on a finer step); null where there is no orientation at t or beside it.
  */
 export function speedAt(orientation: (t: number) => Quat | null, t: number): number | null {
-  const a = Math.max(0, t - SPEED_HALF_STEP), b = Math.min(1, t + SPEED_HALF_STEP);
-  const qa = orientation(a), qt = orientation(t), qb = orientation(b);
+  const a = Math.max(0, t - SPEED_HALF_STEP),
+    b = Math.min(1, t + SPEED_HALF_STEP);
+  const qa = orientation(a),
+    qt = orientation(t),
+    qb = orientation(b);
   return qa && qt && qb ? angularSpeeds([qa, qb], [a, b])[0]! : null;
 }
 
@@ -294,18 +321,26 @@ const keysAndTracksOf = lastOf(
   },
 );
 
-const finite = (values: readonly (number | null)[]) => values.filter((v): v is number => v !== null && Number.isFinite(v));
+const finite = (values: readonly (number | null)[]) =>
+  values.filter((v): v is number => v !== null && Number.isFinite(v));
 const maxOf = (values: readonly number[]) => values.reduce((a, b) => Math.max(a, b), 0);
 const sameAngles = (a: EulerAngles, b: EulerAngles) => a.x === b.x && a.y === b.y && a.z === b.z;
 
 export function presetOf(state: Pick<EulerInterpolationState, 'order' | 'from' | 'to'>): PresetId | null {
-  return PRESETS.find((p) => p.order === state.order && sameAngles(p.from, state.from) && sameAngles(p.to, state.to))?.id ?? null;
+  return (
+    PRESETS.find((p) => p.order === state.order && sameAngles(p.from, state.from) && sameAngles(p.to, state.to))?.id ??
+    null
+  );
 }
 
 export function eulerInterpolationModel(state: EulerInterpolationState): EulerInterpolationModel {
   const { keys, tracks } = keysAndTracksOf(state.order, state.from, state.to);
   const { t, order } = state;
-  const shown = { euler: state.show.includes('euler'), slerp: state.show.includes('slerp'), matrix: state.show.includes('matrix') };
+  const shown = {
+    euler: state.show.includes('euler'),
+    slerp: state.show.includes('slerp'),
+    matrix: state.show.includes('matrix'),
+  };
   const euler = eulerPose(keys, order, t);
   const slerp = slerpPose(keys, t);
   const matrix = matrixPose(keys, t);

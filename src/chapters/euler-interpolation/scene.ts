@@ -11,7 +11,15 @@ import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
 import type { Vec3 } from '../../math/vector';
 import { createDot, createTube } from '../../scene/markers';
-import { ROLE_COLORS, createAxes, createLabel, createPolyline, createTeapots, setLinearMatrix, setPosition } from '../../scene/objects';
+import {
+  ROLE_COLORS,
+  createAxes,
+  createLabel,
+  createPolyline,
+  createTeapots,
+  setLinearMatrix,
+  setPosition,
+} from '../../scene/objects';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { fmt } from '../../ui/format';
@@ -63,7 +71,14 @@ export interface EulerInterpolationSceneState {
 
 export function createEulerInterpolationScene(t: Translate<EulerInterpolationKey>) {
   const viewport = createViewport(
-    METHODS.map((method) => ({ id: method, label: t(`euler-interpolation.view.${method}Label`), cameraPosition: [2.45, 2.05, 3.2] as const, target: [0.15, 0.3, 0] as const, fov: 40, minAspect: 0.85 })),
+    METHODS.map((method) => ({
+      id: method,
+      label: t(`euler-interpolation.view.${method}Label`),
+      cameraPosition: [2.45, 2.05, 3.2] as const,
+      target: [0.15, 0.3, 0] as const,
+      fov: 40,
+      minAspect: 0.85,
+    })),
     t,
   );
   const teapots = createTeapots(METHODS.length, { size: TEAPOT_SIZE });
@@ -106,7 +121,10 @@ export function createEulerInterpolationScene(t: Translate<EulerInterpolationKey
       // Keys of one orientation leave the tip where it is: then there is no path to draw.
       if (path.length > 1) paths.add(createTube(path, PATH_RADIUS, METHOD_COLORS[method]));
       if (method !== 'slerp') paths.add(createPolyline(tracks.slerp.tips, ROLE_COLORS.s, REFERENCE_OPACITY));
-      for (const [role, tip] of [['p', tips[0]!], ['q', tips[tips.length - 1]!]] as const) {
+      for (const [role, tip] of [
+        ['p', tips[0]!],
+        ['q', tips[tips.length - 1]!],
+      ] as const) {
         const dot = createDot(DOT_RADIUS, ROLE_COLORS[role]);
         setPosition(dot, tip);
         const label = createLabel(role, `ei-label ei-label-${role}`);

@@ -27,10 +27,21 @@ export function tSection(kit: EulerInterpolationKit): void {
     kit.sliders(root, [{ key: 't', label: t('euler-interpolation.t.label'), step: 0.001 }]);
     const play = el('button', { type: 'button', className: 'button primary', 'data-action': 'play' });
     play.addEventListener('click', () => pressPlay(kit));
-    const presets = el('div', { className: 'panel-row ei-presets', role: 'group', 'aria-label': t('euler-interpolation.presets') });
+    const presets = el('div', {
+      className: 'panel-row ei-presets',
+      role: 'group',
+      'aria-label': t('euler-interpolation.presets'),
+    });
     const buttons = PRESETS.map((preset) => {
-      const button = el('button', { type: 'button', className: 'button', text: t(`euler-interpolation.preset.${preset.id}`), 'data-preset': preset.id });
-      button.addEventListener('click', () => kit.input({ order: preset.order, from: preset.from, to: preset.to, t: PRESET_T }));
+      const button = el('button', {
+        type: 'button',
+        className: 'button',
+        text: t(`euler-interpolation.preset.${preset.id}`),
+        'data-preset': preset.id,
+      });
+      button.addEventListener('click', () =>
+        kit.input({ order: preset.order, from: preset.from, to: preset.to, t: PRESET_T }),
+      );
       presets.append(button);
       return button;
     });
@@ -40,10 +51,18 @@ export function tSection(kit: EulerInterpolationKit): void {
     if (kit.reducedMotion) root.append(el('p', { className: 'hint', text: t('euler-interpolation.play.reducedHint') }));
     return (model) => {
       const playing = kit.player.playing !== null;
-      play.textContent = t(playing ? 'euler-interpolation.pause' : kit.reducedMotion ? 'euler-interpolation.step' : 'euler-interpolation.play');
+      play.textContent = t(
+        playing
+          ? 'euler-interpolation.pause'
+          : kit.reducedMotion
+            ? 'euler-interpolation.step'
+            : 'euler-interpolation.play',
+      );
       play.setAttribute('aria-pressed', String(playing));
       PRESETS.forEach((preset, i) => buttons[i]!.setAttribute('aria-pressed', String(model.preset === preset.id)));
-      presetHint.textContent = t(model.preset ? `euler-interpolation.preset.${model.preset}.hint` : 'euler-interpolation.preset.none');
+      presetHint.textContent = t(
+        model.preset ? `euler-interpolation.preset.${model.preset}.hint` : 'euler-interpolation.preset.none',
+      );
     };
   });
 }
@@ -54,13 +73,32 @@ export function readoutSection(kit: EulerInterpolationKit): void {
   // The table's caption (At t = …) is its title.
   kit.section('primary', null, (root) => {
     const caption = el('caption', {});
-    const head = el('tr', {}, ...(['method', 'quat', 'off', 'speed'] as const).map((c) => el('th', { scope: 'col', text: t(`euler-interpolation.readout.${c}`) })));
+    const head = el(
+      'tr',
+      {},
+      ...(['method', 'quat', 'off', 'speed'] as const).map((c) =>
+        el('th', { scope: 'col', text: t(`euler-interpolation.readout.${c}`) }),
+      ),
+    );
     const rows = METHODS.map((method) => {
       const cells = { quat: el('td', { className: 'ei-quat' }), off: el('td', {}), speed: el('td', {}) };
-      const row = el('tr', { 'data-method': method }, el('th', { scope: 'row', text: t(`euler-interpolation.short.${method}`) }), cells.quat, cells.off, cells.speed);
+      const row = el(
+        'tr',
+        { 'data-method': method },
+        el('th', { scope: 'row', text: t(`euler-interpolation.short.${method}`) }),
+        cells.quat,
+        cells.off,
+        cells.speed,
+      );
       return { method, row, cells };
     });
-    const table = el('table', { className: 'ei-table', 'data-table': 'methods' }, caption, el('thead', {}, head), el('tbody', {}, ...rows.map((r) => r.row)));
+    const table = el(
+      'table',
+      { className: 'ei-table', 'data-table': 'methods' },
+      caption,
+      el('thead', {}, head),
+      el('tbody', {}, ...rows.map((r) => r.row)),
+    );
     const matrixNote = el('p', { className: 'hint', 'data-readout': 'matrix-note' });
     root.append(el('div', { className: 'ei-table-wrap' }, table), matrixNote);
     return (model, state) => {
@@ -74,7 +112,10 @@ export function readoutSection(kit: EulerInterpolationKit): void {
       }
       const { det, quat } = model.matrix.pose;
       matrixNote.hidden = !model.shown.matrix;
-      matrixNote.textContent = t(quat ? 'euler-interpolation.readout.nearest' : 'euler-interpolation.readout.collapsed', { det: fmt(det) });
+      matrixNote.textContent = t(
+        quat ? 'euler-interpolation.readout.nearest' : 'euler-interpolation.readout.collapsed',
+        { det: fmt(det) },
+      );
     };
   });
 }
@@ -92,10 +133,19 @@ export function keySection(kit: EulerInterpolationKit): void {
     kit.choice(root, 'order', t('euler-interpolation.order'), orderChoices);
     root.append(el('p', { className: 'hint', text: t('euler-interpolation.order.hint') }));
     const keys = KEY_FIELDS.map(({ key, name }) => {
-      const fieldset = el('fieldset', { className: 'ei-key', 'data-keyframe': key }, el('legend', { text: t(`euler-interpolation.key.${name}`) }));
+      const fieldset = el(
+        'fieldset',
+        { className: 'ei-key', 'data-keyframe': key },
+        el('legend', { text: t(`euler-interpolation.key.${name}`) }),
+      );
       // A vector parameter's three angles, generated from the same specs as every Euler-angle slider.
       const sliders = eulerAngleSliderSpecs((axis) => t(`euler-interpolation.angle.${axis}`)).map((spec) => {
-        const slider = createSlider(spec, kit.state[key][spec.key], (value) => kit.input({ [key]: { ...kit.state[key], [spec.key]: value } }), t);
+        const slider = createSlider(
+          spec,
+          kit.state[key][spec.key],
+          (value) => kit.input({ [key]: { ...kit.state[key], [spec.key]: value } }),
+          t,
+        );
         fieldset.append(slider.element);
         return { axis: spec.key, slider };
       });
@@ -116,7 +166,10 @@ export function keySection(kit: EulerInterpolationKit): void {
       const { keys: k } = model;
       apart.textContent = t('euler-interpolation.keys.apart', { theta: fmtDeg(radToDeg(k.theta)) });
       sign.dataset.flipped = String(k.flipped);
-      sign.textContent = t(k.flipped ? 'euler-interpolation.keys.flipped' : 'euler-interpolation.keys.kept', { dot: fmt(dot(k.p, k.q)), q: fmtQuat(k.qAligned) });
+      sign.textContent = t(k.flipped ? 'euler-interpolation.keys.flipped' : 'euler-interpolation.keys.kept', {
+        dot: fmt(dot(k.p, k.q)),
+        q: fmtQuat(k.qAligned),
+      });
     };
   });
 }
@@ -129,7 +182,11 @@ export function methodSection(kit: EulerInterpolationKit): void {
       root,
       'show',
       t('euler-interpolation.methods.legend'),
-      METHODS.map((value: Method) => ({ value, label: t(`euler-interpolation.method.${value}`), hint: t(`euler-interpolation.method.${value}.hint`) })),
+      METHODS.map((value: Method) => ({
+        value,
+        label: t(`euler-interpolation.method.${value}`),
+        hint: t(`euler-interpolation.method.${value}.hint`),
+      })),
     );
   });
 }

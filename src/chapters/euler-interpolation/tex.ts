@@ -15,7 +15,8 @@ import type { EulerPose, Keys, MatrixPose, SlerpPose } from './model';
 /** An angle in degrees, 2 decimals, tagged (`a-entry`) so that tests read it back. */
 const angleTex = (degrees: number) => `\\htmlClass{a-entry}{${fmt(degrees, 2)}}^\\circ`;
 const anglesTex = (a: EulerAngles) => `\\begin{pmatrix} ${[a.x, a.y, a.z].map(angleTex).join(' \\\\ ')} \\end{pmatrix}`;
-const quatTex = (q: Quat, className: string) => `(${[q.x, q.y, q.z, q.w].map((c) => texNumber(c, className)).join(',\\ ')})`;
+const quatTex = (q: Quat, className: string) =>
+  `(${[q.x, q.y, q.z, q.w].map((c) => texNumber(c, className)).join(',\\ ')})`;
 
 /** θ(t) = (1 − t)θ₀ + tθ₁ for the three angles at once, as columns (θ_x, θ_y, θ_z). */
 export function eulerTex(keys: Keys, pose: EulerPose, t: number): string {

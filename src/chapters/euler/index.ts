@@ -53,4 +53,3 @@ export default defineChapter({
   },
   autoplay: (kit) => playSteps(kit, kit.state.step === 3 ? 0 : kit.state.step),
 });
-

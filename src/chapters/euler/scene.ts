@@ -56,7 +56,9 @@ export function createEulerScene(t: Translate<EulerKey>, linked: boolean) {
   const teapot = createTeapot({ size: TEAPOT_SIZE });
   const bodyAxes = createBodyAxes({ length: BODY_AXES_LENGTH });
   teapot.add(bodyAxes.group);
-  const ghosts = Array.from({ length: MAX_GHOSTS }, () => createTeapot({ size: TEAPOT_SIZE, opacity: GHOST_OPACITY, color: 0x8c96a8 }));
+  const ghosts = Array.from({ length: MAX_GHOSTS }, () =>
+    createTeapot({ size: TEAPOT_SIZE, opacity: GHOST_OPACITY, color: 0x8c96a8 }),
+  );
   main.scene.add(worldAxes(), teapot, ...ghosts);
 
   const compareTeapot = createTeapot({ size: TEAPOT_SIZE, color: 0x5b8cc9 });

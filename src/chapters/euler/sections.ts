@@ -17,7 +17,10 @@ const orderChoices = EULER_ORDERS.map((o) => ({ value: o, label: o }));
 export function angleSection(kit: EulerKit): void {
   const { t } = kit;
   kit.section('panel', t('euler.angles'), (root) => {
-    kit.sliders(root, eulerAngleSliderSpecs((axis) => t(`euler.angle.${axis}`)));
+    kit.sliders(
+      root,
+      eulerAngleSliderSpecs((axis) => t(`euler.angle.${axis}`)),
+    );
   });
 }
 
@@ -38,7 +41,9 @@ export function orderSection(kit: EulerKit): void {
       body.textContent = t('euler.reading.body', { a: d!, b: e!, c: f! });
       fixed.classList.toggle('current', isExtrinsic(state.order));
       body.classList.toggle('current', !isExtrinsic(state.order));
-      same.textContent = t('euler.reading.same', { product: model.factors.map((factor) => `R${factor.axis}`).join('·') });
+      same.textContent = t('euler.reading.same', {
+        product: model.factors.map((factor) => `R${factor.axis}`).join('·'),
+      });
     };
   });
 }
@@ -86,7 +91,11 @@ export function stepSection(kit: EulerKit): void {
         const extrinsic = isExtrinsic(state.order);
         const label = extrinsic ? axis : axis.toUpperCase() + ['', '′', '″'][state.step - 1];
         const angle = fmtDeg(model.angles[axis]);
-        status.textContent = t(extrinsic ? 'euler.step.world' : 'euler.step.body', { n: state.step, axis: label, angle });
+        status.textContent = t(extrinsic ? 'euler.step.world' : 'euler.step.body', {
+          n: state.step,
+          axis: label,
+          angle,
+        });
       }
       other.textContent = t('euler.reading.switch', { order: twinOrder(state.order) });
       buttons.prev.disabled = state.step === 0;

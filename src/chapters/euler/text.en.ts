@@ -1,12 +1,15 @@
 /** Text of the Euler transforms chapter. */
 const en = {
-  'euler.intro1': 'Turn an object about the principal axes three times in a row and it can end up facing any way at all. The three angles are its Euler angles, and multiplying the three rotation matrices gives one matrix for the whole orientation.',
-  'euler.intro2': 'Keep the angles, change the order, and the teapot lands somewhere else: the second teapot uses the same angles in another order.',
+  'euler.intro1':
+    'Turn an object about the principal axes three times in a row and it can end up facing any way at all. The three angles are its Euler angles, and multiplying the three rotation matrices gives one matrix for the whole orientation.',
+  'euler.intro2':
+    'Keep the angles, change the order, and the teapot lands somewhere else: the second teapot uses the same angles in another order.',
   'euler.view.both': 'Both',
   'euler.view.mainLabel': 'Teapot rotated by the Euler angles in order {order}',
   'euler.view.compareLabel': 'Teapot rotated by the same angles in order {order}',
   'euler.view.columns': 'Show each column of the matrix at the tip of its axis',
-  'euler.view.columnsHint': 'The teapot’s own X, Y and Z axes point where the matrix’s first, second and third columns say.',
+  'euler.view.columnsHint':
+    'The teapot’s own X, Y and Z axes point where the matrix’s first, second and third columns say.',
   'euler.view.link': 'Link the two cameras (orbit one, the other follows)',
   'euler.angles': 'Euler angles',
   'euler.angle.x': 'Angle about x',
@@ -18,7 +21,8 @@ const en = {
   'euler.orderHint': 'lowercase: about the fixed world axes · UPPERCASE: about the teapot’s own axes',
   'euler.reading.fixed': 'About the fixed axes: {a}, then {b}, then {c}',
   'euler.reading.body': 'About the teapot’s own axes: {a}, then {b}, then {c}',
-  'euler.reading.same': 'Both readings are the same matrix, {product}; the teapot passes through different poses on the way.',
+  'euler.reading.same':
+    'Both readings are the same matrix, {product}; the teapot passes through different poses on the way.',
   'euler.reading.switch': 'Read it the other way ({order})',
   'euler.matrix': 'Concatenated matrix',
   'euler.matrixHint': 'Factors are written in the order they multiply; the rightmost one acts on the teapot first.',
@@ -35,9 +39,12 @@ const en = {
   'euler.compareOrder': 'Order of the second teapot',
   'euler.compare.differs': 'The two matrices differ: the order of the rotations matters.',
   'euler.compare.same': 'These two orders give the same matrix for these angles.',
-  'euler.prose1': 'A lowercase order such as xyz turns the teapot about the world’s fixed axes: first x, then y, then z. The matrix of the second rotation multiplies from the left, so the product reads Rz·Ry·Rx.',
-  'euler.prose2': 'The same product can be read from left to right as turns about the teapot’s own axes: first about Z, then about the turned Y′, then about the twice-turned X″. That is the UPPERCASE order ZYX. Step through both readings and watch the teapot take different paths to the same pose.',
-  'euler.prose3': 'Matrix multiplication does not commute, so a different order of the same three angles almost always gives a different orientation — the lecture’s second figure uses y, then x, then z.',
+  'euler.prose1':
+    'A lowercase order such as xyz turns the teapot about the world’s fixed axes: first x, then y, then z. The matrix of the second rotation multiplies from the left, so the product reads Rz·Ry·Rx.',
+  'euler.prose2':
+    'The same product can be read from left to right as turns about the teapot’s own axes: first about Z, then about the turned Y′, then about the twice-turned X″. That is the UPPERCASE order ZYX. Step through both readings and watch the teapot take different paths to the same pose.',
+  'euler.prose3':
+    'Matrix multiplication does not commute, so a different order of the same three angles almost always gives a different orientation — the lecture’s second figure uses y, then x, then z.',
 } as const;
 
 export default en;

@@ -16,7 +16,11 @@ const H = 236;
 /** A change between neighbouring samples bigger than this is drawn as a break. */
 const JUMP_DEGREES = 45;
 
-function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string, string | number>, text?: string): SVGElementTagNameMap[K] {
+function svg<K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string | number>,
+  text?: string,
+): SVGElementTagNameMap[K] {
   const node = document.createElementNS(SVG, tag);
   for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, String(v));
   if (text !== undefined) node.textContent = text;
@@ -45,37 +49,92 @@ export interface PathChart {
 }
 
 export function createPathChart(t: Translate<GimbalKey>): PathChart {
-  const element = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'gimbal-chart', role: 'img', 'aria-label': t('gimbal.chart.label') });
+  const element = svg('svg', {
+    viewBox: `0 0 ${W} ${H}`,
+    class: 'gimbal-chart',
+    role: 'img',
+    'aria-label': t('gimbal.chart.label'),
+  });
   const frame = svg('g', { class: 'chart-frame' });
-  for (const [top, bottom] of [[PLOT.eulerTop, PLOT.eulerBottom], [PLOT.quatTop, PLOT.quatBottom]] as const) {
-    frame.append(svg('rect', { x: PLOT.left, y: top, width: PLOT.right - PLOT.left, height: bottom - top, class: 'chart-box' }));
+  for (const [top, bottom] of [
+    [PLOT.eulerTop, PLOT.eulerBottom],
+    [PLOT.quatTop, PLOT.quatBottom],
+  ] as const) {
+    frame.append(
+      svg('rect', { x: PLOT.left, y: top, width: PLOT.right - PLOT.left, height: bottom - top, class: 'chart-box' }),
+    );
   }
   for (const deg of [180, 90, 0, -90, -180]) {
-    frame.append(svg('line', { x1: PLOT.left, x2: PLOT.right, y1: yEuler(deg), y2: yEuler(deg), class: deg === 0 ? 'chart-zero' : 'chart-grid' }));
-    frame.append(svg('text', { x: PLOT.left - 4, y: yEuler(deg) + 3, class: 'chart-tick', 'text-anchor': 'end' }, `${deg}°`));
+    frame.append(
+      svg('line', {
+        x1: PLOT.left,
+        x2: PLOT.right,
+        y1: yEuler(deg),
+        y2: yEuler(deg),
+        class: deg === 0 ? 'chart-zero' : 'chart-grid',
+      }),
+    );
+    frame.append(
+      svg('text', { x: PLOT.left - 4, y: yEuler(deg) + 3, class: 'chart-tick', 'text-anchor': 'end' }, `${deg}°`),
+    );
   }
   for (const c of [1, 0, -1]) {
-    frame.append(svg('line', { x1: PLOT.left, x2: PLOT.right, y1: yQuat(c), y2: yQuat(c), class: c === 0 ? 'chart-zero' : 'chart-grid' }));
-    frame.append(svg('text', { x: PLOT.left - 4, y: yQuat(c) + 3, class: 'chart-tick', 'text-anchor': 'end' }, String(c)));
+    frame.append(
+      svg('line', {
+        x1: PLOT.left,
+        x2: PLOT.right,
+        y1: yQuat(c),
+        y2: yQuat(c),
+        class: c === 0 ? 'chart-zero' : 'chart-grid',
+      }),
+    );
+    frame.append(
+      svg('text', { x: PLOT.left - 4, y: yQuat(c) + 3, class: 'chart-tick', 'text-anchor': 'end' }, String(c)),
+    );
   }
   for (const tick of [0, 0.5, 1]) {
-    frame.append(svg('text', { x: xOf(tick), y: H - 10, class: 'chart-tick', 'text-anchor': tick === 0 ? 'start' : tick === 1 ? 'end' : 'middle' }, `t = ${tick}`));
+    frame.append(
+      svg(
+        'text',
+        {
+          x: xOf(tick),
+          y: H - 10,
+          class: 'chart-tick',
+          'text-anchor': tick === 0 ? 'start' : tick === 1 ? 'end' : 'middle',
+        },
+        `t = ${tick}`,
+      ),
+    );
   }
   frame.append(svg('line', { x1: xOf(0.5), x2: xOf(0.5), y1: PLOT.eulerTop, y2: PLOT.quatBottom, class: 'chart-mid' }));
   frame.append(svg('text', { x: PLOT.left + 2, y: PLOT.eulerTop - 4, class: 'chart-title' }, t('gimbal.chart.euler')));
   frame.append(svg('text', { x: PLOT.left + 2, y: PLOT.quatTop - 4, class: 'chart-title' }, t('gimbal.chart.quat')));
   element.append(frame);
 
-  const eulerLines = (['x', 'y', 'z'] as const).map((axis) => svg('path', { class: `chart-line line-${axis}`, 'data-line': `euler-${axis}` }));
-  const quatLines = (['x', 'y', 'z', 'w'] as const).map((c) => svg('path', { class: `chart-line line-${c}`, 'data-line': `quat-${c}` }));
+  const eulerLines = (['x', 'y', 'z'] as const).map((axis) =>
+    svg('path', { class: `chart-line line-${axis}`, 'data-line': `euler-${axis}` }),
+  );
+  const quatLines = (['x', 'y', 'z', 'w'] as const).map((c) =>
+    svg('path', { class: `chart-line line-${c}`, 'data-line': `quat-${c}` }),
+  );
   const marker = svg('line', { x1: 0, x2: 0, y1: PLOT.eulerTop, y2: PLOT.quatBottom, class: 'chart-marker' });
   element.append(...eulerLines, ...quatLines, marker);
 
   // Legend: α β γ, and x y z w.
   const legend = svg('g', { class: 'chart-legend' });
-  const greek = [['x', 'α'], ['y', 'β'], ['z', 'γ']] as const;
-  greek.forEach(([axis, letter], i) => legend.append(svg('text', { x: PLOT.right - 60 + i * 22, y: PLOT.eulerTop - 4, class: `chart-key line-${axis}` }, letter)));
-  (['x', 'y', 'z', 'w'] as const).forEach((c, i) => legend.append(svg('text', { x: PLOT.right - 80 + i * 22, y: PLOT.quatTop - 4, class: `chart-key line-${c}` }, c)));
+  const greek = [
+    ['x', 'α'],
+    ['y', 'β'],
+    ['z', 'γ'],
+  ] as const;
+  greek.forEach(([axis, letter], i) =>
+    legend.append(
+      svg('text', { x: PLOT.right - 60 + i * 22, y: PLOT.eulerTop - 4, class: `chart-key line-${axis}` }, letter),
+    ),
+  );
+  (['x', 'y', 'z', 'w'] as const).forEach((c, i) =>
+    legend.append(svg('text', { x: PLOT.right - 80 + i * 22, y: PLOT.quatTop - 4, class: `chart-key line-${c}` }, c)),
+  );
   element.append(legend);
 
   // The lines change with the path, not with t: drawn again only for new samples.
@@ -86,10 +145,24 @@ export function createPathChart(t: Translate<GimbalKey>): PathChart {
       if (samples !== drawn) {
         drawn = samples;
         (['x', 'y', 'z'] as const).forEach((axis, i) => {
-          eulerLines[i]!.setAttribute('d', pathData(samples.map((s) => ({ t: s.t, v: s.euler[axis] })), yEuler, JUMP_DEGREES));
+          eulerLines[i]!.setAttribute(
+            'd',
+            pathData(
+              samples.map((s) => ({ t: s.t, v: s.euler[axis] })),
+              yEuler,
+              JUMP_DEGREES,
+            ),
+          );
         });
         (['x', 'y', 'z', 'w'] as const).forEach((c, i) => {
-          quatLines[i]!.setAttribute('d', pathData(samples.map((s) => ({ t: s.t, v: s.q[c] })), yQuat, Infinity));
+          quatLines[i]!.setAttribute(
+            'd',
+            pathData(
+              samples.map((s) => ({ t: s.t, v: s.q[c] })),
+              yQuat,
+              Infinity,
+            ),
+          );
         });
       }
       marker.style.display = at === null ? 'none' : '';

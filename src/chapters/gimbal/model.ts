@@ -35,7 +35,15 @@ import {
   type LockCombination,
 } from '../../math/euler';
 import { applyMat3, multiplyMat3, rotationX, rotationY, rotationZ, type Mat3 } from '../../math/matrix';
-import { angleBetween, fromAxisAngle, multiply, normalize, rotateVector, slerp, type Quat } from '../../math/quaternion';
+import {
+  angleBetween,
+  fromAxisAngle,
+  multiply,
+  normalize,
+  rotateVector,
+  slerp,
+  type Quat,
+} from '../../math/quaternion';
 import { degToRad, radToDeg, type Vec3 } from '../../math/vector';
 import { roundShown } from '../../ui/format';
 import type { GimbalKey } from './text.en';
@@ -219,12 +227,25 @@ export function collapsedForm(anglesDeg: EulerAngles, order: EulerOrder): Collap
   const combination = sign === 1 ? info.atPlus90 : info.atMinus90;
   const degrees = combination === 'sum' ? anglesDeg[left] + anglesDeg[right] : anglesDeg[left] - anglesDeg[right];
   const symbolic = symbolicCollapsed(order, sign);
-  return { sign, combination, left, right, middle: info.middle, degrees, sin: Math.sin(phi), cos: Math.cos(phi), symbolic, matrix: collapsedMatrix(phi, order, sign) };
+  return {
+    sign,
+    combination,
+    left,
+    right,
+    middle: info.middle,
+    degrees,
+    sin: Math.sin(phi),
+    cos: Math.cos(phi),
+    symbolic,
+    matrix: collapsedMatrix(phi, order, sign),
+  };
 }
 
 /** The concatenated matrix of the current angles. */
-export const orientation = (anglesDeg: EulerAngles, order: EulerOrder): Mat3 => eulerToMatrix(anglesToRadians(anglesDeg), order);
-export const orientationQuat = (anglesDeg: EulerAngles, order: EulerOrder): Quat => eulerToQuat(anglesToRadians(anglesDeg), order);
+export const orientation = (anglesDeg: EulerAngles, order: EulerOrder): Mat3 =>
+  eulerToMatrix(anglesToRadians(anglesDeg), order);
+export const orientationQuat = (anglesDeg: EulerAngles, order: EulerOrder): Quat =>
+  eulerToQuat(anglesToRadians(anglesDeg), order);
 
 export interface RingAxes {
   /** World directions of the three rings' axes, outermost first. */
@@ -251,7 +272,11 @@ export function ringNormals(anglesDeg: EulerAngles, order: EulerOrder): [Vec3, V
   const [l, m, r] = factorAxes(order);
   const outerRot = ROTATIONS[l](degToRad(anglesDeg[l]));
   const middleFrame = multiplyMat3(outerRot, ROTATIONS[m](degToRad(anglesDeg[m])));
-  return [applyMat3(outerRot, UNIT[r]), applyMat3(middleFrame, UNIT[l]), applyMat3(orientation(anglesDeg, order), UNIT[m])];
+  return [
+    applyMat3(outerRot, UNIT[r]),
+    applyMat3(middleFrame, UNIT[l]),
+    applyMat3(orientation(anglesDeg, order), UNIT[m]),
+  ];
 }
 
 /** Where the three ring axes point in the world, and the blocked axis. */
@@ -288,10 +313,15 @@ export function jumpForTurn(anglesDeg: EulerAngles, order: EulerOrder, degrees =
   const axis = ringAxes(anglesDeg, order).blocked;
   const turned = multiply(fromAxisAngle(axis, degToRad(degrees)), orientationQuat(anglesDeg, order));
   const after = anglesToDegrees(quatToEuler(turned, order).angles);
-  const change = { x: angleChange(anglesDeg.x, after.x), y: angleChange(anglesDeg.y, after.y), z: angleChange(anglesDeg.z, after.z) };
+  const change = {
+    x: angleChange(anglesDeg.x, after.x),
+    y: angleChange(anglesDeg.y, after.y),
+    z: angleChange(anglesDeg.z, after.z),
+  };
   const [l, m, r] = factorAxes(order);
   const twin = anglesFor(order, after[l] + 180, 180 - after[m], after[r] + 180);
-  const largest = (a: EulerAngles) => Math.max(Math.abs(angleChange(anglesDeg[l], a[l])), Math.abs(angleChange(anglesDeg[r], a[r])));
+  const largest = (a: EulerAngles) =>
+    Math.max(Math.abs(angleChange(anglesDeg[l], a[l])), Math.abs(angleChange(anglesDeg[r], a[r])));
   return { axis, degrees, after, change, leastOuterChange: Math.min(largest(after), largest(twin)) };
 }
 
@@ -356,7 +386,11 @@ export function largestStep(samples: readonly PathSample[], order: EulerOrder): 
   for (let i = 1; i < samples.length; i++) {
     const a = samples[i - 1]!;
     const b = samples[i]!;
-    euler = Math.max(euler, Math.abs(angleChange(a.euler[l], b.euler[l])), Math.abs(angleChange(a.euler[r], b.euler[r])));
+    euler = Math.max(
+      euler,
+      Math.abs(angleChange(a.euler[l], b.euler[l])),
+      Math.abs(angleChange(a.euler[r], b.euler[r])),
+    );
     quaternion = Math.max(quaternion, radToDeg(angleBetween(a.q, b.q)));
   }
   return { euler, quaternion };
@@ -367,7 +401,12 @@ export function largestStep(samples: readonly PathSample[], order: EulerOrder): 
  * quaternion view — and reads the Euler angles back, rounded to the URL's
  * 0.01°. Returns null for a zero axis or angle (nothing to do).
  */
-export function dragTurn(q: Quat, axis: Vec3, angle: number, order: EulerOrder): { q: Quat; angles: EulerAngles } | null {
+export function dragTurn(
+  q: Quat,
+  axis: Vec3,
+  angle: number,
+  order: EulerOrder,
+): { q: Quat; angles: EulerAngles } | null {
   if (!(Math.hypot(axis.x, axis.y, axis.z) > 1e-12) || !(Math.abs(angle) > 1e-12)) return null;
   const turned = normalize(multiply(fromAxisAngle(axis, angle), q));
   const a = readBack(turned, order).angles;
@@ -389,7 +428,8 @@ export const CHART_SAMPLES = 181;
 export const TURN_DEGREES = 30;
 
 /** What survives in lock for the sign of the middle angle (DESIGN: sum at +90° for XYZ, YZX, ZXY). */
-export const lockCombination = (order: EulerOrder, sign: 1 | -1): LockCombination => (sign === 1 ? lockInfo(order).atPlus90 : lockInfo(order).atMinus90);
+export const lockCombination = (order: EulerOrder, sign: 1 | -1): LockCombination =>
+  sign === 1 ? lockInfo(order).atPlus90 : lockInfo(order).atMinus90;
 
 /** Everything the chapter shows, from its state (see gimbalModel). */
 export interface GimbalModel {
@@ -442,7 +482,13 @@ function pathParts(angles: EulerAngles, order: EulerOrder): PathParts {
   if (lastPath?.key !== key) {
     const path = slerpPath(angles, order);
     const samples = samplePath(path, order, CHART_SAMPLES);
-    lastPath = { key, path, samples, trace: samples.map((s) => innerAxisOf(s.q, order)), largestStep: largestStep(samples, order) };
+    lastPath = {
+      key,
+      path,
+      samples,
+      trace: samples.map((s) => innerAxisOf(s.q, order)),
+      largestStep: largestStep(samples, order),
+    };
   }
   return lastPath;
 }
@@ -488,7 +534,9 @@ export function publish(model: GimbalModel): Record<string, unknown> {
     lock: model.status.state,
     middle: model.axes[1],
     matrix: model.matrix,
-    collapsed: form ? { combination: form.combination, sign: form.sign, degrees: form.degrees, matrix: form.matrix } : null,
+    collapsed: form
+      ? { combination: form.combination, sign: form.sign, degrees: form.degrees, matrix: form.matrix }
+      : null,
     quat: model.quat,
     readBack: model.readBack.angles,
     jump: jump ? { after: jump.after, change: jump.change, leastOuterChange: jump.leastOuterChange } : null,

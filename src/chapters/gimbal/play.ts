@@ -23,7 +23,9 @@ export function driveIntoLock(kit: GimbalKit): void {
   const middle = factorAxes(kit.state.order)[1];
   const from = kit.state[middle];
   kit.input({ drive: 'euler' });
-  kit.player.play('drive', Math.abs(90 - from) / DRIVE_SPEED, (p) => kit.update({ [middle]: p >= 1 ? 90 : round2(from + (90 - from) * ease(p)) }));
+  kit.player.play('drive', Math.abs(90 - from) / DRIVE_SPEED, (p) =>
+    kit.update({ [middle]: p >= 1 ? 90 : round2(from + (90 - from) * ease(p)) }),
+  );
 }
 
 /** Turns the outer (left) or inner (right) ring; in lock both give the same motion of the teapot. */
@@ -41,7 +43,9 @@ export function turnRing(kit: GimbalKit, which: 'left' | 'right'): void {
 export function playSlerp(kit: GimbalKit): void {
   const from = kit.state.t >= 1 ? 0 : kit.state.t;
   kit.input({ drive: 'quat', t: from });
-  kit.player.play('slerp', SLERP_SECONDS * (1 - from), (p) => kit.update({ t: p >= 1 ? 1 : roundShown(from + (1 - from) * p, 4) }));
+  kit.player.play('slerp', SLERP_SECONDS * (1 - from), (p) =>
+    kit.update({ t: p >= 1 ? 1 : roundShown(from + (1 - from) * p, 4) }),
+  );
 }
 
 /** What play=1 does: the slerp when the quaternion drives, else the drive into lock (unless it is there already). */

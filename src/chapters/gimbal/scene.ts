@@ -13,7 +13,18 @@ import { factorAxes, type Axis, type EulerOrder } from '../../math/euler';
 import type { Quat } from '../../math/quaternion';
 import type { Vec3 } from '../../math/vector';
 import { createGimbal, createRing, createRod, type Gimbal } from '../../scene/gimbal';
-import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, pointAlong, setPolylinePoints, setQuaternion } from '../../scene/objects';
+import {
+  AXIS_COLORS,
+  ROLE_COLORS,
+  createArrow,
+  createAxes,
+  createLabel,
+  createPolyline,
+  createTeapot,
+  pointAlong,
+  setPolylinePoints,
+  setQuaternion,
+} from '../../scene/objects';
 import { anchorLabelsOutward, anchorOutward } from '../../scene/labels';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
@@ -53,8 +64,21 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
   const BLOCKED_COLOR = blockedColor();
   const viewport = createViewport(
     [
-      { id: 'rig', label: t('gimbal.view.rigLabel', { order: '' }), cameraPosition: RIG_CAMERA, fov: 40, minAspect: MIN_ASPECT.rig },
-      { id: 'quat', label: t('gimbal.view.quatLabel'), cameraPosition: QUAT_CAMERA, fov: 40, orbit: false, minAspect: MIN_ASPECT.quat },
+      {
+        id: 'rig',
+        label: t('gimbal.view.rigLabel', { order: '' }),
+        cameraPosition: RIG_CAMERA,
+        fov: 40,
+        minAspect: MIN_ASPECT.rig,
+      },
+      {
+        id: 'quat',
+        label: t('gimbal.view.quatLabel'),
+        cameraPosition: QUAT_CAMERA,
+        fov: 40,
+        orbit: false,
+        minAspect: MIN_ASPECT.quat,
+      },
     ],
     t,
   );
@@ -110,7 +134,13 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
     group.add(ring);
     return group;
   });
-  const trace = createPolyline([{ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 0 }], ROLE_COLORS.s);
+  const trace = createPolyline(
+    [
+      { x: 0, y: 0, z: 0 },
+      { x: 0, y: 0, z: 0 },
+    ],
+    ROLE_COLORS.s,
+  );
   const worldAxes = createAxes({ length: 1.5, radius: 0.01 });
   anchorLabelsOutward(worldAxes);
   quatView.scene.add(worldAxes, quatTeapot, trace, ...poles);
@@ -158,7 +188,11 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
   function build(order: EulerOrder) {
     if (gimbal) disposeTree(rigHolder);
     const axes = factorAxes(order);
-    gimbal = createGimbal({ axes, tube: RING_TUBE, labels: [axes[0], axes[1], axes[2]].map((a) => `${a} · ${GREEK[a]}`) as [string, string, string] });
+    gimbal = createGimbal({
+      axes,
+      tube: RING_TUBE,
+      labels: [axes[0], axes[1], axes[2]].map((a) => `${a} · ${GREEK[a]}`) as [string, string, string],
+    });
     // Each ring's letter runs outward from its pivot, off the ring it names.
     anchorLabelsOutward(gimbal.root);
     lockKey.textContent = t('gimbal.scene.legendLock', { inner: axes[2].toUpperCase(), outer: axes[0] });
@@ -202,7 +236,11 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
       }
       setQuaternion(quatTeapot, s.quat);
       // The trace changes with the path, not with t: not rebuilt on every frame of the slerp.
-      if (s.trace !== tracedFor) setPolylinePoints(trace, s.trace.map((v) => ({ x: v.x * TRACE_RADIUS, y: v.y * TRACE_RADIUS, z: v.z * TRACE_RADIUS })));
+      if (s.trace !== tracedFor)
+        setPolylinePoints(
+          trace,
+          s.trace.map((v) => ({ x: v.x * TRACE_RADIUS, y: v.y * TRACE_RADIUS, z: v.z * TRACE_RADIUS })),
+        );
       tracedFor = s.trace;
       rigCaption.textContent = s.rigCaption;
       quatCaption.textContent = s.quatCaption;

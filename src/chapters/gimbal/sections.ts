@@ -9,7 +9,15 @@ import { fmt, fmtDeg, fmtQuat, fmtSignedDeg, fmtVec } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { eulerAngleSliderSpecs } from '../../ui/slider';
 import { createPathChart } from './chart';
-import { GREEK, NEAR_LOCK_DEGREES, PROBE_DEGREES, SLERP_SPAN_DEGREES, TURN_DEGREES, lockCombination, type GimbalKit } from './model';
+import {
+  GREEK,
+  NEAR_LOCK_DEGREES,
+  PROBE_DEGREES,
+  SLERP_SPAN_DEGREES,
+  TURN_DEGREES,
+  lockCombination,
+  type GimbalKit,
+} from './model';
 import { driveIntoLock, playSlerp, turnRing } from './play';
 import type { GimbalScene } from './scene';
 import { collapsedTex, collapsedValueText, comboLabel, productTex } from './tex';
@@ -35,7 +43,13 @@ function tableSetter(table: HTMLTableElement, name: string) {
     if (text === shown) return;
     shown = text;
     const thead = el('thead', {}, el('tr', {}, ...head.map((h) => el('th', { scope: 'col', text: h }))));
-    const tbody = el('tbody', {}, ...rows.map((row) => el('tr', {}, el('th', { scope: 'row', text: row[0] ?? '' }), ...row.slice(1).map((c) => el('td', { text: c })))));
+    const tbody = el(
+      'tbody',
+      {},
+      ...rows.map((row) =>
+        el('tr', {}, el('th', { scope: 'row', text: row[0] ?? '' }), ...row.slice(1).map((c) => el('td', { text: c }))),
+      ),
+    );
     table.replaceChildren(...(caption === undefined ? [] : [el('caption', { text: caption })]), thead, tbody);
   };
 }
@@ -58,7 +72,12 @@ export function lockBadge(kit: GimbalKit, region: HTMLElement): void {
     badge.dataset.lock = status.state;
     badge.hidden = status.state === 'free';
     const target = status.sign === 1 ? '90°' : '−90°';
-    const text = status.state === 'locked' ? t('gimbal.badge.locked') : status.state === 'near' ? t('gimbal.badge.near', { angle: GREEK[axes[1]], off: fmtDeg(status.distance), target }) : '';
+    const text =
+      status.state === 'locked'
+        ? t('gimbal.badge.locked')
+        : status.state === 'near'
+          ? t('gimbal.badge.near', { angle: GREEK[axes[1]], off: fmtDeg(status.distance), target })
+          : '';
     // A live region: written only when it says something new, so that it is not announced again on every redraw.
     if (badge.textContent !== text) badge.textContent = text;
   });
@@ -120,13 +139,28 @@ export function rigSection(kit: GimbalKit): void {
     return ({ axes, shown, status, form, combination }, { order }) => {
       const [left, middle, right] = axes;
       rings.replaceChildren(
-        ...axes.map((axis, i) => el('li', { className: `axis-${axis}`, 'data-ring': i, text: t(RING_KEYS[i]!, { axis, angle: GREEK[axis], value: fmtDeg(shown[axis]) }) })),
+        ...axes.map((axis, i) =>
+          el('li', {
+            className: `axis-${axis}`,
+            'data-ring': i,
+            text: t(RING_KEYS[i]!, { axis, angle: GREEK[axis], value: fmtDeg(shown[axis]) }),
+          }),
+        ),
       );
       note.hidden = !isExtrinsic(order);
-      note.textContent = isExtrinsic(order) ? t('gimbal.extrinsic', { order, twin: twinOrder(order), product: `R${left}·R${middle}·R${right}` }) : '';
+      note.textContent = isExtrinsic(order)
+        ? t('gimbal.extrinsic', { order, twin: twinOrder(order), product: `R${left}·R${middle}·R${right}` })
+        : '';
       lock.textContent =
         status.state === 'locked'
-          ? t('gimbal.lock.text', { outer: left, inner: right, a: GREEK[left], c: GREEK[right], combo: comboLabel(left, right, combination), value: fmtDeg(form!.degrees) })
+          ? t('gimbal.lock.text', {
+              outer: left,
+              inner: right,
+              a: GREEK[left],
+              c: GREEK[right],
+              combo: comboLabel(left, right, combination),
+              value: fmtDeg(form!.degrees),
+            })
           : t('gimbal.lock.notYet', { outer: left, inner: right, angle: GREEK[middle] });
     };
   });
@@ -136,7 +170,10 @@ export function rigSection(kit: GimbalKit): void {
 export function angleSection(kit: GimbalKit): void {
   const { t } = kit;
   kit.section('panel', t('gimbal.angles'), (root) => {
-    kit.sliders(root, eulerAngleSliderSpecs((axis) => t(`gimbal.angle.${axis}`)).map((spec) => ({ ...spec, also: { drive: 'euler' } })));
+    kit.sliders(
+      root,
+      eulerAngleSliderSpecs((axis) => t(`gimbal.angle.${axis}`)).map((spec) => ({ ...spec, also: { drive: 'euler' } })),
+    );
     const status = el('p', { className: 'gimbal-status', 'data-status': 'lock' });
     const blocked = el('p', { 'data-text': 'blocked' });
     const table = el('table', { className: 'gimbal-table gimbal-jump' });
@@ -155,7 +192,11 @@ export function angleSection(kit: GimbalKit): void {
             : t('gimbal.status.free', { angle, off });
       blocked.hidden = table.hidden = jump === null;
       if (jump) {
-        blocked.textContent = t('gimbal.blocked', { axis: fmtVec(jump.axis), probe: fmtDeg(PROBE_DEGREES, 0), least: fmtDeg(jump.leastOuterChange) });
+        blocked.textContent = t('gimbal.blocked', {
+          axis: fmtVec(jump.axis),
+          probe: fmtDeg(PROBE_DEGREES, 0),
+          least: fmtDeg(jump.leastOuterChange),
+        });
         setJump(
           [t('gimbal.table.angle'), t('gimbal.table.now'), t('gimbal.table.after'), t('gimbal.table.change')],
           AXES.map((a) => [angleName(a), fmtDeg(shown[a]), fmtDeg(jump.after[a]), fmtSignedDeg(jump.change[a])]),
@@ -214,18 +255,32 @@ export function chartSection(kit: GimbalKit): void {
     const setRead = tableSetter(readTable, 'readback');
     const chart = createPathChart(t);
     const note = el('p', { className: 'hint', 'data-text': 'chart' });
-    root.append(driveLine, quatTable, readTable, chart.element, note, el('p', { className: 'hint', text: t('gimbal.quat.dragHint') }));
+    root.append(
+      driveLine,
+      quatTable,
+      readTable,
+      chart.element,
+      note,
+      el('p', { className: 'hint', text: t('gimbal.quat.dragHint') }),
+    );
     return ({ quat: q, readBack, axes, samples, largestStep, path }, state) => {
-      driveLine.textContent = t(state.drive === 'quat' ? 'gimbal.quat.driving' : 'gimbal.quat.idle', { span: SLERP_SPAN_DEGREES, closest: fmtDeg(path.closest) });
+      driveLine.textContent = t(state.drive === 'quat' ? 'gimbal.quat.driving' : 'gimbal.quat.idle', {
+        span: SLERP_SPAN_DEGREES,
+        closest: fmtDeg(path.closest),
+      });
       setQuat(['', 'x', 'y', 'z', 'w'], [[t('gimbal.quat.q'), fmt(q.x), fmt(q.y), fmt(q.z), fmt(q.w)]]);
-      const scipy = readBack.gimbalLock && isExtrinsic(state.order) ? ` ${t('gimbal.quat.scipy', { angle: GREEK[axes[0]] })}` : '';
+      const scipy =
+        readBack.gimbalLock && isExtrinsic(state.order) ? ` ${t('gimbal.quat.scipy', { angle: GREEK[axes[0]] })}` : '';
       setRead(
         ['', ...AXES.map(angleName)],
         [[t('gimbal.quat.euler'), ...AXES.map((a) => fmtDeg(readBack.angles[a]))]],
         t(readBack.gimbalLock ? 'gimbal.quat.readBackLocked' : 'gimbal.quat.readBack') + scipy,
       );
       chart.update(samples, state.drive === 'quat' ? state.t : null);
-      note.textContent = t('gimbal.chart.note', { euler: fmtDeg(largestStep.euler), quat: fmtDeg(largestStep.quaternion) });
+      note.textContent = t('gimbal.chart.note', {
+        euler: fmtDeg(largestStep.euler),
+        quat: fmtDeg(largestStep.quaternion),
+      });
     };
   });
 }
@@ -242,7 +297,9 @@ export function sceneDraw(kit: GimbalKit, scene: GimbalScene): void {
       lostAxis: model.ringAxes.outer,
       blockedAxis: model.ringAxes.blocked,
       trace: model.trace,
-      rigCaption: t(state.drive === 'quat' ? 'gimbal.view.rigCaptionQuat' : 'gimbal.view.rigCaption', { order: model.rigOrder }),
+      rigCaption: t(state.drive === 'quat' ? 'gimbal.view.rigCaptionQuat' : 'gimbal.view.rigCaption', {
+        order: model.rigOrder,
+      }),
       quatCaption: t('gimbal.view.quatCaption', { q: `q = ${fmtQuat(model.quat)}` }),
     }),
   );

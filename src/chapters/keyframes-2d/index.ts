@@ -28,7 +28,8 @@ export default defineChapter({
     const figure = createPlaneFigure(t, {
       onChoose: (key) => kit.input({ key }),
       onMove: (index, x, y) => kit.input(keyPatch(kit.state, index, [x, y, kit.state.keys[index]![2]!], keysSpec)),
-      onTurn: (index, angle) => kit.input(keyPatch(kit.state, index, [...kit.state.keys[index]!.slice(0, 2), angle], keysSpec)),
+      onTurn: (index, angle) =>
+        kit.input(keyPatch(kit.state, index, [...kit.state.keys[index]!.slice(0, 2), angle], keysSpec)),
     });
     const timeline = createTimeline({
       label: t('keyframes-2d.timeline.label'),
@@ -48,7 +49,14 @@ export default defineChapter({
     kit.cleanup(timeline.dispose);
     kit.draw((model, state) => {
       figure.update(model, state.onion);
-      timeline.update({ times: model.times, t: state.t, segment: model.segment.index, chosen: model.chosen, frames: model.frames.times, samples: null });
+      timeline.update({
+        times: model.times,
+        t: state.t,
+        segment: model.segment.index,
+        chosen: model.chosen,
+        frames: model.frames.times,
+        samples: null,
+      });
     });
     timeSection(kit);
     keysSection(kit);

@@ -64,15 +64,17 @@ export interface FramePoses {
 }
 
 /** The pose at every in-between frame (kept while only t changes: the arguments are the state's own values). */
-export const framePoses = memoizeLast((keys: Keyframes2dState['keys'], ownTimes: Keyframes2dState['times'], fps: number, duration: number): FramePoses => {
-  const frames = frameTimes(fps, duration);
-  const times = keyTimesOf({ keys, times: ownTimes });
-  return {
-    times: frames,
-    poses: frames.map((time) => pose(sampleChannels({ times, keys, interpolation: 'linear' }, time))),
-    stride: Math.ceil(frames.length / MAX_ONION),
-  };
-});
+export const framePoses = memoizeLast(
+  (keys: Keyframes2dState['keys'], ownTimes: Keyframes2dState['times'], fps: number, duration: number): FramePoses => {
+    const frames = frameTimes(fps, duration);
+    const times = keyTimesOf({ keys, times: ownTimes });
+    return {
+      times: frames,
+      poses: frames.map((time) => pose(sampleChannels({ times, keys, interpolation: 'linear' }, time))),
+      stride: Math.ceil(frames.length / MAX_ONION),
+    };
+  },
+);
 
 export interface Keyframes2dModel {
   readonly keys: readonly Pose2[];
@@ -103,7 +105,8 @@ export function keyframes2dModel(state: Keyframes2dState): Keyframes2dModel {
   const times = keyTimesOf(state);
   const keys = state.keys.map(pose);
   const segment = segmentAt(times, trackTime(times, state.t));
-  const from = keys[segment.index]!, to = keys[segment.index + 1]!;
+  const from = keys[segment.index]!,
+    to = keys[segment.index + 1]!;
   const { u } = segment;
   const frames = framePoses(state.keys, state.times, state.fps, state.duration);
   const frame = indexAtOrBefore(frames.times, state.t, TIME_TOLERANCE);

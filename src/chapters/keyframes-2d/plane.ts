@@ -40,10 +40,13 @@ const ANGLE_LIMIT = 720;
 const screen = (x: number, y: number): [number, number] => [x, -y];
 
 function outline(p: Pose2): string {
-  const a = degToRad(p.angle), c = Math.cos(a), s = Math.sin(a);
+  const a = degToRad(p.angle),
+    c = Math.cos(a),
+    s = Math.sin(a);
   return pointsAttr(SHAPE.map(([x, y]) => screen(p.x + c * x - s * y, p.y + s * x + c * y)));
 }
-const knobAt = (p: Pose2): [number, number] => screen(p.x + STICK * Math.cos(degToRad(p.angle)), p.y + STICK * Math.sin(degToRad(p.angle)));
+const knobAt = (p: Pose2): [number, number] =>
+  screen(p.x + STICK * Math.cos(degToRad(p.angle)), p.y + STICK * Math.sin(degToRad(p.angle)));
 
 /** The angle closest to `previous` that points the same way as `direction` (degrees): turning past 180° keeps counting. */
 function unwrap(previous: number, direction: number): number {
@@ -118,7 +121,10 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
       handlers.onMove(drag.index, snap(point[0]), snap(point[1]));
     } else {
       const direction = radToDeg(Math.atan2(point[1] - key.y, point[0] - key.x));
-      handlers.onTurn(drag.index, Math.min(ANGLE_LIMIT, Math.max(-ANGLE_LIMIT, Math.round(unwrap(key.angle, direction)))));
+      handlers.onTurn(
+        drag.index,
+        Math.min(ANGLE_LIMIT, Math.max(-ANGLE_LIMIT, Math.round(unwrap(key.angle, direction)))),
+      );
     }
   };
   const onUp = () => {
@@ -136,12 +142,20 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
       const { frames } = next;
       if (frames !== drawnFrames) {
         drawnFrames = frames;
-        frameDots.replaceChildren(...frames.poses.map((p) => svg('circle', { cx: n(p.x), cy: n(-p.y), r: 0.11, class: 'kf2d-frame' })));
+        frameDots.replaceChildren(
+          ...frames.poses.map((p) => svg('circle', { cx: n(p.x), cy: n(-p.y), r: 0.11, class: 'kf2d-frame' })),
+        );
       }
       const onionKey = showOnion ? frames : null;
       if (onionKey !== drawnOnion) {
         drawnOnion = onionKey;
-        onion.replaceChildren(...(showOnion ? frames.poses.filter((_, i) => i % frames.stride === 0).map((p) => svg('polygon', { points: outline(p), class: 'kf2d-skin' })) : []));
+        onion.replaceChildren(
+          ...(showOnion
+            ? frames.poses
+                .filter((_, i) => i % frames.stride === 0)
+                .map((p) => svg('polygon', { points: outline(p), class: 'kf2d-skin' }))
+            : []),
+        );
       }
       now.setAttribute('points', outline(next.now));
       nowCentre.setAttribute('cx', n(next.now.x));
@@ -154,7 +168,10 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
       keyShapes.replaceChildren(
         ...next.keys.map((k, i) => {
           const inSegment = i === next.segment.index || i === next.segment.index + 1;
-          return svg('polygon', { points: outline(k), class: `kf2d-key${inSegment ? ' in-segment' : ''}${i === next.chosen ? ' chosen' : ''}` });
+          return svg('polygon', {
+            points: outline(k),
+            class: `kf2d-key${inSegment ? ' in-segment' : ''}${i === next.chosen ? ' chosen' : ''}`,
+          });
         }),
       );
       handles.replaceChildren(
@@ -164,10 +181,31 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
           const chosen = i === next.chosen ? ' chosen' : '';
           return [
             svg('line', { x1: n(cx), y1: n(cy), x2: n(kx), y2: n(ky), class: `kf2d-stick${chosen}` }),
-            svg('circle', { cx: n(cx), cy: n(cy), r: 0.38, class: `kf2d-centre${chosen}`, 'data-drag': 'move', 'data-key': i }),
-            svg('circle', { cx: n(kx), cy: n(ky), r: 0.42, class: `kf2d-knob${chosen}`, 'data-drag': 'turn', 'data-key': i }),
+            svg('circle', {
+              cx: n(cx),
+              cy: n(cy),
+              r: 0.38,
+              class: `kf2d-centre${chosen}`,
+              'data-drag': 'move',
+              'data-key': i,
+            }),
+            svg('circle', {
+              cx: n(kx),
+              cy: n(ky),
+              r: 0.42,
+              class: `kf2d-knob${chosen}`,
+              'data-drag': 'turn',
+              'data-key': i,
+            }),
             // The name sits behind the tail, away from the stick.
-            svg('text', { x: n(cx - NAME_BEHIND * Math.cos(degToRad(k.angle))), y: n(cy + NAME_BEHIND * Math.sin(degToRad(k.angle))), class: 'kf2d-key-name', 'text-anchor': 'middle', 'dominant-baseline': 'central', text: subscripted('k', i) }),
+            svg('text', {
+              x: n(cx - NAME_BEHIND * Math.cos(degToRad(k.angle))),
+              y: n(cy + NAME_BEHIND * Math.sin(degToRad(k.angle))),
+              class: 'kf2d-key-name',
+              'text-anchor': 'middle',
+              'dominant-baseline': 'central',
+              text: subscripted('k', i),
+            }),
           ];
         }),
       );

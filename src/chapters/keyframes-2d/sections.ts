@@ -9,7 +9,15 @@ import { el } from '../../ui/dom';
 import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
-import { addKeyPatch, createTrackControls, keyTimePatch, keyValuePatch, removeKeyPatch, subscripted, togglePlay } from '../../ui/timeline';
+import {
+  addKeyPatch,
+  createTrackControls,
+  keyTimePatch,
+  keyValuePatch,
+  removeKeyPatch,
+  subscripted,
+  togglePlay,
+} from '../../ui/timeline';
 import { degrees, lerpTex, plain, segmentTex } from '../../ui/trackTex';
 import { EXTENT, keysSpec, type Keyframes2dKit } from './model';
 
@@ -52,7 +60,14 @@ export function timeSection(kit: Keyframes2dKit): void {
     });
     const where = el('p', { className: 'kf2d-readout', 'data-readout': 'segment' });
     const frame = el('p', { className: 'kf2d-readout', 'data-readout': 'frame' });
-    const now = el('p', { className: 'kf2d-readout kf2d-now-line' }, el('span', { text: 'p(t) = ' }), el('output', { 'data-readout': 'p' }), el('span', { text: ' · θ(t) = ' }), el('output', { 'data-readout': 'theta' }));
+    const now = el(
+      'p',
+      { className: 'kf2d-readout kf2d-now-line' },
+      el('span', { text: 'p(t) = ' }),
+      el('output', { 'data-readout': 'p' }),
+      el('span', { text: ' · θ(t) = ' }),
+      el('output', { 'data-readout': 'theta' }),
+    );
     root.append(controls.element, where, frame, now);
     return (model, state) => {
       const { segment } = model;
@@ -65,8 +80,17 @@ export function timeSection(kit: Keyframes2dKit): void {
         canRemove: state.keys.length > keysSpec.minKeys,
         chosenName: subscripted('k', model.chosen),
       });
-      where.textContent = t('keyframes-2d.where', { from: subscripted('k', segment.index), to: subscripted('k', segment.index + 1), u: fmt(segment.u) });
-      const vars = { frame: model.frame, next: model.frame + 1, last: model.frames.times.length - 1, seconds: fmt(model.seconds, 2) };
+      where.textContent = t('keyframes-2d.where', {
+        from: subscripted('k', segment.index),
+        to: subscripted('k', segment.index + 1),
+        u: fmt(segment.u),
+      });
+      const vars = {
+        frame: model.frame,
+        next: model.frame + 1,
+        last: model.frames.times.length - 1,
+        seconds: fmt(model.seconds, 2),
+      };
       frame.textContent = t(model.onFrame ? 'keyframes-2d.onFrame' : 'keyframes-2d.betweenFrames', vars);
       now.querySelector('[data-readout="p"]')!.textContent = `(${fmt(model.now.x)}, ${fmt(model.now.y)})`;
       now.querySelector('[data-readout="theta"]')!.textContent = fmtDeg(model.now.angle);
@@ -91,19 +115,38 @@ export function keysSection(kit: Keyframes2dKit): void {
       fields: [
         { key: 'key-x', label: t('keyframes-2d.key.x'), min: xRange!.min, max: xRange!.max, step: 0.1, decimals: 2 },
         { key: 'key-y', label: t('keyframes-2d.key.y'), min: yRange!.min, max: yRange!.max, step: 0.1, decimals: 2 },
-        { key: 'key-angle', label: t('keyframes-2d.key.angle'), min: angleRange!.min, max: angleRange!.max, step: 1, unit: '°', decimals: 2 },
+        {
+          key: 'key-angle',
+          label: t('keyframes-2d.key.angle'),
+          min: angleRange!.min,
+          max: angleRange!.max,
+          step: 1,
+          unit: '°',
+          decimals: 2,
+        },
       ],
       onChoose: (key) => kit.input({ key }),
       onValue: (index, component, value) => kit.input(keyValuePatch(kit.state, index, component, value, keysSpec)),
       onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
     });
     const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
-    const even = el('button', { type: 'button', className: 'button', 'data-action': 'even-times', text: t('keyframes-2d.even') });
+    const even = el('button', {
+      type: 'button',
+      className: 'button',
+      'data-action': 'even-times',
+      text: t('keyframes-2d.even'),
+    });
     even.addEventListener('click', () => kit.input({ times: null }));
-    root.append(editor.element, el('p', { className: 'hint', text: t('keyframes-2d.dragHint', { extent: EXTENT }) }), el('div', { className: 'panel-row' }, spacing, even));
+    root.append(
+      editor.element,
+      el('p', { className: 'hint', text: t('keyframes-2d.dragHint', { extent: EXTENT }) }),
+      el('div', { className: 'panel-row' }, spacing, even),
+    );
     return (model, state) => {
       editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
-      spacing.textContent = t(model.evenTimes ? 'keyframes-2d.spacing.even' : 'keyframes-2d.spacing.own', { times: model.times.map((v) => fmt(v)).join(', ') });
+      spacing.textContent = t(model.evenTimes ? 'keyframes-2d.spacing.even' : 'keyframes-2d.spacing.own', {
+        times: model.times.map((v) => fmt(v)).join(', '),
+      });
       even.hidden = model.evenTimes;
     };
   });
@@ -124,8 +167,15 @@ export function framesSection(kit: Keyframes2dKit): void {
     root.append(thin);
     return (model, state) => {
       const frames = model.frames.times.length;
-      count.textContent = t('keyframes-2d.count', { frames, keys: state.keys.length, between: frames - state.keys.length, fps: fmt(state.fps, 2), duration: fmt(state.duration, 2) });
-      thin.textContent = state.onion && model.frames.stride > 1 ? t('keyframes-2d.onionThin', { stride: model.frames.stride }) : '';
+      count.textContent = t('keyframes-2d.count', {
+        frames,
+        keys: state.keys.length,
+        between: frames - state.keys.length,
+        fps: fmt(state.fps, 2),
+        duration: fmt(state.duration, 2),
+      });
+      thin.textContent =
+        state.onion && model.frames.stride > 1 ? t('keyframes-2d.onionThin', { stride: model.frames.stride }) : '';
       thin.hidden = thin.textContent === '';
     };
   });
@@ -138,7 +188,13 @@ export function formulaSection(kit: Keyframes2dKit): void {
     const u = el('div', { className: 'formula', 'data-formula': 'u' });
     const p = el('div', { className: 'formula', 'data-formula': 'p' });
     const theta = el('div', { className: 'formula', 'data-formula': 'theta' });
-    root.append(el('p', { className: 'hint', text: t('keyframes-2d.formula.lead') }), u, p, theta, el('p', { className: 'hint', text: t('keyframes-2d.formula.hint') }));
+    root.append(
+      el('p', { className: 'hint', text: t('keyframes-2d.formula.lead') }),
+      u,
+      p,
+      theta,
+      el('p', { className: 'hint', text: t('keyframes-2d.formula.hint') }),
+    );
     return (model, state) => {
       const { segment, from, to, now } = model;
       const i = segment.index;

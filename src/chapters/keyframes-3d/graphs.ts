@@ -18,7 +18,8 @@ export interface GraphHandlers {
   readonly onValue: (index: number, channel: number, value: number) => void;
 }
 
-const W = 240, H = 108;
+const W = 240,
+  H = 108;
 const PLOT = { left: 36, right: 234, top: 16, bottom: 90 };
 /** The least span a graph shows: a flat channel still gets a readable scale. */
 const MIN_SPAN: Record<'position' | 'angle', number> = { position: 1, angle: 20 };
@@ -32,7 +33,8 @@ interface Range {
 }
 
 function rangeOf(values: readonly number[], minSpan: number): Range {
-  let lo = Math.min(...values), hi = Math.max(...values);
+  let lo = Math.min(...values),
+    hi = Math.max(...values);
   if (hi - lo < minSpan) {
     const mid = (lo + hi) / 2;
     lo = mid - minSpan / 2;
@@ -51,12 +53,30 @@ export function createChannelGraphs(t: Translate<Keyframes3dKey>, handlers: Grap
   const graphs = CHANNELS.map((name: Channel, c) => {
     const angle = c >= 3;
     const axis = (['x', 'y', 'z'] as const)[c % 3]!;
-    const root = svg('svg', { class: `kf3d-graph graph-${name}`, viewBox: `0 0 ${W} ${H}`, preserveAspectRatio: 'xMidYMid meet', role: 'img', 'aria-label': t(`keyframes-3d.graph.${name}`), 'data-channel': name });
+    const root = svg('svg', {
+      class: `kf3d-graph graph-${name}`,
+      viewBox: `0 0 ${W} ${H}`,
+      preserveAspectRatio: 'xMidYMid meet',
+      role: 'img',
+      'aria-label': t(`keyframes-3d.graph.${name}`),
+      'data-channel': name,
+    });
     const content = svg('g');
     const marker = svg('line', { y1: PLOT.top, y2: PLOT.bottom, class: 'graph-t' });
     root.append(
-      svg('rect', { x: PLOT.left, y: PLOT.top, width: PLOT.right - PLOT.left, height: PLOT.bottom - PLOT.top, class: 'graph-box' }),
-      svg('text', { x: PLOT.left, y: PLOT.top - 5, class: `graph-title axis-${axis}`, text: t(`keyframes-3d.graph.${name}`) }),
+      svg('rect', {
+        x: PLOT.left,
+        y: PLOT.top,
+        width: PLOT.right - PLOT.left,
+        height: PLOT.bottom - PLOT.top,
+        class: 'graph-box',
+      }),
+      svg('text', {
+        x: PLOT.left,
+        y: PLOT.top - 5,
+        class: `graph-title axis-${axis}`,
+        text: t(`keyframes-3d.graph.${name}`),
+      }),
       content,
       marker,
     );
@@ -79,23 +99,73 @@ export function createChannelGraphs(t: Translate<Keyframes3dKey>, handlers: Grap
     function draw() {
       if (!model) return;
       const curve = model.curves.curve.map((p) => p.values[c]!);
-      if (dragging === null) range = rangeOf([...curve, ...currentKeys.map((key) => key[c]!)], MIN_SPAN[angle ? 'angle' : 'position']);
+      if (dragging === null)
+        range = rangeOf([...curve, ...currentKeys.map((key) => key[c]!)], MIN_SPAN[angle ? 'angle' : 'position']);
       const parts: SVGElement[] = [];
-      if (range.lo < 0 && range.hi > 0) parts.push(svg('line', { x1: PLOT.left, x2: PLOT.right, y1: n(yOf(0)), y2: n(yOf(0)), class: 'graph-zero' }));
+      if (range.lo < 0 && range.hi > 0)
+        parts.push(svg('line', { x1: PLOT.left, x2: PLOT.right, y1: n(yOf(0)), y2: n(yOf(0)), class: 'graph-zero' }));
       const unit = angle ? '°' : '';
-      parts.push(svg('text', { x: PLOT.left - 4, y: n(PLOT.top + 4), class: 'graph-tick', 'text-anchor': 'end', text: `${fmt(range.hi, angle ? 0 : 1)}${unit}` }));
-      parts.push(svg('text', { x: PLOT.left - 4, y: n(PLOT.bottom), class: 'graph-tick', 'text-anchor': 'end', text: `${fmt(range.lo, angle ? 0 : 1)}${unit}` }));
-      parts.push(svg('polyline', { points: pointsAttr(model.curves.curve.map((p, k) => [xOf(p.t), yOf(curve[k]!)])), class: `graph-curve line-${axis}` }));
+      parts.push(
+        svg('text', {
+          x: PLOT.left - 4,
+          y: n(PLOT.top + 4),
+          class: 'graph-tick',
+          'text-anchor': 'end',
+          text: `${fmt(range.hi, angle ? 0 : 1)}${unit}`,
+        }),
+      );
+      parts.push(
+        svg('text', {
+          x: PLOT.left - 4,
+          y: n(PLOT.bottom),
+          class: 'graph-tick',
+          'text-anchor': 'end',
+          text: `${fmt(range.lo, angle ? 0 : 1)}${unit}`,
+        }),
+      );
+      parts.push(
+        svg('polyline', {
+          points: pointsAttr(model.curves.curve.map((p, k) => [xOf(p.t), yOf(curve[k]!)])),
+          class: `graph-curve line-${axis}`,
+        }),
+      );
       model.curves.samples.forEach((p) => {
-        parts.push(svg('line', { x1: n(xOf(p.t)), x2: n(xOf(p.t)), y1: PLOT.top, y2: PLOT.bottom, class: 'graph-sample-line' }));
-        parts.push(svg('rect', { x: n(xOf(p.t) - 2.5), y: n(yOf(p.values[c]!) - 2.5), width: 5, height: 5, class: 'graph-sample' }));
+        parts.push(
+          svg('line', { x1: n(xOf(p.t)), x2: n(xOf(p.t)), y1: PLOT.top, y2: PLOT.bottom, class: 'graph-sample-line' }),
+        );
+        parts.push(
+          svg('rect', {
+            x: n(xOf(p.t) - 2.5),
+            y: n(yOf(p.values[c]!) - 2.5),
+            width: 5,
+            height: 5,
+            class: 'graph-sample',
+          }),
+        );
       });
       model.curves.times.forEach((time, i) => {
         const cls = `graph-key${i === model!.chosen ? ' chosen' : ''}`;
         parts.push(svg('circle', { cx: n(xOf(time)), cy: n(yOf(keyValue(i))), r: 4.5, class: cls }));
         // A bigger, invisible target for fingers.
-        parts.push(svg('circle', { cx: n(xOf(time)), cy: n(yOf(keyValue(i))), r: 11, class: 'graph-key-target', 'data-key': i, 'data-value': fmt(keyValue(i)) }));
-        parts.push(svg('text', { x: n(xOf(time)), y: H - 6, class: 'graph-key-name', 'text-anchor': 'middle', text: subscripted('k', i) }));
+        parts.push(
+          svg('circle', {
+            cx: n(xOf(time)),
+            cy: n(yOf(keyValue(i))),
+            r: 11,
+            class: 'graph-key-target',
+            'data-key': i,
+            'data-value': fmt(keyValue(i)),
+          }),
+        );
+        parts.push(
+          svg('text', {
+            x: n(xOf(time)),
+            y: H - 6,
+            class: 'graph-key-name',
+            'text-anchor': 'middle',
+            text: subscripted('k', i),
+          }),
+        );
       });
       content.replaceChildren(...parts);
     }

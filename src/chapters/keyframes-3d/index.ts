@@ -9,7 +9,15 @@ import { defineChapter } from '../../app/chapter';
 import { KEY_DRAG_GAP, createTimeline, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
 import { keyframes3dModel, params, publishKeyframes3d } from './model';
 import { createKeyframes3dScene } from './scene';
-import { formulaSection, graphsSection, keysSection, orderSection, play, samplingSection, timeSection } from './sections';
+import {
+  formulaSection,
+  graphsSection,
+  keysSection,
+  orderSection,
+  play,
+  samplingSection,
+  timeSection,
+} from './sections';
 import en from './text.en';
 import ko from './text.ko';
 import './style.css';
@@ -20,7 +28,11 @@ export default defineChapter({
   intro: ['keyframes-3d.intro1', 'keyframes-3d.intro2'],
   prose: ['keyframes-3d.prose1', 'keyframes-3d.prose2', 'keyframes-3d.prose3'],
   views: [
-    { id: 'scene', label: (t, state) => t('keyframes-3d.view.scene', { samples: state.samples }), regions: ['scene', 'timeline'] },
+    {
+      id: 'scene',
+      label: (t, state) => t('keyframes-3d.view.scene', { samples: state.samples }),
+      regions: ['scene', 'timeline'],
+    },
     { id: 'graphs', label: (t) => t('keyframes-3d.view.graphs') },
   ],
   model: keyframes3dModel,
@@ -37,7 +49,11 @@ export default defineChapter({
         keys: model.keyPositions,
         chosen: model.chosen,
         now: model.now,
-        caption: t('keyframes-3d.scene.caption', { samples: state.samples, interp: t(`keyframes-3d.interp.${state.interp}`), order: state.order }),
+        caption: t('keyframes-3d.scene.caption', {
+          samples: state.samples,
+          interp: t(`keyframes-3d.interp.${state.interp}`),
+          order: state.order,
+        }),
       }),
     );
     // Embedded, the graphs are a view in the stage (each graph shows t as a line; the timeline goes with the teapots).
@@ -55,7 +71,16 @@ export default defineChapter({
     kit.stage.append(timeline.element);
     kit.region('timeline', timeline.element);
     kit.cleanup(timeline.dispose);
-    kit.draw((model, state) => timeline.update({ times: model.times, t: state.t, segment: model.segment.index, chosen: model.chosen, frames: null, samples: model.curves.sampleTimes }));
+    kit.draw((model, state) =>
+      timeline.update({
+        times: model.times,
+        t: state.t,
+        segment: model.segment.index,
+        chosen: model.chosen,
+        frames: null,
+        samples: model.curves.sampleTimes,
+      }),
+    );
     timeSection(kit);
     samplingSection(kit);
     keysSection(kit);
@@ -64,4 +89,3 @@ export default defineChapter({
   },
   autoplay: play,
 });
-

@@ -11,7 +11,15 @@ import type { KitOf } from '../../app/chapter';
 import { EULER_ANGLE_RANGE, enumParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
 import { EULER_ORDERS, anglesToRadians, eulerFactors, eulerToMatrix, type EulerFactor } from '../../math/euler';
 import { sampleTimes, segmentAt, type Segment } from '../../math/interpolate';
-import { catmullRomTangents, channel, hermiteWeights, indexAtOrBefore, memoizeLast, sampleChannels, type ChannelInterpolation } from '../../math/keyframes';
+import {
+  catmullRomTangents,
+  channel,
+  hermiteWeights,
+  indexAtOrBefore,
+  memoizeLast,
+  sampleChannels,
+  type ChannelInterpolation,
+} from '../../math/keyframes';
 import type { Mat3 } from '../../math/matrix';
 import type { Vec3 } from '../../math/vector';
 import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../ui/timeline';
@@ -63,7 +71,13 @@ export interface Pose3 {
   readonly rotation: Mat3;
 }
 
-function poseAt(times: readonly number[], keys: readonly (readonly number[])[], interpolation: ChannelInterpolation, order: Keyframes3dState['order'], t: number): Pose3 {
+function poseAt(
+  times: readonly number[],
+  keys: readonly (readonly number[])[],
+  interpolation: ChannelInterpolation,
+  order: Keyframes3dState['order'],
+  t: number,
+): Pose3 {
   const values = sampleChannels({ times, keys, interpolation }, t);
   return poseOf(t, values, order);
 }
@@ -83,7 +97,13 @@ export interface TrackCurves {
 
 /** The curves and the samples (kept while only t or the chosen key change: the arguments are the state's own values). */
 export const trackCurves = memoizeLast(
-  (keys: Keyframes3dState['keys'], ownTimes: Keyframes3dState['times'], interpolation: ChannelInterpolation, order: Keyframes3dState['order'], count: number): TrackCurves => {
+  (
+    keys: Keyframes3dState['keys'],
+    ownTimes: Keyframes3dState['times'],
+    interpolation: ChannelInterpolation,
+    order: Keyframes3dState['order'],
+    count: number,
+  ): TrackCurves => {
     const times = keyTimesOf({ keys, times: ownTimes });
     const at = (t: number) => poseAt(times, keys, interpolation, order, t);
     const instants = sampleTimes(count);
@@ -108,7 +128,9 @@ export type SegmentForm =
     };
 
 /** The keys' positions (their first three channels), kept while the keys are. */
-const positionsOf = memoizeLast((keys: Keyframes3dState['keys']): Vec3[] => keys.map(([x, y, z]) => ({ x: x!, y: y!, z: z! })));
+const positionsOf = memoizeLast((keys: Keyframes3dState['keys']): Vec3[] =>
+  keys.map(([x, y, z]) => ({ x: x!, y: y!, z: z! })),
+);
 
 export interface Keyframes3dModel {
   readonly times: readonly number[];
@@ -131,14 +153,23 @@ export function keyframes3dModel(state: Keyframes3dState): Keyframes3dModel {
   const at = trackTime(times, state.t);
   const segment = segmentAt(times, at);
   const i = segment.index;
-  const from = state.keys[i]!, to = state.keys[i + 1]!;
+  const from = state.keys[i]!,
+    to = state.keys[i + 1]!;
   const now = poseAt(times, state.keys, state.interp, state.order, at);
   const sample = indexAtOrBefore(curves.sampleTimes, state.t, TIME_TOLERANCE);
   const tangents = (k: number) => CHANNELS.map((_, c) => catmullRomTangents(times, channel(state.keys, c))[k]!);
   const form: SegmentForm =
     state.interp === 'linear'
       ? { kind: 'linear', from, to }
-      : { kind: 'cubic', from, to, h: times[i + 1]! - times[i]!, tangentFrom: tangents(i), tangentTo: tangents(i + 1), weights: hermiteWeights(segment.u) };
+      : {
+          kind: 'cubic',
+          from,
+          to,
+          h: times[i + 1]! - times[i]!,
+          tangentFrom: tangents(i),
+          tangentTo: tangents(i + 1),
+          weights: hermiteWeights(segment.u),
+        };
   const [, , , ax, ay, az] = now.values as number[];
   return {
     times,

@@ -11,7 +11,14 @@ import type { Vec3 } from '../../math/vector';
 import { frameView } from '../../scene/framing';
 import { createTeapotInstances } from '../../scene/instances';
 import { createDot, createTube } from '../../scene/markers';
-import { ROLE_COLORS, createAxes, createLabel, createTeapot, setPosition, setRotationMatrix } from '../../scene/objects';
+import {
+  ROLE_COLORS,
+  createAxes,
+  createLabel,
+  createTeapot,
+  setPosition,
+  setRotationMatrix,
+} from '../../scene/objects';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { subscripted } from '../../ui/timeline';
@@ -36,7 +43,10 @@ const KEY_RADIUS = 0.09;
 const PATH_COLOR = 0x6b7483;
 
 export function createKeyframes3dScene(t: Translate<Keyframes3dKey>) {
-  const viewport = createViewport([{ id: 'scene', label: t('keyframes-3d.scene.label'), cameraPosition: [2.5, 4, 9], fov: 40, minAspect: 1.2 }], t);
+  const viewport = createViewport(
+    [{ id: 'scene', label: t('keyframes-3d.scene.label'), cameraPosition: [2.5, 4, 9], fov: 40, minAspect: 1.2 }],
+    t,
+  );
   const view = viewport.view('scene');
   const samples = createTeapotInstances(MAX_SAMPLES, { size: SAMPLE_SIZE, color: SAMPLE_COLOR });
   const teapot = createTeapot({ size: NOW_SIZE, color: ROLE_COLORS.s });
@@ -53,14 +63,22 @@ export function createKeyframes3dScene(t: Translate<Keyframes3dKey>) {
   let framed: { centre: Vec3; radius: number } | null = null;
 
   function frameIfNeeded(points: readonly Vec3[]) {
-    const lo = { x: Infinity, y: Infinity, z: Infinity }, hi = { x: -Infinity, y: -Infinity, z: -Infinity };
+    const lo = { x: Infinity, y: Infinity, z: Infinity },
+      hi = { x: -Infinity, y: -Infinity, z: -Infinity };
     for (const p of points) {
-      lo.x = Math.min(lo.x, p.x); lo.y = Math.min(lo.y, p.y); lo.z = Math.min(lo.z, p.z);
-      hi.x = Math.max(hi.x, p.x); hi.y = Math.max(hi.y, p.y); hi.z = Math.max(hi.z, p.z);
+      lo.x = Math.min(lo.x, p.x);
+      lo.y = Math.min(lo.y, p.y);
+      lo.z = Math.min(lo.z, p.z);
+      hi.x = Math.max(hi.x, p.x);
+      hi.y = Math.max(hi.y, p.y);
+      hi.z = Math.max(hi.z, p.z);
     }
     const centre = { x: (lo.x + hi.x) / 2, y: (lo.y + hi.y) / 2, z: (lo.z + hi.z) / 2 };
     const radius = Math.max(1, ...points.map((p) => Math.hypot(p.x - centre.x, p.y - centre.y, p.z - centre.z)));
-    const outside = framed && Math.hypot(centre.x - framed.centre.x, centre.y - framed.centre.y, centre.z - framed.centre.z) + radius > framed.radius * 1.05;
+    const outside =
+      framed &&
+      Math.hypot(centre.x - framed.centre.x, centre.y - framed.centre.y, centre.z - framed.centre.z) + radius >
+        framed.radius * 1.05;
     if (framed && !outside && radius > framed.radius * 0.5) return;
     framed = { centre, radius };
     frameView(view, points, 0.45);
@@ -82,7 +100,10 @@ export function createKeyframes3dScene(t: Translate<Keyframes3dKey>) {
         drawnChosen = s.chosen;
         disposeTree(keyMarks);
         s.keys.forEach((p, i) => {
-          const dot = createDot(i === s.chosen ? KEY_RADIUS * 1.5 : KEY_RADIUS, i === s.chosen ? ROLE_COLORS.q : 0x39404d);
+          const dot = createDot(
+            i === s.chosen ? KEY_RADIUS * 1.5 : KEY_RADIUS,
+            i === s.chosen ? ROLE_COLORS.q : 0x39404d,
+          );
           setPosition(dot, p);
           const label = createLabel(subscripted('k', i), `kf3d-key-label${i === s.chosen ? ' chosen' : ''}`);
           label.position.set(p.x, p.y + 0.42, p.z);

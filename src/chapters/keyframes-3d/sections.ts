@@ -11,7 +11,15 @@ import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createStepper } from '../../ui/stepper';
-import { addKeyPatch, createTrackControls, keyTimePatch, keyValuePatch, removeKeyPatch, subscripted, togglePlay } from '../../ui/timeline';
+import {
+  addKeyPatch,
+  createTrackControls,
+  keyTimePatch,
+  keyValuePatch,
+  removeKeyPatch,
+  subscripted,
+  togglePlay,
+} from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { createChannelGraphs } from './graphs';
 import { CHANNELS, INTERPOLATIONS, PLAY_SECONDS, keysSpec, params, type Keyframes3dKit } from './model';
@@ -71,8 +79,16 @@ export function timeSection(kit: Keyframes3dKit): void {
         canRemove: state.keys.length > keysSpec.minKeys,
         chosenName: subscripted('k', model.chosen),
       });
-      where.textContent = t('keyframes-3d.where', { from: subscripted('k', segment.index), to: subscripted('k', segment.index + 1), u: fmt(segment.u) });
-      sample.textContent = t(model.onSample ? 'keyframes-3d.onSample' : 'keyframes-3d.betweenSamples', { n: model.sample + 1, next: model.sample + 2, count: state.samples });
+      where.textContent = t('keyframes-3d.where', {
+        from: subscripted('k', segment.index),
+        to: subscripted('k', segment.index + 1),
+        u: fmt(segment.u),
+      });
+      sample.textContent = t(model.onSample ? 'keyframes-3d.onSample' : 'keyframes-3d.betweenSamples', {
+        n: model.sample + 1,
+        next: model.sample + 2,
+        count: state.samples,
+      });
       const v = model.now.values;
       position.textContent = `(${fmt(v[0]!)}, ${fmt(v[1]!)}, ${fmt(v[2]!)})`;
       angles.textContent = `(${fmtDeg(v[3]!)}, ${fmtDeg(v[4]!)}, ${fmtDeg(v[5]!)})`;
@@ -84,17 +100,42 @@ export function timeSection(kit: Keyframes3dKit): void {
 export function samplingSection(kit: Keyframes3dKit): void {
   const { t } = kit;
   kit.section('panel', t('keyframes-3d.sampling'), (root) => {
-    kit.choice(root, 'interp', t('keyframes-3d.interp'), INTERPOLATIONS.map((value) => ({ value, label: t(`keyframes-3d.interp.${value}`), title: t(`keyframes-3d.interp.${value}.long`) })));
+    kit.choice(
+      root,
+      'interp',
+      t('keyframes-3d.interp'),
+      INTERPOLATIONS.map((value) => ({
+        value,
+        label: t(`keyframes-3d.interp.${value}`),
+        title: t(`keyframes-3d.interp.${value}.long`),
+      })),
+    );
     const samples = params.find((p) => p.key === 'samples')!;
     const stepper = createStepper(
-      { key: 'samples', label: t('keyframes-3d.samples'), min: samples.min, max: samples.max, less: t('keyframes-3d.samples.less'), more: t('keyframes-3d.samples.more'), wholeNumber: t('keyframes-3d.samples.whole') },
+      {
+        key: 'samples',
+        label: t('keyframes-3d.samples'),
+        min: samples.min,
+        max: samples.max,
+        less: t('keyframes-3d.samples.less'),
+        more: t('keyframes-3d.samples.more'),
+        wholeNumber: t('keyframes-3d.samples.whole'),
+      },
       kit.state.samples,
       (value) => kit.input({ samples: value }),
       t,
     );
-    const lecture = el('button', { type: 'button', className: 'button', 'data-action': 'lecture-samples', text: t('keyframes-3d.samples.lecture') });
+    const lecture = el('button', {
+      type: 'button',
+      className: 'button',
+      'data-action': 'lecture-samples',
+      text: t('keyframes-3d.samples.lecture'),
+    });
     lecture.addEventListener('click', () => kit.input({ samples: 7 }));
-    root.append(el('div', { className: 'panel-row kf3d-samples' }, stepper.element, lecture), el('p', { className: 'hint', text: t('keyframes-3d.samples.hint') }));
+    root.append(
+      el('div', { className: 'panel-row kf3d-samples' }, stepper.element, lecture),
+      el('p', { className: 'hint', text: t('keyframes-3d.samples.hint') }),
+    );
     return (_model, state) => {
       stepper.set(state.samples);
       lecture.disabled = state.samples === 7;
@@ -111,22 +152,46 @@ export function keysSection(kit: Keyframes3dKit): void {
     const editor = createKeyEditor({
       t,
       name: 'keyframes-3d-key',
-      labels: { choose: t('keyframes-3d.choose'), time: (key) => t('keyframes-3d.keyTime', { key }), firstTime: t('keyframes-3d.firstTime'), lastTime: t('keyframes-3d.lastTime') },
+      labels: {
+        choose: t('keyframes-3d.choose'),
+        time: (key) => t('keyframes-3d.keyTime', { key }),
+        firstTime: t('keyframes-3d.firstTime'),
+        lastTime: t('keyframes-3d.lastTime'),
+      },
       fields: CHANNEL_FIELDS.map(({ name, c, angle }) => {
         const range = keysSpec.components[c]!;
-        return { key: `key-${name}`, label: t(`keyframes-3d.key.${name}`), min: range.min, max: range.max, step: angle ? 1 : 0.1, decimals: 2, ...(angle ? { unit: '°' } : {}) };
+        return {
+          key: `key-${name}`,
+          label: t(`keyframes-3d.key.${name}`),
+          min: range.min,
+          max: range.max,
+          step: angle ? 1 : 0.1,
+          decimals: 2,
+          ...(angle ? { unit: '°' } : {}),
+        };
       }),
       onChoose: (key) => kit.input({ key }),
       onValue: (index, component, value) => kit.input(keyValuePatch(kit.state, index, component, value, keysSpec)),
       onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
     });
     const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
-    const even = el('button', { type: 'button', className: 'button', 'data-action': 'even-times', text: t('keyframes-3d.even') });
+    const even = el('button', {
+      type: 'button',
+      className: 'button',
+      'data-action': 'even-times',
+      text: t('keyframes-3d.even'),
+    });
     even.addEventListener('click', () => kit.input({ times: null }));
-    root.append(editor.element, el('p', { className: 'hint', text: t('keyframes-3d.dragHint') }), el('div', { className: 'panel-row' }, spacing, even));
+    root.append(
+      editor.element,
+      el('p', { className: 'hint', text: t('keyframes-3d.dragHint') }),
+      el('div', { className: 'panel-row' }, spacing, even),
+    );
     return (model, state) => {
       editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
-      spacing.textContent = t(state.times === null ? 'keyframes-3d.spacing.even' : 'keyframes-3d.spacing.own', { times: model.times.map((v) => fmt(v)).join(', ') });
+      spacing.textContent = t(state.times === null ? 'keyframes-3d.spacing.even' : 'keyframes-3d.spacing.own', {
+        times: model.times.map((v) => fmt(v)).join(', '),
+      });
       even.hidden = state.times === null;
     };
   });
@@ -136,7 +201,13 @@ export function keysSection(kit: Keyframes3dKit): void {
 export function orderSection(kit: Keyframes3dKit): void {
   const { t } = kit;
   kit.section('panel', t('keyframes-3d.order'), (root) => {
-    kit.choice(root, 'order', t('keyframes-3d.order'), EULER_ORDERS.map((o) => ({ value: o, label: o })), { legendHidden: true });
+    kit.choice(
+      root,
+      'order',
+      t('keyframes-3d.order'),
+      EULER_ORDERS.map((o) => ({ value: o, label: o })),
+      { legendHidden: true },
+    );
     root.append(el('p', { className: 'hint', text: t('keyframes-3d.orderHint') }));
   });
 }
@@ -169,7 +240,16 @@ export function formulaSection(kit: Keyframes3dKit): void {
     const position = el('div', { className: 'formula', 'data-formula': 'position' });
     const angles = el('div', { className: 'formula', 'data-formula': 'angles' });
     const rotation = el('div', { className: 'formula', 'data-formula': 'rotation' });
-    root.append(lead, u, weights, position, angles, el('p', { className: 'hint', text: t('keyframes-3d.formula.euler') }), el('p', { className: 'hint', text: t('keyframes-3d.formula.rotation') }), rotation);
+    root.append(
+      lead,
+      u,
+      weights,
+      position,
+      angles,
+      el('p', { className: 'hint', text: t('keyframes-3d.formula.euler') }),
+      el('p', { className: 'hint', text: t('keyframes-3d.formula.rotation') }),
+      rotation,
+    );
     return (model, state) => {
       const i = model.segment.index;
       lead.textContent = t(`keyframes-3d.formula.${state.interp}`);

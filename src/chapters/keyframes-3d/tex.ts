@@ -10,14 +10,16 @@ import { eulerProductTex } from '../../ui/tex';
 import { degrees, lerpTex, plain, type TexFormat } from '../../ui/trackTex';
 import type { Keyframes3dModel } from './model';
 
-const column = (v: readonly number[], format: TexFormat) => `\\begin{pmatrix} ${v.map(format).join(' \\\\ ')} \\end{pmatrix}`;
+const column = (v: readonly number[], format: TexFormat) =>
+  `\\begin{pmatrix} ${v.map(format).join(' \\\\ ')} \\end{pmatrix}`;
 /** "0.5000", "+ 0.0417" or "- 0.0417": a coefficient in a sum. */
 const term = (v: number, first: boolean) => (first ? fmt(v) : v < 0 ? `- ${fmt(-v)}` : `+ ${fmt(v)}`);
 
 /** The pose's position and angles in the current segment, linear or Catmull–Rom, with the numbers. */
 export function segmentPoseTex(model: Keyframes3dModel): string[] {
   const { form, segment, now } = model;
-  const i = segment.index, j = i + 1;
+  const i = segment.index,
+    j = i + 1;
   const parts = [
     { symbol: 'p', channels: [0, 1, 2], format: plain('p-entry') },
     { symbol: '\\boldsymbol\\theta', channels: [3, 4, 5], format: degrees },

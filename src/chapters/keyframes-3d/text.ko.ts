@@ -2,16 +2,20 @@ import type { Texts } from '../../app/chapter';
 import type { Keyframes3dKey } from './text.en';
 
 const ko: Texts<Keyframes3dKey> = {
-  'keyframes-3d.intro1': '3차원에서는 키 하나가 위치와 자세를 함께 가집니다. 여기서는 x, y, z와 오일러 각 세 개입니다. 이 여섯 개의 수가 각각 시간에 대한 그래프가 되고, 중간 프레임은 모두 자기 시각에서 여섯 그래프의 값을 읽어서 만듭니다.',
-  'keyframes-3d.intro2': '강의에서는 그래프에서 표본을 일곱 개 뽑아 표본마다 주전자를 하나씩 그립니다. 키를 추가하고 바꾸고 지워 보고, 고차 곡선으로도 바꿔 보면서 그래프와 주전자가 함께 바뀌는 것을 보세요.',
+  'keyframes-3d.intro1':
+    '3차원에서는 키 하나가 위치와 자세를 함께 가집니다. 여기서는 x, y, z와 오일러 각 세 개입니다. 이 여섯 개의 수가 각각 시간에 대한 그래프가 되고, 중간 프레임은 모두 자기 시각에서 여섯 그래프의 값을 읽어서 만듭니다.',
+  'keyframes-3d.intro2':
+    '강의에서는 그래프에서 표본을 일곱 개 뽑아 표본마다 주전자를 하나씩 그립니다. 키를 추가하고 바꾸고 지워 보고, 고차 곡선으로도 바꿔 보면서 그래프와 주전자가 함께 바뀌는 것을 보세요.',
   'keyframes-3d.view.scene': '주전자 {samples}개',
   'keyframes-3d.view.graphs': '그래프',
-  'keyframes-3d.scene.label': '트랙 전체에서 주전자가 지나는 경로, 점으로 표시한 키, 표본 주전자들, 그리고 t에서의 주전자. 드래그하면 시점을 돌릴 수 있습니다',
+  'keyframes-3d.scene.label':
+    '트랙 전체에서 주전자가 지나는 경로, 점으로 표시한 키, 표본 주전자들, 그리고 t에서의 주전자. 드래그하면 시점을 돌릴 수 있습니다',
   'keyframes-3d.scene.caption': '표본 {samples}개 · {interp} · {order}',
   'keyframes-3d.interp.linear': '선형',
   'keyframes-3d.interp.cubic': 'Catmull–Rom',
   'keyframes-3d.interp.linear.long': '키 사이를 직선으로 잇습니다. 강의의 식 p(t) = (1 − t)p₀ + t·p₁ 그대로입니다',
-  'keyframes-3d.interp.cubic.long': '고차 곡선: 모든 키를 지나는 3차 곡선으로, 키에서의 기울기를 이웃 키로부터 구합니다',
+  'keyframes-3d.interp.cubic.long':
+    '고차 곡선: 모든 키를 지나는 3차 곡선으로, 키에서의 기울기를 이웃 키로부터 구합니다',
   'keyframes-3d.timeline.label': 't = 0부터 1까지의 타임라인: 점은 키, 위쪽 표시는 표본 시각, 세로선은 현재 t',
   'keyframes-3d.time': '시간',
   'keyframes-3d.t': '트랙 전체에서의 t',
@@ -37,7 +41,8 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.samples.more': '표본 하나 늘리기',
   'keyframes-3d.samples.whole': '정수를 입력하세요.',
   'keyframes-3d.samples.lecture': '강의처럼 일곱 개로 하기',
-  'keyframes-3d.samples.hint': 't = i/(N − 1)마다, 양 끝을 포함해 주전자 N개를 그립니다. 그래프에도 표본을 뽑은 곳을 표시합니다.',
+  'keyframes-3d.samples.hint':
+    't = i/(N − 1)마다, 양 끝을 포함해 주전자 N개를 그립니다. 그래프에도 표본을 뽑은 곳을 표시합니다.',
   'keyframes-3d.keys': '키',
   'keyframes-3d.choose': '편집할 키',
   'keyframes-3d.keyTime': '트랙에서 {key}의 시간',
@@ -49,12 +54,14 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.key.ax': 'x축 회전각',
   'keyframes-3d.key.ay': 'y축 회전각',
   'keyframes-3d.key.az': 'z축 회전각',
-  'keyframes-3d.dragHint': '그래프에서 키의 점을 위아래로 드래그하면 그 키의 해당 값이 바뀝니다. 타임라인에서는 안쪽 키를 드래그해 시간을 옮길 수 있습니다.',
+  'keyframes-3d.dragHint':
+    '그래프에서 키의 점을 위아래로 드래그하면 그 키의 해당 값이 바뀝니다. 타임라인에서는 안쪽 키를 드래그해 시간을 옮길 수 있습니다.',
   'keyframes-3d.spacing.even': '키가 시간상 고르게 놓여 있습니다: {times}.',
   'keyframes-3d.spacing.own': '키마다 시간을 따로 정했습니다: {times}.',
   'keyframes-3d.even': '고르게 배치하기',
   'keyframes-3d.order': '오일러 각의 회전 순서',
-  'keyframes-3d.orderHint': '보간한 세 각을 이 순서로 결합해 주전자를 돌립니다(소문자: 고정축 기준, 대문자: 주전자 자신의 축 기준).',
+  'keyframes-3d.orderHint':
+    '보간한 세 각을 이 순서로 결합해 주전자를 돌립니다(소문자: 고정축 기준, 대문자: 주전자 자신의 축 기준).',
   'keyframes-3d.graphs': '여섯 개의 그래프',
   'keyframes-3d.graph.x': 'x',
   'keyframes-3d.graph.y': 'y',
@@ -62,15 +69,22 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.graph.ax': 'x축 회전각 (°)',
   'keyframes-3d.graph.ay': 'y축 회전각 (°)',
   'keyframes-3d.graph.az': 'z축 회전각 (°)',
-  'keyframes-3d.graphs.hint': '점은 키, 네모는 표본입니다. 네모가 세로로 한 줄 놓인 곳마다 주전자가 하나입니다. 점을 위아래로 드래그하면 그 키가 바뀝니다.',
+  'keyframes-3d.graphs.hint':
+    '점은 키, 네모는 표본입니다. 네모가 세로로 한 줄 놓인 곳마다 주전자가 하나입니다. 점을 위아래로 드래그하면 그 키가 바뀝니다.',
   'keyframes-3d.formula': 't에서의 자세',
-  'keyframes-3d.formula.linear': '선형: 강의의 p(t) = (1 − t)p₀ + t·p₁에서 t를 구간의 매개변수 u로 읽습니다. 위치에 쓰고, 세 각에도 하나씩 따로 씁니다.',
-  'keyframes-3d.formula.cubic': 'Catmull–Rom: 모든 키를 지나는 3차 곡선입니다. 키 i에서의 기울기는 이웃 키로부터 m_i = (p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1})로 구하고(양 끝에서는 한쪽 차분), u의 함수인 에르미트 가중치 h를 씁니다.',
-  'keyframes-3d.formula.euler': '강의의 이 슬라이드처럼, 각은 하나하나 그냥 수로 보간합니다. 다음 단원에서 이 방법이 어디서 잘못되는지 봅니다.',
+  'keyframes-3d.formula.linear':
+    '선형: 강의의 p(t) = (1 − t)p₀ + t·p₁에서 t를 구간의 매개변수 u로 읽습니다. 위치에 쓰고, 세 각에도 하나씩 따로 씁니다.',
+  'keyframes-3d.formula.cubic':
+    'Catmull–Rom: 모든 키를 지나는 3차 곡선입니다. 키 i에서의 기울기는 이웃 키로부터 m_i = (p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1})로 구하고(양 끝에서는 한쪽 차분), u의 함수인 에르미트 가중치 h를 씁니다.',
+  'keyframes-3d.formula.euler':
+    '강의의 이 슬라이드처럼, 각은 하나하나 그냥 수로 보간합니다. 다음 단원에서 이 방법이 어디서 잘못되는지 봅니다.',
   'keyframes-3d.formula.rotation': 't에서의 세 각을 회전 순서대로 결합해 주전자를 돌립니다:',
-  'keyframes-3d.prose1': '주전자들은 그래프를 일곱 시점에서 읽은 것일 뿐입니다. 키마다 수 여섯 개를 정하고, 중간의 주전자는 모두 여섯 곡선에서 읽은 수 여섯 개입니다.',
-  'keyframes-3d.prose2': '선형 보간에서는 그래프마다 직선 조각이 이어져 있어서, 경로가 키에서 꺾이고 움직임의 속도도 키에서 갑자기 바뀝니다. Catmull–Rom은 키를 그대로 두고 곡선을 부드럽게 휘어 지나가게 하므로, 움직임이 키를 지나서도 매끄럽게 이어집니다.',
-  'keyframes-3d.prose3': '고차 곡선은 키의 값을 지나쳐 넘어갈(오버슈트) 수 있습니다. 키 사이에서 그래프가 양쪽 이웃 키보다 더 높거나 낮게 휘어 나갈 수 있습니다. 한 키가 다음 키보다 훨씬 높거나 낮을 때 살펴보세요.',
+  'keyframes-3d.prose1':
+    '주전자들은 그래프를 일곱 시점에서 읽은 것일 뿐입니다. 키마다 수 여섯 개를 정하고, 중간의 주전자는 모두 여섯 곡선에서 읽은 수 여섯 개입니다.',
+  'keyframes-3d.prose2':
+    '선형 보간에서는 그래프마다 직선 조각이 이어져 있어서, 경로가 키에서 꺾이고 움직임의 속도도 키에서 갑자기 바뀝니다. Catmull–Rom은 키를 그대로 두고 곡선을 부드럽게 휘어 지나가게 하므로, 움직임이 키를 지나서도 매끄럽게 이어집니다.',
+  'keyframes-3d.prose3':
+    '고차 곡선은 키의 값을 지나쳐 넘어갈(오버슈트) 수 있습니다. 키 사이에서 그래프가 양쪽 이웃 키보다 더 높거나 낮게 휘어 나갈 수 있습니다. 한 키가 다음 키보다 훨씬 높거나 낮을 때 살펴보세요.',
 };
 
 export default ko;

@@ -36,7 +36,10 @@ export default defineChapter({
   publish: (model) => ({
     matrix: model.matrix,
     typed: model.typed,
-    correction: model.correction && { size: exact(model.correction.correction), largest: exact(model.correction.largestChange) },
+    correction: model.correction && {
+      size: exact(model.correction.correction),
+      largest: exact(model.correction.largestChange),
+    },
     branch: model.robust.branch,
     lecture: {
       status: model.lecture.status,

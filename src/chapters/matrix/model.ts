@@ -15,7 +15,15 @@
 import type { KitOf } from '../../app/chapter';
 import { enumParam, numberParam, numbersParam, parseNumber, quatParam, type StateOf } from '../../app/params';
 import { anglesToRadians, eulerToQuat } from '../../math/euler';
-import { checkRotation, mat3FromMat4, mat4FromMat3, multiplyMat4, nearestRotation, type Mat3, type Mat4 } from '../../math/matrix';
+import {
+  checkRotation,
+  mat3FromMat4,
+  mat4FromMat3,
+  multiplyMat4,
+  nearestRotation,
+  type Mat3,
+  type Mat4,
+} from '../../math/matrix';
 import {
   conjugate,
   fromAxisAngle,
@@ -73,7 +81,13 @@ export interface EntryFormula {
   /** The entry as it is computed from q: one of the three shapes the lecture's matrix has. */
   readonly shape:
     | { readonly kind: 'diagonal'; readonly a: Component; readonly b: Component } // 1 − 2(q_a² + q_b²)
-    | { readonly kind: 'off'; readonly a: Component; readonly b: Component; readonly sign: 1 | -1; readonly c: Component }; // 2(q_a q_b ± q_w q_c)
+    | {
+        readonly kind: 'off';
+        readonly a: Component;
+        readonly b: Component;
+        readonly sign: 1 | -1;
+        readonly c: Component;
+      }; // 2(q_a q_b ± q_w q_c)
   readonly value: number;
 }
 
@@ -100,7 +114,8 @@ export function evaluateShape(shape: EntryFormula['shape'], q: Quat): number {
 export function entryFormulas(q: Quat): EntryFormula[] {
   const m = toMatrix4(q);
   return SHAPES.map((shape, k) => {
-    const row = Math.floor(k / 3) + 1, col = (k % 3) + 1;
+    const row = Math.floor(k / 3) + 1,
+      col = (k % 3) + 1;
     return { row, col, shape, value: at4(m, row, col) };
   });
 }
@@ -153,9 +168,18 @@ export interface LectureSteps {
 
 /** Rows and columns of the three differences, as the lecture pairs them. */
 const DIFFERENCE_ENTRIES: Record<'x' | 'y' | 'z', readonly [[number, number], [number, number]]> = {
-  x: [[3, 2], [2, 3]],
-  y: [[1, 3], [3, 1]],
-  z: [[2, 1], [1, 2]],
+  x: [
+    [3, 2],
+    [2, 3],
+  ],
+  y: [
+    [1, 3],
+    [3, 1],
+  ],
+  z: [
+    [2, 1],
+    [1, 2],
+  ],
 };
 
 /** Largest |a_c − b_c| over the four components, for a and for −a (the same rotation). NaN if a is not finite. */
@@ -246,7 +270,10 @@ export interface RobustSteps {
 }
 
 /** Which pair of off-diagonal entries gives each component, per branch (1-based), as fromRotationMatrix uses them. */
-const ROBUST_TERMS: Record<RotationMatrixBranch, readonly { component: Component; a: [number, number]; b: [number, number]; op: '+' | '-' }[]> = {
+const ROBUST_TERMS: Record<
+  RotationMatrixBranch,
+  readonly { component: Component; a: [number, number]; b: [number, number]; op: '+' | '-' }[]
+> = {
   w: [
     { component: 'x', a: [3, 2], b: [2, 3], op: '-' },
     { component: 'y', a: [1, 3], b: [3, 1], op: '-' },
@@ -293,14 +320,16 @@ function robustParts(m: Mat3 | Mat4): Omit<RobustSteps, 'flipped' | 'result'> {
   const m4 = m.length === 9 ? mat4FromMat3(m) : m;
   const d = [at4(m4, 1, 1), at4(m4, 2, 2), at4(m4, 3, 3)] as const;
   // Added in the lecture's order (diagonal first, then the 1), so 4q_w² is the lecture's sum to the last bit.
-  const square = (c: Component) => SQUARE_SIGNS[c][0] * d[0] + SQUARE_SIGNS[c][1] * d[1] + SQUARE_SIGNS[c][2] * d[2] + 1;
+  const square = (c: Component) =>
+    SQUARE_SIGNS[c][0] * d[0] + SQUARE_SIGNS[c][1] * d[1] + SQUARE_SIGNS[c][2] * d[2] + 1;
   const squares = { x: square('x'), y: square('y'), z: square('z'), w: square('w') };
   const branch = rotationMatrixBranch(m);
   const root = Math.sqrt(Math.max(0, squares[branch])) / 2;
   const divisor = 4 * root;
   const entry = (row: number, col: number) => ({ row, col, value: at4(m4, row, col) });
   const terms = ROBUST_TERMS[branch].map(({ component, a, b, op }): RobustTerm => {
-    const ea = entry(...a), eb = entry(...b);
+    const ea = entry(...a),
+      eb = entry(...b);
     const numerator = op === '+' ? ea.value + eb.value : ea.value - eb.value;
     return { component, a: ea, b: eb, op, numerator, value: numerator / divisor };
   });
@@ -392,7 +421,16 @@ export function checkTypedMatrix(values: readonly number[]): TypedMatrix {
   const nearest = Math.abs(determinant - 1) <= TYPED_TOLERANCE ? nearestRotation(values) : null;
   if (!nearest) return { kind: 'determinant', orthonormalError, determinant };
   const largestChange = Math.max(...nearest.rotation.map((v, k) => Math.abs(v - values[k]!)));
-  return { kind: 'rotation', typed: values, matrix: nearest.rotation, q: fromRotationMatrix(nearest.rotation), orthonormalError, determinant, correction: nearest.correction, largestChange };
+  return {
+    kind: 'rotation',
+    typed: values,
+    matrix: nearest.rotation,
+    q: fromRotationMatrix(nearest.rotation),
+    orthonormalError,
+    determinant,
+    correction: nearest.correction,
+    largestChange,
+  };
 }
 
 /**
@@ -523,7 +561,10 @@ export function sweepAt(degrees: number, axis: Vec3, digits: number): SweepAt {
 export function sweepCurve(axis: Vec3, digits: number): SweepPoint[] {
   const farthest = 180 - SWEEP_RANGE.min;
   const steps = Math.ceil(Math.log10(farthest / SWEEP_CLOSEST) * SAMPLES_PER_DECADE);
-  const degrees = Array.from({ length: steps + 1 }, (_, k) => 180 - farthest * (SWEEP_CLOSEST / farthest) ** (k / steps));
+  const degrees = Array.from(
+    { length: steps + 1 },
+    (_, k) => 180 - farthest * (SWEEP_CLOSEST / farthest) ** (k / steps),
+  );
   return [...degrees, 180].map((d) => {
     const { lecture, robust } = sweepAt(d, axis, digits);
     return { degrees: d, lecture, robust };
@@ -597,7 +638,10 @@ export function matrixModel(state: Pick<MatrixState, 'q' | 'm' | 'sweep' | 'abou
     lecture: lectureSteps(source),
     robust: robustSteps(source),
     derivation: derivation(q),
-    sweep: { at: sweepAt(state.sweep, SWEEP_AXES[state.about], Number(state.digits)), curve: curveFor(state.about, state.digits) },
+    sweep: {
+      at: sweepAt(state.sweep, SWEEP_AXES[state.about], Number(state.digits)),
+      curve: curveFor(state.about, state.digits),
+    },
   };
 }
 

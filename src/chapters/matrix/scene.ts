@@ -11,7 +11,15 @@ import type { Mat3 } from '../../math/matrix';
 import type { Vec3 } from '../../math/vector';
 import { createBodyAxes } from '../../scene/bodyAxes';
 import { anchorLabelsOutward, anchorOutward } from '../../scene/labels';
-import { createArrow, createAxes, createLabel, createTeapot, pointAlong, ROLE_COLORS, setRotationMatrix } from '../../scene/objects';
+import {
+  createArrow,
+  createAxes,
+  createLabel,
+  createTeapot,
+  pointAlong,
+  ROLE_COLORS,
+  setRotationMatrix,
+} from '../../scene/objects';
 import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg } from '../../ui/format';
@@ -33,7 +41,10 @@ const AXIS_LENGTH = 1.75;
 const BODY_AXES_LENGTH = 2.05;
 
 export function createMatrixScene(t: Translate<MatrixKey>) {
-  const viewport = createViewport([{ id: 'teapot', label: t('matrix.view.teapotLabel'), cameraPosition: [3.8, 2.8, 4.8] }], t);
+  const viewport = createViewport(
+    [{ id: 'teapot', label: t('matrix.view.teapotLabel'), cameraPosition: [3.8, 2.8, 4.8] }],
+    t,
+  );
   const view = viewport.view('teapot');
 
   const teapot = createTeapot({ size: TEAPOT_SIZE });

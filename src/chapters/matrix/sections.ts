@@ -34,13 +34,33 @@ export function examplesSection(kit: MatrixKit): void {
   const { t } = kit;
   kit.section('primary', t('matrix.examples'), (root) => {
     const examples: { action: string; label: MatrixKey; hint: MatrixKey; apply: () => void }[] = [
-      { action: 'lecture', label: 'matrix.example.lecture', hint: 'matrix.example.lectureHint', apply: () => kit.input(quatPatch(LECTURE_Q)) },
-      { action: 'near-half-turn', label: 'matrix.example.near', hint: 'matrix.example.nearHint', apply: () => kit.input(halfTurnExamplePatch(NEAR_HALF_TURN_DEGREES, '6')) },
-      { action: 'half-turn', label: 'matrix.example.half', hint: 'matrix.example.halfHint', apply: () => kit.input(halfTurnExamplePatch(180)) },
+      {
+        action: 'lecture',
+        label: 'matrix.example.lecture',
+        hint: 'matrix.example.lectureHint',
+        apply: () => kit.input(quatPatch(LECTURE_Q)),
+      },
+      {
+        action: 'near-half-turn',
+        label: 'matrix.example.near',
+        hint: 'matrix.example.nearHint',
+        apply: () => kit.input(halfTurnExamplePatch(NEAR_HALF_TURN_DEGREES, '6')),
+      },
+      {
+        action: 'half-turn',
+        label: 'matrix.example.half',
+        hint: 'matrix.example.halfHint',
+        apply: () => kit.input(halfTurnExamplePatch(180)),
+      },
     ];
     const list = el('ul', { className: 'matrix-examples' });
     for (const example of examples) {
-      const button = el('button', { type: 'button', className: 'button', text: t(example.label), 'data-action': example.action });
+      const button = el('button', {
+        type: 'button',
+        className: 'button',
+        text: t(example.label),
+        'data-action': example.action,
+      });
       button.addEventListener('click', example.apply);
       list.append(el('li', {}, button, el('span', { className: 'hint', text: t(example.hint) })));
     }
@@ -65,14 +85,37 @@ export function typedMatrixSection(kit: MatrixKit): void {
     const fields = ENTRIES.map((rc) => {
       const id = nextId(`matrix-m${rc}`);
       const input = el('input', {
-        type: 'text', id, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false,
-        'data-entry': rc, 'aria-label': t('matrix.typed.entry', { row: rc[0]!, col: rc[1]! }),
+        type: 'text',
+        id,
+        inputMode: 'decimal',
+        className: 'number-field',
+        autocomplete: 'off',
+        spellcheck: false,
+        'data-entry': rc,
+        'aria-label': t('matrix.typed.entry', { row: rc[0]!, col: rc[1]! }),
       });
-      grid.append(el('span', { className: 'matrix-typed-cell' }, el('label', { for: id, text: entryName(rc), 'aria-hidden': 'true' }), input));
+      grid.append(
+        el(
+          'span',
+          { className: 'matrix-typed-cell' },
+          el('label', { for: id, text: entryName(rc), 'aria-hidden': 'true' }),
+          input,
+        ),
+      );
       return input;
     });
-    const apply = el('button', { type: 'submit', className: 'button primary', text: t('matrix.typed.apply'), 'data-action': 'apply-matrix' });
-    const reset = el('button', { type: 'button', className: 'button', text: t('matrix.typed.reset'), 'data-action': 'reset-matrix' });
+    const apply = el('button', {
+      type: 'submit',
+      className: 'button primary',
+      text: t('matrix.typed.apply'),
+      'data-action': 'apply-matrix',
+    });
+    const reset = el('button', {
+      type: 'button',
+      className: 'button',
+      text: t('matrix.typed.reset'),
+      'data-action': 'reset-matrix',
+    });
     const message = el('p', { className: 'typed-message', 'aria-live': 'polite' });
     form.append(grid, el('div', { className: 'panel-row' }, apply, reset));
     root.append(el('p', { className: 'hint', text: t('matrix.typed.hint') }), form, message);
@@ -114,14 +157,27 @@ export function typedMatrixSection(kit: MatrixKit): void {
 export function linkNotice(kit: MatrixKit): void {
   const { link } = kit.state;
   if (!link || link.kind === 'rotation') return;
-  kit.stage.append(el('p', { className: 'matrix-link-notice', role: 'status', text: `${problemText(kit.t, link)} ${kit.t('matrix.typed.fromLink')}` }));
+  kit.stage.append(
+    el('p', {
+      className: 'matrix-link-notice',
+      role: 'status',
+      text: `${problemText(kit.t, link)} ${kit.t('matrix.typed.fromLink')}`,
+    }),
+  );
 }
 
 /** The sentence under the typed matrix, and its kind (`ok`, or what is wrong) for the styles. */
 function noteMessage(t: Translate<MatrixKey>, note: TypedNote): { kind: string; text: string } {
   switch (note.kind) {
     case 'applied':
-      return { kind: 'ok', text: t('matrix.typed.applied', { error: fmtPow10(note.check.orthonormalError), det: fmt(note.check.determinant, 6), change: fmtPow10(note.check.largestChange) }) };
+      return {
+        kind: 'ok',
+        text: t('matrix.typed.applied', {
+          error: fmtPow10(note.check.orthonormalError),
+          det: fmt(note.check.determinant, 6),
+          change: fmtPow10(note.check.largestChange),
+        }),
+      };
     case 'active':
       return { kind: 'ok', text: t('matrix.typed.active') };
     case 'kept':
@@ -138,7 +194,11 @@ function problemText(t: Translate<MatrixKey>, problem: TypedProblem): string {
       return t('matrix.typed.notNumber', { row: problem.row, col: problem.col });
     case 'notOrthonormal':
       // The tolerance in the same notation as the error, so that the two compare at a glance.
-      return t('matrix.typed.notOrthonormal', { error: fmtPow10(problem.orthonormalError), tolerance: fmtPow10(TYPED_TOLERANCE), det: fmt(problem.determinant) });
+      return t('matrix.typed.notOrthonormal', {
+        error: fmtPow10(problem.orthonormalError),
+        tolerance: fmtPow10(TYPED_TOLERANCE),
+        det: fmt(problem.determinant),
+      });
     case 'determinant':
       return t('matrix.typed.determinant', { tolerance: fmtPow10(TYPED_TOLERANCE), det: fmt(problem.determinant, 6) });
     case 'reflection':

@@ -8,7 +8,15 @@ import { matrixTex, renderTex } from '../../ui/formula';
 import { productMatrixName, productMatrixSymbolsTex } from '../../ui/tex';
 import type { Mat4 } from '../../math/matrix';
 import type { Quat } from '../../math/quaternion';
-import { COMPONENTS, SQUARE_SIGNS, type Component, type Difference, type EntryFormula, type LectureSteps, type RobustSteps } from './model';
+import {
+  COMPONENTS,
+  SQUARE_SIGNS,
+  type Component,
+  type Difference,
+  type EntryFormula,
+  type LectureSteps,
+  type RobustSteps,
+} from './model';
 
 /** The highlight colour matrixTex uses, for the lines we mark ourselves. */
 const MARK = '#fde68a';
@@ -27,7 +35,8 @@ export function numTex(v: number, className?: string): string {
 /** A number as a term in a sum: negative ones in parentheses. */
 const term = (v: number, className?: string) => (v < 0 ? `(${numTex(v, className)})` : numTex(v, className));
 /** A number squared: in parentheses when negative or a power of ten. */
-const pow2 = (v: number) => (v < 0 || powerOfTen(v) !== null || !Number.isFinite(v) ? `(${numTex(v)})^2` : `${numTex(v)}^2`);
+const pow2 = (v: number) =>
+  v < 0 || powerOfTen(v) !== null || !Number.isFinite(v) ? `(${numTex(v)})^2` : `${numTex(v)}^2`;
 const mark = (tex: string, on: boolean) => (on ? `\\colorbox{${MARK}}{$${tex}$}` : tex);
 const m = (row: number, col: number) => `m_{${row}${col}}`;
 
@@ -106,7 +115,10 @@ export function squaresTex(r: RobustSteps, diagonal: readonly [number, number, n
     const signs = SQUARE_SIGNS[c];
     const symbols = signs.map((s, k) => `${s > 0 ? '+' : '-'} ${m(k + 1, k + 1)}`).join(' ');
     const numbers = signs.map((s, k) => `${s > 0 ? '+' : '-'} ${term(diagonal[k]!)}`).join(' ');
-    return mark(`4${SQUARE_NAMES[c]}^2 = 1 ${symbols} = 1 ${numbers} = ${numTex(r.squares[c], `square square-${c}`)}`, c === r.branch);
+    return mark(
+      `4${SQUARE_NAMES[c]}^2 = 1 ${symbols} = 1 ${numbers} = ${numTex(r.squares[c], `square square-${c}`)}`,
+      c === r.branch,
+    );
   });
   return `\\begin{array}{l} ${lines.join(' \\\\ ')} \\end{array}`;
 }

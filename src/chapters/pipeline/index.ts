@@ -12,7 +12,15 @@ import { fmt } from '../../ui/format';
 import { KEY_DRAG_GAP, createTimeline, keyPatch, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
 import { keysSpec, params, pipelineModel, publishPipeline } from './model';
 import { createPipelineScene } from './scene';
-import { compareSection, interpolationSection, keyValues, keysSection, play, stepsSection, timeSection } from './sections';
+import {
+  compareSection,
+  interpolationSection,
+  keyValues,
+  keysSection,
+  play,
+  stepsSection,
+  timeSection,
+} from './sections';
 import en from './text.en';
 import ko from './text.ko';
 import './style.css';
@@ -31,7 +39,9 @@ export default defineChapter({
   mount(kit) {
     const { t } = kit;
     // The gizmo turns the chosen key.
-    const scene = createPipelineScene(t, (q) => kit.input(keyPatch(kit.state, kit.model.chosen, keyValues(q), keysSpec)));
+    const scene = createPipelineScene(t, (q) =>
+      kit.input(keyPatch(kit.state, kit.model.chosen, keyValues(q), keysSpec)),
+    );
     const timeline = createTimeline({
       label: t('pipeline.timeline.label'),
       keyName: (index) => subscripted('k', index),
@@ -57,7 +67,14 @@ export default defineChapter({
         caption: `t = ${fmt(state.t)}`,
         keyCaption: t('pipeline.key.caption', { key: subscripted('k', model.chosen) }),
       });
-      timeline.update({ times: model.times, t: state.t, segment: model.segment.index, chosen: model.chosen, frames: model.frames, samples: null });
+      timeline.update({
+        times: model.times,
+        t: state.t,
+        segment: model.segment.index,
+        chosen: model.chosen,
+        frames: model.frames,
+        samples: null,
+      });
     });
     timeSection(kit);
     interpolationSection(kit);

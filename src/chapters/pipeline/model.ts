@@ -11,10 +11,28 @@
 import type { KitOf } from '../../app/chapter';
 import { exact } from '../../app/runtime';
 import { boolParam, enumParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
-import { alignHemispheres, angularSpeeds, frameTimes, sampleQuatTrack, sampleTimes, segmentAt, squadControlPoint, type Segment } from '../../math/interpolate';
+import {
+  alignHemispheres,
+  angularSpeeds,
+  frameTimes,
+  sampleQuatTrack,
+  sampleTimes,
+  segmentAt,
+  squadControlPoint,
+  type Segment,
+} from '../../math/interpolate';
 import { memoizeLast } from '../../math/keyframes';
 import { determinantMat3, lerpMat3, mat3FromMat4, type Mat3, type Mat4 } from '../../math/matrix';
-import { dot, normalize, quat, slerp, slerpDetails, toMatrix4, type Quat, type SlerpDetails } from '../../math/quaternion';
+import {
+  dot,
+  normalize,
+  quat,
+  slerp,
+  slerpDetails,
+  toMatrix4,
+  type Quat,
+  type SlerpDetails,
+} from '../../math/quaternion';
 import type { QuatEditMode } from '../../ui/quatEditor';
 import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../ui/timeline';
 import type { PipelineKey } from './text.en';
@@ -119,7 +137,13 @@ const keyRows = memoizeLast((keys: PipelineState['keys'], ownTimes: PipelineStat
   const times = keyTimesOf({ keys, times: ownTimes });
   const given = keys.map(asQuat);
   const used = alignHemispheres(given);
-  return given.map((q, i) => ({ time: times[i]!, given: q, used: used[i]!, negated: used[i] !== q, dotBefore: i === 0 ? null : dot(used[i - 1]!, q) }));
+  return given.map((q, i) => ({
+    time: times[i]!,
+    given: q,
+    used: used[i]!,
+    negated: used[i] !== q,
+    dotBefore: i === 0 ? null : dot(used[i - 1]!, q),
+  }));
 });
 
 const frames = frameTimes(FRAME_RATE, PLAY_SECONDS);
@@ -131,17 +155,28 @@ export function pipelineModel(state: PipelineState): PipelineModel {
   const track = { times, values, interpolation: state.interp };
   const at = trackTime(times, state.t);
   const segment = segmentAt(times, at);
-  const i = segment.index, { u } = segment;
-  const a = rows[i]!.used, b = rows[i + 1]!.used;
+  const i = segment.index,
+    { u } = segment;
+  const a = rows[i]!.used,
+    b = rows[i + 1]!.used;
   const q = sampleQuatTrack(track, at);
   let how: Interpolated;
   if (state.interp === 'slerp') how = { kind: 'slerp', details: slerpDetails(a, b, u) };
   else {
     const used = rows.map((r) => r.used);
-    const control = (k: number) => squadControlPoint(used[Math.max(k - 1, 0)]!, used[k]!, used[Math.min(k + 1, used.length - 1)]!);
-    const s0 = control(i), s1 = control(i + 1);
+    const control = (k: number) =>
+      squadControlPoint(used[Math.max(k - 1, 0)]!, used[k]!, used[Math.min(k + 1, used.length - 1)]!);
+    const s0 = control(i),
+      s1 = control(i + 1);
     const asGiven = { shortest: false };
-    how = { kind: 'squad', s0, s1, outer: slerp(a, b, u, asGiven), inner: slerp(s0, s1, u, asGiven), blend: 2 * u * (1 - u) };
+    how = {
+      kind: 'squad',
+      s0,
+      s1,
+      outer: slerp(a, b, u, asGiven),
+      inner: slerp(s0, s1, u, asGiven),
+      blend: 2 * u * (1 - u),
+    };
   }
   const matrix4 = toMatrix4(q);
   const matrix = mat3FromMat4(matrix4);
@@ -159,7 +194,10 @@ export function pipelineModel(state: PipelineState): PipelineModel {
     determinant: determinantMat3(matrix),
     lerped,
     lerpedDeterminant: determinantMat3(lerped),
-    speeds: angularSpeeds(segmentTimes.map((time) => sampleQuatTrack(track, time)), segmentTimes),
+    speeds: angularSpeeds(
+      segmentTimes.map((time) => sampleQuatTrack(track, time)),
+      segmentTimes,
+    ),
     frames,
     addBlock: addKeyBlock(state, keysSpec),
   };

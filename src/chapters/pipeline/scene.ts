@@ -9,7 +9,14 @@ import { Group } from 'three';
 import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
 import type { Quat } from '../../math/quaternion';
-import { ROLE_COLORS, createAxes, createTeapot, setLinearMatrix, setQuaternion, setRotationMatrix } from '../../scene/objects';
+import {
+  ROLE_COLORS,
+  createAxes,
+  createTeapot,
+  setLinearMatrix,
+  setQuaternion,
+  setRotationMatrix,
+} from '../../scene/objects';
 import { createRotateGizmo } from '../../scene/rotateGizmo';
 import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
@@ -52,7 +59,10 @@ export function createPipelineScene(t: Translate<PipelineKey>, onRotateKey: (q: 
 
   const keyTeapot = createTeapot({ size: 0.6, color: ROLE_COLORS.q });
   keyView.scene.add(createAxes(), keyTeapot);
-  const gizmo = createRotateGizmo(keyView, keyTeapot, { onRotate: onRotateKey, onChange: () => viewport.requestRender() });
+  const gizmo = createRotateGizmo(keyView, keyTeapot, {
+    onRotate: onRotateKey,
+    onChange: () => viewport.requestRender(),
+  });
 
   const caption = el('p', { className: 'view-caption' });
   const keyCaption = el('p', { className: 'view-caption' });

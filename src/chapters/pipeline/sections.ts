@@ -13,7 +13,15 @@ import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createQuatEditor } from '../../ui/quatEditor';
-import { addKeyPatch, createTrackControls, keyPatch, keyTimePatch, removeKeyPatch, subscripted, togglePlay } from '../../ui/timeline';
+import {
+  addKeyPatch,
+  createTrackControls,
+  keyPatch,
+  keyTimePatch,
+  removeKeyPatch,
+  subscripted,
+  togglePlay,
+} from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { INTERPOLATIONS, PLAY_SECONDS, PRESETS, keysSpec, type PipelineKit, type PipelineModel } from './model';
 import { lerpedTex, matrixStepTex, slerpTex, squadTex } from './tex';
@@ -59,13 +67,27 @@ export function timeSection(kit: PipelineKit): void {
     });
     const where = el('p', { className: 'pipe-readout', 'data-readout': 'segment' });
     const q = el('output', { 'data-readout': 'q' });
-    const presets = el('div', { className: 'panel-row pipe-presets' }, el('span', { className: 'hint', text: t('pipeline.presets') }));
+    const presets = el(
+      'div',
+      { className: 'panel-row pipe-presets' },
+      el('span', { className: 'hint', text: t('pipeline.presets') }),
+    );
     for (const preset of PRESETS) {
-      const button = el('button', { type: 'button', className: 'button', 'data-preset': preset.id, text: t(`pipeline.preset.${preset.id}`) });
+      const button = el('button', {
+        type: 'button',
+        className: 'button',
+        'data-preset': preset.id,
+        text: t(`pipeline.preset.${preset.id}`),
+      });
       button.addEventListener('click', () => kit.input({ keys: preset.keys, times: null, t: 0, key: 0 }));
       presets.append(button);
     }
-    root.append(controls.element, where, el('p', { className: 'pipe-readout' }, el('span', { text: 'q(t) = ' }), q), presets);
+    root.append(
+      controls.element,
+      where,
+      el('p', { className: 'pipe-readout' }, el('span', { text: 'q(t) = ' }), q),
+      presets,
+    );
     return (model, state) => {
       controls.update({
         playing: kit.player.playing !== null,
@@ -77,7 +99,11 @@ export function timeSection(kit: PipelineKit): void {
         chosenName: subscripted('k', model.chosen),
       });
       const { segment } = model;
-      where.textContent = t('pipeline.where', { from: subscripted('k', segment.index), to: subscripted('k', segment.index + 1), u: fmt(segment.u) });
+      where.textContent = t('pipeline.where', {
+        from: subscripted('k', segment.index),
+        to: subscripted('k', segment.index + 1),
+        u: fmt(segment.u),
+      });
       q.textContent = fmtQuat(model.q);
     };
   });
@@ -87,7 +113,13 @@ export function timeSection(kit: PipelineKit): void {
 export function interpolationSection(kit: PipelineKit): void {
   const { t } = kit;
   kit.section('panel', t('pipeline.interp'), (root) => {
-    kit.choice(root, 'interp', t('pipeline.interp'), INTERPOLATIONS.map((value) => ({ value, label: value, title: t(`pipeline.interp.${value}`) })), { legendHidden: true });
+    kit.choice(
+      root,
+      'interp',
+      t('pipeline.interp'),
+      INTERPOLATIONS.map((value) => ({ value, label: value, title: t(`pipeline.interp.${value}`) })),
+      { legendHidden: true },
+    );
     const hint = el('p', { className: 'hint' });
     root.append(hint);
     return (_model, state) => {
@@ -103,19 +135,34 @@ export function keysSection(kit: PipelineKit): void {
     const editor = createKeyEditor({
       t,
       name: 'pipeline-key',
-      labels: { choose: t('pipeline.choose'), time: (key) => t('pipeline.keyTime', { key }), firstTime: t('pipeline.firstTime'), lastTime: t('pipeline.lastTime') },
+      labels: {
+        choose: t('pipeline.choose'),
+        time: (key) => t('pipeline.keyTime', { key }),
+        firstTime: t('pipeline.firstTime'),
+        lastTime: t('pipeline.lastTime'),
+      },
       onChoose: (key) => kit.input({ key }),
       onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
     });
     // One quaternion editor for the chosen key, made again when another key is chosen (its legend names the key).
     let shown: { index: number; value: readonly number[]; editor: ReturnType<typeof createQuatEditor> } | null = null;
     const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
-    const even = el('button', { type: 'button', className: 'button', 'data-action': 'even-times', text: t('pipeline.even') });
+    const even = el('button', {
+      type: 'button',
+      className: 'button',
+      'data-action': 'even-times',
+      text: t('pipeline.even'),
+    });
     even.addEventListener('click', () => kit.input({ times: null }));
-    root.append(editor.element, el('p', { className: 'hint', text: t('pipeline.gizmoHint') }), el('div', { className: 'panel-row' }, spacing, even));
+    root.append(
+      editor.element,
+      el('p', { className: 'hint', text: t('pipeline.gizmoHint') }),
+      el('div', { className: 'panel-row' }, spacing, even),
+    );
     return (model, state) => {
       editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
-      const index = model.chosen, value = state.keys[index]!;
+      const index = model.chosen,
+        value = state.keys[index]!;
       if (shown?.index !== index) {
         const quatEditor = createQuatEditor({
           name: subscripted('q', index),
@@ -136,7 +183,9 @@ export function keysSection(kit: PipelineKit): void {
         shown.value = value;
         shown.editor.set(model.rows[index]!.given);
       }
-      spacing.textContent = t(state.times === null ? 'pipeline.spacing.even' : 'pipeline.spacing.own', { times: model.times.map((v) => fmt(v)).join(', ') });
+      spacing.textContent = t(state.times === null ? 'pipeline.spacing.even' : 'pipeline.spacing.own', {
+        times: model.times.map((v) => fmt(v)).join(', '),
+      });
       even.hidden = state.times === null;
     };
   });
@@ -154,7 +203,10 @@ export function compareSection(kit: PipelineKit): void {
       formula.hidden = note.hidden = !state.mlerp;
       if (!state.mlerp) return;
       renderTex(formula, lerpedTex(model));
-      note.textContent = t(model.lerpedDeterminant < 1 - 5e-5 ? 'pipeline.compare.shrinks' : 'pipeline.compare.same', { det: fmt(model.lerpedDeterminant), right: fmt(model.determinant) });
+      note.textContent = t(model.lerpedDeterminant < 1 - 5e-5 ? 'pipeline.compare.shrinks' : 'pipeline.compare.same', {
+        det: fmt(model.lerpedDeterminant),
+        right: fmt(model.determinant),
+      });
     };
   });
 }
@@ -162,8 +214,11 @@ export function compareSection(kit: PipelineKit): void {
 /** Speeds over the segment in degrees per second of the playback. */
 function speedText(kit: PipelineKit, model: PipelineModel): string {
   const perSecond = model.speeds.map((v) => radToDeg(v) / PLAY_SECONDS);
-  const lo = Math.min(...perSecond), hi = Math.max(...perSecond);
-  return hi - lo < 1e-6 ? kit.t('pipeline.speed.constant', { speed: fmtDeg(lo) }) : kit.t('pipeline.speed.varies', { lo: fmtDeg(lo), hi: fmtDeg(hi) });
+  const lo = Math.min(...perSecond),
+    hi = Math.max(...perSecond);
+  return hi - lo < 1e-6
+    ? kit.t('pipeline.speed.constant', { speed: fmtDeg(lo) })
+    : kit.t('pipeline.speed.varies', { lo: fmtDeg(lo), hi: fmtDeg(hi) });
 }
 
 const TABLE_HEAD = ['pipeline.table.key', 'pipeline.table.time', 'pipeline.table.q', 'pipeline.table.dot'] as const;
@@ -182,9 +237,12 @@ export function stepsSection(kit: PipelineKit): void {
       const speed = el('p', { className: 'pipe-readout', 'data-readout': 'speed' });
       const step3 = el('div', { className: 'formula', 'data-formula': 'matrix' });
       const det = el('p', { className: 'pipe-readout', 'data-readout': 'determinant' });
-      const heading = (key: 'pipeline.step1' | 'pipeline.step2' | 'pipeline.step3') => el('h3', { className: 'pipe-step', text: t(key) });
+      const heading = (key: 'pipeline.step1' | 'pipeline.step2' | 'pipeline.step3') =>
+        el('h3', { className: 'pipe-step', text: t(key) });
       root.append(
-        el('ol', { className: 'pipe-steps' },
+        el(
+          'ol',
+          { className: 'pipe-steps' },
           el('li', {}, heading('pipeline.step1'), el('div', { className: 'pipe-table-wrap' }, table), flips),
           el('li', {}, heading('pipeline.step2'), u, step2, speed),
           el('li', {}, heading('pipeline.step3'), step3, det),
@@ -200,7 +258,13 @@ export function stepsSection(kit: PipelineKit): void {
           const body = model.rows.map((row, k) => {
             const name = subscripted('q', k);
             const value = row.negated ? `−${name} = ${fmtQuat(row.used)}` : fmtQuat(row.used);
-            return el('tr', { className: k === i || k === i + 1 ? 'current' : '', 'data-key': k, 'data-negated': String(row.negated) },
+            return el(
+              'tr',
+              {
+                className: k === i || k === i + 1 ? 'current' : '',
+                'data-key': k,
+                'data-negated': String(row.negated),
+              },
               el('th', { scope: 'row', text: name }),
               el('td', { text: fmt(row.time) }),
               el('td', { className: 'pipe-q', text: value }),
@@ -208,8 +272,24 @@ export function stepsSection(kit: PipelineKit): void {
             );
           });
           table.replaceChildren(el('thead', {}, head), el('tbody', {}, ...body));
-          const notes = model.rows.flatMap((row, k) => (row.negated ? [el('p', { className: 'pipe-flip', 'data-flip': k, text: t('pipeline.flip', { key: subscripted('q', k), before: subscripted('q', k - 1), dot: fmt(row.dotBefore!) }) })] : []));
-          flips.replaceChildren(...(notes.length ? notes : [el('p', { className: 'hint', text: t('pipeline.noFlip') })]));
+          const notes = model.rows.flatMap((row, k) =>
+            row.negated
+              ? [
+                  el('p', {
+                    className: 'pipe-flip',
+                    'data-flip': k,
+                    text: t('pipeline.flip', {
+                      key: subscripted('q', k),
+                      before: subscripted('q', k - 1),
+                      dot: fmt(row.dotBefore!),
+                    }),
+                  }),
+                ]
+              : [],
+          );
+          flips.replaceChildren(
+            ...(notes.length ? notes : [el('p', { className: 'hint', text: t('pipeline.noFlip') })]),
+          );
         }
         renderTex(u, segmentTex(state.t, i, model.times[i]!, model.times[i + 1]!, model.segment.u));
         renderTex(step2, model.how.kind === 'slerp' ? slerpTex(model) : squadTex(model));

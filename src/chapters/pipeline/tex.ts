@@ -11,7 +11,8 @@ import { fmt } from '../../ui/format';
 import { matrixTex, texNumber } from '../../ui/formula';
 import type { PipelineModel } from './model';
 
-const column = (q: Quat, className = 'k-entry') => `\\begin{pmatrix} ${[q.x, q.y, q.z, q.w].map((v) => texNumber(v, className)).join(' \\\\ ')} \\end{pmatrix}`;
+const column = (q: Quat, className = 'k-entry') =>
+  `\\begin{pmatrix} ${[q.x, q.y, q.z, q.w].map((v) => texNumber(v, className)).join(' \\\\ ')} \\end{pmatrix}`;
 /** A key's name as used: q₂, or −q₂ when it was negated for the short way. */
 const keyName = (model: PipelineModel, k: number) => `${model.rows[k]!.negated ? '-' : ''}\\mathbf q_{${k}}`;
 
@@ -19,8 +20,10 @@ const keyName = (model: PipelineModel, k: number) => `${model.rows[k]!.negated ?
 export function slerpTex(model: PipelineModel): string {
   if (model.how.kind !== 'slerp') return '';
   const { details } = model.how;
-  const i = model.segment.index, j = i + 1;
-  const a = keyName(model, i), b = keyName(model, j);
+  const i = model.segment.index,
+    j = i + 1;
+  const a = keyName(model, i),
+    b = keyName(model, j);
   const rows = model.rows;
   const weights = details.linearFallback
     ? `&= (1 - u)\\,${a} + u\\,${b} \\quad (\\phi \\approx 0)`
@@ -37,8 +40,10 @@ export function slerpTex(model: PipelineModel): string {
 export function squadTex(model: PipelineModel): string {
   if (model.how.kind !== 'squad') return '';
   const { s0, s1, outer, inner, blend } = model.how;
-  const i = model.segment.index, j = i + 1;
-  const a = keyName(model, i), b = keyName(model, j);
+  const i = model.segment.index,
+    j = i + 1;
+  const a = keyName(model, i),
+    b = keyName(model, j);
   return [
     `\\begin{aligned} \\mathbf q(u) &= \\operatorname{slerp}\\big(\\operatorname{slerp}(${a}, ${b}, u),\\ \\operatorname{slerp}(\\mathbf s_{${i}}, \\mathbf s_{${j}}, u),\\ 2u(1-u)\\big)`,
     `\\mathbf s_{${i}} &= ${column(s0)},\\quad \\mathbf s_{${j}} = ${column(s1)},\\quad 2u(1-u) = ${texNumber(blend, 'l-entry')}`,
@@ -48,10 +53,12 @@ export function squadTex(model: PipelineModel): string {
 }
 
 /** Step 3: the lecture's 4×4 rotation matrix of q(t), with its numbers. */
-export const matrixStepTex = (model: PipelineModel): string => `\\mathbf M(\\mathbf q) = ${matrixTex(model.matrix4, { rows: 4, cols: 4 })}`;
+export const matrixStepTex = (model: PipelineModel): string =>
+  `\\mathbf M(\\mathbf q) = ${matrixTex(model.matrix4, { rows: 4, cols: 4 })}`;
 
 /** Instead of step 2 and 3: the key matrices blended entry by entry, and its determinant. */
 export function lerpedTex(model: PipelineModel): string {
-  const i = model.segment.index, j = i + 1;
+  const i = model.segment.index,
+    j = i + 1;
   return `(1-u)\\,\\mathbf M_{${i}} + u\\,\\mathbf M_{${j}} = ${matrixTex(model.lerped, { rows: 3, cols: 3, className: 'lm-entry' })}, \\quad \\det = ${texNumber(model.lerpedDeterminant, 'det-entry')}`;
 }

@@ -2,11 +2,14 @@ import type { Texts } from '../../app/chapter';
 import type { PipelineKey } from './text.en';
 
 const ko: Texts<PipelineKey> = {
-  'pipeline.intro1': '강의는 이 내용을 한 가지 방법으로 정리합니다. 키프레임마다 자세를 사원수로 주고, 중간 프레임은 사원수를 구면 선형 보간(slerp)해서 구하고, 보간한 사원수를 하나하나 회전 행렬로 바꿉니다. 여기서는 그 방법을 그대로 실행합니다. 키를 정하면 주전자가 움직입니다.',
-  'pipeline.intro2': '키는 오일러 각, 회전축과 회전각, 네 성분으로 정하거나, 주전자를 둘러싼 고리를 드래그해서 정할 수 있습니다. 세 단계가 모든 t에서 값을 보여 줍니다.',
+  'pipeline.intro1':
+    '강의는 이 내용을 한 가지 방법으로 정리합니다. 키프레임마다 자세를 사원수로 주고, 중간 프레임은 사원수를 구면 선형 보간(slerp)해서 구하고, 보간한 사원수를 하나하나 회전 행렬로 바꿉니다. 여기서는 그 방법을 그대로 실행합니다. 키를 정하면 주전자가 움직입니다.',
+  'pipeline.intro2':
+    '키는 오일러 각, 회전축과 회전각, 네 성분으로 정하거나, 주전자를 둘러싼 고리를 드래그해서 정할 수 있습니다. 세 단계가 모든 t에서 값을 보여 줍니다.',
   'pipeline.view.teapot': '주전자',
   'pipeline.view.steps': '세 단계',
-  'pipeline.teapot.label': 't에서 보간한 사원수의 회전 행렬로 돌린 주전자와 주전자 자신의 축. 드래그하면 시점을 돌릴 수 있습니다',
+  'pipeline.teapot.label':
+    't에서 보간한 사원수의 회전 행렬로 돌린 주전자와 주전자 자신의 축. 드래그하면 시점을 돌릴 수 있습니다',
   'pipeline.key.label': '선택한 키의 주전자와 회전 기즈모. 고리를 드래그하면 키가 돕니다',
   'pipeline.key.caption': '키 {key}: 고리를 드래그하세요',
   'pipeline.timeline.label': 't = 0부터 1까지의 타임라인: 점은 키 자세, 눈금은 중간 프레임, 세로선은 현재 t',
@@ -28,23 +31,31 @@ const ko: Texts<PipelineKey> = {
   'pipeline.preset.lecture': '키 네 개로 시작하기',
   'pipeline.preset.flip': '부호가 반대인 키로 시작하기',
   'pipeline.interp': '보간 방법',
-  'pipeline.interp.slerp': '강의의 slerp: 구간마다 두 키 사이의 4차원 단위 구(S³) 위 짧은 호를 따라 일정한 각속도로 돕니다.',
-  'pipeline.interp.squad': 'squad(슈메이크): 모든 키를 지나는 하나의 매끄러운 곡선입니다. 키에서 회전 방향이 갑자기 바뀌지 않는 대신, 구간 안에서 속도가 달라집니다.',
+  'pipeline.interp.slerp':
+    '강의의 slerp: 구간마다 두 키 사이의 4차원 단위 구(S³) 위 짧은 호를 따라 일정한 각속도로 돕니다.',
+  'pipeline.interp.squad':
+    'squad(슈메이크): 모든 키를 지나는 하나의 매끄러운 곡선입니다. 키에서 회전 방향이 갑자기 바뀌지 않는 대신, 구간 안에서 속도가 달라집니다.',
   'pipeline.keys': '키 자세',
   'pipeline.choose': '편집할 키',
   'pipeline.keyTime': '트랙에서의 시간 ({key})',
   'pipeline.firstTime': '첫 번째 키는 t = 0에 고정됩니다.',
   'pipeline.lastTime': '마지막 키는 t = 1에 고정됩니다.',
-  'pipeline.gizmoHint': '화면에서 키의 주전자를 둘러싼 고리를 드래그해도 됩니다. 빨강, 초록, 파랑 고리는 월드의 x, y, z축을 중심으로, 바깥 고리는 보는 방향을 중심으로 돌립니다. 키는 모두 단위 사원수로 저장합니다.',
+  'pipeline.gizmoHint':
+    '화면에서 키의 주전자를 둘러싼 고리를 드래그해도 됩니다. 빨강, 초록, 파랑 고리는 월드의 x, y, z축을 중심으로, 바깥 고리는 보는 방향을 중심으로 돌립니다. 키는 모두 단위 사원수로 저장합니다.',
   'pipeline.spacing.even': '키가 시간상 고르게 놓여 있습니다: {times}.',
   'pipeline.spacing.own': '키마다 시간을 따로 정했습니다: {times}.',
   'pipeline.even': '고르게 배치하기',
   'pipeline.compare': '행렬을 직접 보간하지 않는 이유',
-  'pipeline.compare.toggle': '현재 구간의 키 행렬을 성분별로 보간한 (1 − u)Mᵢ + u·Mᵢ₊₁과, 그 행렬로 변환한 회색 주전자 표시하기',
-  'pipeline.compare.shrinks': '이 행렬의 행렬식은 {det}이므로 1보다 작습니다. 보간한 행렬은 회전 행렬이 아니어서 회색 주전자가 줄어들고 찌그러집니다. slerp한 사원수의 행렬은 행렬식이 {right}입니다.',
-  'pipeline.compare.same': '여기서는 행렬식이 {det}입니다. 키 위이거나 두 키가 거의 같으면 보간한 행렬도 회전 행렬입니다. t를 구간 안쪽으로 옮기면 줄어드는 것을 볼 수 있습니다.',
-  'pipeline.speed.constant': '이 구간의 각속도는 모든 표본에서 초당 {speed}이며 일정합니다. slerp가 약속하는 대로입니다.',
-  'pipeline.speed.varies': '이 구간의 각속도는 초당 {lo}부터 {hi}까지 달라집니다. squad는 일정한 속도 대신 키를 매끄럽게 지나는 회전을 택합니다.',
+  'pipeline.compare.toggle':
+    '현재 구간의 키 행렬을 성분별로 보간한 (1 − u)Mᵢ + u·Mᵢ₊₁과, 그 행렬로 변환한 회색 주전자 표시하기',
+  'pipeline.compare.shrinks':
+    '이 행렬의 행렬식은 {det}이므로 1보다 작습니다. 보간한 행렬은 회전 행렬이 아니어서 회색 주전자가 줄어들고 찌그러집니다. slerp한 사원수의 행렬은 행렬식이 {right}입니다.',
+  'pipeline.compare.same':
+    '여기서는 행렬식이 {det}입니다. 키 위이거나 두 키가 거의 같으면 보간한 행렬도 회전 행렬입니다. t를 구간 안쪽으로 옮기면 줄어드는 것을 볼 수 있습니다.',
+  'pipeline.speed.constant':
+    '이 구간의 각속도는 모든 표본에서 초당 {speed}이며 일정합니다. slerp가 약속하는 대로입니다.',
+  'pipeline.speed.varies':
+    '이 구간의 각속도는 초당 {lo}부터 {hi}까지 달라집니다. squad는 일정한 속도 대신 키를 매끄럽게 지나는 회전을 택합니다.',
   'pipeline.steps': '단계별로 본 방법',
   'pipeline.step1': '1. 키프레임의 사원수',
   'pipeline.step2': '2. t에서의 보간',
@@ -53,12 +64,16 @@ const ko: Texts<PipelineKey> = {
   'pipeline.table.time': 't',
   'pipeline.table.q': '사원수 (x, y, z, w)',
   'pipeline.table.dot': 'qᵢ₋₁·qᵢ',
-  'pipeline.flip': '{before}·{key} = {dot} < 0이므로 {key} 대신 같은 자세인 −{key} 쪽을 씁니다. 그래서 두 키 사이는 짧은 경로를 따라갑니다. slerp에서 −q를 쓰는 것과 같습니다.',
+  'pipeline.flip':
+    '{before}·{key} = {dot} < 0이므로 {key} 대신 같은 자세인 −{key} 쪽을 씁니다. 그래서 두 키 사이는 짧은 경로를 따라갑니다. slerp에서 −q를 쓰는 것과 같습니다.',
   'pipeline.noFlip': '모든 키가 이전 키와의 내적이 양수이므로 부호를 바꿀 키가 없습니다.',
   'pipeline.determinant': '행렬식은 {det}입니다. 중간 프레임의 행렬은 모두 회전 행렬입니다.',
-  'pipeline.prose1': '애니메이션의 프레임마다 같은 세 단계를 거칩니다. t가 있는 구간과 그 구간의 u를 찾고, 구간의 두 키 사원수를 slerp하고, 그 결과를 렌더러가 주전자에 적용할 행렬로 바꿉니다.',
-  'pipeline.prose2': 'q와 −q는 같은 자세입니다. 보간하기 전에 키마다 4차원 단위 구(S³)에서 이전 키와 같은 쪽에 오도록 맞춥니다. 그렇지 않으면 slerp가 긴 경로를 따라가고, 두 키 사이에서 주전자가 먼 쪽으로 돌아갑니다.',
-  'pipeline.prose3': '행렬 자체를 보간하는 것이 더 간단해 보이지만, 두 회전 행렬을 성분별로 보간한 행렬은 회전 행렬이 아닙니다. 120° 떨어진 두 자세의 한가운데에서 행렬식은 0.25밖에 되지 않습니다. 사원수를 보간한 다음 변환하면 모든 프레임이 진짜 회전으로 남습니다.',
+  'pipeline.prose1':
+    '애니메이션의 프레임마다 같은 세 단계를 거칩니다. t가 있는 구간과 그 구간의 u를 찾고, 구간의 두 키 사원수를 slerp하고, 그 결과를 렌더러가 주전자에 적용할 행렬로 바꿉니다.',
+  'pipeline.prose2':
+    'q와 −q는 같은 자세입니다. 보간하기 전에 키마다 4차원 단위 구(S³)에서 이전 키와 같은 쪽에 오도록 맞춥니다. 그렇지 않으면 slerp가 긴 경로를 따라가고, 두 키 사이에서 주전자가 먼 쪽으로 돌아갑니다.',
+  'pipeline.prose3':
+    '행렬 자체를 보간하는 것이 더 간단해 보이지만, 두 회전 행렬을 성분별로 보간한 행렬은 회전 행렬이 아닙니다. 120° 떨어진 두 자세의 한가운데에서 행렬식은 0.25밖에 되지 않습니다. 사원수를 보간한 다음 변환하면 모든 프레임이 진짜 회전으로 남습니다.',
 };
 
 export default ko;

@@ -35,8 +35,14 @@ export interface DialView {
 }
 
 export function createDial(t: Translate<RotationKey>): DialView {
-  const figure = svg('svg', { viewBox: '-1.75 -1.75 3.5 3.5', class: 'rotation-dial', role: 'img', 'aria-label': t('rotation.dial.label') });
-  const text = (x: number, y: number, content: string, cls: string, anchor = 'middle') => svg('text', { x, y, class: cls, 'text-anchor': anchor, text: content });
+  const figure = svg('svg', {
+    viewBox: '-1.75 -1.75 3.5 3.5',
+    class: 'rotation-dial',
+    role: 'img',
+    'aria-label': t('rotation.dial.label'),
+  });
+  const text = (x: number, y: number, content: string, cls: string, anchor = 'middle') =>
+    svg('text', { x, y, class: cls, 'text-anchor': anchor, text: content });
   figure.append(
     svg('circle', { cx: 0, cy: 0, r: TRACK, class: 'dial-track' }),
     svg('circle', { cx: 0, cy: 0, r: 1, class: 'dial-circle' }),
@@ -59,7 +65,20 @@ export function createDial(t: Translate<RotationKey>): DialView {
   const negLabel = text(0, 0, '−q', 'dial-label dial-label-neg');
   const qDot = svg('circle', { r: 0.08, class: 'dial-q' });
   const qLabel = text(0, 0, 'q', 'dial-label dial-label-q');
-  figure.append(trackArc, trackDot, trackLabel, halfArc, halfLabel, dropW, dropU, radius, negDot, negLabel, qDot, qLabel);
+  figure.append(
+    trackArc,
+    trackDot,
+    trackLabel,
+    halfArc,
+    halfLabel,
+    dropW,
+    dropU,
+    radius,
+    negDot,
+    negLabel,
+    qDot,
+    qLabel,
+  );
 
   // The numbers on the dial, as notation (the same in every language): θ and θ/2, then q's two coordinates here.
   const angles = el('span', { 'data-readout': 'angles' });
@@ -80,7 +99,13 @@ export function createDial(t: Translate<RotationKey>): DialView {
     node.setAttribute('y', y.toFixed(3));
   };
   const line = (node: SVGElement, x1: number, y1: number, x2: number, y2: number) => {
-    for (const [name, v] of [['x1', x1], ['y1', y1], ['x2', x2], ['y2', y2]] as const) node.setAttribute(name, v.toFixed(4));
+    for (const [name, v] of [
+      ['x1', x1],
+      ['y1', y1],
+      ['x2', x2],
+      ['y2', y2],
+    ] as const)
+      node.setAttribute(name, v.toFixed(4));
   };
   const centre = (node: SVGElement, x: number, y: number) => {
     node.setAttribute('cx', x.toFixed(4));
@@ -92,7 +117,8 @@ export function createDial(t: Translate<RotationKey>): DialView {
     update(d, angleDeg, statusText) {
       const [qw, qs] = d.point;
       // SVG's y runs down: the part along u is drawn up.
-      const qx = qw, qy = -qs;
+      const qx = qw,
+        qy = -qs;
       centre(qDot, qx, qy);
       centre(negDot, -qx, -qy);
       place(qLabel, qx * 1.2, qy * 1.2 + 0.06);

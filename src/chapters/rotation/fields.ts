@@ -26,15 +26,41 @@ export interface VectorFieldsSpec {
 export function vectorFields(kit: RotationKit, container: HTMLElement, spec: VectorFieldsSpec): HTMLElement {
   const { t } = kit;
   const id = nextId(`vector-${spec.key}`);
-  const error = el('p', { className: 'field-error vector-error', id: `${id}-error`, 'aria-live': 'polite', 'data-error': spec.key });
+  const error = el('p', {
+    className: 'field-error vector-error',
+    id: `${id}-error`,
+    'aria-live': 'polite',
+    'data-error': spec.key,
+  });
   const inputs = COMPONENTS.map((c) =>
-    el('input', { type: 'text', id: `${id}-${c}`, inputMode: 'decimal', className: 'number-field', autocomplete: 'off', spellcheck: false, 'data-vector': spec.key, 'data-component': c, 'aria-describedby': error.id }),
+    el('input', {
+      type: 'text',
+      id: `${id}-${c}`,
+      inputMode: 'decimal',
+      className: 'number-field',
+      autocomplete: 'off',
+      spellcheck: false,
+      'data-vector': spec.key,
+      'data-component': c,
+      'aria-describedby': error.id,
+    }),
   );
   const fieldset = el(
     'fieldset',
     { className: 'vector-fields', 'data-vector': spec.key },
     el('legend', { className: 'visually-hidden', text: spec.legend }),
-    el('div', { className: 'vector-row' }, ...inputs.map((input, i) => el('span', { className: 'vector-field', 'data-field': COMPONENTS[i]! }, el('label', { for: input.id, text: t(`rotation.field.${COMPONENTS[i]!}`) }), input))),
+    el(
+      'div',
+      { className: 'vector-row' },
+      ...inputs.map((input, i) =>
+        el(
+          'span',
+          { className: 'vector-field', 'data-field': COMPONENTS[i]! },
+          el('label', { for: input.id, text: t(`rotation.field.${COMPONENTS[i]!}`) }),
+          input,
+        ),
+      ),
+    ),
     error,
   );
   container.append(fieldset);

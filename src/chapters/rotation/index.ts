@@ -28,7 +28,11 @@ export default defineChapter({
   views: [
     { id: 'rotation', label: (t) => t('rotation.view.rotation'), regions: ['scene', 'dial'] },
     { id: 'product', label: () => 'q p q*', regions: ['qdef', 'product'] },
-    { id: 'compose', label: (t, state) => t(state.rangle !== null && state.order === 'qr' ? 'rotation.view.composeSwapped' : 'rotation.view.compose') },
+    {
+      id: 'compose',
+      label: (t, state) =>
+        t(state.rangle !== null && state.order === 'qr' ? 'rotation.view.composeSwapped' : 'rotation.view.compose'),
+    },
     { id: 'cover', label: (t) => t('rotation.view.cover') },
   ],
   model: rotationModel,

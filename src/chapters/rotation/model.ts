@@ -10,7 +10,16 @@
  */
 import type { KitOf } from '../../app/chapter';
 import { enumParam, numberParam, vec3Param, type StateOf } from '../../app/params';
-import { angleBetween, conjugate, fromAxisAngle, multiply, negate, rotateVector, toAxisAngle, type Quat } from '../../math/quaternion';
+import {
+  angleBetween,
+  conjugate,
+  fromAxisAngle,
+  multiply,
+  negate,
+  rotateVector,
+  toAxisAngle,
+  type Quat,
+} from '../../math/quaternion';
 import { pointOnSweep, sweepArc, sweepCircle, type SweepCircle } from '../../math/sweep';
 import { degToRad, radToDeg, type Vec3 } from '../../math/vector';
 import type { RotationKey } from './text.en';
@@ -68,7 +77,12 @@ export interface AxisInfo {
 
 export function axisInfo(raw: Vec3): AxisInfo {
   const n = length(raw);
-  return { raw, length: n, unit: { x: raw.x / n, y: raw.y / n, z: raw.z / n }, wasUnit: Math.abs(n - 1) <= UNIT_TOLERANCE };
+  return {
+    raw,
+    length: n,
+    unit: { x: raw.x / n, y: raw.y / n, z: raw.z / n },
+    wasUnit: Math.abs(n - 1) <= UNIT_TOLERANCE,
+  };
 }
 
 /** One rotation (u, θ) as the lecture builds it: the half angle, its sine and cosine, and q. */
@@ -87,7 +101,14 @@ export interface AxisAngleRotation {
 export function axisAngleRotation(raw: Vec3, angleDeg: number): AxisAngleRotation {
   const axis = axisInfo(raw);
   const half = angleDeg / 2;
-  return { axis, angle: angleDeg, half, sinHalf: Math.sin(degToRad(half)), cosHalf: Math.cos(degToRad(half)), q: fromAxisAngle(raw, degToRad(angleDeg)) };
+  return {
+    axis,
+    angle: angleDeg,
+    half,
+    sinHalf: Math.sin(degToRad(half)),
+    cosHalf: Math.cos(degToRad(half)),
+    q: fromAxisAngle(raw, degToRad(angleDeg)),
+  };
 }
 
 /** The lecture's q p q*, one product at a time. */
@@ -272,19 +293,43 @@ function leg(style: PictureLeg['style'], by: PictureLeg['by'], axis: Vec3, from:
   const circle = sweepCircle(axis, from);
   const angle = degToRad(angleDeg);
   const flat = circle.radius <= DEGENERATE_RADIUS * Math.max(1, length(from));
-  return { style, by, circle, angle, ring: flat ? [] : sweepArc(circle, 0, 2 * Math.PI), from, to: pointOnSweep(circle, angle) };
+  return {
+    style,
+    by,
+    circle,
+    angle,
+    ring: flat ? [] : sweepArc(circle, 0, 2 * Math.PI),
+    from,
+    to: pointOnSweep(circle, angle),
+  };
 }
 
 /** A curved arrow of radius `radius` around `axis` at `at`, turning the way `angle`'s sign says. */
-export function turnMarker(role: TurnMarker['role'], axis: Vec3, at: Vec3, radius: number, angleDeg: number): TurnMarker {
+export function turnMarker(
+  role: TurnMarker['role'],
+  axis: Vec3,
+  at: Vec3,
+  radius: number,
+  angleDeg: number,
+): TurnMarker {
   // Any point off the axis starts the arc; the circle through it about the axis is the marker.
   const helper = Math.abs(axis.x) < 0.9 ? { x: 1, y: 0, z: 0 } : { x: 0, y: 1, z: 0 };
-  const across = { x: axis.y * helper.z - axis.z * helper.y, y: axis.z * helper.x - axis.x * helper.z, z: axis.x * helper.y - axis.y * helper.x };
+  const across = {
+    x: axis.y * helper.z - axis.z * helper.y,
+    y: axis.z * helper.x - axis.x * helper.z,
+    z: axis.x * helper.y - axis.y * helper.x,
+  };
   const n = length(across);
-  const circle = sweepCircle(axis, { x: at.x + (across.x / n) * radius, y: at.y + (across.y / n) * radius, z: at.z + (across.z / n) * radius });
+  const circle = sweepCircle(axis, {
+    x: at.x + (across.x / n) * radius,
+    y: at.y + (across.y / n) * radius,
+    z: at.z + (across.z / n) * radius,
+  });
   const sweep = Math.sign(angleDeg) * MARKER_SWEEP;
   // d/dα of c + cos α·a + sin α·(u × a), in the direction of travel.
-  const c = Math.cos(sweep), s = Math.sin(sweep), sign = Math.sign(angleDeg);
+  const c = Math.cos(sweep),
+    s = Math.sin(sweep),
+    sign = Math.sign(angleDeg);
   const tangent = {
     x: sign * (-s * circle.start.x + c * circle.side.x),
     y: sign * (-s * circle.start.y + c * circle.side.y),
@@ -293,7 +338,13 @@ export function turnMarker(role: TurnMarker['role'], axis: Vec3, at: Vec3, radiu
   return { role, circle, sweep, mid: pointOnSweep(circle, sweep / 2), end: pointOnSweep(circle, sweep), tangent };
 }
 
-function picture(rotation: AxisAngleRotation, p: Vec3, pPrime: Vec3, second: Composition | null, order: Order): Picture {
+function picture(
+  rotation: AxisAngleRotation,
+  p: Vec3,
+  pPrime: Vec3,
+  second: Composition | null,
+  order: Order,
+): Picture {
   const extent = Math.max(1, length(p));
   const axisLength = 1.3 * extent;
   const u = rotation.axis.unit;
@@ -336,7 +387,11 @@ function picture(rotation: AxisAngleRotation, p: Vec3, pPrime: Vec3, second: Com
   return {
     ...base,
     rAxis,
-    legs: [leg('main', 'r', rAxis, p, r.angle), leg('main', 'q', u, second.rFirst, rotation.angle), ...lecture.map((l) => ({ ...l, style: 'other' as const }))],
+    legs: [
+      leg('main', 'r', rAxis, p, r.angle),
+      leg('main', 'q', u, second.rFirst, rotation.angle),
+      ...lecture.map((l) => ({ ...l, style: 'other' as const })),
+    ],
     arrows: [
       { role: 'p', vector: p, label: 'p' },
       { role: 'mid', vector: second.rFirst, label: 'r p r*' },
@@ -351,9 +406,12 @@ function picture(rotation: AxisAngleRotation, p: Vec3, pPrime: Vec3, second: Com
 // --- Dragging the axis --------------------------------------------------------
 
 const PRINCIPAL: readonly Vec3[] = [
-  { x: 1, y: 0, z: 0 }, { x: -1, y: 0, z: 0 },
-  { x: 0, y: 1, z: 0 }, { x: 0, y: -1, z: 0 },
-  { x: 0, y: 0, z: 1 }, { x: 0, y: 0, z: -1 },
+  { x: 1, y: 0, z: 0 },
+  { x: -1, y: 0, z: 0 },
+  { x: 0, y: 1, z: 0 },
+  { x: 0, y: -1, z: 0 },
+  { x: 0, y: 0, z: 1 },
+  { x: 0, y: 0, z: -1 },
 ];
 
 /**
@@ -381,7 +439,11 @@ export interface Dial {
 }
 
 export function dial(rotation: AxisAngleRotation): Dial {
-  return { theta: degToRad(rotation.angle), half: degToRad(rotation.half), point: [rotation.cosHalf, rotation.sinHalf] };
+  return {
+    theta: degToRad(rotation.angle),
+    half: degToRad(rotation.half),
+    point: [rotation.cosHalf, rotation.sinHalf],
+  };
 }
 
 // --- The model ----------------------------------------------------------------
@@ -409,7 +471,8 @@ export function rotationModel(state: RotationState): RotationModel {
   const p = state.p;
   const product = sandwich(rotation.q, p);
   const pPrime = rotateVector(rotation.q, p);
-  const second = state.rangle === null ? null : composition(rotation.q, p, pPrime, axisAngleRotation(state.raxis, state.rangle));
+  const second =
+    state.rangle === null ? null : composition(rotation.q, p, pPrime, axisAngleRotation(state.raxis, state.rangle));
   const shown = picture(rotation, p, pPrime, second, state.order);
   const result = !second ? pPrime : state.order === 'rq' ? second.rqRotated : second.qrRotated;
   return {

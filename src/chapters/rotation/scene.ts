@@ -18,7 +18,17 @@ import type { SweepCircle } from '../../math/sweep';
 import { createArc, type ArcSpec } from '../../scene/arcs';
 import { frameView } from '../../scene/framing';
 import { createDot } from '../../scene/markers';
-import { ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, pointAlong, setPosition, setQuaternion } from '../../scene/objects';
+import {
+  ROLE_COLORS,
+  createArrow,
+  createAxes,
+  createLabel,
+  createPolyline,
+  createTeapot,
+  pointAlong,
+  setPosition,
+  setQuaternion,
+} from '../../scene/objects';
 import { attachTipDrag } from '../../scene/tipDrag';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
@@ -31,7 +41,13 @@ const R_COLOR = 0xb0308a;
 const FINAL_COLOR = 0x03595c;
 /** The swapped product, drawn for contrast only. */
 const OTHER_COLOR = 0x7d8595;
-const ARROW_COLORS: Record<ArrowRole, number> = { p: ROLE_COLORS.p, mid: ROLE_COLORS.s, end: ROLE_COLORS.s, otherMid: OTHER_COLOR, otherEnd: OTHER_COLOR };
+const ARROW_COLORS: Record<ArrowRole, number> = {
+  p: ROLE_COLORS.p,
+  mid: ROLE_COLORS.s,
+  end: ROLE_COLORS.s,
+  otherMid: OTHER_COLOR,
+  otherEnd: OTHER_COLOR,
+};
 const CAMERA = [3.6, 2.5, 4.6] as const;
 /** Small beside the arrows it sits among, which start at its centre. */
 const TEAPOT_SIZE = 0.2;
@@ -85,7 +101,10 @@ class KeptObjects {
 }
 
 export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (direction: Vec3) => void) {
-  const viewport = createViewport([{ id: 'scene', label: t('rotation.scene.label'), cameraPosition: CAMERA, fov: 40, minAspect: 0.9 }], t);
+  const viewport = createViewport(
+    [{ id: 'scene', label: t('rotation.scene.label'), cameraPosition: CAMERA, fov: 40, minAspect: 0.9 }],
+    t,
+  );
   const view = viewport.view('scene');
   const teapot = createTeapot({ size: TEAPOT_SIZE });
   const drawn = new Group();
@@ -104,17 +123,27 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
 
   /** A label of `text` at `at`; several labels of one text are told apart by `slot`. */
   function label(text: string, className: string, at: Vec3, slot = '') {
-    setPosition(objects.get(`label:${text}:${className}:${slot}`, () => createLabel(text, `rotation-label ${className}`)), at);
+    setPosition(
+      objects.get(`label:${text}:${className}:${slot}`, () => createLabel(text, `rotation-label ${className}`)),
+      at,
+    );
   }
 
   /** An arrow from the origin along `direction`, `length` long: built once for its length, then only turned. */
   function arrow(direction: Vec3, length: number, color: number, radius: number, slot: string) {
     if (!(length > 1e-9)) return;
-    pointAlong(objects.get(`arrow:${slot}:${k(length, radius)}:${color}`, () => createArrow({ x: 0, y: 1, z: 0 }, length, color, radius)), direction);
+    pointAlong(
+      objects.get(`arrow:${slot}:${k(length, radius)}:${color}`, () =>
+        createArrow({ x: 0, y: 1, z: 0 }, length, color, radius),
+      ),
+      direction,
+    );
   }
 
   function polyline(points: readonly Vec3[], color: number, opacity: number, slot: string) {
-    objects.get(`line:${slot}:${points.map(kv).join(';')}:${color}:${opacity}`, () => createPolyline(points, color, opacity));
+    objects.get(`line:${slot}:${points.map(kv).join(';')}:${color}:${opacity}`, () =>
+      createPolyline(points, color, opacity),
+    );
   }
 
   /** The arc swept about a circle's centre (createArc), kept while it stays the same arc. */
@@ -125,7 +154,14 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
     objects.get(key, () => createArc(spec, color, opacity)!);
   }
   /** The arc of a swept circle from its angle 0 to `angle`. */
-  const circleArc = (circle: SweepCircle, angle: number, tube: number): ArcSpec => ({ centre: circle.centre, start: unit(circle.start), quarter: unit(circle.side), radius: circle.radius, angle, tube });
+  const circleArc = (circle: SweepCircle, angle: number, tube: number): ArcSpec => ({
+    centre: circle.centre,
+    start: unit(circle.start),
+    quarter: unit(circle.side),
+    radius: circle.radius,
+    angle,
+    tube,
+  });
 
   function drawLeg(leg: PictureLeg, extent: number, index: number) {
     const main = leg.style === 'main';
@@ -133,7 +169,11 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
     if (leg.ring.length === 0) return;
     polyline(leg.ring, lineColor, main ? 0.7 : 0.45, `ring${index}`);
     const { circle } = leg;
-    arc(circleArc(circle, leg.angle, (main ? 0.014 : 0.008) * extent), main ? (leg.by === 'r' ? R_COLOR : ROLE_COLORS.q) : OTHER_COLOR, main ? 1 : 0.6);
+    arc(
+      circleArc(circle, leg.angle, (main ? 0.014 : 0.008) * extent),
+      main ? (leg.by === 'r' ? R_COLOR : ROLE_COLORS.q) : OTHER_COLOR,
+      main ? 1 : 0.6,
+    );
     // The radii to the start and the end of the arc: the angle swept, at the centre of the circle.
     polyline([leg.from, circle.centre, leg.to], lineColor, 0.6, `spokes${index}`);
   }
@@ -143,7 +183,10 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
     // The axis as a line right through the origin, u as an arrow with its handle, −u fainter.
     polyline([scale(u, -L), scale(u, L)], ROLE_COLORS.neutral, 0.55, 'axis');
     arrow(u, L, ROLE_COLORS.q, 0.016 * extent, 'u');
-    setPosition(objects.get(`handle:${k(extent)}`, () => createDot(HANDLE_RADIUS * extent, ROLE_COLORS.q)), scale(u, L));
+    setPosition(
+      objects.get(`handle:${k(extent)}`, () => createDot(HANDLE_RADIUS * extent, ROLE_COLORS.q)),
+      scale(u, L),
+    );
     label('u', 'rotation-label-u', scale(u, L + 0.2 * extent));
     arrow(scale(u, -1), 0.85 * L, OTHER_COLOR, 0.012 * extent, 'negU');
     label('−u', 'rotation-label-neg-u', scale(u, -(0.85 * L + 0.18 * extent)));
@@ -151,11 +194,17 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
       const color = marker.role === 'u' ? ROLE_COLORS.q : OTHER_COLOR;
       const { circle } = marker;
       arc(circleArc(circle, marker.sweep, 0.008 * extent), color, 1);
-      const head = objects.get(`head:${marker.role}:${k(extent)}:${color}`, () => createArrow({ x: 0, y: 1, z: 0 }, 0.13 * extent, color, 0.012 * extent));
+      const head = objects.get(`head:${marker.role}:${k(extent)}:${color}`, () =>
+        createArrow({ x: 0, y: 1, z: 0 }, 0.13 * extent, color, 0.012 * extent),
+      );
       pointAlong(head, marker.tangent);
       setPosition(head, sub(marker.end, scale(unit(marker.tangent), 0.05 * extent)));
       const outward = sub(marker.mid, circle.centre);
-      label(marker.role === 'u' ? 'θ' : '−θ', `rotation-label-marker rotation-label-${marker.role === 'u' ? 'u' : 'neg-u'}`, add(marker.mid, scale(outward, 0.9)));
+      label(
+        marker.role === 'u' ? 'θ' : '−θ',
+        `rotation-label-marker rotation-label-${marker.role === 'u' ? 'u' : 'neg-u'}`,
+        add(marker.mid, scale(outward, 0.9)),
+      );
     }
     if (picture.rAxis) {
       polyline([scale(picture.rAxis, -L), scale(picture.rAxis, L)], R_COLOR, 0.35, 'rAxis');
@@ -182,7 +231,18 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
       // Refit only when the picture's size changes, so that the view the student orbited to stays.
       if (s.picture.extent !== framedFor) {
         const r = 1.08 * Math.max(1.45, s.picture.axisLength);
-        frameView(view, [{ x: r, y: 0, z: 0 }, { x: -r, y: 0, z: 0 }, { x: 0, y: r, z: 0 }, { x: 0, y: -r, z: 0 }, { x: 0, y: 0, z: r }, { x: 0, y: 0, z: -r }], 0);
+        frameView(
+          view,
+          [
+            { x: r, y: 0, z: 0 },
+            { x: -r, y: 0, z: 0 },
+            { x: 0, y: r, z: 0 },
+            { x: 0, y: -r, z: 0 },
+            { x: 0, y: 0, z: r },
+            { x: 0, y: 0, z: -r },
+          ],
+          0,
+        );
         framedFor = s.picture.extent;
       }
       caption.textContent = s.caption;

@@ -48,7 +48,13 @@ export function turnSection(kit: RotationKit): void {
       el('div', { className: 'panel-row' }, sweep, twice),
       readout,
       result,
-      el('div', { className: 'panel-row rotation-try', role: 'group', 'aria-label': t('rotation.try.heading') }, example, flip, away),
+      el(
+        'div',
+        { className: 'panel-row rotation-try', role: 'group', 'aria-label': t('rotation.try.heading') },
+        example,
+        flip,
+        away,
+      ),
       el('p', { className: 'hint', text: t('rotation.try.hint') }),
     );
     return (model, state) => {
@@ -77,14 +83,21 @@ export function stageDraw(kit: RotationKit, scene: RotationScene, dial: DialView
 /** The note under a typed axis: unit already, or divided by its length. */
 function axisNote(t: RotationKit['t'], axis: AxisInfo, which: 'axis' | 'r'): string {
   if (axis.wasUnit) return t(which === 'axis' ? 'rotation.axis.unit' : 'rotation.r.unit');
-  return t(which === 'axis' ? 'rotation.axis.note' : 'rotation.r.note', { length: fmtPow10(axis.length), unit: fmtVec(axis.unit) });
+  return t(which === 'axis' ? 'rotation.axis.note' : 'rotation.r.note', {
+    length: fmtPow10(axis.length),
+    unit: fmtVec(axis.unit),
+  });
 }
 
 /** The axis u, typed (or dragged in the view), and what the lecture makes of it. */
 export function axisSection(kit: RotationKit): void {
   const { t } = kit;
   kit.section('panel', t('rotation.axis.heading'), (root) => {
-    vectorFields(kit, root, { key: 'axis', legend: t('rotation.axis.legend'), refuse: (v) => (isZero(v) ? t('rotation.error.zeroAxis') : null) });
+    vectorFields(kit, root, {
+      key: 'axis',
+      legend: t('rotation.axis.legend'),
+      refuse: (v) => (isZero(v) ? t('rotation.error.zeroAxis') : null),
+    });
     const note = el('p', { className: 'hint rotation-note', 'data-note': 'axis' });
     root.append(note, el('p', { className: 'hint', text: t('rotation.axis.drag') }));
     return (model) => {
@@ -102,7 +115,8 @@ export function vectorSection(kit: RotationKit): void {
       key: 'p',
       legend: t('rotation.p.legend'),
       refuse: (v) => {
-        if ([v.x, v.y, v.z].some((c) => c < P_RANGE.min || c > P_RANGE.max)) return t('rotation.error.range', { min: P_RANGE.min, max: P_RANGE.max });
+        if ([v.x, v.y, v.z].some((c) => c < P_RANGE.min || c > P_RANGE.max))
+          return t('rotation.error.range', { min: P_RANGE.min, max: P_RANGE.max });
         return isZero(v) ? t('rotation.error.zeroP') : null;
       },
     });
@@ -120,13 +134,28 @@ export function secondSection(kit: RotationKit): void {
   kit.section('panel', t('rotation.r.heading'), (root) => {
     // rangle is absent until there is a second rotation: the box turns it on (at the angle it had last) and off.
     let lastAngle = kit.state.rangle ?? DEFAULT_R_ANGLE;
-    const toggle = createToggles(t('rotation.r.legend'), [{ value: 'on', label: t('rotation.r.toggle') }], kit.state.rangle === null ? [] : ['on'], (values) => kit.input({ rangle: values.includes('on') ? lastAngle : null }), 'rotation-second');
+    const toggle = createToggles(
+      t('rotation.r.legend'),
+      [{ value: 'on', label: t('rotation.r.toggle') }],
+      kit.state.rangle === null ? [] : ['on'],
+      (values) => kit.input({ rangle: values.includes('on') ? lastAngle : null }),
+      'rotation-second',
+    );
     toggle.element.querySelector('legend')?.classList.add('visually-hidden');
     const details = el('div', { className: 'rotation-second' });
-    vectorFields(kit, details, { key: 'raxis', legend: t('rotation.r.axisLegend'), refuse: (v) => (isZero(v) ? t('rotation.error.zeroAxis') : null) });
+    vectorFields(kit, details, {
+      key: 'raxis',
+      legend: t('rotation.r.axisLegend'),
+      refuse: (v) => (isZero(v) ? t('rotation.error.zeroAxis') : null),
+    });
     const note = el('p', { className: 'hint rotation-note', 'data-note': 'raxis' });
     // rangle may be null, which the kit's bound sliders do not take: the shared slider, bound here.
-    const angle = createSlider({ key: 'rangle', label: t('rotation.r.angle'), step: 1, unit: '°', ...ROTATION_ANGLE_RANGE }, lastAngle, (value) => kit.input({ rangle: value }), t);
+    const angle = createSlider(
+      { key: 'rangle', label: t('rotation.r.angle'), step: 1, unit: '°', ...ROTATION_ANGLE_RANGE },
+      lastAngle,
+      (value) => kit.input({ rangle: value }),
+      t,
+    );
     details.append(note, angle.element);
     kit.choice(details, 'order', t('rotation.order.legend'), [
       { value: 'rq', label: t('rotation.order.rq') },

@@ -45,7 +45,13 @@ export interface RotationNames {
   readonly cls: string;
 }
 export const Q_NAMES: RotationNames = { quat: '\\mathbf q', unit: '\\mathbf u', axis: 'u', angle: '\\theta', cls: 'q' };
-export const R_NAMES: RotationNames = { quat: '\\mathbf r', unit: '\\mathbf u_r', axis: 'u_r', angle: '\\theta_r', cls: 'r' };
+export const R_NAMES: RotationNames = {
+  quat: '\\mathbf r',
+  unit: '\\mathbf u_r',
+  axis: 'u_r',
+  angle: '\\theta_r',
+  cls: 'r',
+};
 
 /**
  * The lecture's construction with the numbers put in: u divided by its length

@@ -67,8 +67,20 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
   const defs = svg('defs');
   for (const [role, id] of Object.entries(markerIds)) {
     defs.append(
-      svg('marker', { id, viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 5, markerHeight: 5, orient: 'auto-start-reverse', markerUnits: 'strokeWidth' },
-        svg('path', { d: 'M0,0 L10,5 L0,10 z', class: `mk mk-${role}` })),
+      svg(
+        'marker',
+        {
+          id,
+          viewBox: '0 0 10 10',
+          refX: 9,
+          refY: 5,
+          markerWidth: 5,
+          markerHeight: 5,
+          orient: 'auto-start-reverse',
+          markerUnits: 'strokeWidth',
+        },
+        svg('path', { d: 'M0,0 L10,5 L0,10 z', class: `mk mk-${role}` }),
+      ),
     );
   }
   const drawing = svg('g');
@@ -85,7 +97,7 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
     const matrix = root.getScreenCTM();
     if (!matrix || !current || current.path.phi <= 0) return null;
     const pt = new DOMPoint(event.clientX, event.clientY).matrixTransform(matrix.inverse());
-    const a = (((Math.atan2(-pt.y, pt.x)) % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
+    const a = ((Math.atan2(-pt.y, pt.x) % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
     const phi = current.path.phi;
     if (a <= phi) return a / phi;
     return a - phi < 2 * Math.PI - a ? 1 : 0;
@@ -115,12 +127,26 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
   function line(a: Point2, b: Point2, cls: string, marker?: keyof typeof markerIds) {
     const [x1, y1] = screen(a);
     const [x2, y2] = screen(b);
-    return svg('line', { x1: n(x1), y1: n(y1), x2: n(x2), y2: n(y2), class: cls, 'marker-end': marker ? `url(#${markerIds[marker]})` : undefined });
+    return svg('line', {
+      x1: n(x1),
+      y1: n(y1),
+      x2: n(x2),
+      y2: n(y2),
+      class: cls,
+      'marker-end': marker ? `url(#${markerIds[marker]})` : undefined,
+    });
   }
   function label(at: Point2, text: string, cls: string) {
     // Kept inside the figure: a side l₁p longer than the radius (φ > 90°) reaches past its edge.
     const [x, y] = screen([Math.max(-EXTENT + LABEL_INSET, Math.min(EXTENT - LABEL_INSET, at[0])), at[1]]);
-    return svg('text', { x: n(x), y: n(y), class: `lbl ${cls}`, 'text-anchor': 'middle', 'dominant-baseline': 'central', text });
+    return svg('text', {
+      x: n(x),
+      y: n(y),
+      class: `lbl ${cls}`,
+      'text-anchor': 'middle',
+      'dominant-baseline': 'central',
+      text,
+    });
   }
   function dot(at: Point2, r: number, cls: string, data: Record<string, string> = {}) {
     const [x, y] = screen(at);
@@ -133,7 +159,7 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
     const up = unit([to[0] - foot[0], to[1] - foot[1]]);
     if (len([to[0] - foot[0], to[1] - foot[1]]) < 0.09) return null;
     // Along the line, towards the centre.
-    const d = foot[0] * along[0] + foot[1] * along[1] > 0 ? [-along[0], -along[1]] as Point2 : along;
+    const d = foot[0] * along[0] + foot[1] * along[1] > 0 ? ([-along[0], -along[1]] as Point2) : along;
     const k = 0.055;
     const a = add(foot, d, k);
     const b = add(a, up, k);
@@ -159,12 +185,14 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       if (point.antipodal) parts.push(line([-c.side2[0], -c.side2[1]], c.side2, 'axis-line'));
 
       // The way not taken, then the path.
-      if (path.farSide) parts.push(svg('polyline', { points: pointsAttr(arc(1, 0, phi - Math.PI)), class: 'other-arc' }));
+      if (path.farSide)
+        parts.push(svg('polyline', { points: pointsAttr(arc(1, 0, phi - Math.PI)), class: 'other-arc' }));
       parts.push(svg('polyline', { points: pointsAttr(arc(1, 0, phi)), class: 'path-arc' }));
 
       // Ticks at equal steps of t: slerp inside the circle, nlerp outside.
       for (const m of ticks.slerp) parts.push(line(add([0, 0], m, 0.93), add([0, 0], m, 1), 'tick tick-s'));
-      if (s.showNlerp) for (const m of ticks.nlerp) parts.push(line(add([0, 0], m, 1), add([0, 0], m, 1.08), 'tick tick-n'));
+      if (s.showNlerp)
+        for (const m of ticks.nlerp) parts.push(line(add([0, 0], m, 1), add([0, 0], m, 1.08), 'tick tick-n'));
 
       // lerp: the chord, its points at equal steps, and the rays that normalize them onto the circle (nlerp).
       if (s.showLerp) {
@@ -173,17 +201,24 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
           if (len(m) > 1e-9) parts.push(line(m, unit(m), 'ray'));
           parts.push(dot(m, 0.016, 'lerp-dot'));
         }
-        const lp: Point2 = [(1 - point.t) * c.p[0] + point.t * c.target[0], (1 - point.t) * c.p[1] + point.t * c.target[1]];
+        const lp: Point2 = [
+          (1 - point.t) * c.p[0] + point.t * c.target[0],
+          (1 - point.t) * c.p[1] + point.t * c.target[1],
+        ];
         parts.push(dot(lp, 0.03, 'lerp-dot now', { role: 'lerp' }));
       }
 
       // Angle marks at the centre: φt (p to s) and φ(1 − t) (s to the target), and φ itself.
       if (phi > 1e-6) {
         parts.push(svg('polyline', { points: pointsAttr(arc(0.4, 0, phi)), class: 'angle angle-phi' }));
-        if (phi > MIN_LABELLED_ANGLE) parts.push(label([0.5 * Math.cos(phi / 2), 0.5 * Math.sin(phi / 2)], 'φ', 'angle-label'));
-        if (tphi > 1e-6) parts.push(svg('polyline', { points: pointsAttr(arc(0.24, 0, tphi)), class: 'angle angle-t' }));
-        if (phi - tphi > 1e-6) parts.push(svg('polyline', { points: pointsAttr(arc(0.24, tphi, phi)), class: 'angle angle-rest' }));
-        if (tphi > MIN_LABELLED_ANGLE) parts.push(label([0.31 * Math.cos(tphi / 2), 0.31 * Math.sin(tphi / 2)], 'φt', 'angle-label small'));
+        if (phi > MIN_LABELLED_ANGLE)
+          parts.push(label([0.5 * Math.cos(phi / 2), 0.5 * Math.sin(phi / 2)], 'φ', 'angle-label'));
+        if (tphi > 1e-6)
+          parts.push(svg('polyline', { points: pointsAttr(arc(0.24, 0, tphi)), class: 'angle angle-t' }));
+        if (phi - tphi > 1e-6)
+          parts.push(svg('polyline', { points: pointsAttr(arc(0.24, tphi, phi)), class: 'angle angle-rest' }));
+        if (tphi > MIN_LABELLED_ANGLE)
+          parts.push(label([0.31 * Math.cos(tphi / 2), 0.31 * Math.sin(tphi / 2)], 'φt', 'angle-label small'));
         if (phi - tphi > MIN_LABELLED_ANGLE) {
           const mid = (tphi + phi) / 2;
           parts.push(label([0.31 * Math.cos(mid), 0.31 * Math.sin(mid)], 'φ(1−t)', 'angle-label small'));
@@ -199,7 +234,13 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
         const away1: Point2 = [0, -1];
         const away2: Point2 = [-c.side2[1], c.side2[0]];
         parts.push(label(add([0.72 * c.l1p[0], 0], away1, 0.085), 'l₁p', 'side-label side-label-p'));
-        parts.push(label(add(add([0, 0], c.l2q, 0.72), away2, 0.09), point.antipodal ? 'l₂e₂' : path.flipped ? 'l₂(−q)' : 'l₂q', 'side-label side-label-q'));
+        parts.push(
+          label(
+            add(add([0, 0], c.l2q, 0.72), away2, 0.09),
+            point.antipodal ? 'l₂e₂' : path.flipped ? 'l₂(−q)' : 'l₂q',
+            'side-label side-label-q',
+          ),
+        );
 
         // Heights of the proof: h2 onto the line of p, h1 onto the line of the target.
         parts.push(line(c.s, c.foot2, 'height'));
@@ -208,7 +249,10 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
         const ra1 = rightAngle(c.foot1, unit(c.side2), c.s);
         if (ra2) parts.push(ra2);
         if (ra1) parts.push(ra1);
-        if (point.h2 > 0.06) parts.push(label(add([(c.s[0] + c.foot2[0]) / 2, (c.s[1] + c.foot2[1]) / 2], [1, 0], 0.07), 'h₂', 'height-label'));
+        if (point.h2 > 0.06)
+          parts.push(
+            label(add([(c.s[0] + c.foot2[0]) / 2, (c.s[1] + c.foot2[1]) / 2], [1, 0], 0.07), 'h₂', 'height-label'),
+          );
         if (point.h1 > 0.06) {
           const mid: Point2 = [(c.s[0] + c.foot1[0]) / 2, (c.s[1] + c.foot1[1]) / 2];
           parts.push(label(add(mid, unit(c.side2), 0.075), 'h₁', 'height-label'));
@@ -221,7 +265,11 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       parts.push(line([0, 0], c.s, 'vec vec-s', 's'));
       const main: Point2[] = [c.p, c.target, c.s];
       const near = (a: Point2) => main.some((b) => Math.hypot(a[0] - b[0], a[1] - b[1]) < 0.12);
-      const [negPAt, otherAt] = apart(add(c.negP, unit(c.negP), LABEL_GAP), add(c.other, unit(c.other), LABEL_GAP), LABEL_ROOM);
+      const [negPAt, otherAt] = apart(
+        add(c.negP, unit(c.negP), LABEL_GAP),
+        add(c.other, unit(c.other), LABEL_GAP),
+        LABEL_ROOM,
+      );
       if (!near(c.negP)) {
         parts.push(dot(c.negP, 0.025, 'pt faint pt-p'));
         parts.push(label(negPAt, '−p', 'pt-label faint pt-label-p'));
@@ -235,14 +283,22 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       parts.push(dot(c.s, 0.045, 'pt pt-s', { role: 's', x: fmt(c.s[0]), y: fmt(c.s[1]) }));
       const sOut = unit(c.s);
       parts.push(label(add(c.p, [0.02, -1], LABEL_GAP), 'p', 'pt-label pt-label-p'));
-      const targetLabelAt = Math.hypot(c.target[0] - c.s[0], c.target[1] - c.s[1]) < 0.2 ? add(c.target, [-sOut[1], sOut[0]], LABEL_GAP) : add(c.target, unit(c.target), LABEL_GAP);
+      const targetLabelAt =
+        Math.hypot(c.target[0] - c.s[0], c.target[1] - c.s[1]) < 0.2
+          ? add(c.target, [-sOut[1], sOut[0]], LABEL_GAP)
+          : add(c.target, unit(c.target), LABEL_GAP);
       parts.push(label(targetLabelAt, labelOf(path), 'pt-label pt-label-q'));
-      const sLabelAt = Math.hypot(c.s[0] - c.p[0], c.s[1] - c.p[1]) < 0.2 && point.t < 0.5 ? add(c.s, [0.6, 0.8], LABEL_GAP) : add(c.s, sOut, LABEL_GAP);
+      const sLabelAt =
+        Math.hypot(c.s[0] - c.p[0], c.s[1] - c.p[1]) < 0.2 && point.t < 0.5
+          ? add(c.s, [0.6, 0.8], LABEL_GAP)
+          : add(c.s, sOut, LABEL_GAP);
       parts.push(label(sLabelAt, 's', 'pt-label pt-label-s'));
 
       // Legend with the live numbers (the figure alone, embedded, still says them).
       s.legend.forEach((text, i) => {
-        parts.push(svg('text', { x: n(-EXTENT + 0.05), y: n(-EXTENT - LEGEND_ROOM + 0.13 + i * 0.13), class: 'legend', text }));
+        parts.push(
+          svg('text', { x: n(-EXTENT + 0.05), y: n(-EXTENT - LEGEND_ROOM + 0.13 + i * 0.13), class: 'legend', text }),
+        );
       });
       // The key to the tick marks, under the circle on the right (an embed's drawer button takes the left
       // corner): what each kind is, then a sample of it.
@@ -256,8 +312,17 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
         const y = keyTop + i * KEY_LINE;
         const x = EXTENT - 0.06;
         parts.push(
-          svg('text', { x: n(x - 0.06), y: n(y), class: 'key', 'text-anchor': 'end', 'dominant-baseline': 'central', text }),
-          cls === 'lerp-dot' ? svg('circle', { cx: n(x), cy: n(y), r: 0.016, class: cls }) : svg('line', { x1: n(x), y1: n(y - 0.04), x2: n(x), y2: n(y + 0.04), class: cls }),
+          svg('text', {
+            x: n(x - 0.06),
+            y: n(y),
+            class: 'key',
+            'text-anchor': 'end',
+            'dominant-baseline': 'central',
+            text,
+          }),
+          cls === 'lerp-dot'
+            ? svg('circle', { cx: n(x), cy: n(y), r: 0.016, class: cls })
+            : svg('line', { x1: n(x), y1: n(y - 0.04), x2: n(x), y2: n(y + 0.04), class: cls }),
         );
       });
       drawing.replaceChildren(...parts);

@@ -40,7 +40,14 @@ export function speedSection(kit: SlerpKit): void {
     const gap = el('p', { className: 'slerp-gap-text', 'data-readout': 'gap' });
     const wide = presetButton(kit, WIDE_PRESET);
     const gapRow = el('div', { className: 'panel-row slerp-gap' }, gap, wide);
-    root.append(el('div', { className: 'slerp-plots' }, plots.turnPlot, plots.normPlot), plots.legend, gapRow, now, norm, el('p', { className: 'hint', text: t('slerp.speed.hint') }));
+    root.append(
+      el('div', { className: 'slerp-plots' }, plots.turnPlot, plots.normPlot),
+      plots.legend,
+      gapRow,
+      now,
+      norm,
+      el('p', { className: 'hint', text: t('slerp.speed.hint') }),
+    );
     return (model, state) => {
       const { point, speed } = model;
       const plain = model.gap.share >= PLAIN_GAP;
@@ -51,10 +58,25 @@ export function speedSection(kit: SlerpKit): void {
         share: `${fmt(100 * model.gap.share, 1)}%`,
       });
       wide.hidden = plain;
-      plots.update({ curves: model.curves, t: state.t, turn: model.path.turn, turnSlerp: point.turnSlerp, turnNlerp: point.turnNlerp, lerpNorm: point.lerpNorm, showNlerp: model.showNlerp, showLerp: model.showLerp });
+      plots.update({
+        curves: model.curves,
+        t: state.t,
+        turn: model.path.turn,
+        turnSlerp: point.turnSlerp,
+        turnNlerp: point.turnNlerp,
+        lerpNorm: point.lerpNorm,
+        showNlerp: model.showNlerp,
+        showLerp: model.showLerp,
+      });
       const orUndefined = (v: number | null) => (v === null ? t('slerp.speed.undefined') : fmtDeg(v));
       now.textContent = model.showNlerp
-        ? t('slerp.speed.nowBoth', { t: fmt(state.t), slerp: fmtDeg(speed.slerp), nlerp: orUndefined(speed.nlerp), rate: fmtDeg(speed.rate), nrate: orUndefined(speed.nlerpRate) })
+        ? t('slerp.speed.nowBoth', {
+            t: fmt(state.t),
+            slerp: fmtDeg(speed.slerp),
+            nlerp: orUndefined(speed.nlerp),
+            rate: fmtDeg(speed.rate),
+            nrate: orUndefined(speed.nlerpRate),
+          })
         : t('slerp.speed.now', { t: fmt(state.t), slerp: fmtDeg(speed.slerp), rate: fmtDeg(speed.rate) });
       norm.hidden = !model.showLerp;
       norm.textContent = t('slerp.speed.norm', { norm: fmt(point.lerpNorm), min: fmt(model.lerpMin) });
@@ -75,7 +97,11 @@ export function nearSection(kit: SlerpKit): void {
       numbers.textContent = `p·q = ${fmt(path.dot, 12)} · φ = ${fmtSmall(path.phi)} rad · sin φ = ${fmtSmall(point.sinPhi)}`;
       status.textContent =
         model.near === 'fallback'
-          ? t('slerp.near.fallback', { threshold: `1 − ${fmtSci(1 - SLERP_LINEAR_THRESHOLD, 0)}`, l1: fmt(point.l1), l2: fmt(point.l2) })
+          ? t('slerp.near.fallback', {
+              threshold: `1 − ${fmtSci(1 - SLERP_LINEAR_THRESHOLD, 0)}`,
+              l1: fmt(point.l1),
+              l2: fmt(point.l2),
+            })
           : model.near === 'accurate'
             ? t('slerp.near.accurate')
             : t('slerp.near.normal', { sin: fmt(point.sinPhi) });
@@ -85,7 +111,13 @@ export function nearSection(kit: SlerpKit): void {
         model.naive === 'nan'
           ? t('slerp.near.naiveNaN', { phi: fmtSmall(n.phi) })
           : model.naive === 'digits'
-            ? t('slerp.near.naiveDigits', { phi: fmtSci(n.phi, 12), stable: fmtSci(path.phi, 12), error: fmtSci(model.naiveError, 1), l1: fmt(n.l1), l2: fmt(n.l2) })
+            ? t('slerp.near.naiveDigits', {
+                phi: fmtSci(n.phi, 12),
+                stable: fmtSci(path.phi, 12),
+                error: fmtSci(model.naiveError, 1),
+                l1: fmt(n.l1),
+                l2: fmt(n.l2),
+              })
             : t('slerp.near.naive', { l1: fmt(n.l1), l2: fmt(n.l2) });
     };
   });

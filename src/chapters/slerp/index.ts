@@ -53,7 +53,10 @@ export default defineChapter({
         ticks: model.ticks,
         showNlerp: model.showNlerp,
         showLerp: model.showLerp,
-        legend: [`φ = ${fmtDeg(model.phiDeg)}   t = ${fmt(state.t)}`, `l₁ = ${fmt(model.point.l1)}   l₂ = ${fmt(model.point.l2)}`],
+        legend: [
+          `φ = ${fmtDeg(model.phiDeg)}   t = ${fmt(state.t)}`,
+          `l₁ = ${fmt(model.point.l1)}   l₂ = ${fmt(model.point.l2)}`,
+        ],
       }),
     );
     kit.draw((model, state) =>

@@ -13,8 +13,17 @@
 import type { KitOf } from '../../app/chapter';
 import { boolParam, enumParam, listParam, numberParam, quatParam, type StateOf } from '../../app/params';
 import {
-  IDENTITY, angleBetween, dot, lerp, negate, nlerp, norm, normalize, slerpDetails,
-  type Quat, type Vec3,
+  IDENTITY,
+  angleBetween,
+  dot,
+  lerp,
+  negate,
+  nlerp,
+  norm,
+  normalize,
+  slerpDetails,
+  type Quat,
+  type Vec3,
 } from '../../math/quaternion';
 import { choosePole, greatCircleBasis, stereographicProject } from '../../math/sphere';
 import { degToRad, radToDeg } from '../../math/vector';
@@ -90,7 +99,8 @@ export function placePoint(u: Quat, pole: Quat): Placed {
 
 /** A point of the great circle cos α·e1 + sin α·e2. */
 export function onCircle(e1: Quat, e2: Quat, alpha: number): Quat {
-  const c = Math.cos(alpha), s = Math.sin(alpha);
+  const c = Math.cos(alpha),
+    s = Math.sin(alpha);
   return { x: c * e1.x + s * e2.x, y: c * e1.y + s * e2.y, z: c * e1.z + s * e2.z, w: c * e1.w + s * e2.w };
 }
 
@@ -180,7 +190,19 @@ export function slerpPath(pIn: Quat, qIn: Quat, long: boolean): SlerpPath {
   // q − (p·q)p vanishes when q = ±p: then the circle is one of many.
   const rest = { x: q.x - c * p.x, y: q.y - c * p.y, z: q.z - c * p.z, w: q.w - c * p.w };
   return {
-    p, q, long, dot: c, farSide, flipped, target, other: negate(target), phi, theta, turn: 2 * phi, e1, e2,
+    p,
+    q,
+    long,
+    dot: c,
+    farSide,
+    flipped,
+    target,
+    other: negate(target),
+    phi,
+    theta,
+    turn: 2 * phi,
+    e1,
+    e2,
     planeArbitrary: norm(rest) < 1e-12,
   };
 }
@@ -401,7 +423,9 @@ const COLLINEAR = 1e-9;
  */
 export function arcNormal(path: SlerpPath, pole: Quat): Vec3 | null {
   const middle = path.phi / 2;
-  const images = [-Math.PI / 3, 0, Math.PI / 3].map((d) => stereographicProject(onCircle(path.e1, path.e2, middle + d), pole));
+  const images = [-Math.PI / 3, 0, Math.PI / 3].map((d) =>
+    stereographicProject(onCircle(path.e1, path.e2, middle + d), pole),
+  );
   const [a, b, c] = images;
   if (!a || !b || !c) return null;
   const u = { x: b.x - a.x, y: b.y - a.y, z: b.z - a.z };
@@ -419,10 +443,14 @@ export interface BasisPoint {
 }
 
 export function basisPoints(pole: Quat): readonly BasisPoint[] {
-  return (Object.entries(NAMED_POLES) as [string, Quat][]).map(([name, u]) => ({ name: shownName(name), placed: placePoint(u, pole) }));
+  return (Object.entries(NAMED_POLES) as [string, Quat][]).map(([name, u]) => ({
+    name: shownName(name),
+    placed: placePoint(u, pole),
+  }));
 }
 
-const finitePositions = (placed: readonly Placed[]): Vec3[] => placed.flatMap((x) => (x.kind === 'finite' ? [x.position] : []));
+const finitePositions = (placed: readonly Placed[]): Vec3[] =>
+  placed.flatMap((x) => (x.kind === 'finite' ? [x.position] : []));
 
 /** The farthest of `points` from the centre of their bounding box (0 for none). */
 export function ballRadius(points: readonly Vec3[]): number {
@@ -462,10 +490,19 @@ export function spherePicture(path: SlerpPath, pole: Quat): SpherePicture {
     }
   }
   const arc = clippedPolylines(arcPoints(e1, e2, 0, phi), pole);
-  const points = { p: placePoint(p, pole), q: placePoint(q, pole), negP: placePoint(negate(p), pole), negQ: placePoint(negate(q), pole) };
+  const points = {
+    p: placePoint(p, pole),
+    q: placePoint(q, pole),
+    negP: placePoint(negate(p), pole),
+    negQ: placePoint(negate(q), pole),
+  };
   const ends = finitePositions([points.p, placePoint(path.target, pole)]);
   const framedArc = [...arc.flat(), ...ends];
-  const all = [...framedArc, ...finitePositions(Object.values(points)), ...finitePositions(basisPoints(pole).map((b) => b.placed))];
+  const all = [
+    ...framedArc,
+    ...finitePositions(Object.values(points)),
+    ...finitePositions(basisPoints(pole).map((b) => b.placed)),
+  ];
   return {
     pole,
     arc,
@@ -475,7 +512,13 @@ export function spherePicture(path: SlerpPath, pole: Quat): SpherePicture {
     slerpTicks,
     nlerpTicks,
     points,
-    framing: { arc: framedArc, all, arcRadius: ballRadius(framedArc), allRadius: ballRadius(all), normal: arcNormal(path, pole) },
+    framing: {
+      arc: framedArc,
+      all,
+      arcRadius: ballRadius(framedArc),
+      allRadius: ballRadius(all),
+      normal: arcNormal(path, pole),
+    },
   };
 }
 
@@ -514,7 +557,6 @@ export function referenceGrid(pole: Quat): ReferenceGrid {
     basis: basisPoints(pole),
   };
 }
-
 
 /** The great-circle picture's marks at equal steps of t: slerp's and nlerp's points, and lerp's on the chord. */
 export interface CircleTicks {
@@ -661,7 +703,12 @@ export const PRESETS: readonly Preset[] = [
 ];
 
 /** What choosing a preset changes: p, q, t and the way (the short one unless it says otherwise). */
-export const presetPatch = (preset: Preset): Partial<SlerpState> => ({ p: preset.p, q: preset.q, t: preset.t, long: preset.long ?? false });
+export const presetPatch = (preset: Preset): Partial<SlerpState> => ({
+  p: preset.p,
+  q: preset.q,
+  t: preset.t,
+  long: preset.long ?? false,
+});
 
 /** The preset where nlerp's bend is plain, named where the speed plot shows too little of it. */
 export const WIDE_PRESET = PRESETS.find((preset) => preset.id === 'wide')!;
@@ -701,7 +748,12 @@ export interface SlerpModel {
   readonly farNames: readonly string[];
   readonly poleNames: readonly string[];
   /** The speed readouts in degrees: turned from p so far, and the angular speed per unit of t (null: nlerp undefined). */
-  readonly speed: { readonly slerp: number; readonly nlerp: number | null; readonly rate: number; readonly nlerpRate: number | null };
+  readonly speed: {
+    readonly slerp: number;
+    readonly nlerp: number | null;
+    readonly rate: number;
+    readonly nlerpRate: number | null;
+  };
   /** lerp's shortest length, at t = ½: cos(φ/2). */
   readonly lerpMin: number;
   readonly near: NearCase;
@@ -734,12 +786,17 @@ const pathOf = lastOf(
     return { path, curves, ticks: circleTicks(path), gap: nlerpGap(curves, path.turn) };
   },
 );
-const pictureOf = lastOf((path: SlerpPath, pole: Quat) => JSON.stringify([path.p, path.q, path.long, pole]), spherePicture);
+const pictureOf = lastOf(
+  (path: SlerpPath, pole: Quat) => JSON.stringify([path.p, path.q, path.long, pole]),
+  spherePicture,
+);
 const gridOf = lastOf((pole: Quat) => JSON.stringify(pole), referenceGrid);
 const warmupOf = lastOf((step: WarmStep, alphaDeg: number) => `${step} ${alphaDeg}`, warmup);
 
 const placedNames = (points: Readonly<Record<string, Placed>>, kind: Placed['kind']) =>
-  Object.entries(points).filter(([, placed]) => placed.kind === kind).map(([name]) => name);
+  Object.entries(points)
+    .filter(([, placed]) => placed.kind === kind)
+    .map(([name]) => name);
 
 export function slerpModel(state: SlerpState): SlerpModel {
   const { path, curves, ticks, gap } = pathOf(state.p, state.q, state.long);
@@ -747,7 +804,13 @@ export function slerpModel(state: SlerpState): SlerpModel {
   const picture = pictureOf(path, pole);
   const point = slerpPoint(path, state.t);
   const sPlaced = placePoint(point.s, pole);
-  const points = { p: picture.points.p, q: picture.points.q, '−p': picture.points.negP, '−q': picture.points.negQ, s: sPlaced };
+  const points = {
+    p: picture.points.p,
+    q: picture.points.q,
+    '−p': picture.points.negP,
+    '−q': picture.points.negQ,
+    s: sPlaced,
+  };
   const naive = point.naive;
   const naiveError = path.phi > 0 ? Math.abs(naive.phi - path.phi) / path.phi : 0;
   return {
@@ -776,7 +839,11 @@ export function slerpModel(state: SlerpState): SlerpModel {
     },
     lerpMin: Math.cos(path.phi / 2),
     near: point.linearFallback ? 'fallback' : point.sinPhi < TINY_SIN ? 'accurate' : 'normal',
-    naive: !(Number.isFinite(naive.l1) && Number.isFinite(naive.l2)) ? 'nan' : naiveError > NAIVE_VISIBLE_ERROR ? 'digits' : 'same',
+    naive: !(Number.isFinite(naive.l1) && Number.isFinite(naive.l2))
+      ? 'nan'
+      : naiveError > NAIVE_VISIBLE_ERROR
+        ? 'digits'
+        : 'same',
     naiveError,
     proof: point.linearFallback ? 'fallback' : point.antipodal ? 'antipodal' : path.planeArbitrary ? 'arbitrary' : null,
     gap,

@@ -25,20 +25,53 @@ function frame(yMax: number): Axes {
   return { x, y };
 }
 
-function axesParts(a: Axes, yTicks: readonly { value: number; text: string }[], xLabel: string, yLabel: string): SVGElement[] {
+function axesParts(
+  a: Axes,
+  yTicks: readonly { value: number; text: string }[],
+  xLabel: string,
+  yLabel: string,
+): SVGElement[] {
   const parts: SVGElement[] = [];
-  const x0 = a.x(0), x1 = a.x(1), y0 = H - M.bottom;
+  const x0 = a.x(0),
+    x1 = a.x(1),
+    y0 = H - M.bottom;
   parts.push(svg('line', { x1: x0, y1: y0, x2: x1, y2: y0, class: 'plot-axis' }));
   parts.push(svg('line', { x1: x0, y1: M.top, x2: x0, y2: y0, class: 'plot-axis' }));
   for (const t of [0, 0.5, 1]) {
     parts.push(svg('line', { x1: n(a.x(t)), y1: y0, x2: n(a.x(t)), y2: y0 + 4, class: 'plot-axis' }));
-    parts.push(svg('text', { x: n(a.x(t)), y: y0 + 14, class: 'plot-tick', 'text-anchor': 'middle', text: t === 0.5 ? '½' : String(t) }));
+    parts.push(
+      svg('text', {
+        x: n(a.x(t)),
+        y: y0 + 14,
+        class: 'plot-tick',
+        'text-anchor': 'middle',
+        text: t === 0.5 ? '½' : String(t),
+      }),
+    );
   }
   for (const tick of yTicks) {
-    parts.push(svg('line', { x1: x0 - 4, y1: n(a.y(tick.value)), x2: x1, y2: n(a.y(tick.value)), class: tick.value === 0 ? 'plot-axis' : 'plot-grid' }));
-    parts.push(svg('text', { x: x0 - 6, y: n(a.y(tick.value) + 3.5), class: 'plot-tick', 'text-anchor': 'end', text: tick.text }));
+    parts.push(
+      svg('line', {
+        x1: x0 - 4,
+        y1: n(a.y(tick.value)),
+        x2: x1,
+        y2: n(a.y(tick.value)),
+        class: tick.value === 0 ? 'plot-axis' : 'plot-grid',
+      }),
+    );
+    parts.push(
+      svg('text', {
+        x: x0 - 6,
+        y: n(a.y(tick.value) + 3.5),
+        class: 'plot-tick',
+        'text-anchor': 'end',
+        text: tick.text,
+      }),
+    );
   }
-  parts.push(svg('text', { x: n((x0 + x1) / 2), y: H - 3, class: 'plot-label', 'text-anchor': 'middle', text: xLabel }));
+  parts.push(
+    svg('text', { x: n((x0 + x1) / 2), y: H - 3, class: 'plot-label', 'text-anchor': 'middle', text: xLabel }),
+  );
   parts.push(svg('text', { x: M.left, y: 12, class: 'plot-label', text: yLabel }));
   return parts;
 }
@@ -70,8 +103,20 @@ export interface SpeedPlotState {
 }
 
 export function createSpeedPlots(t: Translate<SlerpKey>) {
-  const turnPlot = svg('svg', { class: 'slerp-plot', viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': t('slerp.speed.turnPlot'), 'data-plot': 'turn' });
-  const normPlot = svg('svg', { class: 'slerp-plot', viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': t('slerp.speed.normPlot'), 'data-plot': 'norm' });
+  const turnPlot = svg('svg', {
+    class: 'slerp-plot',
+    viewBox: `0 0 ${W} ${H}`,
+    role: 'img',
+    'aria-label': t('slerp.speed.turnPlot'),
+    'data-plot': 'turn',
+  });
+  const normPlot = svg('svg', {
+    class: 'slerp-plot',
+    viewBox: `0 0 ${W} ${H}`,
+    role: 'img',
+    'aria-label': t('slerp.speed.normPlot'),
+    'data-plot': 'norm',
+  });
   const legend = document.createElement('p');
   legend.className = 'plot-legend';
 
@@ -84,20 +129,54 @@ export function createSpeedPlots(t: Translate<SlerpKey>) {
       const yMaxDeg = Math.max(radToDeg(s.turn), 1e-6);
       const a = frame(yMaxDeg);
       const deg = (v: number) => `${yMaxDeg < 1 ? fmtSci(v, 1) : fmt(v, 1)}°`;
-      const parts = axesParts(a, [{ value: 0, text: '0°' }, { value: yMaxDeg / 2, text: deg(yMaxDeg / 2) }, { value: yMaxDeg, text: deg(yMaxDeg) }], 't', t('slerp.speed.turnAxis'));
+      const parts = axesParts(
+        a,
+        [
+          { value: 0, text: '0°' },
+          { value: yMaxDeg / 2, text: deg(yMaxDeg / 2) },
+          { value: yMaxDeg, text: deg(yMaxDeg) },
+        ],
+        't',
+        t('slerp.speed.turnAxis'),
+      );
       parts.push(...curve(a, curves.t, curves.slerp.map(radToDeg), 'plot-slerp'));
-      if (s.showNlerp) parts.push(...curve(a, curves.t, curves.nlerp.map((v) => (v === null ? null : radToDeg(v))), 'plot-nlerp'));
+      if (s.showNlerp)
+        parts.push(
+          ...curve(
+            a,
+            curves.t,
+            curves.nlerp.map((v) => (v === null ? null : radToDeg(v))),
+            'plot-nlerp',
+          ),
+        );
       const xt = n(a.x(s.t));
       parts.push(svg('line', { x1: xt, y1: M.top, x2: xt, y2: H - M.bottom, class: 'plot-now' }));
       parts.push(svg('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnSlerp))), r: 3.5, class: 'plot-dot-slerp' }));
-      if (s.showNlerp && s.turnNlerp !== null) parts.push(svg('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnNlerp))), r: 3.5, class: 'plot-dot-nlerp' }));
+      if (s.showNlerp && s.turnNlerp !== null)
+        parts.push(svg('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnNlerp))), r: 3.5, class: 'plot-dot-nlerp' }));
       turnPlot.replaceChildren(...parts);
 
       normPlot.toggleAttribute('hidden', !s.showLerp);
       if (s.showLerp) {
         const b = frame(1);
-        const np = axesParts(b, [{ value: 0, text: '0' }, { value: 0.5, text: '0.5' }, { value: 1, text: '1' }], 't', t('slerp.speed.normAxis'));
-        np.push(...curve(b, curves.t, curves.t.map(() => 1), 'plot-unit'));
+        const np = axesParts(
+          b,
+          [
+            { value: 0, text: '0' },
+            { value: 0.5, text: '0.5' },
+            { value: 1, text: '1' },
+          ],
+          't',
+          t('slerp.speed.normAxis'),
+        );
+        np.push(
+          ...curve(
+            b,
+            curves.t,
+            curves.t.map(() => 1),
+            'plot-unit',
+          ),
+        );
         np.push(...curve(b, curves.t, curves.lerpNorm, 'plot-lerp'));
         np.push(svg('line', { x1: n(b.x(s.t)), y1: M.top, x2: n(b.x(s.t)), y2: H - M.bottom, class: 'plot-now' }));
         np.push(svg('circle', { cx: n(b.x(s.t)), cy: n(b.y(s.lerpNorm)), r: 3.5, class: 'plot-dot-lerp' }));

@@ -12,7 +12,17 @@ import type { Translate } from '../../i18n';
 import type { Quat, Vec3 } from '../../math/quaternion';
 import { frameView, frameViewFacing } from '../../scene/framing';
 import { createDot, createRing, createTube } from '../../scene/markers';
-import { AXIS_COLORS, ROLE_COLORS, createArrow, createAxes, createLabel, createPolyline, createTeapot, setPosition, setQuaternion } from '../../scene/objects';
+import {
+  AXIS_COLORS,
+  ROLE_COLORS,
+  createArrow,
+  createAxes,
+  createLabel,
+  createPolyline,
+  createTeapot,
+  setPosition,
+  setQuaternion,
+} from '../../scene/objects';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { fmt } from '../../ui/format';
@@ -129,7 +139,14 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
   teapotView.element.append(teapotCaption);
 
   // What the groups were last built from: each is rebuilt only when its inputs change (t alone moves s only).
-  let built: { grid: ReferenceGrid; picture: SpherePicture; showNlerp: boolean; size: number; frame: FrameName; reframe: number } | null = null;
+  let built: {
+    grid: ReferenceGrid;
+    picture: SpherePicture;
+    showNlerp: boolean;
+    size: number;
+    frame: FrameName;
+    reframe: number;
+  } | null = null;
   /** The marker scale in use: framedRadius / MARKER_REFERENCE_RADIUS. */
   let size = 1;
   /** The legend's lines as last written (they change with the comparisons and the way, not with t). */
@@ -137,7 +154,8 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
 
   function rebuildGrid(grid: ReferenceGrid) {
     disposeTree(gridGroup);
-    for (const { axis, lines } of grid.axes) for (const line of lines) gridGroup.add(createPolyline(line, AXIS_COLORS[axis], 0.5));
+    for (const { axis, lines } of grid.axes)
+      for (const line of lines) gridGroup.add(createPolyline(line, AXIS_COLORS[axis], 0.5));
     for (const line of grid.halfTurns) gridGroup.add(createPolyline(line, ROLE_COLORS.neutral, 0.35));
     // ±1, ±i, ±j, ±k where they land (the pole's own point is at infinity: the legend says so).
     for (const { name, placed } of grid.basis) {
@@ -182,13 +200,23 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
     const key = JSON.stringify(lines);
     if (key === legendKey) return;
     legendKey = key;
-    legendLines.replaceChildren(...lines.map(([key, text]) => el('li', { 'data-key': key }, el('span', { className: `swatch swatch-${key}`, 'aria-hidden': 'true' }), el('span', { text }))));
+    legendLines.replaceChildren(
+      ...lines.map(([key, text]) =>
+        el(
+          'li',
+          { 'data-key': key },
+          el('span', { className: `swatch swatch-${key}`, 'aria-hidden': 'true' }),
+          el('span', { text }),
+        ),
+      ),
+    );
   }
 
   function rebuildPath(picture: SpherePicture, showNlerp: boolean) {
     disposeTree(pathGroup);
     for (const line of picture.rest) pathGroup.add(createPolyline(line, ROLE_COLORS.neutral, 0.8));
-    for (const line of picture.otherArc) pathGroup.add(createTube(line, MARKERS.otherArc * size, OTHER_ARC_COLOR, 0.75));
+    for (const line of picture.otherArc)
+      pathGroup.add(createTube(line, MARKERS.otherArc * size, OTHER_ARC_COLOR, 0.75));
     for (const line of picture.arc) pathGroup.add(createTube(line, MARKERS.arc * size, ROLE_COLORS.s));
     for (const tick of picture.slerpTicks) {
       const dot = createDot(MARKERS.tick * size, ROLE_COLORS.s);
@@ -219,13 +247,29 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
    * infinity when its image is too far out. The name stands beyond the dot, away from its partner
    * (towards `alone` when the two coincide), or beside it without one (s, between p and q on the arc).
    */
-  function addPoint(group: Group, placed: Placed, name: string, color: number, opacity: number, radius: number, away: { partner: Placed; alone: Vec3 } | null = null): Object3D | null {
+  function addPoint(
+    group: Group,
+    placed: Placed,
+    name: string,
+    color: number,
+    opacity: number,
+    radius: number,
+    away: { partner: Placed; alone: Vec3 } | null = null,
+  ): Object3D | null {
     const role = name.replace('−', 'neg-');
     if (placed.kind === 'finite') {
       const dot = createDot(radius * size, color, opacity);
       setPosition(dot, placed.position);
-      const label = createLabel(name, `slerp-label slerp-label-${role}${opacity < 1 ? ' faint' : ''}${away ? '' : ' beside'}`);
-      setPosition(label, away ? awayFrom(placed.position, away.partner, away.alone, (MARKERS.labelOffset + radius) * size) : placed.position);
+      const label = createLabel(
+        name,
+        `slerp-label slerp-label-${role}${opacity < 1 ? ' faint' : ''}${away ? '' : ' beside'}`,
+      );
+      setPosition(
+        label,
+        away
+          ? awayFrom(placed.position, away.partner, away.alone, (MARKERS.labelOffset + radius) * size)
+          : placed.position,
+      );
       group.add(dot, label);
       return dot;
     }
@@ -250,18 +294,22 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
       size = framedRadius(s.picture, s.frame) / MARKER_REFERENCE_RADIUS;
       const resized = size !== built?.size;
       if (s.grid !== built?.grid || resized) rebuildGrid(s.grid);
-      if (s.picture !== built?.picture || s.showNlerp !== built.showNlerp || resized) rebuildPath(s.picture, s.showNlerp);
+      if (s.picture !== built?.picture || s.showNlerp !== built.showNlerp || resized)
+        rebuildPath(s.picture, s.showNlerp);
       sphereCaption.textContent = s.sphereCaption;
       drawLegend(s);
       // A new path, pole or framing asked for: aim the camera again (moving t alone leaves an orbited camera be).
-      if (s.picture !== built?.picture || s.frame !== built.frame || s.reframe !== built.reframe) aim(s.picture, s.frame);
+      if (s.picture !== built?.picture || s.frame !== built.frame || s.reframe !== built.reframe)
+        aim(s.picture, s.frame);
       built = { grid: s.grid, picture: s.picture, showNlerp: s.showNlerp, size, frame: s.frame, reframe: s.reframe };
       sphere.element.dataset.frame = s.frame;
 
       disposeTree(sGroup);
       const sDot = addPoint(sGroup, s.sPlaced, 's', ROLE_COLORS.s, 1, MARKERS.s);
       const sPosition = sDot ? { x: sDot.position.x, y: sDot.position.y, z: sDot.position.z } : null;
-      sphere.element.dataset.sPosition = sPosition ? JSON.stringify([sPosition.x, sPosition.y, sPosition.z]) : s.sPlaced.kind;
+      sphere.element.dataset.sPosition = sPosition
+        ? JSON.stringify([sPosition.x, sPosition.y, sPosition.z])
+        : s.sPlaced.kind;
 
       setQuaternion(teapot, s.teapot);
       setQuaternion(ghostP, s.p);
@@ -282,7 +330,10 @@ const SAME_POINT = 1e-4;
 
 /** `from` moved `distance` away from `partner` (along `alone` when they coincide or the partner is not a finite point). */
 function awayFrom(from: Vec3, partner: Placed, alone: Vec3, distance: number): Vec3 {
-  const d = partner.kind === 'finite' ? { x: from.x - partner.position.x, y: from.y - partner.position.y, z: from.z - partner.position.z } : { x: 0, y: 0, z: 0 };
+  const d =
+    partner.kind === 'finite'
+      ? { x: from.x - partner.position.x, y: from.y - partner.position.y, z: from.z - partner.position.z }
+      : { x: 0, y: 0, z: 0 };
   const size = Math.hypot(d.x, d.y, d.z);
   const u = size > SAME_POINT ? { x: d.x / size, y: d.y / size, z: d.z / size } : alone;
   return { x: from.x + distance * u.x, y: from.y + distance * u.y, z: from.z + distance * u.z };

@@ -12,7 +12,12 @@ import { pressPlay } from './play';
 
 /** A button that starts from a preset (p, q, t and the way). */
 export function presetButton(kit: SlerpKit, preset: Preset): HTMLButtonElement {
-  const button = el('button', { type: 'button', className: 'button', text: kit.t(`slerp.preset.${preset.id}`), 'data-preset': preset.id });
+  const button = el('button', {
+    type: 'button',
+    className: 'button',
+    text: kit.t(`slerp.preset.${preset.id}`),
+    'data-preset': preset.id,
+  });
   button.addEventListener('click', () => kit.input(presetPatch(preset)));
   return button;
 }
@@ -27,20 +32,40 @@ export function tSection(kit: SlerpKit): void {
     play.addEventListener('click', () => pressPlay(kit));
     const s = el('output', { className: 'slerp-readout', 'data-readout': 's' });
     const coefficients = el('p', { className: 'slerp-readout-line', 'data-readout': 'coefficients' });
-    const presets = el('div', { className: 'panel-row slerp-presets' }, el('p', { className: 'hint', text: t('slerp.presets') }), ...PRESETS.map((preset) => presetButton(kit, preset)));
+    const presets = el(
+      'div',
+      { className: 'panel-row slerp-presets' },
+      el('p', { className: 'hint', text: t('slerp.presets') }),
+      ...PRESETS.map((preset) => presetButton(kit, preset)),
+    );
     // The S³ camera: pressing the framing in use aims it again (after an orbit), hence buttons rather than a radio group.
     const frames = FRAMES.map((frame) => {
-      const button = el('button', { type: 'button', className: 'button', text: t(`slerp.frame.${frame}`), 'data-frame': frame });
+      const button = el('button', {
+        type: 'button',
+        className: 'button',
+        text: t(`slerp.frame.${frame}`),
+        'data-frame': frame,
+      });
       button.addEventListener('click', () => kit.input({ frame, reframe: kit.state.reframe + 1 }));
       return button;
     });
     root.append(
-      el('div', { className: 'panel-row slerp-play' }, play, el('p', { className: 'hint', text: t(kit.reducedMotion ? 'slerp.play.reducedHint' : 'slerp.play.hint') })),
+      el(
+        'div',
+        { className: 'panel-row slerp-play' },
+        play,
+        el('p', { className: 'hint', text: t(kit.reducedMotion ? 'slerp.play.reducedHint' : 'slerp.play.hint') }),
+      ),
       // Notation, the same in every language.
       el('p', { className: 'slerp-readout-line' }, el('span', { text: 's = slerp(p, q, t) =' }), ' ', s),
       coefficients,
       presets,
-      el('div', { className: 'panel-row slerp-frames', role: 'group', 'aria-label': t('slerp.frame.legend') }, el('p', { className: 'hint', text: t('slerp.frame.legend') }), ...frames),
+      el(
+        'div',
+        { className: 'panel-row slerp-frames', role: 'group', 'aria-label': t('slerp.frame.legend') },
+        el('p', { className: 'hint', text: t('slerp.frame.legend') }),
+        ...frames,
+      ),
     );
     return (model, state) => {
       const playing = kit.player.playing !== null;
@@ -75,11 +100,16 @@ export function shortSection(kit: SlerpKit): void {
     return (model, state) => {
       const { path } = model;
       dot.textContent = `p·q = ${fmt(path.dot)}`;
-      flip.textContent = path.farSide ? t(state.long ? 'slerp.short.longOn' : 'slerp.short.flip', { dot: fmt(path.dot), phi: fmtDeg(model.phiDeg) }) : '';
+      flip.textContent = path.farSide
+        ? t(state.long ? 'slerp.short.longOn' : 'slerp.short.flip', { dot: fmt(path.dot), phi: fmtDeg(model.phiDeg) })
+        : '';
       flip.hidden = !path.farSide;
       const theta = fmtDeg(model.thetaDeg);
       turns.textContent = path.farSide
-        ? t(state.long ? 'slerp.short.turnsLong' : 'slerp.short.turnsShort', { theta, other: fmtDeg(360 - model.thetaDeg) })
+        ? t(state.long ? 'slerp.short.turnsLong' : 'slerp.short.turnsShort', {
+            theta,
+            other: fmtDeg(360 - model.thetaDeg),
+          })
         : t(state.long ? 'slerp.short.longSame' : 'slerp.short.near', { theta });
     };
   });
@@ -89,12 +119,21 @@ export function shortSection(kit: SlerpKit): void {
 export function projectionSection(kit: SlerpKit): void {
   const { t } = kit;
   kit.section('panel', t('slerp.proj.section'), (root) => {
-    const poles = POLES.map((value) => ({ value, label: value === 'auto' ? t('slerp.proj.auto') : value.replace('-', '−'), title: t(`slerp.pole.${value}`) }));
+    const poles = POLES.map((value) => ({
+      value,
+      label: value === 'auto' ? t('slerp.proj.auto') : value.replace('-', '−'),
+      title: t(`slerp.pole.${value}`),
+    }));
     kit.choice(root, 'pole', t('slerp.proj.pole'), poles);
     const used = el('p', { className: 'slerp-readout-line', 'data-readout': 'pole' });
     const far = el('p', { className: 'hint', 'data-readout': 'far' });
     root.append(used, far, el('p', { className: 'hint', text: t('slerp.proj.grid') }));
-    kit.toggles(root, 'show', t('slerp.compare.legend'), COMPARISONS.map((value) => ({ value, label: t(`slerp.compare.${value}`) })));
+    kit.toggles(
+      root,
+      'show',
+      t('slerp.compare.legend'),
+      COMPARISONS.map((value) => ({ value, label: t(`slerp.compare.${value}`) })),
+    );
     return (model, state) => {
       const { pole } = model;
       used.textContent = t(state.pole === 'auto' ? 'slerp.proj.usedAuto' : 'slerp.proj.used', {

@@ -2,19 +2,23 @@ import type { Texts } from '../../app/chapter';
 import type { SlerpKey } from './text.en';
 
 const ko: Texts<SlerpKey> = {
-  'slerp.intro1': '단위 사원수는 4차원 단위 구 위에 있고, 구면 선형 보간(slerp)은 그 구면을 따라 움직입니다. p에서 q까지, 두 점을 지나는 대원을 따라 일정한 속도로 갑니다. 강의에서는 구의 단면 하나로 이 공식을 증명하는데, 여기서는 그 단면을 직접 움직여 보면서 구 전체의 그림과 그에 따라 회전하는 주전자를 함께 볼 수 있습니다.',
-  'slerp.intro2': 't를 움직이거나 p, q를 바꾸거나 원의 호를 따라 드래그해 보세요. 세 화면이 모두 같은 s를 따라 움직입니다. S³ 그림이 처음이라면, 조작부 아래의 준비 단계에서 원, 구, S³를 차례로 극에서 펼쳐 보세요.',
+  'slerp.intro1':
+    '단위 사원수는 4차원 단위 구 위에 있고, 구면 선형 보간(slerp)은 그 구면을 따라 움직입니다. p에서 q까지, 두 점을 지나는 대원을 따라 일정한 속도로 갑니다. 강의에서는 구의 단면 하나로 이 공식을 증명하는데, 여기서는 그 단면을 직접 움직여 보면서 구 전체의 그림과 그에 따라 회전하는 주전자를 함께 볼 수 있습니다.',
+  'slerp.intro2':
+    't를 움직이거나 p, q를 바꾸거나 원의 호를 따라 드래그해 보세요. 세 화면이 모두 같은 s를 따라 움직입니다. S³ 그림이 처음이라면, 조작부 아래의 준비 단계에서 원, 구, S³를 차례로 극에서 펼쳐 보세요.',
   'slerp.view.all': '전체',
   'slerp.view.circle': '대원',
   'slerp.view.sphere': 'S³',
   'slerp.view.teapot': '주전자',
   'slerp.view.warmup': '준비 단계',
-  'slerp.circle.label': 'p와 q를 지나는 대원: p, q, 보간된 s, 각 φ, 그리고 높이 h₁, h₂와 함께 그린 평행사변형 s = l₁p + l₂q',
+  'slerp.circle.label':
+    'p와 q를 지나는 대원: p, q, 보간된 s, 각 φ, 그리고 높이 h₁, h₂와 함께 그린 평행사변형 s = l₁p + l₂q',
   'slerp.circle.caption': 'p와 q를 지나는 대원 (그림 11.11 (b))',
   'slerp.circle.keySlerp': 't = 0, 0.1, …, 1에서의 slerp (안쪽)',
   'slerp.circle.keyNlerp': '같은 t에서의 nlerp (바깥쪽)',
   'slerp.circle.keyLerp': '같은 t에서의 lerp (현 위)',
-  'slerp.sphere.label': '단위 사원수 전체인 4차원 단위 구(S³)를 입체 사영으로 3차원에 옮긴 그림: p, q, −p, −q, slerp 호와 s, 그리고 ±1, ±i, ±j, ±k가 놓이는 곳',
+  'slerp.sphere.label':
+    '단위 사원수 전체인 4차원 단위 구(S³)를 입체 사영으로 3차원에 옮긴 그림: p, q, −p, −q, slerp 호와 s, 그리고 ±1, ±i, ±j, ±k가 놓이는 곳',
   'slerp.sphere.caption': '극 {pole}에서 입체 사영한 S³',
   'slerp.legend.arc': 'slerp, t 0.1마다 점',
   'slerp.legend.rings': 'nlerp, 같은 t',
@@ -40,14 +44,20 @@ const ko: Texts<SlerpKey> = {
   'slerp.pause': '일시 정지',
   'slerp.step': 't를 0.1씩 증가',
   'slerp.play.hint': '재생을 누르면 t가 4초 동안 0에서 1까지 움직입니다. 원의 호를 따라 드래그해도 됩니다.',
-  'slerp.play.reducedHint': '시스템에서 움직임 줄이기를 켜 두었기 때문에 재생 버튼은 t를 0.1씩 올립니다. 원의 호를 따라 드래그해도 됩니다.',
+  'slerp.play.reducedHint':
+    '시스템에서 움직임 줄이기를 켜 두었기 때문에 재생 버튼은 t를 0.1씩 올립니다. 원의 호를 따라 드래그해도 됩니다.',
   'slerp.short.section': '최단 경로',
-  'slerp.short.flip': 'p·q = {dot} < 0입니다. 4차원 단위 구 위에서 q가 p로부터 90°보다 멀리 있다는 뜻입니다. 그래서 slerp는 q 대신 같은 자세를 나타내는 −q로 가고, 경로는 짧은 호가 됩니다(φ = {phi}). 빨간 호는 택하지 않은 쪽 경로입니다.',
-  'slerp.short.longOn': 'p·q = {dot} < 0인데 긴 경로를 선택했습니다. slerp는 주어진 q 그대로 가므로 φ = {phi} > 90°입니다. 빨간 호가 −q로 가는 짧은 경로입니다.',
+  'slerp.short.flip':
+    'p·q = {dot} < 0입니다. 4차원 단위 구 위에서 q가 p로부터 90°보다 멀리 있다는 뜻입니다. 그래서 slerp는 q 대신 같은 자세를 나타내는 −q로 가고, 경로는 짧은 호가 됩니다(φ = {phi}). 빨간 호는 택하지 않은 쪽 경로입니다.',
+  'slerp.short.longOn':
+    'p·q = {dot} < 0인데 긴 경로를 선택했습니다. slerp는 주어진 q 그대로 가므로 φ = {phi} > 90°입니다. 빨간 호가 −q로 가는 짧은 경로입니다.',
   'slerp.short.toggle': '긴 경로로 가기 (q의 부호를 바꾸지 않음)',
-  'slerp.short.turnsShort': '짧은 경로(현재): 주전자가 θ = {theta} 회전합니다. 긴 경로로 가도 같은 자세에 도착하지만, 반대 방향으로 360° − θ = {other} 돌아갑니다.',
-  'slerp.short.turnsLong': '긴 경로(현재): 주전자가 반대 방향으로 360° − θ = {other} 돌아서, θ = {theta} 도는 짧은 경로와 같은 자세에 도착합니다.',
-  'slerp.short.longSame': 'p·q ≥ 0이므로 q가 이미 p 쪽에 있습니다. 여기서는 긴 경로도 같은 경로입니다(θ = {theta}). p·q < 0이 되면 차이가 생깁니다.',
+  'slerp.short.turnsShort':
+    '짧은 경로(현재): 주전자가 θ = {theta} 회전합니다. 긴 경로로 가도 같은 자세에 도착하지만, 반대 방향으로 360° − θ = {other} 돌아갑니다.',
+  'slerp.short.turnsLong':
+    '긴 경로(현재): 주전자가 반대 방향으로 360° − θ = {other} 돌아서, θ = {theta} 도는 짧은 경로와 같은 자세에 도착합니다.',
+  'slerp.short.longSame':
+    'p·q ≥ 0이므로 q가 이미 p 쪽에 있습니다. 여기서는 긴 경로도 같은 경로입니다(θ = {theta}). p·q < 0이 되면 차이가 생깁니다.',
   'slerp.short.near': 'p·q ≥ 0: q가 이미 p 쪽에 있고, 이 경로로 주전자는 θ = {theta} 회전합니다.',
   'slerp.proj.section': '4차원 단위 구(S³)를 3차원으로',
   'slerp.proj.pole': '사영의 극',
@@ -62,18 +72,23 @@ const ko: Texts<SlerpKey> = {
   'slerp.pole.k': 'k = (0, 0, 1, 0), 곧 z축에 대한 반 바퀴 회전이 무한대로 갑니다',
   'slerp.pole.-k': '−k = (0, 0, −1, 0)이 무한대로 갑니다',
   'slerp.proj.used': '극 {pole}: 모든 점을 {value}에서 사영합니다.',
-  'slerp.proj.usedAuto': '자동으로 고른 극: {pole}. p와 q가 움직이면 극이 바뀌어 그림이 튈 수 있습니다. 그림을 고정하려면 극을 직접 고르세요.',
+  'slerp.proj.usedAuto':
+    '자동으로 고른 극: {pole}. p와 q가 움직이면 극이 바뀌어 그림이 튈 수 있습니다. 그림을 고정하려면 극을 직접 고르세요.',
   'slerp.proj.far': '극에 가까워서 무한대로 향하는 화살표로 그린 점: {names}.',
   'slerp.proj.atPole': '극 위에 있는 점(사영하면 무한원점): {names}.',
   'slerp.proj.allNear': '표시된 점은 모두 극에서 충분히 떨어져 있습니다.',
-  'slerp.proj.grid': '흐린 보조선: x, y, z축에 대한 회전들이 이루는 원(빨강, 초록, 파랑, ±1에서 만남)과, 모든 반 바퀴 회전이 모인 구 w = 0(회색)입니다. ±1, ±i, ±j, ±k는 놓이는 곳에 이름을 붙였습니다. slerp 경로를 포함해 S³의 대원은 모두 원이나 직선으로 보입니다. 드래그해서 시점을 돌려 보세요.',
+  'slerp.proj.grid':
+    '흐린 보조선: x, y, z축에 대한 회전들이 이루는 원(빨강, 초록, 파랑, ±1에서 만남)과, 모든 반 바퀴 회전이 모인 구 w = 0(회색)입니다. ±1, ±i, ±j, ±k는 놓이는 곳에 이름을 붙였습니다. slerp 경로를 포함해 S³의 대원은 모두 원이나 직선으로 보입니다. 드래그해서 시점을 돌려 보세요.',
   'slerp.compare.legend': '비교 대상',
   'slerp.compare.nlerp': 'nlerp: 같은 호, 고르지 않은 속도 (고리 표시)',
   'slerp.compare.lerp': 'lerp: 구 안쪽을 지나는 직선 현',
   'slerp.proof.section': '증명과 실시간 값',
-  'slerp.proof.hint': '강의에서는 두 키를 q와 r이라 부르는데, 여기서는 p와 q입니다. s를 평행사변형 법칙 s = l₁p + l₂q (11.23)로 분해합니다. sin φ = h₁/l₁이고 h₁ = sin(φ(1−t))이므로 l₁ (11.24)을 얻고, l₂ (11.25)도 같은 방법으로 구합니다.',
-  'slerp.proof.fallback': 'p·q가 1에 너무 가까워서 slerp가 대체 계산을 씁니다. 정규화한 선형 보간으로, l₁ = 1 − t, l₂ = t입니다.',
-  'slerp.proof.antipodal': '긴 경로에서 q = −p인 경우: p를 지나는 대원은 모두 −p도 지나므로, 그림에서는 p와 p에 수직인 방향 e₂를 지나는 대원 하나를 고르고 s = cos(πt)·p + sin(πt)·e₂로 계산합니다.',
+  'slerp.proof.hint':
+    '강의에서는 두 키를 q와 r이라 부르는데, 여기서는 p와 q입니다. s를 평행사변형 법칙 s = l₁p + l₂q (11.23)로 분해합니다. sin φ = h₁/l₁이고 h₁ = sin(φ(1−t))이므로 l₁ (11.24)을 얻고, l₂ (11.25)도 같은 방법으로 구합니다.',
+  'slerp.proof.fallback':
+    'p·q가 1에 너무 가까워서 slerp가 대체 계산을 씁니다. 정규화한 선형 보간으로, l₁ = 1 − t, l₂ = t입니다.',
+  'slerp.proof.antipodal':
+    '긴 경로에서 q = −p인 경우: p를 지나는 대원은 모두 −p도 지나므로, 그림에서는 p와 p에 수직인 방향 e₂를 지나는 대원 하나를 고르고 s = cos(πt)·p + sin(πt)·e₂로 계산합니다.',
   'slerp.proof.arbitrary': 'q = ±p: p와 q를 포함하는 평면이 여러 개이므로 그림에서는 그중 하나를 씁니다.',
   'slerp.speed.section': '속도: slerp, nlerp, lerp 비교',
   'slerp.speed.turnPlot': 't에 따라 p에서부터 회전한 각',
@@ -84,19 +99,28 @@ const ko: Texts<SlerpKey> = {
   'slerp.speed.key.nlerp': 'nlerp: 휘어짐, 양 끝에서 느리고 가운데서 빠름',
   'slerp.speed.key.lerp': '‖lerp‖: 1보다 작아짐',
   'slerp.speed.undefined': '정의되지 않음',
-  'slerp.speed.nowBoth': 't = {t}에서 주전자는 slerp로 {slerp}, nlerp로 {nlerp} 회전했습니다. 현재 각속도: slerp는 t 한 단위당 {rate}(모든 t에서 같음), nlerp는 {nrate}입니다.',
-  'slerp.speed.now': 't = {t}에서 주전자는 slerp로 {slerp} 회전했습니다. 각속도는 t 한 단위당 {rate}이며, 모든 t에서 같습니다.',
-  'slerp.speed.norm': '‖lerp(t)‖ = {norm}입니다. 가장 작은 값은 t = ½일 때의 cos(φ/2) = {min}입니다. lerp의 점을 그 크기로 나누면 nlerp의 점이 됩니다.',
+  'slerp.speed.nowBoth':
+    't = {t}에서 주전자는 slerp로 {slerp}, nlerp로 {nlerp} 회전했습니다. 현재 각속도: slerp는 t 한 단위당 {rate}(모든 t에서 같음), nlerp는 {nrate}입니다.',
+  'slerp.speed.now':
+    't = {t}에서 주전자는 slerp로 {slerp} 회전했습니다. 각속도는 t 한 단위당 {rate}이며, 모든 t에서 같습니다.',
+  'slerp.speed.norm':
+    '‖lerp(t)‖ = {norm}입니다. 가장 작은 값은 t = ½일 때의 cos(φ/2) = {min}입니다. lerp의 점을 그 크기로 나누면 nlerp의 점이 됩니다.',
   'slerp.speed.hint': '각은 두 자세 사이의 회전각(angleBetween)이며, 경로를 따라 잽니다.',
-  'slerp.speed.gapSmall': '휘어짐은 각이 클 때만 눈에 띕니다. 이 경로에서 nlerp가 slerp보다 뒤처지는 각은 최대 {gap}입니다(t = {t}). 전체 회전 중 비율로는 {share}이므로 그래프에서 알아보기에는 너무 작습니다. φ가 150°에 가까운 경로에서는 뚜렷하게 보입니다:',
-  'slerp.speed.gapPlain': '이 경로에서 nlerp가 slerp보다 뒤처지는 각은 최대 {gap}입니다(t = {t}). 전체 회전 중 비율로는 {share}이므로 휘어짐이 뚜렷합니다. φ가 작아지면 빠르게 줄어듭니다.',
+  'slerp.speed.gapSmall':
+    '휘어짐은 각이 클 때만 눈에 띕니다. 이 경로에서 nlerp가 slerp보다 뒤처지는 각은 최대 {gap}입니다(t = {t}). 전체 회전 중 비율로는 {share}이므로 그래프에서 알아보기에는 너무 작습니다. φ가 150°에 가까운 경로에서는 뚜렷하게 보입니다:',
+  'slerp.speed.gapPlain':
+    '이 경로에서 nlerp가 slerp보다 뒤처지는 각은 최대 {gap}입니다(t = {t}). 전체 회전 중 비율로는 {share}이므로 휘어짐이 뚜렷합니다. φ가 작아지면 빠르게 줄어듭니다.',
   'slerp.near.section': 'p ≈ q일 때: sin φ → 0',
-  'slerp.near.fallback': '지금 slerp는 대체 계산을 쓰고 있습니다. p·q > {threshold}이므로 정규화한 선형 보간(l₁ = 1 − t = {l1}, l₂ = t = {l2})을 돌려주고, sin φ로 나누지 않습니다. 이렇게 가까우면 두 결과의 차이는 배정밀도 실수로 나타낼 수 있는 것보다도 훨씬 작습니다.',
-  'slerp.near.accurate': 'sin φ가 아주 작지만, φ를 acos(p·q)가 아니라 안정적인 2·atan2(|p − q|, |p + q|)로 구하므로 공식이 여전히 정확하게 성립합니다.',
+  'slerp.near.fallback':
+    '지금 slerp는 대체 계산을 쓰고 있습니다. p·q > {threshold}이므로 정규화한 선형 보간(l₁ = 1 − t = {l1}, l₂ = t = {l2})을 돌려주고, sin φ로 나누지 않습니다. 이렇게 가까우면 두 결과의 차이는 배정밀도 실수로 나타낼 수 있는 것보다도 훨씬 작습니다.',
+  'slerp.near.accurate':
+    'sin φ가 아주 작지만, φ를 acos(p·q)가 아니라 안정적인 2·atan2(|p − q|, |p + q|)로 구하므로 공식이 여전히 정확하게 성립합니다.',
   'slerp.near.normal': 'sin φ = {sin}이므로 0에서 충분히 멀어, 공식을 그대로 씁니다. 위의 “p ≈ q” 예제를 눌러 보세요.',
   'slerp.near.naive': 'φ = acos(p·q)로 계산하는 단순한 구현도 여기서는 같은 값(l₁ = {l1}, l₂ = {l2})을 얻습니다.',
-  'slerp.near.naiveDigits': 'φ = acos(p·q)로 계산하는 단순한 구현은 φ = {stable} rad 대신 {phi} rad를 얻습니다. p·q가 1에 가까우면 acos는 φ의 유효 숫자를 절반쯤 잃습니다(상대 오차 {error}). 이때 l₁ = {l1}, l₂ = {l2}입니다.',
-  'slerp.near.naiveNaN': 'φ = acos(p·q)로 계산하는 단순한 구현은 여기서 φ = {phi}인 값을 얻고 0을 0으로 나누게 되어, l₁과 l₂가 NaN이 됩니다.',
+  'slerp.near.naiveDigits':
+    'φ = acos(p·q)로 계산하는 단순한 구현은 φ = {stable} rad 대신 {phi} rad를 얻습니다. p·q가 1에 가까우면 acos는 φ의 유효 숫자를 절반쯤 잃습니다(상대 오차 {error}). 이때 l₁ = {l1}, l₂ = {l2}입니다.',
+  'slerp.near.naiveNaN':
+    'φ = acos(p·q)로 계산하는 단순한 구현은 여기서 φ = {phi}인 값을 얻고 0을 0으로 나누게 되어, l₁과 l₂가 NaN이 됩니다.',
   'slerp.warm.section': '준비 단계: 극에서 구를 펼치기',
   'slerp.warm.step': '단계',
   'slerp.warm.step.1': '1 · 원 → 직선',
@@ -106,20 +130,29 @@ const ko: Texts<SlerpKey> = {
   'slerp.warm.again': '처음부터 다시 하기',
   'slerp.warm.angle': 'α: 맨 위에서 잰 u의 각',
   'slerp.warm.label': '입체 사영: 아래쪽의 극 N, 점 u, 그리고 N에서 u를 지나 u가 놓이는 점 u′까지 그은 직선',
-  'slerp.warm.text.1': '아래쪽에 극 N이 있는 원입니다. N에서 원 위의 점 u를 지나는 직선을 그으면, 그 직선이 중심을 지나는 가로선과 만나는 곳 u′에 u가 놓입니다. 맨 위의 점은 0에, 양옆의 두 점은 제자리에 놓이고, u가 N에 가까워질수록 u′는 멀리 달아납니다. N만은 놓일 곳이 없어 무한대로 갑니다.',
-  'slerp.warm.text.2': '한 차원 올라가면 구와, 그 적도를 지나는 평면입니다. N에서 u를 지나는 같은 직선이 u를 평면 위에 놓습니다. 맨 위의 점은 중심에, 적도는 제자리에 놓이고, 위도선은 모두 원으로 놓이는데 N에 가까울수록 큰 원이 됩니다. 이번에도 N만 놓일 곳이 없어 무한대로 갑니다.',
-  'slerp.warm.text.3': '한 번 더 올라가면, 단위 사원수 (x, y, z, w) 전체인 4차원 단위 구(S³)를 극 −1에서 우리의 3차원 공간으로 펼칩니다. 4차원에서 그 직선을 그릴 수는 없지만 규칙은 같습니다. 나머지 좌표를 1 + (마지막 좌표)로 나눕니다. 회전이 전혀 없는 1은 중심에, 모든 반 바퀴 회전(w = 0)은 단위 구면에 놓이고, 어떤 축에 대해 θ만큼 도는 회전은 그 축 방향으로 tan(θ/4)만큼 떨어진 곳에 놓입니다. 여기서 u는 x축에 대해 θ = 2α만큼 도는 회전입니다.',
+  'slerp.warm.text.1':
+    '아래쪽에 극 N이 있는 원입니다. N에서 원 위의 점 u를 지나는 직선을 그으면, 그 직선이 중심을 지나는 가로선과 만나는 곳 u′에 u가 놓입니다. 맨 위의 점은 0에, 양옆의 두 점은 제자리에 놓이고, u가 N에 가까워질수록 u′는 멀리 달아납니다. N만은 놓일 곳이 없어 무한대로 갑니다.',
+  'slerp.warm.text.2':
+    '한 차원 올라가면 구와, 그 적도를 지나는 평면입니다. N에서 u를 지나는 같은 직선이 u를 평면 위에 놓습니다. 맨 위의 점은 중심에, 적도는 제자리에 놓이고, 위도선은 모두 원으로 놓이는데 N에 가까울수록 큰 원이 됩니다. 이번에도 N만 놓일 곳이 없어 무한대로 갑니다.',
+  'slerp.warm.text.3':
+    '한 번 더 올라가면, 단위 사원수 (x, y, z, w) 전체인 4차원 단위 구(S³)를 극 −1에서 우리의 3차원 공간으로 펼칩니다. 4차원에서 그 직선을 그릴 수는 없지만 규칙은 같습니다. 나머지 좌표를 1 + (마지막 좌표)로 나눕니다. 회전이 전혀 없는 1은 중심에, 모든 반 바퀴 회전(w = 0)은 단위 구면에 놓이고, 어떤 축에 대해 θ만큼 도는 회전은 그 축 방향으로 tan(θ/4)만큼 떨어진 곳에 놓입니다. 여기서 u는 x축에 대해 θ = 2α만큼 도는 회전입니다.',
   'slerp.warm.at': 'u′는 중심에서 {r} 떨어져 있습니다. tan(α/2) = {r}입니다.',
   'slerp.warm.atPole': 'u가 바로 극 N입니다. 놓일 곳이 없어 무한대로 갑니다.',
   'slerp.warm.turn': 'u는 x축에 대해 θ = 2α = {theta} 회전하고, x축 방향으로 tan(θ/4) = {r}인 곳에 놓입니다.',
   'slerp.warm.turnPole': 'u는 360° 한 바퀴 회전인 −1, 곧 극 자신이므로 무한대로 갑니다.',
-  'slerp.warm.viewPole': '위의 S³ 화면은 극 {pole}에서 사영한 그림이며, 중심에 놓인 점은 {centre}입니다. 극 −1에서 사영하면 바로 이 그림이 됩니다.',
-  'slerp.warm.viewPoleValue': '위의 S³ 화면은 극 {value}에서 사영한 그림입니다. 극 −1에서 사영하면 바로 이 그림이 됩니다.',
+  'slerp.warm.viewPole':
+    '위의 S³ 화면은 극 {pole}에서 사영한 그림이며, 중심에 놓인 점은 {centre}입니다. 극 −1에서 사영하면 바로 이 그림이 됩니다.',
+  'slerp.warm.viewPoleValue':
+    '위의 S³ 화면은 극 {value}에서 사영한 그림입니다. 극 −1에서 사영하면 바로 이 그림이 됩니다.',
   'slerp.warm.usePole': '극 −1로 S³ 화면 보기',
-  'slerp.prose1': '그림 11.11 (b)는 4차원 단위 구를 0, p, q를 지나는 평면으로 자른 단면, 즉 대원입니다. p는 각 0에, q는 cos φ = p·q인 각 φ에, s는 각 φt에 있습니다. s를 p 방향과 q 방향으로 분해하면 평행사변형이 생깁니다. p 방향의 변 l₁이 s를 q의 직선으로부터 높이 h₁ = sin(φ(1−t))까지 올려야 하므로 l₁ sin φ = h₁이 됩니다. 증명은 이것이 전부입니다.',
-  'slerp.prose2': '입체 사영은 지도가 지구본을 평면에 펼치듯 S³ 전체를 3차원 공간에 펼칩니다. 극이라는 한 점만 무한대로 가고, 대원은 모두 원이나 직선이 됩니다. q와 −q는 구 위의 서로 다른 두 점이지만 주전자의 자세로는 같습니다. 이 이중 피복 때문에 slerp는 p·q의 부호를 확인합니다.',
-  'slerp.prose3': 'p·q < 0일 때 q로 바로 가면 구 위에서 90°가 넘는 긴 호를 지나게 됩니다. 그러면 주전자는 θ 대신 반대 방향으로 360° − θ를 돌아서 같은 자세에 도착합니다. q의 부호를 바꾸면 짧은 호를 택하게 됩니다.',
-  'slerp.prose4': 'nlerp는 직선 현을 정규화하므로 점들이 같은 호 위에 놓이지만, t를 같은 간격으로 나누어도 점들이 양 끝에 몰립니다. 각이 작으면 차이가 아주 작아서 게임에서는 nlerp를 많이 쓰지만, 각속도가 일정한 것은 slerp뿐입니다.',
+  'slerp.prose1':
+    '그림 11.11 (b)는 4차원 단위 구를 0, p, q를 지나는 평면으로 자른 단면, 즉 대원입니다. p는 각 0에, q는 cos φ = p·q인 각 φ에, s는 각 φt에 있습니다. s를 p 방향과 q 방향으로 분해하면 평행사변형이 생깁니다. p 방향의 변 l₁이 s를 q의 직선으로부터 높이 h₁ = sin(φ(1−t))까지 올려야 하므로 l₁ sin φ = h₁이 됩니다. 증명은 이것이 전부입니다.',
+  'slerp.prose2':
+    '입체 사영은 지도가 지구본을 평면에 펼치듯 S³ 전체를 3차원 공간에 펼칩니다. 극이라는 한 점만 무한대로 가고, 대원은 모두 원이나 직선이 됩니다. q와 −q는 구 위의 서로 다른 두 점이지만 주전자의 자세로는 같습니다. 이 이중 피복 때문에 slerp는 p·q의 부호를 확인합니다.',
+  'slerp.prose3':
+    'p·q < 0일 때 q로 바로 가면 구 위에서 90°가 넘는 긴 호를 지나게 됩니다. 그러면 주전자는 θ 대신 반대 방향으로 360° − θ를 돌아서 같은 자세에 도착합니다. q의 부호를 바꾸면 짧은 호를 택하게 됩니다.',
+  'slerp.prose4':
+    'nlerp는 직선 현을 정규화하므로 점들이 같은 호 위에 놓이지만, t를 같은 간격으로 나누어도 점들이 양 끝에 몰립니다. 각이 작으면 차이가 아주 작아서 게임에서는 nlerp를 많이 쓰지만, 각속도가 일정한 것은 slerp뿐입니다.',
 };
 
 export default ko;
