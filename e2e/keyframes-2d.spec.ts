@@ -102,7 +102,7 @@ test('a key goes in at the current t without changing the motion, and comes out 
   const added = await state(page);
   expect(added.keys[1]).toEqual([-4, -0.5, 45]);
   expect(added).toMatchObject({ key: 1, times: [0, 0.25, 0.5, 1], theta: 45, segment: 1, u: 0 });
-  expect((await hashParams(page)).get('times')).toBe('0,0.25,0.5,1');
+  await expect.poll(async () => (await hashParams(page)).get('times')).toBe('0,0.25,0.5,1');
   // t is on the new key now: no second key there.
   await expect(page.getByRole('button', { name: 'Add a key at t' })).toBeDisabled();
   await expect(page.locator('.track-why')).toHaveText(

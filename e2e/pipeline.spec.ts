@@ -166,7 +166,7 @@ test('a key set by axis and angle, and by dragging the gizmo; a key in at t and 
   await page.getByRole('button', { name: 'Add a key at t' }).click();
   await expect.poll(async () => (await state(page)).keys).toHaveLength(5);
   expect((await state(page)).q).toEqual(before);
-  expect((await hashParams(page)).get('times')).toBe('0,0.3333,0.5,0.6667,1');
+  await expect.poll(async () => (await hashParams(page)).get('times')).toBe('0,0.3333,0.5,0.6667,1');
   await page.getByRole('button', { name: 'Remove k₂' }).click();
   await expect.poll(async () => (await state(page)).keys).toHaveLength(4);
 });

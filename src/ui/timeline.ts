@@ -214,6 +214,57 @@ export interface TrackControlsState {
   readonly chosenName: string;
 }
 
+/** What a keyframe chapter's kit gives its track controls (see keyTrackControls). */
+export interface KeyTrackHost {
+  readonly state: KeyframeState;
+  input(patch: Partial<KeyframeState>): void;
+}
+
+/**
+ * A keyframe chapter's track controls: the labels are its own texts `<ns>.play`, `<ns>.pause`, `<ns>.prevKey`,
+ * `<ns>.nextKey`, `<ns>.prev<Step>` / `<ns>.next<Step>` (Step: Frame or Sample), `<ns>.addKey`, `<ns>.removeKey`
+ * ({key}), `<ns>.full` ({max}), `<ns>.atKey` and `<ns>.fewest` ({min}); a key goes in at t with the values
+ * `current()` gives, and the chosen key comes out, within the limits of `spec`.
+ */
+export function keyTrackControls(
+  kit: KeyTrackHost,
+  text: (key: string, vars?: Readonly<Record<string, string | number>>) => string,
+  {
+    ns,
+    step,
+    spec,
+    current,
+    onPlay,
+  }: { ns: string; step: 'Frame' | 'Sample'; spec: KeysParam; current: () => readonly number[]; onPlay: () => void },
+): ReturnType<typeof createTrackControls> {
+  const label = (name: string, vars?: Readonly<Record<string, string | number>>) => text(`${ns}.${name}`, vars);
+  return createTrackControls({
+    labels: {
+      play: label('play'),
+      pause: label('pause'),
+      prevKey: label('prevKey'),
+      nextKey: label('nextKey'),
+      prevStep: label(`prev${step}`),
+      nextStep: label(`next${step}`),
+      addKey: label('addKey'),
+      removeKey: (key) => label('removeKey', { key }),
+      full: label('full', { max: spec.maxKeys }),
+      atKey: label('atKey'),
+      fewest: label('fewest', { min: spec.minKeys }),
+    },
+    onPlay,
+    onSeek: (time) => kit.input({ t: time }),
+    onAddKey: () => {
+      const patch = addKeyPatch(kit.state, current(), spec);
+      if (patch) kit.input(patch);
+    },
+    onRemoveKey: () => {
+      const patch = removeKeyPatch(kit.state, spec);
+      if (patch) kit.input(patch);
+    },
+  });
+}
+
 /**
  * The buttons that drive a track, built from data: play, to the previous or
  * next key, to the previous or next frame (or sample), a key in at t, the
@@ -322,6 +373,26 @@ const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
 /** "k₁₂": a letter with an index as subscript digits (a key's name). */
 export const subscripted = (letter: string, index: number): string =>
   letter + String(index).replace(/\d/g, (d) => SUBSCRIPTS[Number(d)]!);
+
+/**
+ * A keyframe chapter's timeline, wired to its kit: scrubbing sets t, a key's mark chooses it and goes to its
+ * time, and dragging a key's mark moves its time, carrying t with it so that its pose stays the one shown.
+ */
+export function createKeyTimeline(
+  kit: KeyTrackHost & { readonly model: { readonly times: readonly number[] } },
+  label: string,
+): Timeline {
+  return createTimeline({
+    label,
+    keyName: (index) => subscripted('k', index),
+    onScrub: (time) => kit.input({ t: time }),
+    onKey: (index) => kit.input({ key: index, t: kit.model.times[index]! }),
+    onKeyTime: (index, time) => {
+      const patch = keyTimePatch(kit.state, index, time, KEY_DRAG_GAP);
+      kit.input({ ...patch, t: keyTimesOf({ keys: kit.state.keys, ...patch })[index]! });
+    },
+  });
+}
 
 export function createTimeline(options: TimelineOptions): Timeline {
   const root = svg('svg', { class: 'timeline-svg', role: 'img', 'aria-label': options.label });

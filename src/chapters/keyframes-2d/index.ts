@@ -7,7 +7,7 @@
  */
 import { defineChapter } from '../../app/chapter';
 import { el } from '../../ui/dom';
-import { KEY_DRAG_GAP, createTimeline, keyPatch, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
+import { createKeyTimeline, keyPatch } from '../../ui/timeline';
 import { keyframes2dModel, keysSpec, params, publishKeyframes2d } from './model';
 import { createPlaneFigure } from './plane';
 import { formulaSection, framesSection, keysSection, play, timeSection } from './sections';
@@ -31,17 +31,7 @@ export default defineChapter({
       onTurn: (index, angle) =>
         kit.input(keyPatch(kit.state, index, [...kit.state.keys[index]!.slice(0, 2), angle], keysSpec)),
     });
-    const timeline = createTimeline({
-      label: t('keyframes-2d.timeline.label'),
-      keyName: (index) => subscripted('k', index),
-      onScrub: (time) => kit.input({ t: time }),
-      onKey: (index) => kit.input({ key: index, t: kit.model.times[index]! }),
-      // The key carries t with it, so that its pose stays the one shown.
-      onKeyTime: (index, time) => {
-        const patch = keyTimePatch(kit.state, index, time, KEY_DRAG_GAP);
-        kit.input({ ...patch, t: keyTimesOf({ keys: kit.state.keys, ...patch })[index]! });
-      },
-    });
+    const timeline = createKeyTimeline(kit, t('keyframes-2d.timeline.label'));
     const view = el('div', { className: 'kf2d-view' }, figure.element, timeline.element);
     kit.stage.append(view);
     kit.region('plane', view);

@@ -9,15 +9,7 @@ import { el } from '../../ui/dom';
 import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
-import {
-  addKeyPatch,
-  createTrackControls,
-  keyTimePatch,
-  keyValuePatch,
-  removeKeyPatch,
-  subscripted,
-  togglePlay,
-} from '../../ui/timeline';
+import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted, togglePlay } from '../../ui/timeline';
 import { degrees, lerpTex, plain, segmentTex } from '../../ui/trackTex';
 import { EXTENT, keysSpec, type Keyframes2dKit } from './model';
 
@@ -32,31 +24,12 @@ export function timeSection(kit: Keyframes2dKit): void {
   const { t } = kit;
   kit.section('primary', t('keyframes-2d.time'), (root) => {
     kit.sliders(root, [{ key: 't', label: t('keyframes-2d.t'), step: 0.001 }]);
-    const controls = createTrackControls({
-      labels: {
-        play: t('keyframes-2d.play'),
-        pause: t('keyframes-2d.pause'),
-        prevKey: t('keyframes-2d.prevKey'),
-        nextKey: t('keyframes-2d.nextKey'),
-        prevStep: t('keyframes-2d.prevFrame'),
-        nextStep: t('keyframes-2d.nextFrame'),
-        addKey: t('keyframes-2d.addKey'),
-        removeKey: (key) => t('keyframes-2d.removeKey', { key }),
-        full: t('keyframes-2d.full', { max: keysSpec.maxKeys }),
-        atKey: t('keyframes-2d.atKey'),
-        fewest: t('keyframes-2d.fewest', { min: keysSpec.minKeys }),
-      },
+    const controls = keyTrackControls(kit, t as (key: string) => string, {
+      ns: 'keyframes-2d',
+      step: 'Frame',
+      spec: keysSpec,
+      current: () => [kit.model.now.x, kit.model.now.y, kit.model.now.angle],
       onPlay: () => play(kit),
-      onSeek: (time) => kit.input({ t: time }),
-      onAddKey: () => {
-        const { now } = kit.model;
-        const patch = addKeyPatch(kit.state, [now.x, now.y, now.angle], keysSpec);
-        if (patch) kit.input(patch);
-      },
-      onRemoveKey: () => {
-        const patch = removeKeyPatch(kit.state, keysSpec);
-        if (patch) kit.input(patch);
-      },
     });
     const where = el('p', { className: 'kf2d-readout', 'data-readout': 'segment' });
     const frame = el('p', { className: 'kf2d-readout', 'data-readout': 'frame' });

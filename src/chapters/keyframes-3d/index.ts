@@ -6,7 +6,7 @@
  * changing both, and the pose at t with the numbers of its segment.
  */
 import { defineChapter } from '../../app/chapter';
-import { KEY_DRAG_GAP, createTimeline, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
+import { createKeyTimeline } from '../../ui/timeline';
 import { keyframes3dModel, params, publishKeyframes3d } from './model';
 import { createKeyframes3dScene } from './scene';
 import {
@@ -58,16 +58,7 @@ export default defineChapter({
     );
     // Embedded, the graphs are a view in the stage (each graph shows t as a line; the timeline goes with the teapots).
     graphsSection(kit);
-    const timeline = createTimeline({
-      label: t('keyframes-3d.timeline.label'),
-      keyName: (index) => subscripted('k', index),
-      onScrub: (time) => kit.input({ t: time }),
-      onKey: (index) => kit.input({ key: index, t: kit.model.times[index]! }),
-      onKeyTime: (index, time) => {
-        const patch = keyTimePatch(kit.state, index, time, KEY_DRAG_GAP);
-        kit.input({ ...patch, t: keyTimesOf({ keys: kit.state.keys, ...patch })[index]! });
-      },
-    });
+    const timeline = createKeyTimeline(kit, t('keyframes-3d.timeline.label'));
     kit.stage.append(timeline.element);
     kit.region('timeline', timeline.element);
     kit.cleanup(timeline.dispose);

@@ -11,15 +11,7 @@ import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createStepper } from '../../ui/stepper';
-import {
-  addKeyPatch,
-  createTrackControls,
-  keyTimePatch,
-  keyValuePatch,
-  removeKeyPatch,
-  subscripted,
-  togglePlay,
-} from '../../ui/timeline';
+import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted, togglePlay } from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { createChannelGraphs } from './graphs';
 import { CHANNELS, INTERPOLATIONS, PLAY_SECONDS, keysSpec, params, type Keyframes3dKit } from './model';
@@ -32,30 +24,12 @@ export function timeSection(kit: Keyframes3dKit): void {
   const { t } = kit;
   kit.section('primary', t('keyframes-3d.time'), (root) => {
     kit.sliders(root, [{ key: 't', label: t('keyframes-3d.t'), step: 0.001 }]);
-    const controls = createTrackControls({
-      labels: {
-        play: t('keyframes-3d.play'),
-        pause: t('keyframes-3d.pause'),
-        prevKey: t('keyframes-3d.prevKey'),
-        nextKey: t('keyframes-3d.nextKey'),
-        prevStep: t('keyframes-3d.prevSample'),
-        nextStep: t('keyframes-3d.nextSample'),
-        addKey: t('keyframes-3d.addKey'),
-        removeKey: (key) => t('keyframes-3d.removeKey', { key }),
-        full: t('keyframes-3d.full', { max: keysSpec.maxKeys }),
-        atKey: t('keyframes-3d.atKey'),
-        fewest: t('keyframes-3d.fewest', { min: keysSpec.minKeys }),
-      },
+    const controls = keyTrackControls(kit, t as (key: string) => string, {
+      ns: 'keyframes-3d',
+      step: 'Sample',
+      spec: keysSpec,
+      current: () => kit.model.now.values,
       onPlay: () => play(kit),
-      onSeek: (time) => kit.input({ t: time }),
-      onAddKey: () => {
-        const patch = addKeyPatch(kit.state, kit.model.now.values, keysSpec);
-        if (patch) kit.input(patch);
-      },
-      onRemoveKey: () => {
-        const patch = removeKeyPatch(kit.state, keysSpec);
-        if (patch) kit.input(patch);
-      },
     });
     const where = el('p', { className: 'kf3d-readout', 'data-readout': 'segment' });
     const sample = el('p', { className: 'kf3d-readout', 'data-readout': 'sample' });

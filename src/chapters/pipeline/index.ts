@@ -9,7 +9,7 @@
  */
 import { defineChapter } from '../../app/chapter';
 import { fmt } from '../../ui/format';
-import { KEY_DRAG_GAP, createTimeline, keyPatch, keyTimePatch, keyTimesOf, subscripted } from '../../ui/timeline';
+import { createKeyTimeline, keyPatch, subscripted } from '../../ui/timeline';
 import { keysSpec, params, pipelineModel, publishPipeline } from './model';
 import { createPipelineScene } from './scene';
 import {
@@ -42,16 +42,7 @@ export default defineChapter({
     const scene = createPipelineScene(t, (q) =>
       kit.input(keyPatch(kit.state, kit.model.chosen, keyValues(q), keysSpec)),
     );
-    const timeline = createTimeline({
-      label: t('pipeline.timeline.label'),
-      keyName: (index) => subscripted('k', index),
-      onScrub: (time) => kit.input({ t: time }),
-      onKey: (index) => kit.input({ key: index, t: kit.model.times[index]! }),
-      onKeyTime: (index, time) => {
-        const patch = keyTimePatch(kit.state, index, time, KEY_DRAG_GAP);
-        kit.input({ ...patch, t: keyTimesOf({ keys: kit.state.keys, ...patch })[index]! });
-      },
-    });
+    const timeline = createKeyTimeline(kit, t('pipeline.timeline.label'));
     // One region for both 3D views (the played teapot and the chosen key): they go together.
     kit.stage.append(scene.element, timeline.element);
     kit.region('teapot', scene.element);

@@ -13,15 +13,7 @@ import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createQuatEditor } from '../../ui/quatEditor';
-import {
-  addKeyPatch,
-  createTrackControls,
-  keyPatch,
-  keyTimePatch,
-  removeKeyPatch,
-  subscripted,
-  togglePlay,
-} from '../../ui/timeline';
+import { keyPatch, keyTrackControls, keyTimePatch, subscripted, togglePlay } from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { INTERPOLATIONS, PLAY_SECONDS, PRESETS, keysSpec, type PipelineKit, type PipelineModel } from './model';
 import { lerpedTex, matrixStepTex, slerpTex, squadTex } from './tex';
@@ -40,30 +32,12 @@ export function timeSection(kit: PipelineKit): void {
   const { t } = kit;
   kit.section('primary', t('pipeline.time'), (root) => {
     kit.sliders(root, [{ key: 't', label: t('pipeline.t'), step: 0.001 }]);
-    const controls = createTrackControls({
-      labels: {
-        play: t('pipeline.play'),
-        pause: t('pipeline.pause'),
-        prevKey: t('pipeline.prevKey'),
-        nextKey: t('pipeline.nextKey'),
-        prevStep: t('pipeline.prevFrame'),
-        nextStep: t('pipeline.nextFrame'),
-        addKey: t('pipeline.addKey'),
-        removeKey: (key) => t('pipeline.removeKey', { key }),
-        full: t('pipeline.full', { max: keysSpec.maxKeys }),
-        atKey: t('pipeline.atKey'),
-        fewest: t('pipeline.fewest', { min: keysSpec.minKeys }),
-      },
+    const controls = keyTrackControls(kit, t as (key: string) => string, {
+      ns: 'pipeline',
+      step: 'Frame',
+      spec: keysSpec,
+      current: () => keyValues(kit.model.q),
       onPlay: () => play(kit),
-      onSeek: (time) => kit.input({ t: time }),
-      onAddKey: () => {
-        const patch = addKeyPatch(kit.state, keyValues(kit.model.q), keysSpec);
-        if (patch) kit.input(patch);
-      },
-      onRemoveKey: () => {
-        const patch = removeKeyPatch(kit.state, keysSpec);
-        if (patch) kit.input(patch);
-      },
     });
     const where = el('p', { className: 'pipe-readout', 'data-readout': 'segment' });
     const q = el('output', { 'data-readout': 'q' });
