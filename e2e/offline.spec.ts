@@ -61,7 +61,9 @@ test('after one visit, every chapter works with the server gone', async ({ brows
 
   await page.reload();
   await expect(page.locator('.toc')).toBeVisible();
+  // Lazily loaded: each thumbnail is scrolled into sight, so that it is asked for (from the cache).
   for (const img of await page.locator('.toc-card img').all()) {
+    await img.scrollIntoViewIfNeeded();
     await expect.poll(() => img.evaluate((i: HTMLImageElement) => i.complete && i.naturalWidth > 0)).toBe(true);
   }
   for (const id of CHAPTER_IDS) {

@@ -10,12 +10,15 @@ test('the table of contents lists the chapters and opens one, with no three.js l
   const cards = page.locator('.toc-card');
   await expect(cards.first()).toBeVisible();
   await expect(page.locator('.toc-card h3', { hasText: 'Euler transforms' })).toBeVisible();
+  // The thumbnails load lazily: each is scrolled into sight, as a reader scrolling the contents brings it.
   for (const img of await page.locator('.toc-card img').all()) {
+    await img.scrollIntoViewIfNeeded();
     await expect(img).toHaveJSProperty('complete', true);
     expect(await img.evaluate((i: HTMLImageElement) => i.naturalWidth)).toBeGreaterThan(0);
   }
-  // The home page carries only the shell: one small entry script.
-  expect(scripts.filter((s) => !/\/assets\/index-[\w-]+\.js$/.test(s))).toEqual([]);
+  // The home page carries only the shell: one small entry script, and the service worker's registration
+  // (workbox-window, loaded once the page is idle). No three.js, no KaTeX.
+  expect(scripts.filter((s) => !/\/assets\/(index|workbox-window\.prod\.es5)-[\w-]+\.js$/.test(s))).toEqual([]);
   await page.locator('.toc-card', { hasText: 'Euler transforms' }).click();
   await expect(page.locator('.chapter-euler')).toBeVisible();
   expect(page.url()).toContain('#/euler');
