@@ -217,7 +217,15 @@ export interface TrackControlsState {
 /** What a keyframe chapter's kit gives its track controls (see keyTrackControls). */
 export interface KeyTrackHost {
   readonly state: KeyframeState;
+  readonly player: { readonly playing: unknown };
   input(patch: Partial<KeyframeState>): void;
+}
+
+/** What a keyframe chapter's model tells its track controls. */
+export interface KeyTrackModel {
+  readonly times: readonly number[];
+  readonly addBlock: 'full' | 'atKey' | null;
+  readonly chosen: number;
 }
 
 /**
@@ -236,9 +244,9 @@ export function keyTrackControls(
     current,
     onPlay,
   }: { ns: string; step: 'Frame' | 'Sample'; spec: KeysParam; current: () => readonly number[]; onPlay: () => void },
-): ReturnType<typeof createTrackControls> {
+): { element: HTMLElement; update(model: KeyTrackModel, state: KeyframeState, steps: readonly number[]): void } {
   const label = (name: string, vars?: Readonly<Record<string, string | number>>) => text(`${ns}.${name}`, vars);
-  return createTrackControls({
+  const controls = createTrackControls({
     labels: {
       play: label('play'),
       pause: label('pause'),
@@ -263,6 +271,19 @@ export function keyTrackControls(
       if (patch) kit.input(patch);
     },
   });
+  return {
+    element: controls.element,
+    update: (model, state, steps) =>
+      controls.update({
+        playing: kit.player.playing !== null,
+        t: state.t,
+        times: model.times,
+        steps,
+        addBlock: model.addBlock,
+        canRemove: state.keys.length > spec.minKeys,
+        chosenName: subscripted('k', model.chosen),
+      }),
+  };
 }
 
 /**

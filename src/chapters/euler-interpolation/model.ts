@@ -13,6 +13,7 @@
  * spout tip; over all of t: the spout tip's path and the angular speed
  * (angleBetween of neighbouring samples over their time). Pure: no DOM, no three.js.
  */
+import { lastOf } from '../../app/memo';
 import type { KitOf } from '../../app/chapter';
 import { EULER_ANGLE_RANGE, enumParam, listParam, numberParam, vec3Param, type StateOf } from '../../app/params';
 import {
@@ -301,16 +302,6 @@ export interface EulerInterpolationModel {
   readonly matrixTopSpeed: number | null;
   /** The preset the state is, if it is one. */
   readonly preset: PresetId | null;
-}
-
-/** Remembers the last result, by a key of the inputs (the tracks cost three hundred poses). */
-function lastOf<A extends unknown[], R>(key: (...args: A) => string, compute: (...args: A) => R): (...args: A) => R {
-  let last: { key: string; value: R } | null = null;
-  return (...args) => {
-    const k = key(...args);
-    if (last?.key !== k) last = { key: k, value: compute(...args) };
-    return last.value;
-  };
 }
 
 const keysAndTracksOf = lastOf(

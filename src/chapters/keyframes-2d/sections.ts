@@ -44,15 +44,7 @@ export function timeSection(kit: Keyframes2dKit): void {
     root.append(controls.element, where, frame, now);
     return (model, state) => {
       const { segment } = model;
-      controls.update({
-        playing: kit.player.playing !== null,
-        t: state.t,
-        times: model.times,
-        steps: model.frames.times,
-        addBlock: model.addBlock,
-        canRemove: state.keys.length > keysSpec.minKeys,
-        chosenName: subscripted('k', model.chosen),
-      });
+      controls.update(model, state, model.frames.times);
       where.textContent = t('keyframes-2d.where', {
         from: subscripted('k', segment.index),
         to: subscripted('k', segment.index + 1),

@@ -44,15 +44,7 @@ export function timeSection(kit: Keyframes3dKit): void {
     );
     return (model, state) => {
       const { segment } = model;
-      controls.update({
-        playing: kit.player.playing !== null,
-        t: state.t,
-        times: model.times,
-        steps: model.curves.sampleTimes,
-        addBlock: model.addBlock,
-        canRemove: state.keys.length > keysSpec.minKeys,
-        chosenName: subscripted('k', model.chosen),
-      });
+      controls.update(model, state, model.curves.sampleTimes);
       where.textContent = t('keyframes-3d.where', {
         from: subscripted('k', segment.index),
         to: subscripted('k', segment.index + 1),

@@ -63,15 +63,7 @@ export function timeSection(kit: PipelineKit): void {
       presets,
     );
     return (model, state) => {
-      controls.update({
-        playing: kit.player.playing !== null,
-        t: state.t,
-        times: model.times,
-        steps: model.frames,
-        addBlock: model.addBlock,
-        canRemove: state.keys.length > keysSpec.minKeys,
-        chosenName: subscripted('k', model.chosen),
-      });
+      controls.update(model, state, model.frames);
       const { segment } = model;
       where.textContent = t('pipeline.where', {
         from: subscripted('k', segment.index),

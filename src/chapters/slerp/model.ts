@@ -10,6 +10,7 @@
  * gathers them for one state (the chapter's URL parameters are declared here
  * too). Pure: no DOM, no three.js.
  */
+import { lastOf } from '../../app/memo';
 import type { KitOf } from '../../app/chapter';
 import { boolParam, enumParam, listParam, numberParam, quatParam, type StateOf } from '../../app/params';
 import {
@@ -766,16 +767,6 @@ export interface SlerpModel {
   /** The name of the point opposite the pole, which lands at the centre ('' when it has none). */
   readonly centreText: string;
   readonly warmup: Warmup;
-}
-
-/** Remembers the last result of `compute`, by a key of its inputs (the path, the picture and the grid cost thousands of points). */
-function lastOf<A extends unknown[], R>(key: (...args: A) => string, compute: (...args: A) => R): (...args: A) => R {
-  let last: { key: string; value: R } | null = null;
-  return (...args) => {
-    const k = key(...args);
-    if (last?.key !== k) last = { key: k, value: compute(...args) };
-    return last.value;
-  };
 }
 
 const pathOf = lastOf(
