@@ -8,8 +8,8 @@
  */
 import type { Translate } from '../../i18n';
 import { UNIT_CYCLE, type QuatUnit } from '../../math/algebra';
-import { el, nextId } from '../../ui/dom';
-import { n, svg } from '../../ui/svg';
+import { el } from '../../ui/dom';
+import { arrowMarkers, n, svg } from '../../ui/svg';
 import { productEquation, signedUnit, type ChosenCell } from './model';
 import type { AlgebraKey } from './text.en';
 
@@ -35,22 +35,7 @@ function arcPath(radius: number, from: number, to: number): string {
 }
 
 export function createCycleFigure(t: Translate<AlgebraKey>) {
-  const markerIds = { fixed: nextId('algebra-arrow'), path: nextId('algebra-path-arrow') };
-  const marker = (id: string, cls: string) =>
-    svg(
-      'marker',
-      {
-        id,
-        viewBox: '0 0 10 10',
-        refX: 8,
-        refY: 5,
-        markerWidth: 4.5,
-        markerHeight: 4.5,
-        orient: 'auto-start-reverse',
-        markerUnits: 'strokeWidth',
-      },
-      svg('path', { d: 'M0,0 L10,5 L0,10 z', class: cls }),
-    );
+  const { defs, ids: markerIds } = arrowMarkers('algebra-arrow', ['fixed', 'path'] as const, { size: 4.5, tip: 8 });
 
   const root = svg('svg', {
     class: 'algebra-cycle',
@@ -59,7 +44,7 @@ export function createCycleFigure(t: Translate<AlgebraKey>) {
     'aria-label': t('algebra.cycle.label'),
     preserveAspectRatio: 'xMidYMid meet',
   });
-  root.append(svg('defs', {}, marker(markerIds.fixed, 'mk-fixed'), marker(markerIds.path, 'mk-path')));
+  root.append(defs);
 
   // The circle of arrows does not change: drawn once.
   for (const [k, from] of UNIT_CYCLE.entries()) {

@@ -10,9 +10,9 @@
  */
 import type { Complex, Vec2 } from '../../math/complex';
 import type { Translate } from '../../i18n';
-import { el, nextId } from '../../ui/dom';
+import { el } from '../../ui/dom';
 import { fmt, fmtComplex, fmtDeg } from '../../ui/format';
-import { n, pointsAttr, svg } from '../../ui/svg';
+import { arrowMarkers, n, pointsAttr, svg } from '../../ui/svg';
 import type { ComplexModel, Triangle } from './model';
 import type { ComplexKey } from './text.en';
 
@@ -62,30 +62,7 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
     role: 'img',
     preserveAspectRatio: 'xMidYMid meet',
   });
-  const markerIds: Record<Role, string> = {
-    p: nextId('complex-arrow-p'),
-    q: nextId('complex-arrow-q'),
-    pq: nextId('complex-arrow-pq'),
-  };
-  const defs = svg('defs');
-  for (const [role, id] of Object.entries(markerIds)) {
-    defs.append(
-      svg(
-        'marker',
-        {
-          id,
-          viewBox: '0 0 10 10',
-          refX: 9,
-          refY: 5,
-          markerWidth: 4,
-          markerHeight: 4,
-          orient: 'auto-start-reverse',
-          markerUnits: 'strokeWidth',
-        },
-        svg('path', { d: 'M0,0 L10,5 L0,10 z', class: `mk mk-${role}` }),
-      ),
-    );
-  }
+  const { defs, ids: markerIds } = arrowMarkers('complex-arrow', ['p', 'q', 'pq'] satisfies Role[]);
   const drawing = svg('g');
   const handles = {
     p: svg('circle', { r: HANDLE_RADIUS, class: 'handle handle-p', 'data-handle': 'p' }),

@@ -6,9 +6,8 @@
  * figure scrubs t (the t slider is the keyboard control for the same thing).
  */
 import type { Translate } from '../../i18n';
-import { nextId } from '../../ui/dom';
 import { fmt } from '../../ui/format';
-import { n, pointsAttr, svg } from '../../ui/svg';
+import { arrowMarkers, n, pointsAttr, svg } from '../../ui/svg';
 import type { CircleTicks, Point2, SlerpPath, SlerpPoint } from './model';
 import type { SlerpKey } from './text.en';
 
@@ -63,26 +62,7 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
     'aria-label': t('slerp.circle.label'),
     preserveAspectRatio: 'xMidYMid meet',
   });
-  const markerIds = { p: nextId('slerp-arrow-p'), q: nextId('slerp-arrow-q'), s: nextId('slerp-arrow-s') };
-  const defs = svg('defs');
-  for (const [role, id] of Object.entries(markerIds)) {
-    defs.append(
-      svg(
-        'marker',
-        {
-          id,
-          viewBox: '0 0 10 10',
-          refX: 9,
-          refY: 5,
-          markerWidth: 5,
-          markerHeight: 5,
-          orient: 'auto-start-reverse',
-          markerUnits: 'strokeWidth',
-        },
-        svg('path', { d: 'M0,0 L10,5 L0,10 z', class: `mk mk-${role}` }),
-      ),
-    );
-  }
+  const { defs, ids: markerIds } = arrowMarkers('slerp-arrow', ['p', 'q', 's'] as const, { size: 5 });
   const drawing = svg('g');
   root.append(defs, drawing);
   const caption = document.createElement('figcaption');
