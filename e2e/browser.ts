@@ -11,6 +11,36 @@ export const PREVIEW_PORT = Number(process.env.E2E_PORT) || 4173;
 const DIST = process.env.E2E_DIST || 'dist';
 export const BASE_URL = `http://127.0.0.1:${PREVIEW_PORT}/`;
 
+/**
+ * The features Playwright turns off itself (playwright-core 1.66, `chromiumSwitches.ts`). Chromium reads only the
+ * last `--disable-features` switch, so ours must repeat them; e2e/browser-flags.spec.ts fails if one is missing.
+ */
+export const PLAYWRIGHT_DISABLED_FEATURES = [
+  'AvoidUnnecessaryBeforeUnloadCheckSync',
+  'DestroyProfileOnBrowserClose',
+  'HttpsUpgrades',
+  'HttpsFirstBalancedModeAutoEnable',
+  'LensOverlay',
+  'MediaRouter',
+  'PaintHolding',
+  'SuppressFullscreenFromUnfocusedView',
+  'ThirdPartyStoragePartitioning',
+  'AvoidCorsURLLoaderRestartOnRedirect',
+  'TcpPortRandomizationWin',
+  'OptimizationHints',
+  'NetworkTimeServiceQuerying',
+  'AimEnabled',
+  'PreconnectToSearch',
+  'msForceBrowserSignIn',
+  'msEdgeUpdateLaunchServicesPreferredVersion',
+];
+/**
+ * Headless Chromium (the full browser, as Debian ships it) loads the address bar's WebUI popup, some 400 modules,
+ * into a renderer of its own for every new window, which is every test's page: on 2 cores that took 0.6 s from
+ * each page's first load (1.7 s → 1.1 s for a 3D chapter). The tests never use the address bar.
+ */
+const OMNIBOX_POPUP_FEATURES = ['WebUIOmniboxPopup', 'WebUIOmniboxAimPopup'];
+
 export function chromiumLaunchOptions(): LaunchOptions {
   const executablePath =
     process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
@@ -22,6 +52,7 @@ export function chromiumLaunchOptions(): LaunchOptions {
       '--disable-component-update',
       '--disable-sync',
       '--no-first-run',
+      `--disable-features=${[...PLAYWRIGHT_DISABLED_FEATURES, ...OMNIBOX_POPUP_FEATURES].join(',')}`,
       ...(process.env.E2E_EXTRA_ARGS ?? '').split(' ').filter(Boolean),
     ],
   };
