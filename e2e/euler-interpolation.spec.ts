@@ -202,9 +202,9 @@ test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° 
     await expect(page.locator('[data-keyframe="from"] .slider-field[data-field="z"] .field-error')).toHaveText(
       'Use a value from -180 to 180. Kept 0.00.',
     );
-    const now = await state(page);
-    expect(now.to).toEqual({ x: 45, y: 90, z: 90 });
-    expect(now.from).toEqual({ x: 0, y: 0, z: 0 });
+    // The good prefix 20 was applied on the way to 200; the refusal puts 0 back in the next frame's state.
+    await expect.poll(async () => (await state(page)).from).toEqual({ x: 0, y: 0, z: 0 });
+    expect((await state(page)).to).toEqual({ x: 45, y: 90, z: 90 });
   });
   await test.step('the order and the methods shown are in the URL; a method left out leaves the views, the table and the plots', async () => {
     await remount(page, DEFAULT);
