@@ -9,6 +9,7 @@
  * arrows and Space stay with a focused control that uses them.
  */
 import type { Translate } from '../i18n';
+import { copyText } from '../ui/clipboard';
 import { el } from '../ui/dom';
 import type { MountedChapter } from './runtime';
 import { embedSnippet } from './share';
@@ -46,16 +47,11 @@ export function mountClassroom(options: ClassroomOptions): () => void {
   fallback.setAttribute('aria-label', t('tools.copyFallback'));
   const copy = async (text: string, done: string) => {
     fallback.hidden = true;
-    try {
-      await navigator.clipboard.writeText(text);
-      say(done);
-    } catch {
-      // No clipboard here (an http page, a frame not allowed to write): the text, selected, to copy by hand.
-      say(t('tools.copyFailed'));
-      fallback.value = text;
-      fallback.hidden = false;
-      fallback.select();
-    }
+    if (await copyText(text)) return say(done);
+    say(t('tools.copyFailed'));
+    fallback.value = text;
+    fallback.hidden = false;
+    fallback.select();
   };
 
   const tools: HTMLElement[] = [];

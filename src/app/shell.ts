@@ -26,8 +26,6 @@ const URL_WRITE_INTERVAL = 200;
 interface Mounted {
   dispose(): void;
   flushUrl(): void;
-  /** Drops a URL write still waiting (the address has moved on: a link or the back button). */
-  dropUrl(): void;
 }
 
 export function startShell(root: HTMLElement): void {
@@ -170,15 +168,11 @@ export function startShell(root: HTMLElement): void {
         chapterView.dispose();
       },
       flushUrl: () => urlWriter.flush(),
-      dropUrl: () => urlWriter.cancel(),
     };
   };
 
-  window.addEventListener('hashchange', () => {
-    // The new address wins: a write still waiting from the chapter left behind would put the old one back.
-    mounted?.dropUrl();
-    void render();
-  });
+  // A write still waiting from the chapter left behind finds the address moved on and skips itself (writeUrl).
+  window.addEventListener('hashchange', () => void render());
   // The language switch rewrites the URL and re-renders without a hashchange.
   root.addEventListener('quaternion-lab:rerender', () => void render());
   window.addEventListener('pagehide', () => mounted?.flushUrl());

@@ -7,6 +7,7 @@
  */
 import type { Translate } from '../i18n';
 import { renderCode, type CodeText } from '../code/text';
+import { copyText } from './clipboard';
 import { el, nextId } from './dom';
 import { createSegmented } from './segmented';
 import './codeLens.css';
@@ -102,15 +103,9 @@ export function createCodeLens(t: Translate): CodeLens {
   }
 
   async function copy() {
-    const text = shown;
-    try {
-      // No clipboard at all (an insecure page) fails like a refused one.
-      await navigator.clipboard.writeText(text);
-      say(t('code.copied', { engine: engineName[engine] }));
-    } catch {
-      say(t('code.copyFailed'));
-      selectCode();
-    }
+    if (await copyText(shown)) return say(t('code.copied', { engine: engineName[engine] }));
+    say(t('code.copyFailed'));
+    selectCode();
   }
   copyButton.addEventListener('click', () => void copy());
 
