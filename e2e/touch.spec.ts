@@ -173,6 +173,46 @@ test('a 2D figure: a swipe away from the handles scrolls the page, a handle drag
   expect(await scrollY(page)).toBe(still);
 });
 
+test('the slerp circle, scrubbed anywhere: a swipe up from it scrolls the page and leaves t, a tap on the arc sets t, a sideways drag scrubs it', async ({
+  page,
+}) => {
+  // p at 0°, q at 45° around the circle, t = ½.
+  await open(page, './#/slerp?p=0,0,0,1&q=0,0.7071068,0,0.7071068&t=0.5&lang=en');
+  const figure = page.locator('svg.slerp-circle');
+  const cdp = await page.context().newCDPSession(page);
+  const t = async () => (await chapterState<{ t: number }>(page)).t;
+  const ring = page.locator('svg.slerp-circle circle.great-circle');
+  await placeAt(page, figure, 300);
+  const circle = async () => {
+    const box = (await ring.boundingBox())!;
+    return { cx: box.x + box.width / 2, cy: box.y + box.height / 2, r: box.width / 2 };
+  };
+  const at = ({ cx, cy, r }: { cx: number; cy: number; r: number }, degrees: number) => ({
+    x: cx + r * Math.cos((degrees * Math.PI) / 180),
+    y: cy - r * Math.sin((degrees * Math.PI) / 180),
+  });
+
+  // Up from a point of the arc (t would be 0.8 there): the page scrolls and t stays.
+  const before = await scrollY(page);
+  const start = at(await circle(), 36);
+  await swipe(cdp, start, { x: start.x, y: start.y - 200 });
+  await expect.poll(() => scrollY(page)).toBeGreaterThan(before + 100);
+  expect(await t()).toBe(0.5);
+
+  // A tap at 9° sets t = 0.2.
+  await placeAt(page, figure, 300);
+  const tap = at(await circle(), 9);
+  await page.touchscreen.tap(tap.x, tap.y);
+  await expect.poll(t).toBeCloseTo(0.2, 1);
+
+  // Sideways along the top of the arc, from 9° towards 45°: t follows, the page stays.
+  const still = await scrollY(page);
+  const c = await circle();
+  await swipe(cdp, at(c, 40), { x: at(c, 40).x - c.r * 0.6, y: at(c, 40).y });
+  await expect.poll(t).toBe(1);
+  expect(await scrollY(page)).toBe(still);
+});
+
 test('a number field that takes negative values has a ± for the keypad that lacks a minus', async ({ page }) => {
   await open(page, './#/euler?x=45&lang=en');
   const field = page.locator('input.number-field[data-key="x"]');

@@ -7,6 +7,7 @@
  */
 import type { Translate } from '../../i18n';
 import { fmt } from '../../ui/format';
+import { scrubbable } from '../../ui/scrub';
 import { arrowMarkers, n, pointsAttr, svg } from '../../ui/svg';
 import type { CircleTicks, Point2, SlerpPath, SlerpPoint } from './model';
 import type { SlerpKey } from './text.en';
@@ -82,27 +83,10 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
     if (a <= phi) return a / phi;
     return a - phi < 2 * Math.PI - a ? 1 : 0;
   };
-  let dragging = false;
-  const onDown = (event: PointerEvent) => {
-    const value = tFromPointer(event);
-    if (value === null) return;
-    dragging = true;
-    root.setPointerCapture?.(event.pointerId);
-    onScrub(value);
-    event.preventDefault();
-  };
-  const onMove = (event: PointerEvent) => {
-    if (!dragging) return;
+  const stopScrubbing = scrubbable(root, (event) => {
     const value = tFromPointer(event);
     if (value !== null) onScrub(value);
-  };
-  const onUp = () => {
-    dragging = false;
-  };
-  root.addEventListener('pointerdown', onDown);
-  root.addEventListener('pointermove', onMove);
-  root.addEventListener('pointerup', onUp);
-  root.addEventListener('pointercancel', onUp);
+  });
 
   function line(a: Point2, b: Point2, cls: string, marker?: keyof typeof markerIds) {
     const [x1, y1] = screen(a);
@@ -308,10 +292,7 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       drawing.replaceChildren(...parts);
     },
     dispose() {
-      root.removeEventListener('pointerdown', onDown);
-      root.removeEventListener('pointermove', onMove);
-      root.removeEventListener('pointerup', onUp);
-      root.removeEventListener('pointercancel', onUp);
+      stopScrubbing();
       element.remove();
     },
   };

@@ -11,6 +11,7 @@ import { degToRad, radToDeg } from '../../math/vector';
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat, roundShown } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
+import { scrubbable } from '../../ui/scrub';
 import { n, pointsAttr, svg } from '../../ui/svg';
 import { WARM_STEPS, type SlerpKit, type WarmPoint, type Warmup } from './model';
 import { warmupTex } from './tex';
@@ -228,7 +229,6 @@ export function warmupSection(kit: SlerpKit): void {
       root.append(formula, where, step3, el('div', { className: 'panel-row' }, next));
 
       // Dragging on the figure moves u: its angle from the top around the centre (along the x axis in step 3).
-      let dragging = false;
       const angleAt = (event: PointerEvent): number | null => {
         const matrix = figure.getScreenCTM();
         if (!matrix) return null;
@@ -236,24 +236,11 @@ export function warmupSection(kit: SlerpKit): void {
         if (kit.state.warm === '3') return radToDeg(2 * Math.atan(pt.x / Math.cos(AZIMUTH)));
         return radToDeg(Math.atan2(pt.x, -pt.y));
       };
-      const move = (event: PointerEvent) => {
+      // The figure goes with the section, listeners included.
+      scrubbable(figure, (event) => {
         const angle = angleAt(event);
         if (angle !== null) kit.input({ warmangle: roundShown(Math.max(-180, Math.min(180, angle)), 2) });
-      };
-      figure.addEventListener('pointerdown', (event) => {
-        dragging = true;
-        figure.setPointerCapture?.(event.pointerId);
-        move(event);
-        event.preventDefault();
       });
-      figure.addEventListener('pointermove', (event) => {
-        if (dragging) move(event);
-      });
-      const stop = () => {
-        dragging = false;
-      };
-      figure.addEventListener('pointerup', stop);
-      figure.addEventListener('pointercancel', stop);
 
       let drawn: Warmup | null = null;
       return (model, state) => {
