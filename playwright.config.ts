@@ -20,6 +20,9 @@ export default defineConfig({
     trace: 'off',
     // The service worker would serve later tests from its cache; offline.spec.ts allows it for itself.
     serviceWorkers: 'block',
+    // The preview server gzips every file for every fresh context, and the browser unzips it: both cost CPU that the
+    // tests share on two cores, and nothing here tests compression.
+    extraHTTPHeaders: { 'Accept-Encoding': 'identity' },
   },
   webServer,
 });

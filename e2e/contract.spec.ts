@@ -3,10 +3,18 @@
  * chapter gets all of this by adding its id there. A chapter's own spec keeps
  * only what is particular to it.
  */
-import AxeBuilder from '@axe-core/playwright';
-import type { Page } from '@playwright/test';
+import type { Locator, Page } from '@playwright/test';
 import { CHAPTER_IDS } from '../src/app/registry';
-import { test, expect, open, chapterState, countAnimationFrames, pageOverflow } from './fixtures';
+import {
+  test,
+  expect,
+  open,
+  chapterState,
+  countAnimationFrames,
+  pageOverflow,
+  remount,
+  seriousAxeViolations,
+} from './fixtures';
 
 const EMBED_SIZES = [
   { width: 320, height: 240 },
@@ -40,9 +48,14 @@ const frames = (page: Page) =>
   page.evaluate(
     () => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))),
   );
-/** Waits for the next animation frame: its callbacks run after the runtime's redraw, which an input has queued first. */
-const nextFrame = (page: Page) =>
-  page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
+/**
+ * The field's value in the next animation frame: its callbacks run after the runtime's redraw, which an input has
+ * queued first, so a redraw that wrote into the field being typed in shows here.
+ */
+const valueNextFrame = (field: Locator) =>
+  field.evaluate(
+    (input: HTMLInputElement) => new Promise<string>((resolve) => requestAnimationFrame(() => resolve(input.value))),
+  );
 
 /**
  * Terms a Korean page writes in Latin letters on purpose (glossary: 구면 선형 보간(slerp)), and
@@ -87,13 +100,6 @@ async function englishSentences(page: Page): Promise<string[]> {
     }
     return found;
   }, LATIN_TERMS);
-}
-
-async function seriousAxeViolations(page: Page): Promise<string[]> {
-  const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
-  return results.violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }
 
 /**
@@ -164,8 +170,7 @@ for (const id of CHAPTER_IDS) {
         for (const key of text) {
           await page.keyboard.type(key);
           typed += key;
-          await nextFrame(page);
-          expect(await field.inputValue(), `field ${i} after typing "${typed}"`).toBe(typed);
+          expect(await valueNextFrame(field), `field ${i} after typing "${typed}"`).toBe(typed);
         }
         await page.keyboard.press('Enter');
         await frames(page);
@@ -191,9 +196,8 @@ for (const id of CHAPTER_IDS) {
         '"><svg onload="window.__pwned=1">',
       ];
       const query = keys.map((k, i) => `${k}=${encodeURIComponent(values[i % values.length]!)}`).join('&');
-      // A fresh load: a URL write the typing left pending cannot overwrite the hostile one.
-      await page.goto('about:blank');
-      await open(page, `./#/${id}?${query}&lang=en`);
+      // Mounted afresh through the contents: a URL write the typing left pending finds the address moved on.
+      await remount(page, `./#/${id}?${query}&lang=en`);
       await expect(page.locator(`.chapter-${id}[data-state]`)).toBeVisible();
       await expect(page.locator('.notices .notice').first()).toBeVisible();
       expect(await page.locator('img[src="x"], svg[onload]').count()).toBe(0);
@@ -202,21 +206,14 @@ for (const id of CHAPTER_IDS) {
       expect(await page.evaluate(() => location.hash)).not.toMatch(/%3C|<|NaN|Infinity/);
     });
 
-    test('in Korean, no English sentence is shown and axe finds no serious violation', async ({ page }) => {
-      test.setTimeout(90_000);
-      await open(page, `./#/${id}?lang=ko`);
-      expect(await englishSentences(page)).toEqual([]);
-      expect(await seriousAxeViolations(page)).toEqual([]);
-    });
-
-    // One page for two checks (a fresh page costs seconds here): the leak cycles at 320×240, then the embed from there.
-    test(`${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind; embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room`, async ({
+    // One page for three checks (a fresh page costs seconds here): Korean at the page's size, the leak cycles at
+    // 320×240, then the embed from there. The one axe scan of this test is the Korean one.
+    test(`in Korean, no English sentence is shown and axe finds no serious violation; ${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind; embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room`, async ({
       page,
     }) => {
       // Each cycle mounts the chapter and draws its first frame (shaders compile in software here): about
       // 0.4 s on an idle 2-core machine, twice that when it is busy, so 50 of them get room of their own.
-      test.setTimeout(45_000 + LEAK_CYCLES * 2_400);
-      await page.setViewportSize(EMBED_SIZES[0]!);
+      test.setTimeout(60_000 + LEAK_CYCLES * 2_400);
       await page.addInitScript(() => {
         const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
         (window as unknown as { __live: typeof live }).__live = live;
@@ -303,7 +300,14 @@ for (const id of CHAPTER_IDS) {
             canvases: document.querySelectorAll('canvas').length,
           };
         });
-      await open(page, './#/?lang=en');
+      await test.step('in Korean, no English sentence is shown and axe finds no serious violation', async () => {
+        await open(page, `./#/${id}?lang=ko`);
+        expect(await englishSentences(page)).toEqual([]);
+        expect(await seriousAxeViolations(page)).toEqual([]);
+      });
+      await page.setViewportSize(EMBED_SIZES[0]!);
+      await page.evaluate(() => (location.hash = '#/?lang=en'));
+      await page.locator('.toc').waitFor();
       const before = await counts();
       // Once in, to load the chapter's code; then the cycles driven inside the page by hash changes.
       await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);

@@ -4,6 +4,7 @@
  * breach of the built page's Content-Security-Policy (so every chapter, in
  * every language and mode some test opens it in, is checked against the policy).
  */
+import AxeBuilder from '@axe-core/playwright';
 import { test as base, expect, type Locator, type Page } from '@playwright/test';
 
 export interface PageProblems {
@@ -129,4 +130,16 @@ export async function remount(page: Page, url: string): Promise<void> {
   await page.locator('.toc').waitFor();
   await page.goto(url);
   await page.locator('.chapter[data-state]').first().waitFor({ state: 'attached' });
+}
+
+/**
+ * axe's serious and critical WCAG 2 A/AA violations on the page as it is, one line each. Legacy mode runs axe in the
+ * page itself: the default opens a blank page of its own to merge the frames' results (a new window and renderer,
+ * about 1 s here), and the app's pages have no frames to merge.
+ */
+export async function seriousAxeViolations(page: Page): Promise<string[]> {
+  const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).setLegacyMode(true).analyze();
+  return results.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }

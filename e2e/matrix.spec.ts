@@ -7,7 +7,6 @@
  * typed slider fields, axe on the default page, Korean and leaks are
  * contract.spec.ts, for every chapter.
  */
-import AxeBuilder from '@axe-core/playwright';
 import {
   test,
   expect,
@@ -18,6 +17,7 @@ import {
   pageOverflow,
   typeInto,
   remount,
+  seriousAxeViolations,
 } from './fixtures';
 import type { Page } from '@playwright/test';
 
@@ -621,8 +621,6 @@ for (const [state, url] of [
 ] as const) {
   test(`no serious accessibility problems in the chapter’s own state: ${state}`, async ({ page }) => {
     await open(page, url);
-    const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
-    const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-    expect(serious.map((v) => `${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+    expect(await seriousAxeViolations(page)).toEqual([]);
   });
 }

@@ -1,5 +1,4 @@
-import AxeBuilder from '@axe-core/playwright';
-import { test, expect, open, countAnimationFrames } from './fixtures';
+import { test, expect, open, countAnimationFrames, seriousAxeViolations } from './fixtures';
 
 test('the table of contents lists the chapters and opens one, with no three.js loaded', async ({ page }) => {
   const scripts: string[] = [];
@@ -80,9 +79,7 @@ test('an invalid common parameter gets a notice and is rewritten', async ({ page
 test('accessibility: no serious violations on the contents and an embedded chapter in Korean', async ({ page }) => {
   for (const url of ['./#/?lang=en', './?embed=1#/euler?lang=ko']) {
     await open(page, url);
-    const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa']).analyze();
-    const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-    expect(serious.map((v) => `${url}: ${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+    expect(await seriousAxeViolations(page), url).toEqual([]);
   }
 });
 
