@@ -73,7 +73,7 @@ export interface ScenePalette {
 
 export const LIGHT_PALETTE: ScenePalette = {
   stage: 0xeef1f5,
-  axis: { x: 0xd7301f, y: 0x117a3d, z: 0x2166ac },
+  axis: { x: 0xc62a1b, y: 0x117a3d, z: 0x2166ac },
   grid: { x: 0xd95c4e, y: 0x358a52, z: 0x5a80b0 },
   role: { p: 0x7b3294, q: 0xc26a00, s: 0x008b8b },
   faint: { p: { color: 0x7b3294, opacity: 0.75 }, q: { color: 0x8f4e00, opacity: 0.8 } },

@@ -136,6 +136,20 @@ describe('the two themes', () => {
     expect(LIGHT_PALETTE.width).toEqual({ stroke: 1, line: 1, fine: 1 });
   });
 
+  it('write the axis letters (--axis-x, --axis-y, --axis-z) as text reads: 4.5:1 on the stage, the page, the panels and the presenter chips', () => {
+    const css = customProperties(':root');
+    const grounds = { stage: '--stage-bg', page: '--bg', panel: '--surface' } as const;
+    const hex = (value: string) => Number.parseInt(value.slice(1), 16);
+    // In presenter mode the letters sit on light chips (styles.css, `:root.present .axis-label`).
+    const chip = 0xf5f7fa;
+    for (const axis of ['--axis-x', '--axis-y', '--axis-z']) {
+      const letter = hex(css.get(axis)!);
+      for (const [name, ground] of Object.entries(grounds))
+        expect(contrastRatio(letter, hex(css.get(ground)!)), `${axis} on the ${name}`).toBeGreaterThanOrEqual(4.5);
+      expect(contrastRatio(letter, chip), `${axis} on a presenter chip`).toBeGreaterThanOrEqual(4.5);
+    }
+  });
+
   it('give presenter mode thicker lines and marks that glow on their shadowed side', () => {
     expect(PRESENT_PALETTE.width.stroke).toBeGreaterThan(LIGHT_PALETTE.width.stroke);
     expect(PRESENT_PALETTE.width.line).toBeGreaterThan(LIGHT_PALETTE.width.line);
