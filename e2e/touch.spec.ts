@@ -171,6 +171,15 @@ test('a 2D figure: a swipe away from the handles scrolls the page, a handle drag
   await expect.poll(async () => (await keys())[1]![1]).toBeLessThan(start[1]![1]!);
   expect((await keys())[1]![0]).toBe(start[1]![0]);
   expect(await scrollY(page)).toBe(still);
+
+  // A finger need not cover the 12-px handle: 14 px beside it, it still takes the key.
+  const other = page.locator('.kf2d-centre[data-key="2"]');
+  const near = (await other.evaluate((element) => element.getBoundingClientRect().toJSON())) as DOMRect;
+  expect(near.width).toBeLessThan(16);
+  const beside = { x: near.x + near.width / 2 - 14, y: near.y + near.height / 2 };
+  await swipe(cdp, beside, { x: beside.x + 50, y: beside.y });
+  await expect.poll(async () => (await keys())[2]![0]).toBeGreaterThan(start[2]![0]!);
+  expect(await scrollY(page)).toBe(still);
 });
 
 test('the slerp circle, scrubbed anywhere: a swipe up from it scrolls the page and leaves t, a tap on the arc sets t, a sideways drag scrubs it', async ({

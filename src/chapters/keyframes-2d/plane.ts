@@ -34,6 +34,11 @@ const NAME_BEHIND = 2;
 /** Positions snap to this grid while dragged, angles to whole degrees. */
 const MOVE_STEP = 0.1;
 const MARGIN = 1.2;
+/**
+ * How far from a handle's centre a finger still takes it (plane units, about 19 px on a phone, where the handles
+ * are 12 to 14 px across): under half the stick, so that the two handles of a key never overlap.
+ */
+const HANDLE_REACH = 1.2;
 const ANGLE_LIMIT = 720;
 
 /** Screen coordinates (y down) of a point of the plane. */
@@ -179,7 +184,19 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
           const [cx, cy] = screen(k.x, k.y);
           const [kx, ky] = knobAt(k);
           const chosen = i === next.chosen ? ' chosen' : '';
+          // A fingertip's reach around each handle (CSS shows them to coarse pointers only), under the handles.
+          const reach = (x: number, y: number, drag: 'move' | 'turn') =>
+            svg('circle', {
+              cx: n(x),
+              cy: n(y),
+              r: HANDLE_REACH,
+              class: 'kf2d-reach',
+              'data-drag': drag,
+              'data-key': i,
+            });
           return [
+            reach(cx, cy, 'move'),
+            reach(kx, ky, 'turn'),
             svg('line', { x1: n(cx), y1: n(cy), x2: n(kx), y2: n(ky), class: `kf2d-stick${chosen}` }),
             svg('circle', {
               cx: n(cx),
