@@ -41,6 +41,12 @@ export function anchorOutward(label: CSS2DObject, { centre = ORIGIN, clear = 0 }
       measured = { text, width: element.offsetWidth, height: element.offsetHeight };
     return measured?.text === text ? measured : null;
   };
+  // A label shown for the first time joins the page only after this runs (the renderer appends it then): it is
+  // placed again once it is there and can be measured, or it would stay unclamped until the next frame, which an
+  // idle view never draws.
+  label.onAfterRender = (renderer, scene, camera) => {
+    if (measured === null && label.element.isConnected) label.onBeforeRender(renderer, scene, camera);
+  };
   label.onBeforeRender = (renderer, _scene, camera) => {
     // The CSS2D renderer calls this with itself (three.js types it as the WebGL one): its size is the view's, in pixels.
     const view = (renderer as unknown as CSS2DRenderer).getSize();
