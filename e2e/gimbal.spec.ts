@@ -98,6 +98,12 @@ test('the lecture’s case shows the lock badge and the collapsed matrix with si
     );
     await expect.poll(async () => (await state(page)).lock).toBe('free');
     await expect.poll(async () => (await hashParams(page)).get('y')).toBe('60');
+    // Out of lock every ring has its own label again (drawn once the rig is back in sight: the field was below it).
+    await page.locator('.viewport-view[data-view="rig"]').scrollIntoViewIfNeeded();
+    // (In the order they were first drawn: the outer and inner labels joined the page after the middle one.)
+    await expect
+      .poll(async () => (await page.locator('.ring-label:visible').allTextContents()).sort())
+      .toEqual(['x · α', 'y · β', 'z · γ']);
   });
   await test.step('a bad typed angle or t keeps the last good one, with a message', async () => {
     await remount(page, LOCK);
@@ -115,12 +121,14 @@ test('the lecture’s case shows the lock badge and the collapsed matrix with si
       'Red rings: the rig locks when Z points at one, along ±x',
     );
     await expect(legend.locator('.gimbal-key-trace')).toHaveText('Teal line: where Z goes along the slerp');
-    // In lock the rig names the one line the outer and inner axes now share, in two short lines.
-    await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x ≡ z', 'one axis']);
+    // In lock the rig names the one line the outer and inner axes now share, in three short lines, in place of the
+    // two rings' own labels, which would stand on one spot.
+    await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x · α ≡', 'z · γ', 'one axis']);
+    await expect(page.locator('.ring-label:visible')).toHaveText(['y · β']);
     // "Turn α by +30°" keeps the lock (and the label) while the outer ring turns.
     await page.getByRole('button', { name: 'Turn α by +30°' }).click();
     await expect.poll(async () => (await state(page)).x).toBe(60);
-    await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x ≡ z', 'one axis']);
+    await expect(page.locator('.gimbal-lost-label span')).toHaveText(['x · α ≡', 'z · γ', 'one axis']);
     // In YXZ the outermost ring turns about y and the innermost about z: the legend follows.
     await page.locator('[data-control="gimbal-order"] label', { hasText: /^YXZ$/ }).click();
     await expect(legend.locator('.gimbal-key-lock')).toHaveText(
@@ -358,4 +366,18 @@ test('embed view switch: the quaternion view alone, then both', async ({ page })
   await expect(page.locator('.chapter-gimbal')).toHaveAttribute('data-view', 'both');
   await expect.poll(async () => (await hashParams(page)).has('view')).toBe(false);
   expect((await state(page)).view).toBe('both');
+});
+
+test('in lock in a 320×240 frame showing both views, the shared line names both rings, whole inside the rig view', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 320, height: 240 });
+  await open(page, './?embed=1#/gimbal?x=30&y=90&z=20&lang=en');
+  const label = page.locator('.gimbal-lost-label');
+  await expect(label.locator('span:visible')).toHaveText(['x · α ≡', 'z · γ']);
+  // A label first shown is placed again once it is on the page and can be measured: its left edge was off the view.
+  const view = (await page.locator('.viewport-view[data-view="rig"]').boundingBox())!;
+  const box = (await label.boundingBox())!;
+  expect(box.x).toBeGreaterThanOrEqual(view.x);
+  expect(box.x + box.width).toBeLessThanOrEqual(view.x + view.width);
 });

@@ -207,7 +207,8 @@ test('gimbal in presenter mode: 20 px labels that read, and rings that clear the
 }) => {
   await open(page, './#/gimbal?order=XYZ&x=30&y=90&z=20&present=1&lang=en');
   await expect(page.locator('html')).toHaveClass(/present/);
-  // In lock the rig shows its three ring letters, the shared line's note and the blocked axis's.
+  // In lock the rig shows the middle ring's letter, the shared line's three lines (the outer and inner rings named
+  // there) and the blocked axis's note.
   await expectReadableLabels(page, 'rig', 5);
   await expectReadableLabels(page, 'quat', 3);
 

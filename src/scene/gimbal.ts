@@ -17,6 +17,7 @@ import {
   TorusGeometry,
   type Object3D,
 } from 'three';
+import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { fromAxisAngle, type Vec3 } from '../math/quaternion';
 import { createLabel, pointAlong, setQuaternion, type Axis } from './objects';
 import { scenePalette } from './palette';
@@ -83,6 +84,8 @@ export interface Gimbal {
   readonly rings: readonly [Group, Group, Group];
   /** Inside the innermost ring; turns with it (put the teapot here). */
   readonly payload: Group;
+  /** Each ring's label (`labels`), outermost first. */
+  readonly labels: readonly [CSS2DObject, CSS2DObject, CSS2DObject];
   /** Sets the three ring angles (radians), outermost first. */
   setAngles(angles: readonly [number, number, number]): void;
 }
@@ -111,6 +114,7 @@ export function createGimbal({ axes, radii = [1.6, 1.32, 1.04], tube = 0.035, la
   }
 
   const rings: Group[] = [];
+  const ringLabels: CSS2DObject[] = [];
   let parent: Object3D = root;
   for (let n = 0; n < 3; n++) {
     const axis = axes[n]!;
@@ -133,6 +137,7 @@ export function createGimbal({ axes, radii = [1.6, 1.32, 1.04], tube = 0.035, la
     const k = radii[n]! + 0.12;
     label.position.set(UNIT[axis].x * k, UNIT[axis].y * k, UNIT[axis].z * k);
     group.add(label);
+    ringLabels.push(label);
     parent.add(group);
     rings.push(group);
     parent = group;
@@ -144,6 +149,7 @@ export function createGimbal({ axes, radii = [1.6, 1.32, 1.04], tube = 0.035, la
     root,
     rings: rings as [Group, Group, Group],
     payload,
+    labels: ringLabels as [CSS2DObject, CSS2DObject, CSS2DObject],
     setAngles(angles) {
       for (let n = 0; n < 3; n++) setQuaternion(rings[n]!, fromAxisAngle(UNIT[axes[n]!], angles[n]!));
     },

@@ -93,11 +93,13 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
   // Two rods side by side in the colours of the two axes that now coincide (made in build, per order).
   const lostRods = new Group();
   lostGroup.add(lostRods);
-  // Two short lines ("x ≡ z" over "one axis"), so that it fits beside the rig in a narrow view.
+  // Three short lines ("x · α ≡", "z · γ", "one axis"), so that it fits beside the rig in a narrow view.
   const lostLabel = createLabel('', 'axis-label gimbal-lost-label');
-  const lostAxes = el('span');
-  lostLabel.element.append(lostAxes, el('span', { text: t('gimbal.scene.lostNote') }));
-  lostLabel.position.set(0, -2.05, 0);
+  const lostOuter = el('span');
+  const lostInner = el('span');
+  lostLabel.element.append(lostOuter, lostInner, el('span', { text: t('gimbal.scene.lostNote') }));
+  // Just outside the outer ring, so that its point stays in a small view and the label is kept whole inside it.
+  lostLabel.position.set(0, -1.75, 0);
   anchorOutward(lostLabel, { clear: RIG_CLEAR });
   lostGroup.add(lostLabel);
   const blockedGroup = new Group();
@@ -225,11 +227,15 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
       gimbal!.setAngles(s.rings);
       lostGroup.visible = s.locked;
       blockedGroup.visible = s.locked;
+      // In lock the outer and inner rings' labels would stand on one spot: the shared line's label names both.
+      gimbal!.labels[0].visible = !s.locked;
+      gimbal!.labels[2].visible = !s.locked;
       if (s.locked) {
         pointAlong(lostGroup, s.lostAxis);
         pointAlong(blockedGroup, s.blockedAxis);
         const [outer, , inner] = factorAxes(s.order);
-        lostAxes.textContent = `${outer} ≡ ${inner}`;
+        lostOuter.textContent = `${outer} · ${GREEK[outer]} ≡`;
+        lostInner.textContent = `${inner} · ${GREEK[inner]}`;
       }
       setQuaternion(quatTeapot, s.quat);
       // The trace changes with the path, not with t: not rebuilt on every frame of the slerp.
