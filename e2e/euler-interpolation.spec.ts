@@ -271,3 +271,27 @@ test('the URL reopens the view: order, keys, t and the methods shown', async ({ 
   const q = now.slerp.q!.map((c) => c.toFixed(4).replace(/^-0\.0000$/, '0.0000'));
   await expect(cells(page, 'slerp').first()).toHaveText(`(${q.join(', ')})`);
 });
+
+test('in presenter mode at 1280×720, no axis letter lies across a view’s caption', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await open(page, './#/euler-interpolation?present=1&lang=en');
+  const overlaps = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll('.viewport-view')].flatMap((view) => {
+        const caption = view.querySelector('.view-caption')!.getBoundingClientRect();
+        return [...view.querySelectorAll<HTMLElement>('.axis-label')]
+          .filter((label) => label.checkVisibility())
+          .map((label) => ({ text: label.textContent, box: label.getBoundingClientRect() }))
+          .filter(
+            ({ box }) =>
+              box.left < caption.right &&
+              box.right > caption.left &&
+              box.top < caption.bottom &&
+              box.bottom > caption.top,
+          )
+          .map(({ text }) => `${view.getAttribute('data-view')}: ${text}`);
+      }),
+    );
+  await expect(page.locator('.axis-label:visible')).toHaveCount(9);
+  expect(await overlaps()).toEqual([]);
+});

@@ -78,9 +78,40 @@ export function anchorOutward(label: CSS2DObject, { centre = ORIGIN, clear = 0 }
       const top = pointY - label.center.y * size.height + shiftY;
       shiftX += clamp(left, EDGE, view.width - size.width - EDGE) - left;
       shiftY += clamp(top, EDGE, view.height - size.height - EDGE) - top;
+      // Nor under the view's caption, whose text it would cross: below it, where the view has room.
+      const caption = captionBox((renderer as unknown as CSS2DRenderer).domElement);
+      const x = left + shiftX;
+      const y = top + shiftY;
+      if (
+        caption &&
+        x < caption.right &&
+        x + size.width > caption.left &&
+        y < caption.bottom &&
+        y + size.height > caption.top &&
+        caption.bottom + EDGE + size.height <= view.height - EDGE
+      )
+        shiftY += caption.bottom + EDGE - y;
     }
     // The `translate` property composes with the transform the renderer writes, so the shift survives it.
     label.element.style.translate = shiftX !== 0 || shiftY !== 0 ? `${shiftX.toFixed(1)}px ${shiftY.toFixed(1)}px` : '';
+  };
+}
+
+/**
+ * The box of the caption written over a view (`.view-caption`, beside the labels' layer), in the layer's CSS
+ * pixels; null where the view has none or it is hidden.
+ */
+function captionBox(layer: HTMLElement): { left: number; top: number; right: number; bottom: number } | null {
+  const caption = layer.parentElement?.querySelector<HTMLElement>(':scope > .view-caption');
+  if (!caption || caption.offsetParent === null) return null;
+  const box = caption.getBoundingClientRect();
+  const origin = layer.getBoundingClientRect();
+  if (box.width === 0 || box.height === 0) return null;
+  return {
+    left: box.left - origin.left,
+    top: box.top - origin.top,
+    right: box.right - origin.left,
+    bottom: box.bottom - origin.top,
   };
 }
 

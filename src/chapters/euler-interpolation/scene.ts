@@ -10,6 +10,7 @@ import { Group } from 'three';
 import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
 import type { Vec3 } from '../../math/vector';
+import { anchorLabelsOutward } from '../../scene/labels';
 import { createDot, createTube } from '../../scene/markers';
 import {
   createAxes,
@@ -89,7 +90,10 @@ export function createEulerInterpolationScene(t: Translate<EulerInterpolationKey
     const view = viewport.view(method);
     const paths = new Group();
     const now = createDot(NOW_RADIUS, palette.role.s);
-    view.scene.add(createAxes({ length: 1.25 }), teapots[i]!, paths, now);
+    const axes = createAxes({ length: 1.25 });
+    // Clear of the arrows, inside the short view, and below its caption (the y letter reached into it).
+    anchorLabelsOutward(axes);
+    view.scene.add(axes, teapots[i]!, paths, now);
     const name = el('span', { className: 'ei-caption-name' });
     const short = el('span', { className: 'ei-caption-short' });
     const detail = el('span', { className: 'ei-caption-detail' });
