@@ -246,6 +246,15 @@ test('embed with view= shows one teapot, the switch changes it, and its labels f
   await expect(page.locator('.viewport-view[data-view="compare"]')).toHaveClass(/view-named/);
 });
 
+test('in a 320×240 frame the view switch and tools have a strip of their own above the teapots', async ({ page }) => {
+  await page.setViewportSize({ width: 320, height: 240 });
+  await open(page, './?embed=1#/euler?lang=en');
+  const tools = (await page.locator('.chapter-tools').boundingBox())!;
+  const views = (await page.locator('.viewport').boundingBox())!;
+  expect(tools.y + tools.height).toBeLessThanOrEqual(views.y);
+  expect(views.height).toBeGreaterThan(240 * 0.7);
+});
+
 test('play=1 replays the three rotations on load and then stops', async ({ page }) => {
   await open(page, './#/euler?order=xyz&x=45&y=60&z=-45&play=1&lang=en');
   await expect(page.locator('.step-status')).toHaveText('Step 3 of 3: -45.00° about the fixed z axis.', {
