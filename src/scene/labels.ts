@@ -118,9 +118,10 @@ function captionBox(layer: HTMLElement): { left: number; top: number; right: num
 /** Keeps v in [min, max]; when the range is empty (a label wider than its view), min wins. */
 const clamp = (v: number, min: number, max: number) => Math.max(min, Math.min(v, max));
 
-/** Anchors every label under `root` outward (see anchorOutward), e.g. the letters of a set of axes. */
-export function anchorLabelsOutward(root: Object3D, options: OutwardOptions = {}): void {
+/** Anchors every label under `root` outward (see anchorOutward), e.g. the letters of a set of axes; returns `root`. */
+export function anchorLabelsOutward<T extends Object3D>(root: T, options: OutwardOptions = {}): T {
   root.traverse((object) => {
     if (object instanceof CSS2DObject) anchorOutward(object, options);
   });
+  return root;
 }

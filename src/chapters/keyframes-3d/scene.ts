@@ -8,6 +8,7 @@
 import { Group } from 'three';
 import type { Translate } from '../../i18n';
 import type { Vec3 } from '../../math/vector';
+import { anchorLabelsOutward } from '../../scene/labels';
 import { frameView } from '../../scene/framing';
 import { createTeapotInstances } from '../../scene/instances';
 import { createDot, createTube } from '../../scene/markers';
@@ -45,7 +46,7 @@ export function createKeyframes3dScene(t: Translate<Keyframes3dKey>) {
   const teapot = createTeapot({ size: NOW_SIZE, color: palette.role.s });
   const path = new Group();
   const keyMarks = new Group();
-  view.scene.add(createAxes({ length: 1 }), path, keyMarks, samples.mesh, teapot);
+  view.scene.add(anchorLabelsOutward(createAxes({ length: 1 })), path, keyMarks, samples.mesh, teapot);
   const caption = el('p', { className: 'view-caption' });
   view.element.append(caption);
 

@@ -9,6 +9,7 @@ import { Group } from 'three';
 import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
 import type { Quat } from '../../math/quaternion';
+import { anchorLabelsOutward } from '../../scene/labels';
 import { createAxes, createTeapot, setLinearMatrix, setQuaternion, setRotationMatrix } from '../../scene/objects';
 import { scenePalette } from '../../scene/palette';
 import { createRotateGizmo } from '../../scene/rotateGizmo';
@@ -50,10 +51,10 @@ export function createPipelineScene(t: Translate<PipelineKey>, onRotateKey: (q: 
   beside.position.x = BESIDE / 2;
   beside.visible = false;
   beside.add(blended);
-  main.scene.add(createAxes(), teapot, beside);
+  main.scene.add(anchorLabelsOutward(createAxes()), teapot, beside);
 
   const keyTeapot = createTeapot({ size: 0.6, color: palette.body.key });
-  keyView.scene.add(createAxes(), keyTeapot);
+  keyView.scene.add(anchorLabelsOutward(createAxes()), keyTeapot);
   const gizmo = createRotateGizmo(keyView, keyTeapot, {
     onRotate: onRotateKey,
     onChange: () => viewport.requestRender(),

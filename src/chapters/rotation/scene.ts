@@ -15,6 +15,7 @@ import { Group, type Object3D } from 'three';
 import type { Translate } from '../../i18n';
 import type { Vec3 } from '../../math/quaternion';
 import type { SweepCircle } from '../../math/sweep';
+import { anchorLabelsOutward } from '../../scene/labels';
 import { createArc, type ArcSpec } from '../../scene/arcs';
 import { frameView } from '../../scene/framing';
 import { createDot } from '../../scene/markers';
@@ -110,7 +111,7 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
   const teapot = createTeapot({ size: TEAPOT_SIZE });
   const drawn = new Group();
   const objects = new KeptObjects(drawn);
-  view.scene.add(createAxes({ length: 1.4, radius: 0.01 }), teapot, drawn);
+  view.scene.add(anchorLabelsOutward(createAxes({ length: 1.4, radius: 0.01 })), teapot, drawn);
 
   const caption = el('p', { className: 'view-caption rotation-caption' });
   view.element.append(caption);

@@ -10,6 +10,7 @@
 import { Group, type Object3D } from 'three';
 import type { Translate } from '../../i18n';
 import type { Quat, Vec3 } from '../../math/quaternion';
+import { anchorLabelsOutward } from '../../scene/labels';
 import { frameView, frameViewFacing } from '../../scene/framing';
 import { createDot, createRing, createTube } from '../../scene/markers';
 import {
@@ -123,7 +124,15 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
   labelQ.position.set(GHOST_OFFSET, -0.62, 0);
   const labelS = createLabel('s', 'slerp-label slerp-label-s');
   labelS.position.set(0, -0.95, 0);
-  teapotView.scene.add(createAxes({ length: 0.95 }), teapot, ghostP, ghostQ, labelP, labelQ, labelS);
+  teapotView.scene.add(
+    anchorLabelsOutward(createAxes({ length: 0.95 })),
+    teapot,
+    ghostP,
+    ghostQ,
+    labelP,
+    labelQ,
+    labelS,
+  );
 
   // The caption heads the legend, in one box at the bottom, so that the top of the view is the picture's.
   // The box lets orbiting through it: it is no control, only words (pointer-events: none in style.css).
