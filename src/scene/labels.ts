@@ -97,22 +97,40 @@ export function anchorOutward(label: CSS2DObject, { centre = ORIGIN, clear = 0 }
   };
 }
 
+interface Box {
+  readonly left: number;
+  readonly top: number;
+  readonly right: number;
+  readonly bottom: number;
+}
+
+/** Caption boxes measured in the frame being drawn, by labels' layer (see captionBox). */
+const captions = new WeakMap<HTMLElement, Box | null>();
+
 /**
  * The box of the caption written over a view (`.view-caption`, beside the labels' layer), in the layer's CSS
- * pixels; null where the view has none or it is hidden.
+ * pixels; null where the view has none or it is hidden. Measured once per view and frame: every label of the
+ * frame reads the same box (a measurement per label would force a style pass between each label's writes), and
+ * the cache is dropped once the frame's synchronous drawing is done.
  */
-function captionBox(layer: HTMLElement): { left: number; top: number; right: number; bottom: number } | null {
+function captionBox(layer: HTMLElement): Box | null {
+  if (captions.has(layer)) return captions.get(layer)!;
   const caption = layer.parentElement?.querySelector<HTMLElement>(':scope > .view-caption');
-  if (!caption || caption.offsetParent === null) return null;
-  const box = caption.getBoundingClientRect();
-  const origin = layer.getBoundingClientRect();
-  if (box.width === 0 || box.height === 0) return null;
-  return {
-    left: box.left - origin.left,
-    top: box.top - origin.top,
-    right: box.right - origin.left,
-    bottom: box.bottom - origin.top,
-  };
+  let found: Box | null = null;
+  if (caption && caption.offsetParent !== null) {
+    const box = caption.getBoundingClientRect();
+    const origin = layer.getBoundingClientRect();
+    if (box.width > 0 && box.height > 0)
+      found = {
+        left: box.left - origin.left,
+        top: box.top - origin.top,
+        right: box.right - origin.left,
+        bottom: box.bottom - origin.top,
+      };
+  }
+  captions.set(layer, found);
+  queueMicrotask(() => captions.delete(layer));
+  return found;
 }
 
 /** Keeps v in [min, max]; when the range is empty (a label wider than its view), min wins. */

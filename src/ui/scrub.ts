@@ -14,6 +14,10 @@ export function scrubbable(target: Element, scrub: (event: PointerEvent) => void
   // A finger down, not yet known to be a scrub rather than a scroll, and where it went down.
   let undecided = false;
   let downAt = { x: 0, y: 0 };
+  const release = () => {
+    pointer = null;
+    undecided = false;
+  };
   const start = (event: PointerEvent) => {
     undecided = false;
     target.setPointerCapture?.(event.pointerId);
@@ -38,10 +42,6 @@ export function scrubbable(target: Element, scrub: (event: PointerEvent) => void
     if (Math.max(dx, dy) < TOUCH_SLOP) return;
     if (dx >= dy) start(event);
     else release();
-  };
-  const release = () => {
-    pointer = null;
-    undecided = false;
   };
   const onUp = (event: PointerEvent) => {
     if (event.pointerId !== pointer) return;
