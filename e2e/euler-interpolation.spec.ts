@@ -65,6 +65,10 @@ test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° 
     await expect(caption(page, 'matrix')).toHaveText('det M = 0.5000');
     await expect(caption(page, 'euler')).toHaveText('33.68° from slerp');
     await expect(page.locator('[data-readout="matrix-note"]')).toContainText('det M = 0.5000');
+    // Squashed across y, the axis of the turn from p to q, but still square: the columns stay perpendicular.
+    await expect(page.locator('[data-readout="matrix-shape"]')).toContainText(
+      'to lengths 0.7071, 1.0000, 0.7071, still perpendicular, because the turn from p to q is about the teapot’s own y axis',
+    );
     await expect(page.locator('[data-formula="matrix"] .det-entry').first()).toHaveText('0.5000');
     // The lerped angles halfway, typeset: (45°, 45°, 45°) between (0, 0, 0) and (90°, 90°, 90°).
     await expect(page.locator('[data-formula="euler"] .katex-html .a-entry')).toHaveText([
@@ -152,6 +156,9 @@ test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° 
     await expect(sign).toHaveAttribute('data-flipped', 'true');
     await expect(sign).toContainText('slerp heads for −q');
     await expect(page.locator('[data-formula="slerp"] .katex-mathml annotation')).toContainText('(-\\mathbf q)');
+    // The turn from p to q is about a tilted axis here, so the blend's columns are out of square too.
+    await expect(page.locator('[data-readout="matrix-shape"]')).toHaveAttribute('data-shape', 'oblique');
+    await expect(page.locator('[data-readout="matrix-shape"]')).toContainText('no longer perpendicular');
     // The sign is the lesson here: at t = 1 slerp shows −q, the Euler lerp q itself — one orientation.
     await tSlider(page).focus();
     await page.keyboard.press('End');
@@ -172,7 +179,10 @@ test('the detour at t = ½: slerp’s 45° turn about y, the Euler lerp 33.68° 
     await expect.poll(async () => (await hashParams(page)).get('to')).toBe('0,180,0');
     await expect(cells(page, 'matrix')).toHaveText(['—', '—', '—']);
     await expect(caption(page, 'matrix')).toHaveText('det M = 0.0000: collapsed');
-    await expect(page.locator('[data-readout="matrix-note"]')).toContainText('collapsed onto a line');
+    await expect(page.locator('[data-readout="matrix-note"]')).toContainText(
+      'collapsed onto a line. R_p followed by any turn about that line is equally near it',
+    );
+    await expect(page.locator('[data-readout="matrix-shape"]')).toBeHidden();
     await expect(page.locator('[data-formula="nearest"]')).toBeHidden();
     // Here the lerped angles are a plain turn about y: the Euler lerp is slerp.
     await expect(cells(page, 'euler').nth(1)).toHaveText('0.00°');

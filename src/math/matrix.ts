@@ -262,7 +262,10 @@ export function requireRotation(where: string, m: Mat3 | Mat4): void {
   }
 }
 
-/** Below this |det M| a 3×3 matrix counts as collapsed: it has no nearest rotation worth the name. */
+/**
+ * Below this |det M| a 3×3 matrix counts as collapsed: at det M = 0 its nearest rotation is no longer unique
+ * (a rank-1 M = R·aaᵀ is equally near every R·R(a, φ)), and just above 0 it is too ill-conditioned to compute.
+ */
 export const SINGULAR_DETERMINANT = 1e-9;
 
 /**

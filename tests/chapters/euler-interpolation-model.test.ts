@@ -18,8 +18,15 @@ import {
   type EulerOrder,
 } from '../../src/math/euler';
 import { sampleQuatTrack } from '../../src/math/interpolate';
-import { applyMat3, determinantMat3 } from '../../src/math/matrix';
-import { angleBetween, dot, negate, type Quat } from '../../src/math/quaternion';
+import {
+  applyMat3,
+  determinantMat3,
+  mat3FromMat4,
+  multiplyMat3,
+  transposeMat3,
+  type Mat3,
+} from '../../src/math/matrix';
+import { angleBetween, dot, fromAxisAngle, negate, toMatrix4, type Quat } from '../../src/math/quaternion';
 import { radToDeg } from '../../src/math/vector';
 import {
   METHODS,
@@ -28,6 +35,7 @@ import {
   SPOUT_TIP,
   SPOUT_TIP_UNIT,
   TEAPOT_SIZE,
+  blendShape,
   eulerInterpolationModel,
   eulerPose,
   keysOf,
@@ -251,6 +259,112 @@ describe('angular speed (angleBetween of neighbouring samples over their step in
     const speeds = speedsWithGaps([q, quarter, null, q], [0, 0.5, 0.75, 1]);
     expect(speeds[0]).toBeCloseTo(Math.PI, 12);
     expect(speeds.slice(1)).toEqual([null, null]);
+  });
+});
+
+describe('the shape of the blend: MᵀM = c·I + (1 − c)·aaᵀ, c = det M, a the axis of R_pᵀR_q', () => {
+  const frobenius = (a: Mat3, b: Mat3) => Math.sqrt(a.reduce((sum, v, k) => sum + (v - b[k]!) ** 2, 0));
+  const rotationOf = (q: Quat) => mat3FromMat4(toMatrix4(q));
+  const outer = (a: { x: number; y: number; z: number }) => {
+    const v = [a.x, a.y, a.z];
+    return v.flatMap((vi) => v.map((vj) => vi * vj));
+  };
+
+  it('holds for any keys and t: lengths along a kept, across a scaled by √c', () => {
+    fc.assert(
+      fc.property(orderArb, anglesArb, anglesArb, t01, (order, from, to, t) => {
+        const keys = keysOf(order, from, to);
+        fc.pre(keys.axis !== null && keys.theta > 1e-6);
+        const pose = matrixPose(keys, t);
+        const c = 1 - 2 * t * (1 - t) * (1 - Math.cos(keys.theta));
+        expect(pose.det).toBeCloseTo(c, 12);
+        const gram = multiplyMat3(transposeMat3(pose.matrix), pose.matrix);
+        const expected = outer(keys.axis!).map((v, k) => (1 - c) * v + (k % 4 === 0 ? c : 0));
+        expect(frobenius(gram, expected)).toBeLessThan(1e-12);
+      }),
+      RUNS,
+    );
+  });
+
+  it('keeps the columns perpendicular in three of the four pairs, and only in those (at t = ¼)', () => {
+    const shapes = Object.fromEntries(
+      PRESETS.map((p) => [p.id, eulerInterpolationModel(stateOf(p.id, 0.25)).shape] as const),
+    );
+    // detour, gimbal and half all turn about the teapot's own y axis; wrap turns about a tilted axis.
+    for (const id of ['detour', 'gimbal', 'half'] as const) {
+      expect(shapes[id]).toMatchObject({ kind: 'perpendicular', axis: 'y' });
+    }
+    expect(shapes.wrap!.kind).toBe('oblique');
+    // At t = ½ the opening pair's columns are 0.707, 1 and 0.707 long and exactly perpendicular.
+    const detour = eulerInterpolationModel(stateOf('detour')).shape;
+    expect(detour.kind).toBe('perpendicular');
+    if (detour.kind !== 'perpendicular') return;
+    expect(detour.columnLengths.map((v) => v.toFixed(4))).toEqual(['0.7071', '1.0000', '0.7071']);
+    expect(detour.shrink).toBeCloseTo(Math.SQRT1_2, 12);
+    const m = eulerInterpolationModel(stateOf('detour')).matrix.pose.matrix;
+    const gram = multiplyMat3(transposeMat3(m), m);
+    for (const k of [1, 2, 3, 5, 6, 7]) expect(Math.abs(gram[k]!)).toBeLessThan(1e-15);
+  });
+
+  it('tilts the columns of the wrapping pair: the angle shown is the one between the two columns', () => {
+    const model = eulerInterpolationModel(stateOf('wrap'));
+    const shape = model.shape;
+    expect(shape.kind).toBe('oblique');
+    if (shape.kind !== 'oblique') return;
+    const m = model.matrix.pose.matrix;
+    const index = { x: 0, y: 1, z: 2 } as const;
+    const column = (name: 'x' | 'y' | 'z') => [m[index[name]]!, m[3 + index[name]]!, m[6 + index[name]]!];
+    const [a, b] = shape.pair.map(column) as [number[], number[]];
+    const cos = a.reduce((sum, v, k) => sum + v * b[k]!, 0) / (Math.hypot(...a) * Math.hypot(...b));
+    expect(shape.pairAngle).toBeCloseTo(Math.acos(cos), 12);
+    expect(Math.abs(radToDeg(shape.pairAngle) - 90)).toBeGreaterThan(0.5);
+    // The axis is that of R_pᵀR_q, in the teapot's own axes at p, and not a coordinate axis.
+    const turn = multiplyMat3(transposeMat3(model.keys.rp), model.keys.rq);
+    expectVecClose(applyMat3(turn, shape.axis), shape.axis, 1e-12);
+    expect([shape.axis.x, shape.axis.y, shape.axis.z].filter((v) => Math.abs(v) > 1e-3).length).toBeGreaterThan(1);
+  });
+
+  it('is a rotation at the keys and for equal keys', () => {
+    expect(eulerInterpolationModel(stateOf('detour', 0)).shape.kind).toBe('rotation');
+    expect(eulerInterpolationModel(stateOf('wrap', 1)).shape.kind).toBe('rotation');
+    const same = {
+      order: 'xyz',
+      from: { x: 10, y: 20, z: 30 },
+      to: { x: 10, y: 20, z: 30 },
+      t: 0.5,
+      show: ALL,
+    } as const;
+    expect(eulerInterpolationModel(same).shape.kind).toBe('rotation');
+  });
+
+  it('at the collapse, R_p followed by any turn about the line is equally near: the nearest rotation is not unique', () => {
+    for (const from of [
+      { x: 0, y: 0, z: 0 },
+      { x: 30, y: -20, z: 75 },
+    ]) {
+      // q half a turn from p about the teapot's own y: at t = ½ the blend is R_p·aaᵀ, a = y.
+      const rp = eulerToQuat(anglesToRadians(from), 'xyz');
+      const rq = rotationOf(fromAxisAngle({ x: 0, y: 1, z: 0 }, Math.PI));
+      const rpm = rotationOf(rp);
+      const m = [0, 1, 2, 3, 4, 5, 6, 7, 8].map((k) => (rpm[k]! + multiplyMat3(rpm, rq)[k]!) / 2);
+      expect(determinantMat3(m)).toBeCloseTo(0, 12);
+      const line = applyMat3(rpm, { x: 0, y: 1, z: 0 });
+      // Every R_p·R(a, φ) = R(R_p·a, φ)·R_p is √2 from M …
+      for (const phi of [0, 0.3, 1, 2, Math.PI, 5]) {
+        const candidate = multiplyMat3(rotationOf(fromAxisAngle(line, phi)), rpm);
+        expect(frobenius(candidate, m)).toBeCloseTo(Math.SQRT2, 12);
+      }
+      // … and every other rotation is farther.
+      fc.assert(
+        fc.property(fc.double({ min: 0.05, max: Math.PI, noNaN: true }), (angle) => {
+          const other = multiplyMat3(rotationOf(fromAxisAngle({ x: 1, y: 0.3, z: -0.2 }, angle)), rpm);
+          expect(frobenius(other, m)).toBeGreaterThan(Math.SQRT2);
+        }),
+        { numRuns: 50 },
+      );
+    }
+    const model = eulerInterpolationModel(stateOf('half'));
+    expect(blendShape(model.keys, model.matrix.pose).kind).toBe('collapsed');
   });
 });
 

@@ -7,8 +7,10 @@
  * - slerp: the keys as unit quaternions, q put on p's side of S³, and slerped;
  * - matrix: the two rotation matrices blended entry by entry, which is no
  *   rotation in between: its determinant falls below 1 and the teapot is
- *   squashed; its "quaternion" is that of its nearest rotation (polar
- *   decomposition), or none where it collapses.
+ *   squashed across the axis of the turn from p to q (blendShape); its
+ *   "quaternion" is that of its nearest rotation (polar decomposition), or
+ *   none where it collapses onto a line and the nearest rotation is no
+ *   longer unique.
  * For each, at t: the pose, its quaternion, the angle from slerp's pose, the
  * spout tip; over all of t: the spout tip's path and the angular speed
  * (angleBetween of neighbouring samples over their time). Pure: no DOM, no three.js.
@@ -28,10 +30,13 @@ import { angularSpeeds, lerpVec3, sampleQuatTrack, sampleTimes } from '../../mat
 import { applyMat3, determinantMat3, lerpMat3, mat3FromMat4, nearestRotation, type Mat3 } from '../../math/matrix';
 import {
   angleBetween,
+  conjugate,
   dot,
   fromRotationMatrix,
+  multiply,
   negate,
   slerpDetails,
+  toAxisAngle,
   toMatrix4,
   type Quat,
 } from '../../math/quaternion';
@@ -113,12 +118,19 @@ export interface Keys {
   readonly rq: Mat3;
   /** The rotation angle between the keys (angleBetween), radians in [0, π]. */
   readonly theta: number;
+  /**
+   * The unit axis a of the turn from p to q, R_pᵀR_q, in the teapot's own axes as it stands at p (the axis of
+   * p*·q, on the side where that turn is θ); null when the keys are one orientation.
+   */
+  readonly axis: Vec3 | null;
 }
 
 export function keysOf(order: EulerOrder, from: EulerAngles, to: EulerAngles): Keys {
   const p = eulerToQuat(anglesToRadians(from), order);
   const q = eulerToQuat(anglesToRadians(to), order);
   const flipped = dot(p, q) < 0;
+  const theta = angleBetween(p, q);
+  const turn = multiply(conjugate(p), flipped ? negate(q) : q);
   return {
     from,
     to,
@@ -128,7 +140,8 @@ export function keysOf(order: EulerOrder, from: EulerAngles, to: EulerAngles): K
     qAligned: flipped ? negate(q) : q,
     rp: eulerToMatrix(anglesToRadians(from), order),
     rq: eulerToMatrix(anglesToRadians(to), order),
-    theta: angleBetween(p, q),
+    theta,
+    axis: theta > 0 ? toAxisAngle(turn).axis : null,
   };
 }
 
@@ -200,6 +213,80 @@ export function matrixPose(keys: Keys, t: number): MatrixPose {
     correction: nearest?.correction ?? null,
     quat: nearest ? fromRotationMatrix(nearest.rotation) : null,
     tip: applyMat3(matrix, SPOUT_TIP),
+  };
+}
+
+/** Below this, a component of the turn's unit axis counts as 0: the axis is a coordinate axis. */
+export const COORDINATE_AXIS_TOLERANCE = 1e-9;
+/** Above this, 1 − det M counts as 0: the blend is a rotation (t at a key, or the keys one orientation). */
+const ROTATION_DEFECT = 1e-12;
+
+const AXIS_NAMES = ['x', 'y', 'z'] as const;
+export type AxisName = (typeof AXIS_NAMES)[number];
+
+/**
+ * How the blend M = (1 − t)R_p + tR_q = R_p((1 − t)I + t·R_pᵀR_q) deforms the teapot. R_pᵀR_q turns by θ
+ * about a unit axis a (in the teapot's own axes at p), and MᵀM = c·I + (1 − c)·aaᵀ with
+ * c = 1 − 2t(1 − t)(1 − cos θ) = det M. So M keeps lengths along a, shrinks every length across a by √c, and its
+ * columns (where M takes the teapot's own x, y and z axes) stay perpendicular exactly when a is a coordinate
+ * axis: the off-diagonal entries of MᵀM are (1 − c)·a_i·a_j.
+ * - 'rotation': c = 1 (t at a key, or the keys one orientation): M is a rotation.
+ * - 'perpendicular': a is the coordinate axis `axis`; the columns are perpendicular, two of them shorter.
+ * - 'oblique': a is no coordinate axis; the columns are not perpendicular either.
+ * - 'collapsed': c = 0 (keys half a turn apart, at t = ½): M = R_p·aaᵀ has collapsed onto the line through
+ *   R_p·a, and every R_p·R(a, φ) is equally near it (‖R − M‖ = √2), so its nearest rotation is not unique.
+ *   Below SINGULAR_DETERMINANT (nearestRotation gives null) the blend is taken as collapsed.
+ */
+export type BlendShape =
+  | { readonly kind: 'rotation' }
+  | { readonly kind: 'collapsed' }
+  | (BlendDeformation & { readonly kind: 'perpendicular'; readonly axis: AxisName })
+  | (BlendDeformation & {
+      readonly kind: 'oblique';
+      readonly axis: Vec3;
+      /** The two columns furthest from perpendicular, as the teapot axes they are the images of. */
+      readonly pair: readonly [AxisName, AxisName];
+      /** The angle between those two columns, radians. */
+      readonly pairAngle: number;
+    });
+
+interface BlendDeformation {
+  /** √c = √det M: the factor lengths across the axis are scaled by. */
+  readonly shrink: number;
+  /** The lengths of M's three columns, the images of the teapot's own x, y and z axes. */
+  readonly columnLengths: readonly [number, number, number];
+}
+
+/** The columns of a Mat3 (row-major), as vectors. */
+const columnsOf = (m: Mat3): [Vec3, Vec3, Vec3] =>
+  [0, 1, 2].map((j) => ({ x: m[j]!, y: m[3 + j]!, z: m[6 + j]! })) as [Vec3, Vec3, Vec3];
+const dot3 = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
+const PAIRS = [
+  [0, 1],
+  [0, 2],
+  [1, 2],
+] as const;
+
+/** The shape of the blend `pose` of `keys` (see BlendShape). */
+export function blendShape(keys: Keys, pose: MatrixPose): BlendShape {
+  if (pose.nearest === null) return { kind: 'collapsed' };
+  if (keys.axis === null || 1 - pose.det < ROTATION_DEFECT) return { kind: 'rotation' };
+  const columns = columnsOf(pose.matrix);
+  const lengths = columns.map((c) => Math.sqrt(dot3(c, c))) as [number, number, number];
+  const deformation = { shrink: Math.sqrt(pose.det), columnLengths: lengths };
+  const components = [keys.axis.x, keys.axis.y, keys.axis.z];
+  const along = components.map((v) => Math.abs(v) > COORDINATE_AXIS_TOLERANCE);
+  if (along.filter(Boolean).length === 1)
+    return { kind: 'perpendicular', axis: AXIS_NAMES[along.indexOf(true)]!, ...deformation };
+  const cosines = PAIRS.map(([i, j]) => dot3(columns[i], columns[j]) / (lengths[i] * lengths[j]));
+  const worst = cosines.reduce((best, c, k) => (Math.abs(c) > Math.abs(cosines[best]!) ? k : best), 0);
+  const [i, j] = PAIRS[worst]!;
+  return {
+    kind: 'oblique',
+    axis: keys.axis,
+    pair: [AXIS_NAMES[i], AXIS_NAMES[j]],
+    pairAngle: Math.acos(Math.max(-1, Math.min(1, cosines[worst]!))),
+    ...deformation,
   };
 }
 
@@ -294,6 +381,8 @@ export interface EulerInterpolationModel {
   readonly euler: MethodAt<EulerPose>;
   readonly slerp: MethodAt<SlerpPose>;
   readonly matrix: MethodAt<MatrixPose>;
+  /** How the blend at t deforms the teapot. */
+  readonly shape: BlendShape;
   readonly shown: Readonly<Record<Method, boolean>>;
   /** The top of the speed plot, a round number of degrees per unit of t, and whether some shown curve goes beyond it. */
   readonly speedTopDeg: number;
@@ -348,6 +437,7 @@ export function eulerInterpolationModel(state: EulerInterpolationState): EulerIn
     euler: { pose: euler, offSlerp: off(euler.quat), speed: speedAt((u) => eulerPose(keys, order, u).quat, t) },
     slerp: { pose: slerp, offSlerp: 0, speed: speedAt((u) => slerpPose(keys, u).quat, t) },
     matrix: { pose: matrix, offSlerp: off(matrix.quat), speed: speedAt((u) => matrixPose(keys, u).quat, t) },
+    shape: blendShape(keys, matrix),
     shown,
     speedTopDeg,
     speedClipped: radToDeg(shownMax) > speedTopDeg * (1 + 1e-9),

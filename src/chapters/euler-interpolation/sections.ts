@@ -9,9 +9,9 @@ import { EULER_ORDERS, type EulerAngles } from '../../math/euler';
 import { dot } from '../../math/quaternion';
 import { radToDeg } from '../../math/vector';
 import { el } from '../../ui/dom';
-import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
+import { fmt, fmtDeg, fmtQuat, fmtVec } from '../../ui/format';
 import { createSlider, eulerAngleSliderSpecs } from '../../ui/slider';
-import { METHODS, PRESETS, PRESET_T, type EulerInterpolationKit, type Method } from './model';
+import { METHODS, PRESETS, PRESET_T, type BlendShape, type EulerInterpolationKit, type Method } from './model';
 import { pressPlay } from './play';
 
 const orderChoices = EULER_ORDERS.map((o) => ({ value: o, label: o }));
@@ -100,7 +100,8 @@ export function readoutSection(kit: EulerInterpolationKit): void {
       el('tbody', {}, ...rows.map((r) => r.row)),
     );
     const matrixNote = el('p', { className: 'hint', 'data-readout': 'matrix-note' });
-    root.append(el('div', { className: 'ei-table-wrap' }, table), matrixNote);
+    const shapeNote = el('p', { className: 'hint', 'data-readout': 'matrix-shape' });
+    root.append(el('div', { className: 'ei-table-wrap' }, table), matrixNote, shapeNote);
     return (model, state) => {
       caption.textContent = t('euler-interpolation.readout.caption', { t: fmt(state.t) });
       for (const { method, row, cells } of rows) {
@@ -116,8 +117,34 @@ export function readoutSection(kit: EulerInterpolationKit): void {
         quat ? 'euler-interpolation.readout.nearest' : 'euler-interpolation.readout.collapsed',
         { det: fmt(det) },
       );
+      shapeNote.hidden = !model.shown.matrix || model.shape.kind === 'collapsed';
+      shapeNote.dataset.shape = model.shape.kind;
+      shapeNote.textContent = shapeText(model.shape, t);
     };
   });
+}
+
+/** What the blend does to the teapot's own axes: still a rotation, squashed but square, or out of square. */
+function shapeText(shape: BlendShape, t: EulerInterpolationKit['t']): string {
+  switch (shape.kind) {
+    case 'collapsed':
+      return '';
+    case 'rotation':
+      return t('euler-interpolation.shape.rotation');
+    case 'perpendicular':
+    case 'oblique': {
+      const common = { lengths: shape.columnLengths.map((v) => fmt(v)).join(', '), shrink: fmt(shape.shrink) };
+      return shape.kind === 'perpendicular'
+        ? t('euler-interpolation.shape.perpendicular', { ...common, axis: shape.axis })
+        : t('euler-interpolation.shape.oblique', {
+            ...common,
+            axis: fmtVec(shape.axis),
+            a: shape.pair[0],
+            b: shape.pair[1],
+            angle: fmtDeg(radToDeg(shape.pairAngle)),
+          });
+    }
+  }
 }
 
 /** The two keys, each a row of three angle sliders, with the key's quaternion. */

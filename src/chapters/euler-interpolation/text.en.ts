@@ -52,7 +52,13 @@ const en = {
   'euler-interpolation.readout.nearest':
     'The blended matrix is no rotation (det M = {det}): its quaternion is that of its nearest rotation (polar decomposition), with w ≥ 0.',
   'euler-interpolation.readout.collapsed':
-    'det M = {det}: the blended matrix has collapsed onto a line, and no rotation is nearest to it, so it has no quaternion (—).',
+    'det M = {det}: the blended matrix has collapsed onto a line. R_p followed by any turn about that line is equally near it, so there is no single nearest rotation, and no one quaternion to show (—).',
+  'euler-interpolation.shape.rotation':
+    'At this t the blend is a rotation: the teapot’s own x, y and z axes stay unit length and perpendicular.',
+  'euler-interpolation.shape.perpendicular':
+    'The blend takes the teapot’s own x, y and z axes (the columns of M) to lengths {lengths}, still perpendicular, because the turn from p to q is about the teapot’s own {axis} axis: M keeps lengths along that axis and scales every length across it by √det M = {shrink}.',
+  'euler-interpolation.shape.oblique':
+    'The blend takes the teapot’s own x, y and z axes (the columns of M) to lengths {lengths}, and they are no longer perpendicular: the images of {a} and {b} are {angle} apart. The turn from p to q is about a = {axis} (in the teapot’s own axes at p), which is no coordinate axis: M keeps lengths along a and scales every length across it by √det M = {shrink}.',
   'euler-interpolation.keys.section': 'Key orientations p and q',
   'euler-interpolation.order': 'Rotation order',
   'euler-interpolation.order.hint': 'lowercase: about the fixed world axes · UPPERCASE: about the teapot’s own axes',
@@ -67,7 +73,7 @@ const en = {
     'p·q = {dot} < 0, so slerp heads for −q = {q} instead: the same orientation, on p’s side of the 4D sphere. q is flipped; the teapot is not.',
   'euler-interpolation.keys.kept': 'p·q = {dot} ≥ 0, so slerp takes q as it is.',
   'euler-interpolation.keys.signs':
-    'q and −q are one orientation. The Euler method’s quaternion is the product of its three axis quaternions, whatever its sign; the matrix method’s is read from a matrix and keeps w ≥ 0. The angles between orientations do not depend on the sign.',
+    'q and −q are one orientation. The Euler method’s quaternion is the product of its three axis quaternions, whatever its sign; the matrix method’s is read from a matrix, with the sign chosen so that w ≥ 0. The angles between orientations do not depend on the sign.',
   'euler-interpolation.methods.section': 'Methods shown',
   'euler-interpolation.methods.legend': 'Show in the views, the table and the plots',
   'euler-interpolation.plots.section': 'Angular speed, distance from slerp, determinant',
@@ -90,15 +96,15 @@ const en = {
   'euler-interpolation.formulas.nearest':
     'Its nearest rotation R (polar decomposition M = RS, S symmetric), and the quaternion read from R:',
   'euler-interpolation.formulas.collapsed':
-    'At this t the blend is singular (det M = 0): there is no nearest rotation.',
+    'At this t the blend is singular (det M = 0): it has collapsed onto a line, and R_p followed by any turn about that line is equally near, so the rotation R of M = RS is not unique.',
   'euler-interpolation.prose1':
     'Lerping Euler angles treats them as three independent numbers, but orientations do not lie on a flat grid of angles. 170° and −170° are 20° apart as orientations, yet the lerp runs through the 340° between them. Near gimbal lock, two orientations a few degrees apart can have angles 180° apart, and the lerp swings wide to get from one to the other.',
   'euler-interpolation.prose2':
     'Even where nothing wraps, the lerped angles turn about three axes at once, so the teapot leaves the shortest way and its angular speed changes along the way. slerp follows the great circle of S³ from p to q: the spout tip moves along an arc at constant speed.',
   'euler-interpolation.prose3':
-    'Blending the rotation matrices entry by entry gives a matrix that is no rotation: its columns shrink and stop being perpendicular, det M drops to cos²(θ/2) at t = ½, and the teapot is squashed. Its spout tip runs along the straight chord. Keys half a turn apart make the middle matrix collapse onto the rotation axis. The blend’s nearest rotation lies on slerp’s path, but does not move along it at constant speed.',
+    'Blending the rotation matrices entry by entry gives a matrix that is no rotation. It keeps lengths along the axis of the turn from p to q and shrinks every length across that axis, so the teapot is squashed and det M drops to cos²(θ/2) at t = ½. Its columns stay perpendicular when that axis is one of the teapot’s own axes, as in three of the four pairs above, and lean out of square when it is not. Its spout tip runs along the straight chord. Keys half a turn apart make the middle matrix collapse onto the rotation axis. The blend’s nearest rotation lies on slerp’s path, but does not move along it at constant speed.',
   'euler-interpolation.prose4':
-    'Every orientation has two quaternions, q and −q. slerp first puts q on p’s side (−q when p·q < 0), so it takes the short way; the quaternion read from a matrix keeps w ≥ 0. The angle between two orientations is the same for either sign.',
+    'Every orientation has two quaternions, q and −q. slerp first puts q on p’s side (−q when p·q < 0), so it takes the short way; the quaternion read from a matrix is taken with w ≥ 0. The angle between two orientations is the same for either sign.',
 } as const;
 
 export default en;
