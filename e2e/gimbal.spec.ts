@@ -74,7 +74,7 @@ test('the lecture’s case shows the lock badge and the collapsed matrix with si
     await expect(row(1)).toHaveText(['β (y)', '90.00°', '89.00°', '-1.00°']);
     await expect(row(2)).toHaveText(['γ (z)', '20.00°', '110.00°', '+90.00°']);
     await expect(page.locator('[data-text="blocked"]')).toHaveText(
-      'No ring can turn the teapot about the axis marked by an arrow in the rig, (0.0000, -0.5000, 0.8660). To turn it just 1° about that axis, the Euler angles must jump: at least 90.00° in the outer angles, whichever way the rig chooses.',
+      'No ring can turn the teapot about the axis marked by an arrow in the rig, (0.0000, -0.5000, 0.8660). To turn it just 1° about that axis, the Euler angles must jump: at least 90.00° in the outermost or innermost angle, whichever way the rig chooses.',
     );
     expect(await state(page)).toMatchObject({ lock: 'locked', playing: false });
   });
@@ -263,7 +263,7 @@ test('the quaternion slerps smoothly through the lock while the Euler angles rea
   await expect(readBack).toHaveText(['-60.00°', '89.10°', '110.00°']);
   // The chart's samples: the quaternion's step is constant, the outer Euler angles' is not.
   await expect(page.locator('[data-text="chart"]')).toHaveText(
-    'The quaternion turns the same 0.50° from one sample to the next. The outer Euler angles change by as much as 110.00° between two samples: a jump at the lock, a fast swing near it.',
+    'The quaternion turns the same 0.50° from one sample to the next. The outermost and innermost Euler angles change by as much as 110.00° between two samples: a jump at the lock, a fast swing near it.',
   );
   await expect.poll(async () => (await hashParams(page)).get('t')).toBe('0.51');
 

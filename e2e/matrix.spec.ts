@@ -606,7 +606,7 @@ test('in Korean: the chapter, its steps and its messages', async ({ page }) => {
   await expect(page.getByRole('button', { name: '행렬 적용' })).toBeVisible();
   await typeMatrix(page, [1, 0, 0, 0, 1, 0, 0, 0, -1]);
   await expect(page.locator('.typed-message')).toHaveText(
-    '회전 행렬이 아닙니다. det M = -1.0000이므로 이 행렬은 반사(거울상)입니다. 회전 행렬은 det M = +1입니다. 마지막 회전을 그대로 유지했습니다.',
+    '회전 행렬이 아닙니다. det M = -1.0000이므로 이 행렬은 반사(거울상)입니다. 회전 행렬은 det M = +1입니다. 마지막 회전을 그대로 둡니다.',
   );
   await noKatexErrors(page);
 });

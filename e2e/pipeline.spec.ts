@@ -174,7 +174,7 @@ test('blending the key matrices instead: its determinant falls below 1 in the mi
   await expect(readout(page, 'lerped')).toContainText('less than 1');
   await page.getByRole('button', { name: 'Previous key' }).click();
   await expect.poll(async () => (await state(page)).lerpedDeterminant).toBe(1);
-  await expect(readout(page, 'lerped')).toContainText('still a rotation');
+  await expect(readout(page, 'lerped')).toContainText('so nearly a rotation that four decimals cannot tell');
 });
 
 test('a non-unit key in the URL is normalized with a notice', async ({ page }) => {

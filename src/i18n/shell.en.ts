@@ -39,7 +39,7 @@ export const shellEn = {
   'code.kf2d.plane': 'In 3D: the plane is z = 0, and θ is a turn about z.',
   'code.kf3d.linear': 'Segment {from} → {to}, at u = {u}: each channel on its own, along a straight line.',
   'code.kf3d.cubic':
-    'Segment {from} → {to}, at u = {u}: Catmull–Rom in Hermite form; h = {h} is the segment’s length in t.',
+    'Segment {from} → {to}, at u = {u}: Catmull–Rom in Hermite form. The segment is h = {h} long in t.',
   'code.kf3d.channels': 'Keys and their slopes per unit of t: x, y, z, then the angles about x, y and z (degrees).',
   'code.ei.euler': 'The Euler angles interpolated one by one, then made a rotation:',
   'code.ei.slerp': 'The keys as quaternions, interpolated by slerp (the short way):',

@@ -483,12 +483,12 @@ export function toMatrix4(q: Quat): Mat4 {
   ];
 }
 
-/** The component fromRotationMatrix takes the square root of. */
+/** The component fromRotationMatrix finds first, as half the square root of its square 4q_c². */
 export type RotationMatrixBranch = 'w' | 'x' | 'y' | 'z';
 
 /**
- * Which component the robust matrix → quaternion method takes the root of:
- * the largest of 4q_w² = 1 + tr, 4q_x² = 1 + 2m₀₀ − tr, 4q_y² = 1 + 2m₁₁ − tr,
+ * Which component the robust matrix → quaternion method finds first, from the
+ * square root of its square 4q_c² (which gives 2|q_c|): the largest of 4q_w² = 1 + tr, 4q_x² = 1 + 2m₀₀ − tr, 4q_y² = 1 + 2m₁₁ − tr,
  * 4q_z² = 1 + 2m₂₂ − tr, i.e. the largest of tr, m₀₀, m₁₁, m₂₂ (ties go to
  * the earlier of w, x, y, z). The lecture's trace method is the 'w' branch;
  * it fails near 180°, where q_w → 0 and it divides by it. Input is assumed

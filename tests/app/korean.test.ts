@@ -132,6 +132,28 @@ const BANNED: readonly (readonly [RegExp, string])[] = [
   [/섞/g, 'blend (matrices): 성분별로 보간하다'],
   // 키 alone for a keyframe; a keyboard's 키 (엔터 키, 단축키, 키 입력) and words such as 일으키다 are not it.
   [/(?<![가-힣]|엔터 |Enter )키(?=$|[^가-힣]|[가를는의에로와도만마끼뿐까부])(?! 입력)/g, 'keyframe: 키프레임'],
+  [
+    /고정된 (?:월드|\{axis\}|[xyz]축)|월드의 (?:고정축|[xyz])|자신의 (?:축|[xyzXYZ]축)|물체 축/g,
+    'fixed / body axes: 고정축(월드 축), then 고정축 / 주전자의 지역 축',
+  ],
+  [/(?<!고정축\()월드 축/g, '월드 축 only as the gloss 고정축(월드 축)'],
+  [/축으로/g, 'about an axis: …축에 대해 where an angle follows, …축을 중심으로 for a ring spinning'],
+  [/[pq]의 숫자|[pq]와 [pq]의 숫자/g, 'the numbers of a quaternion are its components: 성분'],
+  [/각의 절반/g, 'half angle: 반각'],
+  [/정규화한 선형 보간/g, 'nlerp: nlerp(정규화 선형 보간) once, then nlerp'],
+  [/(?<!가장 )바깥 (?:두 )?(?:오일러 )?각|바깥 고리들/g, 'the two end angles are 가장 바깥 각 and 가장 안쪽 각'],
+  [/슈메이크/g, 'names of people and libraries stay in Latin letters: Shoemake'],
+  [/뷰/g, 'view: 화면'],
+  [/그냥/g, 'too colloquial'],
+  [/그대로 유지/g, 'redundant: 그대로 둡니다'],
+  [/넘칩니다/g, 'overflow: 오버플로가 일어납니다'],
+  [/회전 방향 하나/g, 'gimbal lock loses a direction to turn about (자유도 하나), not a sense of turning'],
+  [/고리 하나가 남/g, 'in lock one ring is spare: 쓸모없어진'],
+  [/[을를] 먼저 돌리는/g, 'qr turns by r first: r로 먼저 돌리는 (r을 makes r the thing turned)'],
+  [/회전 r을 더하/g, '더하다 is addition; a second rotation is 추가하다, and composed by a product'],
+  [/\d도, [−-]\d도/g, '“1도, −1도” reads as 1°, −1°: 사원수 1, −1'],
+  [/각(?:의 값)?은 0입니다|값이 0입니다/g, 'a read-back convention, not a fact: …을 0 값으로 둡니다'],
+  [/읽으므로 w ≥ 0|언제나 w ≥ 0/g, 'the conversion does not force the sign: w ≥ 0인 쪽을 택합니다'],
 ];
 
 describe('one term for each idea', () => {
@@ -209,6 +231,50 @@ describe('one term for each idea', () => {
     expect(wrong).toEqual([]);
   });
 
+  it('names the fixed axes 고정축(월드 축) once per chapter, at its first mention, and 고정축 after that', () => {
+    const wrong = chapterRooms.flatMap((room) => {
+      const texts = inOrder(room);
+      const first = texts.find((text) => text.includes('고정축'));
+      if (!first) return [];
+      const glosses = texts.join(' ').split('고정축(월드 축)').length - 1;
+      const firstIsFull = first.indexOf('고정축') === first.indexOf('고정축(월드 축)');
+      return firstIsFull && glosses === 1 ? [] : [`${room.name}: ${glosses}× 고정축(월드 축); first mention: ${first}`];
+    });
+    expect(wrong).toEqual([]);
+  });
+
+  it('names extrinsic and intrinsic rotation wherever an order’s two readings are explained', () => {
+    const hints = [
+      ['euler', 'euler.orderHint'],
+      ['euler-interpolation', 'euler-interpolation.order.hint'],
+      ['keyframes-3d', 'keyframes-3d.orderHint'],
+    ] as const;
+    for (const [name, key] of hints) {
+      const text = chapterRooms.find((room) => room.name === name)!.ko[key]!;
+      expect(text, key).toMatch(/고정축\(월드 축\) 기준\(외재적 회전\)/);
+      expect(text, key).toMatch(/주전자의 지역 축 기준\(내재적 회전\)/);
+    }
+  });
+
+  it('gives lerp and nlerp their Korean names once, where slerp compares them', () => {
+    const slerp = inOrder(chapterRooms.find((room) => room.name === 'slerp')!).join(' ');
+    for (const gloss of ['nlerp(정규화 선형 보간)', 'lerp(선형 보간)'])
+      expect(slerp.split(gloss).length - 1, gloss).toBe(1);
+  });
+
+  it('labels every Euler-angle field “…축 회전각”, as the chapters do', () => {
+    const labels = [
+      ...['x', 'y', 'z'].map((axis) => shellKo[`quat.euler.${axis}` as keyof typeof shellKo]),
+      ...chapterRooms.flatMap((room) =>
+        Object.entries(room.ko)
+          .filter(([key]) => /\.angle\.[xyz]$/.test(key))
+          .map(([, text]) => text),
+      ),
+    ];
+    expect(labels.length).toBeGreaterThan(3);
+    expect(labels.filter((label) => !/[xyz]축 회전각$/.test(label))).toEqual([]);
+  });
+
   it('calls “What to look for” by one heading, the shell’s', () => {
     expect(shellKo['chapter.lookFor']).toBe('눈여겨볼 점');
     expect(findAll(/살펴볼 점|주목할 점|관찰할 점|눈여겨 볼|볼거리/g)).toEqual([]);
@@ -219,6 +285,58 @@ describe('one term for each idea', () => {
     const byColour = Object.entries(gimbal.en).filter(([, text]) => /\bdark\b|\bgr[ae]y\b|\blight\b/i.test(text));
     expect(byColour).toEqual([]);
     expect(Object.values(gimbal.ko).filter((text) => text.includes('막힌 축')).length).toBeGreaterThan(0);
+  });
+});
+
+/**
+ * Statements that were false (in English too, most of them) and must not come back, each with what is true.
+ * Where the statement depends on the model, the chapter's model test checks the truth itself.
+ */
+const FALSE: readonly (readonly [RegExp, RegExp, string])[] = [
+  [
+    /no nearest rotation|no rotation is nearest/i,
+    /가장 가까운 회전 행렬이 없/,
+    'a blend collapsed onto a line has infinitely many nearest rotations: the nearest is not unique',
+  ],
+  [
+    /stop being perpendicular/i,
+    /수직이 아니게 되며/,
+    'the blend’s columns stay perpendicular when the turn from p to q is about one of the teapot’s own axes',
+  ],
+  [/root (?:is )?taken of \$/i, /\$\{c\}\$의 제곱근/, 'the root is taken of 4q_c², which gives q_c'],
+  [/cross product, the whole difference/i, /차이 전체인 외적/, 'pq − qp is twice the cross product'],
+  [
+    /blend is still a rotation/i,
+    /보간한 행렬도 회전 행렬입니다/,
+    'between keys that hardly differ the blend is nearly, not exactly, a rotation',
+  ],
+  [
+    /Hermite weights h\b(?![₀₁])/,
+    /에르미트 가중치 h(?![₀₁])/,
+    'h is the segment’s length; the weights are h₀₀, h₁₀, h₀₁ and h₁₁',
+  ],
+];
+
+describe('statements that were false stay fixed', () => {
+  it.each(FALSE.map(([en, ko, why]) => [why, en, ko] as const))('%s', (_why, en, ko) => {
+    const found = rooms.flatMap((room) =>
+      [...Object.entries(room.en), ...Object.entries(room.ko)]
+        .filter(([, text]) => en.test(text) || ko.test(text))
+        .map(([key, text]) => `${room.name} ${key}: ${text}`),
+    );
+    expect(found).toEqual([]);
+  });
+
+  it('the complex chapter scales by |p| and r, which may be below 1: never “grows” or “enlarges”', () => {
+    const complex = chapterRooms.find((room) => room.name === 'complex')!;
+    // 1 + i does scale by √2 > 1: the one growth that is true whatever the state.
+    const live = (texts: Texts) => Object.entries(texts).filter(([key]) => key !== 'complex.examples.hint');
+    const growing = [
+      ...live(complex.en).filter(([, text]) => /\bgrows?\b|enlarg|stretch/i.test(text)),
+      ...live(complex.ko).filter(([, text]) => /늘어나|커[지집]|확대(?![·나])/.test(text)),
+      ...(/늘어나|커[지집]/.test(shellKo['code.complex.length']) ? [['code.complex.length', '']] : []),
+    ];
+    expect(growing).toEqual([]);
   });
 });
 
@@ -239,6 +357,15 @@ describe('the matrix chapter states the robust method right', () => {
 const BUTTONS: Readonly<Record<string, readonly string[]>> = {
   shell: [
     'notice.dismiss',
+    'tools.copyLink',
+    'tools.copyEmbed',
+    'tools.present',
+    'tools.presentOff',
+    'tools.keys',
+    'tools.reset',
+    'tools.fullscreen',
+    'tools.exitFullscreen',
+    'code.copy',
     'view.resetCamera',
     'field.flipSign',
     'embed.openFull',

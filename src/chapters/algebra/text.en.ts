@@ -48,13 +48,13 @@ const en = {
   'algebra.product.differ':
     'pq ≠ qp: swapping the factors flips the sign of every term with two different imaginary units (ij = k but ji = −k). The real parts always agree; the rest differs by twice the cross product of the vector parts.',
   'algebra.product.same':
-    'pq = qp here: the vector parts of p and q are parallel (or one of them is zero), so their cross product, the whole difference, is zero.',
+    'pq = qp here: the vector parts of p and q are parallel (or one of them is zero), so their cross product is zero, and with it the whole difference pq − qp, which is twice that cross product.',
 
   'algebra.matrices.heading': 'pq as a matrix times a column (eqs. 11.27, 11.28)',
   'algebra.matrices.lead':
     'Each component of pq is a linear combination of p_x, p_y, p_z, p_w, and also of q_x, q_y, q_z, q_w. So pq is a 4×4 matrix made of q times the column p, and also a 4×4 matrix made of p times the column q.',
-  'algebra.matrices.right': 'M_q holds the numbers of q and multiplies p:',
-  'algebra.matrices.left': 'N_p holds the numbers of p and multiplies q:',
+  'algebra.matrices.right': 'M_q is built from the components of q and multiplies the column p:',
+  'algebra.matrices.left': 'N_p is built from the components of p and multiplies the column q:',
   'algebra.matrices.same': 'Both are the pq of eq. (11.8): the largest difference among the three is {diff}.',
 
   'algebra.checks.heading': 'Conjugate and magnitude of a product',

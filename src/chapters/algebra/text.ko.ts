@@ -43,19 +43,19 @@ const ko: Texts<AlgebraKey> = {
   'algebra.product.lead':
     '두 합을 전개하면 p_a q_b 꼴의 곱 열여섯 개가 나옵니다. 각 항에는 두 단위의 곱(곱셈표)이 붙고, 그 곱이 항의 부호와 항이 더해질 pq의 성분을 정합니다:',
   'algebra.product.numbers':
-    'p와 q의 숫자를 넣고 pq의 성분마다 한 줄씩 적었습니다(강조한 항이 곱셈표에서 고른 칸입니다):',
+    'p와 q의 성분 값을 넣고 pq의 성분마다 한 줄씩 적었습니다(강조한 항이 곱셈표에서 고른 칸입니다):',
   'algebra.product.row': '{unit} 성분',
   'algebra.product.compare': '두 순서를 나란히 놓으면:',
   'algebra.product.differ':
     'pq ≠ qp: 인수의 순서를 바꾸면 서로 다른 허수 단위 두 개로 된 항은 모두 부호가 바뀝니다(ij = k이지만 ji = −k). 실수부는 언제나 같고, 나머지는 벡터부의 외적의 두 배만큼 다릅니다.',
   'algebra.product.same':
-    '여기서는 pq = qp입니다. p와 q의 벡터부가 평행하거나 둘 중 하나가 0이므로, 두 곱의 차이 전체인 외적이 0입니다.',
+    '여기서는 pq = qp입니다. p와 q의 벡터부가 평행하거나 둘 중 하나가 0이므로, 두 곱의 차이(벡터부 외적의 두 배)가 0입니다.',
 
   'algebra.matrices.heading': '행렬과 열벡터의 곱으로 본 pq (식 11.27, 11.28)',
   'algebra.matrices.lead':
     'pq의 각 성분은 p_x, p_y, p_z, p_w의 일차결합이고, q_x, q_y, q_z, q_w의 일차결합이기도 합니다. 그래서 pq는 q로 만든 4×4 행렬과 열벡터 p의 곱이며, p로 만든 4×4 행렬과 열벡터 q의 곱이기도 합니다.',
-  'algebra.matrices.right': 'M_q는 q의 숫자로 채워지고 p에 곱해집니다:',
-  'algebra.matrices.left': 'N_p는 p의 숫자로 채워지고 q에 곱해집니다:',
+  'algebra.matrices.right': 'M_q는 q의 성분으로 만든 행렬이며, 열벡터 p에 곱합니다:',
+  'algebra.matrices.left': 'N_p는 p의 성분으로 만든 행렬이며, 열벡터 q에 곱합니다:',
   'algebra.matrices.same': '둘 다 식 (11.8)의 pq와 같습니다. 세 결과 사이의 최대 차이는 {diff}입니다.',
 
   'algebra.checks.heading': '곱의 켤레와 크기',

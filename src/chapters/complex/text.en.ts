@@ -14,7 +14,7 @@ const en = {
   'complex.construct.stop': 'Stop',
   'complex.construct.step': 'Move a quarter of the way',
   'complex.construct.hint':
-    'Multiplying by p takes 1 to p and q to pq: the triangle turns by arg p and grows by |p| without changing its shape.',
+    'Multiplying by p takes 1 to p and q to pq: the triangle turns by arg p and is scaled by |p| without changing its shape.',
   'complex.construct.reducedHint':
     'Reduced motion is on: each press moves the triangle a quarter of the way, and the slider moves it too.',
   'complex.examples': 'Examples',
@@ -38,7 +38,7 @@ const en = {
     'The two computations differ only by {gap}, in the last bits of the floating-point arithmetic.',
   'complex.triangles.section': 'Why multiplying by q turns by θ',
   'complex.triangles.map':
-    'Multiplying by p takes 0, 1 and q to 0, p and pq. It turns the triangle (0, 1, q) by arg p = {arg} and stretches it by |p| = {abs}, so (0, p, pq) has the same shape.',
+    'Multiplying by p takes 0, 1 and q to 0, p and pq. It turns the triangle (0, 1, q) by arg p = {arg} and scales it by |p| = {abs}, so (0, p, pq) has the same shape.',
   'complex.triangles.angle': 'Same shape, same angle at 0: from 1 to q it is {one}, from p to pq it is {two}.',
   'complex.triangles.ratio': 'Same shape, same ratio of sides: |pq| / |p| = {ratio}, and |q| / 1 = {length}.',
   'complex.triangles.conclusion':
@@ -61,7 +61,7 @@ const en = {
   'complex.prose1':
     'The lecture starts from the rotation matrix: x′ = x cos θ − y sin θ and y′ = x sin θ + y cos θ. Write the point as x + yi and the turn as cos θ + sin θ i, multiply, and the same two lines come out, because i² = −1 turns the term yi · sin θ i into −y sin θ.',
   'complex.prose2':
-    'Watch the two triangles. The one on 0, 1 and q has the same shape as the one on 0, p and pq, only turned and enlarged. That is why the angle from p to pq is θ wherever you drag p.',
+    'Watch the two triangles. The one on 0, 1 and q has the same shape as the one on 0, p and pq, only turned and scaled. That is why the angle from p to pq is θ wherever you drag p.',
   'complex.prose3':
     'Let q leave the unit circle: every point it multiplies now also moves r times as far from 0. A rotation keeps lengths, so a rotation needs |q| = 1; the quaternions of the next chapter follow the same rule.',
 } as const;

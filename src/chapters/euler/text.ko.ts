@@ -10,7 +10,7 @@ const ko: Texts<EulerKey> = {
   'euler.view.mainLabel': '오일러 각을 {order} 순서로 적용해 회전한 주전자',
   'euler.view.compareLabel': '같은 각도를 {order} 순서로 적용해 회전한 주전자',
   'euler.view.columns': '행렬의 각 열을 해당 축 끝에 표시하기',
-  'euler.view.columnsHint': '주전자 자신의 X, Y, Z축은 행렬의 첫째, 둘째, 셋째 열이 가리키는 방향을 향합니다.',
+  'euler.view.columnsHint': '주전자의 지역 축(X, Y, Z축)은 행렬의 첫째, 둘째, 셋째 열이 가리키는 방향을 향합니다.',
   'euler.view.link': '두 카메라 연동하기 (한쪽을 돌리면 다른 쪽도 따라 회전합니다)',
   'euler.angles': '오일러 각',
   'euler.angle.x': 'x축 회전각',
@@ -20,7 +20,7 @@ const ko: Texts<EulerKey> = {
   'euler.lectureHint':
     '슬라이드의 곱 Rz(−45°) Ry(60°) Rx(45°)에서는 xyz 순서로 x = 45°, y = 60°, z = −45° 회전을 적용합니다.',
   'euler.order': '회전 순서',
-  'euler.orderHint': '소문자: 고정된 월드 축 기준 · 대문자: 주전자 자신의 축(지역 축) 기준',
+  'euler.orderHint': '소문자: 고정축(월드 축) 기준(외재적 회전) · 대문자: 주전자의 지역 축 기준(내재적 회전)',
   'euler.reading.fixed': '고정축 기준: {a}, 그다음 {b}, 그다음 {c}',
   'euler.reading.body': '주전자의 지역 축 기준: {a}, 그다음 {b}, 그다음 {c}',
   'euler.reading.same': '두 해석 모두 같은 행렬 {product}입니다. 다만 도중에 거치는 자세가 다릅니다.',
@@ -29,8 +29,8 @@ const ko: Texts<EulerKey> = {
   'euler.matrixHint': '행렬은 곱하는 순서대로 적었습니다. 맨 오른쪽 행렬이 주전자에 가장 먼저 적용됩니다.',
   'euler.steps': '한 번에 한 회전씩',
   'euler.step.none': '0/3단계: 아직 회전하지 않았습니다.',
-  'euler.step.world': '{n}/3단계: 고정된 {axis}축에 대해 {angle} 회전.',
-  'euler.step.body': '{n}/3단계: 주전자 자신의 {axis}축에 대해 {angle} 회전.',
+  'euler.step.world': '{n}/3단계: 고정축인 {axis}축에 대해 {angle} 회전.',
+  'euler.step.body': '{n}/3단계: 주전자의 지역 축인 {axis}축에 대해 {angle} 회전.',
   'euler.step.reset': '처음부터 다시 하기',
   'euler.step.prev': '이전 단계로 가기',
   'euler.step.next': '다음 단계로 가기',
@@ -41,9 +41,9 @@ const ko: Texts<EulerKey> = {
   'euler.compare.differs': '두 행렬이 다릅니다. 회전 순서가 결과를 바꿉니다.',
   'euler.compare.same': '이 각도에서는 두 순서가 같은 행렬을 만듭니다.',
   'euler.prose1':
-    'xyz처럼 소문자로 쓴 순서는 월드의 고정축을 기준으로 돌립니다. 먼저 x, 다음 y, 마지막 z입니다. 나중 회전의 행렬이 왼쪽에서 곱해지므로 곱은 Rz·Ry·Rx가 됩니다.',
+    'xyz처럼 소문자로 쓴 순서는 주전자를 고정축에 대해 돌린다는 뜻입니다. 먼저 x, 다음 y, 마지막 z입니다. 나중 회전의 행렬이 왼쪽에서 곱해지므로 곱은 Rz·Ry·Rx가 됩니다.',
   'euler.prose2':
-    '같은 곱을 왼쪽부터 읽으면 주전자 자신의 축에 대한 회전이 됩니다. 먼저 Z축, 다음 한 번 돌아간 Y′축, 마지막으로 두 번 돌아간 X″축에 대해 돌리는 것으로, 대문자 순서 ZYX입니다. 두 해석을 단계별로 재생해 보면 주전자가 서로 다른 길로 같은 자세에 도착합니다.',
+    '같은 곱을 왼쪽부터 읽으면 주전자의 지역 축에 대한 회전이 됩니다. 먼저 Z축, 다음 한 번 돌아간 Y′축, 마지막으로 두 번 돌아간 X″축에 대해 돌리는 것으로, 대문자 순서 ZYX입니다. 두 해석을 단계별로 재생해 보면 주전자가 서로 다른 길로 같은 자세에 도착합니다.',
   'euler.prose3':
     '행렬 곱셈은 교환 법칙이 성립하지 않으므로, 같은 세 각도라도 순서가 다르면 거의 언제나 다른 자세가 됩니다. 강의의 두 번째 그림은 y, x, z 순서를 씁니다.',
 };

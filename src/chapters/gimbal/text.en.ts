@@ -34,7 +34,7 @@ const en = {
   'gimbal.badge.near': 'Near lock: {angle} is {off} from {target}',
   'gimbal.status.locked': 'Gimbal lock: the middle angle {angle} = {value}.',
   'gimbal.status.near':
-    'Near lock: {angle} is within {near}° of {target} ({off} away). Small turns already need large swings of the outer rings.',
+    'Near lock: {angle} is within {near}° of {target} ({off} away). Small turns already need large swings of the outermost and innermost rings.',
   'gimbal.status.free':
     'Free: the middle angle {angle} is {off} from ±90°, and the three rings turn about three different axes.',
   'gimbal.lock': 'Two rings, one axis',
@@ -46,7 +46,7 @@ const en = {
   'gimbal.turn.same': 'In lock, both buttons move the teapot in exactly the same way: one ring is spare.',
   'gimbal.turn.different': 'Out of lock, the two buttons turn the teapot about different axes.',
   'gimbal.blocked':
-    'No ring can turn the teapot about the axis marked by an arrow in the rig, {axis}. To turn it just {probe} about that axis, the Euler angles must jump: at least {least} in the outer angles, whichever way the rig chooses.',
+    'No ring can turn the teapot about the axis marked by an arrow in the rig, {axis}. To turn it just {probe} about that axis, the Euler angles must jump: at least {least} in the outermost or innermost angle, whichever way the rig chooses.',
   'gimbal.table.angle': 'Angle',
   'gimbal.table.now': 'Now',
   'gimbal.table.after': 'After the turn',
@@ -73,7 +73,7 @@ const en = {
     'Factors in multiplication order: the leftmost is the outermost ring, the rightmost the innermost.',
   'gimbal.collapsed': 'The collapsed matrix',
   'gimbal.collapsed.hint':
-    'In lock every entry is 0, ±1, or ±sin, ±cos of {combo}: the two outer angles only count together.',
+    'In lock every entry is 0, ±1, or ±sin, ±cos of {combo}: the outermost and innermost angles only count together, in that combination.',
   'gimbal.collapsed.waiting':
     'Not in lock. When {angle} reaches +90°, this matrix depends only on {comboPlus}; at −90°, only on {comboMinus}.',
   'gimbal.chart': 'Along the slerp',
@@ -82,7 +82,7 @@ const en = {
   'gimbal.chart.euler': 'Euler angles read back (°)',
   'gimbal.chart.quat': 'Quaternion components',
   'gimbal.chart.note':
-    'The quaternion turns the same {quat} from one sample to the next. The outer Euler angles change by as much as {euler} between two samples: a jump at the lock, a fast swing near it.',
+    'The quaternion turns the same {quat} from one sample to the next. The outermost and innermost Euler angles change by as much as {euler} between two samples: a jump at the lock, a fast swing near it.',
   'gimbal.prose.heading': 'Why a degree of freedom goes missing',
   'gimbal.prose1':
     'In the lecture’s example R = Rx(α)·Ry(β)·Rz(γ). Put β = 90°: cos β = 0 and sin β = 1, the middle factor becomes a fixed matrix, and multiplying out leaves only sin(α + γ) and cos(α + γ). Changing α by 10° or γ by 10° gives the same matrix.',

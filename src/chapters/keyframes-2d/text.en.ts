@@ -52,7 +52,7 @@ const en = {
   'keyframes-2d.prose1':
     'Only the keys are authored. Play at 2 fps and the shape jumps from frame to frame; at 30 fps the same keys give a smooth motion, with fifteen times as many in-betweens and not one more key.',
   'keyframes-2d.prose2':
-    'The centre moves along straight lines at a constant speed within each segment, and the shape turns at a constant angular speed. At a key both can change at once: the path has a corner there, and the speed jumps when the next segment is longer or shorter in time.',
+    'The centre moves along straight lines at a constant speed within each segment, and the shape turns at a constant angular speed. At a key the centre’s direction and speed and the shape’s angular speed can all change at once: the path has a corner there, and the speed jumps when the next segment is longer or shorter in time.',
   'keyframes-2d.prose3':
     'θ is a plain number here, so 0° to 450° is a turn and a quarter, not a quarter turn. In 3D an orientation is no longer one number: the next chapters interpolate three Euler angles, and then quaternions.',
 } as const;

@@ -73,7 +73,7 @@ const en = {
   'keyframes-3d.formula.linear':
     'Linear: the lecture’s p(t) = (1 − t)p₀ + t·p₁ with its t read as the segment’s own u, for the position and, one by one, for the three angles.',
   'keyframes-3d.formula.cubic':
-    'Catmull–Rom: a cubic through every key, its slope at key i taken from the neighbours, m_i = (p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1}) (one-sided at the ends), and the Hermite weights h of u.',
+    'Catmull–Rom: a cubic through every key, its slope at key i taken from the neighbours, m_i = (p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1}) (one-sided at the ends). Four Hermite weights h₀₀, h₁₀, h₀₁ and h₁₁, cubics in u, blend the keys and their slopes, and the slopes are multiplied by the segment’s length h = t_{i+1} − t_i.',
   'keyframes-3d.formula.euler':
     'Each angle is interpolated on its own, as a plain number, as this slide of the lecture does. The next chapter shows where that goes wrong.',
   'keyframes-3d.formula.rotation': 'The three angles at t, combined in the order, turn the teapot:',

@@ -5,7 +5,7 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.intro1':
     '3차원에서는 키프레임 하나가 위치와 자세를 함께 가집니다. 여기서는 x, y, z와 오일러 각 세 개입니다. 이 여섯 개의 수가 각각 시간에 대한 그래프가 되고, 중간 프레임은 모두 자기 시각에서 여섯 그래프의 값을 읽어서 만듭니다.',
   'keyframes-3d.intro2':
-    '강의에서는 그래프에서 표본을 일곱 개 뽑아 표본마다 주전자를 하나씩 그립니다. 키프레임을 추가하고 바꾸고 지워 보고, 고차 곡선으로도 바꿔 보면서 그래프와 주전자가 함께 바뀌는 것을 보십시오.',
+    '강의에서는 그래프에서 표본을 일곱 개 뽑아 표본마다 주전자를 하나씩 그립니다. 키프레임을 추가·수정·삭제하고 고차 곡선으로도 전환해 보면서, 그래프와 주전자가 함께 달라지는 모습을 살펴보십시오.',
   'keyframes-3d.view.scene': '주전자 {samples}개',
   'keyframes-3d.view.graphs': '그래프',
   'keyframes-3d.scene.label':
@@ -43,7 +43,7 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.samples.whole': '정수를 입력하십시오.',
   'keyframes-3d.samples.lecture': '강의처럼 일곱 개로 하기',
   'keyframes-3d.samples.hint':
-    't = i/(N − 1)마다, 양 끝을 포함해 주전자 N개를 그립니다. 그래프에도 표본을 뽑은 곳을 표시합니다.',
+    '양 끝을 포함해 t = i/(N − 1) (i = 0, 1, …, N − 1) 위치에 주전자 N개를 그립니다. 그래프에도 표본을 뽑은 곳을 표시합니다.',
   'keyframes-3d.keys': '키프레임',
   'keyframes-3d.choose': '편집할 키프레임',
   'keyframes-3d.keyTime': '트랙에서 키프레임 {key}의 시간',
@@ -62,7 +62,7 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.even': '고르게 배치하기',
   'keyframes-3d.order': '오일러 각의 회전 순서',
   'keyframes-3d.orderHint':
-    '보간한 세 각을 이 순서로 결합해 주전자를 돌립니다(소문자: 고정축 기준, 대문자: 주전자 자신의 축 기준).',
+    '보간한 세 각을 이 순서로 결합해 주전자를 돌립니다. 소문자는 고정축(월드 축) 기준(외재적 회전), 대문자는 주전자의 지역 축 기준(내재적 회전)입니다.',
   'keyframes-3d.graphs': '여섯 개의 그래프',
   'keyframes-3d.graph.x': 'x',
   'keyframes-3d.graph.y': 'y',
@@ -76,9 +76,9 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.formula.linear':
     '선형: 강의의 p(t) = (1 − t)p₀ + t·p₁에서 t를 구간의 매개변수 u로 읽습니다. 위치에 쓰고, 세 각에도 하나씩 따로 씁니다.',
   'keyframes-3d.formula.cubic':
-    'Catmull–Rom: 모든 키프레임을 지나는 3차 곡선입니다. 키프레임 i에서의 기울기는 이웃 키프레임으로부터 m_i = (p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1}) 식으로 구하고(양 끝에서는 한쪽 차분), u의 함수인 에르미트 가중치 h를 씁니다.',
+    'Catmull–Rom: 모든 키프레임을 지나는 3차 곡선입니다. 키프레임 i에서의 기울기는 이웃 키프레임으로부터 m_i = (p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1}) 식으로 구하고(양 끝에서는 한쪽 차분), u의 3차식인 에르미트 가중치 h₀₀, h₁₀, h₀₁, h₁₁ 네 개로 키프레임 값과 기울기를 결합합니다. 기울기에는 구간의 길이 h = t_{i+1} − t_i를 곱합니다.',
   'keyframes-3d.formula.euler':
-    '강의의 이 슬라이드처럼, 각은 하나하나 그냥 수로 보간합니다. 다음 단원에서 이 방법이 어디서 잘못되는지 봅니다.',
+    '강의의 이 슬라이드처럼 세 각을 각각 독립된 수로 보간합니다. 다음 단원에서 이 방법이 어디서 잘못되는지 살펴봅니다.',
   'keyframes-3d.formula.rotation': 't에서의 세 각을 회전 순서대로 결합해 주전자를 돌립니다:',
   'keyframes-3d.prose1':
     '주전자들은 그래프를 일곱 시점에서 읽은 것일 뿐입니다. 키프레임마다 수 여섯 개를 정하고, 중간의 주전자는 모두 여섯 곡선에서 읽은 수 여섯 개입니다.',

@@ -253,7 +253,7 @@ export interface RobustTerm {
 export interface RobustSteps {
   /** 4q_w² = 1 + m11 + m22 + m33, 4q_x² = 1 + m11 − m22 − m33, … (each from the diagonal alone). */
   readonly squares: Readonly<Record<Component, number>>;
-  /** The component whose square is largest: its root is taken (rotationMatrixBranch). */
+  /** The component whose square 4q² is largest: found first, from that square's root (rotationMatrixBranch). */
   readonly branch: RotationMatrixBranch;
   /** That component, √(4q²) / 2 (at least 1/2, since the four squares add up to 4). */
   readonly root: number;

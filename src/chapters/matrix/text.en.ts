@@ -91,13 +91,13 @@ const en = {
   'matrix.robust.squares':
     'The diagonal alone gives all four squares: each $4q_c^2$ is 1 plus or minus the three diagonal entries.',
   'matrix.robust.choice':
-    'The largest is $4{c}^2 = {square}$, so the root is taken of ${c}$ (the diagonal entries that decide it are marked). The four squares add up to 4, so the largest is at least 1: ${c} \\ge \\tfrac12$, and no division is by less than 2.',
+    'The largest is $4{c}^2 = {square}$, so ${c}$ comes first, as half the square root of that square (the diagonal entries that decide it are marked). The four squares add up to 4, so the largest is at least 1: ${c} \\ge \\tfrac12$, and no division is by less than 2.',
   'matrix.robust.rest':
     'The other three come from sums and differences of the off-diagonal entries, divided by $4{c} = {divisor}$:',
   'matrix.robust.flip':
     '$q_w$ came out negative, so all four components are negated: $-\\mathbf q$ is the same rotation, and now $q_w \\ge 0$ as in the lecture’s method.',
   'matrix.robust.result': 'The quaternion, with $q_w \\ge 0$:',
-  'matrix.robust.branch': 'Root taken of ${c}$',
+  'matrix.robust.branch': 'Found first, from the root of its square: ${c}$',
 
   'matrix.sweep.heading': 'Towards 180°: both methods on a rounded matrix',
   'matrix.sweep.lead':

@@ -13,7 +13,7 @@ const ko: Texts<MatrixKey> = {
   'matrix.view.sweep': '180°까지',
   'matrix.view.derivation': '식 11.29',
   'matrix.view.teapotLabel': 'q의 회전 행렬로 회전한 주전자',
-  'matrix.caption': 'u = ({x}, {y}, {z}) 축으로 {angle} 회전',
+  'matrix.caption': 'u = ({x}, {y}, {z}) 축에 대해 {angle} 회전',
   'matrix.caption.identity': '회전 없음: q = (0, 0, 0, 1)',
 
   'matrix.input.heading': '회전 정하기',
@@ -22,9 +22,10 @@ const ko: Texts<MatrixKey> = {
   'matrix.example.lectureHint': '오일러 변환 슬라이드의 회전 Rz(−45°) Ry(60°) Rx(45°)에 해당하는 사원수입니다.',
   'matrix.example.near': '180° 근처 보기',
   'matrix.example.nearHint':
-    '(1, 2, 2) 축으로 179.98° 회전합니다. “180°에 다가가며”에서 이 회전의 행렬을 소수점 6자리로 적으면 강의의 방법은 엉뚱한 값을 냅니다.',
+    '(1, 2, 2) 축에 대해 179.98° 회전합니다. “180°에 다가가며”에서 이 회전의 행렬을 소수점 6자리로 적으면 강의의 방법은 엉뚱한 값을 냅니다.',
   'matrix.example.half': '정확히 180° 보기',
-  'matrix.example.halfHint': '(1, 2, 2) 축으로 180° 회전: q_w = 0이므로 강의의 방법은 분모가 0인 나눗셈을 하게 됩니다.',
+  'matrix.example.halfHint':
+    '(1, 2, 2) 축에 대한 180° 회전: q_w = 0이므로 강의의 방법은 분모가 0인 나눗셈을 하게 됩니다.',
 
   'matrix.typed.heading': '3×3 행렬 입력',
   'matrix.typed.hint':
@@ -39,20 +40,21 @@ const ko: Texts<MatrixKey> = {
     '회전 행렬이 아닙니다. det M = {det}이므로 +1에서 {tolerance}보다 더 벗어났습니다. 행들은 거의 정규직교이지만 모두 조금씩 너무 길거나 짧습니다.',
   'matrix.typed.reflection':
     '회전 행렬이 아닙니다. det M = {det}이므로 이 행렬은 반사(거울상)입니다. 회전 행렬은 det M = +1입니다.',
-  'matrix.typed.kept': '마지막 회전을 그대로 유지했습니다.',
+  'matrix.typed.kept': '마지막 회전을 그대로 둡니다.',
   'matrix.typed.fromLink': '링크의 행렬 m은 사용하지 않고 q를 대신 보여 줍니다.',
   'matrix.typed.applied':
-    '적용했습니다. 반올림 오차 안에서 회전 행렬입니다(M Mᵀ − I의 가장 큰 성분: {error}, det M = {det}). 가장 가까운 회전 행렬로 바꾸었고, 바뀐 성분의 크기는 최대 {change}입니다. 아래 단계들은 이 회전 행렬을 변환합니다.',
+    '적용했습니다. 반올림 오차 안에서 회전 행렬입니다(M Mᵀ − I의 가장 큰 성분: {error}, det M = {det}). 가장 가까운 회전 행렬로 바꾸었고, 각 성분이 바뀐 양은 최대 {change}입니다. 아래 단계들은 이 회전 행렬을 변환합니다.',
   'matrix.typed.active': '입력한 행렬을 사용하는 중입니다. q를 바꾸면 이 행렬은 대체됩니다.',
 
   'matrix.q2m.heading': '사원수 → 행렬',
   'matrix.q2m.lead':
     '단위 사원수 $\\mathbf q = (q_x, q_y, q_z, q_w)$에 대한 강의의 행렬입니다. 모든 성분이 q의 성분으로 적혀 있습니다.',
-  'matrix.q2m.numbers': '이 q의 숫자를 넣으면:',
+  'matrix.q2m.numbers': '이 q의 성분 값을 넣으면:',
   'matrix.q2m.sign':
     '이 q는 $q_w < 0$입니다. $-\\mathbf q$도 똑같은 행렬을 주므로, 행렬→사원수 변환은 $q_w \\ge 0$인 $-\\mathbf q$를 돌려줍니다.',
   'matrix.entry.legend': '계산해 볼 성분',
-  'matrix.entry.hint': 'M의 각 열은 x, y, z축이 회전 후 놓이는 방향입니다. 주전자 자신의 X, Y, Z축과 비교해 보십시오.',
+  'matrix.entry.hint':
+    'M의 각 열은 x, y, z축이 회전 후 놓이는 방향입니다. 주전자의 지역 축(X, Y, Z축)과 비교해 보십시오.',
 
   'matrix.steps.heading': '행렬 → 사원수: 강의의 방법',
   'matrix.steps.fromQ': '위에서 구한 q의 행렬 M에서 시작합니다.',
@@ -82,7 +84,7 @@ const ko: Texts<MatrixKey> = {
   'matrix.steps.fails.negative':
     '실패합니다. 반올림 때문에 대각 성분의 합이 0보다 작아졌고(값은 {sum}입니다), 음수에는 실수 제곱근이 없습니다(NaN).',
   'matrix.steps.fails.other':
-    '실패합니다. 나누는 수 $4q_w = {divisor}$의 값이 너무 작아서 나눗셈이 넘칩니다(NaN 또는 ∞).',
+    '실패합니다. 나누는 수 $4q_w = {divisor}$의 값이 너무 작아서 나눗셈에서 오버플로가 일어납니다(NaN 또는 ∞).',
   'matrix.steps.truth': '강건한 방법으로 구한 올바른 값은 $4q_w^2 = {truth}$입니다.',
 
   'matrix.robust.heading': '강건한 방법',
@@ -90,7 +92,7 @@ const ko: Texts<MatrixKey> = {
     '대각 성분만으로 네 제곱을 모두 구할 수 있습니다. 각 제곱 $4q_c^2$의 값은 1에 대각 성분 세 개를 더하거나 뺀 것입니다.',
   'matrix.robust.choice':
     '가장 큰 값은 $4{c}^2 = {square}$이므로, 이 값의 제곱근으로 ${c}$부터 구합니다(이를 결정하는 대각 성분을 표시했습니다). 네 제곱의 합은 4이므로 가장 큰 값은 1 이상이고, 따라서 ${c} \\ge \\tfrac12$이며 2보다 작은 수로 나누는 일은 없습니다.',
-  'matrix.robust.rest': '나머지 세 성분은 비대각 성분의 합과 차를 다음 값으로 나누어 구합니다: $4{c} = {divisor}$',
+  'matrix.robust.rest': '나머지 세 성분은 비대각 성분의 합과 차를 $4{c} = {divisor}$ 값으로 나누어 구합니다:',
   'matrix.robust.flip':
     '$q_w$가 음수로 나왔으므로 네 성분의 부호를 모두 바꿉니다. $-\\mathbf q$는 같은 회전이며, 이제 강의의 방법처럼 $q_w \\ge 0$입니다.',
   'matrix.robust.result': '$q_w \\ge 0$인 사원수:',
@@ -98,7 +100,7 @@ const ko: Texts<MatrixKey> = {
 
   'matrix.sweep.heading': '180°에 다가가며: 반올림한 행렬에 두 방법 적용하기',
   'matrix.sweep.lead':
-    '어떤 축으로 θ만큼 회전한 행렬을 화면에 표시하듯 소수점 몇 자리로 적은 다음, 두 방법으로 q를 다시 구합니다. 각 결과를 그 회전의 정확한 q와 비교합니다.',
+    '어떤 축에 대해 θ만큼 회전한 행렬을 화면에 표시하듯 소수점 몇 자리로 적은 다음, 두 방법으로 q를 다시 구합니다. 각 결과를 그 회전의 정확한 q와 비교합니다.',
   'matrix.sweep.angle': 'θ, 회전각',
   'matrix.sweep.about': '회전축',
   'matrix.sweep.digits': '행렬을 적는 자릿수',
@@ -110,7 +112,7 @@ const ko: Texts<MatrixKey> = {
   'matrix.sweep.robust': '강건한 방법',
   'matrix.sweep.exact': '정확한 값',
   'matrix.sweep.caption':
-    '{axis} 축으로 {angle} 회전한 행렬을 소수점 {digits}자리로 적고 구한 q입니다. 오차는 한 성분에서 정확한 q와 가장 크게 차이 나는 값입니다.',
+    '{axis} 축에 대해 {angle} 회전한 행렬을 소수점 {digits}자리로 적고 구한 q입니다. 오차는 한 성분에서 정확한 q와 가장 크게 차이 나는 값입니다.',
   'matrix.sweep.ok': '{method}: 표시된 소수점 4자리까지 맞습니다(오차 {error}).',
   'matrix.sweep.wrong': '{method}: 표시된 소수점 4자리에서 틀립니다(오차 {error}).',
   'matrix.sweep.fails': '{method}: 숫자를 전혀 얻지 못합니다(NaN).',

@@ -50,7 +50,7 @@ const en = {
   'pipeline.compare.shrinks':
     'Its determinant is {det}, less than 1: the blend is no rotation, and the grey teapot shrinks and squashes. The matrix of the slerped quaternion has determinant {right}.',
   'pipeline.compare.same':
-    'Here its determinant is {det}: at a key, or between keys that hardly differ, the blend is still a rotation. Move t into a segment to see it shrink.',
+    'Here its determinant is {det}: at a key the blend is that key’s rotation, and between keys that hardly differ it is so nearly a rotation that four decimals cannot tell them apart. Move t into a segment to see the determinant shrink.',
   'pipeline.speed.constant':
     'Angular speed over this segment: {speed} per second at every sample, constant, as slerp promises.',
   'pipeline.speed.varies':

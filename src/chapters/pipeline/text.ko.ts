@@ -9,7 +9,7 @@ const ko: Texts<PipelineKey> = {
   'pipeline.view.teapot': '주전자',
   'pipeline.view.steps': '세 단계',
   'pipeline.teapot.label':
-    't에서 보간한 사원수의 회전 행렬로 돌린 주전자와 주전자 자신의 축. 드래그하면 시점을 돌릴 수 있습니다',
+    't에서 보간한 사원수의 회전 행렬로 돌린 주전자와 그 지역 축. 드래그하면 시점을 돌릴 수 있습니다',
   'pipeline.key.label': '선택한 키프레임의 주전자와 회전 기즈모. 고리를 드래그하면 키프레임이 회전합니다',
   'pipeline.key.caption': '키프레임 {key}: 고리를 드래그하십시오',
   'pipeline.timeline.label': 't = 0부터 1까지의 타임라인: 점은 키프레임 자세, 눈금은 중간 프레임, 세로선은 현재 t',
@@ -34,14 +34,14 @@ const ko: Texts<PipelineKey> = {
   'pipeline.interp.slerp':
     '강의의 slerp: 구간마다 두 키프레임 사이의 4차원 단위 구(S³) 위 짧은 호를 따라 일정한 각속도로 회전합니다.',
   'pipeline.interp.squad':
-    'squad(슈메이크): 모든 키프레임을 지나는 하나의 매끄러운 곡선입니다. 키프레임에서 회전 방향이 갑자기 바뀌지 않는 대신, 구간 안에서 속도가 달라집니다.',
+    'squad(Shoemake): 모든 키프레임을 지나는 하나의 매끄러운 곡선입니다. 키프레임에서 회전 방향이 갑자기 바뀌지 않는 대신, 구간 안에서 속도가 달라집니다.',
   'pipeline.keys': '키프레임 자세',
   'pipeline.choose': '편집할 키프레임',
   'pipeline.keyTime': '트랙에서 키프레임 {key}의 시간',
   'pipeline.firstTime': '첫 번째 키프레임은 t = 0에 고정됩니다.',
   'pipeline.lastTime': '마지막 키프레임은 t = 1에 고정됩니다.',
   'pipeline.gizmoHint':
-    '화면에서 키프레임의 주전자를 둘러싼 고리를 드래그해도 됩니다. 빨강, 초록, 파랑 고리는 월드의 x, y, z축을 중심으로, 바깥 고리는 보는 방향을 중심으로 돌립니다. 키프레임은 모두 단위 사원수로 저장합니다.',
+    '화면에서 키프레임의 주전자를 둘러싼 고리를 드래그해도 됩니다. 빨강, 초록, 파랑 고리는 고정축(월드 축)인 x, y, z축을 중심으로 주전자를 돌리고, 바깥 고리는 보는 방향을 중심으로 돌립니다. 키프레임은 모두 단위 사원수로 저장합니다.',
   'pipeline.spacing.even': '키프레임이 시간상 고르게 놓여 있습니다: {times}.',
   'pipeline.spacing.own': '키프레임마다 시간을 따로 정했습니다: {times}.',
   'pipeline.even': '고르게 배치하기',
@@ -51,7 +51,7 @@ const ko: Texts<PipelineKey> = {
   'pipeline.compare.shrinks':
     '이 행렬의 행렬식은 {det}이므로 1보다 작습니다. 보간한 행렬은 회전 행렬이 아니어서 회색 주전자가 줄어들고 찌그러집니다. slerp한 사원수의 행렬은 행렬식이 {right}입니다.',
   'pipeline.compare.same':
-    '여기서는 행렬식이 {det}입니다. 키프레임 위이거나 두 키프레임이 거의 같으면 보간한 행렬도 회전 행렬입니다. t를 구간 안쪽으로 옮기면 줄어드는 것을 볼 수 있습니다.',
+    '여기서는 행렬식이 {det}입니다. t가 키프레임 위에 있으면 보간한 행렬은 그 키프레임의 회전 행렬 그대로이고, 두 키프레임이 거의 같으면 소수점 4자리로는 회전 행렬과 구별되지 않을 만큼 가깝습니다. t를 구간 안쪽으로 옮기면 행렬식이 줄어드는 것을 볼 수 있습니다.',
   'pipeline.speed.constant':
     '이 구간의 각속도는 모든 표본에서 초당 {speed}이며 일정합니다. slerp가 약속하는 대로입니다.',
   'pipeline.speed.varies':

@@ -18,7 +18,7 @@ const en = {
   'slerp.sphere.label':
     'The unit quaternions as a 3-sphere, stereographically projected into 3D: p, q, −p, −q, the slerp arc and s, and where ±1, ±i, ±j, ±k land',
   'slerp.sphere.caption': 'Fig. 11.11 (a): S³ projected from the pole {pole}',
-  'slerp.legend.arc': 'slerp, a dot per 0.1 of t',
+  'slerp.legend.arc': 'slerp: a dot for every 0.1 of t',
   'slerp.legend.rings': 'nlerp, same t',
   'slerp.legend.other': 'other way, to {name}',
   'slerp.legend.axes': 'turns about x, y, z',
@@ -106,12 +106,12 @@ const en = {
   'slerp.speed.gapSmall':
     'The bend only shows for large angles. Here nlerp falls behind slerp by at most {gap} (at t = {t}), {share} of the whole turn: too little to see on the plot. It is plain on a path with φ near 150°:',
   'slerp.speed.gapPlain':
-    'Here nlerp falls behind slerp by up to {gap} (at t = {t}), {share} of the whole turn: the bend is plain. It shrinks fast as φ gets smaller.',
+    'Here nlerp falls behind slerp by up to {gap} (at t = {t}), {share} of the whole turn: the bend is plain. That gap shrinks fast as φ gets smaller.',
   'slerp.near.section': 'When p ≈ q: sin φ → 0',
   'slerp.near.fallback':
     'slerp is using its fallback now: p·q > {threshold}, so it returns normalized lerp with l₁ = 1 − t = {l1} and l₂ = t = {l2}, and never divides by sin φ. This close, the two agree far below what a double can show.',
   'slerp.near.accurate':
-    'sin φ is tiny, but φ comes from the stable 2·atan2(|p − q|, |p + q|) rather than acos(p·q), so the formula still holds to full precision.',
+    'sin φ is tiny, but φ comes from the stable 2·atan2(|p − q|, |p + q|) rather than acos(p·q), so using the formula as it stands loses no precision.',
   'slerp.near.normal':
     'sin φ = {sin} is far from zero, so the formula is used as it is. Try the “p ≈ q” example above.',
   'slerp.near.naive': 'A naive version that takes φ = acos(p·q) gets the same l₁ = {l1}, l₂ = {l2} here.',
@@ -144,7 +144,7 @@ const en = {
   'slerp.warm.viewPoleValue': 'The S³ view above uses the pole {value}. From the pole −1 it is this very picture.',
   'slerp.warm.usePole': 'Use the pole −1 in the S³ view',
   'slerp.prose1':
-    'Fig. 11.11 (b) is the plane through 0, p and q, cut out of the 4D sphere: a great circle. p sits at angle 0, q at angle φ with cos φ = p·q, and s at angle φt. Split s along p and q and you get a parallelogram. Its side l₁ along p must lift s to the height h₁ = sin(φ(1−t)) above the line of q, so l₁ sin φ = h₁: that is the whole proof.',
+    'Fig. 11.11 (b) is the plane through 0, p and q, cut out of the 4D sphere: a great circle. p sits at angle 0, q at angle φ with cos φ = p·q, and s at angle φt. Split s along p and q and you get a parallelogram. Its side l₁ along p must lift s to the height h₁ = sin(φ(1−t)) above the line through 0 and q, so l₁ sin φ = h₁: that is the whole proof.',
   'slerp.prose2':
     'The stereographic view flattens all of S³ into 3D space the way a map flattens a globe: one point, the pole, goes to infinity, and every great circle becomes a circle or a straight line. q and −q are two points of the sphere but one orientation of the teapot. That double cover is why slerp checks the sign of p·q.',
   'slerp.prose3':

@@ -19,7 +19,7 @@ const ko: Texts<SlerpKey> = {
   'slerp.sphere.label':
     '단위 사원수 전체인 4차원 단위 구를 입체 사영으로 3차원에 옮긴 그림: p, q, −p, −q, slerp 호와 s, 그리고 ±1, ±i, ±j, ±k가 놓이는 곳',
   'slerp.sphere.caption': '그림 11.11 (a): 극 {pole}에서 입체 사영한 S³',
-  'slerp.legend.arc': 'slerp, t 0.1마다 점',
+  'slerp.legend.arc': 'slerp: t가 0.1 늘 때마다 점 하나',
   'slerp.legend.rings': 'nlerp, 같은 t',
   'slerp.legend.other': '반대쪽 경로, 끝점 {name}',
   'slerp.legend.axes': 'x, y, z축 회전',
@@ -33,8 +33,8 @@ const ko: Texts<SlerpKey> = {
   'slerp.teapot.caption': 's 자세의 주전자 (왼쪽 p, 오른쪽 q)',
   'slerp.keys': '키프레임 자세 p와 q',
   'slerp.presets': '아래 예제에서 시작해도 됩니다:',
-  'slerp.preset.default': '(1, 1, 1) 축 120° 회전 보기',
-  'slerp.preset.half': 'y축 90° 회전, t = ½ 보기',
+  'slerp.preset.default': '(1, 1, 1) 축에 대한 120° 회전 보기',
+  'slerp.preset.half': 'y축에 대한 90° 회전, t = ½ 보기',
   'slerp.preset.far': 'p·q < 0인 경우 보기',
   'slerp.preset.near': 'p ≈ q인 경우 보기',
   'slerp.preset.wide': '긴 경로로 φ = 150° 보기',
@@ -79,13 +79,12 @@ const ko: Texts<SlerpKey> = {
   'slerp.proj.grid':
     '흐린 보조선: x, y, z축에 대한 회전들이 이루는 원(빨강, 초록, 파랑, ±1에서 만남)과, 모든 반 바퀴 회전이 모인 구 w = 0(회색)입니다. ±1, ±i, ±j, ±k는 놓이는 곳에 이름을 붙였습니다. slerp 경로를 포함해 S³의 대원은 모두 원이나 직선으로 보입니다. 드래그해서 시점을 돌려 보십시오.',
   'slerp.compare.legend': '비교 대상',
-  'slerp.compare.nlerp': 'nlerp: 같은 호, 고르지 않은 속도 (고리 표시)',
-  'slerp.compare.lerp': 'lerp: S³ 안쪽을 지나는 직선 현',
+  'slerp.compare.nlerp': 'nlerp(정규화 선형 보간): 같은 호, 고르지 않은 속도 (고리 표시)',
+  'slerp.compare.lerp': 'lerp(선형 보간): S³ 안쪽을 지나는 직선 현',
   'slerp.proof.section': '구면 선형 보간의 증명과 실시간 값',
   'slerp.proof.hint':
     '강의에서는 두 키프레임을 q와 r이라 부르는데, 여기서는 p와 q입니다. 식 (11.23)의 평행사변형 법칙 s = l₁p + l₂q에 따라 s를 p 방향과 q 방향으로 분해합니다. sin φ = h₁/l₁이고 h₁ = sin(φ(1−t))이므로 식 (11.24)의 l₁ 값을 얻고, 식 (11.25)의 l₂ 값도 같은 방법으로 구합니다. 두 값을 식 (11.23)에 넣으면 slerp 공식인 식 (11.22)에 이릅니다.',
-  'slerp.proof.fallback':
-    'p·q가 1에 너무 가까워서 slerp가 대체 계산을 씁니다. 정규화한 선형 보간으로, l₁ = 1 − t, l₂ = t입니다.',
+  'slerp.proof.fallback': 'p·q가 1에 너무 가까워서 slerp가 대체 계산으로 nlerp를 씁니다(l₁ = 1 − t, l₂ = t).',
   'slerp.proof.antipodal':
     '긴 경로에서 q = −p인 경우: p를 지나는 대원은 모두 −p도 지나므로, 그림에서는 p와 e₂(p에 수직인 방향)가 펼치는 평면의 대원 하나를 골라 s = cos(πt)·p + sin(πt)·e₂ 식으로 계산합니다.',
   'slerp.proof.arbitrary': 'q = ±p: p와 q를 포함하는 평면이 여러 개이므로 그림에서는 그중 하나를 씁니다.',
@@ -108,12 +107,12 @@ const ko: Texts<SlerpKey> = {
   'slerp.speed.gapSmall':
     '휘어짐은 각이 클 때만 눈에 띕니다. 이 경로에서 nlerp가 slerp보다 뒤처지는 각은 최대 {gap}입니다(t = {t}). 전체 회전 중 비율로는 {share}이므로 그래프에서 알아보기에는 너무 작습니다. φ가 150°에 가까운 경로에서는 뚜렷하게 보입니다:',
   'slerp.speed.gapPlain':
-    '이 경로에서 nlerp가 slerp보다 뒤처지는 각은 최대 {gap}입니다(t = {t}). 전체 회전 중 비율로는 {share}이므로 휘어짐이 뚜렷합니다. φ가 작아지면 빠르게 줄어듭니다.',
+    '이 경로에서 nlerp가 slerp보다 뒤처지는 각은 최대 {gap}입니다(t = {t}). 전체 회전 중 비율로는 {share}이므로 휘어짐이 뚜렷합니다. 이 차이는 φ가 작아지면 빠르게 줄어듭니다.',
   'slerp.near.section': 'p ≈ q일 때: sin φ → 0',
   'slerp.near.fallback':
-    '지금 slerp는 대체 계산을 쓰고 있습니다. p·q > {threshold}이므로 정규화한 선형 보간을 돌려주고(l₁ = 1 − t = {l1}, l₂ = t = {l2}), sin φ로 나누지 않습니다. 이렇게 가까우면 두 결과의 차이는 배정밀도 실수로 나타낼 수 있는 것보다도 훨씬 작습니다.',
+    '지금 slerp는 대체 계산을 쓰고 있습니다. p·q > {threshold}이므로 nlerp를 돌려주고(l₁ = 1 − t = {l1}, l₂ = t = {l2}), sin φ로 나누지 않습니다. 이렇게 가까우면 두 결과의 차이는 배정밀도 실수로 나타낼 수 있는 것보다도 훨씬 작습니다.',
   'slerp.near.accurate':
-    'sin φ가 아주 작지만, φ를 acos(p·q)가 아니라 안정적인 2·atan2(|p − q|, |p + q|)로 구하므로 공식이 여전히 정확하게 성립합니다.',
+    'sin φ가 아주 작지만, φ를 acos(p·q)가 아니라 안정적인 2·atan2(|p − q|, |p + q|)로 구하므로 공식을 그대로 써도 정밀도를 잃지 않습니다.',
   'slerp.near.normal':
     'sin φ = {sin}이므로 0에서 충분히 멀어, 공식을 그대로 씁니다. 위의 “p ≈ q인 경우 보기” 버튼을 눌러 보십시오.',
   'slerp.near.naive': 'φ = acos(p·q)로 계산하는 단순한 구현도 여기서는 같은 값을 얻습니다(l₁ = {l1}, l₂ = {l2}).',
@@ -146,7 +145,7 @@ const ko: Texts<SlerpKey> = {
     '위의 S³ 화면은 극 {value}에서 사영한 그림입니다. 극 −1에서 사영하면 바로 이 그림이 됩니다.',
   'slerp.warm.usePole': 'S³ 화면을 극 −1에서 보기',
   'slerp.prose1':
-    '그림 11.11 (b)는 4차원 단위 구를 0, p, q를 지나는 평면으로 자른 단면, 즉 대원입니다. p는 각 0에, q는 cos φ = p·q인 각 φ에, s는 각 φt에 있습니다. s를 p 방향과 q 방향으로 분해하면 평행사변형이 생깁니다. p 방향의 변은 길이가 l₁이고, s를 q의 직선으로부터 높이 h₁ = sin(φ(1−t))까지 올려야 합니다. 그래서 l₁ sin φ = h₁이고, 증명은 이것이 전부입니다.',
+    '그림 11.11 (b)는 4차원 단위 구를 0, p, q를 지나는 평면으로 자른 단면, 즉 대원입니다. p는 각 0에, q는 cos φ = p·q인 각 φ에, s는 각 φt에 있습니다. s를 p 방향과 q 방향으로 분해하면 평행사변형이 생깁니다. 길이가 l₁인 p 방향의 변이 s를 원점과 q를 잇는 직선에서 높이 h₁ = sin(φ(1−t))만큼 들어 올려야 하므로 l₁ sin φ = h₁입니다. 증명은 이것이 전부입니다.',
   'slerp.prose2':
     '입체 사영은 지도가 지구본을 평면에 펼치듯 S³ 전체를 3차원 공간에 펼칩니다. 극이라는 한 점만 무한대로 가고, 대원은 모두 원이나 직선이 됩니다. q와 −q는 S³ 위의 서로 다른 두 점이지만 주전자의 자세로는 같습니다. 이 이중 피복 때문에 slerp는 p·q의 부호를 확인합니다.',
   'slerp.prose3':
