@@ -18,7 +18,7 @@ const en = {
   'slerp.sphere.label':
     'The unit quaternions as a 3-sphere, stereographically projected into 3D: p, q, −p, −q, the slerp arc and s, and where ±1, ±i, ±j, ±k land',
   'slerp.sphere.caption': 'Fig. 11.11 (a): S³ projected from the pole {pole}',
-  'slerp.legend.arc': 'slerp: a dot for every 0.1 of t',
+  'slerp.legend.arc': 'slerp, a dot per 0.1 of t',
   'slerp.legend.rings': 'nlerp, same t',
   'slerp.legend.other': 'other way, to {name}',
   'slerp.legend.axes': 'turns about x, y, z',
