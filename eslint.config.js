@@ -1,4 +1,5 @@
-// ESLint (flat config): typescript-eslint's recommended type-aware rules, formatting left to Prettier.
+// ESLint (flat config): typescript-eslint's recommended type-aware rules (recommendedTypeChecked, with the
+// TypeScript project's types; plain JavaScript files without them), formatting left to Prettier.
 import js from '@eslint/js';
 import prettier from 'eslint-config-prettier';
 import globals from 'globals';
@@ -7,9 +8,12 @@ import tseslint from 'typescript-eslint';
 export default tseslint.config(
   { ignores: ['dist/', 'dist-*/', 'node_modules/', 'test-results/', 'playwright-report/', 'screenshots/'] },
   js.configs.recommended,
-  ...tseslint.configs.recommended,
+  ...tseslint.configs.recommendedTypeChecked,
   {
-    languageOptions: { globals: { ...globals.browser, ...globals.node } },
+    languageOptions: {
+      globals: { ...globals.browser, ...globals.node },
+      parserOptions: { projectService: true, tsconfigRootDir: import.meta.dirname },
+    },
     rules: {
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
       // Nothing a user types or puts in a URL is ever parsed as HTML: text goes in through textContent.
@@ -21,6 +25,8 @@ export default tseslint.config(
       ],
     },
   },
+  // Plain JavaScript (configs, the browser probes, the pretest script) is outside the TypeScript project.
+  { files: ['**/*.js', '**/*.mjs'], ...tseslint.configs.disableTypeChecked },
   {
     files: ['src/**/*.ts'],
     rules: {

@@ -121,35 +121,35 @@ const operations: Record<string, Record<Peer, Variant>> = {
   multiply: {
     'src/math': loop((i) => multiply(qa[i]!, qb[i]!).x),
     'three.js': loop((i) => tq.multiplyQuaternions(tqa[i]!, tqb[i]!).x),
-    'gl-matrix': loop((i) => glQuat.multiply(gq, gqa[i]!, gqb[i]!)[0]!),
+    'gl-matrix': loop((i) => glQuat.multiply(gq, gqa[i]!, gqb[i]!)[0]),
   },
   slerp: {
     'src/math': loop((i) => slerp(qa[i]!, qb[i]!, ts[i]!).x),
     'three.js': loop((i) => tq.slerpQuaternions(tqa[i]!, tqb[i]!, ts[i]!).x),
-    'gl-matrix': loop((i) => glQuat.slerp(gq, gqa[i]!, gqb[i]!, ts[i]!)[0]!),
+    'gl-matrix': loop((i) => glQuat.slerp(gq, gqa[i]!, gqb[i]!, ts[i]!)[0]),
   },
   rotateVector: {
     'src/math': loop((i) => rotateVector(qa[i]!, vs[i]!).x),
     'three.js': loop((i) => tv.copy(tvs[i]!).applyQuaternion(tqa[i]!).x),
-    'gl-matrix': loop((i) => glVec3.transformQuat(gv, gvs[i]!, gqa[i]!)[0]!),
+    'gl-matrix': loop((i) => glVec3.transformQuat(gv, gvs[i]!, gqa[i]!)[0]),
   },
   eulerToQuat: {
     'src/math': loop((i) => eulerToQuat(eulers[i]!, 'XYZ').x),
     'three.js': loop((i) => tq.setFromEuler(teulers[i]!).x),
     'gl-matrix': loop((i) => {
       const d = gdeg[i]!;
-      return glQuat.fromEuler(gq, d[0], d[1], d[2], 'xyz')[0]!;
+      return glQuat.fromEuler(gq, d[0], d[1], d[2], 'xyz')[0];
     }),
   },
   toMatrix4: {
     'src/math': loop((i) => toMatrix4(qa[i]!)[1]!),
-    'three.js': loop((i) => tm.makeRotationFromQuaternion(tqa[i]!).elements[4]!),
-    'gl-matrix': loop((i) => glMat4.fromQuat(gm, gqa[i]!)[4]!),
+    'three.js': loop((i) => tm.makeRotationFromQuaternion(tqa[i]!).elements[4]),
+    'gl-matrix': loop((i) => glMat4.fromQuat(gm, gqa[i]!)[4]),
   },
   fromRotationMatrix: {
     'src/math': loop((i) => Math.abs(fromRotationMatrix(mats[i]!).x)),
     'three.js': loop((i) => Math.abs(tq.setFromRotationMatrix(tmats[i]!).x)),
-    'gl-matrix': loop((i) => Math.abs(glQuat.fromMat3(gq, gmats[i]!)[0]!)),
+    'gl-matrix': loop((i) => Math.abs(glQuat.fromMat3(gq, gmats[i]!)[0])),
   },
 };
 

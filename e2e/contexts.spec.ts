@@ -40,6 +40,7 @@ function recordFrame() {
   const record: DeckRecord = { contexts: [], frames: 0 };
   (window as unknown as { __deck: DeckRecord }).__deck = record;
   const now = () => performance.timeOrigin + performance.now();
+  // eslint-disable-next-line @typescript-eslint/unbound-method -- called with the patched canvas as `this`
   const getContext = HTMLCanvasElement.prototype.getContext;
   HTMLCanvasElement.prototype.getContext = function (
     this: HTMLCanvasElement & { __counted?: boolean },
@@ -64,7 +65,7 @@ function recordFrame() {
 }
 
 async function frameAt(page: Page, index: number): Promise<Frame> {
-  const frame = await (await page.locator(`#f${index}`).elementHandle())!.contentFrame();
+  const frame = await (await page.locator(`#f${index}`).elementHandle()).contentFrame();
   if (!frame) throw new Error(`frame ${index} has no content`);
   return frame;
 }

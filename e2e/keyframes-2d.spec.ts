@@ -174,10 +174,13 @@ test('played at 2 fps, t only ever shows the in-between frames, and ends at 1', 
     const seen: number[] = [];
     (window as unknown as { __seen: number[] }).__seen = seen;
     const root = document.querySelector('.chapter')!;
-    new MutationObserver(() => seen.push(JSON.parse(root.getAttribute('data-state')!).t)).observe(root, {
-      attributes: true,
-      attributeFilter: ['data-state'],
-    });
+    new MutationObserver(() => seen.push((JSON.parse(root.getAttribute('data-state')!) as { t: number }).t)).observe(
+      root,
+      {
+        attributes: true,
+        attributeFilter: ['data-state'],
+      },
+    );
   });
   await page.getByRole('button', { name: 'Play' }).click();
   await expect.poll(async () => (await state(page)).playing).toBe(true);

@@ -27,16 +27,15 @@ const TYPES: Record<string, string> = {
 
 /** A static server for dist/ under a sub-path, like a university web folder. */
 function serveDist(): Promise<Server> {
-  const server = createServer(async (request, response) => {
+  const server = createServer((request, response) => {
     const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
     if (!path.startsWith(SUB_PATH)) return void response.writeHead(404).end();
     const file = normalize(join(DIST, path.slice(SUB_PATH.length) || 'index.html'));
-    try {
-      const body = await readFile(file.endsWith('/') ? join(file, 'index.html') : file);
-      response.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body);
-    } catch {
-      response.writeHead(404).end();
-    }
+    readFile(file.endsWith('/') ? join(file, 'index.html') : file).then(
+      (body) =>
+        response.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body),
+      () => response.writeHead(404).end(),
+    );
   });
   return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
 }

@@ -73,7 +73,7 @@ async function readLabels(page: Page, view: string): Promise<LabelReading[]> {
       const style = getComputedStyle(element);
       const color = parse(style.color);
       readings.push({
-        text: element.textContent!.trim(),
+        text: element.textContent.trim(),
         fontSize: parseFloat(style.fontSize),
         ink: mix(color, color[3] * opacity, under),
         under,

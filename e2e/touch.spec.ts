@@ -165,7 +165,7 @@ test('a 2D figure: a swipe away from the handles scrolls the page, a handle drag
   // A handle keeps the finger in every direction, up and down included: the key moves and the page stays.
   await placeAt(page, plane, 100);
   const still = await scrollY(page);
-  const from = (await handle.evaluate((element) => element.getBoundingClientRect().toJSON())) as DOMRect;
+  const from = await handle.evaluate((element) => element.getBoundingClientRect().toJSON() as DOMRect);
   const centre = { x: from.x + from.width / 2, y: from.y + from.height / 2 };
   await swipe(cdp, centre, { x: centre.x, y: centre.y + 60 });
   await expect.poll(async () => (await keys())[1]![1]).toBeLessThan(start[1]![1]!);
@@ -174,7 +174,7 @@ test('a 2D figure: a swipe away from the handles scrolls the page, a handle drag
 
   // A finger need not cover the 12-px handle: 14 px beside it, it still takes the key.
   const other = page.locator('.kf2d-centre[data-key="2"]');
-  const near = (await other.evaluate((element) => element.getBoundingClientRect().toJSON())) as DOMRect;
+  const near = await other.evaluate((element) => element.getBoundingClientRect().toJSON() as DOMRect);
   expect(near.width).toBeLessThan(16);
   const beside = { x: near.x + near.width / 2 - 14, y: near.y + near.height / 2 };
   await swipe(cdp, beside, { x: beside.x + 50, y: beside.y });

@@ -4,6 +4,7 @@ const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
 
 test('without WebGL the view says so instead of staying blank, and the numbers still work', async ({ page }) => {
   await page.addInitScript(() => {
+    // eslint-disable-next-line @typescript-eslint/unbound-method -- called with the patched canvas as `this`
     const original = HTMLCanvasElement.prototype.getContext;
     HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
       if (type === 'webgl' || type === 'webgl2' || type === 'experimental-webgl') return null;

@@ -177,7 +177,7 @@ const gecko: Engine = {
       },
       evaluate: <T>(expression: string) => page.evaluate(expression) as Promise<T>,
       async screenshot(path) {
-        await page.screenshot({ path: path as `${string}.png` });
+        await page.screenshot({ path: path });
       },
       engineErrors: () => [...errors],
       async close() {

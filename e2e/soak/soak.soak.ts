@@ -102,12 +102,12 @@ function instrument(frameMs: number) {
           if (!contexts.has(this)) contexts.set(this, zero());
           const counts = contexts.get(this)!;
           counts[kind]! += 1;
-          owner.set(object as object, counts);
+          owner.set(object, counts);
         }
         return object;
       };
       proto[`delete${kind}`] = function (this: unknown, object: unknown) {
-        const counts = object ? owner.get(object as object) : undefined;
+        const counts = object ? owner.get(object) : undefined;
         if (counts) {
           owner.delete(object as object);
           counts[kind]! -= 1;

@@ -82,7 +82,8 @@ export async function serveSite(dist: string, port: number): Promise<Server> {
   };
   const deadline = Date.now() + 60_000;
   for (;;) {
-    if (exited !== null) throw new Error(`vite preview on port ${port} exited with ${exited} (is the port taken?)`);
+    if (exited !== null)
+      throw new Error(`vite preview on port ${port} exited with ${String(exited)} (is the port taken?)`);
     if (await answers(url)) break;
     if (Date.now() > deadline) {
       await stop();

@@ -96,7 +96,7 @@ export async function startDriver(command: string, port: number): Promise<Driver
   };
   const deadline = Date.now() + 20_000;
   for (;;) {
-    if (exited !== null) throw new Error(`${command} exited with ${exited} (is port ${port} taken?)`);
+    if (exited !== null) throw new Error(`${command} exited with ${String(exited)} (is port ${port} taken?)`);
     try {
       if ((await fetch(`${url}/status`)).ok) return { url, stop };
     } catch {

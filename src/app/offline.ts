@@ -4,7 +4,7 @@
  * frame never reloads itself and shows nothing (a slide is not the place to ask).
  */
 import { registerSW } from 'virtual:pwa-register';
-import { translator, type Lang } from '../i18n';
+import { translator } from '../i18n';
 import { el } from '../ui/dom';
 
 export function registerOffline(): void {
@@ -12,7 +12,7 @@ export function registerOffline(): void {
   const updateNow = registerSW({
     onNeedRefresh() {
       if (document.documentElement.classList.contains('embed')) return;
-      const t = translator((document.documentElement.lang === 'ko' ? 'ko' : 'en') as Lang);
+      const t = translator(document.documentElement.lang === 'ko' ? 'ko' : 'en');
       const reload = el('button', { type: 'button', className: 'button primary', text: t('update.reload') });
       const later = el('button', { type: 'button', className: 'button', text: t('update.later') });
       const notice = el(

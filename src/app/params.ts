@@ -331,9 +331,7 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
       return { value };
     }
     case 'enum':
-      return (spec.values as readonly string[]).includes(raw)
-        ? { value: raw }
-        : { value: spec.default, notice: 'invalid' };
+      return spec.values.includes(raw) ? { value: raw } : { value: spec.default, notice: 'invalid' };
     case 'bool':
       if (raw === '1') return { value: true };
       if (raw === '0') return { value: false };
@@ -369,7 +367,7 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
     case 'list': {
       if (raw === '') return { value: [] };
       const items = raw.split(',');
-      const allowed = spec.values as readonly string[];
+      const allowed = spec.values;
       const unique = [...new Set(items)];
       if (!unique.every((item) => allowed.includes(item))) return { value: spec.default, notice: 'invalid' };
       return { value: allowed.filter((v) => unique.includes(v)) };

@@ -94,7 +94,7 @@ export function requireMatrix(where: string, m: readonly number[], lengths: read
     throw new RangeError(`${where}: expected a matrix of ${lengths.join(' or ')} numbers (row-major), got ${got}`);
   }
   for (let i = 0; i < m.length; i++) {
-    const v = m[i];
+    const v: unknown = m[i];
     if (typeof v !== 'number' || !Number.isFinite(v)) {
       throw new RangeError(
         `${where}: matrix entry ${i} (row ${Math.floor(i / Math.sqrt(m.length))}) is ${String(v)}; every entry must be a finite number`,

@@ -49,7 +49,7 @@ export function anchorOutward(label: CSS2DObject, { centre = ORIGIN, clear = 0 }
   };
   label.onBeforeRender = (renderer, _scene, camera) => {
     // The CSS2D renderer calls this with itself (three.js types it as the WebGL one): its size is the view's, in pixels.
-    const view = (renderer as unknown as CSS2DRenderer).getSize();
+    const view = (renderer as CSS2DRenderer).getSize();
     const toPixels = (v: Vector3) => new Vector2((v.x * view.width) / 2, (v.y * view.height) / 2);
     const at = toPixels(point.setFromMatrixPosition(label.matrixWorld).project(camera));
     const from = toPixels(middle.copy(world).project(camera));
@@ -79,7 +79,7 @@ export function anchorOutward(label: CSS2DObject, { centre = ORIGIN, clear = 0 }
       shiftX += clamp(left, EDGE, view.width - size.width - EDGE) - left;
       shiftY += clamp(top, EDGE, view.height - size.height - EDGE) - top;
       // Nor under the view's caption, whose text it would cross: below it, where the view has room.
-      const caption = captionBox((renderer as unknown as CSS2DRenderer).domElement);
+      const caption = captionBox((renderer as CSS2DRenderer).domElement);
       const x = left + shiftX;
       const y = top + shiftY;
       if (

@@ -304,7 +304,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     };
     registerCameras(element, {
       views: orbitViews.map((v) => v.id),
-      position: (id) => orbitView(id).camera.position.toArray() as [number, number, number],
+      position: (id) => orbitView(id).camera.position.toArray(),
       setPosition(id, position: CameraPosition | null) {
         const view = orbitViews.find((v) => v.id === id);
         if (!view) return;
@@ -549,7 +549,7 @@ function forgetRenderer(scene: Scene): void {
       removeEventListener?(type: string, listener: (event: unknown) => void): void;
     } | null;
     const listeners = target?._listeners?.dispose;
-    if (listeners) for (const listener of [...listeners]) target!.removeEventListener?.('dispose', listener);
+    if (listeners) for (const listener of [...listeners]) target.removeEventListener?.('dispose', listener);
   };
   scene.traverse((object) => {
     const mesh = object as Object3D & { geometry?: unknown; material?: Material | Material[] };

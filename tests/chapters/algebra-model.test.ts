@@ -188,7 +188,7 @@ describe('the URL', () => {
     const read = (query: string) => parseParams(params, new URLSearchParams(query));
     expect(read('p=1,2,3,4').state.p).toEqual({ x: 1, y: 2, z: 3, w: 4 });
     expect(read('q=0,0,0,0')).toEqual({
-      state: expect.objectContaining({ q: { x: 0, y: 0, z: 0, w: 0 } }),
+      state: expect.objectContaining({ q: { x: 0, y: 0, z: 0, w: 0 } }) as unknown,
       notices: [],
     });
     const clamped = read('p=5000,-2000,1,2');

@@ -279,7 +279,7 @@ describe('the shape of the blend: MᵀM = c·I + (1 − c)·aaᵀ, c = det M, a 
         const c = 1 - 2 * t * (1 - t) * (1 - Math.cos(keys.theta));
         expect(pose.det).toBeCloseTo(c, 12);
         const gram = multiplyMat3(transposeMat3(pose.matrix), pose.matrix);
-        const expected = outer(keys.axis!).map((v, k) => (1 - c) * v + (k % 4 === 0 ? c : 0));
+        const expected = outer(keys.axis).map((v, k) => (1 - c) * v + (k % 4 === 0 ? c : 0));
         expect(frobenius(gram, expected)).toBeLessThan(1e-12);
       }),
       RUNS,

@@ -61,7 +61,7 @@ const slerpState = (query: string): SlerpState => ({
 });
 const pipelineState = (query: string): PipelineState => parseParams(pipelineParams, new URLSearchParams(query)).state;
 const eulerState = (t: number): EulerInterpolationState => {
-  const preset = EULER_PRESETS[0]!;
+  const preset = EULER_PRESETS[0];
   return { order: preset.order, from: preset.from, to: preset.to, t, show: ['euler', 'slerp', 'matrix'] };
 };
 

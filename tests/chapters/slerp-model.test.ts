@@ -407,7 +407,7 @@ describe('the stereographic picture', () => {
 });
 
 describe('framing the S³ view on the p–q arc', () => {
-  const poleArb = fc.constantFrom(...(Object.values(NAMED_POLES) as Quat[]));
+  const poleArb = fc.constantFrom(...Object.values<Quat>(NAMED_POLES));
 
   it('arcNormal: every point of the great circle’s image lies in the plane it is the normal of', () => {
     fc.assert(
@@ -416,12 +416,12 @@ describe('framing the S³ view on the p–q arc', () => {
         const normal = arcNormal(path, pole);
         const images = clippedPolylines(arcPoints(path.e1, path.e2, 0, 2 * Math.PI, 90), pole, 20).flat();
         fc.pre(normal !== null && images.length > 3);
-        expect(len3(normal!)).toBeCloseTo(1, 12);
+        expect(len3(normal)).toBeCloseTo(1, 12);
         const a = images[0]!;
         const scale = Math.max(1, ...images.map(len3));
         for (const v of images)
           expect(
-            Math.abs((v.x - a.x) * normal!.x + (v.y - a.y) * normal!.y + (v.z - a.z) * normal!.z) / scale,
+            Math.abs((v.x - a.x) * normal.x + (v.y - a.y) * normal.y + (v.z - a.z) * normal.z) / scale,
           ).toBeLessThan(1e-9);
       }),
       RUNS,

@@ -31,5 +31,5 @@ export async function chapterCode<S = Record<string, unknown>, M = unknown>(
   state = { ...state, ...local };
   const model = chapter.model(state as never);
   if (!chapter.code) throw new Error(`${id} declares no code`);
-  return { state: state as S, model: model as M, sample: chapter.code(model as never, state as never) };
+  return { state: state as S, model: model as M, sample: chapter.code(model, state as never) };
 }

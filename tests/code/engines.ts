@@ -21,7 +21,10 @@ export function runThree(text: CodeText): Record<string, unknown> {
     .join('\n');
   const names = [...source.matchAll(/\b(?:const|let)\s+([A-Za-z_$][\w$]*)\s*=/g)].map((m) => m[1]!);
   const body = `${source}\nreturn { ${names.join(', ')} };`;
-  return new Function('THREE', body)(THREE) as Record<string, unknown>;
+  // The snippet is the app's own code lens text, run here on purpose to check that it does what the page shows.
+  // eslint-disable-next-line @typescript-eslint/no-implied-eval
+  const run = new Function('THREE', body) as (three: typeof THREE) => Record<string, unknown>;
+  return run(THREE);
 }
 
 // --- Unity -------------------------------------------------------------------

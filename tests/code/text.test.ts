@@ -120,7 +120,7 @@ describe('hostile links', () => {
             unknown
           >;
           if (chapter.local) state = { ...state, ...chapter.local(state as never) };
-          const sample = chapter.code!(chapter.model(state as never) as never, state as never);
+          const sample = chapter.code!(chapter.model(state as never), state as never);
           for (const text of [sample.three, sample.unity])
             expect(englishText(text), `${id}?${spec.key}=${value}`).not.toMatch(/NaN|Infinity|undefined/);
         }

@@ -16,7 +16,6 @@ import {
   rotationY,
   rotationZ,
   transposeMat3,
-  type Mat3,
 } from '../../src/math/matrix';
 import { fromAxisAngle, rotateVector, toMatrix4 } from '../../src/math/quaternion';
 import { angle, expectMatClose, expectVecClose, unitQuat, upper3, vec3 } from './helpers';
@@ -180,7 +179,7 @@ describe('checkRotation', () => {
     ['wrong length', () => checkRotation([1, 0, 0]), /9 or 16 numbers.*got 3/],
     ['bad tolerance', () => checkRotation(IDENTITY3, NaN), /tolerance is NaN/],
     ['mat3FromMat4 of a Mat3', () => mat3FromMat4(IDENTITY3), /16 numbers.*got 9/],
-    ['mat4FromMat3 of a Mat4', () => mat4FromMat3(IDENTITY4 as Mat3), /9 numbers.*got 16/],
+    ['mat4FromMat3 of a Mat4', () => mat4FromMat3(IDENTITY4), /9 numbers.*got 16/],
   ])('%s throws a RangeError', (_name, fn, message) => {
     expect(fn).toThrow(RangeError);
     expect(fn).toThrow(message);

@@ -67,15 +67,15 @@ export function trianglesFigure(kit: ComplexKit): void {
       const zero = model.pArgDeg === null || model.productTurnDeg === null || model.ratio === null;
       lines.map.textContent = zero
         ? t('complex.triangles.zero')
-        : t('complex.triangles.map', { arg: fmtDeg(model.pArgDeg!), abs: fmt(model.pAbs) });
+        : t('complex.triangles.map', { arg: fmtDeg(model.pArgDeg), abs: fmt(model.pAbs) });
       lines.angle.hidden = zero;
       lines.ratio.hidden = zero;
       if (!zero) {
         lines.angle.textContent = t('complex.triangles.angle', {
           one: fmtDeg(model.turnDeg),
-          two: fmtDeg(model.productTurnDeg!),
+          two: fmtDeg(model.productTurnDeg),
         });
-        lines.ratio.textContent = t('complex.triangles.ratio', { ratio: fmt(model.ratio!), length: fmt(model.length) });
+        lines.ratio.textContent = t('complex.triangles.ratio', { ratio: fmt(model.ratio), length: fmt(model.length) });
       }
       const wrapped = fmt(model.turnDeg, 2) !== fmt(model.angleDeg, 2);
       lines.wrapped.hidden = !wrapped;

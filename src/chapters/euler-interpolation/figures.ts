@@ -84,7 +84,7 @@ export function plotsSection(kit: EulerInterpolationKit): void {
             className: curveClass(m),
             xs: tracks.midTimes,
             values: inDegrees(tracks[m].speeds),
-            now: model[m].speed === null ? null : radToDeg(model[m].speed!),
+            now: model[m].speed === null ? null : radToDeg(model[m].speed),
           })),
           t: state.t,
         });
@@ -95,7 +95,7 @@ export function plotsSection(kit: EulerInterpolationKit): void {
             className: curveClass(m),
             xs: tracks.times,
             values: inDegrees(tracks[m].offSlerp),
-            now: model[m].offSlerp === null ? null : radToDeg(model[m].offSlerp!),
+            now: model[m].offSlerp === null ? null : radToDeg(model[m].offSlerp),
           })),
           t: state.t,
         });
@@ -111,7 +111,7 @@ export function plotsSection(kit: EulerInterpolationKit): void {
         });
         const list = shownMethods.map(
           (m) =>
-            `${t(`euler-interpolation.short.${m}`)} ${model[m].speed === null ? NONE : fmtDeg(radToDeg(model[m].speed!))}`,
+            `${t(`euler-interpolation.short.${m}`)} ${model[m].speed === null ? NONE : fmtDeg(radToDeg(model[m].speed))}`,
         );
         now.textContent = list.length
           ? t('euler-interpolation.plots.now', { t: fmt(state.t), list: list.join(', ') })

@@ -53,7 +53,7 @@ export default defineChapter({
     kit.stage.append(scene.element);
     kit.region('rig', scene.regions.rig);
     kit.region('quat', scene.regions.quat);
-    kit.cleanup(scene.dispose);
+    kit.cleanup(() => scene.dispose());
     sceneDraw(kit, scene);
     lockBadge(kit, scene.regions.rig);
     lockSection(kit);
