@@ -16,8 +16,6 @@ export interface Route {
   readonly queryOnlyKeys: ReadonlySet<string>;
 }
 
-const CHAPTER_ID = /^[a-z0-9-]{1,40}$/;
-
 /** Parses `search` (e.g. `?embed=1`) and `hash` (e.g. `#/euler?x=45`). Never throws. */
 export function parseRoute(search: string, hash: string): Route {
   const query = safeParams(search.replace(/^\?/, ''));
@@ -48,9 +46,13 @@ function safeParams(text: string): URLSearchParams {
   }
 }
 
-/** Is `id` shaped like a chapter id? Anything else is shown as unknown without being echoed raw. */
-export function looksLikeChapterId(id: string): boolean {
-  return CHAPTER_ID.test(id);
+/** At most this many characters of an unknown chapter's name are shown back in its notice. */
+const SHOWN_ID_LENGTH = 40;
+
+/** An unknown chapter's name as its notice shows it: cut to SHOWN_ID_LENGTH characters, with “…” only where cut. */
+export function shownChapterId(id: string): string {
+  const characters = [...id];
+  return characters.length > SHOWN_ID_LENGTH ? `${characters.slice(0, SHOWN_ID_LENGTH).join('')}…` : id;
 }
 
 /** Builds the hash for a chapter: `#/<id>` plus `?k=v&…` when there are pairs. */

@@ -12,7 +12,7 @@ import type { Chapter } from './chapter';
 import { boolParam, enumParam, parseParams, serializeParams, type Notice, type ParamSpec } from './params';
 import { thumbnailPath } from './registry';
 import { chapterParams, mountChapter } from './runtime';
-import { buildHash, commonPairs, looksLikeChapterId, parseRoute, type Route } from './route';
+import { buildHash, commonPairs, parseRoute, shownChapterId, type Route } from './route';
 import { throttle } from './throttle';
 import { mountClassroom } from './classroom';
 import { clear, el } from '../ui/dom';
@@ -74,7 +74,7 @@ export function startShell(root: HTMLElement): void {
     main.append(el('p', { className: 'loading', text: t('loading') }));
     let chapter: Chapter;
     try {
-      chapter = (await entry.load()) as Chapter;
+      chapter = await entry.load();
     } catch {
       if (thisRender !== generation) return;
       clear(main);
@@ -330,9 +330,8 @@ function renderNotices(box: HTMLElement, t: Translate, notices: readonly Notice[
   clear(box);
   const messages = notices.map((n) => t(`notice.${n.kind}`, { name: n.name, value: n.value, used: n.used }));
   if (unknownChapter !== undefined) {
-    // Shown as text, shortened when it is not even shaped like a chapter id.
-    const shown = looksLikeChapterId(unknownChapter) ? unknownChapter : `${unknownChapter.slice(0, 40)}…`;
-    messages.unshift(t('notice.unknownChapter', { id: shown }));
+    // Shown as text, and shortened where it is long.
+    messages.unshift(t('notice.unknownChapter', { id: shownChapterId(unknownChapter) }));
   }
   for (const message of messages) {
     const item = el('p', { className: 'notice' }, el('span', { text: message }));

@@ -1,5 +1,19 @@
 import { describe, expect, it } from 'vitest';
-import { buildHash, commonPairs, looksLikeChapterId, parseRoute } from '../../src/app/route';
+import { buildHash, commonPairs, parseRoute, shownChapterId } from '../../src/app/route';
+
+describe('shownChapterId', () => {
+  it('shows a short unknown name whole, without “…”, whatever its characters', () => {
+    expect(shownChapterId('no-such-chapter')).toBe('no-such-chapter');
+    expect(shownChapterId('<b>x</b>')).toBe('<b>x</b>');
+    expect(shownChapterId('사원수')).toBe('사원수');
+    expect(shownChapterId('x'.repeat(40))).toBe('x'.repeat(40));
+  });
+
+  it('cuts a long one to 40 characters and marks the cut, never splitting a character', () => {
+    expect(shownChapterId('y'.repeat(41))).toBe(`${'y'.repeat(40)}…`);
+    expect(shownChapterId('😀'.repeat(50))).toBe(`${'😀'.repeat(40)}…`);
+  });
+});
 
 describe('parseRoute', () => {
   it('reads the chapter and its parameters from the hash', () => {
@@ -54,10 +68,5 @@ describe('buildHash and commonPairs', () => {
       ['lang', 'ko'],
       ['present', '1'],
     ]);
-  });
-
-  it('recognizes chapter ids', () => {
-    expect(looksLikeChapterId('keyframes-2d')).toBe(true);
-    expect(looksLikeChapterId('<b>x</b>')).toBe(false);
   });
 });
