@@ -4,13 +4,19 @@
  * `cam=` carrying a 3D view's orbit.
  */
 import type { Page } from '@playwright/test';
+import { poseAfter } from '../src/chapters/euler/model';
 import { test, expect, open, chapterState, hashParams, typeInto } from './fixtures';
 
 interface EulerState {
   x: number;
   step: number;
   playing: boolean;
+  pose: number[];
 }
+
+/** The teapot's pose after `step` of the default angles' three rotations (order xyz), as data-state rounds it. */
+const defaultPoseAfter = (step: number) =>
+  poseAfter({ x: 30, y: 40, z: 60 }, 'xyz', step).map((v) => Number(v.toFixed(4)) || 0);
 
 /** The part of `selector`'s box that is on screen, as a fraction of the screen. */
 async function screenShare(page: Page, selector: string): Promise<number> {
@@ -52,13 +58,18 @@ test.describe('presenter mode', () => {
     await page.keyboard.press('Escape');
     await expect(dialog).toBeHidden();
 
-    // ← / →: the chapter's step (one rotation of three).
+    // ← / →: the chapter's step (one rotation of three), and the teapot shows that step's pose.
     await page.keyboard.press('ArrowLeft');
     await expect.poll(async () => (await chapterState<EulerState>(page)).step).toBe(2);
+    expect((await chapterState<EulerState>(page)).pose).toEqual(defaultPoseAfter(2));
+    await expect(page.locator('.step-status')).toHaveText('Step 2 of 3: 40.00° about the fixed y axis.');
+    await expect(page.getByRole('button', { name: 'Next step' })).toBeEnabled();
     await page.keyboard.press('ArrowLeft');
     await expect.poll(async () => (await chapterState<EulerState>(page)).step).toBe(1);
+    expect((await chapterState<EulerState>(page)).pose).toEqual(defaultPoseAfter(1));
     await page.keyboard.press('ArrowRight');
     await expect.poll(async () => (await chapterState<EulerState>(page)).step).toBe(2);
+    expect((await chapterState<EulerState>(page)).pose).toEqual(defaultPoseAfter(2));
 
     // Keys typed into a field are the field's: R and Space change nothing there; Escape leaves the field.
     const field = page.getByRole('textbox', { name: 'Angle about x' });

@@ -302,5 +302,10 @@ test.describe('with reduced motion', () => {
     expect((await state(page)).playing).toBe(false);
     await expect(page.locator('.tri-between')).toHaveCount(1);
     await expect.poll(async () => (await hashParams(page)).get('t')).toBe('0.25');
+    // Space is the same Play: another quarter, not the end.
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    await page.keyboard.press('Space');
+    await expect.poll(async () => (await state(page)).t).toBe(0.5);
+    expect((await state(page)).playing).toBe(false);
   });
 });

@@ -57,6 +57,18 @@ const valueNextFrame = (field: Locator) =>
     (input: HTMLInputElement) => new Promise<string>((resolve) => requestAnimationFrame(() => resolve(input.value))),
   );
 
+/** Types `text` into `field` over what it holds, key by key: after each key, the next frame still shows all typed. */
+async function typeKeyByKey(page: Page, field: Locator, text: string, label: string): Promise<void> {
+  await field.click();
+  await page.keyboard.press('Control+A');
+  let typed = '';
+  for (const key of text) {
+    await page.keyboard.type(key);
+    typed += key;
+    expect(await valueNextFrame(field), `${label} after typing "${typed}"`).toBe(typed);
+  }
+}
+
 /**
  * Terms a Korean page writes in Latin letters on purpose (glossary: 구면 선형 보간(slerp)), and
  * names of things; they are not English sentences.
@@ -119,7 +131,7 @@ for (const id of CHAPTER_IDS) {
   test.describe(`contract: ${id}`, () => {
     const page0 = `./#/${id}?lang=en`;
 
-    test('loads clean and idles, and axe finds no serious violation; the full page shows every view for each view=; every slider field takes a value typed key by key; a hostile URL throws nothing and becomes no HTML', async ({
+    test('loads clean and idles, and axe finds no serious violation; the full page shows every view for each view=; every typed field keeps each key typed, and a slider’s field takes the value; a hostile URL throws nothing and becomes no HTML', async ({
       page,
     }) => {
       // The scan on the page as loaded, before anything is moved: room for it on a busy machine.
@@ -148,14 +160,15 @@ for (const id of CHAPTER_IDS) {
         else await expect(named.first(), `${view} marked and scrolled into sight`).toBeInViewport();
       }
 
-      // Back to the first view: its slider fields, typed into key by key, negative and decimal values included.
+      // Back to the first view: its typed fields, typed into key by key, negative and decimal values included.
       if (views.length > 1) {
         await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);
         await expect(page.locator('.chapter')).toHaveAttribute('data-state', new RegExp(`"view":"${views[0]}"`));
       }
+      // Every chapter takes typed numbers somewhere: a slider's field, a vector, a matrix or a quaternion's components.
+      expect(await page.locator('input.number-field:visible').count(), 'typed fields').toBeGreaterThan(0);
       const sliders = page.locator('.slider-field:visible');
       const count = await sliders.count();
-      expect(count, 'slider fields').toBeGreaterThanOrEqual(0);
       for (let i = 0; i < count; i++) {
         const slider = sliders.nth(i);
         const field = slider.locator('input.number-field');
@@ -164,14 +177,7 @@ for (const id of CHAPTER_IDS) {
         const value = typedValue(min, max);
         // The lecture writes −45 with the Unicode minus; every other field gets the ASCII one.
         const text = i === 0 && value < 0 ? `\u2212${-value}` : String(value);
-        await field.click();
-        await page.keyboard.press('Control+A');
-        let typed = '';
-        for (const key of text) {
-          await page.keyboard.type(key);
-          typed += key;
-          expect(await valueNextFrame(field), `field ${i} after typing "${typed}"`).toBe(typed);
-        }
+        await typeKeyByKey(page, field, text, `field ${i}`);
         await page.keyboard.press('Enter');
         await frames(page);
         expect(Number((await field.inputValue()).replace('\u2212', '-')), `field ${i} after Enter`).toBeCloseTo(
@@ -182,6 +188,18 @@ for (const id of CHAPTER_IDS) {
         const key = await field.getAttribute('data-key');
         const state = await chapterState<Record<string, unknown>>(page);
         if (key && typeof state[key] === 'number') expect(state[key], `data-state ${key}`).toBeCloseTo(value, 9);
+      }
+      // The typed fields that are not a slider's (vectors, a matrix, a quaternion's components): every key typed
+      // stays in the field through the next frame, whatever the page redraws meanwhile.
+      const others = page.locator('input.number-field:visible:not(.slider-field input)');
+      const otherCount = await others.count();
+      for (let i = 0; i < otherCount; i++) {
+        const field = others.nth(i);
+        const label = (await field.getAttribute('aria-label')) ?? `typed field ${i}`;
+        // A whole-number field (type=number: a count) reads a lone “-” as empty; the others take any decimal.
+        const text = (await field.getAttribute('type')) === 'number' ? '12' : '-0.5';
+        await typeKeyByKey(page, field, text, label);
+        await page.keyboard.press('Escape');
       }
 
       // Last, since it leaves notices behind: every parameter at once set to junk or markup.
@@ -217,6 +235,7 @@ for (const id of CHAPTER_IDS) {
       await page.addInitScript(() => {
         const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
         (window as unknown as { __live: typeof live }).__live = live;
+        // eslint-disable-next-line @typescript-eslint/unbound-method -- called with the patched canvas as `this`
         const getContext = HTMLCanvasElement.prototype.getContext;
         HTMLCanvasElement.prototype.getContext = function (
           this: HTMLCanvasElement & { __counted?: boolean },

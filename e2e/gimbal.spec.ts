@@ -340,16 +340,25 @@ test('embed view=rig: the rig alone with its badge; the controls drawer scrolls 
       return page.locator('.drawer-content').evaluate((e) => e.scrollTop + e.clientHeight >= e.scrollHeight - 1);
     })
     .toBe(true);
-  // The end is the code lens; the chart is reached on the way back up.
+  // The end is the code lens; the chart is reached on the way back up (a wheel step at a time, each measured
+  // after the next frame, so that a busy machine's late scroll is not read as the page's).
   await expect(page.locator('.code-lens')).toBeInViewport();
   await expect
-    .poll(async () => {
-      await page.mouse.wheel(0, -150);
-      return page.locator('.gimbal-chart').evaluate((chart) => {
-        const box = chart.getBoundingClientRect();
-        return box.top >= 0 && box.bottom <= innerHeight;
-      });
-    })
+    .poll(
+      async () => {
+        await page.mouse.wheel(0, -150);
+        return page.locator('.gimbal-chart').evaluate(
+          (chart) =>
+            new Promise<boolean>((resolve) =>
+              requestAnimationFrame(() => {
+                const box = chart.getBoundingClientRect();
+                resolve(box.top >= 0 && box.bottom <= innerHeight);
+              }),
+            ),
+        );
+      },
+      { timeout: 20_000 },
+    )
     .toBe(true);
   const view = (await page.locator('.viewport').boundingBox())!;
   expect(view.x).toBe(0);

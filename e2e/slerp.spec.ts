@@ -335,6 +335,11 @@ test('with reduced motion nothing plays by itself, and Play steps t by 0.1', asy
     `l₂ = ${f4(Math.sin((24 * Math.PI) / 180) / Math.sin(Math.PI / 3))}`,
   );
   expect((await state(page)).playing).toBe(false);
+  // Space is the same Play: it steps too, where it used to jump to t = 1.
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press('Space');
+  await expect.poll(async () => (await state(page)).t).toBe(0.5);
+  expect((await state(page)).playing).toBe(false);
   // Past 1 it starts over at 0.
   await open(page, './#/slerp?t=1&lang=en');
   await page.getByRole('button', { name: 'Step t by 0.1' }).click();

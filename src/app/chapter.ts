@@ -7,6 +7,7 @@
  * layout, the view switch, the player and the cleanup on dispose.
  */
 import type { Lang, Translate } from '../i18n';
+import type { ParamPlay } from './play';
 import type { Player } from './player';
 import type { ParamSpec, StateOf } from './params';
 import type { Choice } from '../ui/segmented';
@@ -82,6 +83,15 @@ export interface Kit<S, M, K extends string> {
   /** A change the student made: stops the player, then updates. */
   input(patch: Partial<S>): void;
   readonly player: Player;
+  /**
+   * Play pressed (its button or Space): stops what plays, else runs the chapter's `play` — with reduced motion, a
+   * played parameter moves one step instead.
+   */
+  togglePlay(): void;
+  /** The chapter's Play button: it toggles as Space does, and says Pause while playing (`step` with reduced motion). */
+  playButton(labels: PlayLabels): HTMLButtonElement;
+  /** A number parameter moved by `delta` by the student, inside its URL range and rounded as the URL writes it. */
+  nudge(key: NumberKey<S>, delta: number): void;
   /** Where the chapter's views go. */
   readonly stage: HTMLElement;
   /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
@@ -134,6 +144,13 @@ export interface Kit<S, M, K extends string> {
   ): void;
 }
 
+/** What a Play button says: to play, while playing, and with reduced motion (when a press steps instead). */
+export interface PlayLabels {
+  readonly play: string;
+  readonly pause: string;
+  readonly step?: string;
+}
+
 type BoolKey<S> = { [P in keyof S]: S[P] extends boolean ? P : never }[keyof S] & string;
 type QuatKey<S> = { [P in keyof S]: S[P] extends Quat ? P : never }[keyof S] & string;
 
@@ -165,11 +182,15 @@ export interface Chapter<
   readonly mount: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void;
   /** The state as engine code (three.js, Unity) for the code lens, from the same model the views draw. */
   readonly code?: (model: NoInfer<M>, state: NoInfer<StateOf<Ps> & L>) => CodeSample;
-  /** What Space plays (the player stops it when it is playing); `autoplay` when absent. */
-  readonly play?: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void;
+  /**
+   * What Play plays (Space and `kit.playButton`; the player stops it when it is playing): a number parameter
+   * (`playParam`), or a function; `autoplay` when absent.
+   */
+  readonly play?:
+    ParamPlay<NoInfer<StateOf<Ps> & L>, NoInfer<M>> | ((kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void);
   /** What ← and → do (one step back or forward); t by a twentieth when absent and the chapter has a t. */
   readonly step?: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>, direction: 1 | -1) => void;
-  /** What play=1 does, the first time the view is on screen (never with reduced motion). */
+  /** What play=1 does, the first time the view is on screen (never with reduced motion); a played parameter's run when absent. */
   readonly autoplay?: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void;
 }
 

@@ -9,6 +9,7 @@
  * → every section's and view's draw → data-state.
  */
 import { translator, type Lang } from '../i18n';
+import { el } from '../ui/dom';
 import { roundShown } from '../ui/format';
 import { createLayout, panelSection } from '../ui/layout';
 import { createSegmented } from '../ui/segmented';
@@ -21,6 +22,7 @@ import { enumParam, formatUrlNumber, parseParams, type Notice, type ParamSpec } 
 import { formatCameras, parseCameras } from './cameras';
 import { camerasIn, type CameraHandle, type CameraPosition } from '../scene/cameraHub';
 import { ChapterPlayer } from './player';
+import { nudged, pressParamPlay, runParamPlay, type ParamPlay, type ParamRange } from './play';
 import type { Quat } from '../math/quaternion';
 
 /** What the shell gives a chapter it mounts. */
@@ -147,6 +149,24 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   }
   const urlState = () => Object.fromEntries([...urlKeys].map((key) => [key, state[key]]));
 
+  /** A number parameter's range, as its URL spec gives it. */
+  const rangeOf = (key: string): ParamRange => {
+    const spec = specs.find((s) => s.key === key);
+    if (spec?.kind !== 'number') throw new Error(`${options.id}: “${key}” is not a number parameter`);
+    return spec;
+  };
+  // Play: a declared parameter run from where it is to its end (or stepped, with reduced motion), or the chapter's own.
+  const paramPlay = typeof chapter.play === 'object' ? (chapter.play as ParamPlay<never, never>) : null;
+  const playFunction = typeof chapter.play === 'function' ? chapter.play : chapter.autoplay;
+  function nudge(key: string, delta: number) {
+    kit.input({ [key]: nudged(state[key] as number, delta, rangeOf(key)) });
+  }
+  function togglePlay() {
+    if (paramPlay) pressParamPlay(kit, paramPlay, rangeOf(paramPlay.key));
+    else if (player.playing) kit.player.stop();
+    else playFunction?.(kit as never);
+  }
+
   // --- Views: embed mode shows the chosen one with a switch; the full page shows them all and marks the one named.
   const primaryView = views[0]!;
   const viewOf = () => views.find((v) => v.id === state.view) ?? primaryView;
@@ -215,6 +235,20 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
         return player.playing;
       },
     },
+    togglePlay,
+    playButton(labels) {
+      const button = el('button', { type: 'button', className: 'button primary', 'data-action': 'play' });
+      button.addEventListener('click', togglePlay);
+      const draw = () => {
+        const playing = player.playing !== null;
+        button.textContent = playing ? labels.pause : reducedMotion && labels.step ? labels.step : labels.play;
+        button.setAttribute('aria-pressed', String(playing));
+      };
+      draw();
+      draws.push(draw);
+      return button;
+    },
+    nudge,
     stage: layout.views,
     region(id, element) {
       element.dataset.region = id;
@@ -260,7 +294,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
         choices,
         state[key] as string,
         (value) => kit.input({ [key]: value }),
-        `${options.id}-${key}`,
+        `${options.id}-${String(key)}`,
       );
       if (choiceOptions.legendHidden) control.element.querySelector('legend')?.classList.add('visually-hidden');
       container.append(control.element);
@@ -273,7 +307,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
         [{ value: 'on', label, hint: checkboxOptions.hint }],
         state[key] ? ['on'] : [],
         (values) => kit.input({ [key]: values.includes('on') }),
-        `${options.id}-${key}`,
+        `${options.id}-${String(key)}`,
       );
       // The label says it; a legend with the same words would be read twice.
       control.element.querySelector('legend')?.classList.add('visually-hidden');
@@ -291,7 +325,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
         onMode: modeKey ? (mode) => kit.input({ [modeKey]: mode }) : undefined,
         onChange: (value) => {
           shown = value;
-          kit.input(patch ? (patch(value) as State) : { [key]: value });
+          kit.input(patch ? patch(value) : { [key]: value });
         },
       });
       container.append(editor.element);
@@ -339,7 +373,8 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     if (!visible) return;
     if (!autoplayed && options.play && !reducedMotion) {
       autoplayed = true;
-      chapter.autoplay?.(kit as never);
+      if (chapter.autoplay) chapter.autoplay(kit as never);
+      else if (paramPlay) runParamPlay(kit, paramPlay, rangeOf(paramPlay.key));
     }
     if (player.playing) requestFrame();
   });
@@ -372,7 +407,6 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     );
 
   const tParam = specs.find((spec) => spec.key === 't' && spec.kind === 'number');
-  const playAction = chapter.play ?? chapter.autoplay;
   const restore = (next: State, cameras: ReadonlyMap<string, CameraPosition>) => {
     player.stop();
     update(next);
@@ -383,18 +417,12 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   return {
     root,
     tools: layout.tools,
-    canPlay: playAction !== undefined,
+    canPlay: paramPlay !== null || playFunction !== undefined,
     canStep: chapter.step !== undefined || tParam !== undefined,
-    playPause() {
-      if (player.playing) kit.player.stop();
-      else playAction?.(kit as never);
-    },
+    playPause: togglePlay,
     step(direction) {
       if (chapter.step) chapter.step(kit as never, direction);
-      else if (tParam?.kind === 'number') {
-        const t = Math.min(tParam.max, Math.max(tParam.min, roundShown((state.t as number) + direction / 20)));
-        kit.input({ t });
-      }
+      else if (tParam) nudge('t', direction / 20);
     },
     reset: () => restore(opened, openedCameras),
     resetDefaults() {

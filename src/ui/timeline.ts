@@ -11,7 +11,6 @@
  * the t slider, the step buttons and the key's own fields.
  */
 import { evenTimes, type KeysParam } from '../app/params';
-import type { Player } from '../app/player';
 import { evenlySpaced, insertKey, moveKeyTime, removeKey, stepTime } from '../math/keyframes';
 import { el } from './dom';
 import { fmt, roundShown } from './format';
@@ -142,41 +141,8 @@ export function keyPatch(
   return { keys: state.keys.map((key, i) => (i === index ? roundKey(values, spec) : key)) };
 }
 
-/** What playing t needs of a chapter's kit. */
-export interface PlayHost {
-  readonly state: { readonly t: number };
-  readonly player: Player;
-  update(patch: { t?: number }): void;
-}
-
-/**
- * Plays t from where it is (from 0 when it is at the end) to 1, at the pace
- * of the whole track in `seconds`; `shown` maps the time to the t shown (e.g.
- * the in-between frame at or before it, so that a low frame rate is seen
- * stepping). Stopped part way, t stays where it is.
- */
-export function playTrack(kit: PlayHost, seconds: number, shown: (t: number) => number = (t) => t): void {
-  const from = kit.state.t >= 1 - TIME_TOLERANCE ? 0 : kit.state.t;
-  kit.player.play(
-    't',
-    (1 - from) * seconds,
-    (p) => kit.update({ t: p >= 1 ? 1 : roundShown(shown(from + (1 - from) * p), TIME_DECIMALS) }),
-    {
-      onStop: () => kit.update({}),
-    },
-  );
-}
-
-/** What the Play button does: pause what plays, else play t (see playTrack). */
-export function togglePlay(kit: PlayHost, seconds: number, shown?: (t: number) => number): void {
-  if (kit.player.playing) kit.player.stop();
-  else playTrack(kit, seconds, shown);
-}
-
 /** The texts of the track's buttons, in the chapter's language. */
 export interface TrackControlLabels {
-  readonly play: string;
-  readonly pause: string;
   readonly prevKey: string;
   readonly nextKey: string;
   /** Stepping to the previous/next in-between frame or sample. */
@@ -194,8 +160,8 @@ export interface TrackControlLabels {
 
 export interface TrackControlsOptions {
   readonly labels: TrackControlLabels;
-  /** Play (or pause, while playing). */
-  readonly onPlay: () => void;
+  /** The chapter's Play button (the kit's: it plays t, or steps it with reduced motion, as Space does). */
+  readonly play: HTMLButtonElement;
   /** The student sent t here (a step). */
   readonly onSeek: (t: number) => void;
   readonly onAddKey: () => void;
@@ -204,7 +170,6 @@ export interface TrackControlsOptions {
 
 /** What the track's buttons show. */
 export interface TrackControlsState {
-  readonly playing: boolean;
   readonly t: number;
   readonly times: readonly number[];
   /** The frames or samples the step buttons go to. */
@@ -217,8 +182,8 @@ export interface TrackControlsState {
 /** What a keyframe chapter's kit gives its track controls (see keyTrackControls). */
 export interface KeyTrackHost {
   readonly state: KeyframeState;
-  readonly player: { readonly playing: unknown };
   input(patch: Partial<KeyframeState>): void;
+  playButton(labels: { readonly play: string; readonly pause: string; readonly step?: string }): HTMLButtonElement;
 }
 
 /** What a keyframe chapter's model tells its track controls. */
@@ -229,7 +194,8 @@ export interface KeyTrackModel {
 }
 
 /**
- * A keyframe chapter's track controls: the labels are its own texts `<ns>.play`, `<ns>.pause`, `<ns>.prevKey`,
+ * A keyframe chapter's track controls: the labels are its own texts `<ns>.play`, `<ns>.pause`, `<ns>.step`
+ * (Play with reduced motion), `<ns>.prevKey`,
  * `<ns>.nextKey`, `<ns>.prev<Step>` / `<ns>.next<Step>` (Step: Frame or Sample), `<ns>.addKey`, `<ns>.removeKey`
  * ({key}), `<ns>.full` ({max}), `<ns>.atKey` and `<ns>.fewest` ({min}); a key goes in at t with the values
  * `current()` gives, and the chosen key comes out, within the limits of `spec`.
@@ -242,14 +208,11 @@ export function keyTrackControls(
     step,
     spec,
     current,
-    onPlay,
-  }: { ns: string; step: 'Frame' | 'Sample'; spec: KeysParam; current: () => readonly number[]; onPlay: () => void },
+  }: { ns: string; step: 'Frame' | 'Sample'; spec: KeysParam; current: () => readonly number[] },
 ): { element: HTMLElement; update(model: KeyTrackModel, state: KeyframeState, steps: readonly number[]): void } {
   const label = (name: string, vars?: Readonly<Record<string, string | number>>) => text(`${ns}.${name}`, vars);
   const controls = createTrackControls({
     labels: {
-      play: label('play'),
-      pause: label('pause'),
       prevKey: label('prevKey'),
       nextKey: label('nextKey'),
       prevStep: label(`prev${step}`),
@@ -260,7 +223,7 @@ export function keyTrackControls(
       atKey: label('atKey'),
       fewest: label('fewest', { min: spec.minKeys }),
     },
-    onPlay,
+    play: kit.playButton({ play: label('play'), pause: label('pause'), step: label('step') }),
     onSeek: (time) => kit.input({ t: time }),
     onAddKey: () => {
       const patch = addKeyPatch(kit.state, current(), spec);
@@ -275,7 +238,6 @@ export function keyTrackControls(
     element: controls.element,
     update: (model, state, steps) =>
       controls.update({
-        playing: kit.player.playing !== null,
         t: state.t,
         times: model.times,
         steps,
@@ -291,14 +253,13 @@ export function keyTrackControls(
  * next key, to the previous or next frame (or sample), a key in at t, the
  * chosen key out; with a line saying why a key cannot go in or out.
  */
-export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemoveKey }: TrackControlsOptions) {
+export function createTrackControls({ labels, play, onSeek, onAddKey, onRemoveKey }: TrackControlsOptions) {
   let shown: TrackControlsState | null = null;
   const target = (list: (s: TrackControlsState) => readonly number[], direction: 1 | -1) => () => {
     const next = shown && stepTime(list(shown), shown.t, direction, TIME_TOLERANCE);
     if (next !== null && next !== undefined) onSeek(roundShown(next, TIME_DECIMALS));
   };
   const specs = [
-    { action: 'play', primary: true, run: onPlay },
     { action: 'prev-key', text: labels.prevKey, run: target((s) => s.times, -1) },
     { action: 'prev-step', text: labels.prevStep, run: target((s) => s.steps, -1) },
     { action: 'next-step', text: labels.nextStep, run: target((s) => s.steps, 1) },
@@ -307,9 +268,9 @@ export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemove
   const button = (action: string, text = '', primary = false) =>
     el('button', { type: 'button', className: primary ? 'button primary' : 'button', 'data-action': action, text });
   const buttons = new Map<string, HTMLButtonElement>();
-  const steps = el('div', { className: 'panel-row track-steps' });
+  const steps = el('div', { className: 'panel-row track-steps' }, play);
   for (const spec of specs) {
-    const b = button(spec.action, 'text' in spec ? spec.text : '', 'primary' in spec);
+    const b = button(spec.action, spec.text);
     b.addEventListener('click', spec.run);
     buttons.set(spec.action, b);
     steps.append(b);
@@ -331,9 +292,6 @@ export function createTrackControls({ labels, onPlay, onSeek, onAddKey, onRemove
     element,
     update(state: TrackControlsState) {
       shown = state;
-      const play = buttons.get('play')!;
-      play.textContent = state.playing ? labels.pause : labels.play;
-      play.setAttribute('aria-pressed', String(state.playing));
       const can = (list: readonly number[], direction: 1 | -1) =>
         stepTime(list, state.t, direction, TIME_TOLERANCE) !== null;
       buttons.get('prev-key')!.disabled = !can(state.times, -1);

@@ -386,11 +386,20 @@ const BUTTONS: Readonly<Record<string, readonly string[]>> = {
     'euler-interpolation.preset.half',
   ],
   gimbal: ['gimbal.drive', 'gimbal.stop', 'gimbal.turn', 'gimbal.quat.slerp', 'gimbal.quat.back'],
-  'keyframes-2d': ['play', 'pause', 'prevKey', 'nextKey', 'prevFrame', 'nextFrame', 'addKey', 'removeKey', 'even'].map(
-    (key) => `keyframes-2d.${key}`,
-  ),
+  'keyframes-2d': [
+    'play',
+    'pause',
+    'step',
+    'prevKey',
+    'nextKey',
+    'prevFrame',
+    'nextFrame',
+    'addKey',
+    'removeKey',
+    'even',
+  ].map((key) => `keyframes-2d.${key}`),
   'keyframes-3d': [
-    ...['play', 'pause', 'prevKey', 'nextKey', 'prevSample', 'nextSample', 'addKey', 'removeKey', 'even'],
+    ...['play', 'pause', 'step', 'prevKey', 'nextKey', 'prevSample', 'nextSample', 'addKey', 'removeKey', 'even'],
     ...['samples.less', 'samples.more', 'samples.lecture'],
   ].map((key) => `keyframes-3d.${key}`),
   matrix: [
@@ -401,7 +410,7 @@ const BUTTONS: Readonly<Record<string, readonly string[]>> = {
     'matrix.typed.reset',
   ],
   pipeline: [
-    ...['play', 'pause', 'prevKey', 'nextKey', 'prevFrame', 'nextFrame', 'addKey', 'removeKey', 'even'],
+    ...['play', 'pause', 'step', 'prevKey', 'nextKey', 'prevFrame', 'nextFrame', 'addKey', 'removeKey', 'even'],
     ...['preset.lecture', 'preset.flip'],
   ].map((key) => `pipeline.${key}`),
   rotation: [

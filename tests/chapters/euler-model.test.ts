@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { EULER_ORDERS, anglesToRadians, eulerToMatrix, factorAxes, rotationSequence } from '../../src/math/euler';
-import { eulerModel, orientation, poseAfter, readings } from '../../src/chapters/euler/model';
+import { eulerLocal, eulerModel, orientation, poseAfter, readings } from '../../src/chapters/euler/model';
 import { expectMatClose, matDiff } from '../math/helpers';
 
 const lecture = { x: 45, y: 60, z: -45 };
@@ -61,5 +61,17 @@ describe('euler chapter model', () => {
     expect(eulerModel({ ...base, compare: 'yxz', progress: 3 }).differs).toBe(true);
     expect(eulerModel({ ...base, progress: 3, trail: false }).ghosts).toEqual([]);
     expect(halfway.factors.map((f) => f.axis)).toEqual(['z', 'y', 'x']);
+  });
+
+  it('shows the step’s pose whenever no step animation runs: the step is the one source of it', () => {
+    const base = { order: 'xyz', ...lecture, compare: 'ZYX', trail: false, link: true, columns: false } as const;
+    for (const step of [0, 1, 2, 3]) {
+      const model = eulerModel({ ...base, step, progress: null });
+      expectMatClose(model.pose, poseAfter(lecture, 'xyz', step));
+    }
+    // A link opens at its step with nothing running.
+    expect(eulerLocal()).toEqual({ progress: null, trail: false });
+    // While an animation runs, its progress is shown instead.
+    expectMatClose(eulerModel({ ...base, step: 1, progress: 1.5 }).pose, poseAfter(lecture, 'xyz', 1, 0.5));
   });
 });

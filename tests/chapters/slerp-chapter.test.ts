@@ -1,10 +1,9 @@
 /**
  * The slerp chapter as the kit runs it: slerpModel derives every number the
  * page shows from the URL's state (the lecture's example included), keeps the
- * expensive parts while only t moves, and Play drives t through the player.
+ * expensive parts while only t moves (Play is the kit's: tests/app/play.test.ts).
  */
 import { describe, expect, it } from 'vitest';
-import { ChapterPlayer } from '../../src/app/player';
 import { parseParams } from '../../src/app/params';
 import { IDENTITY } from '../../src/math/quaternion';
 import {
@@ -13,10 +12,8 @@ import {
   publishSlerp,
   slerpLocal,
   slerpModel,
-  type SlerpKit,
   type SlerpState,
 } from '../../src/chapters/slerp/model';
-import { PLAY_SECONDS, playT, pressPlay, stepT } from '../../src/chapters/slerp/play';
 import { sumTex, warmupTex } from '../../src/chapters/slerp/tex';
 import { DEG, expectQuatClose } from '../math/helpers';
 
@@ -155,95 +152,5 @@ describe('the S³ view, the warm-up and the formulas from the URL', () => {
 
   it('publishes how far nlerp falls behind: about 0.92° for the issue’s 45°', () => {
     expect(publishSlerp(slerpModel(stateOf('q=0,0.7071068,0,0.7071068'))).gap).toBeCloseTo(0.919, 2);
-  });
-});
-
-/** The parts of the kit Play uses, with the real player on a clock the test moves. */
-function fakeKit(query: string, reducedMotion = false) {
-  let now = 0;
-  let state = stateOf(query);
-  let redraws = 0;
-  const player = new ChapterPlayer({ now: () => now, wake: () => undefined, reducedMotion });
-  const update = (patch: Partial<SlerpState>) => {
-    state = { ...state, ...patch };
-    redraws += 1;
-  };
-  const kit = {
-    get state() {
-      return state;
-    },
-    player,
-    reducedMotion,
-    update,
-    input(patch: Partial<SlerpState>) {
-      player.stop();
-      update(patch);
-    },
-  } as unknown as SlerpKit;
-  return {
-    kit,
-    player,
-    at(seconds: number) {
-      now = seconds * 1000;
-      return player.tick(now);
-    },
-    get redraws() {
-      return redraws;
-    },
-  };
-}
-
-describe('Play', () => {
-  it('runs t from where it is to 1 at the pace of 0 → 1 in PLAY_SECONDS, t in the URL’s 4 decimals', () => {
-    const s = fakeKit('t=0.3');
-    playT(s.kit);
-    expect(s.player.playing).toBe('t');
-    expect(s.kit.state.t).toBe(0.3);
-    s.at(PLAY_SECONDS * 0.35);
-    expect(s.kit.state.t).toBe(0.65);
-    s.at(1.2345);
-    expect(s.kit.state.t).toBe(0.6086);
-    expect(s.at(PLAY_SECONDS * 0.7)).toBe(false);
-    expect(s.kit.state.t).toBe(1);
-    expect(s.player.playing).toBeNull();
-  });
-
-  it('starts again at 0 from t = 1; Pause holds t and asks for a redraw (the button says Play again)', () => {
-    const s = fakeKit('t=1');
-    pressPlay(s.kit);
-    expect(s.kit.state.t).toBe(0);
-    s.at(1);
-    expect(s.kit.state.t).toBe(0.25);
-    const before = s.redraws;
-    pressPlay(s.kit);
-    expect(s.player.playing).toBeNull();
-    expect(s.redraws).toBe(before + 1);
-    s.at(2);
-    expect(s.kit.state.t).toBe(0.25);
-  });
-
-  it('a student’s change stops it where it is', () => {
-    const s = fakeKit('');
-    playT(s.kit);
-    s.at(1);
-    s.kit.input({ pole: 'j' });
-    expect(s.player.playing).toBeNull();
-    const t = s.kit.state.t;
-    s.at(3);
-    expect(s.kit.state.t).toBe(t);
-  });
-
-  it('with reduced motion the button steps t by 0.1 (no player), and from 1 goes back to 0', () => {
-    const s = fakeKit('t=0.3', true);
-    pressPlay(s.kit);
-    expect(s.kit.state.t).toBe(0.4);
-    expect(s.player.playing).toBeNull();
-    for (let i = 0; i < 6; i++) stepT(s.kit);
-    expect(s.kit.state.t).toBe(1);
-    stepT(s.kit);
-    expect(s.kit.state.t).toBe(0);
-    const odd = fakeKit('t=0.95', true);
-    stepT(odd.kit);
-    expect(odd.kit.state.t).toBe(1);
   });
 });

@@ -9,8 +9,7 @@
 import { defineChapter } from '../../app/chapter';
 import { complexCode } from './code';
 import { bridgeFigure, computeFigure, trianglesFigure } from './figures';
-import { complexLocal, complexModel, params, pointFromDrag, publishComplex, qFromDrag } from './model';
-import { playConstruction } from './play';
+import { complexLocal, complexModel, params, play, pointFromDrag, publishComplex, qFromDrag } from './model';
 import { createPlane } from './plane';
 import { constructionSection, pointSection, turnSection } from './sections';
 import en from './text.en';
@@ -40,7 +39,7 @@ export default defineChapter({
     });
     kit.stage.append(plane.element);
     kit.region('plane', plane.element);
-    kit.cleanup(plane.dispose);
+    kit.cleanup(() => plane.dispose());
     kit.draw((model) => plane.update(model));
     constructionSection(kit);
     pointSection(kit);
@@ -49,5 +48,5 @@ export default defineChapter({
     trianglesFigure(kit);
     bridgeFigure(kit);
   },
-  autoplay: playConstruction,
+  play,
 });

@@ -8,6 +8,7 @@
  * chapter. Also the pure rules that turn a drag into state. No DOM here.
  */
 import type { KitOf } from '../../app/chapter';
+import { playParam } from '../../app/play';
 import { numberParam, numbersParam, type StateOf } from '../../app/params';
 import {
   applyMat2,
@@ -48,6 +49,17 @@ export const params = [
   /** How far the construction has carried (0, 1, q) towards (0, p, pq): 1 is all the way (it rests there). */
   numberParam('t', { default: 1, min: 0, max: 1, decimals: 4 }),
 ] as const;
+
+/**
+ * Play: the construction carries (0, 1, q) onto (0, p, pq) in 3 seconds, easing in and out; with reduced motion a
+ * press moves it a quarter of the way.
+ */
+export const play = playParam('t', {
+  name: 'construct',
+  seconds: 3,
+  reducedStep: 0.25,
+  ease: (p) => 0.5 - 0.5 * Math.cos(Math.PI * p),
+});
 
 /**
  * Not in the URL: the size of the plane held while a point is dragged. Refitted under the pointer, the plane

@@ -18,7 +18,6 @@ import {
   type ComplexKit,
   type ComplexState,
 } from './model';
-import { pressPlay } from './play';
 import type { ComplexKey } from './text.en';
 
 /** A number field with its slider, bound to part of the state through `read` and `write`. */
@@ -76,8 +75,11 @@ export function constructionSection(kit: ComplexKit): void {
   const { t } = kit;
   kit.section('primary', t('complex.construct.section'), (root) => {
     kit.sliders(root, [{ key: 't', label: t('complex.construct.t'), step: 0.01 }]);
-    const play = el('button', { type: 'button', className: 'button primary', 'data-action': 'play' });
-    play.addEventListener('click', () => pressPlay(kit));
+    const play = kit.playButton({
+      play: t('complex.construct.play'),
+      pause: t('complex.construct.stop'),
+      step: t('complex.construct.step'),
+    });
     const examples = el(
       'div',
       { className: 'panel-row complex-examples', role: 'group', 'aria-label': t('complex.examples') },
@@ -106,13 +108,6 @@ export function constructionSection(kit: ComplexKit): void {
       examples,
       el('p', { className: 'hint', text: t('complex.examples.hint') }),
     );
-    return () => {
-      const playing = kit.player.playing !== null;
-      play.textContent = t(
-        playing ? 'complex.construct.stop' : kit.reducedMotion ? 'complex.construct.step' : 'complex.construct.play',
-      );
-      play.setAttribute('aria-pressed', String(playing));
-    };
   });
 }
 

@@ -14,8 +14,7 @@ import { exact } from '../../app/runtime';
 import { fmt, fmtDeg } from '../../ui/format';
 import { radToDeg } from '../../math/vector';
 import { formulasSection, plotsSection } from './figures';
-import { METHODS, eulerInterpolationModel, params, type EulerInterpolationModel, type Method } from './model';
-import { playT } from './play';
+import { METHODS, eulerInterpolationModel, params, play, type EulerInterpolationModel, type Method } from './model';
 import { createEulerInterpolationScene, type MethodView } from './scene';
 import { keySection, methodSection, readoutSection, tSection } from './sections';
 import en from './text.en';
@@ -105,5 +104,5 @@ export default defineChapter({
     plotsSection(kit);
     formulasSection(kit);
   },
-  autoplay: playT,
+  play,
 });

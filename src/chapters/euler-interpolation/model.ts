@@ -16,6 +16,7 @@
  * (angleBetween of neighbouring samples over their time). Pure: no DOM, no three.js.
  */
 import { lastOf } from '../../app/memo';
+import { playParam } from '../../app/play';
 import type { KitOf } from '../../app/chapter';
 import { EULER_ANGLE_RANGE, enumParam, listParam, numberParam, vec3Param, type StateOf } from '../../app/params';
 import {
@@ -77,6 +78,8 @@ export const params = [
   listParam('show', METHODS, METHODS),
 ] as const;
 export type EulerInterpolationState = StateOf<typeof params>;
+/** Play: t to 1 at the pace of 0 → 1 in 4 seconds, every teapot and spout tip along its path; with reduced motion a press steps t by 0.1. */
+export const play = playParam('t', { seconds: 4, reducedStep: 0.1 });
 export type EulerInterpolationKit = KitOf<typeof params, EulerInterpolationModel, EulerInterpolationKey>;
 
 /** How many times, both ends included, t is sampled at for the paths and the speed plots (sampleTimes). */

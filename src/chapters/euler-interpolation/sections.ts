@@ -12,7 +12,6 @@ import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat, fmtVec } from '../../ui/format';
 import { createSlider, eulerAngleSliderSpecs } from '../../ui/slider';
 import { METHODS, PRESETS, PRESET_T, type BlendShape, type EulerInterpolationKit, type Method } from './model';
-import { pressPlay } from './play';
 
 const orderChoices = EULER_ORDERS.map((o) => ({ value: o, label: o }));
 /** "—" where a method has no number (the matrix blend collapsed). */
@@ -25,8 +24,11 @@ export function tSection(kit: EulerInterpolationKit): void {
   // The slider's label names t: no title above it.
   kit.section('primary', null, (root) => {
     kit.sliders(root, [{ key: 't', label: t('euler-interpolation.t.label'), step: 0.001 }]);
-    const play = el('button', { type: 'button', className: 'button primary', 'data-action': 'play' });
-    play.addEventListener('click', () => pressPlay(kit));
+    const play = kit.playButton({
+      play: t('euler-interpolation.play'),
+      pause: t('euler-interpolation.pause'),
+      step: t('euler-interpolation.step'),
+    });
     const presets = el('div', {
       className: 'panel-row ei-presets',
       role: 'group',
@@ -50,15 +52,6 @@ export function tSection(kit: EulerInterpolationKit): void {
     // Play steps instead of animating: say so, since the button then does something else than its name.
     if (kit.reducedMotion) root.append(el('p', { className: 'hint', text: t('euler-interpolation.play.reducedHint') }));
     return (model) => {
-      const playing = kit.player.playing !== null;
-      play.textContent = t(
-        playing
-          ? 'euler-interpolation.pause'
-          : kit.reducedMotion
-            ? 'euler-interpolation.step'
-            : 'euler-interpolation.play',
-      );
-      play.setAttribute('aria-pressed', String(playing));
       PRESETS.forEach((preset, i) => buttons[i]!.setAttribute('aria-pressed', String(model.preset === preset.id)));
       presetHint.textContent = t(
         model.preset ? `euler-interpolation.preset.${model.preset}.hint` : 'euler-interpolation.preset.none',

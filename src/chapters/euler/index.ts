@@ -10,7 +10,7 @@ import { eulerCode } from './code';
 import { eulerLocal, eulerModel, params } from './model';
 import { createEulerScene } from './scene';
 import { angleSection, compareSection, matrixSection, orderSection, stepSection, viewSection } from './sections';
-import { playSteps } from './steps';
+import { goToStep, playSteps } from './steps';
 import en from './text.en';
 import ko from './text.ko';
 import './style.css';
@@ -28,13 +28,13 @@ export default defineChapter({
   ],
   model: eulerModel,
   code: eulerCode,
-  publish: (model) => ({ matrix: model.matrix, compareMatrix: model.compareMatrix }),
+  publish: (model) => ({ pose: model.pose, matrix: model.matrix, compareMatrix: model.compareMatrix }),
   mount(kit) {
     const scene = createEulerScene(kit.t, kit.state.link);
     kit.stage.append(scene.element);
     kit.region('main', scene.regions.main);
     kit.region('compare', scene.regions.compare);
-    kit.cleanup(scene.dispose);
+    kit.cleanup(() => scene.dispose());
     kit.draw((model, state) =>
       scene.update({
         pose: model.pose,
@@ -53,7 +53,7 @@ export default defineChapter({
     matrixSection(kit);
     compareSection(kit);
   },
-  // ← / →: one rotation of the three back or forward.
-  step: (kit, direction) => kit.input({ step: Math.min(3, Math.max(0, kit.state.step + direction)) }),
+  // ← / →: one rotation of the three back or forward, as the Previous and Next buttons (the pose follows the step).
+  step: (kit, direction) => goToStep(kit, kit.state.step + direction),
   autoplay: (kit) => playSteps(kit, kit.state.step === 3 ? 0 : kit.state.step),
 });

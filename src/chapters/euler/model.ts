@@ -37,15 +37,21 @@ export const params = [
   boolParam('columns', false),
 ] as const;
 
-/** Not in the URL: how far the step-through is (fractional while a rotation animates), and whether it left faint copies. */
+/**
+ * Not in the URL: how far a step animation is (fractional while a rotation animates; null when none runs, and the
+ * pose is then `step`'s: one source for it), and whether the step-through left faint copies.
+ */
 export interface EulerLocal {
-  readonly progress: number;
+  readonly progress: number | null;
   readonly trail: boolean;
 }
 export type EulerState = StateOf<typeof params> & EulerLocal;
 
 /** A link opens at its step, with no faint copies until the student steps. */
-export const eulerLocal = (state: StateOf<typeof params>): EulerLocal => ({ progress: state.step, trail: false });
+export const eulerLocal = (): EulerLocal => ({ progress: null, trail: false });
+
+/** How far the step-through is: the running animation's progress, else the step shown. */
+export const progressOf = (state: Pick<EulerState, 'progress' | 'step'>): number => state.progress ?? state.step;
 export type EulerKit = KitOf<typeof params, EulerModel, EulerKey, EulerLocal>;
 
 const ROTATIONS: Record<Axis, (angle: number) => Mat3> = { x: rotationX, y: rotationY, z: rotationZ };
@@ -102,14 +108,15 @@ export interface EulerModel {
 
 export function eulerModel(state: EulerState): EulerModel {
   const angles = { x: state.x, y: state.y, z: state.z };
-  const completed = Math.min(3, Math.floor(state.progress + 1e-9));
+  const progress = progressOf(state);
+  const completed = Math.min(3, Math.floor(progress + 1e-9));
   const ghosts: Mat3[] = [];
-  if (state.trail) for (let k = 1; k < Math.min(state.progress, 3); k++) ghosts.push(poseAfter(angles, state.order, k));
+  if (state.trail) for (let k = 1; k < Math.min(progress, 3); k++) ghosts.push(poseAfter(angles, state.order, k));
   const matrix = orientation(angles, state.order);
   const compareMatrix = orientation(angles, state.compare);
   return {
     angles,
-    pose: poseAfter(angles, state.order, completed, state.progress - completed),
+    pose: poseAfter(angles, state.order, completed, progress - completed),
     ghosts,
     matrix,
     factors: eulerFactors(anglesToRadians(angles), state.order),

@@ -8,7 +8,7 @@ import { fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { eulerAngleSliderSpecs } from '../../ui/slider';
 import { eulerProductTex } from '../../ui/tex';
-import type { EulerKit } from './model';
+import { progressOf, type EulerKit } from './model';
 import { LECTURE_EXAMPLE, goToStep, playSteps } from './steps';
 
 const orderChoices = EULER_ORDERS.map((o) => ({ value: o, label: o }));
@@ -71,11 +71,11 @@ export function stepSection(kit: EulerKit): void {
     buttons.reset.addEventListener('click', () => goToStep(kit, 0));
     buttons.prev.addEventListener('click', () => goToStep(kit, Math.max(0, kit.state.step - 1)));
     buttons.next.addEventListener('click', () => {
-      const from = Math.floor(kit.state.progress);
+      const from = Math.floor(progressOf(kit.state));
       if (from < 3) playSteps(kit, from, from + 1);
     });
     buttons.play.addEventListener('click', () => playSteps(kit, 0));
-    lecture.addEventListener('click', () => kit.input({ ...LECTURE_EXAMPLE, step: 3, progress: 3 }));
+    lecture.addEventListener('click', () => kit.input({ ...LECTURE_EXAMPLE, step: 3 }));
     root.append(
       status,
       el('div', { className: 'panel-row' }, ...Object.values(buttons)),
@@ -99,7 +99,7 @@ export function stepSection(kit: EulerKit): void {
       }
       other.textContent = t('euler.reading.switch', { order: twinOrder(state.order) });
       buttons.prev.disabled = state.step === 0;
-      buttons.next.disabled = state.progress >= 3;
+      buttons.next.disabled = progressOf(state) >= 3;
     };
   });
 }

@@ -10,22 +10,23 @@ const STEP_SECONDS = 0.9;
 /** The slide's Rz(−45°) Ry(60°) Rx(45°): order xyz with x = 45°, y = 60°, z = −45°. */
 export const LECTURE_EXAMPLE = { order: 'xyz', x: 45, y: 60, z: -45 } as const;
 
-/** Shows the pose after `step` rotations, leaving faint copies on the way. */
+/** Shows the pose after `step` rotations (kept within 0 to 3), leaving faint copies on the way. */
 export function goToStep(kit: EulerKit, step: number): void {
-  kit.input({ step, progress: step, trail: true });
+  kit.input({ step: Math.min(3, Math.max(0, step)), trail: true });
 }
 
 /** Animates the rotations from `from` to `to` (whole steps), one about its axis at a time. */
 export function playSteps(kit: EulerKit, from: number, to = 3): void {
-  kit.input({ step: from, progress: from, trail: true });
+  kit.input({ step: from, trail: true });
   kit.player.play(
     'steps',
     (to - from) * STEP_SECONDS,
     (p) => {
       const progress = from + (to - from) * p;
-      kit.update({ progress, step: Math.floor(progress + 1e-9) });
+      // At the end the pose is the step's again (progress null).
+      kit.update({ progress: p >= 1 ? null : progress, step: Math.floor(progress + 1e-9) });
     },
-    // Stopped part way (the student moved something): the pose snaps to the last whole step.
-    { onStop: () => kit.update({ progress: kit.state.step }) },
+    // Stopped part way (the student moved something): the pose is the last whole step's.
+    { onStop: () => kit.update({ progress: null }) },
   );
 }

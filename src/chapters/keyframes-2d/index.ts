@@ -9,9 +9,9 @@ import { defineChapter } from '../../app/chapter';
 import { keyframes2dCode } from './code';
 import { el } from '../../ui/dom';
 import { createKeyTimeline, keyPatch } from '../../ui/timeline';
-import { keyframes2dModel, keysSpec, params, publishKeyframes2d } from './model';
+import { keyframes2dModel, keysSpec, params, play, publishKeyframes2d } from './model';
 import { createPlaneFigure } from './plane';
-import { formulaSection, framesSection, keysSection, play, timeSection } from './sections';
+import { formulaSection, framesSection, keysSection, timeSection } from './sections';
 import en from './text.en';
 import ko from './text.ko';
 import './style.css';
@@ -37,8 +37,8 @@ export default defineChapter({
     const view = el('div', { className: 'kf2d-view' }, figure.element, timeline.element);
     kit.stage.append(view);
     kit.region('plane', view);
-    kit.cleanup(figure.dispose);
-    kit.cleanup(timeline.dispose);
+    kit.cleanup(() => figure.dispose());
+    kit.cleanup(() => timeline.dispose());
     kit.draw((model, state) => {
       figure.update(model, state.onion);
       timeline.update({
@@ -55,5 +55,5 @@ export default defineChapter({
     framesSection(kit);
     formulaSection(kit);
   },
-  autoplay: play,
+  play,
 });

@@ -7,6 +7,7 @@
  * as in the URL and the UI.
  */
 import type { KitOf } from '../../app/chapter';
+import { playParam } from '../../app/play';
 import { boolParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
 import { frameTimes, lerpScalar, segmentAt, type Segment } from '../../math/interpolate';
 import { indexAtOrBefore, memoizeLast, sampleChannels } from '../../math/keyframes';
@@ -42,6 +43,16 @@ export const params = [
   numberParam('key', { default: 0, min: 0, max: keysSpec.maxKeys - 1, decimals: 0, integer: true }),
 ] as const;
 export type Keyframes2dState = StateOf<typeof params>;
+
+/**
+ * Play: t over the whole track in the animation's duration, shown at the in-between frame at or before the time,
+ * so that a low frame rate is seen stepping; with reduced motion a press steps t by 0.1.
+ */
+export const play = playParam<Keyframes2dState, Keyframes2dModel>('t', {
+  seconds: (state) => state.duration,
+  reducedStep: 0.1,
+  shown: (time, model) => model.frames.times[indexAtOrBefore(model.frames.times, time)]!,
+});
 export type Keyframes2dKit = KitOf<typeof params, Keyframes2dModel, Keyframes2dKey>;
 
 /** The shape's pose: centre p = (x, y) and angle θ in degrees, counter-clockwise from +x. */

@@ -4,20 +4,13 @@
  * steps, a key in or out; in the panel: the chosen key's numbers and the
  * in-between frames; with the formulas: the in-between at t, live.
  */
-import { indexAtOrBefore } from '../../math/keyframes';
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
-import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted, togglePlay } from '../../ui/timeline';
+import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted } from '../../ui/timeline';
 import { degrees, lerpTex, plain, segmentTex } from '../../ui/trackTex';
 import { EXTENT, keysSpec, type Keyframes2dKit } from './model';
-
-/** t shown while playing: the in-between frame at or before the time, so a low frame rate is seen stepping. */
-export function play(kit: Keyframes2dKit): void {
-  const frames = kit.model.frames.times;
-  togglePlay(kit, kit.state.duration, (time) => frames[indexAtOrBefore(frames, time)]!);
-}
 
 /** Beside the view: t, Play, the steps by key and by frame, a key in at t or the chosen one out, and where t is. */
 export function timeSection(kit: Keyframes2dKit): void {
@@ -29,7 +22,6 @@ export function timeSection(kit: Keyframes2dKit): void {
       step: 'Frame',
       spec: keysSpec,
       current: () => [kit.model.now.x, kit.model.now.y, kit.model.now.angle],
-      onPlay: () => play(kit),
     });
     const where = el('p', { className: 'kf2d-readout', 'data-readout': 'segment' });
     const frame = el('p', { className: 'kf2d-readout', 'data-readout': 'frame' });

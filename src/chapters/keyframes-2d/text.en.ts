@@ -12,6 +12,7 @@ const en = {
   'keyframes-2d.t': 't on the whole track',
   'keyframes-2d.play': 'Play',
   'keyframes-2d.pause': 'Pause',
+  'keyframes-2d.step': 'Step t by 0.1',
   'keyframes-2d.prevKey': 'Previous key',
   'keyframes-2d.nextKey': 'Next key',
   'keyframes-2d.prevFrame': 'Previous frame',

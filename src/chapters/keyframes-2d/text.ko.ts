@@ -14,6 +14,7 @@ const ko: Texts<Keyframes2dKey> = {
   'keyframes-2d.t': '트랙 전체에서의 t',
   'keyframes-2d.play': '재생',
   'keyframes-2d.pause': '일시 정지',
+  'keyframes-2d.step': 't를 0.1씩 늘리기',
   'keyframes-2d.prevKey': '이전 키프레임으로 가기',
   'keyframes-2d.nextKey': '다음 키프레임으로 가기',
   'keyframes-2d.prevFrame': '이전 프레임으로 가기',

@@ -8,17 +8,9 @@
 import { defineChapter } from '../../app/chapter';
 import { keyframes3dCode } from './code';
 import { createKeyTimeline } from '../../ui/timeline';
-import { keyframes3dModel, params, publishKeyframes3d } from './model';
+import { keyframes3dModel, params, play, publishKeyframes3d } from './model';
 import { createKeyframes3dScene } from './scene';
-import {
-  formulaSection,
-  graphsSection,
-  keysSection,
-  orderSection,
-  play,
-  samplingSection,
-  timeSection,
-} from './sections';
+import { formulaSection, graphsSection, keysSection, orderSection, samplingSection, timeSection } from './sections';
 import en from './text.en';
 import ko from './text.ko';
 import './style.css';
@@ -63,7 +55,7 @@ export default defineChapter({
     const timeline = createKeyTimeline(kit, t('keyframes-3d.timeline.label'));
     kit.stage.append(timeline.element);
     kit.region('timeline', timeline.element);
-    kit.cleanup(timeline.dispose);
+    kit.cleanup(() => timeline.dispose());
     kit.draw((model, state) =>
       timeline.update({
         times: model.times,
@@ -80,5 +72,5 @@ export default defineChapter({
     orderSection(kit);
     formulaSection(kit);
   },
-  autoplay: play,
+  play,
 });

@@ -8,6 +8,7 @@
  * interpolated one by one, as numbers: the set-up of the next chapter.
  */
 import type { KitOf } from '../../app/chapter';
+import { playParam } from '../../app/play';
 import { EULER_ANGLE_RANGE, enumParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
 import { EULER_ORDERS, anglesToRadians, eulerFactors, eulerToMatrix, type EulerFactor } from '../../math/euler';
 import { sampleTimes, segmentAt, type Segment } from '../../math/interpolate';
@@ -58,6 +59,8 @@ export type Keyframes3dKit = KitOf<typeof params, Keyframes3dModel, Keyframes3dK
 
 /** Seconds that Play takes over the whole track. */
 export const PLAY_SECONDS = 5;
+/** Play: t over the whole track in PLAY_SECONDS; with reduced motion a press steps t by 0.1. */
+export const play = playParam('t', { seconds: PLAY_SECONDS, reducedStep: 0.1 });
 /** Points of each channel's curve, for the graphs and the path in the scene. */
 export const CURVE_SAMPLES = 121;
 

@@ -11,13 +11,11 @@ import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createStepper } from '../../ui/stepper';
-import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted, togglePlay } from '../../ui/timeline';
+import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted } from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { createChannelGraphs } from './graphs';
-import { CHANNELS, INTERPOLATIONS, PLAY_SECONDS, keysSpec, params, type Keyframes3dKit } from './model';
+import { CHANNELS, INTERPOLATIONS, keysSpec, params, type Keyframes3dKit } from './model';
 import { rotationTex, segmentPoseTex, weightsTex } from './tex';
-
-export const play = (kit: Keyframes3dKit): void => togglePlay(kit, PLAY_SECONDS);
 
 /** Beside the view: t, Play, the steps by key and by sample, a key in at t or the chosen one out, and the pose at t. */
 export function timeSection(kit: Keyframes3dKit): void {
@@ -29,7 +27,6 @@ export function timeSection(kit: Keyframes3dKit): void {
       step: 'Sample',
       spec: keysSpec,
       current: () => kit.model.now.values,
-      onPlay: () => play(kit),
     });
     const where = el('p', { className: 'kf3d-readout', 'data-readout': 'segment' });
     const sample = el('p', { className: 'kf3d-readout', 'data-readout': 'sample' });

@@ -19,6 +19,7 @@ const en = {
   'keyframes-3d.t': 't on the whole track',
   'keyframes-3d.play': 'Play',
   'keyframes-3d.pause': 'Pause',
+  'keyframes-3d.step': 'Step t by 0.1',
   'keyframes-3d.prevKey': 'Previous key',
   'keyframes-3d.nextKey': 'Next key',
   'keyframes-3d.prevSample': 'Previous sample',

@@ -22,6 +22,7 @@ const ko: Texts<Keyframes3dKey> = {
   'keyframes-3d.t': '트랙 전체에서의 t',
   'keyframes-3d.play': '재생',
   'keyframes-3d.pause': '일시 정지',
+  'keyframes-3d.step': 't를 0.1씩 늘리기',
   'keyframes-3d.prevKey': '이전 키프레임으로 가기',
   'keyframes-3d.nextKey': '다음 키프레임으로 가기',
   'keyframes-3d.prevSample': '이전 표본으로 가기',

@@ -11,7 +11,7 @@ import { exact } from '../../app/runtime';
 import { defineChapter } from '../../app/chapter';
 import { matrixCode } from './code';
 import { derivationFigure, lectureFigure, quatToMatrixFigure, robustFigure } from './figures';
-import { linkPatch, matrixLocal, matrixModel, params, SWEEP_RANGE } from './model';
+import { linkPatch, matrixLocal, matrixModel, params } from './model';
 import { createMatrixScene } from './scene';
 import { examplesSection, linkNotice, rotationSection, typedMatrixSection } from './sections';
 import { sweepFigure } from './sweep';
@@ -36,8 +36,7 @@ export default defineChapter({
   model: matrixModel,
   code: matrixCode,
   // ← / →: the sweep towards (or away from) the half turn, 5° at a time.
-  step: (kit, direction) =>
-    kit.input({ sweep: Math.min(SWEEP_RANGE.max, Math.max(SWEEP_RANGE.min, kit.state.sweep + 5 * direction)) }),
+  step: (kit, direction) => kit.nudge('sweep', 5 * direction),
   publish: (model) => ({
     matrix: model.matrix,
     typed: model.typed,

@@ -11,17 +11,9 @@ import { defineChapter } from '../../app/chapter';
 import { pipelineCode } from './code';
 import { fmt } from '../../ui/format';
 import { createKeyTimeline, keyPatch, subscripted } from '../../ui/timeline';
-import { keysSpec, params, pipelineModel, publishPipeline } from './model';
+import { keysSpec, params, pipelineModel, play, publishPipeline } from './model';
 import { createPipelineScene } from './scene';
-import {
-  compareSection,
-  interpolationSection,
-  keyValues,
-  keysSection,
-  play,
-  stepsSection,
-  timeSection,
-} from './sections';
+import { compareSection, interpolationSection, keyValues, keysSection, stepsSection, timeSection } from './sections';
 import en from './text.en';
 import ko from './text.ko';
 import './style.css';
@@ -49,8 +41,8 @@ export default defineChapter({
     kit.stage.append(scene.element, timeline.element);
     kit.region('teapot', scene.element);
     kit.region('timeline', timeline.element);
-    kit.cleanup(scene.dispose);
-    kit.cleanup(timeline.dispose);
+    kit.cleanup(() => scene.dispose());
+    kit.cleanup(() => timeline.dispose());
     kit.draw((model, state) => {
       const chosen = model.rows[model.chosen]!;
       scene.update({
@@ -75,5 +67,5 @@ export default defineChapter({
     compareSection(kit);
     stepsSection(kit);
   },
-  autoplay: play,
+  play,
 });

@@ -9,6 +9,7 @@
  * directly would give instead, and the angular speed over the segment.
  */
 import type { KitOf } from '../../app/chapter';
+import { playParam } from '../../app/play';
 import { exact } from '../../app/runtime';
 import { boolParam, enumParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
 import {
@@ -21,7 +22,7 @@ import {
   squadControlPoint,
   type Segment,
 } from '../../math/interpolate';
-import { memoizeLast } from '../../math/keyframes';
+import { indexAtOrBefore, memoizeLast } from '../../math/keyframes';
 import { determinantMat3, lerpMat3, mat3FromMat4, type Mat3, type Mat4 } from '../../math/matrix';
 import {
   dot,
@@ -147,6 +148,15 @@ const keyRows = memoizeLast((keys: PipelineState['keys'], ownTimes: PipelineStat
 });
 
 const frames = frameTimes(FRAME_RATE, PLAY_SECONDS);
+/**
+ * Play: t over the whole track in PLAY_SECONDS, shown at the in-between frame at or before the time; with reduced
+ * motion a press steps t by 0.1.
+ */
+export const play = playParam<PipelineState, PipelineModel>('t', {
+  seconds: PLAY_SECONDS,
+  reducedStep: 0.1,
+  shown: (time) => frames[indexAtOrBefore(frames, time)]!,
+});
 
 export function pipelineModel(state: PipelineState): PipelineModel {
   const rows = keyRows(state.keys, state.times);

@@ -5,7 +5,6 @@
  * chosen key (Euler angles, axis and angle, or components) and its time, and
  * the comparison with blending matrices; with the formulas: the three steps.
  */
-import { indexAtOrBefore } from '../../math/keyframes';
 import { radToDeg } from '../../math/vector';
 import type { Quat } from '../../math/quaternion';
 import { el } from '../../ui/dom';
@@ -13,16 +12,10 @@ import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createQuatEditor } from '../../ui/quatEditor';
-import { keyPatch, keyTrackControls, keyTimePatch, subscripted, togglePlay } from '../../ui/timeline';
+import { keyPatch, keyTrackControls, keyTimePatch, subscripted } from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { INTERPOLATIONS, PLAY_SECONDS, PRESETS, keysSpec, type PipelineKit, type PipelineModel } from './model';
 import { lerpedTex, matrixStepTex, slerpTex, squadTex } from './tex';
-
-/** Play: t over the whole track in PLAY_SECONDS, shown at the in-between frame at or before it. */
-export function play(kit: PipelineKit): void {
-  const { frames } = kit.model;
-  togglePlay(kit, PLAY_SECONDS, (time) => frames[indexAtOrBefore(frames, time)]!);
-}
 
 /** A key as the state keeps it: x, y, z, w. */
 export const keyValues = (q: Quat): number[] => [q.x, q.y, q.z, q.w];
@@ -37,7 +30,6 @@ export function timeSection(kit: PipelineKit): void {
       step: 'Frame',
       spec: keysSpec,
       current: () => keyValues(kit.model.q),
-      onPlay: () => play(kit),
     });
     const where = el('p', { className: 'pipe-readout', 'data-readout': 'segment' });
     const q = el('output', { 'data-readout': 'q' });

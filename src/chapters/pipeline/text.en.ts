@@ -16,6 +16,7 @@ const en = {
   'pipeline.t': 't on the whole track',
   'pipeline.play': 'Play',
   'pipeline.pause': 'Pause',
+  'pipeline.step': 'Step t by 0.1',
   'pipeline.prevKey': 'Previous key',
   'pipeline.nextKey': 'Next key',
   'pipeline.prevFrame': 'Previous frame',

@@ -17,6 +17,7 @@ const ko: Texts<PipelineKey> = {
   'pipeline.t': '트랙 전체에서의 t',
   'pipeline.play': '재생',
   'pipeline.pause': '일시 정지',
+  'pipeline.step': 't를 0.1씩 늘리기',
   'pipeline.prevKey': '이전 키프레임으로 가기',
   'pipeline.nextKey': '다음 키프레임으로 가기',
   'pipeline.prevFrame': '이전 프레임으로 가기',

@@ -13,7 +13,7 @@ import { rotationCode } from './code';
 import { el } from '../../ui/dom';
 import { createDial } from './dial';
 import { figures } from './figures';
-import { draggedAxis, params, publishRotation, ROTATION_ANGLE_RANGE, rotationModel } from './model';
+import { draggedAxis, params, publishRotation, rotationModel } from './model';
 import { playSweep } from './play';
 import { createRotationScene } from './scene';
 import { axisSection, secondSection, stageDraw, turnSection, vectorSection } from './sections';
@@ -49,7 +49,7 @@ export default defineChapter({
     kit.stage.append(el('div', { className: 'rotation-views' }, scene.element, dial.element));
     kit.region('scene', scene.element);
     kit.region('dial', dial.element);
-    kit.cleanup(scene.dispose);
+    kit.cleanup(() => scene.dispose());
     stageDraw(kit, scene, dial);
     turnSection(kit);
     axisSection(kit);
@@ -58,9 +58,6 @@ export default defineChapter({
     figures(kit);
   },
   // ← / →: the angle by 15°, the lecture's figures' step.
-  step: (kit, direction) =>
-    kit.input({
-      angle: Math.min(ROTATION_ANGLE_RANGE.max, Math.max(ROTATION_ANGLE_RANGE.min, kit.state.angle + 15 * direction)),
-    }),
+  step: (kit, direction) => kit.nudge('angle', 15 * direction),
   autoplay: playSweep,
 });

@@ -13,8 +13,7 @@ import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat, roundShown } from '../../ui/format';
 import { createCircleView } from './circle';
 import { nearSection, proofSection, speedSection } from './figures';
-import { params, publishSlerp, slerpLocal, slerpModel } from './model';
-import { playT } from './play';
+import { params, play, publishSlerp, slerpLocal, slerpModel } from './model';
 import { createSlerpScene } from './scene';
 import { keySection, projectionSection, shortSection, tSection } from './sections';
 import en from './text.en';
@@ -46,7 +45,7 @@ export default defineChapter({
     kit.region('circle', circle.element);
     kit.region('sphere', scene.regions.sphere);
     kit.region('teapot', scene.regions.teapot);
-    kit.cleanup(circle.dispose);
+    kit.cleanup(() => circle.dispose());
     kit.cleanup(scene.dispose);
     kit.draw((model, state) =>
       circle.update({
@@ -90,5 +89,5 @@ export default defineChapter({
     speedSection(kit);
     nearSection(kit);
   },
-  autoplay: playT,
+  play,
 });

@@ -12,6 +12,7 @@
  */
 import { lastOf } from '../../app/memo';
 import type { KitOf } from '../../app/chapter';
+import { playParam } from '../../app/play';
 import { boolParam, enumParam, listParam, numberParam, quatParam, type StateOf } from '../../app/params';
 import {
   IDENTITY,
@@ -444,7 +445,7 @@ export interface BasisPoint {
 }
 
 export function basisPoints(pole: Quat): readonly BasisPoint[] {
-  return (Object.entries(NAMED_POLES) as [string, Quat][]).map(([name, u]) => ({
+  return Object.entries<Quat>(NAMED_POLES).map(([name, u]) => ({
     name: shownName(name),
     placed: placePoint(u, pole),
   }));
@@ -677,6 +678,9 @@ export interface SlerpLocal {
   readonly reframe: number;
 }
 export const slerpLocal = (): SlerpLocal => ({ reframe: 0 });
+
+/** Play: t to 1 at the pace of 0 → 1 in 4 seconds; with reduced motion a press steps t by 0.1. */
+export const play = playParam('t', { seconds: 4, reducedStep: 0.1 });
 
 export type SlerpState = StateOf<typeof params> & SlerpLocal;
 export type SlerpKit = KitOf<typeof params, SlerpModel, SlerpKey, SlerpLocal>;

@@ -8,7 +8,6 @@
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
 import { COMPARISONS, FRAMES, POLES, PRESETS, presetPatch, type Preset, type SlerpKit } from './model';
-import { pressPlay } from './play';
 
 /** A button that starts from a preset (p, q, t and the way). */
 export function presetButton(kit: SlerpKit, preset: Preset): HTMLButtonElement {
@@ -28,8 +27,7 @@ export function tSection(kit: SlerpKit): void {
   // No title: the slider says what t is, and the stage keeps its height for the views.
   kit.section('primary', null, (root) => {
     kit.sliders(root, [{ key: 't', label: t('slerp.t.label'), step: 0.001 }]);
-    const play = el('button', { type: 'button', className: 'button primary', 'data-action': 'play' });
-    play.addEventListener('click', () => pressPlay(kit));
+    const play = kit.playButton({ play: t('slerp.play'), pause: t('slerp.pause'), step: t('slerp.step') });
     const s = el('output', { className: 'slerp-readout', 'data-readout': 's' });
     const coefficients = el('p', { className: 'slerp-readout-line', 'data-readout': 'coefficients' });
     const presets = el(
@@ -68,9 +66,6 @@ export function tSection(kit: SlerpKit): void {
       ),
     );
     return (model, state) => {
-      const playing = kit.player.playing !== null;
-      play.textContent = t(playing ? 'slerp.pause' : kit.reducedMotion ? 'slerp.step' : 'slerp.play');
-      play.setAttribute('aria-pressed', String(playing));
       s.textContent = fmtQuat(model.point.s);
       coefficients.textContent = `φ = ${fmtDeg(model.phiDeg)} · l₁ = ${fmt(model.point.l1)} · l₂ = ${fmt(model.point.l2)}`;
       frames.forEach((button, i) => button.setAttribute('aria-pressed', String(FRAMES[i] === state.frame)));
