@@ -148,17 +148,3 @@ export function evenlySpaced(times: readonly number[], tolerance = 1e-9): boolea
   const n = times.length;
   return n >= 2 && times.every((v, i) => Math.abs(v - i / (n - 1)) <= tolerance);
 }
-
-/**
- * Remembers the last result of `compute`: called again with the same
- * arguments (each `===` the last), it returns that result without computing
- * (a track's curves stay while only t changes).
- */
-export function memoizeLast<A extends readonly unknown[], R>(compute: (...args: A) => R): (...args: A) => R {
-  let last: { args: A; result: R } | null = null;
-  return (...args: A) => {
-    if (last && last.args.length === args.length && last.args.every((a, i) => a === args[i])) return last.result;
-    last = { args, result: compute(...args) };
-    return last.result;
-  };
-}

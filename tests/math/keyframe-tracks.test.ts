@@ -9,7 +9,6 @@ import {
   hermiteWeights,
   indexAtOrBefore,
   insertKey,
-  memoizeLast,
   moveKeyTime,
   removeKey,
   sampleChannels,
@@ -187,23 +186,5 @@ describe('key edits', () => {
     expect(evenlySpaced([0, 1 / 3, 2 / 3, 1])).toBe(true);
     expect(evenlySpaced(times)).toBe(false);
     expect(evenlySpaced([0])).toBe(false);
-  });
-});
-
-describe('memoizeLast', () => {
-  it('computes again only when an argument is a different value', () => {
-    let calls = 0;
-    const square = memoizeLast((list: readonly number[], k: number) => {
-      calls += 1;
-      return list.map((v) => v * k);
-    });
-    const list = [1, 2];
-    const first = square(list, 2);
-    expect(square(list, 2)).toBe(first);
-    expect(calls).toBe(1);
-    expect(square([1, 2], 2)).toEqual(first);
-    expect(calls).toBe(2);
-    square([1, 2], 3);
-    expect(calls).toBe(3);
   });
 });

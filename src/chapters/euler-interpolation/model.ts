@@ -396,13 +396,10 @@ export interface EulerInterpolationModel {
   readonly preset: PresetId | null;
 }
 
-const keysAndTracksOf = lastOf(
-  (order: EulerOrder, from: EulerAngles, to: EulerAngles) => JSON.stringify([order, from, to]),
-  (order: EulerOrder, from: EulerAngles, to: EulerAngles) => {
-    const keys = keysOf(order, from, to);
-    return { keys, tracks: tracksOf(keys, order) };
-  },
-);
+const keysAndTracksOf = lastOf((order: EulerOrder, from: EulerAngles, to: EulerAngles) => {
+  const keys = keysOf(order, from, to);
+  return { keys, tracks: tracksOf(keys, order) };
+});
 
 const finite = (values: readonly (number | null)[]) =>
   values.filter((v): v is number => v !== null && Number.isFinite(v));

@@ -10,7 +10,8 @@ import type { KitOf } from '../../app/chapter';
 import { playParam } from '../../app/play';
 import { boolParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
 import { frameTimes, lerpScalar, segmentAt, type Segment } from '../../math/interpolate';
-import { indexAtOrBefore, memoizeLast, sampleChannels } from '../../math/keyframes';
+import { lastOf } from '../../app/memo';
+import { indexAtOrBefore, sampleChannels } from '../../math/keyframes';
 import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../ui/timeline';
 import type { Keyframes2dKey } from './text.en';
 
@@ -75,7 +76,7 @@ export interface FramePoses {
 }
 
 /** The pose at every in-between frame (kept while only t changes: the arguments are the state's own values). */
-export const framePoses = memoizeLast(
+export const framePoses = lastOf(
   (keys: Keyframes2dState['keys'], ownTimes: Keyframes2dState['times'], fps: number, duration: number): FramePoses => {
     const frames = frameTimes(fps, duration);
     const times = keyTimesOf({ keys, times: ownTimes });

@@ -8,6 +8,7 @@
  * interpolated one by one, as numbers: the set-up of the next chapter.
  */
 import type { KitOf } from '../../app/chapter';
+import { lastOf } from '../../app/memo';
 import { playParam } from '../../app/play';
 import { EULER_ANGLE_RANGE, enumParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
 import { EULER_ORDERS, anglesToRadians, eulerFactors, eulerToMatrix, type EulerFactor } from '../../math/euler';
@@ -17,7 +18,6 @@ import {
   channel,
   hermiteWeights,
   indexAtOrBefore,
-  memoizeLast,
   sampleChannels,
   type ChannelInterpolation,
 } from '../../math/keyframes';
@@ -99,7 +99,7 @@ export interface TrackCurves {
 }
 
 /** The curves and the samples (kept while only t or the chosen key change: the arguments are the state's own values). */
-export const trackCurves = memoizeLast(
+export const trackCurves = lastOf(
   (
     keys: Keyframes3dState['keys'],
     ownTimes: Keyframes3dState['times'],
@@ -131,7 +131,7 @@ export type SegmentForm =
     };
 
 /** The keys' positions (their first three channels), kept while the keys are. */
-const positionsOf = memoizeLast((keys: Keyframes3dState['keys']): Vec3[] =>
+const positionsOf = lastOf((keys: Keyframes3dState['keys']): Vec3[] =>
   keys.map(([x, y, z]) => ({ x: x!, y: y!, z: z! })),
 );
 

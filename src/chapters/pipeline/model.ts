@@ -22,7 +22,8 @@ import {
   squadControlPoint,
   type Segment,
 } from '../../math/interpolate';
-import { indexAtOrBefore, memoizeLast } from '../../math/keyframes';
+import { lastOf } from '../../app/memo';
+import { indexAtOrBefore } from '../../math/keyframes';
 import { determinantMat3, lerpMat3, mat3FromMat4, type Mat3, type Mat4 } from '../../math/matrix';
 import {
   dot,
@@ -134,7 +135,7 @@ export interface PipelineModel {
 }
 
 /** The key rows (kept while the keys and times are). */
-const keyRows = memoizeLast((keys: PipelineState['keys'], ownTimes: PipelineState['times']): KeyRow[] => {
+const keyRows = lastOf((keys: PipelineState['keys'], ownTimes: PipelineState['times']): KeyRow[] => {
   const times = keyTimesOf({ keys, times: ownTimes });
   const given = keys.map(asQuat);
   const used = alignHemispheres(given);

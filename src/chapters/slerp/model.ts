@@ -773,20 +773,15 @@ export interface SlerpModel {
   readonly warmup: Warmup;
 }
 
-const pathOf = lastOf(
-  (p: Quat, q: Quat, long: boolean) => JSON.stringify([p, q, long]),
-  (p: Quat, q: Quat, long: boolean) => {
-    const path = slerpPath(p, q, long);
-    const curves = speedCurves(path);
-    return { path, curves, ticks: circleTicks(path), gap: nlerpGap(curves, path.turn) };
-  },
-);
-const pictureOf = lastOf(
-  (path: SlerpPath, pole: Quat) => JSON.stringify([path.p, path.q, path.long, pole]),
-  spherePicture,
-);
-const gridOf = lastOf((pole: Quat) => JSON.stringify(pole), referenceGrid);
-const warmupOf = lastOf((step: WarmStep, alphaDeg: number) => `${step} ${alphaDeg}`, warmup);
+const pathOf = lastOf((p: Quat, q: Quat, long: boolean) => {
+  const path = slerpPath(p, q, long);
+  const curves = speedCurves(path);
+  return { path, curves, ticks: circleTicks(path), gap: nlerpGap(curves, path.turn) };
+});
+// The path comes from pathOf, the same object while p, q and the way stay: compared at once.
+const pictureOf = lastOf((path: SlerpPath, pole: Quat) => spherePicture(path, pole));
+const gridOf = lastOf(referenceGrid);
+const warmupOf = lastOf((step: WarmStep, alphaDeg: number) => warmup(step, alphaDeg));
 
 const placedNames = (points: Readonly<Record<string, Placed>>, kind: Placed['kind']) =>
   Object.entries(points)
