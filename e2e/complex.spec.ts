@@ -112,8 +112,13 @@ test('opens on p = 2 + i and θ = 45°: pq equals the matrix result to the digit
     await expect(page.locator('[data-readout="pq"]')).toHaveText('pq = 0.0000 + 1.0000i');
     expect(await productParts(page)).toEqual(['0.0000', '1.0000']);
     expect(await matrixEntries(page, '[data-formula="matrix"]', 'mv-entry')).toEqual(['0.0000', '1.0000']);
-    await expect.poll(async () => (await hashParams(page)).get('p')).toBe('1,0');
-    expect((await hashParams(page)).get('angle')).toBe('90');
+    // The URL is written at most every 200 ms: the write after the last field may come after one with p alone.
+    await expect
+      .poll(async () => {
+        const hash = await hashParams(page);
+        return [hash.get('p'), hash.get('angle')];
+      })
+      .toEqual(['1,0', '90']);
 
     // 3 − 4i turned by −120°: the imaginary part comes out negative, and both ways still agree.
     await typeInto(page, field(page, 'px'), '3');
