@@ -33,6 +33,7 @@ import { build } from 'vite';
 import { chromiumLaunchOptions } from '../e2e/browser';
 import { CHAPTER_IDS } from '../src/app/registry';
 import { builtChapterIds, preparedSite, serveSite, sleep, stopOnSignal } from '../scripts/lib/site';
+import { is3d } from '../scripts/lib/metas';
 
 const PORT = 4273;
 const VIEWPORT = { width: 1280, height: 800 };
@@ -118,13 +119,12 @@ async function openCold(
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
   await page.goto(target.url);
-  const hasCanvas = async () => (await page.locator('canvas').count()) > 0;
+  // A 2D chapter (its meta says so) has no WebGL frame to wait for: mounted, with its SVG figure, is its first frame.
+  const flat = target.id !== null && !is3d(target.id);
   const probe = await until(async () => {
     const p = await probeOf(page);
     if (p.firstFull !== null) return p;
-    // A 2D chapter: mounted, and no canvas after a moment.
-    if (p.mounted !== null && !(await hasCanvas()) && (await page.locator('.chapter[data-state] svg').count()) > 0)
-      return p;
+    if (flat && p.mounted !== null && (await page.locator('.chapter[data-state] svg').count()) > 0) return p;
     return null;
   }, 60_000);
   if (errors.length) throw new Error(`${target.name}: page errors: ${errors.join('; ')}`);
@@ -323,7 +323,10 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
     for (const id of ids) {
       const { context, page } = await openCold(browser, chapter(id));
       await sleep(500);
-      canvases.set(id, await chapterCanvas(page));
+      const canvas = await chapterCanvas(page);
+      // A 3D chapter without its canvas would drop out of the frame figures unseen.
+      if (is3d(id) && canvas === null) throw new Error(`${id}: a 3D chapter (meta.ts) with no canvas`);
+      canvases.set(id, canvas);
       await context.close();
     }
     const sizes = [

@@ -7,21 +7,12 @@
  * asks for no animation frames, and it draws again when it comes back.
  */
 import type { Frame, Page } from '@playwright/test';
+import { CHAPTERS_3D } from '../scripts/lib/metas';
 import { test, expect } from './fixtures';
 
 test.use({ viewport: { width: 800, height: 600 } });
 
 const FRAMES = 20;
-const CHAPTERS_3D = [
-  'euler',
-  'rotation',
-  'matrix',
-  'gimbal',
-  'slerp',
-  'keyframes-3d',
-  'pipeline',
-  'euler-interpolation',
-];
 const CHROMIUM_LIMIT = 16;
 
 interface DeckRecord {

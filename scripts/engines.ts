@@ -3,7 +3,7 @@
  * is opened in Gecko (Debian's firefox-esr, over WebDriver BiDi with puppeteer-core) and in WebKit (WebKitGTK's
  * MiniBrowser through WebKitWebDriver, over classic WebDriver), each under Xvfb, where both get WebGL2 from Mesa's
  * llvmpipe. A chapter passes in an engine when it mounts (`data-state`), draws (a non-blank WebGL frame read back
- * from each of its canvases, or its SVG figure where it has no canvas), shows its numbers (text with 4 decimals)
+ * from each of its canvases for a 3D chapter, its SVG figure for a 2D one: meta.ts says which), shows its numbers (text with 4 decimals)
  * and raises no page error, neither while open nor when it is left.
  *
  *   npm run test:engines                   build the working tree into dist-tools/, then test it
@@ -19,6 +19,7 @@ import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 
 import { fileURLToPath } from 'node:url';
 import puppeteer, { type Browser, type Page } from 'puppeteer-core';
 import { CHAPTER_IDS } from '../src/app/registry';
+import { is3d } from './lib/metas';
 import { builtChapterIds, preparedSite, serveSite, sleep, stopOnSignal } from './lib/site';
 import { startDriver, WebDriverSession } from './lib/webdriver';
 
@@ -74,17 +75,18 @@ interface Report {
   errors: string[];
 }
 
-/** Whether the chapter draws: every WebGL canvas has a drawn frame; a chapter without one, an SVG figure. */
-function draws(report: Report): boolean {
+/** Whether the chapter draws as its meta.ts says: a 3D chapter every WebGL canvas drawn (one at least), a 2D one an SVG figure. */
+function draws(id: string, report: Report): boolean {
   const webgl = (report.canvases ?? []).filter((c) => c.webgl);
-  return webgl.length > 0 ? webgl.every((c) => c.drawn) : (report.figures ?? []).length > 0;
+  return is3d(id) ? webgl.length > 0 && webgl.every((c) => c.drawn) : (report.figures ?? []).length > 0;
 }
 
-function problems(report: Report | null, extra: readonly string[]): string[] {
+function problems(id: string, report: Report | null, extra: readonly string[]): string[] {
   if (!report?.mounted) return ['did not mount (no .chapter-<id>[data-state])', ...(report?.errors ?? []), ...extra];
   const found: string[] = [];
   if (!report.state) found.push('data-state is not a JSON object');
-  if (!draws(report)) found.push('draws nothing: no drawn WebGL frame, and no SVG figure where there is no canvas');
+  if (!draws(id, report))
+    found.push(is3d(id) ? 'a 3D chapter with no drawn WebGL frame' : 'a 2D chapter with no SVG figure');
   if (!report.numbers) found.push('shows no number with 4 decimals');
   return [...found, ...report.errors, ...extra];
 }
@@ -260,7 +262,7 @@ async function smokeChapter(page: EnginePage, base: string, id: string, shot: st
   const read = () => page.evaluate<Report>(`window.__smoke.report(${JSON.stringify(id)})`);
   let report = await until(
     read,
-    (r) => r.errors.length > 0 || (r.mounted && draws(r) && (r.numbers ?? 0) > 0),
+    (r) => r.errors.length > 0 || (r.mounted && draws(id, r) && (r.numbers ?? 0) > 0),
     CHAPTER_TIMEOUT_MS,
   );
   await sleep(500); // errors a moment after the first frame
@@ -273,7 +275,7 @@ async function smokeChapter(page: EnginePage, base: string, id: string, shot: st
   const afterLeaving = (await page.evaluate<string[]>('window.__smoke.errors.slice()')).filter(
     (e) => !report.errors.includes(e),
   );
-  const found = problems(report, [...afterLeaving.map((e) => `on leaving: ${e}`), ...page.engineErrors()]);
+  const found = problems(id, report, [...afterLeaving.map((e) => `on leaving: ${e}`), ...page.engineErrors()]);
   if (found.length) return { pass: false, text: `FAIL: ${found.join('; ')}`, seconds: seconds() };
   return {
     pass: true,

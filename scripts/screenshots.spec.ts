@@ -6,20 +6,17 @@
  */
 import { mkdirSync } from 'node:fs';
 import { test, type Page } from '@playwright/test';
-import type { ChapterMeta } from '../src/app/chapter';
-import { CHAPTER_IDS } from '../src/app/registry';
+import { CHAPTER_METAS } from './lib/metas';
 
 const SHOTS = 'screenshots';
 mkdirSync(SHOTS, { recursive: true });
 mkdirSync('public/thumbs', { recursive: true });
 
 /** Each chapter at the view its meta.ts calls worth a first look (the lecture's own example where it has one). */
-const CHAPTER_VIEWS: [string, string][] = await Promise.all(
-  CHAPTER_IDS.map(async (id): Promise<[string, string]> => {
-    const meta = ((await import(`../src/chapters/${id}/meta.ts`)) as { default: ChapterMeta }).default;
-    return [id, meta.showcase ? `#/${id}?${meta.showcase}` : `#/${id}`];
-  }),
-);
+const CHAPTER_VIEWS: [string, string][] = CHAPTER_METAS.map(({ id, meta }) => [
+  id,
+  meta.showcase ? `#/${id}?${meta.showcase}` : `#/${id}`,
+]);
 
 async function settle(page: Page) {
   await page.waitForLoadState('networkidle');

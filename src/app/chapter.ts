@@ -25,6 +25,13 @@ export interface ChapterMeta {
   readonly summary: { readonly en: string; readonly ko: string };
   /** URL parameters of a view worth a first look (screenshots, thumbnails), e.g. "order=xyz&x=45". */
   readonly showcase: string;
+  /**
+   * '3d': its views draw with WebGL (a canvas the browser tests, the benchmark and the engine smoke look for);
+   * '2d': SVG figures only.
+   */
+  readonly kind: '2d' | '3d';
+  /** The text keys of its buttons (a verb's action, checked in Korean by tests/app/korean.test.ts). */
+  readonly buttons: readonly string[];
 }
 
 /**
@@ -92,6 +99,11 @@ export interface Kit<S, M, K extends string> {
   playButton(labels: PlayLabels): HTMLButtonElement;
   /** A number parameter moved by `delta` by the student, inside its URL range and rounded as the URL writes it. */
   nudge(key: NumberKey<S>, delta: number): void;
+  /**
+   * A button for each preset: a press applies its patch as the student's change; with `pressed`, each says whether
+   * the state is that preset now (`aria-pressed`). The buttons are returned for the section to place.
+   */
+  presets<P extends Preset<S, M>>(presets: readonly P[], options: PresetOptions<S, P>): HTMLButtonElement[];
   /** Where the chapter's views go. */
   readonly stage: HTMLElement;
   /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
@@ -142,6 +154,21 @@ export interface Kit<S, M, K extends string> {
     key: P,
     options: { readonly name: string; readonly modeKey?: ChoiceKey<S>; readonly patch?: (q: Quat) => Partial<S> },
   ): void;
+}
+
+/** A state worth starting from, as data: an id (its button's `data-<attribute>`), and what it changes. */
+export interface Preset<S, M = unknown> {
+  readonly id: string;
+  /** The change, or how to make it from the state and model at the press (e.g. a sign flipped). */
+  readonly patch: Partial<S> | ((state: S, model: M) => Partial<S>);
+}
+
+export interface PresetOptions<S, P> {
+  readonly label: (preset: P) => string;
+  /** Whether the state is this preset now, shown as `aria-pressed` (omitted: the buttons only act). */
+  readonly pressed?: (preset: P, state: S) => boolean;
+  /** The button's data attribute naming the preset (default 'preset': `data-preset="<id>"`). */
+  readonly attribute?: string;
 }
 
 /** What a Play button says: to play, while playing, and with reduced motion (when a press steps instead). */

@@ -249,6 +249,21 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       return button;
     },
     nudge,
+    presets(presets, { label, pressed, attribute = 'preset' }) {
+      const buttons = presets.map((preset) => {
+        const button = el('button', { type: 'button', className: 'button', text: label(preset) });
+        button.dataset[attribute] = preset.id;
+        button.addEventListener('click', () =>
+          kit.input(typeof preset.patch === 'function' ? preset.patch(state, currentModel()) : preset.patch),
+        );
+        return button;
+      });
+      if (pressed)
+        draws.push((_model, s) =>
+          presets.forEach((preset, i) => buttons[i]!.setAttribute('aria-pressed', String(pressed(preset, s)))),
+        );
+      return buttons;
+    },
     stage: layout.views,
     region(id, element) {
       element.dataset.region = id;

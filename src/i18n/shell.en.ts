@@ -26,53 +26,10 @@ export const shellEn = {
     'Unity is left-handed (z mirrored): a vector (x, y, z) is (x, y, −z) there, a quaternion (x, y, z, w) is (−x, −y, z, w).',
   'code.unity.mirrorAngles':
     'Unity is left-handed (z mirrored): turns about x and y go the other way there, so those angles change sign; about z they stay.',
-  'code.unity.mirrorAxisAngle':
-    'Unity is left-handed (z mirrored): a vector (x, y, z) is (x, y, −z) there, and a turn about an axis is a turn about the mirrored axis by the opposite angle.',
   'code.unity.mirrorPlane': 'Unity is left-handed (z mirrored): the plane z = 0 and turns about z stay as they are.',
   'code.unity.eulerOwn': 'Quaternion.Euler turns about z, then x, then y (fixed axes): this app’s order {order}.',
   'code.unity.eulerComposed':
     'Quaternion.Euler has one order only (z, then x, then y); for {order} ({product}) the three turns are multiplied with AngleAxis, the rightmost acting first.',
-  'code.slerpFormula':
-    'The lecture’s slerp, which follows the quaternions as given (the engine’s slerp would turn to the other sign):',
-  'code.euler.compare': 'The same angles in order {order} ({product}), to compare:',
-  'code.kf2d.segment': 'Segment {from} → {to}, at u = {u} of the way (t = {t} on the track):',
-  'code.kf2d.plane': 'In 3D: the plane is z = 0, and θ is a turn about z.',
-  'code.kf3d.linear': 'Segment {from} → {to}, at u = {u}: each channel on its own, along a straight line.',
-  'code.kf3d.cubic':
-    'Segment {from} → {to}, at u = {u}: Catmull–Rom in Hermite form. The segment is h = {h} long in t.',
-  'code.kf3d.channels': 'Keys and their slopes per unit of t: x, y, z, then the angles about x, y and z (degrees).',
-  'code.ei.euler': 'The Euler angles interpolated one by one, then made a rotation:',
-  'code.ei.slerp': 'The keys as quaternions, interpolated by slerp (the short way):',
-  'code.algebra.general': 'General quaternions: the four numbers are kept as they are (nothing is normalized).',
-  'code.algebra.unity':
-    'Pure algebra: Unity’s * multiplies the same four numbers the same way, so nothing is mirrored here.',
-  'code.algebra.product': 'pq as in eq. (11.8), and qp to compare:',
-  'code.algebra.conjugate': 'The conjugate and the magnitude, written out:',
-  'code.complex.point': 'p = {p} as the point (x, y, 0) of the plane z = 0; q turns it about z by θ = {angle}.',
-  'code.complex.length': 'q also has length |q| = {r}: the product is scaled by it.',
-  'code.rotation.q': 'q = (sin(θ/2)·u, cos(θ/2)), u the axis made unit length:',
-  'code.rotation.sandwich': 'p′ = q p q*, the imaginary part of the product:',
-  'code.rotation.rq': 'rq: turned by q first, then by r.',
-  'code.rotation.qr': 'qr: turned by r first, then by q.',
-  'code.slerp.flip': 'p·q = {dot} < 0: slerp turns to −q, the same orientation, the short way (as the page does).',
-  'code.slerp.longThree':
-    'p·q = {dot} < 0 and the long way is asked: slerpQuaternions always takes the short way, so the lecture’s formula is written out.',
-  'code.slerp.longUnity':
-    'p·q = {dot} < 0 and the long way is asked: Quaternion.Slerp always takes the short way, so the lecture’s formula is written out.',
-  'code.slerp.antipodal':
-    'q = −p: every great circle through p reaches q; the page goes through e₂, a quaternion perpendicular to p.',
-  'code.matrix.toMatrix': 'The lecture’s matrix of q:',
-  'code.matrix.typed': 'The typed matrix, as the rotation nearest to it, row by row:',
-  'code.matrix.typedColumns': 'The typed matrix, as the rotation nearest to it; Matrix4x4’s constructor takes columns:',
-  'code.matrix.back': 'And back to a quaternion; an engine may give −q, the same rotation, where the page shows w ≥ 0:',
-  'code.gimbal.readBack':
-    'Read back from the quaternion (degrees); in gimbal lock the {axis} angle is set to 0, as on the page.',
-  'code.gimbal.slerp': 'The quaternion drives: a slerp about the blocked axis, at t = {t}:',
-  'code.pipeline.segment': 'Step 2: segment {from} → {to} at u = {u}, each key on the hemisphere of the key before it.',
-  'code.pipeline.negated': 'Key {key} is negated: the same rotation, on the short way from the key before it.',
-  'code.pipeline.squad':
-    'squad with Shoemake’s inner control points s₀, s₁: q₁ = slerp(a, b, u), q₂ = slerp(s₀, s₁, u), q = slerp(q₁, q₂, 2u(1 − u)).',
-  'code.pipeline.matrix': 'Step 3: the rotation matrix of q(t).',
   'view.resetCamera': 'Reset camera',
   'field.flipSign': 'Change sign',
   'tools.copyLink': 'Copy link',

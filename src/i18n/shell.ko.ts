@@ -28,56 +28,11 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
     'Unity는 왼손 좌표계(z 반전)입니다. 벡터 (x, y, z)는 (x, y, −z)가 되고, 사원수 (x, y, z, w)는 (−x, −y, z, w)가 됩니다.',
   'code.unity.mirrorAngles':
     'Unity는 왼손 좌표계(z 반전)입니다. x축과 y축에 대한 회전은 방향이 반대가 되므로 그 각의 부호가 바뀌고, z축에 대한 각은 그대로입니다.',
-  'code.unity.mirrorAxisAngle':
-    'Unity는 왼손 좌표계(z 반전)입니다. 벡터 (x, y, z)는 (x, y, −z)가 되고, 회전축에 대한 회전은 반전된 회전축에 대한 반대 각의 회전이 됩니다.',
   'code.unity.mirrorPlane': 'Unity는 왼손 좌표계(z 반전)이지만, 평면 z = 0 자체와 z축에 대한 회전은 그대로입니다.',
   'code.unity.eulerOwn':
     'Quaternion.Euler는 고정축 기준으로 z, 그다음 x, 그다음 y 순서로 회전합니다. 이 앱의 회전 순서로는 {order}에 해당합니다.',
   'code.unity.eulerComposed':
     'Quaternion.Euler의 회전 순서는 z, x, y 하나뿐입니다. 회전 순서 {order}({product})에서는 AngleAxis 세 개를 곱하며, 가장 오른쪽 회전이 먼저 적용됩니다.',
-  'code.slerpFormula':
-    '강의의 구면 선형 보간(slerp) 식입니다. 사원수를 주어진 부호 그대로 따릅니다(엔진의 slerp는 부호를 뒤집습니다):',
-  'code.euler.compare': '비교용: 같은 각, 회전 순서 {order}({product}).',
-  'code.kf2d.segment': '구간 {from} → {to}, 구간의 매개변수 u = {u} (트랙 전체의 t = {t}):',
-  'code.kf2d.plane': '3차원에서는 평면이 z = 0이고, θ는 z축에 대한 회전입니다.',
-  'code.kf3d.linear': '구간 {from} → {to}, u = {u}: 채널마다 따로 직선으로 보간합니다.',
-  'code.kf3d.cubic':
-    '구간 {from} → {to}, u = {u}: 에르미트 형식의 Catmull–Rom 곡선입니다. 구간의 길이(t 기준)는 h = {h}입니다.',
-  'code.kf3d.channels': '키프레임 값과 t 단위당 기울기: x, y, z, 그리고 x축, y축, z축에 대한 각(도)의 순서입니다.',
-  'code.ei.euler': '오일러 각을 하나씩 따로 보간한 뒤 회전으로 만든 결과:',
-  'code.ei.slerp': '키프레임을 사원수로 바꾸어 구면 선형 보간(slerp)한 결과(짧은 경로):',
-  'code.algebra.general': '일반 사원수입니다. 네 수를 그대로 두며 정규화하지 않습니다.',
-  'code.algebra.unity':
-    '순수한 대수 계산입니다. Unity의 *도 같은 네 수를 같은 방식으로 곱하므로 여기서는 좌표를 반전하지 않습니다.',
-  'code.algebra.product': '식 (11.8)의 pq와 비교용 qp:',
-  'code.algebra.conjugate': '켤레와 크기를 직접 계산합니다:',
-  'code.complex.point': '평면 z = 0의 점 (x, y, 0) 꼴로 둔 p = {p}. q는 이 점을 z축에 대해 θ = {angle}만큼 회전합니다.',
-  'code.complex.length': 'q의 크기가 |q| = {r}이므로 곱의 크기도 |q|배가 됩니다.',
-  'code.rotation.q': 'q = (sin(θ/2)·u, cos(θ/2))이고, u는 회전축을 정규화한 단위 벡터입니다:',
-  'code.rotation.sandwich': 'p′ = q p q*, 곱의 허수부:',
-  'code.rotation.rq': 'rq: q로 먼저 회전한 뒤 r로 회전합니다.',
-  'code.rotation.qr': 'qr: r로 먼저 회전한 뒤 q로 회전합니다.',
-  'code.slerp.flip': 'p·q = {dot} < 0이므로 slerp는 같은 자세인 −q를 향해 짧은 경로로 갑니다(화면과 같습니다).',
-  'code.slerp.longThree':
-    'p·q = {dot} < 0이고 긴 경로를 골랐습니다. slerpQuaternions는 항상 짧은 경로를 택하므로 강의의 식을 직접 씁니다.',
-  'code.slerp.longUnity':
-    'p·q = {dot} < 0이고 긴 경로를 골랐습니다. Quaternion.Slerp는 항상 짧은 경로를 택하므로 강의의 식을 직접 씁니다.',
-  'code.slerp.antipodal':
-    'q = −p이면 p를 지나는 모든 대원이 q에 닿습니다. 화면은 p와 p에 수직인 사원수 e₂의 평면에 놓인 대원을 따라갑니다.',
-  'code.matrix.toMatrix': '강의의 q 회전 행렬:',
-  'code.matrix.typed': '입력한 행렬에 가장 가까운 회전 행렬(행 순서):',
-  'code.matrix.typedColumns': '입력한 행렬에 가장 가까운 회전 행렬입니다. Matrix4x4 생성자는 열을 받습니다:',
-  'code.matrix.back':
-    '다시 사원수로 변환합니다. 엔진은 같은 회전인 −q를 줄 수 있으며, 화면은 w ≥ 0인 쪽을 보여 줍니다:',
-  'code.gimbal.readBack':
-    '사원수에서 다시 읽은 오일러 각(도)입니다. 짐벌 락에서는 화면과 같이 {axis}축 각을 0 값으로 둡니다(락에서는 두 각의 합이나 차만 정해지기 때문입니다).',
-  'code.gimbal.slerp': '사원수가 자세를 정합니다. 막힌 축에 대한 구면 선형 보간(slerp), t = {t}:',
-  'code.pipeline.segment': '2단계: 구간 {from} → {to}, u = {u}. 각 키프레임은 앞 키프레임과 같은 반구에 놓습니다.',
-  'code.pipeline.negated':
-    '키프레임 {key}의 부호를 뒤집었습니다. 같은 회전이며, 앞 키프레임에서 짧은 경로로 이어집니다.',
-  'code.pipeline.squad':
-    'Shoemake의 안쪽 제어점 s₀, s₁ 값을 쓴 squad: q₁ = slerp(a, b, u), q₂ = slerp(s₀, s₁, u), q = slerp(q₁, q₂, 2u(1 − u)).',
-  'code.pipeline.matrix': '3단계: q(t)의 회전 행렬.',
   'view.resetCamera': '카메라 초기화',
   'field.flipSign': '부호 바꾸기',
   'tools.copyLink': '링크 복사하기',

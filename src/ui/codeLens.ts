@@ -33,7 +33,7 @@ export const COPY_MESSAGE_MS = 4000;
 /** The engine picked last, kept while the page is open, so that the next chapter opens with it too. */
 let preferredEngine: Engine = 'three';
 
-export function createCodeLens(t: Translate): CodeLens {
+export function createCodeLens(t: Translate<string>): CodeLens {
   const engineName: Record<Engine, string> = { three: t('code.engine.three'), unity: t('code.engine.unity') };
   let engine: Engine = preferredEngine;
   let sample: CodeSample | null = null;

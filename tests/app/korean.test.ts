@@ -188,7 +188,8 @@ describe('one term for each idea', () => {
     [/long way/i, /긴 경로/, 'the long way: 긴 경로'],
     [/short way/i, /짧은 경로/, 'the short way: 짧은 경로'],
     [/4D (?:unit )?sphere|3-sphere|S³/, /4차원 단위 구|S³/, 'S³: 4차원 단위 구(S³)'],
-    [/quaternion/i, /사원수/, 'quaternion: 사원수'],
+    // An engine's API (slerpQuaternions, Quaternion.Slerp) is a name, not the word.
+    [/\bquaternions?\b(?!\.[A-Z])/i, /사원수/, 'quaternion: 사원수'],
   ];
 
   it.each(TERMS.map(([en, ko, why]) => [why, en, ko] as const))('%s', (_why, en, ko) => {
@@ -334,7 +335,6 @@ describe('statements that were false stay fixed', () => {
     const growing = [
       ...live(complex.en).filter(([, text]) => /\bgrows?\b|enlarg|stretch/i.test(text)),
       ...live(complex.ko).filter(([, text]) => /늘어나|커[지집]|확대(?![·나])/.test(text)),
-      ...(/늘어나|커[지집]/.test(shellKo['code.complex.length']) ? [['code.complex.length', '']] : []),
     ];
     expect(growing).toEqual([]);
   });
@@ -353,84 +353,38 @@ describe('the matrix chapter states the robust method right', () => {
   });
 });
 
-/** The text keys that label buttons (the chapters' sections and the shell's notices and editors). */
+/** The text keys that label buttons: the shell's notices, tools and editors here, and each chapter's in its meta.ts. */
+const SHELL_BUTTONS: readonly string[] = [
+  'notice.dismiss',
+  'tools.copyLink',
+  'tools.copyEmbed',
+  'tools.present',
+  'tools.presentOff',
+  'tools.keys',
+  'tools.reset',
+  'tools.fullscreen',
+  'tools.exitFullscreen',
+  'code.copy',
+  'view.resetCamera',
+  'field.flipSign',
+  'embed.openFull',
+  'quat.apply',
+  'update.reload',
+  'update.later',
+];
 const BUTTONS: Readonly<Record<string, readonly string[]>> = {
-  shell: [
-    'notice.dismiss',
-    'tools.copyLink',
-    'tools.copyEmbed',
-    'tools.present',
-    'tools.presentOff',
-    'tools.keys',
-    'tools.reset',
-    'tools.fullscreen',
-    'tools.exitFullscreen',
-    'code.copy',
-    'view.resetCamera',
-    'field.flipSign',
-    'embed.openFull',
-    'quat.apply',
-    'update.reload',
-    'update.later',
-  ],
-  algebra: ['algebra.table.use', 'algebra.swap', 'algebra.normalize'],
-  complex: ['complex.construct.play', 'complex.construct.stop', 'complex.construct.step'],
-  euler: ['euler.lecture', 'euler.step.reset', 'euler.step.prev', 'euler.step.next', 'euler.step.play'],
-  'euler-interpolation': [
-    'euler-interpolation.play',
-    'euler-interpolation.pause',
-    'euler-interpolation.step',
-    'euler-interpolation.preset.detour',
-    'euler-interpolation.preset.wrap',
-    'euler-interpolation.preset.gimbal',
-    'euler-interpolation.preset.half',
-  ],
-  gimbal: ['gimbal.drive', 'gimbal.stop', 'gimbal.turn', 'gimbal.quat.slerp', 'gimbal.quat.back'],
-  'keyframes-2d': [
-    'play',
-    'pause',
-    'step',
-    'prevKey',
-    'nextKey',
-    'prevFrame',
-    'nextFrame',
-    'addKey',
-    'removeKey',
-    'even',
-  ].map((key) => `keyframes-2d.${key}`),
-  'keyframes-3d': [
-    ...['play', 'pause', 'step', 'prevKey', 'nextKey', 'prevSample', 'nextSample', 'addKey', 'removeKey', 'even'],
-    ...['samples.less', 'samples.more', 'samples.lecture'],
-  ].map((key) => `keyframes-3d.${key}`),
-  matrix: [
-    'matrix.example.lecture',
-    'matrix.example.near',
-    'matrix.example.half',
-    'matrix.typed.apply',
-    'matrix.typed.reset',
-  ],
-  pipeline: [
-    ...['play', 'pause', 'step', 'prevKey', 'nextKey', 'prevFrame', 'nextFrame', 'addKey', 'removeKey', 'even'],
-    ...['preset.lecture', 'preset.flip'],
-  ].map((key) => `pipeline.${key}`),
-  rotation: [
-    'rotation.turn.sweep',
-    'rotation.turn.twice',
-    'rotation.turn.stop',
-    'rotation.try.example',
-    'rotation.try.flip',
-    'rotation.try.away',
-    'rotation.compose.add',
-  ],
-  slerp: [
-    ...['play', 'pause', 'step', 'frame.arc', 'frame.all', 'warm.next', 'warm.again', 'warm.usePole'],
-    ...['preset.default', 'preset.half', 'preset.far', 'preset.near', 'preset.wide'],
-  ].map((key) => `slerp.${key}`),
+  shell: SHELL_BUTTONS,
+  ...Object.fromEntries(Object.entries(metas).map(([path, meta]) => [folder(path), meta.buttons])),
 };
 
 describe('buttons', () => {
   /** An action: a verb's …기 form, or the verbal nouns a player's and a form's buttons use; a note in brackets may follow. */
   const ACTION = /(?:기|재생|일시 정지|멈춤|적용|초기화)(?: \([^)]*\))?$/;
+
+  it('are listed for every chapter', () => {
+    expect(Object.keys(BUTTONS).sort()).toEqual(['shell', ...chapterRooms.map((room) => room.name)].sort());
+    for (const [name, keys] of Object.entries(BUTTONS)) expect(keys.length, name).toBeGreaterThan(0);
+  });
 
   it.each(Object.entries(BUTTONS))('of %s name an action', (name, keys) => {
     const room = rooms.find((r) => r.name === name)!;

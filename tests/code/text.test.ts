@@ -46,20 +46,27 @@ describe('numbers in code', () => {
 });
 
 describe('comments', () => {
-  it('are written in the page’s language', () => {
-    const text = [comment('code.rotation.rq'), 'const x = 1;'];
-    expect(renderCode(text, translator('en'))).toBe('// rq: turned by q first, then by r.\nconst x = 1;');
-    expect(renderCode(text, translator('ko'))).toBe(`// ${shellKo['code.rotation.rq']}\nconst x = 1;`);
+  it('are written in the page’s language, from the chapter’s own texts or the shell’s', async () => {
+    const { texts } = await loadChapter('rotation');
+    const text = [comment('rotation.code.rq'), comment('code.unity.mirror'), 'const x = 1;'];
+    expect(renderCode(text, translator('en', texts))).toBe(
+      `// rq: turned by q first, then by r.\n// ${shellEn['code.unity.mirror']}\nconst x = 1;`,
+    );
+    expect(renderCode(text, translator('ko', texts))).toBe(
+      `// ${texts.ko['rotation.code.rq']}\n// ${shellKo['code.unity.mirror']}\nconst x = 1;`,
+    );
   });
 
-  it('every code key has Korean text that is not the English one, and keeps its placeholders', () => {
+  it('the shell keeps only what several chapters say (code.*), and each chapter’s own stay in its folder', () => {
     const keys = Object.keys(shellEn).filter((key) => key.startsWith('code.')) as (keyof typeof shellEn)[];
-    expect(keys.length).toBeGreaterThan(20);
     const placeholders = (text: string) => [...text.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();
     for (const key of keys) {
       expect(placeholders(shellKo[key]), key).toEqual(placeholders(shellEn[key]));
       if (!['code.engine.three', 'code.engine.unity'].includes(key)) expect(shellKo[key], key).not.toBe(shellEn[key]);
     }
+    // No shell code key names one chapter (code.kf3d.…, code.slerp.…): those are the chapter's `<id>.code.*`.
+    const named = /^code\.(?:euler|kf2d|kf3d|ei|algebra|complex|rotation|slerp|matrix|gimbal|pipeline)\./;
+    expect(keys.filter((key) => named.test(key))).toEqual([]);
   });
 
   it('leave no English sentence in a Korean snippet (code is names and numbers)', async () => {
@@ -76,13 +83,17 @@ describe('comments', () => {
       complex: ['r=2'],
       pipeline: ['interp=squad&t=0.3'],
     };
-    const ko = translator('ko');
     for (const id of CHAPTER_IDS) {
+      const { texts } = await loadChapter(id);
+      const ko = translator('ko', texts);
       for (const query of queries[id] ?? ['']) {
         const { sample } = await chapterCode(id, query);
         for (const text of [sample.three, sample.unity]) {
-          for (const line of renderCode(text, ko).split('\n'))
+          for (const line of renderCode(text, ko).split('\n')) {
             expect(sentence.test(line.replace(terms, '·')), `${id}?${query}: ${line}`).toBe(false);
+            // A key with no text would be written as the key itself.
+            expect(line, `${id}?${query}`).not.toMatch(/^\/\/ (?:[a-z0-9-]+\.)?code\.[\w.]+$/);
+          }
         }
       }
     }

@@ -73,6 +73,11 @@ const en = {
     'Choose the cell ij and press “Use a and b as p and q”: p = (1, 0, 0, 0) and q = (0, 1, 0, 0). Of the sixteen terms only p_x q_y = 1 is left, in the row of k, and pq = k.',
   'algebra.prose3':
     'Give p the magnitude 2 and q the magnitude 3, in any directions: ‖pq‖ comes out 6 every time. Normalize both, and their product is a unit quaternion again.',
+  'algebra.code.general': 'General quaternions: the four numbers are kept as they are (nothing is normalized).',
+  'algebra.code.unity':
+    'Pure algebra: Unity’s * multiplies the same four numbers the same way, so nothing is mirrored here.',
+  'algebra.code.product': 'pq as in eq. (11.8), and qp to compare:',
+  'algebra.code.conjugate': 'The conjugate and the magnitude, written out:',
 } as const;
 
 export default en;

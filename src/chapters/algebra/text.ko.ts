@@ -73,6 +73,11 @@ const ko: Texts<AlgebraKey> = {
     '곱셈표에서 ij 칸을 고르고 “a와 b를 p와 q로 쓰기”를 누르십시오. 그러면 p = (1, 0, 0, 0)이고 q = (0, 1, 0, 0)이므로, 열여섯 항 가운데 k 줄의 p_x q_y = 1만 남아 pq = k입니다.',
   'algebra.prose3':
     '크기가 2인 p와 크기가 3인 q를, 방향은 마음대로 정해 입력해 보십시오. ‖pq‖는 언제나 6입니다. 둘 다 정규화하면 곱도 다시 단위 사원수가 됩니다.',
+  'algebra.code.general': '일반 사원수입니다. 네 수를 그대로 두며 정규화하지 않습니다.',
+  'algebra.code.unity':
+    '순수한 대수 계산입니다. Unity의 *도 같은 네 수를 같은 방식으로 곱하므로 여기서는 좌표를 반전하지 않습니다.',
+  'algebra.code.product': '식 (11.8)의 pq와 비교용 qp:',
+  'algebra.code.conjugate': '켤레와 크기를 직접 계산합니다:',
 };
 
 export default ko;

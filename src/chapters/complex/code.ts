@@ -17,9 +17,9 @@ const LENGTH_DECIMALS = 4;
 export function complexCode(model: ComplexModel, state: ComplexState): CodeSample {
   const { p } = model;
   const angle = codeNumber(state.angle, DEGREE_DECIMALS);
-  const point = comment('code.complex.point', { p: fmtComplex(p.re, p.im), angle: `${angle}°` });
+  const point = comment('complex.code.point', { p: fmtComplex(p.re, p.im), angle: `${angle}°` });
   const free: CodeLine[] = model.free
-    ? [comment('code.complex.length', { r: codeNumber(model.length, LENGTH_DECIMALS) })]
+    ? [comment('complex.code.length', { r: codeNumber(model.length, LENGTH_DECIMALS) })]
     : [];
   const x = codeNumber(p.re, COMPONENT_DECIMALS),
     y = codeNumber(p.im, COMPONENT_DECIMALS);

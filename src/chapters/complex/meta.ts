@@ -7,4 +7,6 @@ export default {
     ko: '점 x + yi에 cos θ + sin θ i를 곱하면 θ만큼 회전한 점이 됩니다. 복소수 곱과 회전 행렬을 나란히 계산하고, 닮은 삼각형으로 그 이유를 봅니다.',
   },
   showcase: '',
+  kind: '2d',
+  buttons: ['complex.construct.play', 'complex.construct.stop', 'complex.construct.step'],
 } satisfies ChapterMeta;

@@ -85,16 +85,12 @@ export function constructionSection(kit: ComplexKit): void {
       { className: 'panel-row complex-examples', role: 'group', 'aria-label': t('complex.examples') },
       el('span', { className: 'complex-examples-name', text: t('complex.examples') }),
     );
-    for (const example of EXAMPLES) {
-      const button = el('button', {
-        type: 'button',
-        className: 'button',
-        text: example.label,
-        'data-example': example.id,
-      });
-      button.addEventListener('click', () => kit.input({ angle: example.angle, r: example.r }));
-      examples.append(button);
-    }
+    examples.append(
+      ...kit.presets(
+        EXAMPLES.map(({ id, label, angle, r }) => ({ id, label, patch: { angle, r } })),
+        { label: (example) => example.label, attribute: 'example' },
+      ),
+    );
     root.append(
       el(
         'div',

@@ -64,6 +64,8 @@ const en = {
     'Watch the two triangles. The one on 0, 1 and q has the same shape as the one on 0, p and pq, only turned and scaled. That is why the angle from p to pq is θ wherever you drag p.',
   'complex.prose3':
     'Let q leave the unit circle: every point it multiplies now also moves r times as far from 0. A rotation keeps lengths, so a rotation needs |q| = 1; the quaternions of the next chapter follow the same rule.',
+  'complex.code.point': 'p = {p} as the point (x, y, 0) of the plane z = 0; q turns it about z by θ = {angle}.',
+  'complex.code.length': 'q also has length |q| = {r}: the product is scaled by it.',
 } as const;
 
 export default en;

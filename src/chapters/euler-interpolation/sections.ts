@@ -11,7 +11,15 @@ import { radToDeg } from '../../math/vector';
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat, fmtVec } from '../../ui/format';
 import { createSlider, eulerAngleSliderSpecs } from '../../ui/slider';
-import { METHODS, PRESETS, PRESET_T, type BlendShape, type EulerInterpolationKit, type Method } from './model';
+import {
+  METHODS,
+  PRESETS,
+  PRESET_T,
+  presetOf,
+  type BlendShape,
+  type EulerInterpolationKit,
+  type Method,
+} from './model';
 
 const orderChoices = EULER_ORDERS.map((o) => ({ value: o, label: o }));
 /** "—" where a method has no number (the matrix blend collapsed). */
@@ -34,25 +42,23 @@ export function tSection(kit: EulerInterpolationKit): void {
       role: 'group',
       'aria-label': t('euler-interpolation.presets'),
     });
-    const buttons = PRESETS.map((preset) => {
-      const button = el('button', {
-        type: 'button',
-        className: 'button',
-        text: t(`euler-interpolation.preset.${preset.id}`),
-        'data-preset': preset.id,
-      });
-      button.addEventListener('click', () =>
-        kit.input({ order: preset.order, from: preset.from, to: preset.to, t: PRESET_T }),
-      );
-      presets.append(button);
-      return button;
-    });
+    presets.append(
+      ...kit.presets(
+        PRESETS.map((preset) => ({
+          id: preset.id,
+          patch: { order: preset.order, from: preset.from, to: preset.to, t: PRESET_T },
+        })),
+        {
+          label: (preset) => t(`euler-interpolation.preset.${preset.id}`),
+          pressed: (preset, state) => presetOf(state) === preset.id,
+        },
+      ),
+    );
     const presetHint = el('p', { className: 'hint', 'data-readout': 'preset' });
     root.append(el('div', { className: 'panel-row ei-play' }, play, presets), presetHint);
     // Play steps instead of animating: say so, since the button then does something else than its name.
     if (kit.reducedMotion) root.append(el('p', { className: 'hint', text: t('euler-interpolation.play.reducedHint') }));
     return (model) => {
-      PRESETS.forEach((preset, i) => buttons[i]!.setAttribute('aria-pressed', String(model.preset === preset.id)));
       presetHint.textContent = t(
         model.preset ? `euler-interpolation.preset.${model.preset}.hint` : 'euler-interpolation.preset.none',
       );

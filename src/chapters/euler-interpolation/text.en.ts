@@ -105,6 +105,8 @@ const en = {
     'Blending the rotation matrices entry by entry gives a matrix that is no rotation. It keeps lengths along the axis of the turn from p to q and shrinks every length across that axis, so the teapot is squashed and det M drops to cos²(θ/2) at t = ½. Its columns stay perpendicular when that axis is one of the teapot’s own axes, as in three of the four pairs above, and lean out of square when it is not. Its spout tip runs along the straight chord. Keys half a turn apart make the middle matrix collapse onto the rotation axis. The blend’s nearest rotation lies on slerp’s path, but does not move along it at constant speed.',
   'euler-interpolation.prose4':
     'Every orientation has two quaternions, q and −q. slerp first puts q on p’s side (−q when p·q < 0), so it takes the short way; the quaternion read from a matrix is taken with w ≥ 0. The angle between two orientations is the same for either sign.',
+  'euler-interpolation.code.euler': 'The Euler angles interpolated one by one, then made a rotation:',
+  'euler-interpolation.code.slerp': 'The keys as quaternions, interpolated by slerp (the short way):',
 } as const;
 
 export default en;

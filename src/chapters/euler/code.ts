@@ -13,7 +13,7 @@ import type { EulerModel, EulerState } from './model';
 
 export function eulerCode(model: EulerModel, state: EulerState): CodeSample {
   const { angles } = model;
-  const compareNote = comment('code.euler.compare', { order: state.compare, product: matrixProduct(state.compare) });
+  const compareNote = comment('euler.code.compare', { order: state.compare, product: matrixProduct(state.compare) });
   return {
     three: [
       THREE_IMPORT,

@@ -61,7 +61,10 @@ export function stepSection(kit: EulerKit): void {
       next: button('next', t('euler.step.next'), true),
       play: button('play', t('euler.step.play')),
     };
-    const lecture = button('lecture', t('euler.lecture'));
+    const lecture = kit.presets([{ id: 'lecture', patch: { ...LECTURE_EXAMPLE, step: 3 } }], {
+      label: () => t('euler.lecture'),
+      attribute: 'action',
+    })[0]!;
     // The same matrix read the other way, replayed: the teapot takes other poses to the same place.
     const other = button('twin', '');
     other.addEventListener('click', () => {
@@ -75,7 +78,6 @@ export function stepSection(kit: EulerKit): void {
       if (from < 3) playSteps(kit, from, from + 1);
     });
     buttons.play.addEventListener('click', () => playSteps(kit, 0));
-    lecture.addEventListener('click', () => kit.input({ ...LECTURE_EXAMPLE, step: 3 }));
     root.append(
       status,
       el('div', { className: 'panel-row' }, ...Object.values(buttons)),

@@ -45,6 +45,7 @@ const en = {
     'The same product can be read from left to right as turns about the teapot’s own axes: first about Z, then about the turned Y′, then about the twice-turned X″. That is the UPPERCASE order ZYX. Step through both readings and watch the teapot take different paths to the same pose.',
   'euler.prose3':
     'Matrix multiplication does not commute, so a different order of the same three angles almost always gives a different orientation — the lecture’s second figure uses y, then x, then z.',
+  'euler.code.compare': 'The same angles in order {order} ({product}), to compare:',
 } as const;
 
 export default en;

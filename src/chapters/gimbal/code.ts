@@ -19,12 +19,12 @@ const T_DECIMALS = 4;
 export function gimbalCode(model: GimbalModel, state: GimbalState): CodeSample {
   const { order } = state;
   const readBack: CodeLine[] = [
-    comment('code.gimbal.readBack', { axis: factorAxes(order)[2] }),
+    comment('gimbal.code.readBack', { axis: factorAxes(order)[2] }),
     `const back = new THREE.Euler().setFromQuaternion(q, '${threeOrder(order)}');`,
     'const degrees = [back.x, back.y, back.z].map(THREE.MathUtils.radToDeg);',
   ];
   if (state.drive === 'quat') {
-    const slerpNote = comment('code.gimbal.slerp', { t: codeNumber(state.t, T_DECIMALS) });
+    const slerpNote = comment('gimbal.code.slerp', { t: codeNumber(state.t, T_DECIMALS) });
     return {
       three: [
         THREE_IMPORT,

@@ -7,4 +7,6 @@ export default {
     ko: '고리 세 개가 겹친 짐벌에서 가운데 고리를 90°까지 돌리면 두 고리가 같은 축을 공유해 돌릴 수 있는 방향 하나(자유도 하나)를 잃습니다.',
   },
   showcase: 'order=XYZ&x=30&y=90&z=20',
+  kind: '3d',
+  buttons: ['gimbal.drive', 'gimbal.stop', 'gimbal.turn', 'gimbal.quat.slerp', 'gimbal.quat.back'],
 } satisfies ChapterMeta;

@@ -92,6 +92,9 @@ const en = {
     'Which combination survives depends on the order and on the sign of the middle angle: for XYZ, YZX and ZXY the sum at +90° and the difference at −90°, for the other three the other way round. In every order it is the middle factor’s angle that locks — in YXZ that is α, the angle about x.',
   'gimbal.prose4':
     'The orientation itself is fine; only the three-angle description breaks down. A quaternion describes the same orientations without a special pose, so slerp moves the teapot smoothly through the lock while the Euler angles read back from it jump.',
+  'gimbal.code.readBack':
+    'Read back from the quaternion (degrees); in gimbal lock the {axis} angle is set to 0, as on the page.',
+  'gimbal.code.slerp': 'The quaternion drives: a slerp about the blocked axis, at t = {t}:',
 } as const;
 
 export default en;

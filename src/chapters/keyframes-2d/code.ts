@@ -16,13 +16,13 @@ const U_DECIMALS = 4;
 
 export function keyframes2dCode(model: Keyframes2dModel, state: Keyframes2dState): CodeSample {
   const { segment, from, to } = model;
-  const where = comment('code.kf2d.segment', {
+  const where = comment('keyframes-2d.code.segment', {
     from: subscripted('k', segment.index),
     to: subscripted('k', segment.index + 1),
     u: codeNumber(segment.u, U_DECIMALS),
     t: codeNumber(state.t, U_DECIMALS),
   });
-  const plane = comment('code.kf2d.plane');
+  const plane = comment('keyframes-2d.code.plane');
   const angle = (v: number) => codeNumber(v, DEGREE_DECIMALS);
   return {
     three: [

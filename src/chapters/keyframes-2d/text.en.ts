@@ -56,6 +56,8 @@ const en = {
     'The centre moves along straight lines at a constant speed within each segment, and the shape turns at a constant angular speed. At a key the centre’s direction and speed and the shape’s angular speed can all change at once: the path has a corner there, and the speed jumps when the next segment is longer or shorter in time.',
   'keyframes-2d.prose3':
     'θ is a plain number here, so 0° to 450° is a turn and a quarter, not a quarter turn. In 3D an orientation is no longer one number: the next chapters interpolate three Euler angles, and then quaternions.',
+  'keyframes-2d.code.segment': 'Segment {from} → {to}, at u = {u} of the way (t = {t} on the track):',
+  'keyframes-2d.code.plane': 'In 3D: the plane is z = 0, and θ is a turn about z.',
 } as const;
 
 export default en;

@@ -33,7 +33,7 @@ export function keyframes3dCode(model: Keyframes3dModel, state: Keyframes3dState
   const byAngles = { x: 'angles.x', y: 'angles.y', z: 'angles.z' };
 
   if (form.kind === 'linear') {
-    const where = comment('code.kf3d.linear', { ...names, u });
+    const where = comment('keyframes-3d.code.linear', { ...names, u });
     return {
       three: [
         THREE_IMPORT,
@@ -58,8 +58,8 @@ export function keyframes3dCode(model: Keyframes3dModel, state: Keyframes3dState
   }
 
   const h = codeNumber(form.h, U_DECIMALS);
-  const where = comment('code.kf3d.cubic', { ...names, u, h });
-  const channels = comment('code.kf3d.channels');
+  const where = comment('keyframes-3d.code.cubic', { ...names, u, h });
+  const channels = comment('keyframes-3d.code.channels');
   // Positions and their slopes mirrored like any vector; the angles as they are (the rotation mirrors them).
   const unityPosition = (name: string, values: readonly number[]): CodeLine =>
     `Vector3 ${name} = ${csVector3(unityVector(position(values)))};`;

@@ -88,13 +88,11 @@ export function samplingSection(kit: Keyframes3dKit): void {
       (value) => kit.input({ samples: value }),
       t,
     );
-    const lecture = el('button', {
-      type: 'button',
-      className: 'button',
-      'data-action': 'lecture-samples',
-      text: t('keyframes-3d.samples.lecture'),
-    });
-    lecture.addEventListener('click', () => kit.input({ samples: 7 }));
+    // The lecture's seven teapots.
+    const lecture = kit.presets([{ id: 'lecture-samples', patch: { samples: 7 } }], {
+      label: () => t('keyframes-3d.samples.lecture'),
+      attribute: 'action',
+    })[0]!;
     root.append(
       el('div', { className: 'panel-row kf3d-samples' }, stepper.element, lecture),
       el('p', { className: 'hint', text: t('keyframes-3d.samples.hint') }),

@@ -84,6 +84,11 @@ const en = {
     'With linear interpolation each graph is a chain of straight pieces, so the path has corners at the keys and the motion changes speed there at once. Catmull–Rom keeps the keys but bends the curves through them, and the motion flows on past each key.',
   'keyframes-3d.prose3':
     'A higher-order curve can overshoot: between keys a graph may swing past both of its neighbours. Look for it when one key sits far above or below the next.',
+  'keyframes-3d.code.linear': 'Segment {from} → {to}, at u = {u}: each channel on its own, along a straight line.',
+  'keyframes-3d.code.cubic':
+    'Segment {from} → {to}, at u = {u}: Catmull–Rom in Hermite form. The segment is h = {h} long in t.',
+  'keyframes-3d.code.channels':
+    'Keys and their slopes per unit of t: x, y, z, then the angles about x, y and z (degrees).',
 } as const;
 
 export default en;

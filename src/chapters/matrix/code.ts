@@ -13,7 +13,7 @@ import type { CodeSample } from '../../ui/codeLens';
 import type { MatrixModel } from './model';
 
 export function matrixCode(model: MatrixModel): CodeSample {
-  const back = comment('code.matrix.back');
+  const back = comment('matrix.code.back');
   if (model.typed) {
     const m = unityMatrix3(model.source3);
     const column = (j: number) => csVector4([m[j]!, m[3 + j]!, m[6 + j]!, 0]);
@@ -21,7 +21,7 @@ export function matrixCode(model: MatrixModel): CodeSample {
       three: [
         THREE_IMPORT,
         '',
-        comment('code.matrix.typed'),
+        comment('matrix.code.typed'),
         `const m = new THREE.Matrix4().set(\n${jsMatrixRows(model.source3)},\n);`,
         back,
         'const q = new THREE.Quaternion().setFromRotationMatrix(m);',
@@ -29,7 +29,7 @@ export function matrixCode(model: MatrixModel): CodeSample {
       ],
       unity: [
         UNITY_MIRROR,
-        comment('code.matrix.typedColumns'),
+        comment('matrix.code.typedColumns'),
         `Matrix4x4 m = new Matrix4x4(\n    ${[0, 1, 2].map(column).join(',\n    ')},\n    new Vector4(0f, 0f, 0f, 1f));`,
         back,
         'Quaternion q = m.rotation;',
@@ -40,7 +40,7 @@ export function matrixCode(model: MatrixModel): CodeSample {
     THREE_IMPORT,
     '',
     `const q = ${jsQuat(model.q)};`,
-    comment('code.matrix.toMatrix'),
+    comment('matrix.code.toMatrix'),
     'const m = new THREE.Matrix4().makeRotationFromQuaternion(q);',
     back,
     'const back = new THREE.Quaternion().setFromRotationMatrix(m);',
@@ -51,7 +51,7 @@ export function matrixCode(model: MatrixModel): CodeSample {
     unity: [
       UNITY_MIRROR,
       `Quaternion q = ${csQuat(unityQuat(model.q))};`,
-      comment('code.matrix.toMatrix'),
+      comment('matrix.code.toMatrix'),
       'Matrix4x4 m = Matrix4x4.Rotate(q);',
       back,
       'Quaternion back = m.rotation;',

@@ -34,37 +34,21 @@ const subscript = (digit: string) => '₀₁₂₃₄₅₆₇₈₉'[Number(dig
 export function examplesSection(kit: MatrixKit): void {
   const { t } = kit;
   kit.section('primary', t('matrix.examples'), (root) => {
-    const examples: { action: string; label: MatrixKey; hint: MatrixKey; apply: () => void }[] = [
-      {
-        action: 'lecture',
-        label: 'matrix.example.lecture',
-        hint: 'matrix.example.lectureHint',
-        apply: () => kit.input(quatPatch(LECTURE_Q)),
-      },
-      {
-        action: 'near-half-turn',
-        label: 'matrix.example.near',
-        hint: 'matrix.example.nearHint',
-        apply: () => kit.input(halfTurnExamplePatch(NEAR_HALF_TURN_DEGREES, '6')),
-      },
-      {
-        action: 'half-turn',
-        label: 'matrix.example.half',
-        hint: 'matrix.example.halfHint',
-        apply: () => kit.input(halfTurnExamplePatch(180)),
-      },
-    ];
+    const examples = [
+      { id: 'lecture', label: 'lecture', patch: quatPatch(LECTURE_Q) },
+      { id: 'near-half-turn', label: 'near', patch: halfTurnExamplePatch(NEAR_HALF_TURN_DEGREES, '6') },
+      { id: 'half-turn', label: 'half', patch: halfTurnExamplePatch(180) },
+    ] as const;
+    const buttons = kit.presets(examples, {
+      label: (example) => t(`matrix.example.${example.label}`),
+      attribute: 'action',
+    });
     const list = el('ul', { className: 'matrix-examples' });
-    for (const example of examples) {
-      const button = el('button', {
-        type: 'button',
-        className: 'button',
-        text: t(example.label),
-        'data-action': example.action,
-      });
-      button.addEventListener('click', example.apply);
-      list.append(el('li', {}, button, el('span', { className: 'hint', text: t(example.hint) })));
-    }
+    examples.forEach((example, i) =>
+      list.append(
+        el('li', {}, buttons[i]!, el('span', { className: 'hint', text: t(`matrix.example.${example.label}Hint`) })),
+      ),
+    );
     root.append(list);
   });
 }

@@ -143,6 +143,10 @@ const en = {
     'Press “Near 180°” and look at “Towards 180°”. Written with 6 decimals, the matrix of that turn is a good rotation, but its 4q_w² is about 0.0000001, smaller than the rounding in its entries. The lecture’s method takes the square root of that rounding noise and divides by it. The robust method takes the root of the largest of the four squares instead, which is never below 1. Drag θ to see where the lecture’s method starts to go wrong, and how fast.',
   'matrix.prose3':
     'q and −q are the same rotation and give the same matrix, so no way back can tell them apart: both methods return the one with q_w ≥ 0.',
+  'matrix.code.toMatrix': 'The lecture’s matrix of q:',
+  'matrix.code.typed': 'The typed matrix, as the rotation nearest to it, row by row:',
+  'matrix.code.typedColumns': 'The typed matrix, as the rotation nearest to it; Matrix4x4’s constructor takes columns:',
+  'matrix.code.back': 'And back to a quaternion; an engine may give −q, the same rotation, where the page shows w ≥ 0:',
 } as const;
 
 export default en;

@@ -52,14 +52,14 @@ export function pipelineCode(model: PipelineModel, state: PipelineState): CodeSa
     const { q, normalize } = key(k);
     return `Quaternion ${name} = ${csQuat(unityQuat(q))}${normalize ? '.normalized' : ''};`;
   };
-  const segmentNote = comment('code.pipeline.segment', {
+  const segmentNote = comment('pipeline.code.segment', {
     from: subscripted('k', i),
     to: subscripted('k', i + 1),
     u,
   });
   const negated: CodeLine[] = [i, i + 1]
     .filter((k) => rows[k]!.negated)
-    .map((k) => comment('code.pipeline.negated', { key: subscripted('k', k) }));
+    .map((k) => comment('pipeline.code.negated', { key: subscripted('k', k) }));
 
   const three: CodeLine[] = [
     THREE_IMPORT,
@@ -83,9 +83,9 @@ export function pipelineCode(model: PipelineModel, state: PipelineState): CodeSa
     three.push('const q = new THREE.Quaternion().slerpQuaternions(a, b, u);');
     unity.push('Quaternion q = Quaternion.Slerp(a, b, u);');
   } else {
-    three.push(comment('code.pipeline.squad'), `const s0 = ${jsQuat(how.s0)};`, `const s1 = ${jsQuat(how.s1)};`);
+    three.push(comment('pipeline.code.squad'), `const s0 = ${jsQuat(how.s0)};`, `const s1 = ${jsQuat(how.s1)};`);
     unity.push(
-      comment('code.pipeline.squad'),
+      comment('pipeline.code.squad'),
       `Quaternion s0 = ${csQuat(unityQuat(how.s0))};`,
       `Quaternion s1 = ${csQuat(unityQuat(how.s1))};`,
     );
@@ -100,15 +100,21 @@ export function pipelineCode(model: PipelineModel, state: PipelineState): CodeSa
         unity.push('float blend = 2f * u * (1f - u);');
       }
       if (step.dot < 0) {
-        three.push(comment('code.slerpFormula'), ...jsSlerpAsGiven(step.a, step.b, step.t, step.out, step.tag));
-        unity.push(comment('code.slerpFormula'), ...csSlerpAsGiven(step.a, step.b, step.t, step.out, step.tag));
+        three.push(
+          comment('pipeline.code.slerpFormula'),
+          ...jsSlerpAsGiven(step.a, step.b, step.t, step.out, step.tag),
+        );
+        unity.push(
+          comment('pipeline.code.slerpFormula'),
+          ...csSlerpAsGiven(step.a, step.b, step.t, step.out, step.tag),
+        );
       } else {
         three.push(`const ${step.out} = new THREE.Quaternion().slerpQuaternions(${step.a}, ${step.b}, ${step.t});`);
         unity.push(`Quaternion ${step.out} = Quaternion.Slerp(${step.a}, ${step.b}, ${step.t});`);
       }
     }
   }
-  three.push(comment('code.pipeline.matrix'), 'const m = new THREE.Matrix4().makeRotationFromQuaternion(q);');
-  unity.push(comment('code.pipeline.matrix'), 'Matrix4x4 m = Matrix4x4.Rotate(q);');
+  three.push(comment('pipeline.code.matrix'), 'const m = new THREE.Matrix4().makeRotationFromQuaternion(q);');
+  unity.push(comment('pipeline.code.matrix'), 'Matrix4x4 m = Matrix4x4.Rotate(q);');
   return { three, unity };
 }

@@ -38,16 +38,12 @@ export function timeSection(kit: PipelineKit): void {
       { className: 'panel-row pipe-presets' },
       el('span', { className: 'hint', text: t('pipeline.presets') }),
     );
-    for (const preset of PRESETS) {
-      const button = el('button', {
-        type: 'button',
-        className: 'button',
-        'data-preset': preset.id,
-        text: t(`pipeline.preset.${preset.id}`),
-      });
-      button.addEventListener('click', () => kit.input({ keys: preset.keys, times: null, t: 0, key: 0 }));
-      presets.append(button);
-    }
+    presets.append(
+      ...kit.presets(
+        PRESETS.map((preset) => ({ id: preset.id, patch: { keys: preset.keys, times: null, t: 0, key: 0 } })),
+        { label: (preset) => t(`pipeline.preset.${preset.id}`) },
+      ),
+    );
     root.append(
       controls.element,
       where,

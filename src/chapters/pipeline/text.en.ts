@@ -74,6 +74,13 @@ const en = {
     'q and −q are the same orientation. Before interpolating, each key is put on the same side of the 4D unit sphere as the key before it; otherwise slerp would take the long way round, and the teapot would spin the far way round between those two keys.',
   'pipeline.prose3':
     'Blending the matrices themselves looks simpler, but the blend of two rotation matrices is not a rotation: halfway between two orientations 120° apart its determinant is only 0.25. Interpolating quaternions and converting afterwards keeps every frame a true rotation.',
+  'pipeline.code.slerpFormula':
+    'The lecture’s slerp, which follows the quaternions as given (the engine’s slerp would turn to the other sign):',
+  'pipeline.code.segment': 'Step 2: segment {from} → {to} at u = {u}, each key on the hemisphere of the key before it.',
+  'pipeline.code.negated': 'Key {key} is negated: the same rotation, on the short way from the key before it.',
+  'pipeline.code.squad':
+    'squad with Shoemake’s inner control points s₀, s₁: q₁ = slerp(a, b, u), q₂ = slerp(s₀, s₁, u), q = slerp(q₁, q₂, 2u(1 − u)).',
+  'pipeline.code.matrix': 'Step 3: the rotation matrix of q(t).',
 } as const;
 
 export default en;

@@ -75,6 +75,14 @@ const ko: Texts<PipelineKey> = {
     'q와 −q는 같은 자세입니다. 보간하기 전에 키프레임마다 4차원 단위 구에서 이전 키프레임과 같은 쪽에 오도록 맞춥니다. 그렇지 않으면 slerp가 긴 경로를 택해, 두 키프레임 사이에서 주전자가 반대 방향으로 멀리 돌아갑니다.',
   'pipeline.prose3':
     '행렬 자체를 보간하는 것이 더 간단해 보이지만, 두 회전 행렬을 성분별로 보간한 행렬은 회전 행렬이 아닙니다. 120° 떨어진 두 자세의 한가운데에서 행렬식은 0.25밖에 되지 않습니다. 사원수를 보간한 다음 변환하면 모든 프레임이 진짜 회전으로 남습니다.',
+  'pipeline.code.slerpFormula':
+    '강의의 구면 선형 보간(slerp) 식입니다. 사원수를 주어진 부호 그대로 따릅니다(엔진의 slerp는 부호를 뒤집습니다):',
+  'pipeline.code.segment': '2단계: 구간 {from} → {to}, u = {u}. 각 키프레임은 앞 키프레임과 같은 반구에 놓습니다.',
+  'pipeline.code.negated':
+    '키프레임 {key}의 부호를 뒤집었습니다. 같은 회전이며, 앞 키프레임에서 짧은 경로로 이어집니다.',
+  'pipeline.code.squad':
+    'Shoemake의 안쪽 제어점 s₀, s₁ 값을 쓴 squad: q₁ = slerp(a, b, u), q₂ = slerp(s₀, s₁, u), q = slerp(q₁, q₂, 2u(1 − u)).',
+  'pipeline.code.matrix': '3단계: q(t)의 회전 행렬.',
 };
 
 export default ko;

@@ -17,20 +17,20 @@ export function rotationCode(model: RotationModel, state: RotationState): CodeSa
   const three: CodeLine[] = [
     THREE_IMPORT,
     '',
-    comment('code.rotation.q'),
+    comment('rotation.code.q'),
     `const axis = ${jsVector3(rotation.axis.raw)}.normalize();`,
     `const q = new THREE.Quaternion().setFromAxisAngle(axis, THREE.MathUtils.degToRad(${codeNumber(rotation.angle, DEGREE_DECIMALS)}));`,
     `const p = ${jsVector3(model.p)};`,
-    comment('code.rotation.sandwich'),
+    comment('rotation.code.sandwich'),
     'const rotated = p.clone().applyQuaternion(q);',
   ];
   const unity: CodeLine[] = [
-    comment('code.unity.mirrorAxisAngle'),
-    comment('code.rotation.q'),
+    comment('rotation.code.unityMirror'),
+    comment('rotation.code.q'),
     `Vector3 axis = ${csVector3(unityVector(rotation.axis.raw))}.normalized;`,
     `Quaternion q = Quaternion.AngleAxis(${csFloat(-rotation.angle, DEGREE_DECIMALS)}, axis);`,
     `Vector3 p = ${csVector3(unityVector(model.p))};`,
-    comment('code.rotation.sandwich'),
+    comment('rotation.code.sandwich'),
     'Vector3 rotated = q * p;',
   ];
   if (second) {
@@ -39,14 +39,14 @@ export function rotationCode(model: RotationModel, state: RotationState): CodeSa
     three.push(
       `const rAxis = ${jsVector3(second.r.axis.raw)}.normalize();`,
       `const r = new THREE.Quaternion().setFromAxisAngle(rAxis, THREE.MathUtils.degToRad(${codeNumber(angle, DEGREE_DECIMALS)}));`,
-      comment(rq ? 'code.rotation.rq' : 'code.rotation.qr'),
+      comment(rq ? 'rotation.code.rq' : 'rotation.code.qr'),
       `const combined = new THREE.Quaternion().multiplyQuaternions(${rq ? 'r, q' : 'q, r'});`,
       'const result = p.clone().applyQuaternion(combined);',
     );
     unity.push(
       `Vector3 rAxis = ${csVector3(unityVector(second.r.axis.raw))}.normalized;`,
       `Quaternion r = Quaternion.AngleAxis(${csFloat(-angle, DEGREE_DECIMALS)}, rAxis);`,
-      comment(rq ? 'code.rotation.rq' : 'code.rotation.qr'),
+      comment(rq ? 'rotation.code.rq' : 'rotation.code.qr'),
       `Quaternion combined = ${rq ? 'r * q' : 'q * r'};`,
       'Vector3 result = combined * p;',
     );

@@ -7,4 +7,14 @@ export default {
     ko: 'q p q*로 벡터를 돌리고, 두 회전을 곱 rq 하나로 합성하며, q와 −q, (u, θ)와 (−u, −θ)가 왜 같은 회전인지 봅니다.',
   },
   showcase: 'raxis=0,0,1&rangle=90',
+  kind: '3d',
+  buttons: [
+    'rotation.turn.sweep',
+    'rotation.turn.twice',
+    'rotation.turn.stop',
+    'rotation.try.example',
+    'rotation.try.flip',
+    'rotation.try.away',
+    'rotation.compose.add',
+  ],
 } satisfies ChapterMeta;

@@ -33,15 +33,19 @@ export function turnSection(kit: RotationKit): void {
     const twice = button('twice');
     sweep.addEventListener('click', () => (kit.player.playing === 'sweep' ? kit.player.stop() : playSweep(kit)));
     twice.addEventListener('click', () => (kit.player.playing === 'twice' ? kit.player.stop() : playTwoTurns(kit)));
-    const example = button('example', t('rotation.try.example'));
-    const flip = button('flip', t('rotation.try.flip'));
-    const away = button('away');
-    example.addEventListener('click', () => kit.input({ ...EXAMPLE }));
-    flip.addEventListener('click', () => {
-      const { axis, angle } = kit.state;
-      kit.input({ axis: { x: -axis.x, y: -axis.y, z: -axis.z }, angle: -angle });
-    });
-    away.addEventListener('click', () => kit.input({ angle: kit.model.cover.away.angle }));
+    const [example, flip, away] = kit.presets(
+      [
+        { id: 'example' as const, patch: { ...EXAMPLE } },
+        // The same rotation written the other way: (−u, −θ).
+        {
+          id: 'flip' as const,
+          patch: ({ axis, angle }) => ({ axis: { x: -axis.x, y: -axis.y, z: -axis.z }, angle: -angle }),
+        },
+        // A whole turn away: the same pose, and −q.
+        { id: 'away' as const, patch: (_state, model) => ({ angle: model.cover.away.angle }) },
+      ],
+      { label: ({ id }) => (id === 'away' ? '' : t(`rotation.try.${id}`)), attribute: 'action' },
+    ) as [HTMLButtonElement, HTMLButtonElement, HTMLButtonElement];
     const readout = el('p', { className: 'rotation-readout', 'data-readout': 'q' });
     const result = el('p', { className: 'rotation-readout', 'data-readout': 'result' });
     root.append(

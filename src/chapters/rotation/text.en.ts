@@ -97,6 +97,12 @@ const en = {
     'q and −q are the same rotation: in q p q* the sign appears twice and cancels. Every rotation has exactly two unit quaternions, on opposite sides of the 4D unit sphere S³ — the double cover.',
   'rotation.prose4':
     'Turning p′ = q p q* by r gives r(q p q*)r* = (rq) p (q* r*) = (rq) p (rq)*: the combined rotation is the single quaternion rq, read from right to left, q first. Quaternion multiplication does not commute, so qr, which turns by r first, usually lands somewhere else.',
+  'rotation.code.unityMirror':
+    'Unity is left-handed (z mirrored): a vector (x, y, z) is (x, y, −z) there, and a turn about an axis is a turn about the mirrored axis by the opposite angle.',
+  'rotation.code.q': 'q = (sin(θ/2)·u, cos(θ/2)), u the axis made unit length:',
+  'rotation.code.sandwich': 'p′ = q p q*, the imaginary part of the product:',
+  'rotation.code.rq': 'rq: turned by q first, then by r.',
+  'rotation.code.qr': 'qr: turned by r first, then by q.',
 } as const;
 
 export default en;

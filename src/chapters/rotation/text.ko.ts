@@ -99,6 +99,12 @@ const ko: Texts<RotationKey> = {
     'q와 −q는 같은 회전입니다. q p q*에서 부호가 두 번 나와 상쇄되기 때문입니다. 모든 회전에는 단위 사원수가 정확히 두 개 있고, 둘은 4차원 단위 구(S³)의 정반대 쪽에 있습니다. 이것이 이중 피복입니다.',
   'rotation.prose4':
     'p′ = q p q*를 r로 돌리면 r(q p q*)r* = (rq) p (q* r*) = (rq) p (rq)*이므로, 합성한 회전은 사원수 하나 rq입니다. 오른쪽부터 읽으므로 q가 먼저입니다. 사원수 곱셈에는 교환 법칙이 성립하지 않으므로, r로 먼저 돌리는 qr은 대개 다른 곳에 도착합니다.',
+  'rotation.code.unityMirror':
+    'Unity는 왼손 좌표계(z 반전)입니다. 벡터 (x, y, z)는 (x, y, −z)가 되고, 회전축에 대한 회전은 반전된 회전축에 대한 반대 각의 회전이 됩니다.',
+  'rotation.code.q': 'q = (sin(θ/2)·u, cos(θ/2))이고, u는 회전축을 정규화한 단위 벡터입니다:',
+  'rotation.code.sandwich': 'p′ = q p q*, 곱의 허수부:',
+  'rotation.code.rq': 'rq: q로 먼저 회전한 뒤 r로 회전합니다.',
+  'rotation.code.qr': 'qr: r로 먼저 회전한 뒤 q로 회전합니다.',
 };
 
 export default ko;

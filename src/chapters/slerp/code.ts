@@ -44,24 +44,24 @@ export function slerpCode(model: SlerpModel, state: SlerpState): CodeSample {
     // q = −p: the chapter turns through e₂ = perpendicular(p), by t·180°.
     const e2 = path.e2;
     three.push(
-      comment('code.slerp.antipodal'),
+      comment('slerp.code.antipodal'),
       `const e2 = ${jsQuat(e2)};`,
       'const c = Math.cos(t * Math.PI);',
       'const sn = Math.sin(t * Math.PI);',
       'const s = new THREE.Quaternion(c * p.x + sn * e2.x, c * p.y + sn * e2.y, c * p.z + sn * e2.z, c * p.w + sn * e2.w);',
     );
     unity.push(
-      comment('code.slerp.antipodal'),
+      comment('slerp.code.antipodal'),
       `Quaternion e2 = ${csQuat(unityQuat(e2))};`,
       'float c = Mathf.Cos(t * Mathf.PI);',
       'float sn = Mathf.Sin(t * Mathf.PI);',
       'Quaternion s = new Quaternion(c * p.x + sn * e2.x, c * p.y + sn * e2.y, c * p.z + sn * e2.z, c * p.w + sn * e2.w);',
     );
   } else if (long) {
-    three.push(comment('code.slerp.longThree', { dot }), ...jsSlerpAsGiven('p', 'q', 't', 's'));
-    unity.push(comment('code.slerp.longUnity', { dot }), ...csSlerpAsGiven('p', 'q', 't', 's'));
+    three.push(comment('slerp.code.longThree', { dot }), ...jsSlerpAsGiven('p', 'q', 't', 's'));
+    unity.push(comment('slerp.code.longUnity', { dot }), ...csSlerpAsGiven('p', 'q', 't', 's'));
   } else {
-    const flip = path.farSide ? [comment('code.slerp.flip', { dot })] : [];
+    const flip = path.farSide ? [comment('slerp.code.flip', { dot })] : [];
     three.push(...flip, 'const s = new THREE.Quaternion().slerpQuaternions(p, q, t);');
     unity.push(...flip, 'Quaternion s = Quaternion.Slerp(p, q, t);');
   }

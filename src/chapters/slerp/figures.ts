@@ -10,7 +10,7 @@ import { fmt, fmtDeg, fmtSci, fmtSmall } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { PLAIN_GAP, WIDE_PRESET, type SlerpKit } from './model';
 import { createSpeedPlots } from './plots';
-import { presetButton } from './sections';
+import { presetButtons } from './sections';
 import { proofTex, sumTex } from './tex';
 
 /** The lecture's proof (11.23–11.25): cos φ, l1 and l2 from the heights, and s = l1·p + l2·q. */
@@ -38,7 +38,7 @@ export function speedSection(kit: SlerpKit): void {
     const norm = el('p', { className: 'slerp-readout-line', 'data-readout': 'norm' });
     // How big nlerp's bend is on this path, and a path where it is plain when it is not.
     const gap = el('p', { className: 'slerp-gap-text', 'data-readout': 'gap' });
-    const wide = presetButton(kit, WIDE_PRESET);
+    const wide = presetButtons(kit, [WIDE_PRESET])[0]!;
     const gapRow = el('div', { className: 'panel-row slerp-gap' }, gap, wide);
     root.append(
       el('div', { className: 'slerp-plots' }, plots.turnPlot, plots.normPlot),

@@ -9,16 +9,12 @@ import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
 import { COMPARISONS, FRAMES, POLES, PRESETS, presetPatch, type Preset, type SlerpKit } from './model';
 
-/** A button that starts from a preset (p, q, t and the way). */
-export function presetButton(kit: SlerpKit, preset: Preset): HTMLButtonElement {
-  const button = el('button', {
-    type: 'button',
-    className: 'button',
-    text: kit.t(`slerp.preset.${preset.id}`),
-    'data-preset': preset.id,
-  });
-  button.addEventListener('click', () => kit.input(presetPatch(preset)));
-  return button;
+/** Buttons that start from presets (p, q, t and the way). */
+export function presetButtons(kit: SlerpKit, presets: readonly Preset[]): HTMLButtonElement[] {
+  return kit.presets(
+    presets.map((preset) => ({ id: preset.id, patch: presetPatch(preset) })),
+    { label: (preset) => kit.t(`slerp.preset.${preset.id}`) },
+  );
 }
 
 /** Beside the view: t (slider, Play, the live s and its coefficients), the starting points and the S³ camera. */
@@ -34,7 +30,7 @@ export function tSection(kit: SlerpKit): void {
       'div',
       { className: 'panel-row slerp-presets' },
       el('p', { className: 'hint', text: t('slerp.presets') }),
-      ...PRESETS.map((preset) => presetButton(kit, preset)),
+      ...presetButtons(kit, PRESETS),
     );
     // The S³ camera: pressing the framing in use aims it again (after an orbit), hence buttons rather than a radio group.
     const frames = FRAMES.map((frame) => {

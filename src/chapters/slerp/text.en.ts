@@ -151,6 +151,13 @@ const en = {
     'When p·q < 0, heading for q directly takes the long arc, more than 90° on the sphere. The teapot then spins 360° − θ the other way round instead of θ, and arrives at the same orientation. Negating q picks the short arc.',
   'slerp.prose4':
     'nlerp normalizes the straight chord, so its points land on the same arc, but equal steps of t bunch up at the ends. For small angles the difference is tiny, which is why games often use nlerp; only slerp turns at constant angular speed.',
+  'slerp.code.flip': 'p·q = {dot} < 0: slerp turns to −q, the same orientation, the short way (as the page does).',
+  'slerp.code.longThree':
+    'p·q = {dot} < 0 and the long way is asked: slerpQuaternions always takes the short way, so the lecture’s formula is written out.',
+  'slerp.code.longUnity':
+    'p·q = {dot} < 0 and the long way is asked: Quaternion.Slerp always takes the short way, so the lecture’s formula is written out.',
+  'slerp.code.antipodal':
+    'q = −p: every great circle through p reaches q; the page goes through e₂, a quaternion perpendicular to p.',
 } as const;
 
 export default en;

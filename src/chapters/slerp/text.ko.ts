@@ -152,6 +152,13 @@ const ko: Texts<SlerpKey> = {
     'p·q < 0일 때 q로 바로 가면 S³ 위에서 90°보다 긴 호를 지나게 됩니다. 그러면 주전자는 θ 대신 반대 방향으로 360° − θ를 돌아서 같은 자세에 도착합니다. q의 부호를 바꾸면 짧은 호를 택하게 됩니다.',
   'slerp.prose4':
     'nlerp는 직선 현을 정규화하므로 점들이 같은 호 위에 놓이지만, t를 같은 간격씩 늘려도 점들이 양 끝에 몰립니다. 각이 작으면 차이가 아주 작아서 게임에서는 nlerp를 많이 쓰지만, 각속도가 일정한 것은 slerp뿐입니다.',
+  'slerp.code.flip': 'p·q = {dot} < 0이므로 slerp는 같은 자세인 −q를 향해 짧은 경로로 갑니다(화면과 같습니다).',
+  'slerp.code.longThree':
+    'p·q = {dot} < 0이고 긴 경로를 골랐습니다. slerpQuaternions는 항상 짧은 경로를 택하므로 강의의 식을 직접 씁니다.',
+  'slerp.code.longUnity':
+    'p·q = {dot} < 0이고 긴 경로를 골랐습니다. Quaternion.Slerp는 항상 짧은 경로를 택하므로 강의의 식을 직접 씁니다.',
+  'slerp.code.antipodal':
+    'q = −p이면 p를 지나는 모든 대원이 q에 닿습니다. 화면은 p와 p에 수직인 사원수 e₂의 평면에 놓인 대원을 따라갑니다.',
 };
 
 export default ko;
