@@ -106,6 +106,11 @@ export interface Kit<S, M, K extends string> {
   presets<P extends Preset<S, M>>(presets: readonly P[], options: PresetOptions<S, P>): HTMLButtonElement[];
   /** Where the chapter's views go. */
   readonly stage: HTMLElement;
+  /**
+   * Puts a view on the stage, as its scene or figure made it: the element, its regions (each shown with its view
+   * when embedded), how it redraws from the model, and its dispose on leaving.
+   */
+  view(parts: ViewParts, draw?: Draw<S, M>): void;
   /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
   region(id: string, element: HTMLElement): void;
   /** A box in an area, titled unless `title` is null; `build` fills it and may return how it redraws. */
@@ -169,6 +174,16 @@ export interface PresetOptions<S, P> {
   readonly pressed?: (preset: P, state: S) => boolean;
   /** The button's data attribute naming the preset (default 'preset': `data-preset="<id>"`). */
   readonly attribute?: string;
+}
+
+/** A view's parts as its scene (src/scene) or 2D figure makes them. */
+export interface ViewParts {
+  /** What goes on the stage. */
+  readonly element: HTMLElement;
+  /** The regions it holds, by view id (a region is shown alone when an embed chooses its view). */
+  readonly regions: Readonly<Record<string, HTMLElement>>;
+  /** Frees what it made: its renderer, geometries, listeners (run when the chapter is disposed). */
+  readonly dispose?: () => void;
 }
 
 /** What a Play button says: to play, while playing, and with reduced motion (when a press steps instead). */

@@ -265,6 +265,12 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       return buttons;
     },
     stage: layout.views,
+    view({ element, regions: parts, dispose }, draw) {
+      layout.views.append(element);
+      for (const [id, region] of Object.entries(parts)) kit.region(id, region);
+      if (dispose) cleanups.push(dispose);
+      if (draw) draws.push(draw);
+    },
     region(id, element) {
       element.dataset.region = id;
       regions.set(id, [...(regions.get(id) ?? []), element]);

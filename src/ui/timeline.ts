@@ -249,6 +249,34 @@ export function keyTrackControls(
 }
 
 /**
+ * A keyframe chapter's line on the keys' spacing — `<ns>.spacing.even` or `<ns>.spacing.own` ({times}) — with
+ * `<ns>.even`, the button that spaces them evenly again (shown only when they have their own times).
+ */
+export function keySpacing(
+  kit: Pick<KeyTrackHost, 'input'>,
+  text: (key: string, vars?: Readonly<Record<string, string | number>>) => string,
+  ns: string,
+): { element: HTMLElement; update(times: readonly number[], own: boolean): void } {
+  const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
+  const even = el('button', {
+    type: 'button',
+    className: 'button',
+    'data-action': 'even-times',
+    text: text(`${ns}.even`),
+  });
+  even.addEventListener('click', () => kit.input({ times: null }));
+  return {
+    element: el('div', { className: 'panel-row' }, spacing, even),
+    update(times, own) {
+      spacing.textContent = text(`${ns}.spacing.${own ? 'own' : 'even'}`, {
+        times: times.map((v) => fmt(v)).join(', '),
+      });
+      even.hidden = !own;
+    },
+  };
+}
+
+/**
  * The buttons that drive a track, built from data: play, to the previous or
  * next key, to the previous or next frame (or sample), a key in at t, the
  * chosen key out; with a line saying why a key cannot go in or out.
@@ -323,6 +351,22 @@ export interface TimelineMarks {
   readonly frames: readonly number[] | null;
   /** Sampled times, as marks above the track (null: none). */
   readonly samples: readonly number[] | null;
+}
+
+/** The marks a keyframe chapter's timeline shows: its keys, segment and chosen key from the model, t, and its ticks. */
+export function trackMarks(
+  model: KeyTrackModel & { readonly segment: { readonly index: number } },
+  t: number,
+  ticks: { readonly frames?: readonly number[]; readonly samples?: readonly number[] },
+): TimelineMarks {
+  return {
+    times: model.times,
+    t,
+    segment: model.segment.index,
+    chosen: model.chosen,
+    frames: ticks.frames ?? null,
+    samples: ticks.samples ?? null,
+  };
 }
 
 export interface TimelineOptions {

@@ -53,10 +53,10 @@ export default defineChapter({
     const cycle = createCycleFigure(kit.t);
     const bars = createBarsFigure(kit.t);
     const figure = el('div', { className: 'algebra-main' }, cycle.element, bars.element);
-    kit.stage.append(figure);
-    kit.region('figure', figure);
-    kit.draw((model) => cycle.update(model.cell));
-    kit.draw((model) => bars.update(model));
+    kit.view({ element: figure, regions: { figure } }, (model) => {
+      cycle.update(model.cell);
+      bars.update(model);
+    });
     tableSection(kit);
     operandsSection(kit);
     productFigure(kit);

@@ -37,10 +37,9 @@ export default defineChapter({
       moveQ: (at) => kit.input(qFromDrag(at, kit.state)),
       end: () => kit.update({ hold: null }),
     });
-    kit.stage.append(plane.element);
-    kit.region('plane', plane.element);
-    kit.cleanup(() => plane.dispose());
-    kit.draw((model) => plane.update(model));
+    kit.view({ element: plane.element, regions: { plane: plane.element }, dispose: () => plane.dispose() }, (model) =>
+      plane.update(model),
+    );
     constructionSection(kit);
     pointSection(kit);
     turnSection(kit);

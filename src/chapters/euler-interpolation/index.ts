@@ -66,10 +66,7 @@ export default defineChapter({
   mount(kit) {
     const { t } = kit;
     const scene = createEulerInterpolationScene(t);
-    kit.stage.append(scene.element);
-    for (const method of METHODS) kit.region(method, scene.regions[method]);
-    kit.cleanup(scene.dispose);
-    kit.draw((model) => {
+    kit.view(scene, (model) => {
       const view = (m: Method, detail: string): MethodView => ({
         matrix: model[m].pose.matrix,
         tip: model[m].pose.tip,

@@ -31,11 +31,7 @@ export default defineChapter({
   publish: (model) => ({ pose: model.pose, matrix: model.matrix, compareMatrix: model.compareMatrix }),
   mount(kit) {
     const scene = createEulerScene(kit.t, kit.state.link);
-    kit.stage.append(scene.element);
-    kit.region('main', scene.regions.main);
-    kit.region('compare', scene.regions.compare);
-    kit.cleanup(() => scene.dispose());
-    kit.draw((model, state) =>
+    kit.view({ element: scene.element, regions: scene.regions, dispose: () => scene.dispose() }, (model, state) =>
       scene.update({
         pose: model.pose,
         ghosts: model.ghosts,

@@ -50,10 +50,7 @@ export default defineChapter({
       const turned = dragTurn(kit.model.quat, axis, angle, kit.state.order);
       if (turned) kit.input({ ...turned.angles, drive: 'euler' });
     });
-    kit.stage.append(scene.element);
-    kit.region('rig', scene.regions.rig);
-    kit.region('quat', scene.regions.quat);
-    kit.cleanup(() => scene.dispose());
+    kit.view({ element: scene.element, regions: scene.regions, dispose: () => scene.dispose() });
     sceneDraw(kit, scene);
     lockBadge(kit, scene.regions.rig);
     lockSection(kit);

@@ -8,7 +8,7 @@
 import { defineChapter } from '../../app/chapter';
 import { keyframes2dCode } from './code';
 import { el } from '../../ui/dom';
-import { createKeyTimeline, keyPatch } from '../../ui/timeline';
+import { createKeyTimeline, keyPatch, trackMarks } from '../../ui/timeline';
 import { keyframes2dModel, keysSpec, params, play, publishKeyframes2d } from './model';
 import { createPlaneFigure } from './plane';
 import { formulaSection, framesSection, keysSection, timeSection } from './sections';
@@ -35,20 +35,13 @@ export default defineChapter({
     });
     const timeline = createKeyTimeline(kit, t('keyframes-2d.timeline.label'));
     const view = el('div', { className: 'kf2d-view' }, figure.element, timeline.element);
-    kit.stage.append(view);
-    kit.region('plane', view);
-    kit.cleanup(() => figure.dispose());
-    kit.cleanup(() => timeline.dispose());
-    kit.draw((model, state) => {
+    const dispose = () => {
+      figure.dispose();
+      timeline.dispose();
+    };
+    kit.view({ element: view, regions: { plane: view }, dispose }, (model, state) => {
       figure.update(model, state.onion);
-      timeline.update({
-        times: model.times,
-        t: state.t,
-        segment: model.segment.index,
-        chosen: model.chosen,
-        frames: model.frames.times,
-        samples: null,
-      });
+      timeline.update(trackMarks(model, state.t, { frames: model.frames.times }));
     });
     timeSection(kit);
     keysSection(kit);

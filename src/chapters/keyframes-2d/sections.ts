@@ -8,7 +8,7 @@ import { el } from '../../ui/dom';
 import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
-import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted } from '../../ui/timeline';
+import { keyTimePatch, keySpacing, keyTrackControls, keyValuePatch, subscripted } from '../../ui/timeline';
 import { degrees, lerpTex, plain, segmentTex } from '../../ui/trackTex';
 import { EXTENT, keysSpec, type Keyframes2dKit } from './model';
 
@@ -86,25 +86,15 @@ export function keysSection(kit: Keyframes2dKit): void {
       onValue: (index, component, value) => kit.input(keyValuePatch(kit.state, index, component, value, keysSpec)),
       onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
     });
-    const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
-    const even = el('button', {
-      type: 'button',
-      className: 'button',
-      'data-action': 'even-times',
-      text: t('keyframes-2d.even'),
-    });
-    even.addEventListener('click', () => kit.input({ times: null }));
+    const spacing = keySpacing(kit, t as (key: string) => string, 'keyframes-2d');
     root.append(
       editor.element,
       el('p', { className: 'hint', text: t('keyframes-2d.dragHint', { extent: EXTENT }) }),
-      el('div', { className: 'panel-row' }, spacing, even),
+      spacing.element,
     );
     return (model, state) => {
       editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
-      spacing.textContent = t(model.evenTimes ? 'keyframes-2d.spacing.even' : 'keyframes-2d.spacing.own', {
-        times: model.times.map((v) => fmt(v)).join(', '),
-      });
-      even.hidden = model.evenTimes;
+      spacing.update(model.times, !model.evenTimes);
     };
   });
 }

@@ -7,7 +7,7 @@
  */
 import { defineChapter } from '../../app/chapter';
 import { keyframes3dCode } from './code';
-import { createKeyTimeline } from '../../ui/timeline';
+import { createKeyTimeline, trackMarks } from '../../ui/timeline';
 import { keyframes3dModel, params, play, publishKeyframes3d } from './model';
 import { createKeyframes3dScene } from './scene';
 import { formulaSection, graphsSection, keysSection, orderSection, samplingSection, timeSection } from './sections';
@@ -34,10 +34,7 @@ export default defineChapter({
   mount(kit) {
     const { t } = kit;
     const scene = createKeyframes3dScene(t);
-    kit.stage.append(scene.element);
-    kit.region('scene', scene.element);
-    kit.cleanup(scene.dispose);
-    kit.draw((model, state) =>
+    kit.view({ element: scene.element, regions: { scene: scene.element }, dispose: scene.dispose }, (model, state) =>
       scene.update({
         curves: model.curves,
         keys: model.keyPositions,
@@ -53,18 +50,9 @@ export default defineChapter({
     // Embedded, the graphs are a view in the stage (each graph shows t as a line; the timeline goes with the teapots).
     graphsSection(kit);
     const timeline = createKeyTimeline(kit, t('keyframes-3d.timeline.label'));
-    kit.stage.append(timeline.element);
-    kit.region('timeline', timeline.element);
-    kit.cleanup(() => timeline.dispose());
-    kit.draw((model, state) =>
-      timeline.update({
-        times: model.times,
-        t: state.t,
-        segment: model.segment.index,
-        chosen: model.chosen,
-        frames: null,
-        samples: model.curves.sampleTimes,
-      }),
+    kit.view(
+      { element: timeline.element, regions: { timeline: timeline.element }, dispose: () => timeline.dispose() },
+      (model, state) => timeline.update(trackMarks(model, state.t, { samples: model.curves.sampleTimes })),
     );
     timeSection(kit);
     samplingSection(kit);

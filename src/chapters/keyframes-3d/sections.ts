@@ -11,7 +11,7 @@ import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createStepper } from '../../ui/stepper';
-import { keyTimePatch, keyTrackControls, keyValuePatch, subscripted } from '../../ui/timeline';
+import { keyTimePatch, keySpacing, keyTrackControls, keyValuePatch, subscripted } from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { createChannelGraphs } from './graphs';
 import { CHANNELS, INTERPOLATIONS, keysSpec, params, type Keyframes3dKit } from './model';
@@ -135,25 +135,11 @@ export function keysSection(kit: Keyframes3dKit): void {
       onValue: (index, component, value) => kit.input(keyValuePatch(kit.state, index, component, value, keysSpec)),
       onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
     });
-    const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
-    const even = el('button', {
-      type: 'button',
-      className: 'button',
-      'data-action': 'even-times',
-      text: t('keyframes-3d.even'),
-    });
-    even.addEventListener('click', () => kit.input({ times: null }));
-    root.append(
-      editor.element,
-      el('p', { className: 'hint', text: t('keyframes-3d.dragHint') }),
-      el('div', { className: 'panel-row' }, spacing, even),
-    );
+    const spacing = keySpacing(kit, t as (key: string) => string, 'keyframes-3d');
+    root.append(editor.element, el('p', { className: 'hint', text: t('keyframes-3d.dragHint') }), spacing.element);
     return (model, state) => {
       editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
-      spacing.textContent = t(state.times === null ? 'keyframes-3d.spacing.even' : 'keyframes-3d.spacing.own', {
-        times: model.times.map((v) => fmt(v)).join(', '),
-      });
-      even.hidden = state.times === null;
+      spacing.update(model.times, state.times !== null);
     };
   });
 }

@@ -63,10 +63,9 @@ export default defineChapter({
     if (fromLink) kit.update(fromLink);
     linkNotice(kit);
     const scene = createMatrixScene(kit.t);
-    kit.stage.append(scene.element);
-    kit.region('teapot', scene.element);
-    kit.cleanup(scene.dispose);
-    kit.draw((model) => scene.update(model));
+    kit.view({ element: scene.element, regions: { teapot: scene.element }, dispose: scene.dispose }, (model) =>
+      scene.update(model),
+    );
     examplesSection(kit);
     rotationSection(kit);
     typedMatrixSection(kit);

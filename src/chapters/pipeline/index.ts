@@ -10,7 +10,7 @@
 import { defineChapter } from '../../app/chapter';
 import { pipelineCode } from './code';
 import { fmt } from '../../ui/format';
-import { createKeyTimeline, keyPatch, subscripted } from '../../ui/timeline';
+import { createKeyTimeline, keyPatch, subscripted, trackMarks } from '../../ui/timeline';
 import { keysSpec, params, pipelineModel, play, publishPipeline } from './model';
 import { createPipelineScene } from './scene';
 import { compareSection, interpolationSection, keyValues, keysSection, stepsSection, timeSection } from './sections';
@@ -38,11 +38,11 @@ export default defineChapter({
     );
     const timeline = createKeyTimeline(kit, t('pipeline.timeline.label'));
     // One region for both 3D views (the played teapot and the chosen key): they go together.
-    kit.stage.append(scene.element, timeline.element);
-    kit.region('teapot', scene.element);
-    kit.region('timeline', timeline.element);
-    kit.cleanup(() => scene.dispose());
-    kit.cleanup(() => timeline.dispose());
+    kit.view({ element: scene.element, regions: { teapot: scene.element }, dispose: () => scene.dispose() });
+    kit.view(
+      { element: timeline.element, regions: { timeline: timeline.element }, dispose: () => timeline.dispose() },
+      (model, state) => timeline.update(trackMarks(model, state.t, { frames: model.frames })),
+    );
     kit.draw((model, state) => {
       const chosen = model.rows[model.chosen]!;
       scene.update({
@@ -51,14 +51,6 @@ export default defineChapter({
         key: chosen.given,
         caption: `t = ${fmt(state.t)}`,
         keyCaption: t('pipeline.key.caption', { key: subscripted('k', model.chosen) }),
-      });
-      timeline.update({
-        times: model.times,
-        t: state.t,
-        segment: model.segment.index,
-        chosen: model.chosen,
-        frames: model.frames,
-        samples: null,
       });
     });
     timeSection(kit);

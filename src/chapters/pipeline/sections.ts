@@ -12,7 +12,7 @@ import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
 import { createQuatEditor } from '../../ui/quatEditor';
-import { keyPatch, keyTrackControls, keyTimePatch, subscripted } from '../../ui/timeline';
+import { keyPatch, keySpacing, keyTrackControls, keyTimePatch, subscripted } from '../../ui/timeline';
 import { segmentTex } from '../../ui/trackTex';
 import { INTERPOLATIONS, PLAY_SECONDS, PRESETS, keysSpec, type PipelineKit, type PipelineModel } from './model';
 import { lerpedTex, matrixStepTex, slerpTex, squadTex } from './tex';
@@ -100,19 +100,8 @@ export function keysSection(kit: PipelineKit): void {
     });
     // One quaternion editor for the chosen key, made again when another key is chosen (its legend names the key).
     let shown: { index: number; value: readonly number[]; editor: ReturnType<typeof createQuatEditor> } | null = null;
-    const spacing = el('p', { className: 'hint', 'data-readout': 'spacing' });
-    const even = el('button', {
-      type: 'button',
-      className: 'button',
-      'data-action': 'even-times',
-      text: t('pipeline.even'),
-    });
-    even.addEventListener('click', () => kit.input({ times: null }));
-    root.append(
-      editor.element,
-      el('p', { className: 'hint', text: t('pipeline.gizmoHint') }),
-      el('div', { className: 'panel-row' }, spacing, even),
-    );
+    const spacing = keySpacing(kit, t as (key: string) => string, 'pipeline');
+    root.append(editor.element, el('p', { className: 'hint', text: t('pipeline.gizmoHint') }), spacing.element);
     return (model, state) => {
       editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
       const index = model.chosen,
@@ -137,10 +126,7 @@ export function keysSection(kit: PipelineKit): void {
         shown.value = value;
         shown.editor.set(model.rows[index]!.given);
       }
-      spacing.textContent = t(state.times === null ? 'pipeline.spacing.even' : 'pipeline.spacing.own', {
-        times: model.times.map((v) => fmt(v)).join(', '),
-      });
-      even.hidden = state.times === null;
+      spacing.update(model.times, state.times !== null);
     };
   });
 }

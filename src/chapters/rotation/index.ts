@@ -46,10 +46,11 @@ export default defineChapter({
       if (axis) kit.input({ axis });
     });
     const dial = createDial(kit.t);
-    kit.stage.append(el('div', { className: 'rotation-views' }, scene.element, dial.element));
-    kit.region('scene', scene.element);
-    kit.region('dial', dial.element);
-    kit.cleanup(() => scene.dispose());
+    kit.view({
+      element: el('div', { className: 'rotation-views' }, scene.element, dial.element),
+      regions: { scene: scene.element, dial: dial.element },
+      dispose: () => scene.dispose(),
+    });
     stageDraw(kit, scene, dial);
     turnSection(kit);
     axisSection(kit);

@@ -41,12 +41,15 @@ export default defineChapter({
     // The views: the SVG great circle beside one 3D viewport (sphere above teapot). Dragging on the circle scrubs t.
     const circle = createCircleView(kit.t, (t) => kit.input({ t: roundShown(t) }));
     const scene = createSlerpScene(kit.t, kit.present);
-    kit.stage.append(el('div', { className: 'slerp-views' }, circle.element, scene.element));
-    kit.region('circle', circle.element);
-    kit.region('sphere', scene.regions.sphere);
-    kit.region('teapot', scene.regions.teapot);
-    kit.cleanup(() => circle.dispose());
-    kit.cleanup(scene.dispose);
+    const dispose = () => {
+      circle.dispose();
+      scene.dispose();
+    };
+    kit.view({
+      element: el('div', { className: 'slerp-views' }, circle.element, scene.element),
+      regions: { circle: circle.element, ...scene.regions },
+      dispose,
+    });
     kit.draw((model, state) =>
       circle.update({
         path: model.path,
