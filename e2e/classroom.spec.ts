@@ -88,6 +88,17 @@ test.describe('presenter mode', () => {
     await page.keyboard.press('KeyR');
     await expect.poll(async () => chapterState<EulerState>(page)).toMatchObject({ x: 30, step: 3 });
 
+    // Ctrl+Z / Ctrl+Shift+Z: back through the changes (the reset, the typed 45, the steps) and forward again.
+    await page.keyboard.press('Control+KeyZ');
+    await expect.poll(async () => chapterState<EulerState>(page)).toMatchObject({ x: 45, step: 2 });
+    await page.keyboard.press('Control+KeyZ');
+    await expect.poll(async () => chapterState<EulerState>(page)).toMatchObject({ x: 30, step: 2 });
+    await page.keyboard.press('Control+Shift+KeyZ');
+    await expect.poll(async () => chapterState<EulerState>(page)).toMatchObject({ x: 45, step: 2 });
+    await expect.poll(async () => (await hashParams(page)).get('x')).toBe('45');
+    await page.keyboard.press('KeyR');
+    await expect.poll(async () => chapterState<EulerState>(page)).toMatchObject({ x: 30, step: 3 });
+
     // Space plays the steps and stops them.
     await page.keyboard.press('Space');
     await expect.poll(async () => (await chapterState<EulerState>(page)).playing).toBe(true);
@@ -112,6 +123,40 @@ test.describe('presenter mode', () => {
 
 test.describe('share', () => {
   test.use({ viewport: { width: 800, height: 600 } });
+
+  test('the Undo and Redo tools step through the student’s changes, a dragged slider as one step; a field keeps its own Ctrl+Z', async ({
+    page,
+  }) => {
+    await open(page, './#/euler?lang=en');
+    const undo = page.getByRole('button', { name: 'Undo' });
+    const redo = page.getByRole('button', { name: 'Redo' });
+    await expect(undo).toBeDisabled();
+    await expect(redo).toBeDisabled();
+    // The x slider moved by six arrow presses in a row: one change.
+    const slider = page.getByRole('slider', { name: 'Angle about x' });
+    await slider.focus();
+    for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowRight');
+    await expect.poll(async () => (await chapterState<EulerState>(page)).x).toBe(36);
+    await page.getByRole('radio', { name: 'yxz' }).first().check();
+    await expect(undo).toBeEnabled();
+    await undo.click();
+    await expect.poll(async () => (await hashParams(page)).get('order')).toBeNull();
+    await undo.click();
+    await expect.poll(async () => (await chapterState<EulerState>(page)).x).toBe(30);
+    await expect(undo).toBeDisabled();
+    await redo.click();
+    await expect.poll(async () => (await chapterState<EulerState>(page)).x).toBe(36);
+    // In a text field Ctrl+Z is the field's: the chapter's state stays.
+    const field = page.getByRole('textbox', { name: 'Angle about x' });
+    await typeInto(page, field, '50');
+    await expect.poll(async () => (await chapterState<EulerState>(page)).x).toBe(50);
+    await field.focus();
+    await page.keyboard.press('Control+KeyZ');
+    // Two frames later (a chapter's undo would have redrawn by then) x is still the typed value, and Undo is there.
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+    expect((await chapterState<EulerState>(page)).x).toBe(50);
+    await expect(undo).toBeEnabled();
+  });
 
   test('copy link and copy embed code reopen the exact view, camera included', async ({ page, context }) => {
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);

@@ -4,13 +4,14 @@
  * keyboard shortcuts and their overlay, and the messages a slide deck needs
  * from a frame it cannot take the focus back from.
  *
- * Keys match `event.code` (the key's place, not its letter), so that P and R
- * work while Korean input is on. They never take a key from a text field, and
- * arrows and Space stay with a focused control that uses them.
+ * The keys are the key table's (keys.ts), matched on `event.code`. They never
+ * take a key from a text field (which keeps its own undo too), and arrows and
+ * Space stay with a focused control that uses them.
  */
 import type { Translate } from '../i18n';
 import { copyText } from '../ui/clipboard';
 import { el } from '../ui/dom';
+import { KEY_TABLE, keyAction } from './keys';
 import type { MountedChapter } from './runtime';
 import { embedSnippet } from './share';
 
@@ -28,8 +29,6 @@ export interface ClassroomOptions {
 
 /** Messages a frame posts to its parent (a slide deck): `{ source, type: 'escape' }` or `{ source, type: 'key', key, code }`. */
 export const MESSAGE_SOURCE = 'quaternion-lab';
-/** Keys the chapters never use: in a frame they go to the deck (a remote clicker sends these). */
-const FORWARDED = new Set(['PageUp', 'PageDown']);
 
 export function mountClassroom(options: ClassroomOptions): () => void {
   const { chapter, t, embed } = options;
@@ -54,6 +53,17 @@ export function mountClassroom(options: ClassroomOptions): () => void {
     fallback.select();
   };
 
+  const undo = button(t('tools.undo'), 'undo', () => chapter.undo());
+  const redo = button(t('tools.redo'), 'redo', () => chapter.redo());
+  undo.setAttribute('aria-keyshortcuts', 'Control+Z');
+  redo.setAttribute('aria-keyshortcuts', 'Control+Shift+Z');
+  const showHistory = () => {
+    undo.disabled = !chapter.canUndo;
+    redo.disabled = !chapter.canRedo;
+  };
+  showHistory();
+  const stopHistory = chapter.onEdit(showHistory);
+
   const tools: HTMLElement[] = [];
   if (embed) {
     if (document.fullscreenEnabled) tools.push(fullscreenButton(t));
@@ -67,6 +77,8 @@ export function mountClassroom(options: ClassroomOptions): () => void {
       ),
       button(t(options.present ? 'tools.presentOff' : 'tools.present'), 'present', options.togglePresent),
       button(t('tools.reset'), 'reset-defaults', () => chapter.resetDefaults()),
+      undo,
+      redo,
     );
   }
   // In a small frame the keys button is its "?" alone, named for screen readers.
@@ -81,9 +93,11 @@ export function mountClassroom(options: ClassroomOptions): () => void {
     if (inFrame) window.parent.postMessage({ source: MESSAGE_SOURCE, ...message }, '*');
   };
   const onKey = (event: KeyboardEvent) => {
-    if (event.defaultPrevented || event.ctrlKey || event.metaKey || event.altKey || event.isComposing) return;
+    if (event.defaultPrevented || event.isComposing) return;
+    const action = keyAction(event);
+    if (!action) return;
     const target = event.target instanceof Element ? event.target : null;
-    if (event.code === 'Escape') {
+    if (action === 'escape') {
       // The dialog closes itself on Escape; otherwise leave the control, and tell a deck it may take the keys back.
       if (help.open) return;
       if (document.activeElement instanceof HTMLElement && document.activeElement !== document.body)
@@ -92,50 +106,54 @@ export function mountClassroom(options: ClassroomOptions): () => void {
       return;
     }
     if (help.open || isTextEntry(target)) return;
-    if (FORWARDED.has(event.code)) {
+    if (action === 'deck') {
+      // Never the chapter's: in a frame they go to the deck (a remote clicker sends these).
       if (!inFrame) return;
       event.preventDefault();
       post({ type: 'key', key: event.key, code: event.code });
       return;
     }
-    const run = shortcut(event, target);
+    const run = shortcut(action, event, target);
     if (!run) return;
     event.preventDefault();
     run();
   };
-  const shortcut = (event: KeyboardEvent, target: Element | null): (() => void) | null => {
-    switch (event.code) {
-      case 'Space':
+  const shortcut = (
+    action: Exclude<ReturnType<typeof keyAction>, 'escape' | 'deck' | null>,
+    event: KeyboardEvent,
+    target: Element | null,
+  ): (() => void) | null => {
+    switch (action) {
+      case 'play':
         return chapter.canPlay && !activatesOnSpace(target) ? () => chapter.playPause() : null;
-      case 'ArrowLeft':
-      case 'ArrowRight':
+      case 'step':
         return chapter.canStep && !usesArrows(target) ? () => chapter.step(event.code === 'ArrowLeft' ? -1 : 1) : null;
-      case 'KeyR':
-        return event.shiftKey ? null : () => chapter.reset();
-      case 'KeyP':
-        return event.shiftKey ? null : options.togglePresent;
-      case 'Slash':
-        return event.shiftKey ? () => help.toggle() : null;
-      default:
-        return event.key === '?' ? () => help.toggle() : null;
+      case 'undo':
+        return () => chapter.undo();
+      case 'redo':
+        return () => chapter.redo();
+      case 'reset':
+        return () => chapter.reset();
+      case 'present':
+        return options.togglePresent;
+      case 'help':
+        return () => help.toggle();
     }
   };
   document.addEventListener('keydown', onKey);
   return () => {
     document.removeEventListener('keydown', onKey);
+    stopHistory();
     help.close();
   };
 }
 
 /** The overlay that lists the keys (a modal dialog: Escape and its button close it, focus comes back). */
 function keysDialog({ chapter, t }: ClassroomOptions) {
-  const rows: [string, string][] = [];
-  if (chapter.canPlay) rows.push([t('keys.space'), t('keys.play')]);
-  if (chapter.canStep) rows.push(['← / →', t('keys.step')]);
-  rows.push(['R', t('keys.reset')], ['P', t('keys.present')], ['?', t('keys.help')], ['Esc', t('keys.escape')]);
-  rows.push(['PageUp / PageDown', t('keys.forward')]);
+  const has = { play: chapter.canPlay, step: chapter.canStep };
   const list = el('dl', { className: 'keys-list' });
-  for (const [key, what] of rows) list.append(el('dt', {}, el('kbd', { text: key })), el('dd', { text: what }));
+  for (const { keys, what, needs } of KEY_TABLE)
+    if (!needs || has[needs]) list.append(el('dt', {}, el('kbd', { text: keys })), el('dd', { text: t(what) }));
   const close = el('button', {
     type: 'button',
     className: 'button',

@@ -21,6 +21,8 @@ import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapte
 import { enumParam, formatUrlNumber, parseParams, type Notice, type ParamSpec } from './params';
 import { formatCameras, parseCameras } from './cameras';
 import { camerasIn, type CameraHandle, type CameraPosition } from '../scene/cameraHub';
+import { EditHistory } from './history';
+import { sameData } from './memo';
 import { ChapterPlayer } from './player';
 import { nudged, pressParamPlay, runParamPlay, type ParamPlay, type ParamRange } from './play';
 import type { Quat } from '../math/quaternion';
@@ -61,6 +63,13 @@ export interface MountedChapter {
   reset(): void;
   /** The chapter's defaults, cameras included. */
   resetDefaults(): void;
+  /** Ctrl+Z / Ctrl+Shift+Z: a step back or forward through the student's changes. */
+  undo(): void;
+  redo(): void;
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+  /** Told whenever the student's changes (and so canUndo, canRedo) change; returns how to stop listening. */
+  onEdit(listener: () => void): () => void;
   /** `cam=` for the cameras now (views at their own start left out), or null. */
   cameras(): string | null;
   dispose(): void;
@@ -139,6 +148,19 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     if (dirty) redraw();
     if (more) requestFrame();
   }
+
+  // Undo: the URL's part of the state before each of the student's changes (the embed's view switch is not one).
+  const history = new EditHistory<State>({ limit: 100, mergeMs: 1000 });
+  const editKeys = [...urlKeys].filter((key) => key !== 'view');
+  const editListeners = new Set<() => void>();
+  const edited = () => editListeners.forEach((listener) => listener());
+  const snapshot = (): State => Object.fromEntries(editKeys.map((key) => [key, state[key]]));
+  const travel = (next: State | null) => {
+    if (!next) return;
+    player.stop();
+    update(next);
+    edited();
+  };
 
   function update(patch: State) {
     if (disposed) return;
@@ -222,7 +244,10 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     update,
     input(patch) {
       player.stop();
+      const changed = editKeys.filter((key) => key in patch && !sameData(patch[key], state[key]));
+      if (changed.length > 0) history.record(snapshot(), changed, performance.now());
       update(patch);
+      if (changed.length > 0) edited();
     },
     player: {
       play: (...args) => player.play(...args),
@@ -430,7 +455,10 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const tParam = specs.find((spec) => spec.key === 't' && spec.kind === 'number');
   const restore = (next: State, cameras: ReadonlyMap<string, CameraPosition>) => {
     player.stop();
+    // A reset is a change the student can take back.
+    history.record(snapshot(), editKeys, performance.now());
     update(next);
+    edited();
     setCameras(cameras);
     options.onCamera();
   };
@@ -451,6 +479,18 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       restore(withLocal({ ...defaults, view: state.view }), new Map());
     },
     cameras: () => cameraParam(cameraViews),
+    undo: () => travel(history.undo(snapshot())),
+    redo: () => travel(history.redo(snapshot())),
+    get canUndo() {
+      return history.canUndo;
+    },
+    get canRedo() {
+      return history.canRedo;
+    },
+    onEdit(listener) {
+      editListeners.add(listener);
+      return () => editListeners.delete(listener);
+    },
     dispose() {
       player.stop();
       disposed = true;
@@ -458,6 +498,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       observer.disconnect();
       document.removeEventListener('visibilitychange', onVisibility);
       for (const dispose of cleanups.reverse()) dispose();
+      editListeners.clear();
       root.remove();
     },
   };

@@ -362,6 +362,8 @@ const SHELL_BUTTONS: readonly string[] = [
   'tools.presentOff',
   'tools.keys',
   'tools.reset',
+  'tools.undo',
+  'tools.redo',
   'tools.fullscreen',
   'tools.exitFullscreen',
   'code.copy',
