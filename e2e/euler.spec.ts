@@ -82,6 +82,15 @@ test('the lecture URL shows the slide matrix and its three factors · moving a s
     await typeInto(page, field, '30');
     await expect(page.locator('[data-field="y"] .field-error')).toBeHidden();
     await expect.poll(async () => (await chapterState<{ y: number }>(page)).y).toBe(30);
+    // An exact form applies; π is for radians, and this field says it is in degrees.
+    await typeInto(page, field, '135/2');
+    await expect.poll(async () => (await chapterState<{ y: number }>(page)).y).toBe(67.5);
+    await expect(field).toHaveValue('67.50');
+    await typeInto(page, field, 'π/4');
+    await expect(page.locator('[data-field="y"] .field-error')).toHaveText(
+      'This field is in degrees: type 45, not π/4. Kept 67.50.',
+    );
+    expect((await chapterState<{ y: number }>(page)).y).toBe(67.5);
   });
   await test.step('the order matters: a second teapot in order yxz has another matrix, and the order can be changed', async () => {
     await remount(page, LECTURE);

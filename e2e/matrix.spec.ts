@@ -274,6 +274,14 @@ test('#/matrix?q=… shows the lecture’s matrix with its numbers, the steps, a
     await expect.poll(async () => (await hashParams(page)).has('m')).toBe(false);
     await expect(page.locator('.typed-message')).toBeHidden();
     await expect(page.locator('input[data-entry="11"]')).toHaveValue('0.353553');
+    // The lecture's exact forms, typed key by key: 45° about z as √2/2 and −√2/2.
+    const [c, s] = ['√2/2', '√2/2'];
+    await typeMatrix(page, [c, `−${s}`, 0, s, c, 0, 0, 0, 1]);
+    await expect(page.locator('.typed-message')).toContainText('Applied: a rotation');
+    await expect
+      .poll(async () => (await hashParams(page)).get('m'))
+      .toBe('0.707107,-0.707107,0,0.707107,0.707107,0,0,0,1');
+    expect((await chapterState<MatrixState>(page)).q).toEqual({ x: 0, y: 0, z: 0.382683, w: 0.92388 });
   });
 });
 

@@ -8,7 +8,8 @@
  * use quatEditor.ts.
  */
 import type { Translate } from '../i18n';
-import { formatUrlNumber, parseNumber, type Range } from '../app/params';
+import { typedNumber } from '../app/exact';
+import { formatUrlNumber, type Range } from '../app/params';
 import { QUAT_COMPONENTS } from '../math/algebra';
 import type { Quat } from '../math/quaternion';
 import { el, nextId } from './dom';
@@ -109,7 +110,7 @@ export function createGeneralQuatEditor({
   function read(field: (typeof fields)[number]): { value: number } | { problem: string } {
     const text = field.input.value;
     if (text.trim() === '') return { problem: t('gquat.empty', { field: field.label }) };
-    const parsed = parseNumber(text);
+    const parsed = typedNumber(text);
     if (parsed === null) {
       const echo = text.length > MAX_ECHO ? `${text.slice(0, MAX_ECHO)}…` : text;
       return { problem: t('gquat.notNumber', { field: field.label, text: echo }) };

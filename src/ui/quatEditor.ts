@@ -6,7 +6,7 @@
  * value stays. Used wherever the student chooses an orientation.
  */
 import type { Translate } from '../i18n';
-import { parseNumber } from '../app/params';
+import { typedNumber } from '../app/exact';
 import { anglesToDegrees, anglesToRadians, eulerToQuat, quatToEuler } from '../math/euler';
 import { degToRad, radToDeg } from '../math/vector';
 import { fromAxisAngle, norm, quat, toAxisAngle, type Quat } from '../math/quaternion';
@@ -100,8 +100,8 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   let componentsEdited = false;
   const fromAxisFields = () => {
     if (!axisEdited) return;
-    const [ax, ay, az] = axisFields.map((f) => parseNumber(f.input.value));
-    const angle = parseNumber(angleField.input.value);
+    const [ax, ay, az] = axisFields.map((f) => typedNumber(f.input.value));
+    const angle = typedNumber(angleField.input.value);
     if (ax == null || ay == null || az == null || angle == null)
       return ((message.textContent = t('quat.notNumbers')), undefined);
     if (Math.hypot(ax, ay, az) < 1e-12) return ((message.textContent = t('quat.zeroAxis')), undefined);
@@ -129,7 +129,7 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
   componentPane.append(el('div', { className: 'quat-fields' }, ...componentFields.map((f) => f.wrap)), applyComponents);
   const fromComponents = () => {
     if (!componentsEdited) return;
-    const c = componentFields.map((f) => parseNumber(f.input.value));
+    const c = componentFields.map((f) => typedNumber(f.input.value));
     if (c.some((v) => v === null)) return ((message.textContent = t('quat.notNumbers')), undefined);
     const q = quat(c[0]!, c[1]!, c[2]!, c[3]!);
     const n = norm(q);

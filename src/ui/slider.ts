@@ -6,7 +6,8 @@
  * values has a ± button: a phone's decimal keypad (iOS) has no minus key.
  */
 import type { Translate } from '../i18n';
-import { EULER_ANGLE_RANGE, parseNumber } from '../app/params';
+import { parseTyped } from '../app/exact';
+import { EULER_ANGLE_RANGE } from '../app/params';
 import { el, nextId } from './dom';
 import { fmt } from './format';
 import './slider.css';
@@ -91,11 +92,12 @@ export function createSlider(
     setError(`${message} ${t('field.keptValue', { value: fmt(value, decimals) })}`);
   };
   const fromField = (commit: boolean) => {
-    const parsed = parseNumber(number.value);
-    if (parsed === null) {
-      if (commit) reject(t('field.invalidNumber'));
+    const typed = parseTyped(number.value);
+    if ('error' in typed) {
+      if (commit) reject(t(typed.error === 'pi' ? 'field.piDegrees' : 'field.invalidNumber'));
       return;
     }
+    const parsed = typed.value;
     if (parsed < spec.min || parsed > spec.max) {
       if (commit) reject(t('field.outOfRange', { min: spec.min, max: spec.max }));
       return;

@@ -6,7 +6,7 @@
  * value stays.
  */
 import type { Translate } from '../i18n';
-import { parseNumber } from '../app/params';
+import { typedNumber } from '../app/exact';
 import { el, nextId } from './dom';
 import './stepper.css';
 
@@ -83,7 +83,7 @@ export function createStepper(
     onChange(v);
   };
   input.addEventListener('change', () => {
-    const parsed = parseNumber(input.value);
+    const parsed = typedNumber(input.value);
     const kept = t('field.keptValue', { value });
     if (parsed === null) setError(`${t('field.invalidNumber')} ${kept}`);
     else if (!Number.isInteger(parsed)) setError(`${spec.wholeNumber} ${kept}`);

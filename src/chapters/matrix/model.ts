@@ -13,7 +13,8 @@
  * src/math (m21 of a Mat4 is `m[4 * 1 + 0]`).
  */
 import type { KitOf } from '../../app/chapter';
-import { enumParam, numberParam, numbersParam, parseNumber, quatParam, type StateOf } from '../../app/params';
+import { typedNumber } from '../../app/exact';
+import { enumParam, numberParam, numbersParam, quatParam, type StateOf } from '../../app/params';
 import { anglesToRadians, eulerToQuat } from '../../math/euler';
 import {
   checkRotation,
@@ -434,14 +435,14 @@ export function checkTypedMatrix(values: readonly number[]): TypedMatrix {
 }
 
 /**
- * Parses nine typed texts (row by row) strictly, rounds them to the
+ * Parses nine typed texts (row by row: decimals or exact forms such as √2/2), rounds them to the
  * MATRIX_DECIMALS the URL keeps (so a reload shows the same), then checks
  * them; the first text that is not a number is named.
  */
 export function parseTypedMatrix(texts: readonly string[]): TypedMatrix {
   const values: number[] = [];
   for (let k = 0; k < 9; k++) {
-    const value = parseNumber(texts[k] ?? '');
+    const value = typedNumber(texts[k] ?? '');
     if (value === null) return { kind: 'notNumber', row: Math.floor(k / 3) + 1, col: (k % 3) + 1 };
     values.push(value);
   }

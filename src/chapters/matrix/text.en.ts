@@ -29,7 +29,7 @@ const en = {
 
   'matrix.typed.heading': 'Type a 3×3 matrix',
   'matrix.typed.hint':
-    'Nine numbers, row by row. A rotation has orthonormal rows and determinant +1. Numbers copied with the 4 decimals the page prints are close enough: they are corrected to the nearest rotation.',
+    'Nine numbers, row by row. A rotation has orthonormal rows and determinant +1. Numbers copied with the 4 decimals the page prints are close enough: they are corrected to the nearest rotation. Exact forms such as √2/2 and 1/3 may be typed too.',
   'matrix.typed.entry': 'Row {row}, column {col}',
   'matrix.typed.apply': 'Apply matrix',
   'matrix.typed.reset': 'Show the current matrix',

@@ -7,7 +7,7 @@
  * good vector stays and comes back into the fields. A field with focus is
  * never rewritten, so a number typed key by key keeps its digits.
  */
-import { parseNumber } from '../../app/params';
+import { typedNumber } from '../../app/exact';
 import type { Vec3 } from '../../math/quaternion';
 import { el, nextId } from '../../ui/dom';
 import { fmt, fmtVec } from '../../ui/format';
@@ -86,7 +86,7 @@ export function vectorFields(kit: RotationKit, container: HTMLElement, spec: Vec
   /** The vector the fields hold, or why it cannot be used. */
   const read = (): { vector: Vec3 } | { problem: string } => {
     const now = current();
-    const [x, y, z] = inputs.map((input, i) => (typed.has(i) ? parseNumber(input.value) : now[COMPONENTS[i]!]));
+    const [x, y, z] = inputs.map((input, i) => (typed.has(i) ? typedNumber(input.value) : now[COMPONENTS[i]!]));
     if (x == null || y == null || z == null) return { problem: t('rotation.error.number') };
     const vector = { x, y, z };
     const problem = spec.refuse(vector);
