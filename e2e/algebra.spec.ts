@@ -129,6 +129,18 @@ test('the table: ij = k with the arrows, ji = −k against them, by click and by
     );
     await expect(page.locator('[data-action="normalize-p"]')).toBeDisabled();
     expect(await numbersOf(page, 'compare', 'pq-entry')).toEqual(['0.0000', '0.0000', '0.0000', '0.0000']);
+
+    // The trap of the classroom trial: typed components no longer wait silently for Apply. While typed they say
+    // they are pending; Tab to the next component keeps waiting; leaving the four applies them.
+    await typeInto(page, field(page, 'p', 'x'), '3', { enter: false });
+    await expect(message(page, 'p')).toHaveText('Not applied yet: press Enter, or leave these fields.');
+    await expect(page.locator('.general-quat[data-quat="p"]')).toHaveAttribute('data-pending', 'true');
+    await page.keyboard.press('Tab');
+    expect((await chapterState<AlgebraState>(page)).p).toEqual({ x: 0, y: 0, z: 0, w: 0 });
+    await field(page, 'q', 'x').focus();
+    await expect.poll(async () => (await hashParams(page)).get('p')).toBe('3,0,0,0');
+    await expect(message(page, 'p')).toHaveText('');
+    await expect(page.locator('.general-quat[data-quat="p"]')).not.toHaveAttribute('data-pending', 'true');
   });
 });
 

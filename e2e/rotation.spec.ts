@@ -96,16 +96,18 @@ test('the brief’s link: 90° about z gives q = (0, 0, 0.7071, 0.7071) and turn
     expect(await texNumbers(page, 'q', 'qu', ['x', 'y', 'z'])).toEqual(['0.0000', '0.0000', '1.0000']);
     await expect(page.locator('[data-formula="q"] .katex-html .q-length')).toHaveText('2.0000');
 
+    // What is not good yet stays in the field as typed, with its message; the last good axis stays in use.
     const kept = 'Kept (0.0000, 0.0000, 2.0000).';
     await typeInto(page, z, '0');
     await expect(error).toHaveText(
       `An axis of length 0 points nowhere, and it cannot be divided by its length. ${kept}`,
     );
-    await expect(z).toHaveValue('2.0000');
+    await expect(z).toHaveValue('0');
+    await expect(page.locator('fieldset[data-vector="axis"]')).toHaveAttribute('data-pending', 'true');
     for (const bad of ['abc', 'NaN']) {
       await typeInto(page, z, bad);
       await expect(error).toHaveText(`Type a number in each of the three fields. ${kept}`);
-      await expect(z).toHaveValue('2.0000');
+      await expect(z).toHaveValue(bad);
     }
     await emptyField(page, z);
     await expect(error).toHaveText(`Type a number in each of the three fields. ${kept}`);
@@ -118,6 +120,27 @@ test('the brief’s link: 90° about z gives q = (0, 0, 0.7071, 0.7071) and turn
     await expect(error).toBeHidden();
     await expect(readout(page, 'result')).toHaveText('p′ = (0.0000, 0.0000, -1.0000)');
     await expect.poll(async () => (await hashParams(page)).get('axis')).toBe('0,2,0');
+    await expect(page.locator('fieldset[data-vector="axis"]')).not.toHaveAttribute('data-pending', 'true');
+
+    // The trap of the classroom trial: from (1, 0, 0), the axis typed 0, 0, 1 field by field, Tab between them, is
+    // (0, 0, 1) — the zero axis on the way stays as typed instead of taking the fields back to (1, 0, 0).
+    await remount(page, './#/rotation?axis=1,0,0&angle=90&lang=en');
+    await field(page, 'axis', 'x').click();
+    await page.keyboard.press('Control+A');
+    for (const [component, text] of [
+      ['x', '0'],
+      ['y', '0'],
+      ['z', '1'],
+    ] as const) {
+      const input = field(page, 'axis', component);
+      await input.focus();
+      await page.keyboard.press('Control+A');
+      await page.keyboard.type(text);
+      await expect(input).toHaveValue(text);
+    }
+    await page.keyboard.press('Tab');
+    await expect.poll(async () => (await state(page)).axis).toEqual({ x: 0, y: 0, z: 1 });
+    await expect(error).toBeHidden();
   });
   await test.step('p is typed component by component; out of range, zero or not a number it keeps the last good p', async () => {
     await remount(page, EXAMPLE);

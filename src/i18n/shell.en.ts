@@ -68,6 +68,7 @@ export const shellEn = {
     'This view needs WebGL, which this browser or device does not offer. The numbers and formulas beside it still work.',
   'webgl.lost': 'The 3D view lost its graphics context. It comes back by itself when the browser allows.',
   'field.invalidNumber': 'Type a number.',
+  'field.pending': 'Not applied yet: press Enter, or leave these fields.',
   'field.piDegrees': 'This field is in degrees: type 45, not π/4.',
   'field.outOfRange': 'Use a value from {min} to {max}.',
   'field.keptValue': 'Kept {value}.',

@@ -71,6 +71,7 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
     '이 화면은 WebGL이 필요한데, 지금 브라우저나 기기에서는 쓸 수 없습니다. 옆의 숫자와 수식은 그대로 동작합니다.',
   'webgl.lost': '3D 화면의 그래픽 컨텍스트가 끊어졌습니다. 브라우저가 허용하면 저절로 다시 나타납니다.',
   'field.invalidNumber': '숫자를 입력하십시오.',
+  'field.pending': '아직 적용하지 않았습니다. 엔터 키를 누르거나 이 칸들을 벗어나십시오.',
   'field.piDegrees': '이 칸은 도 단위입니다. π/4 대신 45처럼 입력하십시오.',
   'field.outOfRange': '{min}부터 {max}까지의 값을 입력하십시오.',
   'field.keptValue': '값을 그대로 둡니다: {value}.',

@@ -1,11 +1,12 @@
 /**
  * An editor for a general quaternion: any four numbers in a range, not
  * normalized, the zero quaternion included (it is a number, only no
- * rotation). Four labelled fields, applied together by Apply or Enter (not on
- * leaving a field, so Tab moves on to the next component). A field that is
+ * rotation). Four labelled fields under the field rule (typedGroup.ts): they
+ * apply together on Enter, Apply or leaving the four (Tab moves on to the next
+ * component without applying), and say so while they wait. A field that is
  * empty, not a number or out of range is named in a message and marked
- * invalid, and the last good value stays. For a unit quaternion (a rotation)
- * use quatEditor.ts.
+ * invalid, keeps what was typed, and the last good value stays in use. For a
+ * unit quaternion (a rotation) use quatEditor.ts.
  */
 import type { Translate } from '../i18n';
 import { typedNumber } from '../app/exact';
@@ -15,6 +16,7 @@ import type { Quat } from '../math/quaternion';
 import { el, nextId } from './dom';
 import { fmtQuat } from './format';
 import { createSignFlip } from './slider';
+import { typedGroup } from './typedGroup';
 
 /** Longest typed text echoed back in a message. */
 const MAX_ECHO = 20;
@@ -45,9 +47,6 @@ export function createGeneralQuatEditor({
   onChange,
 }: GeneralQuatEditorOptions): GeneralQuatEditor {
   let current = value;
-  // A field typed in since the value was last shown: Apply takes the fields only then, so that a field
-  // merely showing the value (to `decimals`) never replaces the exact value it shows.
-  let edited = false;
   const id = nextId(`gquat-${name}`);
   const root = el('fieldset', { className: 'quat-editor general-quat', 'data-quat': name });
   root.append(el('legend', { text: t('quat.legend', { name }) }));
@@ -69,7 +68,7 @@ export function createGeneralQuatEditor({
       'aria-describedby': message.id,
     });
     const label = `${name}_${component}`;
-    // ± counts as typing in the field: the four apply together, by Apply or Enter.
+    // ± counts as typing in the field: the four apply together, as typed ones do.
     const flip =
       range.min < 0 ? createSignFlip(input, t, () => input.dispatchEvent(new Event('input', { bubbles: true }))) : '';
     const wrap = el(
@@ -122,49 +121,49 @@ export function createGeneralQuatEditor({
     return { value: Number(written(parsed)) };
   }
 
-  function fromFields() {
-    if (!edited) return;
-    const read4 = fields.map((f) => ({ f, result: read(f) }));
-    const problems = read4.flatMap(({ f, result }) => {
-      markInvalid(f, 'problem' in result);
-      return 'problem' in result ? [result.problem] : [];
-    });
-    if (problems.length > 0) {
-      message.textContent = `${problems.join(' ')} ${t('gquat.kept', { name, value: fmtQuat(current) })}`;
-      return;
-    }
-    const [x, y, z, w] = read4.map(({ result }) => (result as { value: number }).value) as [
-      number,
-      number,
-      number,
-      number,
-    ];
-    current = { x, y, z, w };
-    edited = false;
-    message.textContent = '';
-    show();
-    onChange(current);
-  }
-
-  apply.addEventListener('click', fromFields);
-  for (const f of fields) {
-    f.input.addEventListener('input', () => (edited = true));
-    f.input.addEventListener('keydown', (event) => {
-      if (event.key === 'Enter') fromFields();
-    });
+  // The fields apply only when typed in (typedGroup's `edited`), so that a field merely showing the value (to
+  // `decimals`) never replaces the exact value it shows.
+  const group = typedGroup<Quat>({
+    root,
+    inputs: fields.map((f) => f.input),
+    t,
+    message,
+    read: () => {
+      const read4 = fields.map((f) => ({ f, result: read(f) }));
+      const problems = read4.flatMap(({ f, result }) => {
+        markInvalid(f, 'problem' in result);
+        return 'problem' in result ? [result.problem] : [];
+      });
+      if (problems.length > 0) return { problem: problems.join(' ') };
+      const [x, y, z, w] = read4.map(({ result }) => (result as { value: number }).value) as [
+        number,
+        number,
+        number,
+        number,
+      ];
+      return { value: { x, y, z, w } };
+    },
+    apply: (q) => {
+      current = q;
+      show();
+      onChange(current);
+    },
+    kept: () => t('gquat.kept', { name, value: fmtQuat(current) }),
+  });
+  apply.addEventListener('click', () => group.commit());
+  for (const f of fields)
     f.input.addEventListener('blur', () => {
-      if (!pendingShow || edited) return;
+      if (!pendingShow || group.edited) return;
       pendingShow = false;
       show();
     });
-  }
   show();
 
   return {
     element: root,
     set(q) {
       current = q;
-      edited = false;
+      group.settle();
       message.textContent = '';
       show();
     },

@@ -1,9 +1,11 @@
 /**
  * A quaternion editor: set a unit quaternion by Euler angles (order xyz, the
  * lecture's reading), by axis and angle, or by typing its four components.
- * Typed components are normalized with a note saying so; a zero or
- * non-finite quaternion, or a zero axis, gets a message and the last good
- * value stays. Used wherever the student chooses an orientation.
+ * The typed panes follow the field rule (typedGroup.ts): they apply on Enter,
+ * Apply or leaving the pane, and say so while they wait. Typed components are
+ * normalized with a note saying so; a zero or non-finite quaternion, or a zero
+ * axis, gets a message, the fields keep what was typed, and the last good
+ * value stays in use. Used wherever the student chooses an orientation.
  */
 import type { Translate } from '../i18n';
 import { typedNumber } from '../app/exact';
@@ -14,6 +16,7 @@ import { el, nextId } from './dom';
 import { fmt } from './format';
 import { createSegmented } from './segmented';
 import { createSignFlip, createSliders, eulerAngleSliderSpecs } from './slider';
+import { typedGroup } from './typedGroup';
 
 export type QuatEditMode = 'euler' | 'axis' | 'components';
 /** Components typed within this of unit length are taken as they are (the 4 shown decimals). */
@@ -93,27 +96,25 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     el('div', { className: 'quat-fields' }, ...axisFields.map((f) => f.wrap), angleField.wrap),
     applyAxis,
   );
-  // Typed fields apply together, on Apply or Enter (not on leaving a field, so Tab moves on to the
-  // next component without rewriting the others). Fields merely showing the current value (rounded
-  // to 4 decimals) are not applied again, or the note and the exact value would be lost.
-  let axisEdited = false;
-  let componentsEdited = false;
-  const fromAxisFields = () => {
-    if (!axisEdited) return;
-    const [ax, ay, az] = axisFields.map((f) => typedNumber(f.input.value));
-    const angle = typedNumber(angleField.input.value);
-    if (ax == null || ay == null || az == null || angle == null)
-      return ((message.textContent = t('quat.notNumbers')), undefined);
-    if (Math.hypot(ax, ay, az) < 1e-12) return ((message.textContent = t('quat.zeroAxis')), undefined);
-    if (Math.abs(angle) > 720) return ((message.textContent = t('quat.angleRange')), undefined);
-    axisEdited = false;
-    commit(fromAxisAngle({ x: ax, y: ay, z: az }, degToRad(angle)));
-  };
-  applyAxis.addEventListener('click', fromAxisFields);
-  for (const f of [...axisFields, angleField]) {
-    f.input.addEventListener('input', () => (axisEdited = true));
-    f.input.addEventListener('keydown', (e) => e.key === 'Enter' && fromAxisFields());
-  }
+  // Typed fields apply together (typedGroup): Tab moves on to the next field without rewriting the others,
+  // and fields merely showing the current value (rounded to 4 decimals) are not applied again, or the note and
+  // the exact value would be lost.
+  const axisGroup = typedGroup<Quat>({
+    root: axisPane,
+    inputs: [...axisFields, angleField].map((f) => f.input),
+    t,
+    message,
+    read: () => {
+      const [ax, ay, az] = axisFields.map((f) => typedNumber(f.input.value));
+      const angle = typedNumber(angleField.input.value);
+      if (ax == null || ay == null || az == null || angle == null) return { problem: t('quat.notNumbers') };
+      if (Math.hypot(ax, ay, az) < 1e-12) return { problem: t('quat.zeroAxis') };
+      if (Math.abs(angle) > 720) return { problem: t('quat.angleRange') };
+      return { value: fromAxisAngle({ x: ax, y: ay, z: az }, degToRad(angle)) };
+    },
+    apply: (q) => commit(q),
+  });
+  applyAxis.addEventListener('click', () => axisGroup.commit());
 
   // Components, normalized with a note.
   const componentPane = el('div', { className: 'quat-pane', 'data-pane': 'components' });
@@ -127,22 +128,23 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     'data-action': 'apply-components',
   });
   componentPane.append(el('div', { className: 'quat-fields' }, ...componentFields.map((f) => f.wrap)), applyComponents);
-  const fromComponents = () => {
-    if (!componentsEdited) return;
-    const c = componentFields.map((f) => typedNumber(f.input.value));
-    if (c.some((v) => v === null)) return ((message.textContent = t('quat.notNumbers')), undefined);
-    const q = quat(c[0]!, c[1]!, c[2]!, c[3]!);
-    const n = norm(q);
-    if (!(n > 1e-12) || !Number.isFinite(n)) return ((message.textContent = t('quat.zero')), undefined);
-    const unit = quat(q.x / n, q.y / n, q.z / n, q.w / n);
-    componentsEdited = false;
-    commit(unit, Math.abs(n - 1) > UNIT_NOTE_TOLERANCE ? t('quat.normalized', { norm: fmt(n) }) : null);
-  };
-  applyComponents.addEventListener('click', fromComponents);
-  for (const f of componentFields) {
-    f.input.addEventListener('input', () => (componentsEdited = true));
-    f.input.addEventListener('keydown', (e) => e.key === 'Enter' && fromComponents());
-  }
+  const componentGroup = typedGroup<{ readonly unit: Quat; readonly norm: number }>({
+    root: componentPane,
+    inputs: componentFields.map((f) => f.input),
+    t,
+    message,
+    read: () => {
+      const c = componentFields.map((f) => typedNumber(f.input.value));
+      if (c.some((v) => v === null)) return { problem: t('quat.notNumbers') };
+      const q = quat(c[0]!, c[1]!, c[2]!, c[3]!);
+      const n = norm(q);
+      if (!(n > 1e-12) || !Number.isFinite(n)) return { problem: t('quat.zero') };
+      return { value: { unit: quat(q.x / n, q.y / n, q.z / n, q.w / n), norm: n } };
+    },
+    apply: ({ unit, norm: n }) =>
+      commit(unit, Math.abs(n - 1) > UNIT_NOTE_TOLERANCE ? t('quat.normalized', { norm: fmt(n) }) : null),
+  });
+  applyComponents.addEventListener('click', () => componentGroup.commit());
 
   root.append(modes.element, eulerPane, axisPane, componentPane, message);
 
@@ -178,6 +180,8 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     set(q) {
       current = q;
       message.textContent = '';
+      axisGroup.settle();
+      componentGroup.settle();
       refresh('none');
     },
   };

@@ -1,17 +1,19 @@
 /**
  * Three number fields bound to a vector of the state (the axis u, p, the
- * axis u_r), generated from a spec as the kit's sliders are. A value is taken
- * live while it is typed, whenever all three fields read as a vector the spec
- * accepts; Enter or leaving a field commits it, and a bad entry (text, empty,
- * NaN, a zero axis, a component out of range) gets its message while the last
- * good vector stays and comes back into the fields. A field with focus is
- * never rewritten, so a number typed key by key keeps its digits.
+ * axis u_r), generated from a spec as the kit's sliders are, under the field
+ * rule (ui/typedGroup.ts): a value is taken live while it is typed, whenever
+ * all three fields read as a vector the spec accepts; Enter or leaving the
+ * three fields commits it. A vector that is not good yet (text, empty, NaN, a
+ * zero axis half way through typing 0, 0, 1, a component out of range) gets
+ * its message and stays in the fields as typed, while the last good vector
+ * stays in use. A field with focus is never rewritten.
  */
 import { typedNumber } from '../../app/exact';
 import type { Vec3 } from '../../math/quaternion';
 import { el, nextId } from '../../ui/dom';
 import { fmt, fmtVec } from '../../ui/format';
 import { createSignFlip } from '../../ui/slider';
+import { typedGroup } from '../../ui/typedGroup';
 import type { RotationKit, VectorKey } from './model';
 
 const COMPONENTS = ['x', 'y', 'z'] as const;
@@ -72,10 +74,6 @@ export function vectorFields(kit: RotationKit, container: HTMLElement, spec: Vec
   container.append(fieldset);
 
   const current = () => kit.state[spec.key];
-  const setError = (message: string | null) => {
-    error.textContent = message ?? '';
-    for (const input of inputs) input.toggleAttribute('aria-invalid', message !== null);
-  };
   const show = (v: Vec3, all = false) => {
     inputs.forEach((input, i) => {
       if (all || document.activeElement !== input) input.value = fmt(v[COMPONENTS[i]!]);
@@ -83,65 +81,46 @@ export function vectorFields(kit: RotationKit, container: HTMLElement, spec: Vec
   };
   // Fields typed in since the last commit; the others stand for the state's own numbers, not their 4 shown decimals.
   const typed = new Set<number>();
-  /** The vector the fields hold, or why it cannot be used. */
-  const read = (): { vector: Vec3 } | { problem: string } => {
-    const now = current();
-    const [x, y, z] = inputs.map((input, i) => (typed.has(i) ? typedNumber(input.value) : now[COMPONENTS[i]!]));
-    if (x == null || y == null || z == null) return { problem: t('rotation.error.number') };
-    const vector = { x, y, z };
-    const problem = spec.refuse(vector);
-    return problem === null ? { vector } : { problem };
-  };
+  inputs.forEach((input, i) => input.addEventListener('input', () => typed.add(i)));
   // The last vector these fields put in the state: a redraw showing it is not news from elsewhere.
   let sent: Vec3 | null = null;
-  const send = (vector: Vec3) => {
-    sent = vector;
-    kit.input({ [spec.key]: vector });
-  };
-
-  // The vector when the student started typing: a rejected entry goes back to it as a whole.
-  let beforeTyping = current();
-  inputs.forEach((input, i) => {
-    input.addEventListener('focus', () => {
-      if (typed.size === 0) beforeTyping = current();
-    });
-    input.addEventListener('input', () => {
-      typed.add(i);
-      const got = read();
-      if ('vector' in got) {
-        setError(null);
-        send(got.vector);
-      }
-    });
-    input.addEventListener('change', () => {
-      if (typed.size === 0) return;
-      const got = read();
+  const group = typedGroup<Vec3>({
+    root: fieldset,
+    inputs,
+    t,
+    live: true,
+    message: error,
+    read: () => {
+      const now = current();
+      const [x, y, z] = inputs.map((input, i) => (typed.has(i) ? typedNumber(input.value) : now[COMPONENTS[i]!]));
+      if (x == null || y == null || z == null) return { problem: t('rotation.error.number') };
+      const vector = { x, y, z };
+      const problem = spec.refuse(vector);
+      return problem === null ? { value: vector } : { problem };
+    },
+    apply: (vector, committed) => {
+      sent = vector;
+      kit.input({ [spec.key]: vector });
+      if (!committed) return;
       typed.clear();
-      if ('vector' in got) {
-        setError(null);
-        send(got.vector);
-        beforeTyping = got.vector;
-        show(got.vector, true);
-        return;
-      }
-      if (current() !== beforeTyping) send(beforeTyping);
-      show(beforeTyping, true);
-      setError(`${got.problem} ${t('rotation.error.kept', { value: fmtVec(beforeTyping) })}`);
-    });
+      show(vector, true);
+    },
+    kept: () => t('rotation.error.kept', { value: fmtVec(current()) }),
+    invalid: (problem) => inputs.forEach((input) => input.toggleAttribute('aria-invalid', problem)),
   });
 
   let drawn: Vec3 | null = null;
   kit.draw((_model, state) => {
     const v = state[spec.key];
     if (v === drawn) return;
-    // A vector from elsewhere (a drag, a preset, a link) is shown, and a message about an older entry goes.
+    // A vector from elsewhere (a drag, a preset, a link, an undo) is shown, and a message about an older entry goes.
     if (v !== sent) {
-      setError(null);
+      error.textContent = '';
       typed.clear();
-      beforeTyping = v;
+      group.settle();
     }
-    drawn = v;
     show(v);
+    drawn = v;
   });
   return fieldset;
 }
