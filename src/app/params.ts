@@ -7,7 +7,8 @@
  * Notice, which the shell shows in a `role="status"` element and uses to
  * rewrite the URL to the values actually in use.
  */
-import { quat, norm, type Quat, type Vec3 } from '../math/quaternion';
+import { quat, norm, type Quat } from '../math/quaternion';
+import { lengthVec3, type Vec3 } from '../math/vector';
 
 export interface NumberParam<K extends string = string, D extends number | null = number> {
   readonly kind: 'number';
@@ -355,7 +356,7 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
       if (!c) return { value: spec.default, notice: 'invalid' };
       const { values, clamped } = clampAll(c, () => spec.range);
       const v: Vec3 = { x: values[0]!, y: values[1]!, z: values[2]! };
-      if (spec.nonZero && Math.hypot(v.x, v.y, v.z) < 1e-12) return { value: spec.default, notice: 'invalid' };
+      if (spec.nonZero && lengthVec3(v) < 1e-12) return { value: spec.default, notice: 'invalid' };
       return clamped ? { value: v, notice: 'clamped' } : { value: v };
     }
     case 'numbers': {

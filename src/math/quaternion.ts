@@ -388,10 +388,19 @@ export function lerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): 
  * through 0 (p = −q the long way, at t = ½).
  */
 export function nlerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): Quat {
+  const r = nlerpOrNull(p, q, t, opts);
+  if (!r) throw new RangeError('nlerp: the chord passes through zero (p = −q, t = ½), which has no direction');
+  return r;
+}
+
+/**
+ * nlerp, or null where the chord passes through 0 (p = −q the long way, at t = ½) and has no direction to
+ * normalize: for code that draws every t and leaves that one out, without an exception for control flow.
+ */
+export function nlerpOrNull(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): Quat | null {
   const r = lerp(p, q, t, opts);
   const n2 = dot(r, r);
-  if (!(n2 > 0)) throw new RangeError('nlerp: the chord passes through zero (p = −q, t = ½), which has no direction');
-  return scale(r, 1 / Math.sqrt(n2));
+  return n2 > 0 ? scale(r, 1 / Math.sqrt(n2)) : null;
 }
 
 /**

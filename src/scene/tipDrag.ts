@@ -6,7 +6,7 @@
  * orbits as usual. Our Vec3 in and out; the three.js camera stays in here.
  */
 import { Raycaster, Vector2, Vector3 } from 'three';
-import type { Vec3 } from '../math/quaternion';
+import { addVec3, dotVec3, lengthVec3, normalizeVec3, scaleVec3, subVec3, type Vec3 } from '../math/vector';
 import type { View } from './viewport';
 
 /** How far from the tip (CSS pixels) a press still grabs it: a fingertip's width. */
@@ -19,9 +19,8 @@ export interface TipDragOptions {
   readonly onDrag: (tip: Vec3) => void;
 }
 
-const dot = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
-const along = (o: Vec3, d: Vec3, t: number): Vec3 => ({ x: o.x + t * d.x, y: o.y + t * d.y, z: o.z + t * d.z });
-const distance2 = (a: Vec3, b: Vec3) => (a.x - b.x) ** 2 + (a.y - b.y) ** 2 + (a.z - b.z) ** 2;
+const along = (o: Vec3, d: Vec3, t: number): Vec3 => addVec3(o, scaleVec3(d, t));
+const distance2 = (a: Vec3, b: Vec3) => dotVec3(subVec3(a, b), subVec3(a, b));
 
 /**
  * Where the ray `origin + t·direction` (t ≥ 0) meets the sphere of `radius`
@@ -32,20 +31,18 @@ const distance2 = (a: Vec3, b: Vec3) => (a.x - b.x) ** 2 + (a.y - b.y) ** 2 + (a
  * a ray with no direction (zero or not finite) or a sphere of no radius.
  */
 export function pointOnSphere(origin: Vec3, direction: Vec3, radius: number, near: Vec3): Vec3 | null {
-  const n = Math.hypot(direction.x, direction.y, direction.z);
-  if (!(n > 0) || !(radius > 0)) return null;
-  const d = { x: direction.x / n, y: direction.y / n, z: direction.z / n };
-  const b = dot(origin, d);
-  const disc = b * b - (dot(origin, origin) - radius * radius);
+  const d = normalizeVec3(direction);
+  if (!d || !(radius > 0)) return null;
+  const b = dotVec3(origin, d);
+  const disc = b * b - (dotVec3(origin, origin) - radius * radius);
   if (disc >= 0) {
     const root = Math.sqrt(disc);
     const hits = [-b - root, -b + root].filter((t) => t >= 0).map((t) => along(origin, d, t));
     if (hits.length > 0) return hits.reduce((best, hit) => (distance2(hit, near) < distance2(best, near) ? hit : best));
   }
   const closest = along(origin, d, Math.max(0, -b));
-  const m = Math.hypot(closest.x, closest.y, closest.z);
-  if (!(m > 0)) return null;
-  return { x: (closest.x / m) * radius, y: (closest.y / m) * radius, z: (closest.z / m) * radius };
+  const unit = normalizeVec3(closest);
+  return unit && scaleVec3(unit, radius);
 }
 
 /** Lets the student drag the tip in `view`; returns the function that removes the listeners. */
@@ -80,7 +77,7 @@ export function attachTipDrag(view: View, { tip, onDrag }: TipDragOptions): () =
   const onDown = (e: PointerEvent) => {
     const at = tip();
     if (e.button !== 0 || !at || !nearTip(e)) return;
-    drag = { pointer: e.pointerId, radius: Math.hypot(at.x, at.y, at.z), last: at };
+    drag = { pointer: e.pointerId, radius: lengthVec3(at), last: at };
     if (view.controls) view.controls.enabled = false;
     region.setPointerCapture?.(e.pointerId);
     region.classList.add('tip-dragging');

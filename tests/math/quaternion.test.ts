@@ -17,6 +17,7 @@ import {
   multiply,
   negate,
   nlerp,
+  nlerpOrNull,
   norm,
   normalize,
   perpendicular,
@@ -655,5 +656,16 @@ describe('subnormal inputs (found by fast-check)', () => {
     expectQuatClose(normalize(quat(5e-323, 0, 0, 0)), quat(1, 0, 0, 0), 0);
     // q − (p·q)p is (−5e-323, 0, 0, 0) here: its direction is still exact.
     expectQuatClose(towards(quat(0, 0, -1, 0), quat(-5e-323, 0, 1, 0)), quat(-1, 0, 0, 0), 0);
+  });
+});
+
+describe('nlerpOrNull', () => {
+  it('is nlerp where the chord has a direction, and null where it passes through 0 (p = −q the long way, at ½)', () => {
+    const p = quat(0, 0, 0, 1);
+    const q = quat(0, 0, Math.SQRT1_2, Math.SQRT1_2);
+    for (const t of [0, 0.25, 0.5, 1]) expect(nlerpOrNull(p, q, t)).toEqual(nlerp(p, q, t));
+    const minusP = quat(0, 0, 0, -1);
+    expect(nlerpOrNull(p, minusP, 0.5, { shortest: false })).toBeNull();
+    expect(() => nlerp(p, minusP, 0.5, { shortest: false })).toThrow(RangeError);
   });
 });

@@ -41,7 +41,7 @@ import {
   toMatrix4,
   type Quat,
 } from '../../math/quaternion';
-import { radToDeg, type Vec3 } from '../../math/vector';
+import { dotVec3, radToDeg, type Vec3 } from '../../math/vector';
 import { niceCeiling } from '../../ui/plot';
 import type { EulerInterpolationKey } from './text.en';
 
@@ -263,7 +263,6 @@ interface BlendDeformation {
 /** The columns of a Mat3 (row-major), as vectors. */
 const columnsOf = (m: Mat3): [Vec3, Vec3, Vec3] =>
   [0, 1, 2].map((j) => ({ x: m[j]!, y: m[3 + j]!, z: m[6 + j]! })) as [Vec3, Vec3, Vec3];
-const dot3 = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
 const PAIRS = [
   [0, 1],
   [0, 2],
@@ -275,13 +274,13 @@ export function blendShape(keys: Keys, pose: MatrixPose): BlendShape {
   if (pose.nearest === null) return { kind: 'collapsed' };
   if (keys.axis === null || 1 - pose.det < ROTATION_DEFECT) return { kind: 'rotation' };
   const columns = columnsOf(pose.matrix);
-  const lengths = columns.map((c) => Math.sqrt(dot3(c, c))) as [number, number, number];
+  const lengths = columns.map((c) => Math.sqrt(dotVec3(c, c))) as [number, number, number];
   const deformation = { shrink: Math.sqrt(pose.det), columnLengths: lengths };
   const components = [keys.axis.x, keys.axis.y, keys.axis.z];
   const along = components.map((v) => Math.abs(v) > COORDINATE_AXIS_TOLERANCE);
   if (along.filter(Boolean).length === 1)
     return { kind: 'perpendicular', axis: AXIS_NAMES[along.indexOf(true)]!, ...deformation };
-  const cosines = PAIRS.map(([i, j]) => dot3(columns[i], columns[j]) / (lengths[i] * lengths[j]));
+  const cosines = PAIRS.map(([i, j]) => dotVec3(columns[i], columns[j]) / (lengths[i] * lengths[j]));
   const worst = cosines.reduce((best, c, k) => (Math.abs(c) > Math.abs(cosines[best]!) ? k : best), 0);
   const [i, j] = PAIRS[worst]!;
   return {

@@ -44,7 +44,7 @@ import {
   slerp,
   type Quat,
 } from '../../math/quaternion';
-import { degToRad, radToDeg, type Vec3 } from '../../math/vector';
+import { degToRad, lengthVec3, radToDeg, type Vec3 } from '../../math/vector';
 import { roundShown } from '../../ui/format';
 import type { GimbalKey } from './text.en';
 
@@ -407,7 +407,7 @@ export function dragTurn(
   angle: number,
   order: EulerOrder,
 ): { q: Quat; angles: EulerAngles } | null {
-  if (!(Math.hypot(axis.x, axis.y, axis.z) > 1e-12) || !(Math.abs(angle) > 1e-12)) return null;
+  if (!(lengthVec3(axis) > 1e-12) || !(Math.abs(angle) > 1e-12)) return null;
   const turned = normalize(multiply(fromAxisAngle(axis, angle), q));
   const a = readBack(turned, order).angles;
   return { q: turned, angles: { x: round2(a.x), y: round2(a.y), z: round2(a.z) } };

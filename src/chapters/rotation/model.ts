@@ -21,7 +21,7 @@ import {
   type Quat,
 } from '../../math/quaternion';
 import { pointOnSweep, sweepArc, sweepCircle, type SweepCircle } from '../../math/sweep';
-import { degToRad, radToDeg, type Vec3 } from '../../math/vector';
+import { degToRad, dotVec3, lengthVec3, radToDeg, scaleVec3, type Vec3 } from '../../math/vector';
 import type { RotationKey } from './text.en';
 
 /** Which product is the combined rotation: the lecture's rq (q first, then r) or the swapped qr. */
@@ -61,8 +61,6 @@ export const SNAP_DEGREES = 4;
 /** The brief's first example: 90° about z turns (1, 0, 0) into (0, 1, 0). */
 export const EXAMPLE = { axis: { x: 0, y: 0, z: 1 }, angle: 90, p: { x: 1, y: 0, z: 0 } } as const;
 
-const length = (v: Vec3) => Math.hypot(v.x, v.y, v.z);
-const scaled = (v: Vec3, s: number): Vec3 => ({ x: v.x * s, y: v.y * s, z: v.z * s });
 const pure = (v: Vec3): Quat => ({ x: v.x, y: v.y, z: v.z, w: 0 });
 const imaginary = (q: Quat): Vec3 => ({ x: q.x, y: q.y, z: q.z });
 
@@ -76,7 +74,7 @@ export interface AxisInfo {
 }
 
 export function axisInfo(raw: Vec3): AxisInfo {
-  const n = length(raw);
+  const n = lengthVec3(raw);
   return {
     raw,
     length: n,
@@ -171,7 +169,7 @@ export function cover(rotation: AxisAngleRotation, p: Vec3): Cover {
   const negQ = negate(rotation.q);
   const back = toAxisAngle(rotation.q);
   return {
-    flipped: axisAngleRotation(scaled(raw, -1), -rotation.angle),
+    flipped: axisAngleRotation(scaleVec3(raw, -1), -rotation.angle),
     negQ,
     negRotated: rotateVector(negQ, p),
     readBack: { axis: back.axis, angle: radToDeg(back.angle) },
@@ -292,7 +290,7 @@ const MARKER_SWEEP = degToRad(250);
 function leg(style: PictureLeg['style'], by: PictureLeg['by'], axis: Vec3, from: Vec3, angleDeg: number): PictureLeg {
   const circle = sweepCircle(axis, from);
   const angle = degToRad(angleDeg);
-  const flat = circle.radius <= DEGENERATE_RADIUS * Math.max(1, length(from));
+  const flat = circle.radius <= DEGENERATE_RADIUS * Math.max(1, lengthVec3(from));
   return {
     style,
     by,
@@ -319,7 +317,7 @@ export function turnMarker(
     y: axis.z * helper.x - axis.x * helper.z,
     z: axis.x * helper.y - axis.y * helper.x,
   };
-  const n = length(across);
+  const n = lengthVec3(across);
   const circle = sweepCircle(axis, {
     x: at.x + (across.x / n) * radius,
     y: at.y + (across.y / n) * radius,
@@ -345,15 +343,15 @@ function picture(
   second: Composition | null,
   order: Order,
 ): Picture {
-  const extent = Math.max(1, length(p));
+  const extent = Math.max(1, lengthVec3(p));
   const axisLength = 1.3 * extent;
   const u = rotation.axis.unit;
   const markers =
     rotation.angle === 0
       ? []
       : [
-          turnMarker('u', u, scaled(u, 0.8 * axisLength), 0.15 * extent, rotation.angle),
-          turnMarker('negU', scaled(u, -1), scaled(u, -0.72 * axisLength), 0.15 * extent, -rotation.angle),
+          turnMarker('u', u, scaleVec3(u, 0.8 * axisLength), 0.15 * extent, rotation.angle),
+          turnMarker('negU', scaleVec3(u, -1), scaleVec3(u, -0.72 * axisLength), 0.15 * extent, -rotation.angle),
         ];
   const base = { extent, axisLength, u, markers };
   if (!second) {
@@ -420,11 +418,11 @@ const PRINCIPAL: readonly Vec3[] = [
  * for a zero direction.
  */
 export function draggedAxis(direction: Vec3): Vec3 | null {
-  const n = length(direction);
+  const n = lengthVec3(direction);
   if (!(n > 0) || !Number.isFinite(n)) return null;
-  const unit = scaled(direction, 1 / n);
+  const unit = scaleVec3(direction, 1 / n);
   const cosSnap = Math.cos(degToRad(SNAP_DEGREES));
-  return PRINCIPAL.find((a) => a.x * unit.x + a.y * unit.y + a.z * unit.z >= cosSnap) ?? unit;
+  return PRINCIPAL.find((a) => dotVec3(a, unit) >= cosSnap) ?? unit;
 }
 
 // --- The dial of the half angle --------------------------------------------------

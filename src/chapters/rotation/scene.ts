@@ -35,6 +35,7 @@ import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import type { ArrowRole, Picture, PictureLeg } from './model';
 import type { RotationKey } from './text.en';
+import { addVec3, lengthVec3, scaleVec3, subVec3 } from '../../math/vector';
 
 /**
  * The arrows' colours: p and where it goes (s's colour), the swapped product in the grey of what is drawn for
@@ -59,11 +60,7 @@ export interface RotationSceneState {
   readonly caption: string;
 }
 
-const scale = (v: Vec3, s: number): Vec3 => ({ x: v.x * s, y: v.y * s, z: v.z * s });
-const add = (a: Vec3, b: Vec3): Vec3 => ({ x: a.x + b.x, y: a.y + b.y, z: a.z + b.z });
-const sub = (a: Vec3, b: Vec3): Vec3 => ({ x: a.x - b.x, y: a.y - b.y, z: a.z - b.z });
-const size = (v: Vec3) => Math.hypot(v.x, v.y, v.z);
-const unit = (v: Vec3): Vec3 => scale(v, 1 / size(v));
+const unit = (v: Vec3): Vec3 => scaleVec3(v, 1 / lengthVec3(v));
 /** Numbers in a cache key: what differs below this is not seen. */
 const k = (...values: number[]) => values.map((v) => v.toFixed(5)).join(',');
 const kv = (v: Vec3) => k(v.x, v.y, v.z);
@@ -119,7 +116,7 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
   let shown: Picture | null = null;
   let framedFor = 0;
   const detachDrag = attachTipDrag(view, {
-    tip: () => (shown ? scale(shown.u, shown.axisLength) : null),
+    tip: () => (shown ? scaleVec3(shown.u, shown.axisLength) : null),
     onDrag: onAxisDrag,
   });
 
@@ -181,15 +178,15 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
   function draw(picture: Picture) {
     const { extent, axisLength: L, u } = picture;
     // The axis as a line right through the origin, u as an arrow with its handle, −u quieter.
-    polyline([scale(u, -L), scale(u, L)], palette.guide, 'axis');
+    polyline([scaleVec3(u, -L), scaleVec3(u, L)], palette.guide, 'axis');
     arrow(u, L, palette.role.q, 0.016 * extent, 'u');
     setPosition(
       objects.get(`handle:${k(extent)}`, () => createDot(HANDLE_RADIUS * extent, palette.role.q)),
-      scale(u, L),
+      scaleVec3(u, L),
     );
-    label('u', 'rotation-label-u', scale(u, L + 0.2 * extent));
-    arrow(scale(u, -1), 0.85 * L, palette.other, 0.012 * extent, 'negU');
-    label('−u', 'rotation-label-neg-u', scale(u, -(0.85 * L + 0.18 * extent)));
+    label('u', 'rotation-label-u', scaleVec3(u, L + 0.2 * extent));
+    arrow(scaleVec3(u, -1), 0.85 * L, palette.other, 0.012 * extent, 'negU');
+    label('−u', 'rotation-label-neg-u', scaleVec3(u, -(0.85 * L + 0.18 * extent)));
     for (const marker of picture.markers) {
       const color = marker.role === 'u' ? palette.role.q : palette.other;
       const { circle } = marker;
@@ -198,26 +195,26 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
         createArrow({ x: 0, y: 1, z: 0 }, 0.13 * extent, color, 0.012 * extent),
       );
       pointAlong(head, marker.tangent);
-      setPosition(head, sub(marker.end, scale(unit(marker.tangent), 0.05 * extent)));
-      const outward = sub(marker.mid, circle.centre);
+      setPosition(head, subVec3(marker.end, scaleVec3(unit(marker.tangent), 0.05 * extent)));
+      const outward = subVec3(marker.mid, circle.centre);
       label(
         marker.role === 'u' ? 'θ' : '−θ',
         `rotation-label-marker rotation-label-${marker.role === 'u' ? 'u' : 'neg-u'}`,
-        add(marker.mid, scale(outward, 0.9)),
+        addVec3(marker.mid, scaleVec3(outward, 0.9)),
       );
     }
     if (picture.rAxis) {
-      polyline([scale(picture.rAxis, -L), scale(picture.rAxis, L)], palette.second, 'rAxis');
+      polyline([scaleVec3(picture.rAxis, -L), scaleVec3(picture.rAxis, L)], palette.second, 'rAxis');
       arrow(picture.rAxis, L, palette.second, 0.018 * extent, 'r');
-      label('uᵣ', 'rotation-label-r', scale(picture.rAxis, L + 0.2 * extent));
+      label('uᵣ', 'rotation-label-r', scaleVec3(picture.rAxis, L + 0.2 * extent));
     }
     picture.legs.forEach((leg, i) => drawLeg(leg, extent, i));
     const hasMid = picture.arrows.some((a) => a.role === 'mid');
     for (const a of picture.arrows) {
       const color = a.role === 'end' && hasMid ? palette.final : arrowColor[a.role];
-      const length = size(a.vector);
+      const length = lengthVec3(a.vector);
       arrow(a.vector, length, color, (a.role.startsWith('other') ? 0.012 : 0.02) * extent, a.role);
-      label(a.label, `rotation-label-${a.role}`, scale(a.vector, 1 + (0.16 * extent) / Math.max(length, 1e-9)));
+      label(a.label, `rotation-label-${a.role}`, scaleVec3(a.vector, 1 + (0.16 * extent) / Math.max(length, 1e-9)));
     }
     objects.sweep();
   }

@@ -5,7 +5,7 @@
  * its elements once and returns how it redraws from the model; the figures
  * (the formulas) are figures.ts, the animations play.ts.
  */
-import type { Vec3 } from '../../math/quaternion';
+import { lengthVec3, type Vec3 } from '../../math/vector';
 import { el } from '../../ui/dom';
 import { fmt, fmtPow10, fmtQuat, fmtVec } from '../../ui/format';
 import { createSlider } from '../../ui/slider';
@@ -18,7 +18,7 @@ import type { RotationScene } from './scene';
 
 /** The URL's test for a zero vector (params.ts, nonZero): the fields refuse what a link would. */
 const ZERO_LENGTH = 1e-12;
-const isZero = (v: Vec3) => Math.hypot(v.x, v.y, v.z) < ZERO_LENGTH;
+const isZero = (v: Vec3) => lengthVec3(v) < ZERO_LENGTH;
 
 const button = (action: string, text = '', primary = false) =>
   el('button', { type: 'button', className: primary ? 'button primary' : 'button', 'data-action': action, text });

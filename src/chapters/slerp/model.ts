@@ -20,7 +20,7 @@ import {
   dot,
   lerp,
   negate,
-  nlerp,
+  nlerpOrNull,
   norm,
   normalize,
   slerpDetails,
@@ -28,7 +28,7 @@ import {
   type Vec3,
 } from '../../math/quaternion';
 import { choosePole, greatCircleBasis, stereographicProject } from '../../math/sphere';
-import { degToRad, radToDeg } from '../../math/vector';
+import { crossVec3, degToRad, lengthVec3, radToDeg, scaleVec3, subVec3 } from '../../math/vector';
 import type { QuatEditMode } from '../../ui/quatEditor';
 import type { SlerpKey } from './text.en';
 
@@ -94,7 +94,7 @@ export type Placed =
 export function placePoint(u: Quat, pole: Quat): Placed {
   const v = stereographicProject(u, pole);
   if (v === null) return { kind: 'pole' };
-  const distance = Math.hypot(v.x, v.y, v.z);
+  const distance = lengthVec3(v);
   if (distance <= FAR_RADIUS) return { kind: 'finite', position: v, distance };
   return { kind: 'far', direction: { x: v.x / distance, y: v.y / distance, z: v.z / distance }, distance };
 }
@@ -116,7 +116,7 @@ export function clippedPolylines(points: readonly Quat[], pole: Quat, radius = F
   let current: Vec3[] = [];
   for (const u of points) {
     const v = stereographicProject(u, pole);
-    if (v !== null && Math.hypot(v.x, v.y, v.z) <= radius) current.push(v);
+    if (v !== null && lengthVec3(v) <= radius) current.push(v);
     else {
       if (current.length > 1) pieces.push(current);
       current = [];
@@ -278,12 +278,7 @@ export function slerpPoint(path: SlerpPath, t: number): SlerpPoint {
   const s2 = c2(d.result);
   const sinPhi = Math.sin(d.phi);
   const dotAlong = s2[0] * sideV[0] + s2[1] * sideV[1];
-  let nl: Quat | null;
-  try {
-    nl = nlerp(path.p, path.q, t, opts);
-  } catch {
-    nl = null;
-  }
+  const nl = nlerpOrNull(path.p, path.q, t, opts);
   const lp = lerp(path.p, path.q, t, opts);
   const lerpNorm = norm(lp);
   return {
@@ -336,11 +331,8 @@ export function speedCurves(path: SlerpPath, samples = SPEED_SAMPLES): SpeedCurv
     t: ts,
     slerp: ts.map((t) => turnAlongPath(path.p, slerpDetails(path.p, path.q, t, opts).result)),
     nlerp: ts.map((t) => {
-      try {
-        return turnAlongPath(path.p, nlerp(path.p, path.q, t, opts));
-      } catch {
-        return null;
-      }
+      const point = nlerpOrNull(path.p, path.q, t, opts);
+      return point && turnAlongPath(path.p, point);
     }),
     lerpNorm: ts.map((t) => norm(lerp(path.p, path.q, t, opts))),
   };
@@ -430,12 +422,12 @@ export function arcNormal(path: SlerpPath, pole: Quat): Vec3 | null {
   );
   const [a, b, c] = images;
   if (!a || !b || !c) return null;
-  const u = { x: b.x - a.x, y: b.y - a.y, z: b.z - a.z };
-  const v = { x: c.x - a.x, y: c.y - a.y, z: c.z - a.z };
-  const n = { x: u.y * v.z - u.z * v.y, y: u.z * v.x - u.x * v.z, z: u.x * v.y - u.y * v.x };
-  const size = Math.hypot(n.x, n.y, n.z);
-  if (size <= COLLINEAR * Math.hypot(u.x, u.y, u.z) * Math.hypot(v.x, v.y, v.z)) return null;
-  return { x: n.x / size, y: n.y / size, z: n.z / size };
+  const u = subVec3(b, a);
+  const v = subVec3(c, a);
+  const n = crossVec3(u, v);
+  const size = lengthVec3(n);
+  if (size <= COLLINEAR * lengthVec3(u) * lengthVec3(v)) return null;
+  return scaleVec3(n, 1 / size);
 }
 
 /** The eight quaternions ±1, ±i, ±j, ±k and where they land from `pole` (the pole itself, at infinity, included). */
@@ -470,7 +462,7 @@ function tickAt(u: Quat, next: Quat, pole: Quat, t: number): Tick | null {
   const b = stereographicProject(next, pole);
   if (a.kind !== 'finite' || b === null) return null;
   const d = { x: b.x - a.position.x, y: b.y - a.position.y, z: b.z - a.position.z };
-  const len = Math.hypot(d.x, d.y, d.z) || 1;
+  const len = lengthVec3(d) || 1;
   return { t, position: a.position, tangent: { x: d.x / len, y: d.y / len, z: d.z / len } };
 }
 
@@ -484,12 +476,10 @@ export function spherePicture(path: SlerpPath, pole: Quat): SpherePicture {
     const t = k / TICK_STEPS;
     const a = tickAt(slerpDetails(p, q, t, opts).result, slerpDetails(p, q, t + h, opts).result, pole, t);
     if (a) slerpTicks.push(a);
-    try {
-      const b = tickAt(nlerp(p, q, t, opts), nlerp(p, q, t + h, opts), pole, t);
-      if (b) nlerpTicks.push(b);
-    } catch {
-      // No nlerp point where the chord passes through 0.
-    }
+    // No nlerp point where the chord passes through 0.
+    const [from, to] = [nlerpOrNull(p, q, t, opts), nlerpOrNull(p, q, t + h, opts)];
+    const b = from && to && tickAt(from, to, pole, t);
+    if (b) nlerpTicks.push(b);
   }
   const arc = clippedPolylines(arcPoints(e1, e2, 0, phi), pole);
   const points = {
@@ -577,11 +567,9 @@ export function circleTicks(path: SlerpPath, steps = TICK_STEPS): CircleTicks {
     const t = k / steps;
     slerpMarks.push(c2(slerpDetails(path.p, path.q, t, opts).result));
     lerpMarks.push(c2(lerp(path.p, path.q, t, opts)));
-    try {
-      nlerpMarks.push(c2(nlerp(path.p, path.q, t, opts)));
-    } catch {
-      // The chord passes through 0 here: no direction to normalize.
-    }
+    // Where the chord passes through 0 there is no direction to normalize: no mark.
+    const mark = nlerpOrNull(path.p, path.q, t, opts);
+    if (mark) nlerpMarks.push(c2(mark));
   }
   return { slerp: slerpMarks, nlerp: nlerpMarks, lerp: lerpMarks };
 }

@@ -9,7 +9,8 @@
  */
 import { Group, type Object3D } from 'three';
 import type { Translate } from '../../i18n';
-import type { Quat, Vec3 } from '../../math/quaternion';
+import type { Quat } from '../../math/quaternion';
+import { lengthVec3, type Vec3 } from '../../math/vector';
 import { anchorLabelsOutward } from '../../scene/labels';
 import { frameView, frameViewFacing } from '../../scene/framing';
 import { createDot, createRing, createTube } from '../../scene/markers';
@@ -343,7 +344,7 @@ function awayFrom(from: Vec3, partner: Placed, alone: Vec3, distance: number): V
     partner.kind === 'finite'
       ? { x: from.x - partner.position.x, y: from.y - partner.position.y, z: from.z - partner.position.z }
       : { x: 0, y: 0, z: 0 };
-  const size = Math.hypot(d.x, d.y, d.z);
+  const size = lengthVec3(d);
   const u = size > SAME_POINT ? { x: d.x / size, y: d.y / size, z: d.z / size } : alone;
   return { x: from.x + distance * u.x, y: from.y + distance * u.y, z: from.z + distance * u.z };
 }
