@@ -6,6 +6,7 @@
  */
 import AxeBuilder from '@axe-core/playwright';
 import { test as base, expect, type Locator, type Page } from '@playwright/test';
+import { texEntries } from '../tests/dom/tex';
 
 export interface PageProblems {
   readonly consoleErrors: string[];
@@ -72,22 +73,7 @@ export async function hashParams(page: Page): Promise<URLSearchParams> {
  * by row, matrix after matrix, with KaTeX's typographic minus (U+2212) read as "-".
  */
 export async function matrixEntries(page: Page, formulaSelector: string, entryClass = 'm-entry'): Promise<string[]> {
-  return page
-    .locator(`${formulaSelector} .katex-html`)
-    .first()
-    .evaluate((root, cls) => {
-      const entries = [...root.querySelectorAll<HTMLElement>(`.${cls}`)];
-      // Entries of one matrix share a parent table; KaTeX emits them column by column.
-      const groups = new Map<Element, HTMLElement[]>();
-      for (const e of entries) {
-        const table = e.closest('.mtable') ?? root;
-        groups.set(table, [...(groups.get(table) ?? []), e]);
-      }
-      const index = (e: HTMLElement) => Number([...e.classList].find((c) => /^i-\d+$/.test(c))?.slice(2) ?? 0);
-      return [...groups.values()].flatMap((g) =>
-        g.sort((a, b) => index(a) - index(b)).map((e) => (e.textContent ?? '').replace(/\u2212/g, '-')),
-      );
-    }, entryClass);
+  return page.locator(`${formulaSelector} .katex-html`).first().evaluate(texEntries, entryClass);
 }
 
 /** Counts requestAnimationFrame calls over a fixed window (never waits for a count to be reached). */

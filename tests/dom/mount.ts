@@ -1,0 +1,109 @@
+/**
+ * Mounts a chapter as the shell does, in a DOM test environment (happy-dom: `// @vitest-environment happy-dom`
+ * at the top of the test file), so that its numbers, TeX and SVG figures are asserted without a browser. WebGL is
+ * not there: each 3D view shows its "needs WebGL" message at the scene boundary, and everything beside it runs.
+ */
+import type { Chapter } from '../../src/app/chapter';
+import { CHAPTERS } from '../../src/app/catalog';
+import { parseParams, type Notice } from '../../src/app/params';
+import { chapterParams, mountChapter, type MountedChapter } from '../../src/app/runtime';
+import type { Lang } from '../../src/i18n';
+
+const loaded = new Map<string, Chapter>();
+async function chapterOf(id: string): Promise<Chapter> {
+  if (!loaded.has(id)) loaded.set(id, await CHAPTERS.find((entry) => entry.id === id)!.load());
+  return loaded.get(id)!;
+}
+
+export interface TestMount {
+  readonly chapter: MountedChapter;
+  readonly root: HTMLElement;
+  /** The notices parsing the query gave. */
+  readonly notices: readonly Notice[];
+  /** The URL's state after each change, as the shell would be told it. */
+  readonly changes: Readonly<Record<string, unknown>>[];
+  /** The chapter's data-state, after the next frame. */
+  state<T = Record<string, unknown>>(): Promise<T>;
+  /** Waits for the next animation frame (the runtime redraws in it). */
+  frame(): Promise<void>;
+  /** The first element matching `selector` (throws when there is none). */
+  find<E extends Element = HTMLElement>(selector: string): E;
+  /** Types `text` into an input key by key (an input event each), then commits it as Enter and leaving do. */
+  type(selector: string | HTMLInputElement, text: string): Promise<void>;
+  click(selector: string): Promise<void>;
+  dispose(): void;
+}
+
+/** `chapterId` mounted from `query` (its URL parameters), in `lang`, as the full page or embedded. */
+export async function mountForTest(
+  chapterId: string,
+  query = '',
+  { lang = 'en', embed = false, present = false, reducedMotion = false }: MountOptionsForTest = {},
+): Promise<TestMount> {
+  // KaTeX renders only in standards mode, which the app's page is in (it has a doctype); happy-dom's says quirks.
+  if (document.compatMode !== 'CSS1Compat') Object.defineProperty(document, 'compatMode', { value: 'CSS1Compat' });
+  const chapter = await chapterOf(chapterId);
+  const parsed = parseParams(chapterParams(chapter), new URLSearchParams(query));
+  const host = document.createElement('main');
+  document.body.append(host);
+  const changes: Readonly<Record<string, unknown>>[] = [];
+  const mounted = mountChapter(chapter, host, {
+    id: chapterId,
+    title: chapterId,
+    state: parsed.state,
+    lang,
+    embed,
+    present,
+    play: false,
+    reducedMotion,
+    camera: null,
+    onChange: (state) => changes.push(state),
+    onCamera: () => undefined,
+    onNotices: () => undefined,
+  });
+  const frame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+  const find = <E extends Element = HTMLElement>(selector: string): E => {
+    const element = mounted.root.querySelector<E>(selector);
+    if (!element) throw new Error(`${chapterId}: nothing matches ${selector}`);
+    return element;
+  };
+  return {
+    chapter: mounted,
+    root: mounted.root,
+    notices: parsed.notices,
+    changes,
+    async state<T>() {
+      await frame();
+      return JSON.parse(mounted.root.dataset.state ?? 'null') as T;
+    },
+    frame,
+    find,
+    async type(target, text) {
+      const input = typeof target === 'string' ? find<HTMLInputElement>(target) : target;
+      input.focus();
+      input.value = '';
+      for (const key of text) {
+        input.value += key;
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+      }
+      input.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+      await frame();
+    },
+    async click(selector) {
+      find(selector).click();
+      await frame();
+    },
+    dispose() {
+      mounted.dispose();
+      host.remove();
+    },
+  };
+}
+
+export interface MountOptionsForTest {
+  readonly lang?: Lang;
+  readonly embed?: boolean;
+  readonly present?: boolean;
+  readonly reducedMotion?: boolean;
+}
