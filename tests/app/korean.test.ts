@@ -207,41 +207,30 @@ describe('one term for each idea', () => {
    */
   const inOrder = (room: Room) => Object.values(room.ko).filter((text) => text.includes(' '));
 
-  it('names the quaternion 사원수(쿼터니언) once per chapter, at its first mention', () => {
-    const wrong = chapterRooms.flatMap((room) => {
-      const texts = inOrder(room);
-      const first = texts.find((text) => text.includes('사원수'));
-      if (!first) return [];
-      const loanwords = texts.join(' ').split('쿼터니언').length - 1;
-      const firstIsFull = first.indexOf('사원수') === first.indexOf('사원수(쿼터니언)');
-      return firstIsFull && loanwords === 1 ? [] : [`${room.name}: ${loanwords}× 쿼터니언; first mention: ${first}`];
-    });
-    expect(wrong).toEqual([]);
-  });
-
-  it('names S³ 4차원 단위 구(S³) once per chapter, at its first mention, and after that 4차원 단위 구 or S³', () => {
-    const mention = /4차원 단위 구|S³/;
-    const wrong = chapterRooms.flatMap((room) => {
+  /**
+   * The chapters where a term's first mention (`mention`) is not its gloss, or where the gloss (or the word that
+   * only it carries, `counted`) stands more than once.
+   */
+  const notGlossedOnce = (mention: RegExp, gloss: string, counted = gloss) =>
+    chapterRooms.flatMap((room) => {
       const texts = inOrder(room);
       const first = texts.find((text) => mention.test(text));
       if (!first) return [];
-      const full = texts.join(' ').split('4차원 단위 구(S³)').length - 1;
-      const firstIsFull = first.search(mention) === first.indexOf('4차원 단위 구(S³)');
-      return firstIsFull && full === 1 ? [] : [`${room.name}: ${full}× 4차원 단위 구(S³); first mention: ${first}`];
+      const count = texts.join(' ').split(counted).length - 1;
+      const firstIsFull = first.search(mention) === first.indexOf(gloss);
+      return firstIsFull && count === 1 ? [] : [`${room.name}: ${count}× ${counted}; first mention: ${first}`];
     });
-    expect(wrong).toEqual([]);
+
+  it('names the quaternion 사원수(쿼터니언) once per chapter, at its first mention', () => {
+    expect(notGlossedOnce(/사원수/, '사원수(쿼터니언)', '쿼터니언')).toEqual([]);
+  });
+
+  it('names S³ 4차원 단위 구(S³) once per chapter, at its first mention, and after that 4차원 단위 구 or S³', () => {
+    expect(notGlossedOnce(/4차원 단위 구|S³/, '4차원 단위 구(S³)')).toEqual([]);
   });
 
   it('names the fixed axes 고정축(월드 축) once per chapter, at its first mention, and 고정축 after that', () => {
-    const wrong = chapterRooms.flatMap((room) => {
-      const texts = inOrder(room);
-      const first = texts.find((text) => text.includes('고정축'));
-      if (!first) return [];
-      const glosses = texts.join(' ').split('고정축(월드 축)').length - 1;
-      const firstIsFull = first.indexOf('고정축') === first.indexOf('고정축(월드 축)');
-      return firstIsFull && glosses === 1 ? [] : [`${room.name}: ${glosses}× 고정축(월드 축); first mention: ${first}`];
-    });
-    expect(wrong).toEqual([]);
+    expect(notGlossedOnce(/고정축/, '고정축(월드 축)')).toEqual([]);
   });
 
   it('names extrinsic and intrinsic rotation wherever an order’s two readings are explained', () => {
