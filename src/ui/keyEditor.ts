@@ -11,7 +11,7 @@ import { el } from './dom';
 import { roundShown } from './format';
 import { createSegmented } from './segmented';
 import { createSlider, type SliderField, type SliderSpec } from './slider';
-import { KEY_GAP, TIME_DECIMALS, subscripted } from './timeline';
+import { KEY_GAP, TIME_DECIMALS, subscripted } from '../app/track';
 
 export interface KeyEditorLabels {
   /** The chooser's legend. */

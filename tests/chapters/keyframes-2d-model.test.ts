@@ -18,7 +18,7 @@ import {
   removeKeyPatch,
   timesForState,
   trackTime,
-} from '../../src/ui/timeline';
+} from '../../src/app/track';
 
 const DEFAULTS = parseParams(params, new URLSearchParams()).state;
 const state = (patch: Partial<Keyframes2dState> = {}): Keyframes2dState => ({ ...DEFAULTS, ...patch });

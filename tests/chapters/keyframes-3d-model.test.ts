@@ -11,7 +11,7 @@ import {
 } from '../../src/chapters/keyframes-3d/model';
 import { anglesToRadians, eulerToMatrix } from '../../src/math/euler';
 import { sampleChannels } from '../../src/math/keyframes';
-import { trackTime } from '../../src/ui/timeline';
+import { trackTime } from '../../src/app/track';
 
 const DEFAULTS = parseParams(params, new URLSearchParams()).state;
 const state = (patch: Partial<Keyframes3dState> = {}): Keyframes3dState => ({ ...DEFAULTS, ...patch });

@@ -7,7 +7,7 @@ import { csVector2 } from '../../code/cs';
 import { DEGREE_DECIMALS, csFloat, codeNumber } from '../../code/number';
 import { comment } from '../../code/text';
 import { THREE_IMPORT, jsVector2 } from '../../code/three';
-import { subscripted } from '../../ui/timeline';
+import { subscripted } from '../../app/track';
 import type { CodeSample } from '../../ui/codeLens';
 import type { Keyframes2dModel, Keyframes2dState } from './model';
 

@@ -8,7 +8,8 @@
 import { defineChapter } from '../../app/chapter';
 import { keyframes2dCode } from './code';
 import { el } from '../../ui/dom';
-import { createKeyTimeline, keyPatch, trackMarks } from '../../ui/timeline';
+import { createKeyTimeline, trackMarks } from '../../ui/timeline';
+import { keyPatch } from '../../app/track';
 import { keyframes2dModel, keysSpec, params, play, publishKeyframes2d } from './model';
 import { createPlaneFigure } from './plane';
 import { formulaSection, framesSection, keysSection, timeSection } from './sections';

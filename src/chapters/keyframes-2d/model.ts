@@ -12,7 +12,7 @@ import { boolParam, keysParam, numberParam, timesParam, type StateOf } from '../
 import { frameTimes, lerpScalar, segmentAt, type Segment } from '../../math/interpolate';
 import { lastOf } from '../../app/memo';
 import { indexAtOrBefore, sampleChannels } from '../../math/keyframes';
-import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../ui/timeline';
+import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../app/track';
 import type { Keyframes2dKey } from './text.en';
 
 /** The plane's extent: x and y in [−EXTENT, EXTENT]. */

@@ -8,7 +8,7 @@
 import type { Translate } from '../../i18n';
 import { degToRad, radToDeg } from '../../math/vector';
 import { n, pointsAttr, svg } from '../../ui/svg';
-import { subscripted } from '../../ui/timeline';
+import { subscripted } from '../../app/track';
 import { EXTENT, type Keyframes2dModel, type Pose2 } from './model';
 import type { Keyframes2dKey } from './text.en';
 

@@ -8,7 +8,8 @@ import { el } from '../../ui/dom';
 import { fmt, fmtDeg } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
 import { createKeyEditor } from '../../ui/keyEditor';
-import { keyTimePatch, keySpacing, keyTrackControls, keyValuePatch, subscripted } from '../../ui/timeline';
+import { keySpacing, keyTrackControls } from '../../ui/timeline';
+import { keyTimePatch, keyValuePatch, subscripted } from '../../app/track';
 import { degrees, lerpTex, plain, segmentTex } from '../../ui/trackTex';
 import { EXTENT, keysSpec, type Keyframes2dKit } from './model';
 

@@ -10,7 +10,7 @@ import { COMPONENT_DECIMALS, DEGREE_DECIMALS, codeNumber, csFloat } from '../../
 import { comment, type CodeLine } from '../../code/text';
 import { THREE_DEG, THREE_IMPORT, jsEuler, jsVector3 } from '../../code/three';
 import { unityVector } from '../../code/unity';
-import { subscripted } from '../../ui/timeline';
+import { subscripted } from '../../app/track';
 import type { CodeSample } from '../../ui/codeLens';
 import type { Keyframes3dModel, Keyframes3dState } from './model';
 

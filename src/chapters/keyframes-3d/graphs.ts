@@ -9,7 +9,7 @@
 import type { Translate } from '../../i18n';
 import { fmt, roundShown } from '../../ui/format';
 import { n, pointsAttr, svg } from '../../ui/svg';
-import { subscripted } from '../../ui/timeline';
+import { subscripted } from '../../app/track';
 import { CHANNELS, keysSpec, type Channel, type Keyframes3dModel } from './model';
 import type { Keyframes3dKey } from './text.en';
 

@@ -23,7 +23,7 @@ import {
 } from '../../math/keyframes';
 import type { Mat3 } from '../../math/matrix';
 import type { Vec3 } from '../../math/vector';
-import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../ui/timeline';
+import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../app/track';
 import type { Keyframes3dKey } from './text.en';
 
 export const INTERPOLATIONS = ['linear', 'cubic'] as const satisfies readonly ChannelInterpolation[];

@@ -16,7 +16,7 @@ import { createAxes, createLabel, createTeapot, setPosition, setRotationMatrix }
 import { scenePalette } from '../../scene/palette';
 import { createViewport, disposeTree } from '../../scene/viewport';
 import { el } from '../../ui/dom';
-import { subscripted } from '../../ui/timeline';
+import { subscripted } from '../../app/track';
 import type { Pose3, TrackCurves } from './model';
 import type { Keyframes3dKey } from './text.en';
 

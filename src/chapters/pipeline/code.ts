@@ -14,7 +14,7 @@ import { comment, type CodeLine } from '../../code/text';
 import { THREE_IMPORT, jsQuat } from '../../code/three';
 import { unityQuat } from '../../code/unity';
 import { dot, norm, quat, type Quat } from '../../math/quaternion';
-import { subscripted } from '../../ui/timeline';
+import { subscripted } from '../../app/track';
 import type { CodeSample } from '../../ui/codeLens';
 import type { PipelineModel, PipelineState } from './model';
 

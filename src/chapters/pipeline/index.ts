@@ -10,7 +10,8 @@
 import { defineChapter } from '../../app/chapter';
 import { pipelineCode } from './code';
 import { fmt } from '../../ui/format';
-import { createKeyTimeline, keyPatch, subscripted, trackMarks } from '../../ui/timeline';
+import { createKeyTimeline, trackMarks } from '../../ui/timeline';
+import { keyPatch, subscripted } from '../../app/track';
 import { keysSpec, params, pipelineModel, play, publishPipeline } from './model';
 import { createPipelineScene } from './scene';
 import { compareSection, interpolationSection, keyValues, keysSection, stepsSection, timeSection } from './sections';

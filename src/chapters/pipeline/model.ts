@@ -36,7 +36,7 @@ import {
   type SlerpDetails,
 } from '../../math/quaternion';
 import type { QuatEditMode } from '../../ui/quatEditor';
-import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../ui/timeline';
+import { TIME_TOLERANCE, addKeyBlock, chosenKey, keyTimesOf, trackTime } from '../../app/track';
 import type { PipelineKey } from './text.en';
 
 export const INTERPOLATIONS = ['slerp', 'squad'] as const;
