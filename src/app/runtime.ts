@@ -10,22 +10,19 @@
  */
 import { translator, type Lang } from '../i18n';
 import { el } from '../ui/dom';
-import { roundShown } from '../ui/format';
 import { createLayout, panelSection } from '../ui/layout';
 import { createSegmented } from '../ui/segmented';
-import { createQuatEditor, type QuatEditMode } from '../ui/quatEditor';
-import { createSlider } from '../ui/slider';
-import { createToggles } from '../ui/toggles';
 import { createCodeLens } from '../ui/codeLens';
 import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapter';
-import { enumParam, formatUrlNumber, parseParams, type Notice, type ParamSpec } from './params';
+import { enumParam, parseParams, type Notice, type ParamSpec } from './params';
 import { formatCameras, parseCameras } from './cameras';
 import { camerasIn, type CameraHandle, type CameraPosition } from '../scene/cameraHub';
+import { boundControls } from './bindings';
 import { EditHistory } from './history';
+import { publishedState, rounded } from './publish';
 import { sameData } from './memo';
 import { ChapterPlayer } from './player';
 import { nudged, pressParamPlay, runParamPlay, type ParamPlay, type ParamRange } from './play';
-import type { Quat } from '../math/quaternion';
 
 /** What the shell gives a chapter it mounts. */
 export interface MountOptions {
@@ -74,13 +71,6 @@ export interface MountedChapter {
   cameras(): string | null;
   dispose(): void;
 }
-
-/** A value published in `data-state` as it is, not rounded to the 4 decimals shown. */
-export class Exact<T> {
-  constructor(readonly value: T) {}
-}
-/** Publishes `value` in `data-state` unrounded (e.g. to test a speed constant to 1e-6). */
-export const exact = <T>(value: T): Exact<T> => new Exact(value);
 
 /** The chapter's URL parameters, with `view` when it declares more than one view (first one by default). */
 export function chapterParams(chapter: Chapter): readonly ParamSpec[] {
@@ -320,79 +310,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     cleanup(dispose) {
       cleanups.push(dispose);
     },
-    sliders(container, sliderSpecs) {
-      for (const spec of sliderSpecs) {
-        const param = specs.find((s) => s.key === spec.key);
-        const range = param?.kind === 'number' ? param : null;
-        const field = createSlider(
-          { decimals: range?.decimals, ...spec, min: spec.min ?? range?.min ?? 0, max: spec.max ?? range?.max ?? 1 },
-          state[spec.key] as number,
-          (value) => kit.input({ ...spec.also, [spec.key]: value }),
-          t,
-        );
-        container.append(field.element);
-        draws.push((_model, s) => field.set(s[spec.key] as number));
-      }
-    },
-    choice(container, key, legend, choices, choiceOptions = {}) {
-      const control = createSegmented(
-        legend,
-        choices,
-        state[key] as string,
-        (value) => kit.input({ [key]: value }),
-        `${options.id}-${String(key)}`,
-      );
-      if (choiceOptions.legendHidden) control.element.querySelector('legend')?.classList.add('visually-hidden');
-      container.append(control.element);
-      draws.push((_model, s) => control.set(s[key] as string));
-      return control.element;
-    },
-    checkbox(container, key, label, checkboxOptions = {}) {
-      const control = createToggles(
-        label,
-        [{ value: 'on', label, hint: checkboxOptions.hint }],
-        state[key] ? ['on'] : [],
-        (values) => kit.input({ [key]: values.includes('on') }),
-        `${options.id}-${String(key)}`,
-      );
-      // The label says it; a legend with the same words would be read twice.
-      control.element.querySelector('legend')?.classList.add('visually-hidden');
-      container.append(control.element);
-      draws.push((_model, s) => control.set(s[key] ? ['on'] : []));
-      return control.element;
-    },
-    quatEditor(container, key, { name, modeKey, patch }) {
-      let shown = state[key] as Quat;
-      const editor = createQuatEditor({
-        name,
-        value: shown,
-        t,
-        mode: modeKey ? (state[modeKey] as QuatEditMode) : undefined,
-        onMode: modeKey ? (mode) => kit.input({ [modeKey]: mode }) : undefined,
-        onChange: (value) => {
-          shown = value;
-          kit.input(patch ? patch(value) : { [key]: value });
-        },
-      });
-      container.append(editor.element);
-      draws.push((_model, s) => {
-        if (s[key] === shown) return;
-        shown = s[key] as Quat;
-        editor.set(shown);
-      });
-    },
-    toggles(container, key, legend, toggleSpecs) {
-      const control = createToggles(
-        legend,
-        toggleSpecs,
-        state[key] as readonly string[],
-        (values) => kit.input({ [key]: values }),
-        `${options.id}-${key}`,
-      );
-      container.append(control.element);
-      draws.push((_model, s) => control.set(s[key] as readonly string[]));
-      return control.element;
-    },
+    ...boundControls({ id: options.id, specs, t, state: () => state, input: (patch) => kit.input(patch), draws }),
   };
 
   chapter.mount(kit as never);
@@ -502,46 +420,4 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       root.remove();
     },
   };
-}
-
-/** The URL's state as the URL writes it (angles 2 decimals, components 6, t 4), so that tests read what a link holds. */
-function publishedState(specs: readonly ParamSpec[], state: State): State {
-  const out: State = {};
-  for (const spec of specs) {
-    const value = state[spec.key];
-    out[spec.key] = publishedParam(spec, value);
-  }
-  return out;
-}
-
-function publishedParam(spec: ParamSpec, value: unknown): unknown {
-  const round = (v: number, decimals: number) => Number(formatUrlNumber(v, decimals));
-  switch (spec.kind) {
-    case 'number':
-      return value === null ? null : round(value as number, spec.decimals);
-    case 'quat':
-      return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, 6)]));
-    case 'vec3':
-      return Object.fromEntries(
-        Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, spec.decimals ?? 6)]),
-      );
-    case 'numbers':
-      return value === null ? null : (value as number[]).map((v) => round(v, spec.decimals));
-    case 'keys':
-      return (value as number[][]).map((key) => key.map((v, i) => round(v, spec.components[i]!.decimals)));
-    case 'times':
-      return value === null ? null : (value as number[]).map((v) => round(v, 4));
-    default:
-      return value;
-  }
-}
-
-/** Numbers rounded to the 4 decimals shown (no -0), except what is wrapped in `exact`. */
-function rounded(value: unknown): unknown {
-  if (value instanceof Exact) return value.value;
-  if (typeof value === 'number') return Number.isFinite(value) ? roundShown(value) : value;
-  if (Array.isArray(value)) return value.map(rounded);
-  if (value !== null && typeof value === 'object')
-    return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, rounded(v)]));
-  return value;
 }

@@ -10,7 +10,7 @@
  */
 import { defineChapter } from '../../app/chapter';
 import { eulerInterpolationCode } from './code';
-import { exact } from '../../app/runtime';
+import { exact } from '../../app/publish';
 import { fmt, fmtDeg } from '../../ui/format';
 import { radToDeg } from '../../math/vector';
 import { formulasSection, plotsSection } from './figures';

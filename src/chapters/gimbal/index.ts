@@ -10,7 +10,7 @@
  */
 import { defineChapter } from '../../app/chapter';
 import { gimbalCode } from './code';
-import { exact } from '../../app/runtime';
+import { exact } from '../../app/publish';
 import { dragTurn, gimbalModel, params, publish } from './model';
 import { autoplay } from './play';
 import { createGimbalScene } from './scene';

@@ -7,7 +7,7 @@
  * of eq. (11.29) filled in. q is set by Euler angles, axis and angle,
  * components, or a typed 3×3 matrix (made its nearest rotation first).
  */
-import { exact } from '../../app/runtime';
+import { exact } from '../../app/publish';
 import { defineChapter } from '../../app/chapter';
 import { matrixCode } from './code';
 import { derivationFigure, lectureFigure, quatToMatrixFigure, robustFigure } from './figures';

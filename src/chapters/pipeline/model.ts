@@ -10,7 +10,7 @@
  */
 import type { KitOf } from '../../app/chapter';
 import { playParam } from '../../app/play';
-import { exact } from '../../app/runtime';
+import { exact } from '../../app/publish';
 import { boolParam, enumParam, keysParam, numberParam, timesParam, type StateOf } from '../../app/params';
 import {
   alignHemispheres,

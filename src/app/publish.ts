@@ -1,0 +1,57 @@
+/**
+ * What `data-state` carries: the URL's state as the URL writes it, and a chapter's published numbers rounded to
+ * the 4 decimals shown, unless wrapped in `exact`. Pure, so that models can mark a value without the runtime.
+ */
+import { roundShown } from '../ui/format';
+import { formatUrlNumber, type ParamSpec } from './params';
+
+type State = Record<string, unknown>;
+
+/** A value published in `data-state` as it is, not rounded to the 4 decimals shown. */
+export class Exact<T> {
+  constructor(readonly value: T) {}
+}
+/** Publishes `value` in `data-state` unrounded (e.g. to test a speed constant to 1e-6). */
+export const exact = <T>(value: T): Exact<T> => new Exact(value);
+
+/** The URL's state as the URL writes it (angles 2 decimals, components 6, t 4), so that tests read what a link holds. */
+export function publishedState(specs: readonly ParamSpec[], state: State): State {
+  const out: State = {};
+  for (const spec of specs) {
+    const value = state[spec.key];
+    out[spec.key] = publishedParam(spec, value);
+  }
+  return out;
+}
+
+function publishedParam(spec: ParamSpec, value: unknown): unknown {
+  const round = (v: number, decimals: number) => Number(formatUrlNumber(v, decimals));
+  switch (spec.kind) {
+    case 'number':
+      return value === null ? null : round(value as number, spec.decimals);
+    case 'quat':
+      return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, 6)]));
+    case 'vec3':
+      return Object.fromEntries(
+        Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, spec.decimals ?? 6)]),
+      );
+    case 'numbers':
+      return value === null ? null : (value as number[]).map((v) => round(v, spec.decimals));
+    case 'keys':
+      return (value as number[][]).map((key) => key.map((v, i) => round(v, spec.components[i]!.decimals)));
+    case 'times':
+      return value === null ? null : (value as number[]).map((v) => round(v, 4));
+    default:
+      return value;
+  }
+}
+
+/** Numbers rounded to the 4 decimals shown (no -0), except what is wrapped in `exact`. */
+export function rounded(value: unknown): unknown {
+  if (value instanceof Exact) return value.value;
+  if (typeof value === 'number') return Number.isFinite(value) ? roundShown(value) : value;
+  if (Array.isArray(value)) return value.map(rounded);
+  if (value !== null && typeof value === 'object')
+    return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, rounded(v)]));
+  return value;
+}
