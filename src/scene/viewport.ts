@@ -2,8 +2,8 @@
  * One WebGL renderer for all of a chapter's 3D views (viewport + scissor),
  * with OrbitControls and CSS2D labels per view, render on demand, pausing
  * when hidden or scrolled away, a readable message when WebGL is missing or
- * lost, and a dispose that frees everything; linkOrbits makes some views'
- * orbits move together.
+ * lost, and a dispose that frees everything (renderer.ts makes the renderer
+ * and frees scenes; orbitLink.ts makes some views' orbits move together).
  *
  * On a phone a vertical swipe over a view scrolls the page; a sideways drag
  * or two fingers orbit (pinching zooms), and each orbitable view has a reset
@@ -13,28 +13,19 @@
  * "released", "lost" or "unavailable". The cameras are known to the shell
  * through cameraHub (`cam=`, the R key).
  */
-import {
-  PerspectiveCamera,
-  Scene,
-  TOUCH,
-  Vector3,
-  WebGLRenderer,
-  type Material,
-  type Object3D,
-  type Texture,
-} from 'three';
+import { PerspectiveCamera, Scene, TOUCH, Vector3, type WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Translate } from '../i18n';
 import { el, nextId } from '../ui/dom';
 import { svg } from '../ui/svg';
 import { CameraHome, registerCameras, type CameraPosition } from './cameraHub';
 import { ContextLease, RenderScheduler } from './scheduler';
 import { addLights } from './objects';
+import { holdTouchesTakenByHandles } from './touch';
+import { createRenderer, disposeTree, forgetRenderer } from './renderer';
 import './viewport.css';
 
-/** Sharper than this costs software renderers (and projectors) more than it shows. */
-const MAX_PIXEL_RATIO = 2;
 /** A view's scene is framed for at least this width/height ratio (see ViewSpec.minAspect). */
 const DEFAULT_MIN_ASPECT = 0.75;
 /** Off screen this long, a viewport gives its WebGL context back (a quick scroll past keeps it). */
@@ -171,7 +162,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       minAspect: spec.minAspect ?? DEFAULT_MIN_ASPECT,
       orbit: controls ? createOrbit(spec, region, controls) : null,
     };
-    holdTouchesTakenByHandles(region, controls);
+    holdTouchesTakenByHandles(region, controls, listen);
     return entry;
   });
   const orbitViews = views.filter((view): view is ViewEntry & { orbit: Orbit } => view.orbit !== null);
@@ -201,35 +192,6 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   function offsetOf(controls: OrbitControls): [number, number, number] {
     const offset = controls.object.position.clone().sub(controls.target);
     return [offset.x, offset.y, offset.z];
-  }
-
-  /**
-   * A handle in a view that takes a touch (an arrow's tip, a gizmo's ring) prevents its pointerdown's default or
-   * switches the orbit off, as tipDrag and rotateGizmo do. A pointerdown cannot keep the browser from scrolling
-   * (touch-action is decided before it), but the touchstart that follows it can: it is cancelled then, so that the
-   * handle is dragged in every direction while the rest of the view still scrolls the page.
-   */
-  function holdTouchesTakenByHandles(region: HTMLElement, controls: OrbitControls | null) {
-    let down: { event: PointerEvent; orbiting: boolean } | null = null;
-    // Capture, registered first: this runs before any handle's listener on the region and before OrbitControls'.
-    listen(
-      region,
-      'pointerdown',
-      (event) => {
-        down = event.pointerType === 'touch' ? { event, orbiting: controls?.enabled ?? false } : null;
-      },
-      { capture: true },
-    );
-    listen(
-      region,
-      'touchstart',
-      (event) => {
-        const taken = down && (down.event.defaultPrevented || (down.orbiting && controls?.enabled === false));
-        down = null;
-        if (taken && event.cancelable) event.preventDefault();
-      },
-      { passive: false },
-    );
   }
 
   for (const view of orbitViews) {
@@ -510,22 +472,6 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   };
 }
 
-/** A WebGL 2 renderer on `canvas`, or null where WebGL is missing (the view says so). */
-function createRenderer(canvas: HTMLCanvasElement): WebGLRenderer | null {
-  const gl = canvas.getContext('webgl2', { antialias: true, alpha: true, powerPreference: 'default' });
-  if (!gl) return null;
-  try {
-    const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
-    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
-    // Production: three.js's shader check reads each program's log synchronously, which stalls on software WebGL.
-    renderer.debug.checkShaderErrors = import.meta.env.DEV;
-    return renderer;
-  } catch {
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return null;
-  }
-}
-
 /** The circular arrow of the reset button (its name is the text beside it, for assistive technology). */
 function resetIcon(): SVGSVGElement {
   const stroke = { fill: 'none', stroke: 'currentColor', 'stroke-width': 2.2, 'stroke-linecap': 'round' };
@@ -535,98 +481,4 @@ function resetIcon(): SVGSVGElement {
     svg('path', { d: 'M4.6 13.5A7.6 7.6 0 1 0 6.9 6.2', ...stroke }),
     svg('path', { d: 'M6.4 2.6v4.1h4.1', ...stroke, 'stroke-linejoin': 'round' }),
   );
-}
-
-/**
- * A renderer leaves a 'dispose' listener on every geometry, material and texture it drew, and its dispose() keeps
- * them: each released context would stay reachable from the scene it drew. The viewport's scenes are its own (no
- * other renderer draws them), so every such listener is the released renderer's.
- */
-function forgetRenderer(scene: Scene): void {
-  const forget = (resource: unknown) => {
-    const target = resource as {
-      _listeners?: Record<string, ((event: unknown) => void)[] | undefined>;
-      removeEventListener?(type: string, listener: (event: unknown) => void): void;
-    } | null;
-    const listeners = target?._listeners?.dispose;
-    if (listeners) for (const listener of [...listeners]) target.removeEventListener?.('dispose', listener);
-  };
-  scene.traverse((object) => {
-    const mesh = object as Object3D & { geometry?: unknown; material?: Material | Material[] };
-    forget(object);
-    forget(mesh.geometry);
-    const materials = Array.isArray(mesh.material) ? mesh.material : mesh.material ? [mesh.material] : [];
-    for (const material of materials) {
-      forget(material);
-      for (const value of Object.values(material)) if ((value as Texture | null)?.isTexture) forget(value);
-    }
-  });
-}
-
-/** Frees every geometry, material and texture under `root`, and removes CSS2D label elements. */
-export function disposeTree(root: Object3D): void {
-  root.traverse((object) => {
-    const mesh = object as Object3D & { geometry?: { dispose(): void }; material?: Material | Material[] };
-    mesh.geometry?.dispose();
-    const materials = Array.isArray(mesh.material) ? mesh.material : mesh.material ? [mesh.material] : [];
-    for (const material of materials) {
-      for (const value of Object.values(material))
-        if ((value as Texture | null)?.isTexture) (value as Texture).dispose();
-      material.dispose();
-    }
-    if (object instanceof CSS2DObject) object.element.remove();
-  });
-  root.clear();
-}
-
-/** Orbits moving together (linkOrbits): switch the link on and off, and undo it. */
-export interface OrbitLink {
-  /** On: orbiting any of the views turns the others alike; switching it on brings them to the first view's camera. */
-  setLinked(linked: boolean): void;
-  dispose(): void;
-}
-
-/**
- * Links the orbits of some of a viewport's views, e.g. two teapots compared
- * side by side: orbiting (or zooming) one gives the others the same camera
- * direction, distance and up about their own targets, so that the comparison
- * stays a comparison from any side. Views without orbit controls are left
- * out. The link starts as `linked` says.
- */
-export function linkOrbits(viewport: Viewport, ids: readonly string[], linked = true): OrbitLink {
-  const views = ids
-    .map((id) => viewport.view(id))
-    .filter((view): view is View & { controls: OrbitControls } => view.controls !== null);
-  let on = linked;
-  let following = false;
-  const follow = (leader: View & { controls: OrbitControls }) => {
-    // Each follower's own update reports a change too: only the view the student moved leads.
-    if (!on || following) return;
-    following = true;
-    const offset = leader.camera.position.clone().sub(leader.controls.target);
-    for (const view of views) {
-      if (view === leader) continue;
-      view.camera.up.copy(leader.camera.up);
-      view.camera.position.copy(view.controls.target).add(offset);
-      view.controls.update();
-    }
-    following = false;
-    viewport.requestRender();
-  };
-  const listeners = views.map((view) => {
-    const listener = () => follow(view);
-    view.controls.addEventListener('change', listener);
-    return () => view.controls.removeEventListener('change', listener);
-  });
-  if (on && views[0]) follow(views[0]);
-  return {
-    setLinked(value) {
-      if (value === on) return;
-      on = value;
-      if (on && views[0]) follow(views[0]);
-    },
-    dispose() {
-      for (const remove of listeners) remove();
-    },
-  };
 }

@@ -21,7 +21,8 @@ import {
   setPosition,
 } from '../../scene/objects';
 import { scenePalette } from '../../scene/palette';
-import { createViewport, disposeTree } from '../../scene/viewport';
+import { disposeTree } from '../../scene/renderer';
+import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { fmt } from '../../ui/format';
 import { METHODS, TEAPOT_SIZE, type Method, type Tracks } from './model';

@@ -14,7 +14,8 @@ import { createBodyAxes } from '../../scene/bodyAxes';
 import { anchorLabelsOutward } from '../../scene/labels';
 import { createAxes, createTeapot, setRotationMatrix } from '../../scene/objects';
 import { scenePalette } from '../../scene/palette';
-import { createViewport, linkOrbits } from '../../scene/viewport';
+import { linkOrbits } from '../../scene/orbitLink';
+import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 
 export interface EulerSceneState {

@@ -25,7 +25,8 @@ import {
 } from '../../scene/objects';
 import { anchorLabelsOutward, anchorOutward } from '../../scene/labels';
 import { scenePalette } from '../../scene/palette';
-import { createViewport, disposeTree } from '../../scene/viewport';
+import { disposeTree } from '../../scene/renderer';
+import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { QUAT_CAMERA, RIG_CAMERA } from './camera';
 import { GREEK, unit } from './model';

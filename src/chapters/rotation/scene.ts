@@ -31,7 +31,8 @@ import {
 } from '../../scene/objects';
 import { scenePalette, type ScenePalette } from '../../scene/palette';
 import { attachTipDrag } from '../../scene/tipDrag';
-import { createViewport, disposeTree } from '../../scene/viewport';
+import { disposeTree } from '../../scene/renderer';
+import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import type { ArrowRole, Picture, PictureLeg } from './model';
 import type { RotationKey } from './text.en';

@@ -24,7 +24,8 @@ import {
   setQuaternion,
 } from '../../scene/objects';
 import { scenePalette } from '../../scene/palette';
-import { createViewport, disposeTree } from '../../scene/viewport';
+import { disposeTree } from '../../scene/renderer';
+import { createViewport } from '../../scene/viewport';
 import { el } from '../../ui/dom';
 import { fmt } from '../../ui/format';
 import { FAR_RADIUS, type FrameName, type Placed, type ReferenceGrid, type SpherePicture } from './model';
