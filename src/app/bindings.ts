@@ -10,7 +10,7 @@ import { createSegmented } from '../ui/segmented';
 import { createSlider } from '../ui/slider';
 import { createToggles } from '../ui/toggles';
 import type { Draw, Kit } from './chapter';
-import type { ParamSpec } from './params';
+import { numberSpec, type ParamSpec } from './params';
 
 type State = Record<string, unknown>;
 
@@ -32,8 +32,7 @@ export function boundControls(
   return {
     sliders(container, sliderSpecs) {
       for (const spec of sliderSpecs) {
-        const param = host.specs.find((s) => s.key === spec.key);
-        const range = param?.kind === 'number' ? param : null;
+        const range = numberSpec(host.specs, spec.key);
         const field = createSlider(
           { decimals: range?.decimals, ...spec, min: spec.min ?? range?.min ?? 0, max: spec.max ?? range?.max ?? 1 },
           host.state()[spec.key] as number,

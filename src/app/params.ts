@@ -109,6 +109,12 @@ export type ParamSpec =
   | KeysParam
   | TimesParam;
 
+/** The number parameter `key` among `specs` (its range and decimals), or null when `key` is not one. */
+export function numberSpec(specs: readonly ParamSpec[], key: string): NumberParam<string, number | null> | null {
+  const spec = specs.find((s) => s.key === key);
+  return spec?.kind === 'number' ? spec : null;
+}
+
 /** A closed range of allowed numbers. */
 export interface Range {
   readonly min: number;

@@ -14,7 +14,7 @@ import { createLayout, panelSection } from '../ui/layout';
 import { createSegmented } from '../ui/segmented';
 import { createCodeLens } from '../ui/codeLens';
 import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapter';
-import { enumParam, parseParams, type Notice, type ParamSpec } from './params';
+import { enumParam, numberSpec, parseParams, type Notice, type ParamSpec } from './params';
 import { formatCameras, parseCameras } from './cameras';
 import { camerasIn, type CameraHandle, type CameraPosition } from '../scene/cameraHub';
 import { boundControls } from './bindings';
@@ -163,8 +163,8 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
 
   /** A number parameter's range, as its URL spec gives it. */
   const rangeOf = (key: string): ParamRange => {
-    const spec = specs.find((s) => s.key === key);
-    if (spec?.kind !== 'number') throw new Error(`${options.id}: “${key}” is not a number parameter`);
+    const spec = numberSpec(specs, key);
+    if (!spec) throw new Error(`${options.id}: “${key}” is not a number parameter`);
     return spec;
   };
   // Play: a declared parameter run from where it is to its end (or stepped, with reduced motion), or the chapter's own.
@@ -370,7 +370,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       list.filter(([handle, view]) => !handle.isDefault(view)).map(([handle, view]) => [view, handle.position(view)]),
     );
 
-  const tParam = specs.find((spec) => spec.key === 't' && spec.kind === 'number');
+  const tParam = numberSpec(specs, 't');
   const restore = (next: State, cameras: ReadonlyMap<string, CameraPosition>) => {
     player.stop();
     // A reset is a change the student can take back.

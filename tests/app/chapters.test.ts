@@ -5,10 +5,10 @@
  */
 import { describe, expect, it } from 'vitest';
 import { CHAPTERS } from '../../src/app/catalog';
-import type { Chapter } from '../../src/app/chapter';
 import { parseParams, serializeParams, type ParamSpec } from '../../src/app/params';
 import { CHAPTER_IDS } from '../../src/app/registry';
 import { chapterParams } from '../../src/app/runtime';
+import { loadChapter } from '../code/chapter';
 
 const folders = (glob: Record<string, unknown>) =>
   Object.keys(glob)
@@ -17,11 +17,7 @@ const folders = (glob: Record<string, unknown>) =>
 const metaFiles = import.meta.glob('../../src/chapters/*/meta.ts');
 const indexFiles = import.meta.glob('../../src/chapters/*/index.ts');
 
-const loaded = new Map<string, Chapter>();
-async function chapter(id: string): Promise<Chapter> {
-  if (!loaded.has(id)) loaded.set(id, await CHAPTERS.find((entry) => entry.id === id)!.load());
-  return loaded.get(id)!;
-}
+const chapter = loadChapter;
 
 /** What a URL may hold: text, nothing, non-numbers, huge numbers, the wrong count of components, markup. */
 const HOSTILE = [

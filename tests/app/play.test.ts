@@ -3,7 +3,6 @@
  * the rules that the Play button and Space share in every chapter that plays t, reduced motion included.
  */
 import { describe, expect, it } from 'vitest';
-import type { Chapter } from '../../src/app/chapter';
 import { CHAPTERS } from '../../src/app/catalog';
 import { parseParams } from '../../src/app/params';
 import {
@@ -19,6 +18,7 @@ import {
 } from '../../src/app/play';
 import { ChapterPlayer } from '../../src/app/player';
 import { chapterParams } from '../../src/app/runtime';
+import { loadChapter } from '../code/chapter';
 
 const T: ParamRange = { min: 0, max: 1, decimals: 4 };
 
@@ -112,14 +112,9 @@ function fakeHost(initial: Record<string, unknown>, reducedMotion = false, model
   };
 }
 
-const loaded = new Map<string, Chapter>();
-async function chapter(id: string): Promise<Chapter> {
-  if (!loaded.has(id)) loaded.set(id, await CHAPTERS.find((entry) => entry.id === id)!.load());
-  return loaded.get(id)!;
-}
 /** A chapter's declared Play, its parameter's range, and the state a URL query gives it. */
 async function played(id: string, query: string) {
-  const c = await chapter(id);
+  const c = await loadChapter(id);
   const play = c.play as ParamPlay<never, never>;
   const spec = chapterParams(c).find((s) => s.key === play.key)!;
   if (spec.kind !== 'number') throw new Error(`${id}: ${play.key} is not a number`);

@@ -3,17 +3,10 @@
  * at the top of the test file), so that its numbers, TeX and SVG figures are asserted without a browser. WebGL is
  * not there: each 3D view shows its "needs WebGL" message at the scene boundary, and everything beside it runs.
  */
-import type { Chapter } from '../../src/app/chapter';
-import { CHAPTERS } from '../../src/app/catalog';
 import { parseParams, type Notice } from '../../src/app/params';
 import { chapterParams, mountChapter, type MountedChapter } from '../../src/app/runtime';
 import type { Lang } from '../../src/i18n';
-
-const loaded = new Map<string, Chapter>();
-async function chapterOf(id: string): Promise<Chapter> {
-  if (!loaded.has(id)) loaded.set(id, await CHAPTERS.find((entry) => entry.id === id)!.load());
-  return loaded.get(id)!;
-}
+import { loadChapter } from '../code/chapter';
 
 export interface TestMount {
   readonly chapter: MountedChapter;
@@ -42,7 +35,7 @@ export async function mountForTest(
 ): Promise<TestMount> {
   // KaTeX renders only in standards mode, which the app's page is in (it has a doctype); happy-dom's says quirks.
   if (document.compatMode !== 'CSS1Compat') Object.defineProperty(document, 'compatMode', { value: 'CSS1Compat' });
-  const chapter = await chapterOf(chapterId);
+  const chapter = await loadChapter(chapterId);
   const parsed = parseParams(chapterParams(chapter), new URLSearchParams(query));
   const host = document.createElement('main');
   document.body.append(host);
