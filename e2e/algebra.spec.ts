@@ -7,14 +7,11 @@
  */
 import type { Page } from '@playwright/test';
 import { test, expect, open, chapterState, hashParams, matrixEntries, typeInto, remount } from './fixtures';
+import { f4 } from '../tests/helpers/lecture';
 
 type Q = readonly [number, number, number, number];
 
 /** 4 decimals, never "-0.0000" (as the page prints numbers). */
-const f4 = (v: number) => {
-  const s = v.toFixed(4);
-  return s === '-0.0000' ? '0.0000' : s;
-};
 
 /** pq as the lecture's eq. (11.8) writes it, here from the slide (independent of the app's code). */
 function lectureProduct([px, py, pz, pw]: Q, [qx, qy, qz, qw]: Q): Q {

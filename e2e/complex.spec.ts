@@ -1,5 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect, open, chapterState, hashParams, matrixEntries, typeInto, remount } from './fixtures';
+import { f4 } from '../tests/helpers/lecture';
 
 // What every chapter is checked for (loads clean, idle frames, embed sizes, Korean, hostile URLs, typing into
 // every slider, axe, the full page with each view=, enter/leave cycles) is the contract spec's; this is the
@@ -21,10 +22,6 @@ interface ComplexState {
 }
 
 const state = (page: Page) => chapterState<ComplexState>(page);
-const f4 = (v: number) => {
-  const s = v.toFixed(4);
-  return s === '-0.0000' ? '0.0000' : s;
-};
 const field = (page: Page, key: string) => page.locator(`input.number-field[data-key="${key}"]`);
 const fieldError = (page: Page, key: string) => page.locator(`.slider-field[data-field="${key}"] .field-error`);
 

@@ -9,10 +9,11 @@ import {
   typeInto,
   remount,
 } from './fixtures';
+import { SLIDE_MATRIX } from '../tests/helpers/lecture';
 
 const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
 // √2/4, (2+√3)/4, (−2+√3)/4, −√2/4, (2−√3)/4, (−2−√3)/4, −√3/2, √2/4, √2/4 — the slide's matrix, to 4 decimals.
-const SLIDE = ['0.3536', '0.9330', '-0.0670', '-0.3536', '0.0670', '-0.9330', '-0.8660', '0.3536', '0.3536'];
+const SLIDE = SLIDE_MATRIX;
 const MAIN = '[data-formula="main"]';
 
 // One page for these (a fresh page costs seconds here): each step opens the chapter afresh from its URL.

@@ -19,13 +19,10 @@ import {
   remount,
   seriousAxeViolations,
 } from './fixtures';
+import { f4, SLIDE_MATRIX } from '../tests/helpers/lecture';
 import type { Page } from '@playwright/test';
 
 /** 4 decimals, never "-0.0000" (as the page prints numbers). */
-const f4 = (v: number) => {
-  const s = v.toFixed(4);
-  return s === '-0.0000' ? '0.0000' : s;
-};
 
 /** The lecture's 4×4 matrix of a unit q, written out here from the slide (independent of the app's code). */
 function lectureMatrix(q: readonly number[]): number[] {
@@ -386,17 +383,7 @@ test('“Near 180°”: the lecture’s method divides by a tiny 4q_w; written w
     await remount(page, './#/matrix?lang=en');
     // The matrix M the page shows for the lecture example, as a student copies it.
     const shown = (await matrixEntries(page, MATRIX)).filter((_, k) => k % 4 !== 3 && k < 12);
-    expect(shown).toEqual([
-      '0.3536',
-      '0.9330',
-      '-0.0670',
-      '-0.3536',
-      '0.0670',
-      '-0.9330',
-      '-0.8660',
-      '0.3536',
-      '0.3536',
-    ]);
+    expect(shown).toEqual(SLIDE_MATRIX);
     await typeMatrix(page, shown);
     const typed = shown.map(Number);
     // How far it is from orthonormal, worked out here: the largest entry of M Mᵀ − I.

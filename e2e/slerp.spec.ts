@@ -1,4 +1,5 @@
 import { test, expect, open, chapterState, hashParams, countAnimationFrames, typeInto, remount } from './fixtures';
+import { f4 } from '../tests/helpers/lecture';
 import type { Locator, Page } from '@playwright/test';
 import { stereographicUnproject } from '../src/math/sphere';
 import meta from '../src/chapters/slerp/meta';
@@ -27,10 +28,6 @@ const ISSUE = './#/slerp?p=0,0,0,1&q=0,0.7071068,0,0.7071068&t=0.5';
 /** p = 1, q = 240° about z: p·q = −½. */
 const FAR = './#/slerp?q=0,0,0.866025,-0.5&t=0.5';
 
-const f4 = (v: number) => {
-  const s = v.toFixed(4);
-  return s === '-0.0000' ? '0.0000' : s;
-};
 const sText = (s: readonly number[]) => `(${s.map(f4).join(', ')})`;
 const state = (page: Page) => chapterState<SlerpState>(page);
 

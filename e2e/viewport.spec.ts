@@ -1,4 +1,5 @@
 import { test, expect, open, matrixEntries } from './fixtures';
+import { SLIDE_MATRIX } from '../tests/helpers/lecture';
 
 const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
 
@@ -13,17 +14,7 @@ test('without WebGL the view says so instead of staying blank, and the numbers s
   });
   await open(page, LECTURE);
   await expect(page.locator('.viewport-message').first()).toHaveText(/needs WebGL/);
-  expect(await matrixEntries(page, '[data-formula="main"]')).toEqual([
-    '0.3536',
-    '0.9330',
-    '-0.0670',
-    '-0.3536',
-    '0.0670',
-    '-0.9330',
-    '-0.8660',
-    '0.3536',
-    '0.3536',
-  ]);
+  expect(await matrixEntries(page, '[data-formula="main"]')).toEqual(SLIDE_MATRIX);
   await page.getByRole('slider', { name: 'Angle about x' }).focus();
   await page.keyboard.press('ArrowLeft');
   await expect(page.locator('input.number-field[data-key="x"]')).toHaveValue('44.00');

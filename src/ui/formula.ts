@@ -7,7 +7,8 @@ import katex from 'katex';
 import 'katex/dist/katex.min.css';
 import { fmt } from './format';
 
-const KATEX_OPTIONS = {
+/** How the app typesets (the tests typeset the same way, to assert what KaTeX makes of the TeX). */
+export const KATEX_OPTIONS = {
   throwOnError: false,
   output: 'htmlAndMathml',
   // \htmlClass tags the entries; nothing else needs trust, and no user text is ever typeset.

@@ -1,4 +1,4 @@
-import katex from 'katex';
+import { typeset } from '../helpers/katex';
 import { describe, expect, it } from 'vitest';
 import { algebraModel, DEFAULT_P, DEFAULT_Q, type AlgebraState } from '../../src/chapters/algebra/model';
 import * as tex from '../../src/chapters/algebra/tex';
@@ -28,14 +28,6 @@ describe('the shared matrices of a product, in symbols', () => {
 });
 
 describe('the chapter’s TeX', () => {
-  const typeset = (source: string) =>
-    katex.renderToString(source, {
-      throwOnError: true,
-      strict: 'ignore',
-      trust: (c: { command: string }) => c.command === '\\htmlClass',
-      displayMode: true,
-    });
-
   it('prints eq. (11.8) as the lecture does', () => {
     const source = tex.productSymbolsTex(algebraModel(state()).terms);
     expect(source).toContain('(p_x q_w + p_y q_z - p_z q_y + p_w q_x)\\,i');

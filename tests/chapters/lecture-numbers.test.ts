@@ -4,7 +4,7 @@
  * its own line, and typesets with it; formulas that are not the lecture's carry
  * none. Read from the TeX builders' output and from KaTeX's rendering of it.
  */
-import katex from 'katex';
+import { typeset } from '../helpers/katex';
 import { describe, expect, it } from 'vitest';
 import { parseParams } from '../../src/app/params';
 import { algebraModel, DEFAULT_P, DEFAULT_Q } from '../../src/chapters/algebra/model';
@@ -31,16 +31,6 @@ const tagsOf = (tex: string) => [...tex.matchAll(/\\tag\{([^}]*)\}/g)].map((m) =
 
 /** The line of an aligned formula that carries `tag` (lines split at top-level "\\"; no tagged line nests one). */
 const lineTagged = (tex: string, tag: string) => tex.split(' \\\\ ').find((line) => line.includes(`\\tag{${tag}}`));
-
-/** KaTeX's HTML, as the app renders a display formula: with \tag it must not throw. */
-const typeset = (tex: string) =>
-  katex.renderToString(tex, {
-    throwOnError: true,
-    strict: 'ignore',
-    trust: (c: { command: string }) => c.command === '\\htmlClass',
-    displayMode: true,
-    output: 'html',
-  });
 
 /** The equation numbers KaTeX sets at the right, as the reader sees them: "(11.22)" (its tag column ends the HTML). */
 function renderedTags(tex: string): string[] {

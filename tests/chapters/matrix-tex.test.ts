@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import katex from 'katex';
+import { typeset } from '../helpers/katex';
 import { describe, expect, it } from 'vitest';
 import { fromRotationMatrix, quat, toMatrix4, type Quat } from '../../src/math/quaternion';
 import {
@@ -52,14 +52,6 @@ function formulas(model: MatrixModel): string[] {
     tex.numTex(model.correction?.correction ?? 0, 'correction-size'),
   ];
 }
-
-const typeset = (source: string) =>
-  katex.renderToString(source, {
-    throwOnError: true,
-    strict: 'ignore',
-    trust: (c: { command: string }) => c.command === '\\htmlClass',
-    displayMode: true,
-  });
 
 describe('matrix chapter TeX', () => {
   it('typesets without a KaTeX error for any q, including the tiny, huge and NaN numbers near 180°', () => {

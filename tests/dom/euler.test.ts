@@ -7,11 +7,11 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { poseAfter } from '../../src/chapters/euler/model';
 import { mountForTest, type TestMount } from './mount';
 import { texEntries } from './tex';
+import { f4, SLIDE_EULER_QUERY, SLIDE_MATRIX } from '../helpers/lecture';
 
 /** The slide's Rz(−45°) Ry(60°) Rx(45°), to the 4 decimals the page shows. */
-const SLIDE = ['0.3536', '0.9330', '-0.0670', '-0.3536', '0.0670', '-0.9330', '-0.8660', '0.3536', '0.3536'];
-const LECTURE = 'order=xyz&x=45&y=60&z=-45';
-const f4 = (v: number) => (Object.is(Number(v.toFixed(4)), -0) ? 0 : v).toFixed(4);
+const SLIDE = SLIDE_MATRIX;
+const LECTURE = SLIDE_EULER_QUERY;
 
 interface EulerState {
   matrix: number[];
@@ -47,6 +47,8 @@ describe('euler in a DOM', () => {
     const state = await mounted.state<EulerState>();
     expect(state.step).toBe(2);
     expect(state.pose.map(f4)).toEqual(poseAfter({ x: 45, y: 60, z: -45 }, 'xyz', 2).map(f4));
-    expect(mounted.find('.step-status').textContent).toBe('Step 2 of 3: 60.00° about the fixed y axis.');
+    expect(mounted.find('.step-status').textContent).toBe(
+      mounted.text('euler.step.world', { n: 2, angle: '60.00°', axis: 'y' }),
+    );
   });
 });

@@ -5,7 +5,7 @@
  */
 import { parseParams, type Notice } from '../../src/app/params';
 import { chapterParams, mountChapter, type MountedChapter } from '../../src/app/runtime';
-import type { Lang } from '../../src/i18n';
+import { translator, type Lang, type Translate } from '../../src/i18n';
 import { loadChapter } from '../code/chapter';
 
 export interface TestMount {
@@ -15,6 +15,11 @@ export interface TestMount {
   readonly notices: readonly Notice[];
   /** The URL's state after each change, as the shell would be told it. */
   readonly changes: Readonly<Record<string, unknown>>[];
+  /**
+   * The chapter's (and the shell's) text in the mounted language, placeholders filled: what a whole sentence the
+   * page shows is compared against, so that a copy edit in the text file needs no test edit.
+   */
+  readonly text: Translate<string>;
   /** The chapter's data-state, after the next frame. */
   state<T = Record<string, unknown>>(): Promise<T>;
   /** Waits for the next animation frame (the runtime redraws in it). */
@@ -65,6 +70,7 @@ export async function mountForTest(
     root: mounted.root,
     notices: parsed.notices,
     changes,
+    text: translator(lang, chapter.texts),
     async state<T>() {
       await frame();
       return JSON.parse(mounted.root.dataset.state ?? 'null') as T;
