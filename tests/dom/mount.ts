@@ -36,10 +36,13 @@ export interface TestMount {
 export async function mountForTest(
   chapterId: string,
   query = '',
-  { lang = 'en', embed = false, present = false, reducedMotion = false }: MountOptionsForTest = {},
+  { lang = 'en', embed = false, present = false, reducedMotion = false, play = false }: MountOptionsForTest = {},
 ): Promise<TestMount> {
   // KaTeX renders only in standards mode, which the app's page is in (it has a doctype); happy-dom's says quirks.
   if (document.compatMode !== 'CSS1Compat') Object.defineProperty(document, 'compatMode', { value: 'CSS1Compat' });
+  // happy-dom's IntersectionObserver never reports: here everything observed is on screen, as a chapter's view is
+  // when the page opens (the runtime runs the player's frames, and play=1, only while its view is seen).
+  window.IntersectionObserver = OnScreen as unknown as typeof IntersectionObserver;
   const chapter = await loadChapter(chapterId);
   const parsed = parseParams(chapterParams(chapter), new URLSearchParams(query));
   const host = document.createElement('main');
@@ -52,7 +55,7 @@ export async function mountForTest(
     lang,
     embed,
     present,
-    play: false,
+    play,
     reducedMotion,
     camera: null,
     onChange: (state) => changes.push(state),
@@ -100,9 +103,29 @@ export async function mountForTest(
   };
 }
 
+/** Reports every element it observes as intersecting, once, soon after (as a browser does for one on screen). */
+class OnScreen {
+  private stopped = false;
+  constructor(private readonly callback: IntersectionObserverCallback) {}
+  observe(target: Element) {
+    queueMicrotask(() => {
+      if (!this.stopped) this.callback([{ isIntersecting: true, target } as IntersectionObserverEntry], this as never);
+    });
+  }
+  unobserve() {}
+  disconnect() {
+    this.stopped = true;
+  }
+  takeRecords() {
+    return [];
+  }
+}
+
 export interface MountOptionsForTest {
   readonly lang?: Lang;
   readonly embed?: boolean;
   readonly present?: boolean;
   readonly reducedMotion?: boolean;
+  /** play=1: the chapter's animation starts once its view is seen. */
+  readonly play?: boolean;
 }
