@@ -5,5 +5,8 @@ export default defineConfig({
     include: ['tests/**/*.test.ts'],
     environment: 'node',
     setupFiles: ['tests/setup.ts'],
+    // A DOM test mounts a whole chapter (its modules, KaTeX, the first redraw): under a second on an idle machine,
+    // several times that on a busy 2-core one, where 5 s would be too near.
+    testTimeout: 20_000,
   },
 });

@@ -22,8 +22,8 @@ export interface BindingHost {
   /** The state now. */
   readonly state: () => State;
   readonly input: (patch: State) => void;
-  /** Where a control registers how it redraws. */
-  readonly draws: Draw<State, unknown>[];
+  /** Registers how a control redraws, and the state keys it reads (it runs only when one of them changed). */
+  readonly draw: (draw: Draw<State, unknown>, reads: readonly string[]) => void;
 }
 
 export function boundControls(
@@ -40,7 +40,7 @@ export function boundControls(
           host.t,
         );
         container.append(field.element);
-        host.draws.push((_model, s) => field.set(s[spec.key] as number));
+        host.draw((_model, s) => field.set(s[spec.key] as number), [spec.key]);
       }
     },
     choice(container, key, legend, choices, choiceOptions = {}) {
@@ -53,7 +53,7 @@ export function boundControls(
       );
       if (choiceOptions.legendHidden) control.element.querySelector('legend')?.classList.add('visually-hidden');
       container.append(control.element);
-      host.draws.push((_model, s) => control.set(s[key] as string));
+      host.draw((_model, s) => control.set(s[key] as string), [key]);
       return control.element;
     },
     checkbox(container, key, label, checkboxOptions = {}) {
@@ -67,7 +67,7 @@ export function boundControls(
       // The label says it; a legend with the same words would be read twice.
       control.element.querySelector('legend')?.classList.add('visually-hidden');
       container.append(control.element);
-      host.draws.push((_model, s) => control.set(s[key] ? ['on'] : []));
+      host.draw((_model, s) => control.set(s[key] ? ['on'] : []), [key]);
       return control.element;
     },
     quatEditor(container, key, { name, modeKey, patch }) {
@@ -84,11 +84,14 @@ export function boundControls(
         },
       });
       container.append(editor.element);
-      host.draws.push((_model, s) => {
-        if (s[key] === shown) return;
-        shown = s[key] as Quat;
-        editor.set(shown);
-      });
+      host.draw(
+        (_model, s) => {
+          if (s[key] === shown) return;
+          shown = s[key] as Quat;
+          editor.set(shown);
+        },
+        [key],
+      );
     },
     toggles(container, key, legend, toggleSpecs) {
       const control = createToggles(
@@ -99,7 +102,7 @@ export function boundControls(
         `${host.id}-${key}`,
       );
       container.append(control.element);
-      host.draws.push((_model, s) => control.set(s[key] as readonly string[]));
+      host.draw((_model, s) => control.set(s[key] as readonly string[]), [key]);
       return control.element;
     },
   };

@@ -52,6 +52,13 @@ export type Area = 'primary' | 'panel' | 'figures';
 /** Redraws something from the derived model and the state. */
 export type Draw<S, M> = (model: M, state: S) => void;
 
+/**
+ * The state keys a draw reads, directly or through the model (whose every part is derived from the state): the
+ * draw runs only in a frame where one of them was set. `playing` (what the player plays, or null) is one of them. A
+ * draw that declares none runs whenever anything was set.
+ */
+export type Reads<S> = readonly ((keyof S & string) | 'playing')[];
+
 /** Keys of the state whose value is a number (what a bound slider can set). */
 export type NumberKey<S> = { [P in keyof S]: S[P] extends number ? P : never }[keyof S] & string;
 /** Keys of the state whose value is a string union (what a bound choice can set). */
@@ -65,10 +72,12 @@ export type BoundSlider<S> = Omit<SliderSpec<NumberKey<S>>, 'min' | 'max'> & {
   readonly also?: Partial<S>;
 };
 
-export interface SectionOptions {
+export interface SectionOptions<S = Record<string, unknown>> {
   /** This section is the region of a declared view (a figure the embed can show alone). */
   readonly view?: string;
   readonly className?: string;
+  /** What the section's draw reads (see `Reads`). */
+  readonly reads?: Reads<S>;
 }
 
 /** What `mount` is given: the state loop, the layout, bound controls and the player. */
@@ -110,7 +119,7 @@ export interface Kit<S, M, K extends string> {
    * Puts a view on the stage, as its scene or figure made it: the element, its regions (each shown with its view
    * when embedded), how it redraws from the model, and its dispose on leaving.
    */
-  view(parts: ViewParts, draw?: Draw<S, M>): void;
+  view(parts: ViewParts, draw?: Draw<S, M>, reads?: Reads<S>): void;
   /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
   region(id: string, element: HTMLElement): void;
   /** A box in an area, titled unless `title` is null; `build` fills it and may return how it redraws. */
@@ -118,10 +127,10 @@ export interface Kit<S, M, K extends string> {
     area: Area,
     title: string | null,
     build: (root: HTMLElement) => Draw<S, M> | void,
-    options?: SectionOptions,
+    options?: SectionOptions<S>,
   ): HTMLElement;
-  /** Redraws something (a view, a readout) on every change, and once at mount. */
-  draw(draw: Draw<S, M>): void;
+  /** Redraws something (a view, a readout) once at mount, then in each frame where what it reads (`reads`) was set. */
+  draw(draw: Draw<S, M>, reads?: Reads<S>): void;
   /** Runs when the chapter is disposed, last registered first (listeners, observers, renderers). */
   cleanup(dispose: () => void): void;
   /** Sliders paired with number fields, bound to numeric state keys. */
@@ -174,6 +183,8 @@ export interface PresetOptions<S, P> {
   readonly pressed?: (preset: P, state: S) => boolean;
   /** The button's data attribute naming the preset (default 'preset': `data-preset="<id>"`). */
   readonly attribute?: string;
+  /** What `pressed` reads (see `Reads`): the buttons' state is redrawn only when one of these was set. */
+  readonly reads?: Reads<S>;
 }
 
 /** A view's parts as its scene (src/scene) or 2D figure makes them. */

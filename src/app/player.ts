@@ -41,6 +41,8 @@ export interface PlayerHost {
   /** Asks for frames: `tick` is called on each until it returns false. */
   wake(): void;
   readonly reducedMotion: boolean;
+  /** Told whenever what plays changes (a name, or null once stopped or at the end): the runtime keeps it in the state. */
+  changed?(playing: string | null): void;
 }
 
 export class ChapterPlayer implements Player {
@@ -59,6 +61,7 @@ export class ChapterPlayer implements Player {
       return;
     }
     this.running = { name, start: this.host.now(), duration: seconds * 1000, step, onStop: options.onStop };
+    this.host.changed?.(name);
     step(0);
     this.host.wake();
   }
@@ -66,7 +69,9 @@ export class ChapterPlayer implements Player {
   stop(): void {
     const running = this.running;
     this.running = null;
-    running?.onStop?.();
+    if (!running) return;
+    this.host.changed?.(null);
+    running.onStop?.();
   }
 
   /** Advances to `time` (ms); returns true while the animation wants more frames. */
@@ -74,7 +79,10 @@ export class ChapterPlayer implements Player {
     const running = this.running;
     if (!running) return false;
     const progress = Math.min(1, Math.max(0, (time - running.start) / running.duration));
-    if (progress >= 1) this.running = null;
+    if (progress >= 1) {
+      this.running = null;
+      this.host.changed?.(null);
+    }
     running.step(progress);
     return this.running === running;
   }

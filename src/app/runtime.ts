@@ -6,7 +6,8 @@
  * owns the view switch and the player, and undoes all of it on dispose.
  *
  * Flow: patch → state → (URL, throttled by the shell) → frame → model(state)
- * → every section's and view's draw → data-state.
+ * → the draws that read a key set since the last frame → data-state (when it
+ * says something new). What the player plays is in the state too (`playing`).
  */
 import { translator, type Lang } from '../i18n';
 import { el } from '../ui/dom';
@@ -80,6 +81,12 @@ export function chapterParams(chapter: Chapter): readonly ParamSpec[] {
 
 type State = Record<string, unknown>;
 
+/** A registered draw and the keys it reads (null: it runs whenever anything was set). */
+interface Redraw {
+  readonly draw: Draw<State, unknown>;
+  readonly reads: ReadonlySet<string> | null;
+}
+
 export function mountChapter(chapter: Chapter, host: HTMLElement, options: MountOptions): MountedChapter {
   const { embed, reducedMotion } = options;
   const t = translator(options.lang, chapter.texts);
@@ -89,7 +96,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const publish = chapter.publish as ((model: unknown, state: State) => Readonly<Record<string, unknown>>) | undefined;
 
   const withLocal = (base: State): State => (chapter.local ? { ...base, ...chapter.local(base as never) } : base);
-  let state: State = withLocal({ ...options.state });
+  let state: State = withLocal({ ...options.state, playing: null });
   const opened = state;
   let modelOf: { state: State; model: unknown } | null = null;
   const currentModel = () => {
@@ -111,7 +118,12 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   root.dataset.views = views.map((v) => v.id).join(' ');
   const stage = root.querySelector<HTMLElement>('.chapter-stage')!;
 
-  const draws: Draw<State, unknown>[] = [];
+  const draws: Redraw[] = [];
+  const addDraw = (draw: Draw<State, unknown>, reads?: readonly string[]) =>
+    draws.push({ draw, reads: reads ? new Set(reads) : null });
+  /** The keys set since the last redraw (null: draw everything, as at mount). */
+  let touched: Set<string> | null = null;
+  let publishedJson = '';
   const cleanups: (() => void)[] = [];
   const regions = new Map<string, HTMLElement[]>();
   let disposed = false;
@@ -131,6 +143,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       else stage.scrollIntoView({ block: 'nearest', behavior: reducedMotion ? 'auto' : 'smooth' });
     },
     reducedMotion,
+    changed: (playing) => update({ playing }),
   });
   function onFrame(time: number) {
     frame = null;
@@ -154,8 +167,11 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
 
   function update(patch: State) {
     if (disposed) return;
+    const keys = Object.keys(patch);
+    if (keys.length === 0) return;
     state = { ...state, ...patch };
-    if (Object.keys(patch).some((key) => urlKeys.has(key))) options.onChange(urlState());
+    if (touched) for (const key of keys) touched.add(key);
+    if (keys.some((key) => urlKeys.has(key))) options.onChange(urlState());
     dirty = true;
     requestFrame();
   }
@@ -209,14 +225,20 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
 
   function redraw() {
     dirty = false;
+    const set = touched;
+    touched = new Set();
+    if (set?.size === 0) return;
     const model = currentModel();
     showView();
-    for (const draw of draws) draw(model, state);
-    root.dataset.state = JSON.stringify({
+    for (const { draw, reads } of draws)
+      if (!set || !reads || [...reads].some((key) => set.has(key))) draw(model, state);
+    const json = JSON.stringify({
       ...publishedState(specs, state),
-      playing: player.playing !== null,
+      playing: state.playing !== null,
       ...(rounded(publish?.(model, state) ?? {}) as State),
     });
+    // Observers of data-state (the tests) see a change only when it says something new.
+    if (json !== publishedJson) root.dataset.state = publishedJson = json;
   }
 
   const kit: Kit<State, unknown, string> = {
@@ -241,11 +263,8 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     },
     player: {
       play: (...args) => player.play(...args),
-      // Stopping changes what is shown (the Stop button's label, `playing`): redraw.
-      stop() {
-        player.stop();
-        update({});
-      },
+      // Stopping sets `playing` in the state: what shows it (a Stop button's label) redraws.
+      stop: () => player.stop(),
       get playing() {
         return player.playing;
       },
@@ -260,11 +279,11 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
         button.setAttribute('aria-pressed', String(playing));
       };
       draw();
-      draws.push(draw);
+      addDraw(draw, ['playing']);
       return button;
     },
     nudge,
-    presets(presets, { label, pressed, attribute = 'preset' }) {
+    presets(presets, { label, pressed, attribute = 'preset', reads }) {
       const buttons = presets.map((preset) => {
         const button = el('button', { type: 'button', className: 'button', text: label(preset) });
         button.dataset[attribute] = preset.id;
@@ -274,17 +293,19 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
         return button;
       });
       if (pressed)
-        draws.push((_model, s) =>
-          presets.forEach((preset, i) => buttons[i]!.setAttribute('aria-pressed', String(pressed(preset, s)))),
+        addDraw(
+          (_model, s) =>
+            presets.forEach((preset, i) => buttons[i]!.setAttribute('aria-pressed', String(pressed(preset, s)))),
+          reads,
         );
       return buttons;
     },
     stage: layout.views,
-    view({ element, regions: parts, dispose }, draw) {
+    view({ element, regions: parts, dispose }, draw, reads) {
       layout.views.append(element);
       for (const [id, region] of Object.entries(parts)) kit.region(id, region);
       if (dispose) cleanups.push(dispose);
-      if (draw) draws.push(draw);
+      if (draw) addDraw(draw, reads);
     },
     region(id, element) {
       element.dataset.region = id;
@@ -294,23 +315,28 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       area: Area,
       title: string | null,
       build: (root: HTMLElement) => Draw<State, unknown> | void,
-      sectionOptions: SectionOptions = {},
+      sectionOptions: SectionOptions<State> = {},
     ) {
       const section = panelSection(title, sectionOptions.className);
       const target = sectionOptions.view ? (embed ? layout.views : layout[area]) : layout[area];
       target.append(section);
       if (sectionOptions.view) kit.region(sectionOptions.view, section);
       const draw = build(section);
-      if (draw) draws.push(draw);
+      if (draw) addDraw(draw, sectionOptions.reads);
       return section;
     },
-    draw(draw) {
-      draws.push(draw);
-    },
+    draw: addDraw,
     cleanup(dispose) {
       cleanups.push(dispose);
     },
-    ...boundControls({ id: options.id, specs, t, state: () => state, input: (patch) => kit.input(patch), draws }),
+    ...boundControls({
+      id: options.id,
+      specs,
+      t,
+      state: () => state,
+      input: (patch) => kit.input(patch),
+      draw: addDraw,
+    }),
   };
 
   chapter.mount(kit as never);

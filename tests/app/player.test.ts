@@ -4,11 +4,18 @@ import { ChapterPlayer } from '../../src/app/player';
 function setup(reducedMotion = false) {
   let now = 1000;
   let wakes = 0;
-  const player = new ChapterPlayer({ now: () => now, wake: () => void wakes++, reducedMotion });
+  const changes: (string | null)[] = [];
+  const player = new ChapterPlayer({
+    now: () => now,
+    wake: () => void wakes++,
+    reducedMotion,
+    changed: (playing) => changes.push(playing),
+  });
   const steps: number[] = [];
   return {
     player,
     steps,
+    changes,
     step: (p: number) => void steps.push(p),
     at: (ms: number) => (now = ms),
     get wakes() {
@@ -18,6 +25,17 @@ function setup(reducedMotion = false) {
 }
 
 describe('ChapterPlayer', () => {
+  it('tells its host what plays: the name on play, null once stopped or at the end, nothing for a stop of nothing', () => {
+    const s = setup();
+    s.player.stop();
+    s.player.play('t', 1, s.step);
+    s.player.play('steps', 1, s.step);
+    s.player.stop();
+    s.player.play('t', 1, s.step);
+    s.player.tick(3000);
+    expect(s.changes).toEqual(['t', null, 'steps', null, 't', null]);
+  });
+
   it('plays from p = 0 to p = 1 over the given seconds, by the clock, and then stops asking for frames', () => {
     const s = setup();
     s.player.play('t', 2, s.step);

@@ -26,8 +26,15 @@ export interface TestMount {
   frame(): Promise<void>;
   /** The first element matching `selector` (throws when there is none). */
   find<E extends Element = HTMLElement>(selector: string): E;
-  /** Types `text` into an input key by key (an input event each), then commits it as Enter and leaving do. */
-  type(selector: string | HTMLInputElement, text: string): Promise<void>;
+  /**
+   * Types `text` into an input key by key (an input event each), then commits it as Enter and leaving do.
+   * `afterKey`, when given, runs (and is awaited) after each key with the text typed so far.
+   */
+  type(
+    selector: string | HTMLInputElement,
+    text: string,
+    afterKey?: (typed: string) => void | Promise<void>,
+  ): Promise<void>;
   click(selector: string): Promise<void>;
   dispose(): void;
 }
@@ -80,13 +87,16 @@ export async function mountForTest(
     },
     frame,
     find,
-    async type(target, text) {
+    async type(target, text, afterKey) {
       const input = typeof target === 'string' ? find<HTMLInputElement>(target) : target;
       input.focus();
       input.value = '';
+      let typed = '';
       for (const key of text) {
         input.value += key;
         input.dispatchEvent(new Event('input', { bubbles: true }));
+        typed += key;
+        if (afterKey) await afterKey(typed);
       }
       input.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
       input.dispatchEvent(new Event('change', { bubbles: true }));
@@ -104,7 +114,7 @@ export async function mountForTest(
 }
 
 /** Reports every element it observes as intersecting, once, soon after (as a browser does for one on screen). */
-class OnScreen {
+export class OnScreen {
   private stopped = false;
   constructor(private readonly callback: IntersectionObserverCallback) {}
   observe(target: Element) {
