@@ -9,12 +9,16 @@ import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 /** Sharper than this costs software renderers (and projectors) more than it shows. */
 const MAX_PIXEL_RATIO = 2;
 
-/** A WebGL 2 renderer on `canvas`, or null where WebGL is missing (the view says so). */
+/**
+ * A WebGL 2 renderer on `canvas`, or null where WebGL is missing (the view says so). Its drawing buffer is kept
+ * between frames, so that a frame may redraw only the views that changed (an orbit moves one camera).
+ */
 export function createRenderer(canvas: HTMLCanvasElement): WebGLRenderer | null {
-  const gl = canvas.getContext('webgl2', { antialias: true, alpha: true, powerPreference: 'default' });
+  const attributes = { antialias: true, alpha: true, preserveDrawingBuffer: true, powerPreference: 'default' } as const;
+  const gl = canvas.getContext('webgl2', attributes) as WebGL2RenderingContext | null;
   if (!gl) return null;
   try {
-    const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
+    const renderer = new WebGLRenderer({ canvas, context: gl, ...attributes });
     renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
     // Production: three.js's shader check reads each program's log synchronously, which stalls on software WebGL.
     renderer.debug.checkShaderErrors = import.meta.env.DEV;

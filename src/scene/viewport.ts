@@ -64,8 +64,11 @@ export interface Viewport {
   /** False once WebGL turned out not to be available: views exist but nothing is drawn. */
   readonly available: boolean;
   view(id: string): View;
-  /** Draw a frame soon (once), e.g. after the state changed. */
-  requestRender(): void;
+  /**
+   * Draw a frame soon (once), e.g. after the state changed: of every view, or only of the view named (its camera
+   * moved; the others keep what they show).
+   */
+  requestRender(viewId?: string): void;
   /** Frames drawn so far (for benchmarks and diagnostics). */
   readonly frameCount: number;
   dispose(): void;
@@ -99,6 +102,13 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   };
   const setGl = (state: 'live' | 'released' | 'lost' | 'unavailable') => (element.dataset.gl = state);
 
+  /** What the next frame draws: every view (after a change of state or layout), or only those named. */
+  let stale: 'all' | Set<View> = 'all';
+  const redrawView = (view: View | 'all') => {
+    if (view === 'all') stale = 'all';
+    else if (stale !== 'all') stale.add(view);
+    scheduler.request();
+  };
   const scheduler = new RenderScheduler(() => drawFrame(), {
     request: (cb) => requestAnimationFrame(cb),
     cancel: (handle) => cancelAnimationFrame(handle),
@@ -219,7 +229,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       if (moved) notifyCamera();
     });
     controls.addEventListener('change', () => {
-      scheduler.request();
+      redrawView(view);
       cameraChanged(view);
     });
     listen(orbit.reset, 'click', () => {
@@ -301,7 +311,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     contextLost = false;
     setGl('live');
     showMessage(null);
-    scheduler.request();
+    redrawView('all');
   };
 
   function takeContext(): boolean {
@@ -319,7 +329,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     showMessage(null);
     setGl('live');
     sizeRenderer();
-    scheduler.request();
+    redrawView('all');
     return true;
   }
 
@@ -359,12 +369,19 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   }
 
   function render(r: WebGLRenderer) {
+    const drawn = stale;
+    stale = new Set();
     const canvasRect = canvas.getBoundingClientRect();
-    r.setScissorTest(true);
     r.setClearColor(0x000000, 0);
-    r.clear();
+    // Everything: the whole canvas is cleared, so that no view's old pixels stay where the layout moved it.
+    if (drawn === 'all') {
+      r.setScissorTest(false);
+      r.clear();
+    }
+    r.setScissorTest(true);
     keepTouchAction();
     for (const view of views) {
+      if (drawn !== 'all' && !drawn.has(view)) continue;
       const rect = view.element.getBoundingClientRect();
       if (rect.width < 1 || rect.height < 1) continue;
       const left = rect.left - canvasRect.left;
@@ -414,7 +431,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     keepTouchAction();
     sizeRenderer();
     placeResets();
-    scheduler.request();
+    redrawView('all');
   };
   const resizeObserver = new ResizeObserver(resize);
   resizeObserver.observe(element);
@@ -428,7 +445,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     updateActive();
     lease.setOnScreen(onScreen);
     // Whatever changed while the view was away is drawn once it is back.
-    if (onScreen) scheduler.request();
+    if (onScreen) redrawView('all');
   });
   intersection.observe(element);
   const onVisibility = () => {
@@ -450,7 +467,11 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       if (!found) throw new RangeError(`No view "${id}"`);
       return found;
     },
-    requestRender: () => scheduler.request(),
+    requestRender(viewId) {
+      if (viewId === undefined) return redrawView('all');
+      const view = views.find((v) => v.id === viewId);
+      if (view) redrawView(view);
+    },
     get frameCount() {
       return frameCount;
     },
