@@ -9,6 +9,7 @@ import type { Translate } from '../../i18n';
 import { fmt } from '../../ui/format';
 import { scrubbable } from '../../ui/scrub';
 import { arrowMarkers, n, pointsAttr, svg } from '../../ui/svg';
+import { createMarks } from '../../ui/marks';
 import type { CircleTicks, Point2, SlerpPath, SlerpPoint } from './model';
 import type { SlerpKey } from './text.en';
 
@@ -66,6 +67,7 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
   const { defs, ids: markerIds } = arrowMarkers('slerp-arrow', ['p', 'q', 's'] as const, { size: 5 });
   const drawing = svg('g');
   root.append(defs, drawing);
+  const marks = createMarks(drawing);
   const caption = document.createElement('figcaption');
   caption.className = 'view-caption';
   caption.textContent = t('slerp.circle.caption');
@@ -91,32 +93,16 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
   function line(a: Point2, b: Point2, cls: string, marker?: keyof typeof markerIds) {
     const [x1, y1] = screen(a);
     const [x2, y2] = screen(b);
-    return svg('line', {
-      x1: n(x1),
-      y1: n(y1),
-      x2: n(x2),
-      y2: n(y2),
-      class: cls,
-      'marker-end': marker ? `url(#${markerIds[marker]})` : undefined,
-    });
+    return marks.line([x1, y1], [x2, y2], cls, { 'marker-end': marker ? `url(#${markerIds[marker]})` : undefined });
   }
   function label(at: Point2, text: string, cls: string) {
     // Kept inside the figure: a side l₁p longer than the radius (φ > 90°) reaches past its edge.
     const [x, y] = screen([Math.max(-EXTENT + LABEL_INSET, Math.min(EXTENT - LABEL_INSET, at[0])), at[1]]);
-    return svg('text', {
-      x: n(x),
-      y: n(y),
-      class: `lbl ${cls}`,
-      'text-anchor': 'middle',
-      'dominant-baseline': 'central',
-      text,
-    });
+    return marks.label([x, y], text, `lbl ${cls}`);
   }
   function dot(at: Point2, r: number, cls: string, data: Record<string, string> = {}) {
     const [x, y] = screen(at);
-    const c = svg('circle', { cx: n(x), cy: n(y), r, class: cls });
-    for (const [k, v] of Object.entries(data)) c.setAttribute(`data-${k}`, v);
-    return c;
+    return marks.dot([x, y], r, cls, Object.fromEntries(Object.entries(data).map(([k, v]) => [`data-${k}`, v])));
   }
   /** A right-angle mark at `foot`, between the line direction `along` and the height towards `to`. */
   function rightAngle(foot: Point2, along: Point2, to: Point2) {
@@ -128,7 +114,7 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
     const a = add(foot, d, k);
     const b = add(a, up, k);
     const c = add(foot, up, k);
-    return svg('polyline', { points: pointsAttr([screen(a), screen(b), screen(c)]), class: 'right-angle' });
+    return marks.polyline([screen(a), screen(b), screen(c)], 'right-angle');
   }
 
   return {
@@ -139,94 +125,83 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       const c = point.circle;
       const phi = path.phi;
       const tphi = phi * point.t;
-      const parts: SVGElement[] = [];
 
       // The circle, and the two lines through the centre that the heights drop onto.
-      parts.push(svg('circle', { cx: 0, cy: 0, r: 1, class: 'great-circle' }));
-      parts.push(line(c.negP, c.p, 'axis-line'));
-      parts.push(line(c.other, c.target, 'axis-line'));
+      marks.add('circle', { cx: 0, cy: 0, r: 1, class: 'great-circle' });
+      line(c.negP, c.p, 'axis-line');
+      line(c.other, c.target, 'axis-line');
       // When q = −p both lines coincide; the second side of the parallelogram is then e2.
-      if (point.antipodal) parts.push(line([-c.side2[0], -c.side2[1]], c.side2, 'axis-line'));
+      if (point.antipodal) line([-c.side2[0], -c.side2[1]], c.side2, 'axis-line');
 
       // The way not taken, then the path.
-      if (path.farSide)
-        parts.push(svg('polyline', { points: pointsAttr(arc(1, 0, phi - Math.PI)), class: 'other-arc' }));
-      parts.push(svg('polyline', { points: pointsAttr(arc(1, 0, phi)), class: 'path-arc' }));
+      if (path.farSide) marks.add('polyline', { points: pointsAttr(arc(1, 0, phi - Math.PI)), class: 'other-arc' });
+      marks.add('polyline', { points: pointsAttr(arc(1, 0, phi)), class: 'path-arc' });
 
       // Ticks at equal steps of t: slerp inside the circle, nlerp outside.
-      for (const m of ticks.slerp) parts.push(line(add([0, 0], m, 0.93), add([0, 0], m, 1), 'tick tick-s'));
-      if (s.showNlerp)
-        for (const m of ticks.nlerp) parts.push(line(add([0, 0], m, 1), add([0, 0], m, 1.08), 'tick tick-n'));
+      for (const m of ticks.slerp) line(add([0, 0], m, 0.93), add([0, 0], m, 1), 'tick tick-s');
+      if (s.showNlerp) for (const m of ticks.nlerp) line(add([0, 0], m, 1), add([0, 0], m, 1.08), 'tick tick-n');
 
       // lerp: the chord, its points at equal steps, and the rays that normalize them onto the circle (nlerp).
       if (s.showLerp) {
-        parts.push(line(c.p, c.target, 'chord'));
+        line(c.p, c.target, 'chord');
         for (const m of ticks.lerp) {
-          if (len(m) > 1e-9) parts.push(line(m, unit(m), 'ray'));
-          parts.push(dot(m, 0.016, 'lerp-dot'));
+          if (len(m) > 1e-9) line(m, unit(m), 'ray');
+          dot(m, 0.016, 'lerp-dot');
         }
         const lp: Point2 = [
           (1 - point.t) * c.p[0] + point.t * c.target[0],
           (1 - point.t) * c.p[1] + point.t * c.target[1],
         ];
-        parts.push(dot(lp, 0.03, 'lerp-dot now', { role: 'lerp' }));
+        dot(lp, 0.03, 'lerp-dot now', { role: 'lerp' });
       }
 
       // Angle marks at the centre: φt (p to s) and φ(1 − t) (s to the target), and φ itself.
       if (phi > 1e-6) {
-        parts.push(svg('polyline', { points: pointsAttr(arc(0.4, 0, phi)), class: 'angle angle-phi' }));
-        if (phi > MIN_LABELLED_ANGLE)
-          parts.push(label([0.5 * Math.cos(phi / 2), 0.5 * Math.sin(phi / 2)], 'φ', 'angle-label'));
-        if (tphi > 1e-6)
-          parts.push(svg('polyline', { points: pointsAttr(arc(0.24, 0, tphi)), class: 'angle angle-t' }));
+        marks.add('polyline', { points: pointsAttr(arc(0.4, 0, phi)), class: 'angle angle-phi' });
+        if (phi > MIN_LABELLED_ANGLE) label([0.5 * Math.cos(phi / 2), 0.5 * Math.sin(phi / 2)], 'φ', 'angle-label');
+        if (tphi > 1e-6) marks.add('polyline', { points: pointsAttr(arc(0.24, 0, tphi)), class: 'angle angle-t' });
         if (phi - tphi > 1e-6)
-          parts.push(svg('polyline', { points: pointsAttr(arc(0.24, tphi, phi)), class: 'angle angle-rest' }));
+          marks.add('polyline', { points: pointsAttr(arc(0.24, tphi, phi)), class: 'angle angle-rest' });
         if (tphi > MIN_LABELLED_ANGLE)
-          parts.push(label([0.31 * Math.cos(tphi / 2), 0.31 * Math.sin(tphi / 2)], 'φt', 'angle-label small'));
+          label([0.31 * Math.cos(tphi / 2), 0.31 * Math.sin(tphi / 2)], 'φt', 'angle-label small');
         if (phi - tphi > MIN_LABELLED_ANGLE) {
           const mid = (tphi + phi) / 2;
-          parts.push(label([0.31 * Math.cos(mid), 0.31 * Math.sin(mid)], 'φ(1−t)', 'angle-label small'));
+          label([0.31 * Math.cos(mid), 0.31 * Math.sin(mid)], 'φ(1−t)', 'angle-label small');
         }
       }
 
       // The parallelogram: sides l1·p and l2·q from the centre, dashed copies meeting at s.
       if (!point.linearFallback) {
-        parts.push(line(c.l1p, c.s, 'para'));
-        parts.push(line(c.l2q, c.s, 'para'));
-        parts.push(line([0, 0], c.l1p, 'side side-p'));
-        parts.push(line([0, 0], c.l2q, 'side side-q'));
+        line(c.l1p, c.s, 'para');
+        line(c.l2q, c.s, 'para');
+        line([0, 0], c.l1p, 'side side-p');
+        line([0, 0], c.l2q, 'side side-q');
         const away1: Point2 = [0, -1];
         const away2: Point2 = [-c.side2[1], c.side2[0]];
-        parts.push(label(add([0.72 * c.l1p[0], 0], away1, 0.085), 'l₁p', 'side-label side-label-p'));
-        parts.push(
-          label(
-            add(add([0, 0], c.l2q, 0.72), away2, 0.09),
-            point.antipodal ? 'l₂e₂' : path.flipped ? 'l₂(−q)' : 'l₂q',
-            'side-label side-label-q',
-          ),
+        label(add([0.72 * c.l1p[0], 0], away1, 0.085), 'l₁p', 'side-label side-label-p');
+        label(
+          add(add([0, 0], c.l2q, 0.72), away2, 0.09),
+          point.antipodal ? 'l₂e₂' : path.flipped ? 'l₂(−q)' : 'l₂q',
+          'side-label side-label-q',
         );
 
         // Heights of the proof: h2 onto the line of p, h1 onto the line of the target.
-        parts.push(line(c.s, c.foot2, 'height'));
-        parts.push(line(c.s, c.foot1, 'height'));
-        const ra2 = rightAngle(c.foot2, [1, 0], c.s);
-        const ra1 = rightAngle(c.foot1, unit(c.side2), c.s);
-        if (ra2) parts.push(ra2);
-        if (ra1) parts.push(ra1);
+        line(c.s, c.foot2, 'height');
+        line(c.s, c.foot1, 'height');
+        rightAngle(c.foot2, [1, 0], c.s);
+        rightAngle(c.foot1, unit(c.side2), c.s);
         if (point.h2 > 0.06)
-          parts.push(
-            label(add([(c.s[0] + c.foot2[0]) / 2, (c.s[1] + c.foot2[1]) / 2], [1, 0], 0.07), 'h₂', 'height-label'),
-          );
+          label(add([(c.s[0] + c.foot2[0]) / 2, (c.s[1] + c.foot2[1]) / 2], [1, 0], 0.07), 'h₂', 'height-label');
         if (point.h1 > 0.06) {
           const mid: Point2 = [(c.s[0] + c.foot1[0]) / 2, (c.s[1] + c.foot1[1]) / 2];
-          parts.push(label(add(mid, unit(c.side2), 0.075), 'h₁', 'height-label'));
+          label(add(mid, unit(c.side2), 0.075), 'h₁', 'height-label');
         }
       }
 
       // Vectors from the centre, then the points with their names.
-      parts.push(line([0, 0], c.p, 'vec vec-p', 'p'));
-      parts.push(line([0, 0], c.target, 'vec vec-q', 'q'));
-      parts.push(line([0, 0], c.s, 'vec vec-s', 's'));
+      line([0, 0], c.p, 'vec vec-p', 'p');
+      line([0, 0], c.target, 'vec vec-q', 'q');
+      line([0, 0], c.s, 'vec vec-s', 's');
       const main: Point2[] = [c.p, c.target, c.s];
       const near = (a: Point2) => main.some((b) => Math.hypot(a[0] - b[0], a[1] - b[1]) < 0.12);
       const [negPAt, otherAt] = apart(
@@ -235,34 +210,37 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
         LABEL_ROOM,
       );
       if (!near(c.negP)) {
-        parts.push(dot(c.negP, 0.025, 'pt faint pt-p'));
-        parts.push(label(negPAt, '−p', 'pt-label faint pt-label-p'));
+        dot(c.negP, 0.025, 'pt faint pt-p');
+        label(negPAt, '−p', 'pt-label faint pt-label-p');
       }
       if (!near(c.other)) {
-        parts.push(dot(c.other, 0.025, 'pt faint pt-q'));
-        parts.push(label(otherAt, path.flipped ? 'q' : '−q', 'pt-label faint pt-label-q'));
+        dot(c.other, 0.025, 'pt faint pt-q');
+        label(otherAt, path.flipped ? 'q' : '−q', 'pt-label faint pt-label-q');
       }
-      parts.push(dot(c.p, 0.035, 'pt pt-p', { role: 'p' }));
-      parts.push(dot(c.target, 0.035, 'pt pt-q', { role: 'q' }));
-      parts.push(dot(c.s, 0.045, 'pt pt-s', { role: 's', x: fmt(c.s[0]), y: fmt(c.s[1]) }));
+      dot(c.p, 0.035, 'pt pt-p', { role: 'p' });
+      dot(c.target, 0.035, 'pt pt-q', { role: 'q' });
+      dot(c.s, 0.045, 'pt pt-s', { role: 's', x: fmt(c.s[0]), y: fmt(c.s[1]) });
       const sOut = unit(c.s);
-      parts.push(label(add(c.p, [0.02, -1], LABEL_GAP), 'p', 'pt-label pt-label-p'));
+      label(add(c.p, [0.02, -1], LABEL_GAP), 'p', 'pt-label pt-label-p');
       const targetLabelAt =
         Math.hypot(c.target[0] - c.s[0], c.target[1] - c.s[1]) < 0.2
           ? add(c.target, [-sOut[1], sOut[0]], LABEL_GAP)
           : add(c.target, unit(c.target), LABEL_GAP);
-      parts.push(label(targetLabelAt, labelOf(path), 'pt-label pt-label-q'));
+      label(targetLabelAt, labelOf(path), 'pt-label pt-label-q');
       const sLabelAt =
         Math.hypot(c.s[0] - c.p[0], c.s[1] - c.p[1]) < 0.2 && point.t < 0.5
           ? add(c.s, [0.6, 0.8], LABEL_GAP)
           : add(c.s, sOut, LABEL_GAP);
-      parts.push(label(sLabelAt, 's', 'pt-label pt-label-s'));
+      label(sLabelAt, 's', 'pt-label pt-label-s');
 
       // Legend with the live numbers (the figure alone, embedded, still says them).
       s.legend.forEach((text, i) => {
-        parts.push(
-          svg('text', { x: n(-EXTENT + 0.05), y: n(-EXTENT - LEGEND_ROOM + 0.13 + i * 0.13), class: 'legend', text }),
-        );
+        marks.add('text', {
+          x: n(-EXTENT + 0.05),
+          y: n(-EXTENT - LEGEND_ROOM + 0.13 + i * 0.13),
+          class: 'legend',
+          text,
+        });
       });
       // The key to the tick marks, under the circle on the right (an embed's drawer button takes the left
       // corner): what each kind is, then a sample of it.
@@ -275,21 +253,18 @@ export function createCircleView(t: Translate<SlerpKey>, onScrub: (t: number) =>
       keys.forEach(([cls, text], i) => {
         const y = keyTop + i * KEY_LINE;
         const x = EXTENT - 0.06;
-        parts.push(
-          svg('text', {
-            x: n(x - 0.06),
-            y: n(y),
-            class: 'key',
-            'text-anchor': 'end',
-            'dominant-baseline': 'central',
-            text,
-          }),
-          cls === 'lerp-dot'
-            ? svg('circle', { cx: n(x), cy: n(y), r: 0.016, class: cls })
-            : svg('line', { x1: n(x), y1: n(y - 0.04), x2: n(x), y2: n(y + 0.04), class: cls }),
-        );
+        marks.add('text', {
+          x: n(x - 0.06),
+          y: n(y),
+          class: 'key',
+          'text-anchor': 'end',
+          'dominant-baseline': 'central',
+          text,
+        });
+        if (cls === 'lerp-dot') marks.add('circle', { cx: n(x), cy: n(y), r: 0.016, class: cls });
+        else marks.add('line', { x1: n(x), y1: n(y - 0.04), x2: n(x), y2: n(y + 0.04), class: cls });
       });
-      drawing.replaceChildren(...parts);
+      marks.end();
     },
     dispose() {
       stopScrubbing();
