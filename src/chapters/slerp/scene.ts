@@ -112,6 +112,25 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
   const pointGroup = new Group();
   const sGroup = new Group();
   sphere.scene.add(gridGroup, pathGroup, pointGroup, sGroup);
+  // s moves in every frame of Play: its dot and name are made once and moved (scaled with the markers); only the
+  // arrow off to infinity, near the pole, is made when it is needed.
+  const sDot = createDot(MARKERS.s, role.s);
+  const sLabel = createLabel('s', 'slerp-label slerp-label-s beside');
+  const sFar = new Group();
+  sGroup.add(sDot, sLabel, sFar);
+  function placeS(placed: Placed): Object3D | null {
+    const finite = placed.kind === 'finite';
+    sDot.visible = sLabel.visible = finite;
+    if (sFar.children.length > 0) disposeTree(sFar);
+    if (!finite) {
+      addPoint(sFar, placed, 's', role.s, 1, MARKERS.s);
+      return null;
+    }
+    sDot.scale.setScalar(size);
+    setPosition(sDot, placed.position);
+    setPosition(sLabel, placed.position);
+    return sDot;
+  }
 
   const teapot = createTeapot({ size: 0.6 });
   // The key orientations stand beside the moving teapot, p on the left and q on the right, so that
@@ -315,9 +334,8 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
       built = { grid: s.grid, picture: s.picture, showNlerp: s.showNlerp, size, frame: s.frame, reframe: s.reframe };
       sphere.element.dataset.frame = s.frame;
 
-      disposeTree(sGroup);
-      const sDot = addPoint(sGroup, s.sPlaced, 's', role.s, 1, MARKERS.s);
-      const sPosition = sDot ? { x: sDot.position.x, y: sDot.position.y, z: sDot.position.z } : null;
+      const sShown = placeS(s.sPlaced);
+      const sPosition = sShown ? { x: sShown.position.x, y: sShown.position.y, z: sShown.position.z } : null;
       sphere.element.dataset.sPosition = sPosition
         ? JSON.stringify([sPosition.x, sPosition.y, sPosition.z])
         : s.sPlaced.kind;
