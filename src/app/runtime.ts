@@ -22,7 +22,7 @@ import { boundControls } from './bindings';
 import { EditHistory } from './history';
 import { publishedState, rounded } from './publish';
 import { sameData } from './memo';
-import { ChapterPlayer } from './player';
+import { ChapterPlayer, PLAY_SPEEDS, type PlaySpeed } from './player';
 import { nudged, pressParamPlay, runParamPlay, type ParamPlay, type ParamRange } from './play';
 
 /** What the shell gives a chapter it mounts. */
@@ -96,7 +96,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const publish = chapter.publish as ((model: unknown, state: State) => Readonly<Record<string, unknown>>) | undefined;
 
   const withLocal = (base: State): State => (chapter.local ? { ...base, ...chapter.local(base as never) } : base);
-  let state: State = withLocal({ ...options.state, playing: null });
+  let state: State = withLocal({ ...options.state, playing: null, speed: 1 });
   const opened = state;
   let modelOf: { state: State; model: unknown } | null = null;
   const currentModel = () => {
@@ -143,7 +143,9 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       else stage.scrollIntoView({ block: 'nearest', behavior: reducedMotion ? 'auto' : 'smooth' });
     },
     reducedMotion,
-    changed: (playing) => update({ playing }),
+    changed: (playing) => {
+      if (state.playing !== playing) update({ playing });
+    },
   });
   function onFrame(time: number) {
     frame = null;
@@ -189,7 +191,14 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   function nudge(key: string, delta: number) {
     kit.input({ [key]: nudged(state[key] as number, delta, rangeOf(key)) });
   }
+  /** Starts what Play plays (the parameter's run, or the chapter's own animation). */
+  const startPlay = () => {
+    if (paramPlay) runParamPlay(kit, paramPlay, rangeOf(paramPlay.key));
+    else playFunction?.(kit as never);
+  };
   function togglePlay() {
+    // Held on a frame (the frame step): Play goes on from there.
+    if (player.held && player.resume()) return;
     if (paramPlay) pressParamPlay(kit, paramPlay, rangeOf(paramPlay.key));
     else if (player.playing) kit.player.stop();
     else playFunction?.(kit as never);
@@ -340,6 +349,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   };
 
   chapter.mount(kit as never);
+  if (paramPlay !== null || playFunction !== undefined) placePlayTools();
   const code = chapter.code as ((model: unknown, state: State) => ReturnType<NonNullable<Chapter['code']>>) | undefined;
   if (code)
     kit.section('figures', t('code.title'), (section) => {
@@ -348,6 +358,34 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       return (model, s) => lens.update(code(model, s));
     });
   redraw();
+
+  /**
+   * Every Play gets a speed (½×, 1×, 2×) and a step of one frame: after the kit's Play button, or beside the view
+   * where the chapter plays from buttons of its own.
+   */
+  function placePlayTools() {
+    const speed = createSegmented(
+      t('play.speed'),
+      PLAY_SPEEDS.map((value) => ({ value: String(value), label: value === 0.5 ? '½×' : `${value}×` })),
+      '1',
+      (value) => {
+        player.setSpeed(Number(value) as PlaySpeed);
+        update({ speed: Number(value) });
+      },
+      `${options.id}-speed`,
+    );
+    const frameButton = el('button', {
+      type: 'button',
+      className: 'button',
+      'data-action': 'frame',
+      text: t('play.frame'),
+    });
+    frameButton.addEventListener('click', () => player.frame(startPlay));
+    const tools = el('div', { className: 'play-tools' }, speed.element, frameButton);
+    const playButton = root.querySelector('[data-action="play"]');
+    if (playButton) playButton.after(tools);
+    else kit.section('primary', null, (section) => void section.append(tools));
+  }
 
   // The full page shows every view; a link naming one (e.g. "open the full chapter" from an embed) is taken to it.
   if (!embed && viewOf() !== primaryView) {

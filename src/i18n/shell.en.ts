@@ -64,6 +64,8 @@ export const shellEn = {
   'embed.openFull': 'Open the full chapter',
   'embed.controls': 'Controls',
   'embed.view': 'View',
+  'play.speed': 'Speed',
+  'play.frame': 'One frame on',
   'webgl.unavailable':
     'This view needs WebGL, which this browser or device does not offer. The numbers and formulas beside it still work.',
   'webgl.lost': 'The 3D view lost its graphics context. It comes back by itself when the browser allows.',

@@ -67,6 +67,8 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
   'embed.openFull': '이 단원 전체 보기',
   'embed.controls': '조작',
   'embed.view': '보기',
+  'play.speed': '재생 속도',
+  'play.frame': '한 프레임 진행',
   'webgl.unavailable':
     '이 화면은 WebGL이 필요한데, 지금 브라우저나 기기에서는 쓸 수 없습니다. 옆의 숫자와 수식은 그대로 동작합니다.',
   'webgl.lost': '3D 화면의 그래픽 컨텍스트가 끊어졌습니다. 브라우저가 허용하면 저절로 다시 나타납니다.',

@@ -25,6 +25,54 @@ function setup(reducedMotion = false) {
 }
 
 describe('ChapterPlayer', () => {
+  it('plays at ½× or 2× from where the animation is when the speed changes', () => {
+    const s = setup();
+    s.player.play('t', 2, s.step);
+    s.player.tick(1500);
+    s.at(1500);
+    s.player.setSpeed(2);
+    s.player.tick(2000);
+    expect(s.steps).toEqual([0, 0.25, 0.75]);
+    s.at(2000);
+    s.player.setSpeed(0.5);
+    s.player.tick(2400);
+    expect(s.steps.at(-1)).toBeCloseTo(0.85, 12);
+  });
+
+  it('steps one frame: with nothing playing it starts the animation held on its first frame on; Play goes on', () => {
+    const s = setup();
+    expect(s.player.frame(() => s.player.play('t', 1, s.step))).toBe(true);
+    expect(s.steps).toEqual([0, 1 / 30]);
+    expect(s.player.playing).toBeNull();
+    expect(s.player.held).toBe(true);
+    // Held: the clock moves nothing.
+    expect(s.player.tick(5000)).toBe(false);
+    s.player.frame();
+    expect(s.steps.at(-1)).toBeCloseTo(2 / 30, 12);
+    s.at(6000);
+    expect(s.player.resume()).toBe(true);
+    expect(s.player.playing).toBe('t');
+    s.player.tick(6500);
+    expect(s.steps.at(-1)).toBeCloseTo(2 / 30 + 0.5, 12);
+    // Held, nothing played; the resume is the first that plays.
+    expect(s.changes).toEqual(['t']);
+    // Nothing to step and nothing to start: no frame.
+    s.player.stop();
+    expect(s.player.frame()).toBe(false);
+  });
+
+  it('with reduced motion, a play that says how far one press goes moves that far and holds; others jump to the end', () => {
+    const s = setup(true);
+    s.player.play('t', 2, s.step, { reducedStep: 0.5 });
+    expect(s.steps).toEqual([0, 0.25]);
+    expect(s.player.held).toBe(true);
+    expect(s.player.resume()).toBe(false);
+    expect(s.wakes).toBe(0);
+    s.player.play('turn', 2, s.step);
+    expect(s.steps.slice(2)).toEqual([1]);
+    expect(s.player.held).toBe(false);
+  });
+
   it('tells its host what plays: the name on play, null once stopped or at the end, nothing for a stop of nothing', () => {
     const s = setup();
     s.player.stop();

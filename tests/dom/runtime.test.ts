@@ -134,4 +134,26 @@ describe('the runtime redraws what changed', () => {
     await Promise.resolve();
     expect(writes).toBe(1);
   });
+
+  it('gives Play a speed and a step of one frame: 2× runs t twice as fast, a frame step holds, Play goes on', async () => {
+    vi.useFakeTimers({ toFake: ['requestAnimationFrame', 'cancelAnimationFrame', 'performance'] });
+    const counts: Counts = { t: 0, n: 0, any: 0 };
+    const chapter = mount(counts);
+    await Promise.resolve(); // the view is reported on screen
+    const tools = chapter.root.querySelector('[data-action="play"] + .play-tools')!;
+    const state = () => JSON.parse(chapter.root.dataset.state!) as { t: number; playing: boolean };
+    tools.querySelector<HTMLButtonElement>('[data-action="frame"]')!.click();
+    vi.advanceTimersByTime(20);
+    // One frame of a 1 s run from 0: t = 1/30, held there.
+    expect(state()).toMatchObject({ t: 0.0333, playing: false });
+    vi.advanceTimersByTime(500);
+    expect(state().t).toBe(0.0333);
+    tools.querySelector<HTMLInputElement>('input[value="2"]')!.click();
+    chapter.playPause();
+    vi.advanceTimersByTime(200);
+    expect(state().playing).toBe(true);
+    // 2×: about 0.4 of the range in 0.2 s, on from 1/30 (a frame's time either way).
+    expect(state().t).toBeGreaterThan(0.4);
+    expect(state().t).toBeLessThan(0.5);
+  });
 });

@@ -26,7 +26,8 @@ export function playSteps(kit: EulerKit, from: number, to = 3): void {
       // At the end the pose is the step's again (progress null).
       kit.update({ progress: p >= 1 ? null : progress, step: Math.floor(progress + 1e-9) });
     },
-    // Stopped part way (the student moved something): the pose is the last whole step's.
-    { onStop: () => kit.update({ progress: null }) },
+    // Stopped part way (the student moved something): the pose is the last whole step's. With reduced motion a
+    // press shows the next rotation done.
+    { onStop: () => kit.update({ progress: null }), reducedStep: STEP_SECONDS },
   );
 }

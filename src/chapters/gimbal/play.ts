@@ -14,6 +14,8 @@ const DRIVE_SPEED = 50;
 const TURN_SECONDS = 0.9;
 /** Seconds the slerp takes from t = 0 to 1. */
 const SLERP_SECONDS = 4;
+/** With reduced motion, one press of the slerp's Play moves t by a tenth and holds, as a played t does elsewhere. */
+const REDUCED_STEP_SECONDS = SLERP_SECONDS / 10;
 
 /** Eases in and out: 0 → 0, 1 → 1. */
 const ease = (p: number) => 0.5 - 0.5 * Math.cos(Math.PI * p);
@@ -43,8 +45,11 @@ export function turnRing(kit: GimbalKit, which: 'left' | 'right'): void {
 export function playSlerp(kit: GimbalKit): void {
   const from = kit.state.t >= 1 ? 0 : kit.state.t;
   kit.input({ drive: 'quat', t: from });
-  kit.player.play('slerp', SLERP_SECONDS * (1 - from), (p) =>
-    kit.update({ t: p >= 1 ? 1 : roundShown(from + (1 - from) * p, 4) }),
+  kit.player.play(
+    'slerp',
+    SLERP_SECONDS * (1 - from),
+    (p) => kit.update({ t: p >= 1 ? 1 : roundShown(from + (1 - from) * p, 4) }),
+    { reducedStep: REDUCED_STEP_SECONDS },
   );
 }
 
