@@ -28,12 +28,14 @@ export interface TestMount {
   find<E extends Element = HTMLElement>(selector: string): E;
   /**
    * Types `text` into an input key by key (an input event each), then commits it as Enter and leaving do.
-   * `afterKey`, when given, runs (and is awaited) after each key with the text typed so far.
+   * `afterKey`, when given, runs (and is awaited) after each key with the text typed so far. With `enter: false`
+   * the text is typed and not committed (as before moving on to the next field of a group).
    */
   type(
     selector: string | HTMLInputElement,
     text: string,
     afterKey?: (typed: string) => void | Promise<void>,
+    options?: { readonly enter?: boolean },
   ): Promise<void>;
   click(selector: string): Promise<void>;
   dispose(): void;
@@ -87,7 +89,7 @@ export async function mountForTest(
     },
     frame,
     find,
-    async type(target, text, afterKey) {
+    async type(target, text, afterKey, { enter = true } = {}) {
       const input = typeof target === 'string' ? find<HTMLInputElement>(target) : target;
       input.focus();
       input.value = '';
@@ -98,8 +100,10 @@ export async function mountForTest(
         typed += key;
         if (afterKey) await afterKey(typed);
       }
-      input.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
-      input.dispatchEvent(new Event('change', { bubbles: true }));
+      if (enter) {
+        input.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
+        input.dispatchEvent(new Event('change', { bubbles: true }));
+      }
       await frame();
     },
     async click(selector) {
