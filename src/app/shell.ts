@@ -12,6 +12,7 @@ import type { Chapter } from './chapter';
 import { boolParam, enumParam, parseParams, serializeParams, type Notice, type ParamSpec } from './params';
 import { thumbnailPath } from './registry';
 import { chapterParams, mountChapter } from './runtime';
+import { createRendererHost, provideRendererHost } from '../scene/rendererHost';
 import { buildHash, commonPairs, parseRoute, shownChapterId, type Route } from './route';
 import { throttle } from './throttle';
 import { mountClassroom } from './classroom';
@@ -31,6 +32,10 @@ interface Mounted {
 export function startShell(root: HTMLElement): void {
   let mounted: Mounted | null = null;
   let generation = 0;
+  // The full page owns the WebGL renderer its chapters draw with: switching the language or presenter mode
+  // re-mounts the chapter on the same context, whose programs the new chapter finds compiled. An embed (one of
+  // many in a deck) leaves each chapter its own, which it gives back when scrolled away.
+  const rendererHost = createRendererHost();
 
   const render = async () => {
     const thisRender = ++generation;
@@ -60,12 +65,14 @@ export function startShell(root: HTMLElement): void {
     const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
     const main = el('main', { id: 'main', className: 'app-main', tabIndex: -1 });
     root.append(noticeBox, main);
+    if (!embed) provideRendererHost(main, rendererHost);
     const showNotices = (extra: readonly Notice[] = [], unknownChapter?: string) =>
       renderNotices(noticeBox, t, [...notices, ...extra], unknownChapter);
 
     const id = route.chapterId;
     const entry = id === null ? undefined : findChapter(id);
     if (!entry) {
+      rendererHost.release();
       showNotices([], id === null ? undefined : id);
       main.append(tableOfContents(t, lang, route));
       return;

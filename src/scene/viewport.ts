@@ -24,6 +24,7 @@ import { ContextLease, RenderScheduler } from './scheduler';
 import { addLights } from './objects';
 import { holdTouchesTakenByHandles } from './touch';
 import { createRenderer, disposeTree, forgetRenderer } from './renderer';
+import { rendererHostFor, type RendererHost } from './rendererHost';
 import './viewport.css';
 
 /** A view's scene is framed for at least this width/height ratio (see ViewSpec.minAspect). */
@@ -314,8 +315,22 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     redrawView('all');
   };
 
+  /** The host whose renderer this viewport borrows (null: it makes and frees its own). */
+  let host: RendererHost | null = null;
+
   function takeContext(): boolean {
-    renderer = createRenderer(canvas);
+    host = rendererHostFor(element);
+    const lent = host?.borrow() ?? null;
+    if (lent) {
+      lent.canvas.className = canvas.className;
+      lent.canvas.setAttribute('aria-hidden', 'true');
+      canvas.replaceWith(lent.canvas);
+      canvas = lent.canvas;
+      renderer = lent.renderer;
+    } else {
+      host = null;
+      renderer = createRenderer(canvas);
+    }
     if (!renderer) {
       unavailable = true;
       setGl('unavailable');
@@ -333,19 +348,25 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     return true;
   }
 
-  function giveContext() {
+  /** Gives the context back; `leaving`: for good, with the scenes (a host frees them once it has drawn again). */
+  function giveContext(leaving = false) {
     if (!renderer) return;
     // A deliberate release: no "lost" message (three.js's own listener goes with dispose()).
     canvas.removeEventListener('webglcontextlost', onLost);
     canvas.removeEventListener('webglcontextrestored', onRestored);
-    renderer.dispose();
-    if (!renderer.getContext().isContextLost()) renderer.forceContextLoss();
+    const lentBy = host;
+    if (!lentBy) {
+      renderer.dispose();
+      if (!renderer.getContext().isContextLost()) renderer.forceContextLoss();
+    }
     renderer = null;
-    // A canvas keeps its context for good: the next one is made on a new canvas.
+    // A canvas keeps its context for good: the next one is made on a new canvas (a host's goes back to it).
     const bare = newCanvas();
     canvas.replaceWith(bare);
     canvas = bare;
-    for (const view of views) forgetRenderer(view.scene);
+    if (lentBy) lentBy.giveBack(leaving ? views.map((view) => view.scene) : []);
+    else for (const view of views) forgetRenderer(view.scene);
+    host = null;
     contextLost = false;
     showMessage(null);
     setGl('released');
@@ -364,6 +385,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     if (renderer && !contextLost) {
       render(renderer);
       frameCount += 1;
+      host?.drew();
     }
     return false;
   }
@@ -483,10 +505,12 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       document.removeEventListener('visibilitychange', onVisibility);
       for (const cleanup of cleanups) cleanup();
       cameraListeners.clear();
-      giveContext();
+      // A host's renderer frees the scenes itself, after its next frame (their programs may serve the next chapter).
+      const lentBy = host;
+      giveContext(true);
       for (const view of views) {
         view.controls?.dispose();
-        disposeTree(view.scene);
+        if (!lentBy) disposeTree(view.scene);
       }
       element.remove();
     },
