@@ -1,6 +1,6 @@
 /**
- * URL parameters declared as data, and the pure functions that turn a query
- * string into validated chapter state and back.
+ * URL parameters (declared as data in paramSpecs.ts, re-exported here), and the pure functions that turn a query
+ * string into validated chapter state and back: one codec per kind reads, writes and publishes its values.
  *
  * Nothing here throws on user input: every value is validated, and an invalid
  * one is replaced by its default (or clamped, or normalized) and reported as a
@@ -9,202 +9,9 @@
  */
 import { quat, norm, type Quat } from '../math/quaternion';
 import { lengthVec3, type Vec3 } from '../math/vector';
+import type { ParamSpec, Range, StateOf } from './paramSpecs';
 
-export interface NumberParam<K extends string = string, D extends number | null = number> {
-  readonly kind: 'number';
-  readonly key: K;
-  /** null: absent unless given (e.g. a second rotation's angle); then it is always written, even at 0. */
-  readonly default: D;
-  readonly min: number;
-  readonly max: number;
-  /** Decimals written back to the URL (angles 2, components 6, t 4). */
-  readonly decimals: number;
-  /** When true, only whole numbers are accepted (e.g. a step index). */
-  readonly integer?: boolean;
-}
-export interface EnumParam<K extends string = string, V extends string = string> {
-  readonly kind: 'enum';
-  readonly key: K;
-  readonly values: readonly V[];
-  readonly default: V;
-}
-export interface BoolParam<K extends string = string> {
-  readonly kind: 'bool';
-  readonly key: K;
-  readonly default: boolean;
-}
-export interface QuatParam<K extends string = string> {
-  readonly kind: 'quat';
-  readonly key: K;
-  readonly default: Quat;
-  /**
-   * A general quaternion (a number, not a rotation): taken as given, zero
-   * allowed, each component clamped to this range. Absent: a unit
-   * quaternion, normalized with a notice.
-   */
-  readonly general?: Range;
-}
-export interface Vec3Param<K extends string = string> {
-  readonly kind: 'vec3';
-  readonly key: K;
-  readonly default: Vec3;
-  /** A zero vector is rejected (e.g. a rotation axis). */
-  readonly nonZero?: boolean;
-  /** Each component clamped to this range (e.g. Euler angles in degrees). */
-  readonly range?: Range;
-  /** Decimals written back (default 6, as components). */
-  readonly decimals?: number;
-}
-export interface NumberListParam<K extends string = string> {
-  readonly kind: 'numbers';
-  readonly key: K;
-  readonly length: number;
-  /** null: absent unless given (e.g. a typed matrix `m`). */
-  readonly default: readonly number[] | null;
-  readonly decimals: number;
-  /** Each number clamped to this range. */
-  readonly range?: Range;
-}
-export interface ListParam<K extends string = string, V extends string = string> {
-  readonly kind: 'list';
-  readonly key: K;
-  readonly values: readonly V[];
-  readonly default: readonly V[];
-}
-
-/**
- * Keyframes: `x,y,angle;x,y,angle;…`, one list of numbers per key, each
- * component with its own range and decimals (e.g. position, then angles).
- */
-export interface KeysParam<K extends string = string> {
-  readonly kind: 'keys';
-  readonly key: K;
-  readonly components: readonly Component[];
-  readonly minKeys: number;
-  readonly maxKeys: number;
-  readonly default: readonly (readonly number[])[];
-  /** Each key is a unit quaternion x,y,z,w: a non-unit one is normalized with a notice, a zero one refused. */
-  readonly unit?: boolean;
-}
-/**
- * Key times on the whole track: strictly increasing, first 0, last 1, one per
- * key of the `keys` parameter named by `of` (declared before this one). null
- * (the default) means evenly spaced; a wrong list falls back to it, with a notice.
- */
-export interface TimesParam<K extends string = string> {
-  readonly kind: 'times';
-  readonly key: K;
-  readonly of: string;
-  readonly default: null;
-}
-
-export type ParamSpec =
-  | NumberParam<string, number | null>
-  | EnumParam
-  | BoolParam
-  | QuatParam
-  | Vec3Param
-  | NumberListParam
-  | ListParam
-  | KeysParam
-  | TimesParam;
-
-/** The number parameter `key` among `specs` (its range and decimals), or null when `key` is not one. */
-export function numberSpec(specs: readonly ParamSpec[], key: string): NumberParam<string, number | null> | null {
-  const spec = specs.find((s) => s.key === key);
-  return spec?.kind === 'number' ? spec : null;
-}
-
-/** A closed range of allowed numbers. */
-export interface Range {
-  readonly min: number;
-  readonly max: number;
-}
-/** One component of a keyframe: its range and the decimals written back. */
-export interface Component extends Range {
-  readonly decimals: number;
-}
-
-type ValueOf<P> =
-  P extends NumberParam<string, infer D>
-    ? D extends null
-      ? number | null
-      : number
-    : P extends EnumParam<string, infer V>
-      ? V
-      : P extends BoolParam
-        ? boolean
-        : P extends QuatParam
-          ? Quat
-          : P extends Vec3Param
-            ? Vec3
-            : P extends NumberListParam
-              ? readonly number[] | null
-              : P extends ListParam<string, infer V>
-                ? readonly V[]
-                : P extends KeysParam
-                  ? readonly (readonly number[])[]
-                  : P extends TimesParam
-                    ? readonly number[] | null
-                    : never;
-
-/** The state object described by a list of parameter specs. */
-export type StateOf<Ps extends readonly ParamSpec[]> = {
-  readonly [P in Ps[number] as P['key']]: ValueOf<P>;
-};
-
-/** Euler angles in the URL and the UI: degrees in [−180, 180], written back with 2 decimals (DESIGN). */
-export const EULER_ANGLE_RANGE = { min: -180, max: 180, decimals: 2 } as const;
-
-/** Declaration helpers: keep the key (and enum values) as literal types. */
-export const numberParam = <K extends string, const D extends number | null = number>(
-  key: K,
-  o: Omit<NumberParam<K, D>, 'kind' | 'key'>,
-): NumberParam<K, D> => ({ kind: 'number', key, ...o });
-export const enumParam = <K extends string, V extends string>(
-  key: K,
-  values: readonly V[],
-  def: NoInfer<V>,
-): EnumParam<K, V> => ({ kind: 'enum', key, values, default: def });
-export const boolParam = <K extends string>(key: K, def: boolean): BoolParam<K> => ({
-  kind: 'bool',
-  key,
-  default: def,
-});
-export const quatParam = <K extends string>(key: K, def: Quat, o: { general?: Range } = {}): QuatParam<K> => ({
-  kind: 'quat',
-  key,
-  default: def,
-  ...o,
-});
-export const vec3Param = <K extends string>(
-  key: K,
-  def: Vec3,
-  o: { nonZero?: boolean; range?: Range; decimals?: number } = {},
-): Vec3Param<K> => ({ kind: 'vec3', key, default: def, ...o });
-export const numbersParam = <K extends string>(
-  key: K,
-  length: number,
-  def: readonly number[] | null,
-  decimals: number,
-  range?: Range,
-): NumberListParam<K> => ({ kind: 'numbers', key, length, default: def, decimals, ...(range ? { range } : {}) });
-export const listParam = <K extends string, V extends string>(
-  key: K,
-  values: readonly V[],
-  def: readonly NoInfer<V>[],
-): ListParam<K, V> => ({ kind: 'list', key, values, default: def });
-export const keysParam = <K extends string>(key: K, o: Omit<KeysParam<K>, 'kind' | 'key'>): KeysParam<K> => ({
-  kind: 'keys',
-  key,
-  ...o,
-});
-export const timesParam = <K extends string>(key: K, of: string): TimesParam<K> => ({
-  kind: 'times',
-  key,
-  of,
-  default: null,
-});
+export * from './paramSpecs';
 
 /** Evenly spaced key times from 0 to 1 for `count` keys (what `times` means when absent). */
 export function evenTimes(count: number): number[] {
@@ -265,36 +72,6 @@ const TIME_DECIMALS = 4;
 const formatList = (values: readonly number[], decimals: number | ((i: number) => number)) =>
   values.map((c, i) => formatUrlNumber(c, typeof decimals === 'number' ? decimals : decimals(i))).join(',');
 
-/** Writes one value of a spec as URL text. */
-export function formatParam(spec: ParamSpec, value: unknown): string {
-  switch (spec.kind) {
-    case 'number':
-      return value === null ? '' : formatUrlNumber(value as number, spec.decimals);
-    case 'enum':
-      return value as string;
-    case 'bool':
-      return value ? '1' : '0';
-    case 'quat': {
-      const q = value as Quat;
-      return formatList([q.x, q.y, q.z, q.w], COMPONENT_DECIMALS);
-    }
-    case 'vec3': {
-      const v = value as Vec3;
-      return formatList([v.x, v.y, v.z], spec.decimals ?? COMPONENT_DECIMALS);
-    }
-    case 'numbers':
-      return value === null ? '' : formatList(value as readonly number[], spec.decimals);
-    case 'list':
-      return (value as readonly string[]).join(',');
-    case 'keys':
-      return (value as readonly (readonly number[])[])
-        .map((key) => formatList(key, (i) => spec.components[i]!.decimals))
-        .join(';');
-    case 'times':
-      return value === null ? '' : formatList(value as readonly number[], TIME_DECIMALS);
-  }
-}
-
 type Parsed = { value: unknown; notice?: NoticeKind };
 
 /** Clamps each number into the range; says whether any had to be. */
@@ -327,23 +104,53 @@ export function validTimes(times: readonly number[], count: number): boolean {
   return times.every((t, i) => i === 0 || t > times[i - 1]!);
 }
 
-function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, unknown>>): Parsed {
-  switch (spec.kind) {
-    case 'number': {
+type State = Readonly<Record<string, unknown>>;
+
+/** One kind of parameter: how URL text is read (validated, clamped, normalized), written, and published. */
+interface Codec<P extends ParamSpec> {
+  parse(spec: P, raw: string, state: State): Parsed;
+  format(spec: P, value: unknown): string;
+  /** The value as `data-state` carries it: as the URL writes it (angles 2 decimals, components 6, t 4). */
+  publish(spec: P, value: unknown): unknown;
+}
+
+const round = (value: number, decimals: number) => Number(formatUrlNumber(value, decimals));
+const roundList = (values: readonly number[] | null, decimals: number | ((i: number) => number)) =>
+  values === null ? null : values.map((v, i) => round(v, typeof decimals === 'number' ? decimals : decimals(i)));
+const roundRecord = (value: object, decimals: number) =>
+  Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, decimals)]));
+const asIs = (_spec: unknown, value: unknown) => value;
+
+/** Every kind's codec: the one place where a kind of parameter is read, written and published. */
+const CODECS: { readonly [K in ParamSpec['kind']]: Codec<Extract<ParamSpec, { kind: K }>> } = {
+  number: {
+    parse(spec, raw) {
       const value = parseNumber(raw);
       if (value === null || (spec.integer && !Number.isInteger(value)))
         return { value: spec.default, notice: 'invalid' };
       if (value < spec.min) return { value: spec.min, notice: 'clamped' };
       if (value > spec.max) return { value: spec.max, notice: 'clamped' };
       return { value };
-    }
-    case 'enum':
-      return spec.values.includes(raw) ? { value: raw } : { value: spec.default, notice: 'invalid' };
-    case 'bool':
+    },
+    format: (spec, value) => (value === null ? '' : formatUrlNumber(value as number, spec.decimals)),
+    publish: (spec, value) => (value === null ? null : round(value as number, spec.decimals)),
+  },
+  enum: {
+    parse: (spec, raw) => (spec.values.includes(raw) ? { value: raw } : { value: spec.default, notice: 'invalid' }),
+    format: (_spec, value) => value as string,
+    publish: asIs,
+  },
+  bool: {
+    parse(spec, raw) {
       if (raw === '1') return { value: true };
       if (raw === '0') return { value: false };
       return { value: spec.default, notice: 'invalid' };
-    case 'quat': {
+    },
+    format: (_spec, value) => (value ? '1' : '0'),
+    publish: asIs,
+  },
+  quat: {
+    parse(spec, raw) {
       const c = parseNumberList(raw, 4);
       if (!c) return { value: spec.default, notice: 'invalid' };
       if (spec.general) {
@@ -356,30 +163,52 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
       const unit = parseUnitQuat(c);
       if (!unit) return { value: spec.default, notice: 'invalid' };
       return unit.normalized ? { value: unit.q, notice: 'normalized' } : { value: unit.q };
-    }
-    case 'vec3': {
+    },
+    format(_spec, value) {
+      const q = value as Quat;
+      return formatList([q.x, q.y, q.z, q.w], COMPONENT_DECIMALS);
+    },
+    publish: (_spec, value) => roundRecord(value as Quat, COMPONENT_DECIMALS),
+  },
+  vec3: {
+    parse(spec, raw) {
       const c = parseNumberList(raw, 3);
       if (!c) return { value: spec.default, notice: 'invalid' };
       const { values, clamped } = clampAll(c, () => spec.range);
       const v: Vec3 = { x: values[0]!, y: values[1]!, z: values[2]! };
       if (spec.nonZero && lengthVec3(v) < 1e-12) return { value: spec.default, notice: 'invalid' };
       return clamped ? { value: v, notice: 'clamped' } : { value: v };
-    }
-    case 'numbers': {
+    },
+    format(spec, value) {
+      const v = value as Vec3;
+      return formatList([v.x, v.y, v.z], spec.decimals ?? COMPONENT_DECIMALS);
+    },
+    publish: (spec, value) => roundRecord(value as Vec3, spec.decimals ?? COMPONENT_DECIMALS),
+  },
+  numbers: {
+    parse(spec, raw) {
       const c = parseNumberList(raw, spec.length);
       if (!c) return { value: spec.default, notice: 'invalid' };
       const { values, clamped } = clampAll(c, () => spec.range);
       return clamped ? { value: values, notice: 'clamped' } : { value: values };
-    }
-    case 'list': {
+    },
+    format: (spec, value) => (value === null ? '' : formatList(value as readonly number[], spec.decimals)),
+    publish: (spec, value) => roundList(value as readonly number[] | null, spec.decimals),
+  },
+  list: {
+    parse(spec, raw) {
       if (raw === '') return { value: [] };
       const items = raw.split(',');
       const allowed = spec.values;
       const unique = [...new Set(items)];
       if (!unique.every((item) => allowed.includes(item))) return { value: spec.default, notice: 'invalid' };
       return { value: allowed.filter((v) => unique.includes(v)) };
-    }
-    case 'keys': {
+    },
+    format: (_spec, value) => (value as readonly string[]).join(','),
+    publish: asIs,
+  },
+  keys: {
+    parse(spec, raw) {
       const parts = raw.split(';');
       if (parts.length < spec.minKeys) return { value: spec.default, notice: 'invalid' };
       let notice: NoticeKind | undefined = parts.length > spec.maxKeys ? 'clamped' : undefined;
@@ -399,16 +228,42 @@ function parseOne(spec: ParamSpec, raw: string, state: Readonly<Record<string, u
         keys.push(values);
       }
       return notice ? { value: keys, notice } : { value: keys };
-    }
-    case 'times': {
+    },
+    format: (spec, value) =>
+      (value as readonly (readonly number[])[])
+        .map((key) => formatList(key, (i) => spec.components[i]!.decimals))
+        .join(';'),
+    publish: (spec, value) =>
+      (value as readonly (readonly number[])[]).map((key) => roundList(key, (i) => spec.components[i]!.decimals)),
+  },
+  times: {
+    parse(spec, raw, state) {
       const keys = state[spec.of];
       const count = Array.isArray(keys) ? keys.length : 0;
       const times = raw.split(',').map(parseNumber);
       if (times.some((t) => t === null) || !validTimes(times as number[], count))
         return { value: null, notice: 'invalid' };
       return { value: times };
-    }
-  }
+    },
+    format: (_spec, value) => (value === null ? '' : formatList(value as readonly number[], TIME_DECIMALS)),
+    publish: (_spec, value) => roundList(value as readonly number[] | null, TIME_DECIMALS),
+  },
+};
+
+const codecOf = <P extends ParamSpec>(spec: P) => CODECS[spec.kind] as unknown as Codec<P>;
+
+/** Writes one value of a spec as URL text. */
+export function formatParam(spec: ParamSpec, value: unknown): string {
+  return codecOf(spec).format(spec, value);
+}
+
+/** One value of a spec as `data-state` publishes it: rounded as the URL writes it. */
+export function publishParam(spec: ParamSpec, value: unknown): unknown {
+  return codecOf(spec).publish(spec, value);
+}
+
+function parseOne(spec: ParamSpec, raw: string, state: State): Parsed {
+  return codecOf(spec).parse(spec, raw, state);
 }
 
 /** Is `value` the spec's default (so the URL can leave it out)? */

@@ -3,7 +3,7 @@
  * the 4 decimals shown, unless wrapped in `exact`. Pure, so that models can mark a value without the runtime.
  */
 import { roundShown } from '../ui/format';
-import { formatUrlNumber, type ParamSpec } from './params';
+import { publishParam, type ParamSpec } from './params';
 
 type State = Record<string, unknown>;
 
@@ -19,31 +19,9 @@ export function publishedState(specs: readonly ParamSpec[], state: State): State
   const out: State = {};
   for (const spec of specs) {
     const value = state[spec.key];
-    out[spec.key] = publishedParam(spec, value);
+    out[spec.key] = publishParam(spec, value);
   }
   return out;
-}
-
-function publishedParam(spec: ParamSpec, value: unknown): unknown {
-  const round = (v: number, decimals: number) => Number(formatUrlNumber(v, decimals));
-  switch (spec.kind) {
-    case 'number':
-      return value === null ? null : round(value as number, spec.decimals);
-    case 'quat':
-      return Object.fromEntries(Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, 6)]));
-    case 'vec3':
-      return Object.fromEntries(
-        Object.entries(value as Record<string, number>).map(([k, v]) => [k, round(v, spec.decimals ?? 6)]),
-      );
-    case 'numbers':
-      return value === null ? null : (value as number[]).map((v) => round(v, spec.decimals));
-    case 'keys':
-      return (value as number[][]).map((key) => key.map((v, i) => round(v, spec.components[i]!.decimals)));
-    case 'times':
-      return value === null ? null : (value as number[]).map((v) => round(v, 4));
-    default:
-      return value;
-  }
 }
 
 /** Numbers rounded to the 4 decimals shown (no -0), except what is wrapped in `exact`. */
