@@ -9,7 +9,7 @@
  * the same call reads Unity's numbers back.
  */
 import type { Axis } from '../math/euler';
-import type { Mat3, Mat4 } from '../math/matrix';
+import { mapMatrix, type Mat3, type Mat4 } from '../math/matrix';
 import type { Quat, Vec3 } from '../math/quaternion';
 
 /** A point or direction in Unity's coordinates: (x, y, z) → (x, y, −z). */
@@ -28,9 +28,9 @@ export function unityAngle(axis: Axis, degrees: number): number {
 }
 
 /** S·M·S for a row-major matrix of size n (3 or 4): entry (i, j) changes sign when exactly one of i, j is 2 (z). */
-function mirrored(m: readonly number[], n: number): number[] {
+function mirrored<M extends Mat3 | Mat4>(m: M, n: 3 | 4): M {
   const sign = (i: number) => (i === 2 ? -1 : 1);
-  return m.map((value, index) => value * sign(Math.floor(index / n)) * sign(index % n));
+  return mapMatrix(m, (value, index) => value * sign(Math.floor(index / n)) * sign(index % n));
 }
 
 /** A rotation matrix (Mat3, row-major) as Unity's. */

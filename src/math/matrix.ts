@@ -14,10 +14,35 @@
 import type { Vec3 } from './vector';
 import { requireFinite, requireMatrix } from './validate';
 
-/** A 3×3 matrix, 9 numbers row by row. */
-export type Mat3 = readonly number[];
-/** A 4×4 matrix, 16 numbers row by row. */
-export type Mat4 = readonly number[];
+/**
+ * A 3×3 matrix: 9 numbers, row-major (`m[3*i + j]` is row i, column j), as a
+ * readonly tuple, so that a Mat4 (or an array of unknown length) is a type
+ * error where a Mat3 is expected. Entries have no unit (a rotation's are
+ * cosines and sines).
+ */
+export type Mat3 = readonly [number, number, number, number, number, number, number, number, number];
+/**
+ * A 4×4 matrix: 16 numbers, row-major (`m[4*i + j]` is row i, column j), as a
+ * readonly tuple, so that a Mat3 is a type error where a Mat4 is expected.
+ */
+export type Mat4 = readonly [
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+];
 
 /**
  * How far a matrix may be from a rotation and still count as one, in both
@@ -34,6 +59,29 @@ export const ROTATION_TOLERANCE = 1e-5;
  */
 export function matrixEntry(m: Mat3 | Mat4, i: number, j: number): number {
   return m[(m.length === 16 ? 4 : 3) * i + j]!;
+}
+
+/**
+ * Nine numbers from outside src/math (a URL, typed fields), row by row, as a Mat3.
+ * @throws RangeError unless m is 9 finite numbers
+ */
+export function mat3FromArray(m: readonly number[]): Mat3 {
+  requireMatrix('mat3FromArray', m, [9]);
+  return m as Mat3;
+}
+
+/**
+ * Sixteen numbers from outside src/math, row by row, as a Mat4.
+ * @throws RangeError unless m is 16 finite numbers
+ */
+export function mat4FromArray(m: readonly number[]): Mat4 {
+  requireMatrix('mat4FromArray', m, [16]);
+  return m as Mat4;
+}
+
+/** The matrix of f(m[k], k) for every entry k, of the same size as m (Array.map, typed). */
+export function mapMatrix<M extends Mat3 | Mat4>(m: M, f: (value: number, index: number) => number): M {
+  return (m as readonly number[]).map(f) as readonly number[] as M;
 }
 
 /** The 3×3 identity. */
@@ -65,8 +113,8 @@ export function rotationZ(a: number): Mat3 {
   return [c, -s, 0, s, c, 0, 0, 0, 1];
 }
 
-/** The product of two square row-major matrices of side n. */
-function multiplySquare(a: readonly number[], b: readonly number[], n: number): number[] {
+/** The product of two square row-major matrices of side n (n² entries, typed by the caller). */
+function multiplySquare(a: readonly number[], b: readonly number[], n: number): readonly number[] {
   const out = new Array<number>(n * n);
   for (let i = 0; i < n; i++) {
     for (let j = 0; j < n; j++) {
@@ -80,22 +128,22 @@ function multiplySquare(a: readonly number[], b: readonly number[], n: number): 
 
 /** The product AB (apply B first, then A). Assumes two Mat3. */
 export function multiplyMat3(a: Mat3, b: Mat3): Mat3 {
-  return multiplySquare(a, b, 3);
+  return multiplySquare(a, b, 3) as Mat3;
 }
 
 /** The product AB (apply B first, then A). Assumes two Mat4. */
 export function multiplyMat4(a: Mat4, b: Mat4): Mat4 {
-  return multiplySquare(a, b, 4);
+  return multiplySquare(a, b, 4) as Mat4;
 }
 
 /** Mᵀ; for a rotation, its inverse. Assumes a Mat3. */
 export function transposeMat3(m: Mat3): Mat3 {
-  return [m[0]!, m[3]!, m[6]!, m[1]!, m[4]!, m[7]!, m[2]!, m[5]!, m[8]!];
+  return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
 }
 
 /** det M, by the rule of Sarrus; +1 for a rotation, −1 for a reflection. Assumes a Mat3. */
 export function determinantMat3(m: Mat3): number {
-  return det3(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!);
+  return det3(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
 }
 
 /** The 3×3 determinant of the rows (a b c), (d e f), (g h i). */
@@ -116,15 +164,15 @@ function det3(
 /** M v, v as a column. Assumes a Mat3. */
 export function applyMat3(m: Mat3, v: Vec3): Vec3 {
   return {
-    x: m[0]! * v.x + m[1]! * v.y + m[2]! * v.z,
-    y: m[3]! * v.x + m[4]! * v.y + m[5]! * v.z,
-    z: m[6]! * v.x + m[7]! * v.y + m[8]! * v.z,
+    x: m[0] * v.x + m[1] * v.y + m[2] * v.z,
+    y: m[3] * v.x + m[4] * v.y + m[5] * v.z,
+    z: m[6] * v.x + m[7] * v.y + m[8] * v.z,
   };
 }
 
 /** The upper-left 3×3 block of a Mat4, unchecked. */
 function upper3(m: Mat4): Mat3 {
-  return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
+  return [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
 }
 
 /**
@@ -144,7 +192,7 @@ export function mat3FromMat4(m: Mat4): Mat3 {
  */
 export function mat4FromMat3(m: Mat3): Mat4 {
   requireMatrix('mat4FromMat3', m, [9]);
-  return [m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1];
+  return [m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1];
 }
 
 /** What checkRotation finds. */
@@ -171,22 +219,12 @@ const MATRIX_LENGTHS = [9, 16] as const;
  */
 function orthonormalErrorOf(m: Mat3 | Mat4): number {
   const n = m.length === 16 ? 4 : 3;
-  const err = orthonormalError3(
-    m[0]!,
-    m[1]!,
-    m[2]!,
-    m[n]!,
-    m[n + 1]!,
-    m[n + 2]!,
-    m[2 * n]!,
-    m[2 * n + 1]!,
-    m[2 * n + 2]!,
-  );
+  const err = orthonormalError3(m[0], m[1], m[2], m[n], m[n + 1]!, m[n + 2]!, m[2 * n]!, m[2 * n + 1]!, m[2 * n + 2]!);
   if (n === 3) return err;
   return Math.max(
     err,
-    Math.abs(m[3]!),
-    Math.abs(m[7]!),
+    Math.abs(m[3]),
+    Math.abs(m[7]),
     Math.abs(m[11]!),
     Math.abs(m[12]!),
     Math.abs(m[13]!),
@@ -220,7 +258,7 @@ function orthonormalError3(
 /** det of the upper 3×3 of a Mat3 or Mat4. */
 function upperDeterminant(m: Mat3 | Mat4): number {
   const n = m.length === 16 ? 4 : 3;
-  return det3(m[0]!, m[1]!, m[2]!, m[n]!, m[n + 1]!, m[n + 2]!, m[2 * n]!, m[2 * n + 1]!, m[2 * n + 2]!);
+  return det3(m[0], m[1], m[2], m[n], m[n + 1]!, m[n + 2]!, m[2 * n]!, m[2 * n + 1]!, m[2 * n + 2]!);
 }
 
 /** Whether both errors are within the tolerance. (NaN, from a non-finite entry, is not.) */
@@ -273,7 +311,7 @@ export const SINGULAR_DETERMINANT = 1e-9;
  * Assumes a Mat3 of finite numbers.
  */
 export function inverseMat3(m: Mat3): Mat3 | null {
-  const [a, b, c, d, e, f, g, h, i] = m as [number, number, number, number, number, number, number, number, number];
+  const [a, b, c, d, e, f, g, h, i] = m;
   const det = det3(a, b, c, d, e, f, g, h, i);
   if (!(Math.abs(det) >= SINGULAR_DETERMINANT)) return null;
   const k = 1 / det;
@@ -292,7 +330,7 @@ export function inverseMat3(m: Mat3): Mat3 | null {
 
 /** The element-wise blend (1 − t)·A + t·B of two Mat3s; of two rotations it is no rotation in general. */
 export function lerpMat3(a: Mat3, b: Mat3, t: number): Mat3 {
-  return a.map((v, k) => (1 - t) * v + t * b[k]!);
+  return mapMatrix(a, (v, k) => (1 - t) * v + t * b[k]!);
 }
 
 /** What nearestRotation finds. */
@@ -315,18 +353,18 @@ export interface NearestRotation {
 export function nearestRotation(m: Mat3): NearestRotation | null {
   requireMatrix('nearestRotation', m, [9]);
   if (!(determinantMat3(m) >= SINGULAR_DETERMINANT)) return null;
-  let x = m;
+  let x: Mat3 = m;
   for (let step = 0; step < 100; step++) {
     const inverse = inverseMat3(x);
     if (!inverse) return null;
     const inverseT = transposeMat3(inverse);
     const gamma = Math.sqrt(frobenius(inverse) / frobenius(x));
-    const next = x.map((v, k) => 0.5 * (gamma * v + inverseT[k]! / gamma));
+    const next = mapMatrix(x, (v, k) => 0.5 * (gamma * v + inverseT[k]! / gamma));
     const moved = Math.max(...next.map((v, k) => Math.abs(v - x[k]!)));
     x = next;
     if (moved < 1e-15) break;
   }
-  return { rotation: x, correction: frobenius(x.map((v, k) => v - m[k]!)) };
+  return { rotation: x, correction: frobenius(mapMatrix(x, (v, k) => v - m[k]!)) };
 }
 
 function frobenius(m: Mat3): number {

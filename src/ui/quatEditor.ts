@@ -106,11 +106,11 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
     message,
     read: () => {
       const [ax, ay, az] = axisFields.map((f) => typedNumber(f.input.value));
-      const angle = typedNumber(angleField.input.value);
-      if (ax == null || ay == null || az == null || angle == null) return { problem: t('quat.notNumbers') };
+      const angleDeg = typedNumber(angleField.input.value);
+      if (ax == null || ay == null || az == null || angleDeg == null) return { problem: t('quat.notNumbers') };
       if (Math.hypot(ax, ay, az) < 1e-12) return { problem: t('quat.zeroAxis') };
-      if (Math.abs(angle) > 720) return { problem: t('quat.angleRange') };
-      return { value: fromAxisAngle({ x: ax, y: ay, z: az }, degToRad(angle)) };
+      if (Math.abs(angleDeg) > 720) return { problem: t('quat.angleRange') };
+      return { value: fromAxisAngle({ x: ax, y: ay, z: az }, degToRad(angleDeg)) };
     },
     apply: (q) => commit(q),
   });

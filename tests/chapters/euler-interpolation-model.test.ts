@@ -21,6 +21,8 @@ import { sampleQuatTrack } from '../../src/math/interpolate';
 import {
   applyMat3,
   determinantMat3,
+  mapMatrix,
+  mat3FromArray,
   mat3FromMat4,
   multiplyMat3,
   transposeMat3,
@@ -267,7 +269,7 @@ describe('the shape of the blend: MᵀM = c·I + (1 − c)·aaᵀ, c = det M, a 
   const rotationOf = (q: Quat) => mat3FromMat4(toMatrix4(q));
   const outer = (a: { x: number; y: number; z: number }) => {
     const v = [a.x, a.y, a.z];
-    return v.flatMap((vi) => v.map((vj) => vi * vj));
+    return mat3FromArray(v.flatMap((vi) => v.map((vj) => vi * vj)));
   };
 
   it('holds for any keys and t: lengths along a kept, across a scaled by √c', () => {
@@ -279,7 +281,7 @@ describe('the shape of the blend: MᵀM = c·I + (1 − c)·aaᵀ, c = det M, a 
         const c = 1 - 2 * t * (1 - t) * (1 - Math.cos(keys.theta));
         expect(pose.det).toBeCloseTo(c, 12);
         const gram = multiplyMat3(transposeMat3(pose.matrix), pose.matrix);
-        const expected = outer(keys.axis).map((v, k) => (1 - c) * v + (k % 4 === 0 ? c : 0));
+        const expected = mapMatrix(outer(keys.axis), (v, k) => (1 - c) * v + (k % 4 === 0 ? c : 0));
         expect(frobenius(gram, expected)).toBeLessThan(1e-12);
       }),
       RUNS,
@@ -313,7 +315,7 @@ describe('the shape of the blend: MᵀM = c·I + (1 − c)·aaᵀ, c = det M, a 
     if (shape.kind !== 'oblique') return;
     const m = model.matrix.pose.matrix;
     const index = { x: 0, y: 1, z: 2 } as const;
-    const column = (name: 'x' | 'y' | 'z') => [m[index[name]]!, m[3 + index[name]]!, m[6 + index[name]]!];
+    const column = (name: 'x' | 'y' | 'z') => [m[index[name]], m[3 + index[name]]!, m[6 + index[name]]!];
     const [a, b] = shape.pair.map(column) as [number[], number[]];
     const cos = a.reduce((sum, v, k) => sum + v * b[k]!, 0) / (Math.hypot(...a) * Math.hypot(...b));
     expect(shape.pairAngle).toBeCloseTo(Math.acos(cos), 12);
@@ -346,7 +348,7 @@ describe('the shape of the blend: MᵀM = c·I + (1 − c)·aaᵀ, c = det M, a 
       const rp = eulerToQuat(anglesToRadians(from), 'xyz');
       const rq = rotationOf(fromAxisAngle({ x: 0, y: 1, z: 0 }, Math.PI));
       const rpm = rotationOf(rp);
-      const m = [0, 1, 2, 3, 4, 5, 6, 7, 8].map((k) => (rpm[k]! + multiplyMat3(rpm, rq)[k]!) / 2);
+      const m = mapMatrix(rpm, (v, k) => (v + multiplyMat3(rpm, rq)[k]!) / 2);
       expect(determinantMat3(m)).toBeCloseTo(0, 12);
       const line = applyMat3(rpm, { x: 0, y: 1, z: 0 });
       // Every R_p·R(a, φ) = R(R_p·a, φ)·R_p is √2 from M …

@@ -164,7 +164,7 @@ describe('matrix → quaternion: the lecture’s method step by step', () => {
 
   it('a typed half turn whose rounding makes the sum negative has no square root', () => {
     // 180° about z, with m33 one unit of the 6th decimal short: still a rotation within the tolerance.
-    const m = [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999];
+    const m: Mat3 = [-1, 0, 0, 0, -1, 0, 0, 0, 0.999999];
     expect(checkRotation(m), 'a rotation within the tolerance').toMatchObject({ ok: true });
     const s = lectureSteps(m);
     expect(s.sum).toBeLessThan(0);
@@ -321,7 +321,7 @@ describe('a typed 3×3 matrix', () => {
   });
 
   it('accepts the slide’s matrix as the page prints it, 4 decimals, where 10⁻⁵ refused it (issue 12)', () => {
-    const slide = [0.3536, 0.933, -0.067, -0.3536, 0.067, -0.933, -0.866, 0.3536, 0.3536];
+    const slide: Mat3 = [0.3536, 0.933, -0.067, -0.3536, 0.067, -0.933, -0.866, 0.3536, 0.3536];
     expect(roundMatrix(matrixOf(LECTURE_Q), 4)).toEqual(slide);
     expect(checkRotation(slide).ok, 'refused by the math module’s tolerance').toBe(false);
     const check = checkTypedMatrix(slide);
@@ -428,7 +428,7 @@ describe('the chapter’s state and model', () => {
     const quarter = model(fromAxisAngle({ x: 0, y: 0, z: 2 }, degToRad(90)));
     expectMatClose(quarter.rotation, mat3FromMat4(quarter.matrix));
     expectVecClose(quarter.axis!, { x: 0, y: 0, z: 1 });
-    expect(quarter.angle).toBeCloseTo(90, 12);
+    expect(quarter.angleDeg).toBeCloseTo(90, 12);
     // No rotation: no axis to draw.
     expect(model(quat(0, 0, 0, 1)).axis).toBeNull();
     expect(model(quat(0, 0, 0, -1)).axis).toBeNull();
@@ -468,7 +468,7 @@ describe('the chapter’s state and model', () => {
     expectMatClose(fromQ.typedFields!, mat3FromMat4(toMatrix4(q)));
 
     // The URL keeps the matrix as typed (a reload corrects it again); q is that of its nearest rotation.
-    const slide = [0.3536, 0.933, -0.067, -0.3536, 0.067, -0.933, -0.866, 0.3536, 0.3536];
+    const slide: Mat3 = [0.3536, 0.933, -0.067, -0.3536, 0.067, -0.933, -0.866, 0.3536, 0.3536];
     const applied = typedPatch(checkTypedMatrix(slide));
     expect(applied.m).toEqual(slide);
     expect(applied.typedFields).toEqual(slide);

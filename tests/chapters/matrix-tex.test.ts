@@ -37,7 +37,7 @@ function formulas(model: MatrixModel): string[] {
     tex.zTex(s),
     tex.xyTex(s),
     tex.resultTex(s.result, s.norm, 'lecture-q'),
-    tex.squaresTex(r, [m3[0]!, m3[4]!, m3[8]!]),
+    tex.squaresTex(r, [m3[0], m3[4], m3[8]]),
     tex.robustRootTex(r),
     tex.robustTermsTex(r),
     tex.resultTex(r.result, 1, 'robust-q'),

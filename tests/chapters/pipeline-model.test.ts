@@ -10,7 +10,7 @@ import {
   publishPipeline,
   type PipelineState,
 } from '../../src/chapters/pipeline/model';
-import { determinantMat3, mat3FromMat4 } from '../../src/math/matrix';
+import { determinantMat3, mat3FromArray, mat3FromMat4 } from '../../src/math/matrix';
 import { angleBetween, fromAxisAngle, negate, toMatrix4, type Quat } from '../../src/math/quaternion';
 import { DEG, unitQuat } from '../math/helpers';
 
@@ -104,6 +104,6 @@ describe('step 3: the rotation matrix, and the blend of matrices it avoids', () 
   it('publishes the segment, u, q, the determinants and the unrounded speeds', () => {
     const published = publishPipeline(pipelineModel(state({ t: 0.4 })));
     expect(published).toMatchObject({ segment: 1, negated: [false, false, false, false] });
-    expect(determinantMat3(published.matrix as number[])).toBeCloseTo(1, 9);
+    expect(determinantMat3(mat3FromArray(published.matrix as number[]))).toBeCloseTo(1, 9);
   });
 });

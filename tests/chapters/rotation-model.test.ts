@@ -42,7 +42,7 @@ describe('the brief’s example: 90° about z', () => {
 
   it('gives q = (0, 0, 0.7071, 0.7071) and turns (1, 0, 0) into (0, 1, 0)', () => {
     expect(fmtQuat(model.rotation.q)).toBe('(0.0000, 0.0000, 0.7071, 0.7071)');
-    expect(model.rotation.half).toBe(45);
+    expect(model.rotation.halfDeg).toBe(45);
     expect(fmtVec(model.pPrime)).toBe('(0.0000, 1.0000, 0.0000)');
     expect(fmtVec(model.product.rotated)).toBe('(0.0000, 1.0000, 0.0000)');
   });
@@ -132,7 +132,7 @@ describe('the double cover', () => {
         const rotation = axisAngleRotation(u, theta);
         const c = cover(rotation, p);
         expectQuatClose(c.flipped.q, rotation.q, 1e-15);
-        expect(c.flipped.angle).toBe(-theta);
+        expect(c.flipped.angleDeg).toBe(-theta);
         expectVecClose(
           c.flipped.axis.unit,
           { x: -rotation.axis.unit.x, y: -rotation.axis.unit.y, z: -rotation.axis.unit.z },
@@ -159,8 +159,8 @@ describe('the double cover', () => {
     fc.assert(
       fc.property(axis(), degrees(), pVector(), (u, theta, p) => {
         const c = cover(axisAngleRotation(u, theta), p);
-        expect(Math.abs(c.away.angle - theta)).toBe(360);
-        expect(Math.abs(c.away.angle)).toBeLessThanOrEqual(720);
+        expect(Math.abs(c.away.angleDeg - theta)).toBe(360);
+        expect(Math.abs(c.away.angleDeg)).toBeLessThanOrEqual(720);
         expectQuatClose(c.away.q, negate(fromAxisAngle(u, theta * DEG)), 1e-12);
       }),
       RUNS,
@@ -195,7 +195,7 @@ describe('the double cover', () => {
 
   it('reads q back (toAxisAngle) as an angle in [0°, 360°]: −90° about z comes back as 90° about −z', () => {
     const c = cover(axisAngleRotation({ x: 0, y: 0, z: 1 }, -90), { x: 1, y: 0, z: 0 });
-    expect(c.readBack.angle).toBeCloseTo(90, 12);
+    expect(c.readBack.angleDeg).toBeCloseTo(90, 12);
     expectVecClose(c.readBack.axis, { x: 0, y: 0, z: -1 }, 1e-15);
   });
 });

@@ -10,6 +10,7 @@ import {
   unitQuaternion,
   type QuatUnit,
 } from '../../src/math/algebra';
+import type { Mat4 } from '../../src/math/matrix';
 import { leftMultiplyMatrix, multiply, rightMultiplyMatrix, type Quat } from '../../src/math/quaternion';
 import { quatDiff } from '../math/helpers';
 
@@ -149,7 +150,7 @@ describe('pq as a matrix times a column', () => {
   });
 
   it('reads the column in the order x, y, z, w', () => {
-    const m = [1, 2, 3, 4, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+    const m: Mat4 = [1, 2, 3, 4, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
     expect(applyMat4(m, { x: 1, y: 10, z: 100, w: 1000 })).toEqual({ x: 4321, y: 10, z: 100, w: 1000 });
   });
 });

@@ -273,7 +273,11 @@ describe('bad input', () => {
     ['NaN in collapsedAngle', () => collapsedAngle({ x: 0, y: 0, z: NaN }, 'XYZ'), /angles\.z is NaN/],
     ['zero quaternion', () => quatToEuler({ x: 0, y: 0, z: 0, w: 0 }, 'XYZ'), /quaternion is zero/],
     ['not a rotation', () => matrixToEuler([1, 0, 0, 0, 1, 0, 0, 0, 2], 'XYZ'), /matrixToEuler: not a rotation/],
-    ['wrong length', () => matrixToEuler([1, 0, 0, 0, 1, 0, 0, 0], 'XYZ'), /9 or 16 numbers/],
+    [
+      'wrong length',
+      () => matrixToEuler([1, 0, 0, 0, 1, 0, 0, 0] as readonly number[] as Mat3, 'XYZ'),
+      /9 or 16 numbers/,
+    ],
   ])('%s', (_name, fn, message) => {
     expect(fn).toThrow(RangeError);
     expect(fn).toThrow(message);

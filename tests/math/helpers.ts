@@ -2,7 +2,7 @@
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { expect } from 'vitest';
-import type { Mat3, Mat4 } from '../../src/math/matrix';
+import { mat4FromArray, type Mat3, type Mat4 } from '../../src/math/matrix';
 import type { Quat, Vec3 } from '../../src/math/quaternion';
 
 /** Radians per degree. */
@@ -108,12 +108,12 @@ export function fromThreeMatrix4(m: THREE.Matrix4): Mat4 {
   const e = m.elements;
   const out: number[] = [];
   for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) out.push(e[4 * j + i]!);
-  return out;
+  return mat4FromArray(out);
 }
 
 /** Our row-major Mat3 → three.js Matrix4 with it as the rotation block (Matrix4.set takes rows). */
 export function toThreeMatrix4(m: Mat3): THREE.Matrix4 {
-  return new THREE.Matrix4().set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1);
+  return new THREE.Matrix4().set(m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1);
 }
 
 export const toThree = (q: Quat) => new THREE.Quaternion(q.x, q.y, q.z, q.w);
@@ -121,5 +121,5 @@ export const fromThree = (q: THREE.Quaternion): Quat => ({ x: q.x, y: q.y, z: q.
 
 /** The upper-left 3×3 of a Mat4. */
 export function upper3(m: Mat4): Mat3 {
-  return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
+  return [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
 }

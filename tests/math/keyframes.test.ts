@@ -5,6 +5,7 @@ import { angularSpeeds, frameTimes, sampleTimes, segmentAt } from '../../src/mat
 import {
   determinantMat3,
   lerpMat3,
+  mapMatrix,
   multiplyMat3,
   nearestRotation,
   rotationX,
@@ -17,7 +18,7 @@ import { fromAxisAngle, slerp, type Quat } from '../../src/math/quaternion';
 import { expectMatClose, matDiff, unitQuat, DEG } from './helpers';
 import { toMatrix4, fromRotationMatrix } from '../../src/math/quaternion';
 
-const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+const IDENTITY3: Mat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 describe('segmentAt', () => {
   const times = [0, 0.25, 1];
@@ -112,7 +113,7 @@ describe('lerpMat3 and nearestRotation', () => {
         fc.array(fc.double({ min: -0.3, max: 0.3, noNaN: true }), { minLength: 9, maxLength: 9 }),
         (q, noise) => {
           const r = mat3(toMatrix4(q));
-          const m = r.map((v, k) => v + noise[k]!);
+          const m = mapMatrix(r, (v, k) => v + noise[k]!);
           const nearest = nearestRotation(m);
           if (!nearest) return expect(determinantMat3(m)).toBeLessThan(1e-9);
           const { rotation, correction } = nearest;
@@ -139,7 +140,7 @@ describe('lerpMat3 and nearestRotation', () => {
   it('has no nearest rotation for a collapsed matrix or a reflection', () => {
     expect(nearestRotation(lerpMat3(IDENTITY3, rotationY(Math.PI), 0.5))).toBeNull();
     expect(nearestRotation([1, 0, 0, 0, 1, 0, 0, 0, -1])).toBeNull();
-    expect(() => nearestRotation([1, 0, 0] as Mat3)).toThrow(RangeError);
+    expect(() => nearestRotation([1, 0, 0] as readonly number[] as Mat3)).toThrow(RangeError); // untyped callers
   });
 });
 

@@ -2,7 +2,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { eulerToMatrix } from '../../src/math/euler';
-import { multiplyMat3, rotationX, rotationY, rotationZ } from '../../src/math/matrix';
+import { multiplyMat3, rotationX, rotationY, rotationZ, type Mat3 } from '../../src/math/matrix';
 import { fromRotationMatrix, toMatrix4 } from '../../src/math/quaternion';
 import { DEG, angle, expectMatClose, expectSameRotation, unitQuat } from './helpers';
 
@@ -11,10 +11,20 @@ const S2 = Math.SQRT2,
 
 describe('Euler transforms', () => {
   // The slide's three factors and their product.
-  const rz = [S2 / 2, S2 / 2, 0, -S2 / 2, S2 / 2, 0, 0, 0, 1];
-  const ry = [1 / 2, 0, S3 / 2, 0, 1, 0, -S3 / 2, 0, 1 / 2];
-  const rx = [1, 0, 0, 0, S2 / 2, -S2 / 2, 0, S2 / 2, S2 / 2];
-  const product = [S2 / 4, (2 + S3) / 4, (-2 + S3) / 4, -S2 / 4, (2 - S3) / 4, (-2 - S3) / 4, -S3 / 2, S2 / 4, S2 / 4];
+  const rz: Mat3 = [S2 / 2, S2 / 2, 0, -S2 / 2, S2 / 2, 0, 0, 0, 1];
+  const ry: Mat3 = [1 / 2, 0, S3 / 2, 0, 1, 0, -S3 / 2, 0, 1 / 2];
+  const rx: Mat3 = [1, 0, 0, 0, S2 / 2, -S2 / 2, 0, S2 / 2, S2 / 2];
+  const product: Mat3 = [
+    S2 / 4,
+    (2 + S3) / 4,
+    (-2 + S3) / 4,
+    -S2 / 4,
+    (2 - S3) / 4,
+    (-2 - S3) / 4,
+    -S3 / 2,
+    S2 / 4,
+    S2 / 4,
+  ];
 
   it('the factors are Rz(−45°), Ry(60°), Rx(45°)', () => {
     expectMatClose(rotationZ(-45 * DEG), rz, 1e-15);
@@ -42,7 +52,7 @@ describe('quaternion and matrix', () => {
     fc.assert(
       fc.property(unitQuat(), (q) => {
         const m = toMatrix4(q);
-        expect(m[0]! + m[5]! + m[10]! + m[15]!).toBeCloseTo(4 * q.w * q.w, 14);
+        expect(m[0] + m[5] + m[10] + m[15]).toBeCloseTo(4 * q.w * q.w, 14);
       }),
     );
   });
@@ -65,7 +75,7 @@ describe('quaternion and matrix', () => {
         fc.pre(Math.abs(q.w) > 0.3);
         const m = toMatrix4(q);
         const at = (i: number, j: number) => m[4 * (i - 1) + (j - 1)]!;
-        const w = Math.sqrt(m[0]! + m[5]! + m[10]! + m[15]!) / 2;
+        const w = Math.sqrt(m[0] + m[5] + m[10] + m[15]) / 2;
         const lecture = {
           x: (at(3, 2) - at(2, 3)) / (4 * w),
           y: (at(1, 3) - at(3, 1)) / (4 * w),

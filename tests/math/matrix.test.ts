@@ -7,7 +7,10 @@ import {
   applyMat3,
   checkRotation,
   determinantMat3,
+  mapMatrix,
+  mat3FromArray,
   mat3FromMat4,
+  mat4FromArray,
   mat4FromMat3,
   matrixEntry,
   multiplyMat3,
@@ -16,13 +19,15 @@ import {
   rotationY,
   rotationZ,
   transposeMat3,
+  type Mat3,
+  type Mat4,
 } from '../../src/math/matrix';
 import { fromAxisAngle, rotateVector, toMatrix4 } from '../../src/math/quaternion';
 import { angle, expectMatClose, expectVecClose, unitQuat, upper3, vec3 } from './helpers';
 
 const RUNS = { numRuns: 200 };
-const mat3 = fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: 9, maxLength: 9 });
-const mat4 = fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: 16, maxLength: 16 });
+const mat3 = fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: 9, maxLength: 9 }).map(mat3FromArray);
+const mat4 = fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: 16, maxLength: 16 }).map(mat4FromArray);
 
 describe('matrix basics', () => {
   it('rotationX/Y/Z are the lecture matrices and match the axis quaternions', () => {
@@ -106,7 +111,7 @@ describe('matrix basics', () => {
   });
 
   it('matrixEntry reads row i, column j of a Mat3 and a Mat4 alike', () => {
-    const m3 = [1, 2, 3, 4, 5, 6, 7, 8, 9];
+    const m3: Mat3 = [1, 2, 3, 4, 5, 6, 7, 8, 9];
     const m4 = mat4FromMat3(m3);
     for (let i = 0; i < 3; i++)
       for (let j = 0; j < 3; j++) {
@@ -162,11 +167,11 @@ describe('checkRotation', () => {
     fc.assert(
       fc.property(unitQuat(), (q) => {
         const m = upper3(toMatrix4(q));
-        expect(checkRotation(m.map((v) => Number(v.toFixed(6))))).toMatchObject({ ok: true });
+        expect(checkRotation(mapMatrix(m, (v) => Number(v.toFixed(6))))).toMatchObject({ ok: true });
       }),
       RUNS,
     );
-    const m = upper3(toMatrix4(fromAxisAngle({ x: 1, y: 2, z: 3 }, 1))).map((v) => Number(v.toFixed(3)));
+    const m = mapMatrix(upper3(toMatrix4(fromAxisAngle({ x: 1, y: 2, z: 3 }, 1))), (v) => Number(v.toFixed(3)));
     const c = checkRotation(m);
     expect(c.orthonormalError).toBeGreaterThan(ROTATION_TOLERANCE);
     expect(c.ok).toBe(false);
@@ -176,12 +181,47 @@ describe('checkRotation', () => {
   it.each([
     ['NaN entry', () => checkRotation([1, 0, 0, 0, 1, 0, 0, 0, NaN]), /entry 8 .*NaN/],
     ['Infinity entry', () => checkRotation([Infinity, 0, 0, 0, 1, 0, 0, 0, 1]), /entry 0 .*Infinity/],
-    ['wrong length', () => checkRotation([1, 0, 0]), /9 or 16 numbers.*got 3/],
+    // Wrong sizes are type errors (see 'Mat3 and Mat4 are distinct types'); the casts stand for untyped (JavaScript) callers.
+    ['wrong length', () => checkRotation([1, 0, 0] as readonly number[] as Mat3), /9 or 16 numbers.*got 3/],
     ['bad tolerance', () => checkRotation(IDENTITY3, NaN), /tolerance is NaN/],
-    ['mat3FromMat4 of a Mat3', () => mat3FromMat4(IDENTITY3), /16 numbers.*got 9/],
-    ['mat4FromMat3 of a Mat4', () => mat4FromMat3(IDENTITY4), /9 numbers.*got 16/],
+    ['mat3FromMat4 of a Mat3', () => mat3FromMat4(IDENTITY3 as readonly number[] as Mat4), /16 numbers.*got 9/],
+    ['mat4FromMat3 of a Mat4', () => mat4FromMat3(IDENTITY4 as readonly number[] as Mat3), /9 numbers.*got 16/],
+    ['mat3FromArray of 8 numbers', () => mat3FromArray([1, 0, 0, 0, 1, 0, 0, 0]), /mat3FromArray: .*9 numbers.*got 8/],
+    ['mat4FromArray of a Mat3', () => mat4FromArray(IDENTITY3), /mat4FromArray: .*16 numbers.*got 9/],
   ])('%s throws a RangeError', (_name, fn, message) => {
     expect(fn).toThrow(RangeError);
     expect(fn).toThrow(message);
+  });
+});
+
+describe('Mat3 and Mat4 are distinct types', () => {
+  // Type-level checks: tsc type-checks tests/ (tsconfig.json includes it) and fails
+  // when a line marked as an expected error below stops being one. At run time they only build arrays.
+  it('refuses a Mat4 where a Mat3 is expected, and the other way round', () => {
+    const m3: Mat3 = IDENTITY3;
+    const m4: Mat4 = IDENTITY4;
+    // @ts-expect-error a Mat4 (16 numbers) is not a Mat3
+    const wrong3: Mat3 = m4;
+    // @ts-expect-error a Mat3 (9 numbers) is not a Mat4
+    const wrong4: Mat4 = m3;
+    // @ts-expect-error a Mat4 passed to a Mat3 function
+    determinantMat3(IDENTITY4);
+    // @ts-expect-error a Mat3 passed to a Mat4 function
+    multiplyMat4(IDENTITY3, IDENTITY3);
+    // @ts-expect-error an array of unknown length is not a Mat3 (mat3FromArray checks one)
+    const unchecked: Mat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1].map((v) => v);
+    // @ts-expect-error 8 numbers are not a Mat3
+    const short: Mat3 = [1, 0, 0, 0, 1, 0, 0, 0];
+    expect([wrong3.length, wrong4.length, unchecked.length, short.length]).toEqual([16, 9, 9, 8]);
+  });
+
+  it('mapMatrix keeps the size; mat3FromArray and mat4FromArray return the numbers as given', () => {
+    const doubled: Mat3 = mapMatrix(IDENTITY3, (v) => 2 * v);
+    const shifted: Mat4 = mapMatrix(IDENTITY4, (v, k) => v + k);
+    expect(doubled).toEqual([2, 0, 0, 0, 2, 0, 0, 0, 2]);
+    expect(shifted[15]).toBe(16);
+    const entries = [1, 2, 3, 4, 5, 6, 7, 8, 9];
+    expect(mat3FromArray(entries)).toBe(entries);
+    expect(mat4FromArray([...IDENTITY4])).toEqual(IDENTITY4);
   });
 });

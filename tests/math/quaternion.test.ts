@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { applyMat3, multiplyMat4 } from '../../src/math/matrix';
+import { applyMat3, mapMatrix, multiplyMat4, type Mat3 } from '../../src/math/matrix';
 import {
   IDENTITY,
   SLERP_LINEAR_THRESHOLD,
@@ -324,7 +324,7 @@ describe('matrix conversion', () => {
   });
 
   it('a slightly off typed rotation (6 decimals) is accepted and gives a unit quaternion', () => {
-    const m = upper3(toMatrix4(normalize(quat(0.3, 0.1, -0.4, 0.8)))).map((v) => Number(v.toFixed(6)));
+    const m = mapMatrix(upper3(toMatrix4(normalize(quat(0.3, 0.1, -0.4, 0.8)))), (v) => Number(v.toFixed(6)));
     const q = fromRotationMatrix(m);
     expect(norm(q)).toBeCloseTo(1, 15);
   });
@@ -626,7 +626,11 @@ describe('bad input throws a RangeError that names the problem', () => {
     ['fromAxisAngle(NaN angle)', () => fromAxisAngle({ x: 1, y: 0, z: 0 }, NaN), /angle is NaN/],
     ['fromAxisAngle(Infinity axis)', () => fromAxisAngle({ x: Infinity, y: 0, z: 0 }, 1), /axis\.x is Infinity/],
     ['pow(q, NaN)', () => pow(IDENTITY, NaN), /s is NaN/],
-    ['fromRotationMatrix(8 numbers)', () => fromRotationMatrix([1, 0, 0, 0, 1, 0, 0, 0]), /9 or 16 numbers.*got 8/],
+    [
+      'fromRotationMatrix(8 numbers)',
+      () => fromRotationMatrix([1, 0, 0, 0, 1, 0, 0, 0] as readonly number[] as Mat3),
+      /9 or 16 numbers.*got 8/,
+    ],
     ['fromRotationMatrix(NaN entry)', () => fromRotationMatrix([1, 0, 0, 0, NaN, 0, 0, 0, 1]), /entry 4 .* NaN/],
     [
       'fromRotationMatrix(Infinity entry)',

@@ -41,7 +41,7 @@ import {
   toMatrix4,
   type Quat,
 } from '../../math/quaternion';
-import { dotVec3, radToDeg, type Vec3 } from '../../math/vector';
+import { dotVec3, lengthVec3, radToDeg, type Vec3 } from '../../math/vector';
 import { niceCeiling } from '../../ui/plot';
 import type { EulerInterpolationKey } from './text.en';
 
@@ -170,10 +170,10 @@ export interface EulerPose extends Pose {
  * (its 'euler-lerp') would first replace typed angles such as y = 180° by another triple of the same orientation.
  */
 export function eulerPose(keys: Keys, order: EulerOrder, t: number): EulerPose {
-  const angles = lerpVec3(keys.from, keys.to, t);
-  const radians = anglesToRadians(angles);
+  const anglesDeg = lerpVec3(keys.from, keys.to, t);
+  const radians = anglesToRadians(anglesDeg);
   const matrix = eulerToMatrix(radians, order);
-  return { angles, matrix, quat: eulerToQuat(radians, order), tip: applyMat3(matrix, SPOUT_TIP) };
+  return { angles: anglesDeg, matrix, quat: eulerToQuat(radians, order), tip: applyMat3(matrix, SPOUT_TIP) };
 }
 
 export interface SlerpPose extends Pose {
@@ -274,7 +274,7 @@ export function blendShape(keys: Keys, pose: MatrixPose): BlendShape {
   if (pose.nearest === null) return { kind: 'collapsed' };
   if (keys.axis === null || 1 - pose.det < ROTATION_DEFECT) return { kind: 'rotation' };
   const columns = columnsOf(pose.matrix);
-  const lengths = columns.map((c) => Math.sqrt(dotVec3(c, c))) as [number, number, number];
+  const lengths = columns.map((c) => lengthVec3(c)) as [number, number, number];
   const deformation = { shrink: Math.sqrt(pose.det), columnLengths: lengths };
   const components = [keys.axis.x, keys.axis.y, keys.axis.z];
   const along = components.map((v) => Math.abs(v) > COORDINATE_AXIS_TOLERANCE);

@@ -107,21 +107,21 @@ export interface EulerModel {
 }
 
 export function eulerModel(state: EulerState): EulerModel {
-  const angles = { x: state.x, y: state.y, z: state.z };
+  const anglesDeg = { x: state.x, y: state.y, z: state.z };
   const progress = progressOf(state);
   const completed = Math.min(3, Math.floor(progress + 1e-9));
   const ghosts: Mat3[] = [];
-  if (state.trail) for (let k = 1; k < Math.min(progress, 3); k++) ghosts.push(poseAfter(angles, state.order, k));
-  const matrix = orientation(angles, state.order);
-  const compareMatrix = orientation(angles, state.compare);
+  if (state.trail) for (let k = 1; k < Math.min(progress, 3); k++) ghosts.push(poseAfter(anglesDeg, state.order, k));
+  const matrix = orientation(anglesDeg, state.order);
+  const compareMatrix = orientation(anglesDeg, state.compare);
   return {
-    angles,
-    pose: poseAfter(angles, state.order, completed, progress - completed),
+    angles: anglesDeg,
+    pose: poseAfter(anglesDeg, state.order, completed, progress - completed),
     ghosts,
     matrix,
-    factors: eulerFactors(anglesToRadians(angles), state.order),
+    factors: eulerFactors(anglesToRadians(anglesDeg), state.order),
     compareMatrix,
-    compareFactors: eulerFactors(anglesToRadians(angles), state.compare),
+    compareFactors: eulerFactors(anglesToRadians(anglesDeg), state.compare),
     differs: matrix.some((v, i) => Math.abs(v - compareMatrix[i]!) > 1e-9),
     readings: readings(state.order),
     sequence: rotationSequence(state.order),

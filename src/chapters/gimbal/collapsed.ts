@@ -9,7 +9,7 @@ import {
   type EulerOrder,
   type LockCombination,
 } from '../../math/euler';
-import { type Mat3 } from '../../math/matrix';
+import { mat3FromArray, type Mat3 } from '../../math/matrix';
 import { degToRad } from '../../math/vector';
 import { anglesFor } from './rig';
 
@@ -54,7 +54,9 @@ export function symbolicCollapsed(order: EulerOrder, sign: 1 | -1): SymbolicEntr
 
 /** Evaluates a symbolic collapsed matrix at φ (radians). */
 export function evaluateSymbolic(entries: readonly SymbolicEntry[], phi: number): Mat3 {
-  return entries.map(({ coef, term }) => coef * (term === 'one' ? 1 : term === 'sin' ? Math.sin(phi) : Math.cos(phi)));
+  return mat3FromArray(
+    entries.map(({ coef, term }) => coef * (term === 'one' ? 1 : term === 'sin' ? Math.sin(phi) : Math.cos(phi))),
+  );
 }
 
 export interface CollapsedForm {

@@ -139,15 +139,15 @@ function pathParts(angles: EulerAngles, order: EulerOrder): PathParts {
 /** Every number the chapter shows, derived from its state in one place. */
 export function gimbalModel(state: GimbalState): GimbalModel {
   const { order } = state;
-  const angles = { x: state.x, y: state.y, z: state.z };
-  const { path, samples, trace, largestStep: steps } = pathParts(angles, order);
-  const quat = state.drive === 'quat' ? pathAt(path, state.t) : orientationQuat(angles, order);
+  const anglesDeg = { x: state.x, y: state.y, z: state.z };
+  const { path, samples, trace, largestStep: steps } = pathParts(anglesDeg, order);
+  const quat = state.drive === 'quat' ? pathAt(path, state.t) : orientationQuat(anglesDeg, order);
   const back = readBack(quat, order);
-  const shown = state.drive === 'quat' ? back.angles : angles;
+  const shown = state.drive === 'quat' ? back.angles : anglesDeg;
   const status = lockStatus(shown, order);
   const combination = lockCombination(order, status.sign);
   return {
-    angles,
+    angles: anglesDeg,
     shown,
     axes: factorAxes(order),
     rigOrder: rigOrder(order),

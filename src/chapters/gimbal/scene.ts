@@ -11,7 +11,7 @@ import { Group, Vector3 } from 'three';
 import type { Translate } from '../../i18n';
 import { factorAxes, type Axis, type EulerOrder } from '../../math/euler';
 import type { Quat } from '../../math/quaternion';
-import type { Vec3 } from '../../math/vector';
+import { scaleVec3, type Vec3 } from '../../math/vector';
 import { createGimbal, createRing, createRod, type Gimbal } from '../../scene/gimbal';
 import {
   createArrow,
@@ -212,7 +212,7 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
     poles.forEach((pole, i) => {
       const u = unit(axes[0]);
       const s = i === 0 ? 1 : -1;
-      pointAlong(pole, { x: u.x * s, y: u.y * s, z: u.z * s });
+      pointAlong(pole, scaleVec3(u, s));
     });
     for (const [axis, arrow] of bodyArrows) arrow.visible = axis === axes[2];
   }

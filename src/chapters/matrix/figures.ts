@@ -234,7 +234,7 @@ export function robustFigure(kit: MatrixKit): void {
         root.dataset.branch = r.branch;
         badge.set(t('matrix.robust.branch', { c }));
         matrix.set(matrixTex(m3, { rows: 3, cols: 3, className: 'r-entry', highlight: branchDiagonal(r.branch) }));
-        squares.set(squaresTex(r, [m3[0]!, m3[4]!, m3[8]!]));
+        squares.set(squaresTex(r, [m3[0], m3[4], m3[8]]));
         choice.set(t('matrix.robust.choice', { c, square: numTex(r.squares[r.branch]) }));
         rootFormula.set(robustRootTex(r));
         rest.set(t('matrix.robust.rest', { c, divisor: numTex(r.divisor) }));

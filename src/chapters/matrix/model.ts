@@ -57,7 +57,7 @@ export interface MatrixModel {
   readonly rotation: Mat3;
   /** The rotation axis u of q (unit), and the angle about it in degrees; axis null when q turns nothing. */
   readonly axis: Vec3 | null;
-  readonly angle: number;
+  readonly angleDeg: number;
   readonly entries: readonly EntryFormula[];
   /** The matrix converted back: the typed one when there is one, else toMatrix4(q). */
   readonly source: Mat4;
@@ -92,7 +92,7 @@ export function matrixModel(state: Pick<MatrixState, 'q' | 'm' | 'sweep' | 'abou
     matrix,
     rotation: mat3FromMat4(matrix),
     axis: rotating ? axis : null,
-    angle: radToDeg(angle),
+    angleDeg: radToDeg(angle),
     entries: entryFormulas(q),
     source,
     source3: mat3FromMat4(source),

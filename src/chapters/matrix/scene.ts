@@ -24,7 +24,7 @@ export interface MatrixSceneState {
   /** The rotation axis (unit); null for the identity. */
   readonly axis: Vec3 | null;
   /** The angle about it, in degrees. */
-  readonly angle: number;
+  readonly angleDeg: number;
 }
 
 /** The teapot reaches 1.31 from its centre (its spout); the world axes, u and its own axes end further and further out. */
@@ -61,7 +61,7 @@ export function createMatrixScene(t: Translate<MatrixKey>) {
       axisArrow.visible = s.axis !== null;
       if (s.axis) pointAlong(axisArrow, s.axis);
       const text = s.axis
-        ? t('matrix.caption', { angle: fmtDeg(s.angle), x: fmt(s.axis.x), y: fmt(s.axis.y), z: fmt(s.axis.z) })
+        ? t('matrix.caption', { angle: fmtDeg(s.angleDeg), x: fmt(s.axis.x), y: fmt(s.axis.y), z: fmt(s.axis.z) })
         : t('matrix.caption.identity');
       caption.textContent = text;
       view.element.setAttribute('aria-label', `${t('matrix.view.teapotLabel')}: ${text}`);

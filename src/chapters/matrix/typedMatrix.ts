@@ -1,6 +1,6 @@
 /** A typed 3×3 matrix: parsed, rounded as the URL keeps it, checked as a rotation and corrected to the nearest one. Pure. */
 import { typedNumber } from '../../app/exact';
-import { checkRotation, nearestRotation, type Mat3 } from '../../math/matrix';
+import { checkRotation, mapMatrix, mat3FromArray, nearestRotation, type Mat3, type Mat4 } from '../../math/matrix';
 import { fromRotationMatrix, type Quat } from '../../math/quaternion';
 import { MATRIX_DECIMALS, TYPED_TOLERANCE } from './entries';
 
@@ -34,7 +34,8 @@ export type TypedMatrix =
  * unlike Gram–Schmidt it is the closest one, and it treats the three rows
  * alike), and the size of that correction is kept to be shown.
  */
-export function checkTypedMatrix(values: readonly number[]): TypedMatrix {
+export function checkTypedMatrix(entries: readonly number[]): TypedMatrix {
+  const values = mat3FromArray(entries);
   const { orthonormalError, determinant } = checkRotation(values, TYPED_TOLERANCE);
   if (!(orthonormalError <= TYPED_TOLERANCE)) return { kind: 'notOrthonormal', orthonormalError, determinant };
   if (determinant < 0) return { kind: 'reflection', orthonormalError, determinant };
@@ -65,13 +66,13 @@ export function parseTypedMatrix(texts: readonly string[]): TypedMatrix {
     if (value === null) return { kind: 'notNumber', row: Math.floor(k / 3) + 1, col: (k % 3) + 1 };
     values.push(value);
   }
-  return checkTypedMatrix(roundMatrix(values));
+  return checkTypedMatrix(roundMatrix(mat3FromArray(values)));
 }
 
 /** Rounds to the decimals a typed matrix is written with. */
-export function roundMatrix(m: readonly number[], decimals = MATRIX_DECIMALS): number[] {
+export function roundMatrix<M extends Mat3 | Mat4>(m: M, decimals = MATRIX_DECIMALS): M {
   const k = 10 ** decimals;
-  return m.map((v) => {
+  return mapMatrix(m, (v) => {
     const r = Math.round(v * k) / k;
     if (!Number.isFinite(r)) return v; // beyond ~1e302: nothing to round, and checkRotation reports it
     return r === 0 ? 0 : r;

@@ -19,7 +19,7 @@ export function rotationCode(model: RotationModel, state: RotationState): CodeSa
     '',
     comment('rotation.code.q'),
     `const axis = ${jsVector3(rotation.axis.raw)}.normalize();`,
-    `const q = new THREE.Quaternion().setFromAxisAngle(axis, THREE.MathUtils.degToRad(${codeNumber(rotation.angle, DEGREE_DECIMALS)}));`,
+    `const q = new THREE.Quaternion().setFromAxisAngle(axis, THREE.MathUtils.degToRad(${codeNumber(rotation.angleDeg, DEGREE_DECIMALS)}));`,
     `const p = ${jsVector3(model.p)};`,
     comment('rotation.code.sandwich'),
     'const rotated = p.clone().applyQuaternion(q);',
@@ -28,24 +28,24 @@ export function rotationCode(model: RotationModel, state: RotationState): CodeSa
     comment('rotation.code.unityMirror'),
     comment('rotation.code.q'),
     `Vector3 axis = ${csVector3(unityVector(rotation.axis.raw))}.normalized;`,
-    `Quaternion q = Quaternion.AngleAxis(${csFloat(-rotation.angle, DEGREE_DECIMALS)}, axis);`,
+    `Quaternion q = Quaternion.AngleAxis(${csFloat(-rotation.angleDeg, DEGREE_DECIMALS)}, axis);`,
     `Vector3 p = ${csVector3(unityVector(model.p))};`,
     comment('rotation.code.sandwich'),
     'Vector3 rotated = q * p;',
   ];
   if (second) {
     const rq = state.order === 'rq';
-    const angle = second.r.angle;
+    const angleDeg = second.r.angleDeg;
     three.push(
       `const rAxis = ${jsVector3(second.r.axis.raw)}.normalize();`,
-      `const r = new THREE.Quaternion().setFromAxisAngle(rAxis, THREE.MathUtils.degToRad(${codeNumber(angle, DEGREE_DECIMALS)}));`,
+      `const r = new THREE.Quaternion().setFromAxisAngle(rAxis, THREE.MathUtils.degToRad(${codeNumber(angleDeg, DEGREE_DECIMALS)}));`,
       comment(rq ? 'rotation.code.rq' : 'rotation.code.qr'),
       `const combined = new THREE.Quaternion().multiplyQuaternions(${rq ? 'r, q' : 'q, r'});`,
       'const result = p.clone().applyQuaternion(combined);',
     );
     unity.push(
       `Vector3 rAxis = ${csVector3(unityVector(second.r.axis.raw))}.normalized;`,
-      `Quaternion r = Quaternion.AngleAxis(${csFloat(-angle, DEGREE_DECIMALS)}, rAxis);`,
+      `Quaternion r = Quaternion.AngleAxis(${csFloat(-angleDeg, DEGREE_DECIMALS)}, rAxis);`,
       comment(rq ? 'rotation.code.rq' : 'rotation.code.qr'),
       `Quaternion combined = ${rq ? 'r * q' : 'q * r'};`,
       'Vector3 result = combined * p;',

@@ -227,11 +227,11 @@ function coverFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
         const { cover } = model;
         renderTex(flip, flipTex(cover));
         renderTex(neg, negTex(cover));
-        awayText.textContent = t('rotation.cover.away', { angle: fmtDeg(cover.away.angle) });
+        awayText.textContent = t('rotation.cover.away', { angle: fmtDeg(cover.away.angleDeg) });
         renderTex(away, awayTex(cover));
         readBack.textContent = t('rotation.cover.readBack', {
           axis: fmtVec(cover.readBack.axis),
-          angle: fmtDeg(cover.readBack.angle),
+          angle: fmtDeg(cover.readBack.angleDeg),
         });
       };
     },

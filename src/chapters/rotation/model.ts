@@ -80,6 +80,7 @@ export function axisInfo(raw: Vec3): AxisInfo {
   return {
     raw,
     length: n,
+    // Divided, not scaled by 1/n: the page shows u_i = a_i/|a| to the last digit.
     unit: { x: raw.x / n, y: raw.y / n, z: raw.z / n },
     wasUnit: Math.abs(n - 1) <= UNIT_TOLERANCE,
   };
@@ -89,9 +90,9 @@ export function axisInfo(raw: Vec3): AxisInfo {
 export interface AxisAngleRotation {
   readonly axis: AxisInfo;
   /** θ in degrees. */
-  readonly angle: number;
+  readonly angleDeg: number;
   /** θ/2 in degrees. */
-  readonly half: number;
+  readonly halfDeg: number;
   readonly sinHalf: number;
   readonly cosHalf: number;
   /** (sin(θ/2)·u, cos(θ/2)). */
@@ -100,13 +101,13 @@ export interface AxisAngleRotation {
 
 export function axisAngleRotation(raw: Vec3, angleDeg: number): AxisAngleRotation {
   const axis = axisInfo(raw);
-  const half = angleDeg / 2;
+  const halfDeg = angleDeg / 2;
   return {
     axis,
-    angle: angleDeg,
-    half,
-    sinHalf: Math.sin(degToRad(half)),
-    cosHalf: Math.cos(degToRad(half)),
+    angleDeg,
+    halfDeg,
+    sinHalf: Math.sin(degToRad(halfDeg)),
+    cosHalf: Math.cos(degToRad(halfDeg)),
     q: fromAxisAngle(raw, degToRad(angleDeg)),
   };
 }
@@ -160,7 +161,7 @@ export interface Cover {
   /** (−q) p (−q)*: the signs cancel, so it is p′ again. */
   readonly negRotated: Vec3;
   /** q read back as an axis and an angle in [0°, 360°] (toAxisAngle). */
-  readonly readBack: { readonly axis: Vec3; readonly angle: number };
+  readonly readBack: { readonly axis: Vec3; readonly angleDeg: number };
   readonly turn: TurnState;
   /** A full turn away from θ: fromAxisAngle gives −q there. */
   readonly away: AxisAngleRotation;
@@ -171,12 +172,12 @@ export function cover(rotation: AxisAngleRotation, p: Vec3): Cover {
   const negQ = negate(rotation.q);
   const back = toAxisAngle(rotation.q);
   return {
-    flipped: axisAngleRotation(scaleVec3(raw, -1), -rotation.angle),
+    flipped: axisAngleRotation(scaleVec3(raw, -1), -rotation.angleDeg),
     negQ,
     negRotated: rotateVector(negQ, p),
-    readBack: { axis: back.axis, angle: radToDeg(back.angle) },
-    turn: turnState(rotation.angle),
-    away: axisAngleRotation(raw, fullTurnAway(rotation.angle)),
+    readBack: { axis: back.axis, angleDeg: radToDeg(back.angle) },
+    turn: turnState(rotation.angleDeg),
+    away: axisAngleRotation(raw, fullTurnAway(rotation.angleDeg)),
   };
 }
 
@@ -267,8 +268,8 @@ export interface Dial {
 
 export function dial(rotation: AxisAngleRotation): Dial {
   return {
-    theta: degToRad(rotation.angle),
-    half: degToRad(rotation.half),
+    theta: degToRad(rotation.angleDeg),
+    half: degToRad(rotation.halfDeg),
     point: [rotation.cosHalf, rotation.sinHalf],
   };
 }
@@ -333,7 +334,7 @@ export function publishRotation(model: RotationModel): Readonly<Record<string, u
     flippedQ: quat4(c.flipped.q),
     negQ: quat4(c.negQ),
     negRotated: vec(c.negRotated),
-    readBack: { axis: vec(c.readBack.axis), angle: c.readBack.angle },
+    readBack: { axis: vec(c.readBack.axis), angle: c.readBack.angleDeg },
     turn: c.turn,
     pose: quat4(model.pose),
     result: vec(model.result),

@@ -1,7 +1,7 @@
 /** The rotation chapter's 3D picture: p's circles about each axis with the arcs they sweep, the arrows, and the turn markers. Pure. */
 import { type Quat } from '../../math/quaternion';
 import { pointOnSweep, sweepArc, sweepCircle, type SweepCircle } from '../../math/sweep';
-import { degToRad, lengthVec3, scaleVec3, type Vec3 } from '../../math/vector';
+import { addVec3, crossVec3, degToRad, lengthVec3, scaleVec3, type Vec3 } from '../../math/vector';
 // Types only (erased): the model's values the picture is drawn from.
 import type { AxisAngleRotation, Composition, Order } from './model';
 
@@ -87,17 +87,8 @@ export function turnMarker(
 ): TurnMarker {
   // Any point off the axis starts the arc; the circle through it about the axis is the marker.
   const helper = Math.abs(axis.x) < 0.9 ? { x: 1, y: 0, z: 0 } : { x: 0, y: 1, z: 0 };
-  const across = {
-    x: axis.y * helper.z - axis.z * helper.y,
-    y: axis.z * helper.x - axis.x * helper.z,
-    z: axis.x * helper.y - axis.y * helper.x,
-  };
-  const n = lengthVec3(across);
-  const circle = sweepCircle(axis, {
-    x: at.x + (across.x / n) * radius,
-    y: at.y + (across.y / n) * radius,
-    z: at.z + (across.z / n) * radius,
-  });
+  const across = crossVec3(axis, helper);
+  const circle = sweepCircle(axis, addVec3(at, scaleVec3(across, radius / lengthVec3(across))));
   const sweep = Math.sign(angleDeg) * MARKER_SWEEP;
   // d/dα of c + cos α·a + sin α·(u × a), in the direction of travel.
   const c = Math.cos(sweep),
@@ -122,18 +113,18 @@ export function picture(
   const axisLength = 1.3 * extent;
   const u = rotation.axis.unit;
   const markers =
-    rotation.angle === 0
+    rotation.angleDeg === 0
       ? []
       : [
-          turnMarker('u', u, scaleVec3(u, 0.8 * axisLength), 0.15 * extent, rotation.angle),
-          turnMarker('negU', scaleVec3(u, -1), scaleVec3(u, -0.72 * axisLength), 0.15 * extent, -rotation.angle),
+          turnMarker('u', u, scaleVec3(u, 0.8 * axisLength), 0.15 * extent, rotation.angleDeg),
+          turnMarker('negU', scaleVec3(u, -1), scaleVec3(u, -0.72 * axisLength), 0.15 * extent, -rotation.angleDeg),
         ];
   const base = { extent, axisLength, u, markers };
   if (!second) {
     return {
       ...base,
       rAxis: null,
-      legs: [leg('main', 'q', u, p, rotation.angle)],
+      legs: [leg('main', 'q', u, p, rotation.angleDeg)],
       arrows: [
         { role: 'p', vector: p, label: 'p' },
         { role: 'end', vector: pPrime, label: 'p′' },
@@ -143,7 +134,7 @@ export function picture(
   }
   const { r } = second;
   const rAxis = r.axis.unit;
-  const lecture = [leg('main', 'q', u, p, rotation.angle), leg('main', 'r', rAxis, pPrime, r.angle)];
+  const lecture = [leg('main', 'q', u, p, rotation.angleDeg), leg('main', 'r', rAxis, pPrime, r.angleDeg)];
   if (order === 'rq') {
     return {
       ...base,
@@ -161,8 +152,8 @@ export function picture(
     ...base,
     rAxis,
     legs: [
-      leg('main', 'r', rAxis, p, r.angle),
-      leg('main', 'q', u, second.rFirst, rotation.angle),
+      leg('main', 'r', rAxis, p, r.angleDeg),
+      leg('main', 'q', u, second.rFirst, rotation.angleDeg),
       ...lecture.map((l) => ({ ...l, style: 'other' as const })),
     ],
     arrows: [

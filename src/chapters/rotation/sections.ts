@@ -5,7 +5,7 @@
  * its elements once and returns how it redraws from the model; the figures
  * (the formulas) are figures.ts, the animations play.ts.
  */
-import { lengthVec3, type Vec3 } from '../../math/vector';
+import { lengthVec3, scaleVec3, type Vec3 } from '../../math/vector';
 import { el } from '../../ui/dom';
 import { fmt, fmtPow10, fmtQuat, fmtVec } from '../../ui/format';
 import { createSlider } from '../../ui/slider';
@@ -39,10 +39,10 @@ export function turnSection(kit: RotationKit): void {
         // The same rotation written the other way: (−u, −θ).
         {
           id: 'flip' as const,
-          patch: ({ axis, angle }) => ({ axis: { x: -axis.x, y: -axis.y, z: -axis.z }, angle: -angle }),
+          patch: ({ axis, angle }) => ({ axis: scaleVec3(axis, -1), angle: -angle }),
         },
         // A whole turn away: the same pose, and −q.
-        { id: 'away' as const, patch: (_state, model) => ({ angle: model.cover.away.angle }) },
+        { id: 'away' as const, patch: (_state, model) => ({ angle: model.cover.away.angleDeg }) },
       ],
       { label: ({ id }) => (id === 'away' ? '' : t(`rotation.try.${id}`)), attribute: 'action' },
     ) as [HTMLButtonElement, HTMLButtonElement, HTMLButtonElement];
@@ -65,7 +65,7 @@ export function turnSection(kit: RotationKit): void {
       const playing = kit.player.playing;
       sweep.textContent = playing === 'sweep' ? t('rotation.turn.stop') : t('rotation.turn.sweep');
       twice.textContent = playing === 'twice' ? t('rotation.turn.stop') : t('rotation.turn.twice');
-      away.textContent = t('rotation.try.away', { angle: `${fmt(model.cover.away.angle, 2)}°` });
+      away.textContent = t('rotation.try.away', { angle: `${fmt(model.cover.away.angleDeg, 2)}°` });
       readout.textContent = `q = ${fmtQuat(model.rotation.q)}`;
       const name = !model.second ? 'p′' : state.order === 'rq' ? 'p″ = (rq) p (rq)*' : 'p″ = (qr) p (qr)*';
       result.textContent = `${name} = ${fmtVec(model.result)}`;
@@ -79,7 +79,7 @@ export function stageDraw(kit: RotationKit, scene: RotationScene, dial: DialView
   kit.draw((model, state) => {
     const name = !model.second ? 'q' : state.order;
     scene.update({ picture: model.picture, caption: t('rotation.caption', { name, q: fmtQuat(model.pose) }) });
-    const away = `${fmt(model.cover.away.angle, 2)}°`;
+    const away = `${fmt(model.cover.away.angleDeg, 2)}°`;
     dial.update(model.dial, state.angle, t(`rotation.cover.${model.cover.turn}`, { away }));
   });
 }

@@ -62,11 +62,11 @@ export function rotationTex(rotation: AxisAngleRotation, n: RotationNames): stri
   const unitLine = axis.wasUnit
     ? `${n.unit} &= ${vecTex(axis.unit, `${n.cls}u`)}`
     : `${n.unit} &= \\frac{${n.axis}}{\\lVert ${n.axis} \\rVert} = \\frac{${vecTex(axis.raw, `${n.cls}raw`)}}{${texNumber(axis.length, `${n.cls}-length`)}} = ${vecTex(axis.unit, `${n.cls}u`)}`;
-  const half = argTex(rotation.half);
+  const half = argTex(rotation.halfDeg);
   return [
     '\\begin{aligned}',
     `${unitLine} \\\\`,
-    `${n.angle}/2 &= ${argTex(rotation.angle)}/2 = ${degreesTex(rotation.half, `${n.cls}-half`)} \\\\`,
+    `${n.angle}/2 &= ${argTex(rotation.angleDeg)}/2 = ${degreesTex(rotation.halfDeg, `${n.cls}-half`)} \\\\`,
     `${n.quat} &= \\left(\\sin\\frac{${n.angle}}{2}\\,${n.unit},\\ \\cos\\frac{${n.angle}}{2}\\right) = \\left(\\sin ${half}\\,${n.unit},\\ \\cos ${half}\\right) \\\\`,
     `&= \\left(${texNumber(rotation.sinHalf, `${n.cls}-sin`)}\\,${n.unit},\\ ${texNumber(rotation.cosHalf, `${n.cls}-cos`)}\\right) = ${quatTex(rotation.q, n.cls)}`,
     '\\end{aligned}',
@@ -106,7 +106,7 @@ export function productOfTwoTex(second: Composition): string {
 /** (−u, −θ) gives the same q: the signs, then the numbers. */
 export function flipTex(c: Cover): string {
   const { flipped } = c;
-  const half = argTex(flipped.half);
+  const half = argTex(flipped.halfDeg);
   return [
     '\\begin{aligned}',
     `\\mathbf q_{(-\\mathbf u,\\,-\\theta)} &= \\left(\\sin\\frac{-\\theta}{2}\\,(-\\mathbf u),\\ \\cos\\frac{-\\theta}{2}\\right) = \\left(\\sin\\frac{\\theta}{2}\\,\\mathbf u,\\ \\cos\\frac{\\theta}{2}\\right) \\\\`,
@@ -125,6 +125,6 @@ export function negTex(c: Cover): string {
 /** q a full turn away: (sin((θ ± 360°)/2)·u, cos((θ ± 360°)/2)) = −q. */
 export function awayTex(c: Cover): string {
   const { away } = c;
-  const half = argTex(away.half);
+  const half = argTex(away.halfDeg);
   return `\\left(\\sin ${half}\\,\\mathbf u,\\ \\cos ${half}\\right) = ${quatTex(away.q, 'away')} = -\\mathbf q`;
 }

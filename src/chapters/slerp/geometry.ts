@@ -5,7 +5,7 @@
  */
 import { angleBetween, dot, negate, norm, normalize, slerpDetails, type Quat, type Vec3 } from '../../math/quaternion';
 import { choosePole, greatCircleBasis, stereographicProject } from '../../math/sphere';
-import { lengthVec3 } from '../../math/vector';
+import { lengthVec3, scaleVec3 } from '../../math/vector';
 
 /**
  * The poles the student can pick, named by the quaternion they are: −1 (the
@@ -71,7 +71,7 @@ export function placePoint(u: Quat, pole: Quat): Placed {
   if (v === null) return { kind: 'pole' };
   const distance = lengthVec3(v);
   if (distance <= FAR_RADIUS) return { kind: 'finite', position: v, distance };
-  return { kind: 'far', direction: { x: v.x / distance, y: v.y / distance, z: v.z / distance }, distance };
+  return { kind: 'far', direction: scaleVec3(v, 1 / distance), distance };
 }
 
 /** A point of the great circle cos α·e1 + sin α·e2. */

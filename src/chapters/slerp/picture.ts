@@ -118,9 +118,9 @@ function tickAt(u: Quat, next: Quat, pole: Quat, t: number): Tick | null {
   const a = placePoint(u, pole);
   const b = stereographicProject(next, pole);
   if (a.kind !== 'finite' || b === null) return null;
-  const d = { x: b.x - a.position.x, y: b.y - a.position.y, z: b.z - a.position.z };
+  const d = subVec3(b, a.position);
   const len = lengthVec3(d) || 1;
-  return { t, position: a.position, tangent: { x: d.x / len, y: d.y / len, z: d.z / len } };
+  return { t, position: a.position, tangent: scaleVec3(d, 1 / len) };
 }
 
 export function spherePicture(path: SlerpPath, pole: Quat): SpherePicture {

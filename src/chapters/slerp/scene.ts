@@ -10,7 +10,7 @@
 import { Group, type Object3D } from 'three';
 import type { Translate } from '../../i18n';
 import type { Quat } from '../../math/quaternion';
-import { lengthVec3, type Vec3 } from '../../math/vector';
+import { addVec3, lengthVec3, scaleVec3, subVec3, type Vec3 } from '../../math/vector';
 import { anchorLabelsOutward } from '../../scene/labels';
 import { frameView, frameViewFacing } from '../../scene/framing';
 import { createDot, createRing, createTube } from '../../scene/markers';
@@ -359,11 +359,8 @@ const SAME_POINT = 1e-4;
 
 /** `from` moved `distance` away from `partner` (along `alone` when they coincide or the partner is not a finite point). */
 function awayFrom(from: Vec3, partner: Placed, alone: Vec3, distance: number): Vec3 {
-  const d =
-    partner.kind === 'finite'
-      ? { x: from.x - partner.position.x, y: from.y - partner.position.y, z: from.z - partner.position.z }
-      : { x: 0, y: 0, z: 0 };
+  const d = partner.kind === 'finite' ? subVec3(from, partner.position) : { x: 0, y: 0, z: 0 };
   const size = lengthVec3(d);
-  const u = size > SAME_POINT ? { x: d.x / size, y: d.y / size, z: d.z / size } : alone;
-  return { x: from.x + distance * u.x, y: from.y + distance * u.y, z: from.z + distance * u.z };
+  const u = size > SAME_POINT ? scaleVec3(d, 1 / size) : alone;
+  return addVec3(from, scaleVec3(u, distance));
 }

@@ -238,8 +238,8 @@ export function warmupSection(kit: SlerpKit): void {
       };
       // The figure goes with the section, listeners included.
       scrubbable(figure, (event) => {
-        const angle = angleAt(event);
-        if (angle !== null) kit.input({ warmangle: roundShown(Math.max(-180, Math.min(180, angle)), 2) });
+        const angleDeg = angleAt(event);
+        if (angleDeg !== null) kit.input({ warmangle: roundShown(Math.max(-180, Math.min(180, angleDeg)), 2) });
       });
 
       let drawn: Warmup | null = null;
