@@ -72,7 +72,7 @@ const eulers: EulerAngles[] = Array.from({ length: N }, () => ({
 }));
 const mats: Mat3[] = qa.map((q) => {
   const m = toMatrix4(q);
-  return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
+  return [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
 });
 
 const tqa = qa.map((q) => new THREE.Quaternion(q.x, q.y, q.z, q.w));
@@ -80,7 +80,7 @@ const tqb = qb.map((q) => new THREE.Quaternion(q.x, q.y, q.z, q.w));
 const tvs = vs.map((v) => new THREE.Vector3(v.x, v.y, v.z));
 const teulers = eulers.map((e) => new THREE.Euler(e.x, e.y, e.z, 'XYZ'));
 const tmats = mats.map((m) =>
-  new THREE.Matrix4().set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1),
+  new THREE.Matrix4().set(m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1),
 );
 
 // gl-matrix's default array type (Float32Array), as it is normally used.
@@ -88,7 +88,7 @@ const gqa = qa.map((q) => glQuat.fromValues(q.x, q.y, q.z, q.w));
 const gqb = qb.map((q) => glQuat.fromValues(q.x, q.y, q.z, q.w));
 const gvs = vs.map((v) => glVec3.fromValues(v.x, v.y, v.z));
 const gdeg = eulers.map((e) => [(e.x * 180) / Math.PI, (e.y * 180) / Math.PI, (e.z * 180) / Math.PI] as const);
-const gmats = mats.map((m) => glMat3.fromValues(m[0]!, m[3]!, m[6]!, m[1]!, m[4]!, m[7]!, m[2]!, m[5]!, m[8]!)); // column-major
+const gmats = mats.map((m) => glMat3.fromValues(m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8])); // column-major
 
 // ---- variants ---------------------------------------------------------------
 
@@ -142,7 +142,7 @@ const operations: Record<string, Record<Peer, Variant>> = {
     }),
   },
   toMatrix4: {
-    'src/math': loop((i) => toMatrix4(qa[i]!)[1]!),
+    'src/math': loop((i) => toMatrix4(qa[i]!)[1]),
     'three.js': loop((i) => tm.makeRotationFromQuaternion(tqa[i]!).elements[4]),
     'gl-matrix': loop((i) => glMat4.fromQuat(gm, gqa[i]!)[4]),
   },

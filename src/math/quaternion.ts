@@ -527,10 +527,10 @@ function branchOf(m00: number, m11: number, m22: number): RotationMatrixBranch {
 export function fromRotationMatrix(m: Mat3 | Mat4): Quat {
   requireRotation('fromRotationMatrix', m);
   const n = m.length === 16 ? 4 : 3;
-  const m00 = m[0]!,
-    m01 = m[1]!,
-    m02 = m[2]!;
-  const m10 = m[n]!,
+  const m00 = m[0],
+    m01 = m[1],
+    m02 = m[2];
+  const m10 = m[n],
     m11 = m[n + 1]!,
     m12 = m[n + 2]!;
   const m20 = m[2 * n]!,

@@ -51,7 +51,7 @@ export function createTeapotInstances(
       for (let i = 0; i < shown; i++) {
         const { position: p, rotation: m } = poses[i]!;
         // Matrix4.set takes rows, as our Mat3 stores them.
-        matrix.set(m[0]!, m[1]!, m[2]!, p.x, m[3]!, m[4]!, m[5]!, p.y, m[6]!, m[7]!, m[8]!, p.z, 0, 0, 0, 1);
+        matrix.set(m[0], m[1], m[2], p.x, m[3], m[4], m[5], p.y, m[6], m[7], m[8], p.z, 0, 0, 0, 1);
         mesh.setMatrixAt(i, matrix);
       }
       mesh.count = shown;

@@ -203,7 +203,7 @@ function wideLineGeometry(points: readonly Vec3[]): LineGeometry {
 /** Orients an object by our row-major 3×3 rotation matrix. */
 export function setRotationMatrix(object: Object3D, m: Mat3): void {
   // Matrix4.set takes rows, as our Mat3 stores them; only .elements is column-major.
-  const m4 = new Matrix4().set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1);
+  const m4 = new Matrix4().set(m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1);
   object.quaternion.setFromRotationMatrix(m4);
 }
 
@@ -233,6 +233,6 @@ export function createTeapots(count: number, { size = 0.8, color, opacity = 1 }:
  */
 export function setLinearMatrix(object: Object3D, m: Mat3): void {
   object.matrixAutoUpdate = false;
-  object.matrix.set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1);
+  object.matrix.set(m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1);
   object.matrixWorldNeedsUpdate = true;
 }
