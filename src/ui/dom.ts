@@ -33,3 +33,20 @@ export function nextId(prefix: string): string {
   uniqueId += 1;
   return `${prefix}-${uniqueId}`;
 }
+
+/** Listeners by event type, as `listen` takes them. */
+export type Listeners = {
+  readonly [K in keyof GlobalEventHandlersEventMap]?: (event: GlobalEventHandlersEventMap[K]) => void;
+};
+
+/**
+ * Adds each of `listeners` to `target`, in order, and returns what removes them all again (for a view's dispose):
+ * the listeners a figure's drag takes are so listed once, not once to add and again to remove.
+ */
+export function listen(target: EventTarget, listeners: Listeners): () => void {
+  const entries = Object.entries(listeners) as [string, EventListener][];
+  for (const [type, listener] of entries) target.addEventListener(type, listener);
+  return () => {
+    for (const [type, listener] of entries) target.removeEventListener(type, listener);
+  };
+}

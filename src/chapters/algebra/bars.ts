@@ -9,6 +9,7 @@ import { QUAT_COMPONENTS } from '../../math/algebra';
 import type { Quat } from '../../math/quaternion';
 import { el } from '../../ui/dom';
 import { fmt, fmtPow10 } from '../../ui/format';
+import { createMarks } from '../../ui/marks';
 import { n, svg } from '../../ui/svg';
 import type { AlgebraModel } from './model';
 import type { AlgebraKey } from './text.en';
@@ -87,6 +88,7 @@ export function createBarsFigure(t: Translate<AlgebraKey>) {
   });
   const bars = svg('g');
   root.append(top, bottom, bars);
+  const marks = createMarks(bars);
 
   const legendValues = new Map<Series | 'product', HTMLElement>();
   const legend = el('ul', { className: 'algebra-legend' });
@@ -120,30 +122,31 @@ export function createBarsFigure(t: Translate<AlgebraKey>) {
     update(model: AlgebraModel) {
       const values: Readonly<Record<Series, Quat>> = { p: model.p.value, q: model.q.value, pq: model.pq, qp: model.qp };
       const height = (v: number) => (v / model.scale) * HALF;
-      const parts: SVGElement[] = [];
       GROUPS.forEach((group, g) => {
         const start = PLOT.left + g * groupWidth + (groupWidth - barsWidth) / 2;
         SERIES.forEach((series, s) => {
           const v = group === 'norm' ? model.norms[series] : values[series][group];
           const h = height(v);
-          parts.push(
-            svg('rect', {
-              x: n(start + s * (BAR + BAR_GAP)),
-              y: n(h >= 0 ? ZERO - h : ZERO),
-              width: BAR,
-              height: n(Math.abs(h)),
-              class: `bar bar-${series}`,
-            }),
-          );
+          marks.add('rect', {
+            x: n(start + s * (BAR + BAR_GAP)),
+            y: n(h >= 0 ? ZERO - h : ZERO),
+            width: BAR,
+            height: n(Math.abs(h)),
+            class: `bar bar-${series}`,
+          });
         });
         if (group === 'norm') {
           const y = ZERO - height(model.normCheck.product);
-          parts.push(
-            svg('line', { x1: n(start - 3), y1: n(y), x2: n(start + barsWidth + 3), y2: n(y), class: 'bars-product' }),
-          );
+          marks.add('line', {
+            x1: n(start - 3),
+            y1: n(y),
+            x2: n(start + barsWidth + 3),
+            y2: n(y),
+            class: 'bars-product',
+          });
         }
       });
-      bars.replaceChildren(...parts);
+      marks.end();
       top.textContent = fmtPow10(model.scale);
       bottom.textContent = fmtPow10(-model.scale);
       for (const series of SERIES) legendValues.get(series)!.textContent = `‖${series}‖ = ${fmt(model.norms[series])}`;

@@ -9,6 +9,7 @@
 import type { Translate } from '../../i18n';
 import { UNIT_CYCLE, type QuatUnit } from '../../math/algebra';
 import { el } from '../../ui/dom';
+import { createMarks } from '../../ui/marks';
 import { arrowMarkers, n, svg } from '../../ui/svg';
 import { productEquation, signedUnit, type ChosenCell } from './model';
 import type { AlgebraKey } from './text.en';
@@ -60,6 +61,7 @@ export function createCycleFigure(t: Translate<AlgebraKey>) {
   }
   const overlay = svg('g');
   root.append(overlay);
+  const marks = createMarks(overlay);
   const nodes = new Map<QuatUnit, { group: SVGGElement; label: SVGTextElement }>();
   for (const unit of ['1', ...UNIT_CYCLE] as const) {
     const [x, y] = position(unit);
@@ -96,44 +98,32 @@ export function createCycleFigure(t: Translate<AlgebraKey>) {
   function ring(unit: QuatUnit, role: 'a' | 'b', outer = false) {
     const [x, y] = position(unit);
     const base = unit === '1' ? NODE_RADIUS * 0.85 : NODE_RADIUS;
-    return svg('circle', { cx: n(x), cy: n(y), r: base + (outer ? 0.11 : 0.05), class: `ring ring-${role}` });
+    return marks.add('circle', { cx: n(x), cy: n(y), r: base + (outer ? 0.11 : 0.05), class: `ring ring-${role}` });
   }
 
   return {
     element,
     update(cell: ChosenCell) {
       const { a, b, product } = cell;
-      const parts: SVGElement[] = [];
-      parts.push(ring(a, 'a', a === b), ring(b, 'b'));
+      ring(a, 'a', a === b);
+      ring(b, 'b');
       if (product.rule === 'forward' || product.rule === 'backward') {
         const from = ANGLE[a as 'i' | 'j' | 'k'];
         const to = from + (product.rule === 'forward' ? 1 : -1) * ((2 * Math.PI) / 3);
         const gap = product.rule === 'forward' ? ARROW_GAP : -ARROW_GAP;
-        parts.push(
-          svg('path', {
-            d: arcPath(PATH_RADIUS, from + gap, to - gap),
-            class: `path path-${product.rule}`,
-            'marker-end': `url(#${markerIds.path})`,
-          }),
-        );
-        const [sx, sy] = at(SIGN_RADIUS, (from + to) / 2);
-        parts.push(
-          svg('text', {
-            x: n(sx),
-            y: n(sy),
-            class: 'path-sign',
-            'text-anchor': 'middle',
-            'dominant-baseline': 'central',
-            text: product.sign > 0 ? '+' : '−',
-          }),
-        );
+        marks.add('path', {
+          d: arcPath(PATH_RADIUS, from + gap, to - gap),
+          class: `path path-${product.rule}`,
+          'marker-end': `url(#${markerIds.path})`,
+        });
+        marks.label(at(SIGN_RADIUS, (from + to) / 2), product.sign > 0 ? '+' : '−', 'path-sign');
       } else if (product.rule === 'square') {
         // A loop out of the unit and back: a times itself.
         const angle = ANGLE[a as 'i' | 'j' | 'k'];
         const [cx, cy] = at(1 + NODE_RADIUS + 0.14, angle);
-        parts.push(svg('circle', { cx: n(cx), cy: n(cy), r: 0.15, class: 'path path-square' }));
+        marks.add('circle', { cx: n(cx), cy: n(cy), r: 0.15, class: 'path path-square' });
       }
-      overlay.replaceChildren(...parts);
+      marks.end();
       // The result is filled and carries its sign: "−k", "−1".
       for (const [unit, node] of nodes) {
         const result = unit === product.unit;

@@ -10,8 +10,9 @@
  */
 import type { Complex, Vec2 } from '../../math/complex';
 import type { Translate } from '../../i18n';
-import { el } from '../../ui/dom';
+import { el, listen } from '../../ui/dom';
 import { fmt, fmtComplex, fmtDeg } from '../../ui/format';
+import { createMarks } from '../../ui/marks';
 import { arrowMarkers, n, pointsAttr, svg } from '../../ui/svg';
 import type { ComplexModel, Triangle } from './model';
 import type { ComplexKey } from './text.en';
@@ -64,6 +65,7 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
   });
   const { defs, ids: markerIds } = arrowMarkers('complex-arrow', ['p', 'q', 'pq'] satisfies Role[]);
   const drawing = svg('g');
+  const marks = createMarks(drawing);
   const handles = {
     p: svg('circle', { r: HANDLE_RADIUS, class: 'handle handle-p', 'data-handle': 'p' }),
     q: svg('circle', { r: HANDLE_RADIUS, class: 'handle handle-q', 'data-handle': 'q' }),
@@ -123,40 +125,27 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
     root.classList.remove('dragging');
     drag.end();
   };
-  root.addEventListener('pointerdown', onDown);
-  root.addEventListener('pointermove', onMove);
-  root.addEventListener('pointerup', onUp);
-  root.addEventListener('pointercancel', onUp);
-  root.addEventListener('lostpointercapture', onUp);
+  const unlisten = listen(root, {
+    pointerdown: onDown,
+    pointermove: onMove,
+    pointerup: onUp,
+    pointercancel: onUp,
+    lostpointercapture: onUp,
+  });
 
   const line = (a: Point, b: Point, cls: string, marker?: Role) =>
-    svg('line', {
-      x1: n(a[0]),
-      y1: n(a[1]),
-      x2: n(b[0]),
-      y2: n(b[1]),
-      class: cls,
-      'marker-end': marker ? `url(#${markerIds[marker]})` : undefined,
-    });
+    marks.line(a, b, cls, { 'marker-end': marker ? `url(#${markerIds[marker]})` : undefined });
   const label = (at: Point, text: string, cls: string, anchor = 'middle') =>
-    svg('text', {
-      x: n(at[0]),
-      y: n(at[1]),
-      class: `lbl ${cls}`,
-      'text-anchor': anchor,
-      'dominant-baseline': 'central',
-      text,
-    });
+    marks.label(at, text, `lbl ${cls}`, { 'text-anchor': anchor });
   /** Out from 0 through the point (or down-right of it, at 0). */
   const outward = ([x, y]: Point, gap = LABEL_GAP): Point => {
     const length = Math.hypot(x, y);
     return length < 1e-3 ? [x + gap * 0.7, y + gap * 0.7] : [x + (gap * x) / length, y + (gap * y) / length];
   };
   const triangle = ({ a, b }: Triangle, cls: string) =>
-    svg('polygon', { points: pointsAttr([[0, 0], toFigure(a), toFigure(b)]), class: `tri ${cls}` });
+    marks.add('polygon', { points: pointsAttr([[0, 0], toFigure(a), toFigure(b)]), class: `tri ${cls}` });
 
-  function grid(step: number): SVGElement[] {
-    const parts: SVGElement[] = [];
+  function grid(step: number): void {
     const every = extent / step > MAX_LABELLED_LINES ? 2 : 1;
     const decimals = step * every >= 1 ? 0 : Math.ceil(-Math.log10(step * every) - 1e-9);
     const lines = (half: number) => Math.floor((half * extent) / step + 1e-9);
@@ -165,28 +154,25 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
     for (let k = -lines(frame.x); k <= lines(frame.x); k++) {
       const at = (k * step) / extent;
       if (k === 0) continue;
-      parts.push(line([at, -frame.y], [at, frame.y], 'grid'));
+      line([at, -frame.y], [at, frame.y], 'grid');
       // The point 1 is named on the plane itself; its number would sit on the name.
-      if (numbered(k, at, frame.x) && Math.abs(k * step - 1) > 1e-9)
-        parts.push(label([at, 0.05], fmt(k * step, decimals), 'tick'));
+      if (numbered(k, at, frame.x) && Math.abs(k * step - 1) > 1e-9) label([at, 0.05], fmt(k * step, decimals), 'tick');
     }
     for (let k = -lines(frame.y); k <= lines(frame.y); k++) {
       const at = (k * step) / extent;
       if (k === 0) continue;
-      parts.push(line([-frame.x, -at], [frame.x, -at], 'grid'));
-      if (numbered(k, at, frame.y)) parts.push(label([-0.025, -at], fmt(k * step, decimals), 'tick', 'end'));
+      line([-frame.x, -at], [frame.x, -at], 'grid');
+      if (numbered(k, at, frame.y)) label([-0.025, -at], fmt(k * step, decimals), 'tick', 'end');
     }
-    parts.push(line([-frame.x, 0], [frame.x, 0], 'axis axis-x'), line([0, frame.y], [0, -frame.y], 'axis axis-y'));
-    parts.push(
-      label([frame.x - 0.04, -0.05], 'x', 'axis-name axis-x', 'end'),
-      label([0.05, -frame.y + 0.06], 'y', 'axis-name axis-y', 'start'),
-    );
-    return parts;
+    line([-frame.x, 0], [frame.x, 0], 'axis axis-x');
+    line([0, frame.y], [0, -frame.y], 'axis axis-y');
+    label([frame.x - 0.04, -0.05], 'x', 'axis-name axis-x', 'end');
+    label([0.05, -frame.y + 0.06], 'y', 'axis-name axis-y', 'start');
   }
 
   /** The angle θ at 0 from 1 to q, a spiral when it winds more than a turn. */
-  function angleMark(theta: number): SVGElement[] {
-    if (Math.abs(theta) < 1e-9) return [];
+  function angleMark(theta: number): void {
+    if (Math.abs(theta) < 1e-9) return;
     const turns = Math.abs(theta) / (2 * Math.PI);
     const growth = turns > 1 ? SPIRAL_GROWTH : 0;
     const samples = Math.max(8, Math.ceil(turns * 96));
@@ -197,16 +183,12 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
     });
     const middle = theta / 2;
     const at: Point = [(ANGLE_MARK + 0.065) * Math.cos(middle), -(ANGLE_MARK + 0.065) * Math.sin(middle)];
-    return [svg('polyline', { points: pointsAttr(points), class: 'angle-mark' }), label(at, 'θ', 'angle-label')];
+    marks.polyline(points, 'angle-mark');
+    label(at, 'θ', 'angle-label');
   }
 
-  function dot(c: Complex, role: Role | 'one', r: number): SVGElement {
-    const [x, y] = toFigure(c);
-    return svg('circle', {
-      cx: n(x),
-      cy: n(y),
-      r,
-      class: `dot dot-${role}`,
+  function dot(c: Complex, role: Role | 'one', r: number): SVGCircleElement {
+    return marks.dot(toFigure(c), r, `dot dot-${role}`, {
       'data-role': role,
       'data-x': fmt(c.re),
       'data-y': fmt(c.im),
@@ -217,22 +199,23 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
     shown = model;
     extent = model.extent;
     const { p, q, product } = model;
-    const parts: SVGElement[] = grid(model.gridStep);
-    parts.push(svg('circle', { cx: 0, cy: 0, r: n(1 / extent), class: 'unit-circle' }));
+    grid(model.gridStep);
+    marks.add('circle', { cx: 0, cy: 0, r: n(1 / extent), class: 'unit-circle' });
     if (model.free && Math.abs(model.length - 1) > 1e-9)
-      parts.push(svg('circle', { cx: 0, cy: 0, r: n(model.length / extent), class: 'length-circle' }));
+      marks.add('circle', { cx: 0, cy: 0, r: n(model.length / extent), class: 'length-circle' });
 
     // The similar triangles, and the one the construction has reached.
-    parts.push(triangle(model.start, 'tri-start'), triangle(model.end, 'tri-end'));
-    if (model.between) parts.push(triangle(model.between, 'tri-between'));
+    triangle(model.start, 'tri-start');
+    triangle(model.end, 'tri-end');
+    if (model.between) triangle(model.between, 'tri-between');
 
     // How multiplying by q carries p to pq (an arc when |q| = 1), and θ at 0.
-    parts.push(svg('polyline', { points: pointsAttr(model.path.map(toFigure)), class: 'turn-path' }));
+    marks.polyline(model.path.map(toFigure), 'turn-path');
     if (model.path.length > 2 && Math.abs(model.theta) > 1e-9) {
       const middle = toFigure(model.path[Math.floor(model.path.length / 2)]!);
-      parts.push(label(outward(middle, LABEL_GAP * 0.8), 'θ', 'angle-label'));
+      label(outward(middle, LABEL_GAP * 0.8), 'θ', 'angle-label');
     }
-    parts.push(...angleMark(model.theta));
+    angleMark(model.theta);
 
     // p, q and pq as arrows from 0, then the points and their names.
     const origin: Point = [0, 0];
@@ -241,17 +224,18 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
       [q, 'q'],
       [product, 'pq'],
     ] as const) {
-      if (Math.hypot(c.re, c.im) / extent > 0.02) parts.push(line(origin, toFigure(c), `vec vec-${role}`, role));
+      if (Math.hypot(c.re, c.im) / extent > 0.02) line(origin, toFigure(c), `vec vec-${role}`, role);
     }
     const one = toFigure({ re: 1, im: 0 });
-    parts.push(dot({ re: 1, im: 0 }, 'one', 0.014), label([one[0], one[1] + 0.05], '1', 'pt-label pt-label-one'));
-    parts.push(dot(q, 'q', 0.022), dot(p, 'p', 0.022), dot(product, 'pq', 0.022));
-    parts.push(
-      label(outward(toFigure(q)), 'q', 'pt-label pt-label-q'),
-      label(outward(toFigure(p)), 'p', 'pt-label pt-label-p'),
-      label(outward(toFigure(product)), 'pq', 'pt-label pt-label-pq'),
-    );
-    drawing.replaceChildren(...parts);
+    dot({ re: 1, im: 0 }, 'one', 0.014);
+    label([one[0], one[1] + 0.05], '1', 'pt-label pt-label-one');
+    dot(q, 'q', 0.022);
+    dot(p, 'p', 0.022);
+    dot(product, 'pq', 0.022);
+    label(outward(toFigure(q)), 'q', 'pt-label pt-label-q');
+    label(outward(toFigure(p)), 'p', 'pt-label pt-label-p');
+    label(outward(toFigure(product)), 'pq', 'pt-label pt-label-pq');
+    marks.end();
 
     for (const [handle, c] of [
       [handles.p, p],
@@ -284,11 +268,7 @@ export function createPlane(t: Translate<ComplexKey>, drag: PlaneDrag) {
     update: draw,
     dispose() {
       observer.disconnect();
-      root.removeEventListener('pointerdown', onDown);
-      root.removeEventListener('pointermove', onMove);
-      root.removeEventListener('pointerup', onUp);
-      root.removeEventListener('pointercancel', onUp);
-      root.removeEventListener('lostpointercapture', onUp);
+      unlisten();
     },
   };
 }

@@ -7,6 +7,8 @@
  */
 import type { Translate } from '../../i18n';
 import { degToRad, radToDeg } from '../../math/vector';
+import { listen } from '../../ui/dom';
+import { createMarks } from '../../ui/marks';
 import { n, pointsAttr, svg } from '../../ui/svg';
 import { subscripted } from '../../app/track';
 import { EXTENT, type Keyframes2dModel, type Pose2 } from './model';
@@ -91,6 +93,12 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
   const nowCentre = svg('circle', { r: 0.16, class: 'kf2d-now-centre' });
   const handles = svg('g', { class: 'kf2d-handles' });
   root.append(grid, onion, path, frameDots, keyShapes, now, nowCentre, handles);
+  const marks = {
+    onion: createMarks(onion),
+    frames: createMarks(frameDots),
+    keys: createMarks(keyShapes),
+    handles: createMarks(handles),
+  };
   const element = document.createElement('figure');
   element.className = 'kf2d-figure';
   element.append(root);
@@ -135,10 +143,7 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
   const onUp = () => {
     drag = null;
   };
-  root.addEventListener('pointerdown', onDown);
-  root.addEventListener('pointermove', onMove);
-  root.addEventListener('pointerup', onUp);
-  root.addEventListener('pointercancel', onUp);
+  const unlisten = listen(root, { pointerdown: onDown, pointermove: onMove, pointerup: onUp, pointercancel: onUp });
 
   return {
     element,
@@ -147,20 +152,17 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
       const { frames } = next;
       if (frames !== drawnFrames) {
         drawnFrames = frames;
-        frameDots.replaceChildren(
-          ...frames.poses.map((p) => svg('circle', { cx: n(p.x), cy: n(-p.y), r: 0.11, class: 'kf2d-frame' })),
-        );
+        for (const p of frames.poses) marks.frames.dot([p.x, -p.y], 0.11, 'kf2d-frame');
+        marks.frames.end();
       }
       const onionKey = showOnion ? frames : null;
       if (onionKey !== drawnOnion) {
         drawnOnion = onionKey;
-        onion.replaceChildren(
-          ...(showOnion
-            ? frames.poses
-                .filter((_, i) => i % frames.stride === 0)
-                .map((p) => svg('polygon', { points: outline(p), class: 'kf2d-skin' }))
-            : []),
-        );
+        if (showOnion)
+          frames.poses.forEach((p, i) => {
+            if (i % frames.stride === 0) marks.onion.add('polygon', { points: outline(p), class: 'kf2d-skin' });
+          });
+        marks.onion.end();
       }
       now.setAttribute('points', outline(next.now));
       nowCentre.setAttribute('cx', n(next.now.x));
@@ -170,68 +172,38 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
       if (keysShown === drawnKeys) return;
       drawnKeys = keysShown;
       path.setAttribute('points', pointsAttr(next.keys.map((k) => screen(k.x, k.y))));
-      keyShapes.replaceChildren(
-        ...next.keys.map((k, i) => {
-          const inSegment = i === next.segment.index || i === next.segment.index + 1;
-          return svg('polygon', {
-            points: outline(k),
-            class: `kf2d-key${inSegment ? ' in-segment' : ''}${i === next.chosen ? ' chosen' : ''}`,
-          });
-        }),
-      );
-      handles.replaceChildren(
-        ...next.keys.flatMap((k, i) => {
-          const [cx, cy] = screen(k.x, k.y);
-          const [kx, ky] = knobAt(k);
-          const chosen = i === next.chosen ? ' chosen' : '';
-          // A fingertip's reach around each handle (CSS shows them to coarse pointers only), under the handles.
-          const reach = (x: number, y: number, drag: 'move' | 'turn') =>
-            svg('circle', {
-              cx: n(x),
-              cy: n(y),
-              r: HANDLE_REACH,
-              class: 'kf2d-reach',
-              'data-drag': drag,
-              'data-key': i,
-            });
-          return [
-            reach(cx, cy, 'move'),
-            reach(kx, ky, 'turn'),
-            svg('line', { x1: n(cx), y1: n(cy), x2: n(kx), y2: n(ky), class: `kf2d-stick${chosen}` }),
-            svg('circle', {
-              cx: n(cx),
-              cy: n(cy),
-              r: 0.38,
-              class: `kf2d-centre${chosen}`,
-              'data-drag': 'move',
-              'data-key': i,
-            }),
-            svg('circle', {
-              cx: n(kx),
-              cy: n(ky),
-              r: 0.42,
-              class: `kf2d-knob${chosen}`,
-              'data-drag': 'turn',
-              'data-key': i,
-            }),
-            // The name sits behind the tail, away from the stick.
-            svg('text', {
-              x: n(cx - NAME_BEHIND * Math.cos(degToRad(k.angle))),
-              y: n(cy + NAME_BEHIND * Math.sin(degToRad(k.angle))),
-              class: 'kf2d-key-name',
-              'text-anchor': 'middle',
-              'dominant-baseline': 'central',
-              text: subscripted('k', i),
-            }),
-          ];
-        }),
-      );
+      next.keys.forEach((k, i) => {
+        const inSegment = i === next.segment.index || i === next.segment.index + 1;
+        marks.keys.add('polygon', {
+          points: outline(k),
+          class: `kf2d-key${inSegment ? ' in-segment' : ''}${i === next.chosen ? ' chosen' : ''}`,
+        });
+      });
+      marks.keys.end();
+      next.keys.forEach((k, i) => {
+        const centre = screen(k.x, k.y);
+        const knob = knobAt(k);
+        const chosen = i === next.chosen ? ' chosen' : '';
+        // A fingertip's reach around each handle (CSS shows them to coarse pointers only), under the handles.
+        marks.handles.dot(centre, HANDLE_REACH, 'kf2d-reach', { 'data-drag': 'move', 'data-key': i });
+        marks.handles.dot(knob, HANDLE_REACH, 'kf2d-reach', { 'data-drag': 'turn', 'data-key': i });
+        marks.handles.line(centre, knob, `kf2d-stick${chosen}`);
+        marks.handles.dot(centre, 0.38, `kf2d-centre${chosen}`, { 'data-drag': 'move', 'data-key': i });
+        marks.handles.dot(knob, 0.42, `kf2d-knob${chosen}`, { 'data-drag': 'turn', 'data-key': i });
+        // The name sits behind the tail, away from the stick.
+        marks.handles.label(
+          [
+            centre[0] - NAME_BEHIND * Math.cos(degToRad(k.angle)),
+            centre[1] + NAME_BEHIND * Math.sin(degToRad(k.angle)),
+          ],
+          subscripted('k', i),
+          'kf2d-key-name',
+        );
+      });
+      marks.handles.end();
     },
     dispose() {
-      root.removeEventListener('pointerdown', onDown);
-      root.removeEventListener('pointermove', onMove);
-      root.removeEventListener('pointerup', onUp);
-      root.removeEventListener('pointercancel', onUp);
+      unlisten();
       element.remove();
     },
   };

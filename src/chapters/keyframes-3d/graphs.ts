@@ -8,6 +8,7 @@
  */
 import type { Translate } from '../../i18n';
 import { fmt, roundShown } from '../../ui/format';
+import { createMarks } from '../../ui/marks';
 import { n, pointsAttr, svg } from '../../ui/svg';
 import { subscripted } from '../../app/track';
 import { CHANNELS, keysSpec, type Channel, type Keyframes3dModel } from './model';
@@ -62,6 +63,7 @@ export function createChannelGraphs(t: Translate<Keyframes3dKey>, handlers: Grap
       'data-channel': name,
     });
     const content = svg('g');
+    const marks = createMarks(content);
     const marker = svg('line', { y1: PLOT.top, y2: PLOT.bottom, class: 'graph-t' });
     root.append(
       svg('rect', {
@@ -101,73 +103,64 @@ export function createChannelGraphs(t: Translate<Keyframes3dKey>, handlers: Grap
       const curve = model.curves.curve.map((p) => p.values[c]!);
       if (dragging === null)
         range = rangeOf([...curve, ...currentKeys.map((key) => key[c]!)], MIN_SPAN[angle ? 'angle' : 'position']);
-      const parts: SVGElement[] = [];
       if (range.lo < 0 && range.hi > 0)
-        parts.push(svg('line', { x1: PLOT.left, x2: PLOT.right, y1: n(yOf(0)), y2: n(yOf(0)), class: 'graph-zero' }));
+        marks.add('line', { x1: PLOT.left, x2: PLOT.right, y1: n(yOf(0)), y2: n(yOf(0)), class: 'graph-zero' });
       const unit = angle ? '°' : '';
-      parts.push(
-        svg('text', {
-          x: PLOT.left - 4,
-          y: n(PLOT.top + 4),
-          class: 'graph-tick',
-          'text-anchor': 'end',
-          text: `${fmt(range.hi, angle ? 0 : 1)}${unit}`,
-        }),
-      );
-      parts.push(
-        svg('text', {
-          x: PLOT.left - 4,
-          y: n(PLOT.bottom),
-          class: 'graph-tick',
-          'text-anchor': 'end',
-          text: `${fmt(range.lo, angle ? 0 : 1)}${unit}`,
-        }),
-      );
-      parts.push(
-        svg('polyline', {
-          points: pointsAttr(model.curves.curve.map((p, k) => [xOf(p.t), yOf(curve[k]!)])),
-          class: `graph-curve line-${axis}`,
-        }),
-      );
-      model.curves.samples.forEach((p) => {
-        parts.push(
-          svg('line', { x1: n(xOf(p.t)), x2: n(xOf(p.t)), y1: PLOT.top, y2: PLOT.bottom, class: 'graph-sample-line' }),
-        );
-        parts.push(
-          svg('rect', {
-            x: n(xOf(p.t) - 2.5),
-            y: n(yOf(p.values[c]!) - 2.5),
-            width: 5,
-            height: 5,
-            class: 'graph-sample',
-          }),
-        );
+      marks.add('text', {
+        x: PLOT.left - 4,
+        y: n(PLOT.top + 4),
+        class: 'graph-tick',
+        'text-anchor': 'end',
+        text: `${fmt(range.hi, angle ? 0 : 1)}${unit}`,
       });
+      marks.add('text', {
+        x: PLOT.left - 4,
+        y: n(PLOT.bottom),
+        class: 'graph-tick',
+        'text-anchor': 'end',
+        text: `${fmt(range.lo, angle ? 0 : 1)}${unit}`,
+      });
+      marks.add('polyline', {
+        points: pointsAttr(model.curves.curve.map((p, k) => [xOf(p.t), yOf(curve[k]!)])),
+        class: `graph-curve line-${axis}`,
+      });
+      for (const p of model.curves.samples) {
+        marks.add('line', {
+          x1: n(xOf(p.t)),
+          x2: n(xOf(p.t)),
+          y1: PLOT.top,
+          y2: PLOT.bottom,
+          class: 'graph-sample-line',
+        });
+        marks.add('rect', {
+          x: n(xOf(p.t) - 2.5),
+          y: n(yOf(p.values[c]!) - 2.5),
+          width: 5,
+          height: 5,
+          class: 'graph-sample',
+        });
+      }
       model.curves.times.forEach((time, i) => {
         const cls = `graph-key${i === model!.chosen ? ' chosen' : ''}`;
-        parts.push(svg('circle', { cx: n(xOf(time)), cy: n(yOf(keyValue(i))), r: 4.5, class: cls }));
+        marks.add('circle', { cx: n(xOf(time)), cy: n(yOf(keyValue(i))), r: 4.5, class: cls });
         // A bigger, invisible target for fingers.
-        parts.push(
-          svg('circle', {
-            cx: n(xOf(time)),
-            cy: n(yOf(keyValue(i))),
-            r: 11,
-            class: 'graph-key-target',
-            'data-key': i,
-            'data-value': fmt(keyValue(i)),
-          }),
-        );
-        parts.push(
-          svg('text', {
-            x: n(xOf(time)),
-            y: H - 6,
-            class: 'graph-key-name',
-            'text-anchor': 'middle',
-            text: subscripted('k', i),
-          }),
-        );
+        marks.add('circle', {
+          cx: n(xOf(time)),
+          cy: n(yOf(keyValue(i))),
+          r: 11,
+          class: 'graph-key-target',
+          'data-key': i,
+          'data-value': fmt(keyValue(i)),
+        });
+        marks.add('text', {
+          x: n(xOf(time)),
+          y: H - 6,
+          class: 'graph-key-name',
+          'text-anchor': 'middle',
+          text: subscripted('k', i),
+        });
       });
-      content.replaceChildren(...parts);
+      marks.end();
     }
 
     root.addEventListener('pointerdown', (event) => {

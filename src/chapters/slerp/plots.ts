@@ -6,6 +6,7 @@
 import type { Translate } from '../../i18n';
 import { radToDeg } from '../../math/vector';
 import { fmt, fmtSci } from '../../ui/format';
+import { createMarks, type Marks } from '../../ui/marks';
 import { n, pointsAttr, svg } from '../../ui/svg';
 import type { SpeedCurves } from './model';
 import type { SlerpKey } from './text.en';
@@ -25,59 +26,50 @@ function frame(yMax: number): Axes {
   return { x, y };
 }
 
-function axesParts(
+function axesMarks(
+  marks: Marks,
   a: Axes,
   yTicks: readonly { value: number; text: string }[],
   xLabel: string,
   yLabel: string,
-): SVGElement[] {
-  const parts: SVGElement[] = [];
+): void {
   const x0 = a.x(0),
     x1 = a.x(1),
     y0 = H - M.bottom;
-  parts.push(svg('line', { x1: x0, y1: y0, x2: x1, y2: y0, class: 'plot-axis' }));
-  parts.push(svg('line', { x1: x0, y1: M.top, x2: x0, y2: y0, class: 'plot-axis' }));
+  marks.add('line', { x1: x0, y1: y0, x2: x1, y2: y0, class: 'plot-axis' });
+  marks.add('line', { x1: x0, y1: M.top, x2: x0, y2: y0, class: 'plot-axis' });
   for (const t of [0, 0.5, 1]) {
-    parts.push(svg('line', { x1: n(a.x(t)), y1: y0, x2: n(a.x(t)), y2: y0 + 4, class: 'plot-axis' }));
-    parts.push(
-      svg('text', {
-        x: n(a.x(t)),
-        y: y0 + 14,
-        class: 'plot-tick',
-        'text-anchor': 'middle',
-        text: t === 0.5 ? '½' : String(t),
-      }),
-    );
+    marks.add('line', { x1: n(a.x(t)), y1: y0, x2: n(a.x(t)), y2: y0 + 4, class: 'plot-axis' });
+    marks.add('text', {
+      x: n(a.x(t)),
+      y: y0 + 14,
+      class: 'plot-tick',
+      'text-anchor': 'middle',
+      text: t === 0.5 ? '½' : String(t),
+    });
   }
   for (const tick of yTicks) {
-    parts.push(
-      svg('line', {
-        x1: x0 - 4,
-        y1: n(a.y(tick.value)),
-        x2: x1,
-        y2: n(a.y(tick.value)),
-        class: tick.value === 0 ? 'plot-axis' : 'plot-grid',
-      }),
-    );
-    parts.push(
-      svg('text', {
-        x: x0 - 6,
-        y: n(a.y(tick.value) + 3.5),
-        class: 'plot-tick',
-        'text-anchor': 'end',
-        text: tick.text,
-      }),
-    );
+    marks.add('line', {
+      x1: x0 - 4,
+      y1: n(a.y(tick.value)),
+      x2: x1,
+      y2: n(a.y(tick.value)),
+      class: tick.value === 0 ? 'plot-axis' : 'plot-grid',
+    });
+    marks.add('text', {
+      x: x0 - 6,
+      y: n(a.y(tick.value) + 3.5),
+      class: 'plot-tick',
+      'text-anchor': 'end',
+      text: tick.text,
+    });
   }
-  parts.push(
-    svg('text', { x: n((x0 + x1) / 2), y: H - 3, class: 'plot-label', 'text-anchor': 'middle', text: xLabel }),
-  );
-  parts.push(svg('text', { x: M.left, y: 12, class: 'plot-label', text: yLabel }));
-  return parts;
+  marks.add('text', { x: n((x0 + x1) / 2), y: H - 3, class: 'plot-label', 'text-anchor': 'middle', text: xLabel });
+  marks.add('text', { x: M.left, y: 12, class: 'plot-label', text: yLabel });
 }
 
 /** Polylines through the defined values (a gap where a value is null). */
-function curve(a: Axes, ts: readonly number[], values: readonly (number | null)[], cls: string): SVGElement[] {
+function curve(marks: Marks, a: Axes, ts: readonly number[], values: readonly (number | null)[], cls: string): void {
   const pieces: [number, number][][] = [];
   let current: [number, number][] = [];
   values.forEach((v, i) => {
@@ -87,7 +79,7 @@ function curve(a: Axes, ts: readonly number[], values: readonly (number | null)[
     } else current.push([a.x(ts[i]!), a.y(v)]);
   });
   if (current.length > 1) pieces.push(current);
-  return pieces.map((points) => svg('polyline', { points: pointsAttr(points), class: cls }));
+  for (const points of pieces) marks.add('polyline', { points: pointsAttr(points), class: cls });
 }
 
 export interface SpeedPlotState {
@@ -119,6 +111,8 @@ export function createSpeedPlots(t: Translate<SlerpKey>) {
   });
   const legend = document.createElement('p');
   legend.className = 'plot-legend';
+  const turnMarks = createMarks(turnPlot);
+  const normMarks = createMarks(normPlot);
 
   return {
     turnPlot,
@@ -129,7 +123,8 @@ export function createSpeedPlots(t: Translate<SlerpKey>) {
       const yMaxDeg = Math.max(radToDeg(s.turn), 1e-6);
       const a = frame(yMaxDeg);
       const deg = (v: number) => `${yMaxDeg < 1 ? fmtSci(v, 1) : fmt(v, 1)}°`;
-      const parts = axesParts(
+      axesMarks(
+        turnMarks,
         a,
         [
           { value: 0, text: '0°' },
@@ -139,27 +134,27 @@ export function createSpeedPlots(t: Translate<SlerpKey>) {
         't',
         t('slerp.speed.turnAxis'),
       );
-      parts.push(...curve(a, curves.t, curves.slerp.map(radToDeg), 'plot-slerp'));
+      curve(turnMarks, a, curves.t, curves.slerp.map(radToDeg), 'plot-slerp');
       if (s.showNlerp)
-        parts.push(
-          ...curve(
-            a,
-            curves.t,
-            curves.nlerp.map((v) => (v === null ? null : radToDeg(v))),
-            'plot-nlerp',
-          ),
+        curve(
+          turnMarks,
+          a,
+          curves.t,
+          curves.nlerp.map((v) => (v === null ? null : radToDeg(v))),
+          'plot-nlerp',
         );
       const xt = n(a.x(s.t));
-      parts.push(svg('line', { x1: xt, y1: M.top, x2: xt, y2: H - M.bottom, class: 'plot-now' }));
-      parts.push(svg('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnSlerp))), r: 3.5, class: 'plot-dot-slerp' }));
+      turnMarks.add('line', { x1: xt, y1: M.top, x2: xt, y2: H - M.bottom, class: 'plot-now' });
+      turnMarks.add('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnSlerp))), r: 3.5, class: 'plot-dot-slerp' });
       if (s.showNlerp && s.turnNlerp !== null)
-        parts.push(svg('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnNlerp))), r: 3.5, class: 'plot-dot-nlerp' }));
-      turnPlot.replaceChildren(...parts);
+        turnMarks.add('circle', { cx: xt, cy: n(a.y(radToDeg(s.turnNlerp))), r: 3.5, class: 'plot-dot-nlerp' });
+      turnMarks.end();
 
       normPlot.toggleAttribute('hidden', !s.showLerp);
       if (s.showLerp) {
         const b = frame(1);
-        const np = axesParts(
+        axesMarks(
+          normMarks,
           b,
           [
             { value: 0, text: '0' },
@@ -169,31 +164,32 @@ export function createSpeedPlots(t: Translate<SlerpKey>) {
           't',
           t('slerp.speed.normAxis'),
         );
-        np.push(
-          ...curve(
-            b,
-            curves.t,
-            curves.t.map(() => 1),
-            'plot-unit',
-          ),
+        curve(
+          normMarks,
+          b,
+          curves.t,
+          curves.t.map(() => 1),
+          'plot-unit',
         );
-        np.push(...curve(b, curves.t, curves.lerpNorm, 'plot-lerp'));
-        np.push(svg('line', { x1: n(b.x(s.t)), y1: M.top, x2: n(b.x(s.t)), y2: H - M.bottom, class: 'plot-now' }));
-        np.push(svg('circle', { cx: n(b.x(s.t)), cy: n(b.y(s.lerpNorm)), r: 3.5, class: 'plot-dot-lerp' }));
-        normPlot.replaceChildren(...np);
+        curve(normMarks, b, curves.t, curves.lerpNorm, 'plot-lerp');
+        normMarks.add('line', { x1: n(b.x(s.t)), y1: M.top, x2: n(b.x(s.t)), y2: H - M.bottom, class: 'plot-now' });
+        normMarks.add('circle', { cx: n(b.x(s.t)), cy: n(b.y(s.lerpNorm)), r: 3.5, class: 'plot-dot-lerp' });
+        normMarks.end();
       }
-      legend.replaceChildren(
-        ...[
-          ['key-slerp', t('slerp.speed.key.slerp')],
-          ...(s.showNlerp ? [['key-nlerp', t('slerp.speed.key.nlerp')]] : []),
-          ...(s.showLerp ? [['key-lerp', t('slerp.speed.key.lerp')]] : []),
-        ].map(([cls, text]) => {
-          const span = document.createElement('span');
-          span.className = `plot-key ${cls}`;
-          span.textContent = text!;
-          return span;
-        }),
-      );
+      // The key: a span per curve shown, kept (and only rewritten where it changed) between redraws.
+      const keys: [string, string][] = [['key-slerp', t('slerp.speed.key.slerp')]];
+      if (s.showNlerp) keys.push(['key-nlerp', t('slerp.speed.key.nlerp')]);
+      if (s.showLerp) keys.push(['key-lerp', t('slerp.speed.key.lerp')]);
+      keys.forEach(([cls, text], i) => {
+        let span = legend.children[i] as HTMLElement | undefined;
+        if (!span) {
+          span = document.createElement('span');
+          legend.append(span);
+        }
+        if (span.className !== `plot-key ${cls}`) span.className = `plot-key ${cls}`;
+        if (span.textContent !== text) span.textContent = text;
+      });
+      while (legend.children.length > keys.length) legend.lastElementChild!.remove();
     },
   };
 }
