@@ -3,18 +3,9 @@
  * chapter gets all of this by adding its id there. A chapter's own spec keeps
  * only what is particular to it.
  */
-import type { Locator, Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import { CHAPTER_IDS } from '../src/app/registry';
-import {
-  test,
-  expect,
-  open,
-  chapterState,
-  countAnimationFrames,
-  pageOverflow,
-  remount,
-  seriousAxeViolations,
-} from './fixtures';
+import { test, expect, open, countAnimationFrames, pageOverflow, seriousAxeViolations } from './fixtures';
 
 const EMBED_SIZES = [
   { width: 320, height: 240 },
@@ -48,26 +39,6 @@ const frames = (page: Page) =>
   page.evaluate(
     () => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))),
   );
-/**
- * The field's value in the next animation frame: its callbacks run after the runtime's redraw, which an input has
- * queued first, so a redraw that wrote into the field being typed in shows here.
- */
-const valueNextFrame = (field: Locator) =>
-  field.evaluate(
-    (input: HTMLInputElement) => new Promise<string>((resolve) => requestAnimationFrame(() => resolve(input.value))),
-  );
-
-/** Types `text` into `field` over what it holds, key by key: after each key, the next frame still shows all typed. */
-async function typeKeyByKey(page: Page, field: Locator, text: string, label: string): Promise<void> {
-  await field.click();
-  await page.keyboard.press('Control+A');
-  let typed = '';
-  for (const key of text) {
-    await page.keyboard.type(key);
-    typed += key;
-    expect(await valueNextFrame(field), `${label} after typing "${typed}"`).toBe(typed);
-  }
-}
 
 /**
  * Terms a Korean page writes in Latin letters on purpose (glossary: 구면 선형 보간(slerp)), and
@@ -121,117 +92,21 @@ async function englishSentences(page: Page): Promise<string[]> {
  */
 const LEAK_CYCLES = Number(process.env.LEAK_CYCLES) || 5;
 
-/** A value in [min, max] with two decimals, negative where the range allows: the kind a student types. */
-function typedValue(min: number, max: number): number {
-  const value = min < 0 ? -Math.min(-min, max - min) * 0.37 : min + (max - min) * 0.37;
-  return Math.round(value * 100) / 100;
-}
-
 for (const id of CHAPTER_IDS) {
   test.describe(`contract: ${id}`, () => {
     const page0 = `./#/${id}?lang=en`;
 
-    test('loads clean and idles, and axe finds no serious violation; the full page shows every view for each view=; every typed field keeps each key typed, and a slider’s field takes the value; a hostile URL throws nothing and becomes no HTML', async ({
+    // One page for the whole contract that needs a browser (a fresh page costs seconds here): English at the page's
+    // size, each view named by a link, Korean, the leak cycles at 320×240, then the embed from there. The typed
+    // fields, the hostile URL and which regions a link marks are checked without a browser, in
+    // tests/dom/contract.test.ts; here: the console and the policy (the fixture), frames, axe, layout, leaks.
+    test(`loads clean and idles, and axe finds no serious violation; the full page shows every view for each view=, the named one scrolled into sight; in Korean, no English sentence is shown and axe finds no serious violation; ${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind; embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room`, async ({
       page,
     }) => {
-      // The scan on the page as loaded, before anything is moved: room for it on a busy machine.
-      test.setTimeout(90_000);
-      await open(page, page0);
-      await expect(page.locator(`.chapter-${id}`)).toBeVisible();
-      await expect
-        .poll(() => countAnimationFrames(page, 1000), { timeout: 20_000, message: 'frames in 1 s once settled' })
-        .toBe(0);
-      expect(await seriousAxeViolations(page), 'axe in English').toEqual([]);
-      const views = await viewIds(page);
-      expect(views.length).toBeGreaterThan(0);
-      for (const [index, view] of views.entries()) {
-        if (views.length > 1) await page.evaluate((hash) => (location.hash = hash), `#/${id}?view=${view}&lang=en`);
-        await expect(page.locator('.chapter')).toHaveAttribute(
-          'data-state',
-          new RegExp(views.length > 1 ? `"view":"${view}"` : '"playing"'),
-        );
-        const regions = page.locator('[data-region]');
-        expect(await regions.count(), 'regions').toBeGreaterThan(0);
-        for (const region of await regions.all())
-          await expect(region, `${view}: ${await region.getAttribute('data-region')}`).toBeVisible();
-        // Only a view other than the primary one is marked, and the page is taken to it.
-        const named = page.locator('.view-named');
-        if (index === 0) expect(await named.count(), view).toBe(0);
-        else await expect(named.first(), `${view} marked and scrolled into sight`).toBeInViewport();
-      }
-
-      // Back to the first view: its typed fields, typed into key by key, negative and decimal values included.
-      if (views.length > 1) {
-        await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);
-        await expect(page.locator('.chapter')).toHaveAttribute('data-state', new RegExp(`"view":"${views[0]}"`));
-      }
-      // Every chapter takes typed numbers somewhere: a slider's field, a vector, a matrix or a quaternion's components.
-      expect(await page.locator('input.number-field:visible').count(), 'typed fields').toBeGreaterThan(0);
-      const sliders = page.locator('.slider-field:visible');
-      const count = await sliders.count();
-      for (let i = 0; i < count; i++) {
-        const slider = sliders.nth(i);
-        const field = slider.locator('input.number-field');
-        const range = slider.locator('input[type="range"]');
-        const [min, max] = [Number(await range.getAttribute('min')), Number(await range.getAttribute('max'))];
-        const value = typedValue(min, max);
-        // The lecture writes −45 with the Unicode minus; every other field gets the ASCII one.
-        const text = i === 0 && value < 0 ? `\u2212${-value}` : String(value);
-        await typeKeyByKey(page, field, text, `field ${i}`);
-        await page.keyboard.press('Enter');
-        await frames(page);
-        expect(Number((await field.inputValue()).replace('\u2212', '-')), `field ${i} after Enter`).toBeCloseTo(
-          value,
-          9,
-        );
-        await expect(slider.locator('.field-error')).toBeHidden();
-        const key = await field.getAttribute('data-key');
-        const state = await chapterState<Record<string, unknown>>(page);
-        if (key && typeof state[key] === 'number') expect(state[key], `data-state ${key}`).toBeCloseTo(value, 9);
-      }
-      // The typed fields that are not a slider's (vectors, a matrix, a quaternion's components): every key typed
-      // stays in the field through the next frame, whatever the page redraws meanwhile.
-      const others = page.locator('input.number-field:visible:not(.slider-field input)');
-      const otherCount = await others.count();
-      for (let i = 0; i < otherCount; i++) {
-        const field = others.nth(i);
-        const label = (await field.getAttribute('aria-label')) ?? `typed field ${i}`;
-        // A whole-number field (type=number: a count) reads a lone “-” as empty; the others take any decimal.
-        const text = (await field.getAttribute('type')) === 'number' ? '12' : '-0.5';
-        await typeKeyByKey(page, field, text, label);
-        await page.keyboard.press('Escape');
-      }
-
-      // Last, since it leaves notices behind: every parameter at once set to junk or markup.
-      const keys = Object.keys(await chapterState(page)).filter((k) => k !== 'playing');
-      const values = [
-        '<img src=x onerror="window.__pwned=1">',
-        'NaN',
-        '1e308',
-        '-Infinity',
-        '1,2',
-        '',
-        '"><svg onload="window.__pwned=1">',
-      ];
-      const query = keys.map((k, i) => `${k}=${encodeURIComponent(values[i % values.length]!)}`).join('&');
-      // Mounted afresh through the contents: a URL write the typing left pending finds the address moved on.
-      await remount(page, `./#/${id}?${query}&lang=en`);
-      await expect(page.locator(`.chapter-${id}[data-state]`)).toBeVisible();
-      await expect(page.locator('.notices .notice').first()).toBeVisible();
-      expect(await page.locator('img[src="x"], svg[onload]').count()).toBe(0);
-      expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
-      // The URL now holds only values in use.
-      expect(await page.evaluate(() => location.hash)).not.toMatch(/%3C|<|NaN|Infinity/);
-    });
-
-    // One page for three checks (a fresh page costs seconds here): Korean at the page's size, the leak cycles at
-    // 320×240, then the embed from there. The one axe scan of this test is the Korean one.
-    test(`in Korean, no English sentence is shown and axe finds no serious violation; ${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind; embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room`, async ({
-      page,
-    }) => {
-      // Each cycle mounts the chapter and draws its first frame (shaders compile in software here): about
-      // 0.4 s on an idle 2-core machine, twice that when it is busy, so 50 of them get room of their own.
-      test.setTimeout(60_000 + LEAK_CYCLES * 2_400);
+      // Two axe scans, on a busy machine, and the cycles: each mounts the chapter and draws its first frame (shaders
+      // compile in software here): about 0.4 s on an idle 2-core machine, twice that when it is busy, so 50 of them
+      // get room of their own.
+      test.setTimeout(150_000 + LEAK_CYCLES * 2_400);
       await page.addInitScript(() => {
         const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
         (window as unknown as { __live: typeof live }).__live = live;
@@ -319,72 +194,117 @@ for (const id of CHAPTER_IDS) {
             canvases: document.querySelectorAll('canvas').length,
           };
         });
+      await test.step('loads clean and idles', async () => {
+        await open(page, page0);
+        await expect(page.locator(`.chapter-${id}`)).toBeVisible();
+        await expect
+          .poll(() => countAnimationFrames(page, 1000), { timeout: 20_000, message: 'frames in 1 s once settled' })
+          .toBe(0);
+      });
+      await test.step('axe finds no serious violation', async () => {
+        expect(await seriousAxeViolations(page), 'axe in English').toEqual([]);
+      });
+      const views = await viewIds(page);
+      expect(views.length).toBeGreaterThan(0);
+      for (const [index, view] of views.entries()) {
+        await test.step(`${view}: every region shown on the full page`, async () => {
+          // The page as loaded shows the primary view; a link names each other one.
+          if (index > 0) await page.evaluate((hash) => (location.hash = hash), `#/${id}?view=${view}&lang=en`);
+          await expect(page.locator('.chapter')).toHaveAttribute(
+            'data-state',
+            new RegExp(views.length > 1 ? `"view":"${view}"` : '"playing"'),
+          );
+          const regions = page.locator('[data-region]');
+          expect(await regions.count(), 'regions').toBeGreaterThan(0);
+          for (const region of await regions.all())
+            await expect(region, `${view}: ${await region.getAttribute('data-region')}`).toBeVisible();
+          // The page is taken to a view other than the primary one (which regions are marked: the DOM test).
+          if (index > 0)
+            await expect(page.locator('.view-named').first(), `${view} scrolled into sight`).toBeInViewport();
+        });
+      }
       await test.step('in Korean, no English sentence is shown and axe finds no serious violation', async () => {
-        await open(page, `./#/${id}?lang=ko`);
+        // Mounted afresh in Korean (the shell's own text too) through the hash, at the top as a page loads.
+        await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=ko`);
+        await page.locator(`html[lang="ko"] .chapter-${id}[data-state]`).waitFor();
+        await page.evaluate(() => window.scrollTo(0, 0));
         expect(await englishSentences(page)).toEqual([]);
         expect(await seriousAxeViolations(page)).toEqual([]);
       });
-      await page.setViewportSize(EMBED_SIZES[0]!);
-      await page.evaluate(() => (location.hash = '#/?lang=en'));
-      await page.locator('.toc').waitFor();
-      const before = await counts();
-      // Once in, to load the chapter's code; then the cycles driven inside the page by hash changes.
-      await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=en`);
-      await page.locator(`.chapter-${id}[data-state]`).waitFor();
-      await page.evaluate(
-        async ([chapterId, cycles]) => {
-          const until = (selector: string) =>
-            new Promise<void>((resolve) => {
-              if (document.querySelector(selector)) return resolve();
-              const observer = new MutationObserver(() => {
-                if (!document.querySelector(selector)) return;
-                observer.disconnect();
-                resolve();
+      await test.step(`${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind`, async () => {
+        await page.setViewportSize(EMBED_SIZES[0]!);
+        await page.evaluate(() => (location.hash = '#/?lang=en'));
+        await page.locator('.toc').waitFor();
+        const before = await counts();
+        // The chapter's code is loaded (the pages above): the cycles, driven inside the page by hash changes.
+        await page.evaluate(
+          async ([chapterId, cycles]) => {
+            const until = (selector: string) =>
+              new Promise<void>((resolve) => {
+                if (document.querySelector(selector)) return resolve();
+                const observer = new MutationObserver(() => {
+                  if (!document.querySelector(selector)) return;
+                  observer.disconnect();
+                  resolve();
+                });
+                observer.observe(document.body, { childList: true, subtree: true, attributes: true });
               });
-              observer.observe(document.body, { childList: true, subtree: true, attributes: true });
-            });
-          for (let i = 0; i < cycles; i++) {
+            for (let i = 0; i < cycles; i++) {
+              location.hash = '#/?lang=en';
+              await until('.toc');
+              location.hash = `#/${chapterId}?lang=en&cycle=${i}`;
+              await until(`.chapter-${chapterId}[data-state]`);
+            }
             location.hash = '#/?lang=en';
             await until('.toc');
-            location.hash = `#/${chapterId}?lang=en&cycle=${i}`;
-            await until(`.chapter-${chapterId}[data-state]`);
-          }
-          location.hash = '#/?lang=en';
-          await until('.toc');
-        },
-        [id, LEAK_CYCLES] as const,
-      );
-      await frames(page);
-      expect(await counts()).toEqual(before);
-
-      await open(page, `./?embed=1#/${id}?lang=en`);
-      await expect(page.locator('.app-header, .chapter-header, .chapter-prose')).toHaveCount(0);
-      const openFull = page.getByRole('link', { name: 'Open the full chapter' });
-      await expect(openFull).toHaveAttribute('target', '_blank');
-      expect(await openFull.getAttribute('href')).not.toContain('embed');
-      for (const size of EMBED_SIZES) {
-        await page.setViewportSize(size);
+          },
+          [id, LEAK_CYCLES] as const,
+        );
         await frames(page);
-        expect(await pageOverflow(page), `${size.width}×${size.height}`).toEqual({ x: 0, y: 0 });
-        expect(await visibleRegionShare(page), `${size.width}×${size.height}`).toBeGreaterThanOrEqual(0.5);
-      }
-      // Open, the drawer sits beside (or below) the view rather than over it.
-      await page.locator('.embed-drawer > summary').click();
-      await frames(page);
-      const drawer = (await page.locator('.embed-drawer').boundingBox())!;
-      const stage = (await page.locator('.chapter-stage').boundingBox())!;
-      const overlap =
-        Math.max(0, Math.min(drawer.x + drawer.width, stage.x + stage.width) - Math.max(drawer.x, stage.x)) *
-        Math.max(0, Math.min(drawer.y + drawer.height, stage.y + stage.height) - Math.max(drawer.y, stage.y));
-      expect(overlap, 'drawer over the view (px²)').toBe(0);
-      expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
-      // Each view alone, with the switch set to it.
-      const views = await viewIds(page);
-      for (const view of views.length > 1 ? views : []) {
-        await page.evaluate((hash) => (location.hash = hash), `#/${id}?view=${view}&lang=en`);
-        await expect(page.locator(`.view-switch input[value="${view}"]`)).toBeChecked();
-        expect(await visibleRegionShare(page), view).toBeGreaterThanOrEqual(0.5);
-      }
+        expect(await counts()).toEqual(before);
+      });
+      await test.step('embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room', async () => {
+        // Into the embed from the contents through the hash, as an iframe's `#/…?embed=1` link is (no new page).
+        await page.evaluate((hash) => (location.hash = hash), `#/${id}?embed=1&lang=en`);
+        await page.locator(`html.embed .chapter-${id}[data-state]`).waitFor();
+        await expect(page.locator('.app-header, .chapter-header, .chapter-prose')).toHaveCount(0);
+        const openFull = page.getByRole('link', { name: 'Open the full chapter' });
+        await expect(openFull).toHaveAttribute('target', '_blank');
+        expect(await openFull.getAttribute('href')).not.toContain('embed');
+        // The embed opens on the primary view, the switch set to it; the sizes below end at 1920×1080 with it.
+        const views = await viewIds(page);
+        if (views.length > 1) await expect(page.locator(`.view-switch input[value="${views[0]}"]`)).toBeChecked();
+        for (const size of EMBED_SIZES) {
+          await page.setViewportSize(size);
+          await frames(page);
+          expect(await pageOverflow(page), `${size.width}×${size.height}`).toEqual({ x: 0, y: 0 });
+          expect(await visibleRegionShare(page), `${size.width}×${size.height}`).toBeGreaterThanOrEqual(0.5);
+        }
+        // Open, the drawer sits beside (or below) the view rather than over it.
+        await page.locator('.embed-drawer > summary').click();
+        await frames(page);
+        const drawer = (await page.locator('.embed-drawer').boundingBox())!;
+        const stage = (await page.locator('.chapter-stage').boundingBox())!;
+        const overlap =
+          Math.max(0, Math.min(drawer.x + drawer.width, stage.x + stage.width) - Math.max(drawer.x, stage.x)) *
+          Math.max(0, Math.min(drawer.y + drawer.height, stage.y + stage.height) - Math.max(drawer.y, stage.y));
+        expect(overlap, 'drawer over the view (px²)').toBe(0);
+        expect(await pageOverflow(page)).toEqual({ x: 0, y: 0 });
+        // Each other view alone, chosen on the switch, covers half the frame too (the primary one: as loaded, above).
+        // That a link's view= sets the switch and shows that view's regions alone: the DOM test. The drawer closed
+        // first, as the embed opens.
+        await page.locator('.embed-drawer > summary').click();
+        await expect(page.locator('.embed-drawer')).not.toHaveAttribute('open');
+        for (const view of views.slice(1)) {
+          await page
+            .locator('.view-switch label')
+            .filter({ has: page.locator(`input[value="${view}"]`) })
+            .click();
+          await expect(page.locator('.chapter')).toHaveAttribute('data-view', view);
+          await frames(page);
+          expect(await visibleRegionShare(page), view).toBeGreaterThanOrEqual(0.5);
+        }
+      });
     });
   });
 }
