@@ -6,8 +6,8 @@
  */
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { f4 } from '../helpers/lecture';
-import { hiddenByAttribute, labelled } from '../helpers/domControls';
-import { fakePlayClock, frames, passInBackground } from '../helpers/playClock';
+import { hiddenByAttribute, labelled } from '../helpers/dom-controls';
+import { fakePlayClock, frames, passInBackground } from '../helpers/play-clock';
 import { mountedUrl } from '../helpers/mounted-url';
 import { mountForTest, type MountOptionsForTest, type TestMount } from './mount';
 import { texEntries } from './tex';

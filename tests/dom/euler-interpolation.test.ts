@@ -14,9 +14,9 @@ import { fmt, fmtQuat } from '../../src/ui/format';
 import { mountForTest, type TestMount } from './mount';
 import { texEntries } from './tex';
 import { f4 } from '../helpers/lecture';
-import { urlParams } from '../helpers/chapterUrl';
-import { hiddenByAttribute, labelled, moveRange, setChecked } from '../helpers/domControls';
-import { fakePlayClock, frames, passInBackground } from '../helpers/playClock';
+import { urlParams } from '../helpers/chapter-url';
+import { hiddenByAttribute, labelled, moveRange, setChecked } from '../helpers/dom-controls';
+import { fakePlayClock, frames, passInBackground } from '../helpers/play-clock';
 
 type Q = [number, number, number, number];
 interface MethodState {

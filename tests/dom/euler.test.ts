@@ -11,7 +11,8 @@ import { mountForTest, type TestMount } from './mount';
 import { texEntries } from './tex';
 import { f4, SLIDE_EULER_QUERY, SLIDE_MATRIX } from '../helpers/lecture';
 import { reloadQuery, urlParams } from '../helpers/chapter-url';
-import { button, choose as chooseIn, fakeClock } from '../helpers/dom-controls';
+import { button, choose as chooseIn } from '../helpers/dom-controls';
+import { fakePlayClock } from '../helpers/play-clock';
 
 /** The slide's Rz(−45°) Ry(60°) Rx(45°), to the 4 decimals the page shows. */
 const SLIDE = SLIDE_MATRIX;
@@ -166,7 +167,7 @@ describe('euler in a DOM', () => {
   });
 
   it('changing the order changes the matrix; reading it the other way replays the turns to the same matrix', async () => {
-    fakeClock();
+    fakePlayClock();
     mounted = await mountForTest('euler', LECTURE);
     await choose(mounted, 'euler-order', 'XYZ');
     expect((await url(mounted)).get('order')).toBe('XYZ');
@@ -182,7 +183,7 @@ describe('euler in a DOM', () => {
   });
 
   it('steps through the rotations one at a time; a reload keeps the step', async () => {
-    fakeClock();
+    fakePlayClock();
     mounted = await mountForTest('euler', LECTURE);
     let m = mounted;
     const status = () => m.find('.step-status').textContent;
@@ -218,7 +219,7 @@ describe('euler in a DOM', () => {
   });
 
   it('play=1 replays the three rotations on load and then stops: no more frames are asked for', async () => {
-    fakeClock();
+    fakePlayClock();
     mounted = await mountForTest('euler', LECTURE, { play: true });
     expect((await playFor(mounted, 16)).step).toBeLessThan(3);
     const done = await playFor<EulerState & { playing: boolean }>(mounted, 5000);

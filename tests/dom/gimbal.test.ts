@@ -9,7 +9,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { mountForTest, type MountOptionsForTest, type TestMount } from './mount';
 import { texEntries } from './tex';
 import { urlParams } from '../helpers/chapter-url';
-import { countAnimationFrames, fakePlayClock, frames, passInBackground } from '../helpers/playClock';
+import { countAnimationFrames, fakePlayClock, frames, passInBackground } from '../helpers/play-clock';
 
 const LOCK = 'order=XYZ&x=30&y=90&z=20';
 // The lecture's R at β = 90° with α + γ = 50°: [[0, 0, 1], [sin 50°, cos 50°, 0], [−cos 50°, sin 50°, 0]].

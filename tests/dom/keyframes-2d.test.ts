@@ -7,7 +7,8 @@
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { mountForTest, type TestMount } from './mount';
 import { urlParams } from '../helpers/chapter-url';
-import { button, choose, fakeClock, press, settle } from '../helpers/dom-controls';
+import { button, choose, press, settle } from '../helpers/dom-controls';
+import { fakePlayClock } from '../helpers/play-clock';
 
 interface Kf2dState {
   keys: number[][];
@@ -118,7 +119,7 @@ describe('keyframes-2d in a DOM', () => {
     const m = mounted;
     await m.type('input.number-field[data-key="fps"]', '2');
     // Typed with real frames (typing waits for one); played on the fake clock.
-    fakeClock();
+    fakePlayClock();
     expect((await state(m)).frames).toBe(9);
     expect(readout(m, 'count')).toBe(
       m.text('keyframes-2d.count', { fps: '2.00', duration: '4.00', frames: 9, keys: 3, between: 6 }),

@@ -8,7 +8,8 @@ import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { mountForTest, type TestMount } from './mount';
 import { texEntries } from './tex';
 import { urlParams } from '../helpers/chapter-url';
-import { choose, fakeClock, press, settle } from '../helpers/dom-controls';
+import { choose, press, settle } from '../helpers/dom-controls';
+import { fakePlayClock } from '../helpers/play-clock';
 
 interface Kf3dState {
   keys: number[][];
@@ -154,7 +155,7 @@ describe('keyframes-3d in a DOM', () => {
     expect(readout(m, 'angles')).toBe('(9.00°, 72.00°, 24.00°)');
 
     // From the start, Play takes five seconds over the track.
-    fakeClock();
+    fakePlayClock();
     await press(m.root, 'prev-key', 'Previous key');
     await press(m.root, 'prev-key', 'Previous key');
     expect((await state(m)).t).toBe(0);

@@ -9,7 +9,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { f4, SLIDE_MATRIX } from '../helpers/lecture';
 import { reloadQuery } from '../helpers/chapter-url';
-import { hiddenByAttribute } from '../helpers/domControls';
+import { hiddenByAttribute } from '../helpers/dom-controls';
 import { mountedUrl } from '../helpers/mounted-url';
 import { mountForTest, type TestMount } from './mount';
 import { texEntries } from './tex';

@@ -9,8 +9,8 @@
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { mountForTest, type TestMount } from './mount';
 import { texEntries } from './tex';
-import { urlParams } from '../helpers/chapterUrl';
-import { labelled, setChecked } from '../helpers/domControls';
+import { urlParams } from '../helpers/chapter-url';
+import { labelled, setChecked } from '../helpers/dom-controls';
 
 interface Quat {
   x: number;

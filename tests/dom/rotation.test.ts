@@ -8,7 +8,7 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { mountForTest, type MountOptionsForTest, type TestMount } from './mount';
 import { reloadQuery, urlParams } from '../helpers/chapter-url';
-import { countAnimationFrames, fakePlayClock, frames, passInBackground } from '../helpers/playClock';
+import { countAnimationFrames, fakePlayClock, frames, passInBackground } from '../helpers/play-clock';
 
 const EXAMPLE = 'axis=0,0,1&angle=90';
 

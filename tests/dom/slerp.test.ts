@@ -11,9 +11,9 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { stereographicUnproject } from '../../src/math/sphere';
 import { mountForTest, type TestMount } from './mount';
 import { f4 } from '../helpers/lecture';
-import { urlParams } from '../helpers/chapterUrl';
-import { hiddenByAttribute, labelled, moveRange, setChecked } from '../helpers/domControls';
-import { countAnimationFrames, fakePlayClock, frames, passInBackground, whileDrawing } from '../helpers/playClock';
+import { urlParams } from '../helpers/chapter-url';
+import { hiddenByAttribute, labelled, moveRange, setChecked } from '../helpers/dom-controls';
+import { countAnimationFrames, fakePlayClock, frames, passInBackground, whileDrawing } from '../helpers/play-clock';
 
 interface SlerpState {
   t: number;
