@@ -8,5 +8,7 @@ export default defineConfig({
     // A DOM test mounts a whole chapter (its modules, KaTeX, the first redraw): under a second on an idle machine,
     // several times that on a busy 2-core one, where 5 s would be too near.
     testTimeout: 20_000,
+    // Vitest leaves one core of two to itself by default; the test files are the only work while they run.
+    maxWorkers: 2,
   },
 });
