@@ -14,6 +14,8 @@
  *   run. A frame's time is its requestAnimationFrame callbacks, then the GPU finishing their draw calls (a 1-pixel
  *   readPixels) and the style and layout they left, so that it is the same measure on both pages whatever the
  *   display's refresh rate; median (and 90th percentile) of the frames. Target ≤ 1.25×.
+ * - Frame time while playing: each 3D chapter that plays, Space pressed (what plays is the chapter's Play: t, its
+ *   steps, its drive), against the bare page turning its teapot every frame (`?spin=1`), measured as above.
  * - Idle: animation frames requested and main-thread task time (CDP Performance.getMetrics, TaskDuration) over 5 s
  *   untouched once settled, for each chapter's full page, for each chapter embedded in an iframe that is then
  *   hidden, and for the bare page as the floor. Target: 0 frames and at most 50 ms.
@@ -39,6 +41,8 @@ const PORT = 4273;
 const VIEWPORT = { width: 1280, height: 800 };
 // BENCH_QUICK=1: one of each, to try the script out (the figures then mean little).
 const QUICK = Boolean(process.env.BENCH_QUICK);
+// BENCH_ONLY=slerp,gimbal: only these chapters (while working on them; the tables then hold only them).
+const ONLY = (process.env.BENCH_ONLY ?? '').split(',').filter(Boolean);
 const REPS = QUICK ? 1 : 5;
 const FRAME_RUNS = QUICK ? 1 : 2;
 const WARM_FRAMES = QUICK ? 2 : 5;
@@ -194,6 +198,29 @@ async function orbit(page: Page, x: number, y: number): Promise<number[]> {
   return costs;
 }
 
+/** Presses Space (Play) and collects the costs of the frames drawn while the chapter plays; [] when nothing plays. */
+async function play(page: Page): Promise<number[]> {
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press('Space');
+  const costs: number[] = [];
+  for (let i = 0; i < WARM_FRAMES + FRAMES; i++) {
+    const cost = await page.evaluate<number | null>('__bench.nextDrawn(3000)');
+    if (cost === null) break;
+    if (i >= WARM_FRAMES) costs.push(cost);
+  }
+  return costs;
+}
+
+/** The costs of the bare page's frames while its teapot turns. */
+async function spin(page: Page): Promise<number[]> {
+  const costs: number[] = [];
+  for (let i = 0; i < WARM_FRAMES + FRAMES; i++) {
+    const cost = await page.evaluate<number | null>('__bench.nextDrawn(3000)');
+    if (cost !== null && i >= WARM_FRAMES) costs.push(cost);
+  }
+  return costs;
+}
+
 interface Canvas {
   width: number;
   height: number;
@@ -296,7 +323,7 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
       await tocPage.locator('a.toc-card').evaluateAll((links) => links.map((a) => a.getAttribute('href') ?? '')),
     );
     await tocContext.close();
-    const ids = CHAPTER_IDS.filter((id) => built.has(id));
+    const ids = CHAPTER_IDS.filter((id) => built.has(id) && (ONLY.length === 0 || ONLY.includes(id)));
     const skipped = CHAPTER_IDS.filter((id) => !built.has(id));
     const chapter = (id: string): Target => ({ name: id, url: `${base}#/${id}?lang=en`, id });
     const bare = (canvas: { width: number; height: number }): Target => ({
@@ -381,6 +408,24 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
       }
     }
 
+    // Frame time while playing, interleaved chapter / spinning bare page at its size.
+    console.log('frame time, playing …');
+    const playCosts = new Map<string, number[]>();
+    for (let run = 0; run < FRAME_RUNS; run++) {
+      for (const id of ids) {
+        const canvas = canvases.get(id);
+        if (!canvas) continue;
+        for (const target of [chapter(id), { ...bare(canvas), url: `${bare(canvas).url}&spin=1` }]) {
+          const { context, page } = await openCold(browser, target);
+          if (target.id) await settle([page]);
+          const costs = target.id ? await play(page) : await spin(page);
+          const key = target.id ? id : `${id}:bare`;
+          playCosts.set(key, [...(playCosts.get(key) ?? []), ...costs]);
+          await context.close();
+        }
+      }
+    }
+
     // Idle: full page, hidden iframe, and the bare page as the floor.
     console.log('idle …');
     const idles: [string, Idle][] = [];
@@ -459,6 +504,25 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
       const ratio = median(a) / median(b);
       out.push(
         `| ${id} | ${canvas.width}×${canvas.height} | ${ms(median(a))} (${ms(quantile(a, 0.9))}) | ${ms(median(b))} (${ms(quantile(b, 0.9))}) | ${ratio.toFixed(2)} | ${ratio <= TARGET.frame ? 'met' : '**missed**'} |`,
+      );
+    }
+    out.push(
+      '',
+      `### Frame time, playing (Space; median of ${FRAME_RUNS} × up to ${FRAMES} frames, against the bare page turning its teapot every frame)`,
+      '',
+      '| chapter | chapter: median (p90) | bare teapot: median (p90) | ÷ bare page | target ≤ 1.25 |',
+      '|---|---:|---:|---:|---|',
+    );
+    for (const id of ids) {
+      const a = playCosts.get(id);
+      const b = playCosts.get(`${id}:bare`);
+      if (!canvases.get(id) || !a?.length || !b?.length) {
+        out.push(`| ${id} | ${canvases.get(id) ? 'nothing plays' : 'none (2D)'} | — | — | |`);
+        continue;
+      }
+      const ratio = median(a) / median(b);
+      out.push(
+        `| ${id} | ${ms(median(a))} (${ms(quantile(a, 0.9))}) | ${ms(median(b))} (${ms(quantile(b, 0.9))}) | ${ratio.toFixed(2)} | ${ratio <= TARGET.frame ? 'met' : '**missed**'} |`,
       );
     }
     out.push(
