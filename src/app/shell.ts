@@ -78,6 +78,8 @@ export function startShell(root: HTMLElement): void {
       return;
     }
 
+    // A chapter without 3D views has no use for the context, nor for the last chapter's scenes kept for it.
+    if (entry.meta.kind !== '3d') rendererHost.release();
     main.append(el('p', { className: 'loading', text: t('loading') }));
     let chapter: Chapter;
     try {

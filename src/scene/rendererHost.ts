@@ -7,8 +7,8 @@
  * A viewport asks `rendererHostFor(its element)` when it is first on screen: the nearest ancestor given a host by
  * `provideRendererHost`. Without one (an embed, a test page) it makes and frees a renderer of its own.
  */
-import type { Scene, WebGLRenderer } from 'three';
-import { createRenderer, disposeTree } from './renderer';
+// Types only: the shell holds the host, and the table of contents must not load three.js (the viewport brings it).
+import type { WebGLRenderer } from 'three';
 
 export interface Lent {
   readonly renderer: WebGLRenderer;
@@ -16,13 +16,17 @@ export interface Lent {
 }
 
 export interface RendererHost {
-  /** The renderer and its canvas for one viewport at a time (null: lent already, or WebGL is missing). */
-  borrow(): Lent | null;
   /**
-   * Given back by the viewport that borrowed it, with its scenes: their GPU resources are freed only after the
-   * renderer next draws for another viewport (or at `release`), so that shared programs are not compiled again.
+   * The renderer and its canvas for one viewport at a time, made by `make` the first time (null: lent already, or
+   * WebGL is missing).
    */
-  giveBack(scenes: readonly Scene[]): void;
+  borrow(make: (canvas: HTMLCanvasElement) => WebGLRenderer | null): Lent | null;
+  /**
+   * Given back by the viewport that borrowed it, with how to free its scenes when it leaves for good: that is done
+   * only after the renderer next draws for another viewport (or at `release`), so that the programs the next
+   * chapter shares are not compiled again.
+   */
+  giveBack(free?: () => void): void;
   /** Told by a borrower that it drew a frame: what was retired before it can go now. */
   drew(): void;
   /** Frees the context (the page shows no 3D view for now, e.g. the table of contents). */
@@ -47,31 +51,30 @@ export function rendererHostFor(element: Element): RendererHost | null {
 
 export function createRendererHost(): RendererHost {
   let lent: (Lent & { out: boolean }) | null = null;
-  /** Scenes given back, freed once the renderer has drawn something newer. */
-  let retired: Scene[] = [];
+  /** How to free the scenes given back, run once the renderer has drawn something newer. */
+  const retired: (() => void)[] = [];
 
   const freeRetired = () => {
-    for (const scene of retired) disposeTree(scene);
-    retired = [];
+    for (const free of retired.splice(0)) free();
   };
 
   return {
-    borrow() {
+    borrow(make) {
       if (lent?.out) return null;
       if (!lent || lent.renderer.getContext().isContextLost()) {
         const canvas = document.createElement('canvas');
-        const renderer = createRenderer(canvas);
+        const renderer = make(canvas);
         if (!renderer) return null;
         lent = { renderer, canvas, out: false };
       }
       lent.out = true;
       return lent;
     },
-    giveBack(scenes) {
+    giveBack(free) {
       if (!lent) return;
       lent.out = false;
       lent.canvas.remove();
-      retired.push(...scenes);
+      if (free) retired.push(free);
     },
     drew() {
       if (retired.length > 0) freeRetired();

@@ -320,7 +320,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
 
   function takeContext(): boolean {
     host = rendererHostFor(element);
-    const lent = host?.borrow() ?? null;
+    const lent = host?.borrow(createRenderer) ?? null;
     if (lent) {
       lent.canvas.className = canvas.className;
       lent.canvas.setAttribute('aria-hidden', 'true');
@@ -364,7 +364,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     const bare = newCanvas();
     canvas.replaceWith(bare);
     canvas = bare;
-    if (lentBy) lentBy.giveBack(leaving ? views.map((view) => view.scene) : []);
+    if (lentBy) lentBy.giveBack(leaving ? () => views.forEach((view) => disposeTree(view.scene)) : undefined);
     else for (const view of views) forgetRenderer(view.scene);
     host = null;
     contextLost = false;
