@@ -5,7 +5,7 @@
  */
 import type { Page } from '@playwright/test';
 import { CHAPTER_IDS } from '../src/app/registry';
-import { test, expect, open, countAnimationFrames, pageOverflow, seriousAxeViolations } from './fixtures';
+import { test, expect, open, countAnimationFrames, countWebGL, pageOverflow, seriousAxeViolations } from './fixtures';
 
 const EMBED_SIZES = [
   { width: 320, height: 240 },
@@ -107,24 +107,10 @@ for (const id of CHAPTER_IDS) {
       // compile in software here): about 0.4 s on an idle 2-core machine, twice that when it is busy, so 50 of them
       // get room of their own.
       test.setTimeout(150_000 + LEAK_CYCLES * 2_400);
+      await page.addInitScript(countWebGL);
       await page.addInitScript(() => {
-        const live = { webgl: 0, resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
+        const live = { resizeObservers: 0, intersectionObservers: 0, listeners: new Set<string>() };
         (window as unknown as { __live: typeof live }).__live = live;
-        // eslint-disable-next-line @typescript-eslint/unbound-method -- called with the patched canvas as `this`
-        const getContext = HTMLCanvasElement.prototype.getContext;
-        HTMLCanvasElement.prototype.getContext = function (
-          this: HTMLCanvasElement & { __counted?: boolean },
-          type: string,
-          ...rest: unknown[]
-        ) {
-          const context = (getContext as (...args: unknown[]) => unknown).call(this, type, ...rest);
-          if (context && /webgl/.test(type) && !this.__counted) {
-            this.__counted = true;
-            live.webgl += 1;
-            this.addEventListener('webglcontextlost', () => (live.webgl -= 1), { once: true });
-          }
-          return context;
-        } as typeof getContext;
         for (const [name, field] of [
           ['ResizeObserver', 'resizeObservers'],
           ['IntersectionObserver', 'intersectionObservers'],
@@ -181,13 +167,12 @@ for (const id of CHAPTER_IDS) {
       });
       const counts = () =>
         page.evaluate(() => {
-          const live = (
-            window as unknown as {
-              __live: { webgl: number; resizeObservers: number; intersectionObservers: number; listeners: Set<string> };
-            }
-          ).__live;
+          const { __live: live, __webgl: webgl } = window as unknown as {
+            __live: { resizeObservers: number; intersectionObservers: number; listeners: Set<string> };
+            __webgl: { live: number };
+          };
           return {
-            webgl: live.webgl,
+            webgl: webgl.live,
             resizeObservers: live.resizeObservers,
             intersectionObservers: live.intersectionObservers,
             listeners: live.listeners.size,

@@ -129,3 +129,48 @@ export async function seriousAxeViolations(page: Page): Promise<string[]> {
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
     .map((v) => `${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }
+
+/** What `countWebGL` counts in a page. */
+export interface WebGLCounts {
+  /** Contexts made. */
+  readonly made: number;
+  /** Contexts made and not lost since. */
+  readonly live: number;
+  /** Shaders compiled. */
+  readonly compiles: number;
+}
+
+/**
+ * An init script (`page.addInitScript(countWebGL)`): counts the WebGL contexts the page makes, those still alive,
+ * and the shaders it compiles, in `window.__webgl` (read with `webglCounts`).
+ */
+export function countWebGL(): void {
+  const counts = { made: 0, live: 0, compiles: 0 };
+  (window as unknown as { __webgl: typeof counts }).__webgl = counts;
+  // eslint-disable-next-line @typescript-eslint/unbound-method -- called with the patched canvas as `this`
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (
+    this: HTMLCanvasElement & { __counted?: boolean },
+    type: string,
+    ...rest: unknown[]
+  ) {
+    const context = (getContext as (...args: unknown[]) => unknown).call(this, type, ...rest);
+    if (context && /webgl/.test(type) && !this.__counted) {
+      this.__counted = true;
+      counts.made += 1;
+      counts.live += 1;
+      this.addEventListener('webglcontextlost', () => (counts.live -= 1), { once: true });
+    }
+    return context;
+  } as typeof getContext;
+  // eslint-disable-next-line @typescript-eslint/unbound-method -- called with the context as `this`
+  const compile = WebGL2RenderingContext.prototype.compileShader;
+  WebGL2RenderingContext.prototype.compileShader = function (this: WebGL2RenderingContext, shader: WebGLShader) {
+    counts.compiles += 1;
+    compile.call(this, shader);
+  };
+}
+
+/** The page's WebGL counts (`countWebGL` must have been added as an init script). */
+export const webglCounts = (page: Page): Promise<WebGLCounts> =>
+  page.evaluate(() => (window as unknown as { __webgl: WebGLCounts }).__webgl);

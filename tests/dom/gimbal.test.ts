@@ -5,8 +5,8 @@
  * how a student's input stops them. What needs the browser (the rig's labels as drawn, the slider's keys, dragging
  * the quaternion view, the embed's layout) stays in e2e/gimbal.spec.ts.
  */
-import { afterEach, describe, expect, it, vi } from 'vitest';
-import { mountForTest, type MountOptionsForTest, type TestMount } from './mount';
+import { describe, expect, it } from 'vitest';
+import { oneMountAtATime, stateNow, type TestMount } from './mount';
 import { texEntries } from './tex';
 import { urlParams } from '../helpers/chapter-url';
 import { countAnimationFrames, fakePlayClock, frames, passInBackground } from '../helpers/play-clock';
@@ -32,21 +32,8 @@ interface GimbalState {
   playing: boolean;
 }
 
-let mounted: TestMount | null = null;
-afterEach(() => {
-  mounted?.dispose();
-  mounted = null;
-  vi.useRealTimers();
-});
-
-async function mount(query: string, options: MountOptionsForTest = {}): Promise<TestMount> {
-  mounted?.dispose();
-  mounted = await mountForTest('gimbal', query, { lang: 'en', ...options });
-  return mounted;
-}
-
-/** data-state as it is now (with fake frames, read after `advance`; mount.ts's state() waits for a frame). */
-const stateNow = (m: TestMount) => JSON.parse(m.root.dataset.state ?? 'null') as GimbalState;
+const mount = oneMountAtATime('gimbal');
+const state = (m: TestMount) => stateNow<GimbalState>(m);
 const entries = (m: TestMount, formula: string) => texEntries(m.find(`${formula} .katex-html`), 'm-entry');
 const texts = (m: TestMount, selector: string) => [...m.root.querySelectorAll(selector)].map((e) => e.textContent);
 /** The button whose text is `name` (as getByRole('button', { name }) finds it). */
@@ -158,7 +145,7 @@ describe('gimbal in a DOM: the lecture’s case in lock', () => {
     fakePlayClock();
     button(m, 'Turn α by +30°').click();
     await passInBackground(1000);
-    expect(stateNow(m)).toMatchObject({ x: 60, lock: 'locked', playing: false });
+    expect(state(m)).toMatchObject({ x: 60, lock: 'locked', playing: false });
     // In YXZ the outermost ring turns about y and the innermost about z: the legend follows.
     choose(m, 'gimbal-order', 'YXZ');
     await frames();
@@ -177,18 +164,18 @@ describe('gimbal in a DOM: the animations, in fake time', () => {
     // 30° at 50°/s: 0.6 s.
     button(m, 'Drive into lock (β → 90°)').click();
     await passInBackground(300);
-    expect(stateNow(m).playing).toBe(true);
+    expect(state(m).playing).toBe(true);
     await passInBackground(1000);
-    expect(stateNow(m).y).toBe(90);
+    expect(state(m).y).toBe(90);
     expect(m.find(BADGE).textContent).toBe('Gimbal lock');
     expect(entries(m, COLLAPSED)).toEqual(COLLAPSED_50);
     expect((await hash(m)).get('y')).toBe('90');
     expect(button(m, 'Drive into lock (β → 90°)').disabled).toBe(true);
-    expect(stateNow(m).playing).toBe(false);
+    expect(state(m).playing).toBe(false);
 
     button(m, 'Turn α by +30°').click();
     await passInBackground(1500);
-    expect(stateNow(m)).toMatchObject({ x: 60, playing: false });
+    expect(state(m)).toMatchObject({ x: 60, playing: false });
     expect(entries(m, COLLAPSED)).toEqual(COLLAPSED_80);
     const viaAlpha = entries(m, MATRIX);
 
@@ -196,7 +183,7 @@ describe('gimbal in a DOM: the animations, in fake time', () => {
     await frames();
     button(m, 'Turn γ by +30°').click();
     await passInBackground(1500);
-    expect(stateNow(m)).toMatchObject({ z: 50, playing: false });
+    expect(state(m)).toMatchObject({ z: 50, playing: false });
     expect(entries(m, MATRIX)).toEqual(viaAlpha);
     expect(m.find('.gimbal-collapsed-value').textContent).toContain('sin(α + γ) = sin(80.00°) = 0.9848');
   });
@@ -210,36 +197,36 @@ describe('gimbal in a DOM: the animations, in fake time', () => {
     drive.click();
     await passInBackground(1000);
     expect(drive.textContent).toBe('Stop');
-    expect(stateNow(m).playing).toBe(true);
-    expect(stateNow(m).y).toBeGreaterThan(-80);
+    expect(state(m).playing).toBe(true);
+    expect(state(m).y).toBeGreaterThan(-80);
     drive.click();
     await frames();
-    expect(stateNow(m).playing).toBe(false);
+    expect(state(m).playing).toBe(false);
     expect(drive.textContent).toBe('Drive into lock (β → 90°)');
     expect(drive.disabled).toBe(false);
-    const stopped = stateNow(m).y;
+    const stopped = state(m).y;
     expect(stopped).toBeLessThan(90);
     await frames(300);
-    expect(stateNow(m).y).toBe(stopped);
+    expect(state(m).y).toBe(stopped);
     expect((await hash(m)).get('y')).toBe(String(stopped));
 
     // The slerp plays with the quaternion driving; a student's slider hands the rig back to the Euler angles.
     const slerp = button(m, 'Slerp through this pose');
     slerp.click();
     await passInBackground(500);
-    expect(stateNow(m).playing).toBe(true);
-    expect(stateNow(m).drive).toBe('quat');
+    expect(state(m).playing).toBe(true);
+    expect(state(m).drive).toBe('quat');
     expect(slerp.textContent).toBe('Stop');
     // (The slider's → key, which the browser turns into this input event, is e2e's.)
     moveSlider(m, 'α, about x', 31);
     await frames();
-    expect(stateNow(m)).toMatchObject({ playing: false, drive: 'euler', x: 31 });
+    expect(state(m)).toMatchObject({ playing: false, drive: 'euler', x: 31 });
     expect(slerp.textContent).toBe('Slerp through this pose');
-    const t = stateNow(m).t;
+    const t = state(m).t;
     expect(t).toBeGreaterThan(0);
     expect(t).toBeLessThan(1);
     await frames(300);
-    expect(stateNow(m).t).toBe(t);
+    expect(state(m).t).toBe(t);
   });
 
   it('the quaternion slerps smoothly through the lock while the Euler angles read back jump; played, it ends at t = 1', async () => {
@@ -265,9 +252,9 @@ describe('gimbal in a DOM: the animations, in fake time', () => {
     fakePlayClock();
     button(m, 'Slerp through this pose').click();
     await passInBackground(1000);
-    expect(stateNow(m).playing).toBe(true);
+    expect(state(m).playing).toBe(true);
     await passInBackground(1500);
-    expect(stateNow(m)).toMatchObject({ t: 1, drive: 'quat', playing: false });
+    expect(state(m)).toMatchObject({ t: 1, drive: 'quat', playing: false });
     expect(readBack()).toEqual(['-60.00°', '45.00°', '110.00°']);
     m.find('button[data-action="euler"]').click();
     await frames();
@@ -281,12 +268,12 @@ describe('gimbal in a DOM: the animations, in fake time', () => {
     fakePlayClock();
     const m = await mount('x=30&y=80&z=20', { play: true });
     await frames();
-    expect(stateNow(m).playing).toBe(true);
+    expect(state(m).playing).toBe(true);
     // The count sees the animation's frames, so that its 0 below means none.
     expect(await countAnimationFrames(50)).toBeGreaterThan(0);
     // 10° at 50°/s: 0.2 s.
     await passInBackground(500);
-    expect(stateNow(m)).toMatchObject({ y: 90, playing: false });
+    expect(state(m)).toMatchObject({ y: 90, playing: false });
     await frames(300);
     expect(await countAnimationFrames(1500)).toBe(0);
   });
@@ -314,7 +301,7 @@ describe('gimbal in a DOM: the other lock, the other orders', () => {
     fakePlayClock();
     button(m, 'Turn γ by -30°').click();
     await passInBackground(1500);
-    expect(stateNow(m)).toMatchObject({ z: -10, playing: false });
+    expect(state(m)).toMatchObject({ z: -10, playing: false });
     // α − γ went up by 30°, as turning α by +30° would have done.
     expect(m.find('.gimbal-collapsed-value').textContent).toContain('α − γ = 30.00° − (-10.00°) = 40.00°');
   });

@@ -3,6 +3,7 @@
  * at the top of the test file), so that its numbers, TeX and SVG figures are asserted without a browser. WebGL is
  * not there: each 3D view shows its "needs WebGL" message at the scene boundary, and everything beside it runs.
  */
+import { afterEach, vi } from 'vitest';
 import { parseParams, type Notice } from '../../src/app/params';
 import { chapterParams, mountChapter, type MountedChapter } from '../../src/app/runtime';
 import { translator, type Lang, type Translate } from '../../src/i18n';
@@ -143,3 +144,26 @@ export interface MountOptionsForTest {
   /** play=1: the chapter's animation starts once its view is seen. */
   readonly play?: boolean;
 }
+
+/**
+ * A test file's chapter, mounted one at a time: each mount disposes the one before, and after every test none is
+ * left mounted and the clocks are real again (a test may have faked them for Play).
+ */
+export function oneMountAtATime(
+  chapterId: string,
+): (query?: string, options?: MountOptionsForTest) => Promise<TestMount> {
+  let current: TestMount | null = null;
+  afterEach(() => {
+    current?.dispose();
+    current = null;
+    vi.useRealTimers();
+  });
+  return async (query = '', options = {}) => {
+    current?.dispose();
+    current = await mountForTest(chapterId, query, { lang: 'en', ...options });
+    return current;
+  };
+}
+
+/** The chapter's data-state as it is now, without waiting for a frame (with a faked clock, read after advancing it). */
+export const stateNow = <T>(mounted: TestMount): T => JSON.parse(mounted.root.dataset.state ?? 'null') as T;

@@ -5,8 +5,8 @@
  * double cover, its animations played in fake time, and the embed's view switch. What needs the browser (dragging
  * the tip of u, Tab between the axis fields, the slider's keys, what the embed shows) stays in e2e/rotation.spec.ts.
  */
-import { afterEach, describe, expect, it, vi } from 'vitest';
-import { mountForTest, type MountOptionsForTest, type TestMount } from './mount';
+import { describe, expect, it } from 'vitest';
+import { oneMountAtATime, stateNow, type TestMount } from './mount';
 import { reloadQuery, urlParams } from '../helpers/chapter-url';
 import { countAnimationFrames, fakePlayClock, frames, passInBackground } from '../helpers/play-clock';
 
@@ -25,21 +25,8 @@ interface RotationState {
   playing: boolean;
 }
 
-let mounted: TestMount | null = null;
-afterEach(() => {
-  mounted?.dispose();
-  mounted = null;
-  vi.useRealTimers();
-});
-
-async function mount(query: string, options: MountOptionsForTest = {}): Promise<TestMount> {
-  mounted?.dispose();
-  mounted = await mountForTest('rotation', query, { lang: 'en', ...options });
-  return mounted;
-}
-
-/** data-state as it is now (with fake frames, read after `advance`; mount.ts's state() waits for a frame). */
-const stateNow = (m: TestMount) => JSON.parse(m.root.dataset.state ?? 'null') as RotationState;
+const mount = oneMountAtATime('rotation');
+const state = (m: TestMount) => stateNow<RotationState>(m);
 const readout = (m: TestMount, name: string) => m.find(`[data-readout="${name}"]`).textContent;
 /** A vector's three fields (the axis u, p or the axis of r). */
 const field = (m: TestMount, vector: string, component: 'x' | 'y' | 'z') =>
@@ -264,36 +251,36 @@ describe('rotation in a DOM: the animations, in fake time', () => {
     const twice = button(m, 'Two full turns, 0° to 720°');
     twice.click();
     await passInBackground(1000);
-    expect(stateNow(m).playing).toBe(true);
+    expect(state(m).playing).toBe(true);
     expect(twice.textContent).toBe('Stop');
     twice.click();
     await frames();
-    expect(stateNow(m).playing).toBe(false);
-    const stopped = stateNow(m).angle;
+    expect(state(m).playing).toBe(false);
+    const stopped = state(m).angle;
     expect(stopped).toBeGreaterThan(0);
     expect(stopped).toBeLessThan(720);
     await frames(300);
-    expect(stateNow(m).angle).toBe(stopped);
+    expect(state(m).angle).toBe(stopped);
     expect(Number((await hash(m)).get('angle'))).toBe(stopped);
 
     // A student's change stops it too. (The slider's → key, which the browser turns into this input event, is e2e's.)
     twice.click();
     await passInBackground(500);
-    expect(stateNow(m).playing).toBe(true);
+    expect(state(m).playing).toBe(true);
     const slider = m.find<HTMLInputElement>('input[type="range"][aria-label="Angle θ about u"]');
     slider.value = String(Number(slider.value) + 1);
     slider.dispatchEvent(new Event('input', { bubbles: true }));
     await frames();
-    expect(stateNow(m).playing).toBe(false);
+    expect(state(m).playing).toBe(false);
 
     // 720° at 100°/s: 7.2 s.
     twice.click();
     await passInBackground(7000);
-    expect(stateNow(m).playing).toBe(true);
+    expect(state(m).playing).toBe(true);
     // The count sees the animation's frames, so that its 0 below means none.
     expect(await countAnimationFrames(50)).toBeGreaterThan(0);
     await passInBackground(500);
-    expect(stateNow(m)).toMatchObject({ angle: 720, playing: false });
+    expect(state(m)).toMatchObject({ angle: 720, playing: false });
     expect(readout(m, 'q')).toBe('q = (0.0000, 0.0000, 0.0000, 1.0000)');
     expect(readout(m, 'turn')).toBe(m.text('rotation.cover.double'));
     expect(await countAnimationFrames(1000)).toBe(0);
@@ -303,12 +290,12 @@ describe('rotation in a DOM: the animations, in fake time', () => {
     fakePlayClock();
     const m = await mount('axis=0,0,1&angle=300', { play: true });
     await frames();
-    expect(stateNow(m).playing).toBe(true);
+    expect(state(m).playing).toBe(true);
     // The count sees the animation's frames, so that its 0 below means none.
     expect(await countAnimationFrames(50)).toBeGreaterThan(0);
     // 300° at 100°/s: 3 s.
     await passInBackground(3500);
-    expect(stateNow(m)).toMatchObject({ angle: 300, playing: false });
+    expect(state(m)).toMatchObject({ angle: 300, playing: false });
     expect(await countAnimationFrames(1000)).toBe(0);
   });
 });
