@@ -1,26 +1,12 @@
 import type { Page } from '@playwright/test';
 import { test, expect, open, chapterState, hashParams, remount } from './fixtures';
+import type { Kf2dState } from '../tests/helpers/states';
 
 // What every chapter is checked for is the contract spec's; this is the 2D keyframe chapter's own behaviour that needs
 // a browser: the keys dragged in the plane and on the timeline (real layout and pointer). The rest (p(t) and θ(t)
 // with the segment's own u, stepping, a key in and out, typed values, Play at 2 fps, a malformed track) is
 // tests/dom/keyframes-2d.test.ts.
 
-interface Kf2dState {
-  keys: number[][];
-  times: number[] | null;
-  t: number;
-  fps: number;
-  key: number;
-  playing: boolean;
-  segment: number;
-  u: number;
-  p: number[];
-  theta: number;
-  frame: number;
-  frames: number;
-  keyTimes: number[];
-}
 const state = (page: Page) => chapterState<Kf2dState>(page);
 const readout = (page: Page, name: string) => page.locator(`[data-readout="${name}"]`);
 

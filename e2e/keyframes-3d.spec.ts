@@ -1,27 +1,12 @@
 import type { Page } from '@playwright/test';
 import { test, expect, open, chapterState } from './fixtures';
+import type { Kf3dState } from '../tests/helpers/states';
 
 // What every chapter is checked for is the contract spec's; this is the 3D keyframe chapter's own behaviour that
 // needs a browser: a key's dot dragged on a graph (real layout and pointer). The rest (the six channels at t, the N
 // samples on the graphs and as teapots, linear against Catmull–Rom, keys by the buttons and by typing, the order,
 // Play and Pause) is tests/dom/keyframes-3d.test.ts.
 
-interface Kf3dState {
-  keys: number[][];
-  times: number[] | null;
-  interp: string;
-  order: string;
-  samples: number;
-  t: number;
-  key: number;
-  playing: boolean;
-  segment: number;
-  u: number;
-  now: number[];
-  rotation: number[];
-  sampleTimes: number[];
-  samplePoses: number[][];
-}
 const state = (page: Page) => chapterState<Kf3dState>(page);
 
 test('dragging a key’s dot on a graph changes that channel of that key, and only that', async ({ page }) => {

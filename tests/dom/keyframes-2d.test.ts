@@ -9,20 +9,7 @@ import { mountForTest, type TestMount } from './mount';
 import { urlParams } from '../helpers/chapter-url';
 import { button, choose, press, settle } from '../helpers/dom-controls';
 import { fakePlayClock } from '../helpers/play-clock';
-
-interface Kf2dState {
-  keys: number[][];
-  times: number[] | null;
-  t: number;
-  key: number;
-  playing: boolean;
-  segment: number;
-  u: number;
-  p: number[];
-  theta: number;
-  frame: number;
-  frames: number;
-}
+import type { Kf2dState } from '../helpers/states';
 
 let mounted: TestMount | null = null;
 afterEach(() => {

@@ -10,19 +10,7 @@ import { texEntries } from './tex';
 import { urlParams } from '../helpers/chapter-url';
 import { choose, press, settle } from '../helpers/dom-controls';
 import { fakePlayClock } from '../helpers/play-clock';
-
-interface Kf3dState {
-  keys: number[][];
-  times: number[] | null;
-  interp: string;
-  order: string;
-  samples: number;
-  t: number;
-  key: number;
-  playing: boolean;
-  now: number[];
-  samplePoses: number[][];
-}
+import type { Kf3dState } from '../helpers/states';
 
 let mounted: TestMount | null = null;
 afterEach(() => {
