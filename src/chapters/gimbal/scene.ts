@@ -27,7 +27,7 @@ import { anchorLabelsOutward, anchorOutward } from '../../scene/labels';
 import { scenePalette } from '../../scene/palette';
 import { disposeTree } from '../../scene/renderer';
 import { createViewport } from '../../scene/viewport';
-import { el } from '../../ui/dom';
+import { el, listen } from '../../ui/dom';
 import { QUAT_CAMERA, RIG_CAMERA } from './camera';
 import { GREEK, unit } from './model';
 import type { GimbalKey } from './text.en';
@@ -180,10 +180,7 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
   const onUp = (e: PointerEvent) => {
     if (last && e.pointerId === last.id) last = null;
   };
-  region.addEventListener('pointerdown', onDown);
-  region.addEventListener('pointermove', onMove);
-  region.addEventListener('pointerup', onUp);
-  region.addEventListener('pointercancel', onUp);
+  const unlisten = listen(region, { pointerdown: onDown, pointermove: onMove, pointerup: onUp, pointercancel: onUp });
 
   function build(order: EulerOrder) {
     if (gimbal) disposeTree(rigHolder);
@@ -252,10 +249,7 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
       viewport.requestRender();
     },
     dispose() {
-      region.removeEventListener('pointerdown', onDown);
-      region.removeEventListener('pointermove', onMove);
-      region.removeEventListener('pointerup', onUp);
-      region.removeEventListener('pointercancel', onUp);
+      unlisten();
       viewport.dispose();
     },
   };
