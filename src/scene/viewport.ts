@@ -2,8 +2,9 @@
  * One WebGL renderer for all of a chapter's 3D views (viewport + scissor),
  * with OrbitControls and CSS2D labels per view, render on demand, pausing
  * when hidden or scrolled away, a readable message when WebGL is missing or
- * lost, and a dispose that frees everything (renderer.ts makes the renderer
- * and frees scenes; orbitLink.ts makes some views' orbits move together).
+ * lost, and a dispose that frees everything (context.ts holds the canvas and
+ * its renderer, own or a host's; renderer.ts makes the renderer and frees
+ * scenes; orbitLink.ts makes some views' orbits move together).
  *
  * On a phone a vertical swipe over a view scrolls the page; a sideways drag
  * or two fingers orbit (pinching zooms), and each orbitable view has a reset
@@ -18,13 +19,13 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Translate } from '../i18n';
 import { el, nextId } from '../ui/dom';
-import { svg } from '../ui/svg';
 import { CameraHome, registerCameras, type CameraPosition } from './cameraHub';
 import { ContextLease, RenderScheduler } from './scheduler';
 import { addLights } from './objects';
 import { holdTouchesTakenByHandles } from './touch';
-import { createRenderer, disposeTree, forgetRenderer } from './renderer';
-import { rendererHostFor, type RendererHost } from './rendererHost';
+import { createCanvasContext } from './context';
+import { disposeTree } from './renderer';
+import { createResetButton } from './resetButton';
 import './viewport.css';
 
 /** A view's scene is framed for at least this width/height ratio (see ViewSpec.minAspect). */
@@ -90,12 +91,23 @@ type ViewEntry = View & { labels: CSS2DRenderer; minAspect: number; orbit: Orbit
 
 export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewport {
   const element = el('div', { className: 'viewport', 'data-gl': 'released' });
-  const newCanvas = () => el('canvas', { className: 'viewport-canvas', 'aria-hidden': 'true' });
-  /** Always there; it gets its context when the view is first seen, and is replaced by a bare one on release. */
-  let canvas = newCanvas();
+  /** The canvas is always there; it gets its context when the view is first seen (see takeContext). */
+  const context = createCanvasContext(element, {
+    lost() {
+      contextLost = true;
+      setGl('lost');
+      showMessage(t('webgl.lost'));
+    },
+    restored() {
+      contextLost = false;
+      setGl('live');
+      showMessage(null);
+      redrawView('all');
+    },
+  });
   const regions = el('div', { className: 'viewport-views' });
   const message = el('p', { className: 'viewport-message', role: 'status', hidden: true });
-  element.append(canvas, regions, message);
+  element.append(regions, message);
 
   const showMessage = (text: string | null) => {
     message.hidden = text === null;
@@ -179,22 +191,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   const orbitViews = views.filter((view): view is ViewEntry & { orbit: Orbit } => view.orbit !== null);
 
   function createOrbit(spec: ViewSpec, region: HTMLElement, controls: OrbitControls): Orbit {
-    const label = t('view.resetCamera');
-    const reset = el(
-      'button',
-      {
-        type: 'button',
-        className: 'viewport-reset',
-        title: label,
-        'aria-describedby': region.id,
-        'aria-disabled': 'true',
-        'data-action': 'reset-camera',
-        'data-for': spec.id,
-      },
-      resetIcon(),
-      el('span', { className: 'visually-hidden', text: label }),
-    );
-    // Outside the region: its role img would make a button inside it presentational.
+    const reset = createResetButton(t('view.resetCamera'), spec.id, region);
     element.insertBefore(reset, message);
     return { controls, home: new CameraHome(offsetOf(controls)), reset, gestureStart: null, cancelled: false };
   }
@@ -303,34 +300,8 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   let unavailable = false;
   let contextLost = false;
 
-  const onLost = () => {
-    contextLost = true;
-    setGl('lost');
-    showMessage(t('webgl.lost'));
-  };
-  const onRestored = () => {
-    contextLost = false;
-    setGl('live');
-    showMessage(null);
-    redrawView('all');
-  };
-
-  /** The host whose renderer this viewport borrows (null: it makes and frees its own). */
-  let host: RendererHost | null = null;
-
   function takeContext(): boolean {
-    host = rendererHostFor(element);
-    const lent = host?.borrow(createRenderer) ?? null;
-    if (lent) {
-      lent.canvas.className = canvas.className;
-      lent.canvas.setAttribute('aria-hidden', 'true');
-      canvas.replaceWith(lent.canvas);
-      canvas = lent.canvas;
-      renderer = lent.renderer;
-    } else {
-      host = null;
-      renderer = createRenderer(canvas);
-    }
+    renderer = context.take();
     if (!renderer) {
       unavailable = true;
       setGl('unavailable');
@@ -338,8 +309,6 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       placeResets();
       return false;
     }
-    canvas.addEventListener('webglcontextlost', onLost);
-    canvas.addEventListener('webglcontextrestored', onRestored);
     contextLost = false;
     showMessage(null);
     setGl('live');
@@ -351,22 +320,12 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   /** Gives the context back; `leaving`: for good, with the scenes (a host frees them once it has drawn again). */
   function giveContext(leaving = false) {
     if (!renderer) return;
-    // A deliberate release: no "lost" message (three.js's own listener goes with dispose()).
-    canvas.removeEventListener('webglcontextlost', onLost);
-    canvas.removeEventListener('webglcontextrestored', onRestored);
-    const lentBy = host;
-    if (!lentBy) {
-      renderer.dispose();
-      if (!renderer.getContext().isContextLost()) renderer.forceContextLoss();
-    }
+    // A deliberate release: no "lost" message.
+    context.give(
+      views.map((view) => view.scene),
+      leaving,
+    );
     renderer = null;
-    // A canvas keeps its context for good: the next one is made on a new canvas (a host's goes back to it).
-    const bare = newCanvas();
-    canvas.replaceWith(bare);
-    canvas = bare;
-    if (lentBy) lentBy.giveBack(leaving ? () => views.forEach((view) => disposeTree(view.scene)) : undefined);
-    else for (const view of views) forgetRenderer(view.scene);
-    host = null;
     contextLost = false;
     showMessage(null);
     setGl('released');
@@ -385,7 +344,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     if (renderer && !contextLost) {
       render(renderer);
       frameCount += 1;
-      host?.drew();
+      context.drew();
     }
     return false;
   }
@@ -393,7 +352,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   function render(r: WebGLRenderer) {
     const drawn = stale;
     stale = new Set();
-    const canvasRect = canvas.getBoundingClientRect();
+    const canvasRect = context.canvas.getBoundingClientRect();
     r.setClearColor(0x000000, 0);
     // Everything: the whole canvas is cleared, so that no view's old pixels stay where the layout moved it.
     if (drawn === 'all') {
@@ -506,24 +465,13 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       for (const cleanup of cleanups) cleanup();
       cameraListeners.clear();
       // A host's renderer frees the scenes itself, after its next frame (their programs may serve the next chapter).
-      const lentBy = host;
+      const lent = context.lent;
       giveContext(true);
       for (const view of views) {
         view.controls?.dispose();
-        if (!lentBy) disposeTree(view.scene);
+        if (!lent) disposeTree(view.scene);
       }
       element.remove();
     },
   };
-}
-
-/** The circular arrow of the reset button (its name is the text beside it, for assistive technology). */
-function resetIcon(): SVGSVGElement {
-  const stroke = { fill: 'none', stroke: 'currentColor', 'stroke-width': 2.2, 'stroke-linecap': 'round' };
-  return svg(
-    'svg',
-    { viewBox: '0 0 24 24', 'aria-hidden': 'true', focusable: 'false' },
-    svg('path', { d: 'M4.6 13.5A7.6 7.6 0 1 0 6.9 6.2', ...stroke }),
-    svg('path', { d: 'M6.4 2.6v4.1h4.1', ...stroke, 'stroke-linejoin': 'round' }),
-  );
 }
