@@ -81,6 +81,12 @@ export function chapterParams(chapter: Chapter): readonly ParamSpec[] {
 
 type State = Record<string, unknown>;
 
+/** Whether a draw that reads `reads` has one of them among the keys set (no array made: it runs every frame). */
+function readsAny(reads: ReadonlySet<string>, set: ReadonlySet<string>): boolean {
+  for (const key of reads) if (set.has(key)) return true;
+  return false;
+}
+
 /** A registered draw and the keys it reads (null: it runs whenever anything was set). */
 interface Redraw {
   readonly draw: Draw<State, unknown>;
@@ -96,7 +102,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const publish = chapter.publish as ((model: unknown, state: State) => Readonly<Record<string, unknown>>) | undefined;
 
   const withLocal = (base: State): State => (chapter.local ? { ...base, ...chapter.local(base as never) } : base);
-  let state: State = withLocal({ ...options.state, playing: null, speed: 1 });
+  let state: State = withLocal({ ...options.state, playing: null });
   const opened = state;
   let modelOf: { state: State; model: unknown } | null = null;
   const currentModel = () => {
@@ -198,7 +204,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   };
   function togglePlay() {
     // Held on a frame (the frame step): Play goes on from there.
-    if (player.held && player.resume()) return;
+    if (player.resume()) return;
     if (paramPlay) pressParamPlay(kit, paramPlay, rangeOf(paramPlay.key));
     else if (player.playing) kit.player.stop();
     else playFunction?.(kit as never);
@@ -239,8 +245,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     if (set?.size === 0) return;
     const model = currentModel();
     showView();
-    for (const { draw, reads } of draws)
-      if (!set || !reads || [...reads].some((key) => set.has(key))) draw(model, state);
+    for (const { draw, reads } of draws) if (!set || !reads || readsAny(reads, set)) draw(model, state);
     const json = JSON.stringify({
       ...publishedState(specs, state),
       playing: state.playing !== null,
@@ -368,10 +373,8 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       t('play.speed'),
       PLAY_SPEEDS.map((value) => ({ value: String(value), label: value === 0.5 ? '½×' : `${value}×` })),
       '1',
-      (value) => {
-        player.setSpeed(Number(value) as PlaySpeed);
-        update({ speed: Number(value) });
-      },
+      // The player keeps the speed (it paces what plays by it); nothing else reads it.
+      (value) => player.setSpeed(Number(value) as PlaySpeed),
       `${options.id}-speed`,
     );
     const frameButton = el('button', {

@@ -6,7 +6,7 @@
  *
  * Coordinates are the figure's own (its viewBox); text goes in only as textContent, never as markup.
  */
-import { n } from './svg';
+import { n, pointsAttr } from './svg';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -84,8 +84,7 @@ export function createMarks(group: SVGGElement | SVGSVGElement): Marks {
         ...extra,
         text,
       }),
-    polyline: (points, cls, extra = {}) =>
-      add('polyline', { points: points.map(([x, y]) => `${n(x)},${n(y)}`).join(' '), class: cls, ...extra }),
+    polyline: (points, cls, extra = {}) => add('polyline', { points: pointsAttr(points), class: cls, ...extra }),
     axis(from, to, ticks, tick, cls) {
       line(from, to, cls);
       const length = Math.hypot(to[0] - from[0], to[1] - from[1]) || 1;
