@@ -78,10 +78,6 @@ export class ChapterPlayer implements Player {
     return this.running?.held != null;
   }
 
-  get speed(): PlaySpeed {
-    return this.speedNow;
-  }
-
   /** Plays at `speed` from now on; an animation under way goes on from where it is. */
   setSpeed(speed: PlaySpeed): void {
     const running = this.running;
