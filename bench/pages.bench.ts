@@ -43,6 +43,9 @@ const VIEWPORT = { width: 1280, height: 800 };
 const QUICK = Boolean(process.env.BENCH_QUICK);
 // BENCH_ONLY=slerp,gimbal: only these chapters (while working on them; the tables then hold only them).
 const ONLY = (process.env.BENCH_ONLY ?? '').split(',').filter(Boolean);
+// BENCH_PARTS=playing,orbit: only these measurements (load, first, orbit, playing, idle); --write then refuses.
+const PARTS = new Set((process.env.BENCH_PARTS ?? 'load,first,orbit,playing,idle').split(',').filter(Boolean));
+const ALL_PARTS = ['load', 'first', 'orbit', 'playing', 'idle'].every((part) => PARTS.has(part));
 const REPS = QUICK ? 1 : 5;
 const FRAME_RUNS = QUICK ? 1 : 2;
 const WARM_FRAMES = QUICK ? 2 : 5;
@@ -336,7 +339,7 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
     console.log('load …');
     const home = await measureLoad(browser, { name: 'home (table of contents)', url: `${base}#/?lang=en`, id: null });
     const loads = [home];
-    for (const id of ids) loads.push(await measureLoad(browser, chapter(id)));
+    if (PARTS.has('load')) for (const id of ids) loads.push(await measureLoad(browser, chapter(id)));
     const loadRows = loads.map((l, i) => {
       const own = [...l.files].filter(([path]) => !home.files.has(path)).reduce((n, [, size]) => n + size, 0);
       const budget = i === 0 ? BUDGET.home : BUDGET.chapter;
@@ -372,7 +375,7 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
       if (probe.mounted !== null) entry.mounted.push(probe.mounted);
       firsts.set(name, entry);
     };
-    for (let rep = 0; rep < REPS; rep++) {
+    for (let rep = 0; rep < (PARTS.has('first') ? REPS : 0); rep++) {
       for (const target of [...sizes.map(bare), ...ids.map(chapter)]) {
         const { context, probe } = await openCold(browser, target);
         record(target.name, probe);
@@ -383,7 +386,7 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
     // Frame time, interleaved chapter / bare page at its size.
     console.log('frame time …');
     const frameCosts = new Map<string, number[]>();
-    for (let run = 0; run < FRAME_RUNS; run++) {
+    for (let run = 0; run < (PARTS.has('orbit') ? FRAME_RUNS : 0); run++) {
       for (const id of ids) {
         const canvas = canvases.get(id);
         if (!canvas) continue;
@@ -411,7 +414,7 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
     // Frame time while playing, interleaved chapter / spinning bare page at its size.
     console.log('frame time, playing …');
     const playCosts = new Map<string, number[]>();
-    for (let run = 0; run < FRAME_RUNS; run++) {
+    for (let run = 0; run < (PARTS.has('playing') ? FRAME_RUNS : 0); run++) {
       for (const id of ids) {
         const canvas = canvases.get(id);
         if (!canvas) continue;
@@ -429,13 +432,15 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
     // Idle: full page, hidden iframe, and the bare page as the floor.
     console.log('idle …');
     const idles: [string, Idle][] = [];
-    for (const target of [...ids.map(chapter), bare(sizes[0] ?? { width: 640, height: 480 })]) {
+    for (const target of PARTS.has('idle')
+      ? [...ids.map(chapter), bare(sizes[0] ?? { width: 640, height: 480 })]
+      : []) {
       const { context, page } = await openCold(browser, target);
       await settle([page]);
       idles.push([target.id ? `${target.id}, full page` : `${target.name} (floor)`, await measureIdle(page, [page])]);
       await context.close();
     }
-    for (const id of ids) {
+    for (const id of PARTS.has('idle') ? ids : []) {
       const context = await newContext(browser);
       const page = await context.newPage();
       await page.goto(`${base}__bench/host.html?src=${encodeURIComponent(`../?embed=1#/${id}?lang=en`)}`);
@@ -468,13 +473,13 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
       '| page | canvas | chapter mounted | first frame (any size) | first frame at full size | ÷ bare page | target ≤ 1.5 |',
       '|---|---|---:|---:|---:|---:|---|',
     );
-    for (const size of sizes) {
+    for (const size of PARTS.has('first') ? sizes : []) {
       const f = firsts.get(bare(size).name)!;
       out.push(
         `| ${bare(size).name} | ${size.width}×${size.height} | — | ${ms(median(f.draw), 0)} | ${ms(median(f.full), 0)} | 1.00 | |`,
       );
     }
-    for (const id of ids) {
+    for (const id of PARTS.has('first') ? ids : []) {
       const f = firsts.get(id)!;
       const canvas = canvases.get(id);
       if (!canvas) {
@@ -548,7 +553,8 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
   }
   const text = out.join('\n');
   console.log(`\n${text}\n`);
-  if (argv.includes('--write')) writeResults(text);
+  if (argv.includes('--write') && !ALL_PARTS) console.log('not written: BENCH_PARTS left measurements out');
+  else if (argv.includes('--write')) writeResults(text);
   return text;
 }
 

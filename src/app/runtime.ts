@@ -24,6 +24,7 @@ import { publishedState, rounded } from './publish';
 import { sameData } from './memo';
 import { ChapterPlayer, PLAY_SPEEDS, type PlaySpeed } from './player';
 import { nudged, pressParamPlay, runParamPlay, type ParamPlay, type ParamRange } from './play';
+import { createTexGate } from './texGate';
 
 /** What the shell gives a chapter it mounts. */
 export interface MountOptions {
@@ -123,6 +124,8 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   // For tools and tests, as data-state is: the views a link may name, primary first.
   root.dataset.views = views.map((v) => v.id).join(' ');
   const stage = root.querySelector<HTMLElement>('.chapter-stage')!;
+  // While something plays, the formulas are typeset a few times a second, and only those in sight (see texGate.ts).
+  const texGate = createTexGate(root, () => player.playing !== null);
 
   const draws: Redraw[] = [];
   const addDraw = (draw: Draw<State, unknown>, reads?: readonly string[]) =>
@@ -240,6 +243,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
 
   function redraw() {
     dirty = false;
+    texGate.frame(performance.now());
     const set = touched;
     touched = new Set();
     if (set?.size === 0) return;
@@ -481,6 +485,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       disposed = true;
       if (frame !== null) cancelAnimationFrame(frame);
       observer.disconnect();
+      texGate.dispose();
       document.removeEventListener('visibilitychange', onVisibility);
       for (const dispose of cleanups.reverse()) dispose();
       editListeners.clear();

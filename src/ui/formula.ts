@@ -6,6 +6,7 @@
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
 import { fmt } from './format';
+import { gateOf } from './texGates';
 
 /** How the app typesets (the tests typeset the same way, to assert what KaTeX makes of the TeX). */
 export const KATEX_OPTIONS = {
@@ -19,14 +20,24 @@ export const KATEX_OPTIONS = {
 /** The TeX each element shows now: typesetting the same formula again is skipped (redraws run on every change). */
 const shownTex = new WeakMap<HTMLElement, string>();
 
-/** Renders TeX into `target`, replacing what was there (nothing is done when it already shows this TeX). */
+/**
+ * Renders TeX into `target`, replacing what was there (nothing is done when it already shows this TeX). Under a
+ * gate, the typesetting may come later (see TexGate).
+ */
 export function renderTex(target: HTMLElement, tex: string, display = true): void {
   const key = `${display ? 'D' : 'I'}${tex}`;
-  if (shownTex.get(target) === key) return;
-  shownTex.set(target, key);
-  katex.render(tex, target, { ...KATEX_OPTIONS, displayMode: display });
-  // A wide formula scrolls sideways on a phone; keyboard users must be able to scroll it too.
-  if (display && !target.hasAttribute('tabindex')) target.tabIndex = 0;
+  const gate = gateOf(target);
+  if (shownTex.get(target) === key) {
+    gate?.drop(target);
+    return;
+  }
+  const typeset = () => {
+    shownTex.set(target, key);
+    katex.render(tex, target, { ...KATEX_OPTIONS, displayMode: display });
+    // A wide formula scrolls sideways on a phone; keyboard users must be able to scroll it too.
+    if (display && !target.hasAttribute('tabindex')) target.tabIndex = 0;
+  };
+  if (!gate || gate.admit(target, typeset)) typeset();
 }
 
 /**

@@ -7,7 +7,7 @@
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat, fmtVec } from '../../ui/format';
 import { renderTex } from '../../ui/formula';
-import { DEFAULT_R_ANGLE, type RotationKit, type RotationModel } from './model';
+import { DEFAULT_R_ANGLE, type RotationKit } from './model';
 import {
   Q_NAMES,
   R_NAMES,
@@ -22,51 +22,13 @@ import {
 
 const FIGURE = 'rotation-figure';
 const formula = (name: string) => el('div', { className: 'formula', 'data-formula': name });
-/** While θ plays, the formulas in sight are typeset at most this often: typesetting is by far the costliest redraw. */
-const PLAYING_TYPESET_MS = 500;
-
-/** Says whether a figure redraws for this model. */
-type Redraws = (model: RotationModel, figure: HTMLElement) => boolean;
-
-/**
- * The figures always redraw, except while an animation plays: then only those in sight do, every
- * PLAYING_TYPESET_MS (all of them in the same redraw, so that their numbers agree). The last step of an
- * animation comes with nothing playing, so every figure ends on the final numbers.
- */
-function figureGate(kit: RotationKit): { redraws: Redraws; watch(figure: HTMLElement): void } {
-  const inSight = new Set<Element>();
-  const observer = new IntersectionObserver((entries) => {
-    for (const entry of entries) {
-      if (entry.isIntersecting) inSight.add(entry.target);
-      else inSight.delete(entry.target);
-    }
-  });
-  kit.cleanup(() => observer.disconnect());
-  let drawnFor: RotationModel | null = null;
-  let drawnAt = -Infinity;
-  return {
-    watch: (figure) => observer.observe(figure),
-    redraws(model, figure) {
-      if (kit.player.playing === null) return true;
-      if (!inSight.has(figure)) return false;
-      if (model === drawnFor) return true;
-      const now = performance.now();
-      if (now - drawnAt < PLAYING_TYPESET_MS) return false;
-      drawnFor = model;
-      drawnAt = now;
-      return true;
-    },
-  };
-}
-
-/** The four figures, sharing one gate for their redraws while an animation plays. */
+/** The four figures. */
 export function figures(kit: RotationKit): void {
-  const gate = figureGate(kit);
-  for (const figure of [qFigure, productFigure, composeFigure, coverFigure]) gate.watch(figure(kit, gate.redraws));
+  for (const figure of [qFigure, productFigure, composeFigure, coverFigure]) figure(kit);
 }
 
 /** From (u, θ) to q, with the half angle. */
-function qFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
+function qFigure(kit: RotationKit): HTMLElement {
   const { t } = kit;
   return kit.section(
     'figures',
@@ -75,7 +37,7 @@ function qFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
       const tex = formula('q');
       root.append(el('p', { className: 'rotation-text', text: t('rotation.q.lead') }), tex);
       return (model) => {
-        if (redraws(model, root)) renderTex(tex, rotationTex(model.rotation, Q_NAMES));
+        renderTex(tex, rotationTex(model.rotation, Q_NAMES));
       };
     },
     { view: 'qdef', className: FIGURE },
@@ -83,7 +45,7 @@ function qFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
 }
 
 /** p as (p, 0), q p, q*, and (q p) q* with the rotated vector marked. */
-function productFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
+function productFigure(kit: RotationKit): HTMLElement {
   const { t } = kit;
   return kit.section(
     'figures',
@@ -94,7 +56,6 @@ function productFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
       const onAxis = el('p', { className: 'hint', text: t('rotation.product.onAxis') });
       root.append(el('p', { className: 'rotation-text', text: t('rotation.product.lead') }), tex, real, onAxis);
       return (model) => {
-        if (!redraws(model, root)) return;
         renderTex(tex, productTex(model));
         real.textContent = t('rotation.product.real', {
           w: fmt(model.product.result.w),
@@ -108,7 +69,7 @@ function productFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
 }
 
 /** r after q: r, rq and q* r* = (rq)*, the lecture's three lines, and with order qr the two products side by side. */
-function composeFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
+function composeFigure(kit: RotationKit): HTMLElement {
   const { t } = kit;
   return kit.section(
     'figures',
@@ -146,7 +107,6 @@ function composeFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
       root.append(none, body);
       let tableShown = '';
       return (model, state) => {
-        if (!redraws(model, root)) return;
         const second = model.second;
         none.hidden = second !== null;
         body.hidden = second === null;
@@ -202,7 +162,7 @@ function composeFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
 }
 
 /** (u, θ) and (−u, −θ) give one q; q and −q one rotation; a full turn further gives −q; q read back. */
-function coverFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
+function coverFigure(kit: RotationKit): HTMLElement {
   const { t } = kit;
   return kit.section(
     'figures',
@@ -223,7 +183,6 @@ function coverFigure(kit: RotationKit, redraws: Redraws): HTMLElement {
         readBack,
       );
       return (model) => {
-        if (!redraws(model, root)) return;
         const { cover } = model;
         renderTex(flip, flipTex(cover));
         renderTex(neg, negTex(cover));
