@@ -179,9 +179,16 @@ for (const id of CHAPTER_IDS) {
             canvases: document.querySelectorAll('canvas').length,
           };
         });
+      // Only the language shown is fetched: an English page carries no Korean sentence, and the other way round.
+      const textChunks: string[] = [];
+      page.on('request', (request) => {
+        const name = /\/(text\.(?:en|ko))-[\w-]+\.js$/.exec(request.url())?.[1];
+        if (name) textChunks.push(name);
+      });
       await test.step('loads clean and idles', async () => {
         await open(page, page0);
         await expect(page.locator(`.chapter-${id}`)).toBeVisible();
+        expect(textChunks, 'text chunks fetched in English').toEqual(['text.en']);
         await expect
           .poll(() => countAnimationFrames(page, 1000), { timeout: 20_000, message: 'frames in 1 s once settled' })
           .toBe(0);
@@ -213,6 +220,7 @@ for (const id of CHAPTER_IDS) {
         await page.evaluate((hash) => (location.hash = hash), `#/${id}?lang=ko`);
         await page.locator(`html[lang="ko"] .chapter-${id}[data-state]`).waitFor();
         await page.evaluate(() => window.scrollTo(0, 0));
+        expect(textChunks, 'text chunks fetched, then in Korean').toEqual(['text.en', 'text.ko']);
         expect(await englishSentences(page)).toEqual([]);
         expect(await seriousAxeViolations(page)).toEqual([]);
       });

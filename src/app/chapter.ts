@@ -18,6 +18,11 @@ import type { CodeSample } from '../ui/codeLens';
 
 /** A chapter's text in one language: every key of its English file. */
 export type Texts<K extends string> = { readonly [P in K]: string };
+/**
+ * A chapter's texts in one language, as a loader (`() => import('./text.ko')`): the shell fetches only the
+ * language it shows, so that a page never carries the other language's sentences.
+ */
+export type TextsLoader<K extends string> = () => Promise<{ readonly default: Texts<K> }>;
 
 /** What a chapter lists in the table of contents (src/chapters/<id>/meta.ts). */
 export interface ChapterMeta {
@@ -217,7 +222,7 @@ export interface Chapter<
   L extends object = object,
 > {
   readonly params: Ps;
-  readonly texts: { readonly en: Texts<K>; readonly ko: Texts<K> };
+  readonly texts: { readonly en: TextsLoader<K>; readonly ko: TextsLoader<K> };
   /** Paragraphs under the title. */
   readonly intro: readonly NoInfer<K>[];
   /** Paragraphs below the chapter (not in embed mode), under "What to look for" or `proseHeading`. */

@@ -9,7 +9,7 @@
  * → the draws that read a key set since the last frame → data-state (when it
  * says something new). What the player plays is in the state too (`playing`).
  */
-import { translator, type Lang } from '../i18n';
+import { translatorWith, type Lang } from '../i18n';
 import { el } from '../ui/dom';
 import { createLayout, panelSection } from '../ui/layout';
 import { createSegmented } from '../ui/segmented';
@@ -33,6 +33,8 @@ export interface MountOptions {
   /** The state parsed from the URL (with `view`), validated by `chapterParams`. */
   readonly state: Readonly<Record<string, unknown>>;
   readonly lang: Lang;
+  /** The chapter's texts in `lang` (`loadTexts`). */
+  readonly texts: Readonly<Record<string, string>>;
   readonly embed: boolean;
   readonly present: boolean;
   readonly play: boolean;
@@ -74,6 +76,11 @@ export interface MountedChapter {
   dispose(): void;
 }
 
+/** The chapter's texts in `lang`: only that language's file is fetched. */
+export async function loadTexts(chapter: Chapter, lang: Lang): Promise<Readonly<Record<string, string>>> {
+  return (await chapter.texts[lang]()).default;
+}
+
 /** The chapter's URL parameters, with `view` when it declares more than one view (first one by default). */
 export function chapterParams(chapter: Chapter): readonly ParamSpec[] {
   const ids = chapter.views.map((v) => v.id);
@@ -96,7 +103,7 @@ interface Redraw {
 
 export function mountChapter(chapter: Chapter, host: HTMLElement, options: MountOptions): MountedChapter {
   const { embed, reducedMotion } = options;
-  const t = translator(options.lang, chapter.texts);
+  const t = translatorWith(options.lang, options.texts);
   const specs = chapterParams(chapter);
   const urlKeys = new Set(specs.map((s) => s.key));
   const views = chapter.views as readonly ViewDef<State, string>[];

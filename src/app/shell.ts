@@ -11,7 +11,7 @@ import { CHAPTERS, findChapter } from './catalog';
 import type { Chapter } from './chapter';
 import { boolParam, enumParam, parseParams, serializeParams, type Notice, type ParamSpec } from './params';
 import { thumbnailPath } from './registry';
-import { chapterParams, mountChapter } from './runtime';
+import { chapterParams, loadTexts, mountChapter } from './runtime';
 import { createRendererHost, provideRendererHost } from '../scene/rendererHost';
 import { buildHash, commonPairs, parseRoute, shownChapterId, type Route } from './route';
 import { throttle } from './throttle';
@@ -82,8 +82,10 @@ export function startShell(root: HTMLElement): void {
     if (entry.meta.kind !== '3d') rendererHost.release();
     main.append(el('p', { className: 'loading', text: t('loading') }));
     let chapter: Chapter;
+    let texts: Readonly<Record<string, string>>;
     try {
       chapter = await entry.load();
+      texts = await loadTexts(chapter, lang);
     } catch {
       if (thisRender !== generation) return;
       clear(main);
@@ -135,6 +137,7 @@ export function startShell(root: HTMLElement): void {
       title: entry.meta.title[lang],
       state,
       lang,
+      texts,
       embed,
       present,
       play,

@@ -37,10 +37,15 @@ export function translator<K extends string = never>(
   lang: Lang,
   texts?: { readonly en: Readonly<Record<K, string>>; readonly ko: Readonly<Record<K, string>> },
 ): Translate<K> {
-  const own: Readonly<Record<string, string>> | undefined = texts?.[lang];
+  return translatorWith<K>(lang, texts?.[lang]);
+}
+
+/** As `translator`, with the texts of `lang` alone (a chapter's, loaded for the language shown). */
+export function translatorWith<K extends string = never>(lang: Lang, own?: Readonly<Record<K, string>>): Translate<K> {
+  const mine: Readonly<Record<string, string>> | undefined = own;
   const shell = SHELL[lang];
   return (key, vars) => {
-    const text = own?.[key] ?? shell[key] ?? key;
+    const text = mine?.[key] ?? shell[key] ?? key;
     if (!vars) return text;
     return text.replace(/\{(\w+)\}/g, (whole, name: string) => (name in vars ? String(vars[name]) : whole));
   };

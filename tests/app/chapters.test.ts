@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { CHAPTERS } from '../../src/app/catalog';
 import { parseParams, serializeParams, type ParamSpec } from '../../src/app/params';
 import { CHAPTER_IDS } from '../../src/app/registry';
-import { chapterParams } from '../../src/app/runtime';
+import { chapterParams, loadTexts } from '../../src/app/runtime';
 import { loadChapter } from '../code/chapter';
 
 const folders = (glob: Record<string, unknown>) =>
@@ -123,8 +123,9 @@ describe.each(CHAPTER_IDS)('chapter %s', (id) => {
     const keys = chapterParams(c).map((s) => s.key);
     expect(new Set(keys).size, `parameter keys ${keys.join(', ')}`).toBe(keys.length);
     for (const key of keys) expect(['embed', 'lang', 'play', 'present'], `${key} is the shell's`).not.toContain(key);
+    const en = await loadTexts(c, 'en');
     for (const key of [...c.intro, ...c.prose, ...(c.proseHeading ? [c.proseHeading] : [])])
-      expect(c.texts.en, key).toHaveProperty(key);
+      expect(en, key).toHaveProperty(key);
   });
 
   it('parses every hostile value of every parameter into a usable state, with a notice, and never throws', async () => {

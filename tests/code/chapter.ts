@@ -2,13 +2,21 @@
 import { CHAPTERS } from '../../src/app/catalog';
 import type { Chapter } from '../../src/app/chapter';
 import { parseParams } from '../../src/app/params';
-import { chapterParams } from '../../src/app/runtime';
+import { chapterParams, loadTexts } from '../../src/app/runtime';
 import type { CodeSample } from '../../src/ui/codeLens';
 
 const loaded = new Map<string, Chapter>();
 export async function loadChapter(id: string): Promise<Chapter> {
   if (!loaded.has(id)) loaded.set(id, await CHAPTERS.find((entry) => entry.id === id)!.load());
   return loaded.get(id)!;
+}
+
+/** The chapter's texts in both languages (the app loads only the one it shows). */
+export async function chapterTexts(
+  id: string,
+): Promise<{ readonly en: Readonly<Record<string, string>>; readonly ko: Readonly<Record<string, string>> }> {
+  const chapter = await loadChapter(id);
+  return { en: await loadTexts(chapter, 'en'), ko: await loadTexts(chapter, 'ko') };
 }
 
 export interface ChapterCode<S, M> {

@@ -13,7 +13,7 @@ import { shellKo } from '../../src/i18n/shell.ko';
 import { translator } from '../../src/i18n';
 import { parseParams } from '../../src/app/params';
 import { chapterParams } from '../../src/app/runtime';
-import { chapterCode, loadChapter } from './chapter';
+import { chapterCode, chapterTexts, loadChapter } from './chapter';
 import { englishText, runUnity, vecOf } from './engines';
 import { expectVec } from './helpers';
 
@@ -47,7 +47,7 @@ describe('numbers in code', () => {
 
 describe('comments', () => {
   it('are written in the page’s language, from the chapter’s own texts or the shell’s', async () => {
-    const { texts } = await loadChapter('rotation');
+    const texts = await chapterTexts('rotation');
     const text = [comment('rotation.code.rq'), comment('code.unity.mirror'), 'const x = 1;'];
     expect(renderCode(text, translator('en', texts))).toBe(
       `// rq: turned by q first, then by r.\n// ${shellEn['code.unity.mirror']}\nconst x = 1;`,
@@ -84,8 +84,7 @@ describe('comments', () => {
       pipeline: ['interp=squad&t=0.3'],
     };
     for (const id of CHAPTER_IDS) {
-      const { texts } = await loadChapter(id);
-      const ko = translator('ko', texts);
+      const ko = translator('ko', await chapterTexts(id));
       for (const query of queries[id] ?? ['']) {
         const { sample } = await chapterCode(id, query);
         for (const text of [sample.three, sample.unity]) {

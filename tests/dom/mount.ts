@@ -5,8 +5,8 @@
  */
 import { afterEach, vi } from 'vitest';
 import { parseParams, type Notice } from '../../src/app/params';
-import { chapterParams, mountChapter, type MountedChapter } from '../../src/app/runtime';
-import { translator, type Lang, type Translate } from '../../src/i18n';
+import { chapterParams, loadTexts, mountChapter, type MountedChapter } from '../../src/app/runtime';
+import { translatorWith, type Lang, type Translate } from '../../src/i18n';
 import { loadChapter } from '../code/chapter';
 
 export interface TestMount {
@@ -54,6 +54,7 @@ export async function mountForTest(
   // when the page opens (the runtime runs the player's frames, and play=1, only while its view is seen).
   window.IntersectionObserver = OnScreen as unknown as typeof IntersectionObserver;
   const chapter = await loadChapter(chapterId);
+  const texts = await loadTexts(chapter, lang);
   const parsed = parseParams(chapterParams(chapter), new URLSearchParams(query));
   const host = document.createElement('main');
   document.body.append(host);
@@ -63,6 +64,7 @@ export async function mountForTest(
     title: chapterId,
     state: parsed.state,
     lang,
+    texts,
     embed,
     present,
     play,
@@ -83,7 +85,7 @@ export async function mountForTest(
     root: mounted.root,
     notices: parsed.notices,
     changes,
-    text: translator(lang, chapter.texts),
+    text: translatorWith(lang, texts),
     async state<T>() {
       await frame();
       return JSON.parse(mounted.root.dataset.state ?? 'null') as T;

@@ -22,12 +22,14 @@ interface Counts {
   any: number;
 }
 
+const EN = { 'test.play': 'Play', 'test.pause': 'Pause' };
+
 function testChapter(counts: Counts) {
   return defineChapter({
     params,
     texts: {
-      en: { 'test.play': 'Play', 'test.pause': 'Pause' },
-      ko: { 'test.play': '재생', 'test.pause': '일시 정지' },
+      en: () => Promise.resolve({ default: EN }),
+      ko: () => Promise.resolve({ default: { 'test.play': '재생', 'test.pause': '일시 정지' } }),
     },
     intro: [],
     prose: [],
@@ -62,6 +64,7 @@ function mount(counts: Counts) {
     title: 'test',
     state: { t: 0, n: 3 },
     lang: 'en',
+    texts: EN,
     embed: false,
     present: false,
     play: false,

@@ -14,13 +14,11 @@ import { createCycleFigure } from './cycle';
 import { checksFigure, matricesFigure, productFigure } from './figures';
 import { algebraModel, params, signedUnit } from './model';
 import { operandsSection, tableSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['algebra.intro1', 'algebra.intro2'],
   prose: ['algebra.prose1', 'algebra.prose2', 'algebra.prose3'],
   views: [

@@ -12,13 +12,11 @@ import { bridgeFigure, computeFigure, trianglesFigure } from './figures';
 import { complexLocal, complexModel, params, play, pointFromDrag, publishComplex, qFromDrag } from './model';
 import { createPlane } from './plane';
 import { constructionSection, pointSection, turnSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['complex.intro1', 'complex.intro2'],
   prose: ['complex.prose1', 'complex.prose2', 'complex.prose3'],
   local: complexLocal,

@@ -17,8 +17,6 @@ import { formulasSection, plotsSection } from './figures';
 import { METHODS, eulerInterpolationModel, params, play, type EulerInterpolationModel, type Method } from './model';
 import { createEulerInterpolationScene, type MethodView } from './scene';
 import { keySection, methodSection, readoutSection, tSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 /** What `data-state` carries beside the state: every number the page shows for each method (rounded as shown). */
@@ -48,7 +46,7 @@ function publish(model: EulerInterpolationModel) {
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['euler-interpolation.intro1', 'euler-interpolation.intro2'],
   prose: [
     'euler-interpolation.prose1',

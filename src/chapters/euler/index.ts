@@ -11,13 +11,11 @@ import { eulerLocal, eulerModel, params } from './model';
 import { createEulerScene } from './scene';
 import { angleSection, compareSection, matrixSection, orderSection, stepSection, viewSection } from './sections';
 import { goToStep, playSteps } from './steps';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['euler.intro1', 'euler.intro2'],
   prose: ['euler.prose1', 'euler.prose2', 'euler.prose3'],
   local: eulerLocal,

@@ -25,13 +25,11 @@ import {
   sceneDraw,
   slerpSection,
 } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['gimbal.intro1', 'gimbal.intro2'],
   proseHeading: 'gimbal.prose.heading',
   prose: ['gimbal.prose1', 'gimbal.prose2', 'gimbal.prose3', 'gimbal.prose4'],

@@ -13,13 +13,11 @@ import { keyPatch } from '../../app/track';
 import { keyframes2dModel, keysSpec, params, play, publishKeyframes2d } from './model';
 import { createPlaneFigure } from './plane';
 import { formulaSection, framesSection, keysSection, timeSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['keyframes-2d.intro1', 'keyframes-2d.intro2'],
   prose: ['keyframes-2d.prose1', 'keyframes-2d.prose2', 'keyframes-2d.prose3'],
   views: [{ id: 'plane', label: (t) => t('keyframes-2d.view.plane') }],

@@ -11,13 +11,11 @@ import { createKeyTimeline, trackMarks } from '../../ui/timeline';
 import { keyframes3dModel, params, play, publishKeyframes3d } from './model';
 import { createKeyframes3dScene } from './scene';
 import { formulaSection, graphsSection, keysSection, orderSection, samplingSection, timeSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['keyframes-3d.intro1', 'keyframes-3d.intro2'],
   prose: ['keyframes-3d.prose1', 'keyframes-3d.prose2', 'keyframes-3d.prose3'],
   views: [

@@ -15,13 +15,11 @@ import { linkPatch, matrixLocal, matrixModel, params } from './model';
 import { createMatrixScene } from './scene';
 import { examplesSection, linkNotice, rotationSection, typedMatrixSection } from './sections';
 import { sweepFigure } from './sweep';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['matrix.intro1', 'matrix.intro2'],
   prose: ['matrix.prose1', 'matrix.prose2', 'matrix.prose3'],
   local: matrixLocal,

@@ -15,13 +15,11 @@ import { keyPatch, subscripted } from '../../app/track';
 import { keysSpec, params, pipelineModel, play, publishPipeline } from './model';
 import { createPipelineScene } from './scene';
 import { compareSection, interpolationSection, keyValues, keysSection, stepsSection, timeSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['pipeline.intro1', 'pipeline.intro2'],
   prose: ['pipeline.prose1', 'pipeline.prose2', 'pipeline.prose3'],
   views: [

@@ -17,13 +17,11 @@ import { draggedAxis, params, publishRotation, rotationModel } from './model';
 import { playSweep } from './play';
 import { createRotationScene } from './scene';
 import { axisSection, secondSection, stageDraw, turnSection, vectorSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['rotation.intro1', 'rotation.intro2'],
   prose: ['rotation.prose1', 'rotation.prose2', 'rotation.prose3', 'rotation.prose4'],
   views: [

@@ -16,14 +16,12 @@ import { nearSection, proofSection, speedSection } from './figures';
 import { params, play, publishSlerp, slerpLocal, slerpModel } from './model';
 import { createSlerpScene } from './scene';
 import { keySection, projectionSection, shortSection, tSection } from './sections';
-import en from './text.en';
-import ko from './text.ko';
 import { warmupSection } from './warmup';
 import './style.css';
 
 export default defineChapter({
   params,
-  texts: { en, ko },
+  texts: { en: () => import('./text.en'), ko: () => import('./text.ko') },
   intro: ['slerp.intro1', 'slerp.intro2'],
   prose: ['slerp.prose1', 'slerp.prose2', 'slerp.prose3', 'slerp.prose4'],
   views: [
