@@ -24,6 +24,7 @@ import { ContextLease, RenderScheduler } from './scheduler';
 import { addLights } from './objects';
 import { holdTouchesTakenByHandles } from './touch';
 import { createCanvasContext } from './context';
+import { rendererHostFor } from './rendererHost';
 import { disposeTree } from './renderer';
 import { createResetButton } from './resetButton';
 import './viewport.css';
@@ -419,16 +420,25 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   for (const view of views) resizeObserver.observe(view.element);
 
   let onScreen = false;
+  let disposed = false;
   // Nothing is drawn while the view is scrolled away or the page hidden; what changed meanwhile is drawn on return.
   const updateActive = () => scheduler.setActive(onScreen && !document.hidden);
-  const intersection = new IntersectionObserver((entries) => {
-    onScreen = entries[entries.length - 1]!.isIntersecting;
+  const setOnScreen = (now: boolean) => {
+    const was = onScreen;
+    onScreen = now;
     updateActive();
     lease.setOnScreen(onScreen);
     // Whatever changed while the view was away is drawn once it is back.
-    if (onScreen) redrawView('all');
-  });
+    if (onScreen && !was) redrawView('all');
+  };
+  const intersection = new IntersectionObserver((entries) => setOnScreen(entries[entries.length - 1]!.isIntersecting));
   intersection.observe(element);
+  // A host's page (the full page) shows its chapter's view as it opens: the context is taken and the first frame
+  // drawn with the page's first layout, not a frame later when the observer first reports (it corrects this if the
+  // view is away). Once mounted: the element is in the host only then.
+  queueMicrotask(() => {
+    if (!onScreen && !disposed && rendererHostFor(element)) setOnScreen(true);
+  });
   const onVisibility = () => {
     updateActive();
     lease.setHidden(document.hidden);
@@ -457,6 +467,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       return frameCount;
     },
     dispose() {
+      disposed = true;
       lease.stop();
       scheduler.stop();
       resizeObserver.disconnect();
