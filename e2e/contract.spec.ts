@@ -99,7 +99,7 @@ for (const id of CHAPTER_IDS) {
     // One page for the whole contract that needs a browser (a fresh page costs seconds here): English at the page's
     // size, each view named by a link, Korean, the leak cycles at 320×240, then the embed from there. The typed
     // fields, the hostile URL and which regions a link marks are checked without a browser, in
-    // tests/dom/contract.test.ts; here: the console and the policy (the fixture), frames, axe, layout, leaks.
+    // tests/dom/contract.ts; here: the console and the policy (the fixture), frames, axe, layout, leaks.
     test(`loads clean and idles, and axe finds no serious violation; the full page shows every view for each view=, the named one scrolled into sight; in Korean, no English sentence is shown and axe finds no serious violation; ${LEAK_CYCLES} cycles of entering and leaving leave no WebGL context, observer or listener behind; embedded at 320×240, 640×400 and 1920×1080: no scrollbars, the primary view covers half the frame, the drawer makes room`, async ({
       page,
     }) => {

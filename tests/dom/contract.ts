@@ -1,9 +1,9 @@
-// @vitest-environment happy-dom
 /**
  * The chapter contract's DOM part, checked once for every chapter in the registry (e2e/contract.spec.ts keeps what
  * needs a browser): every typed field keeps each key typed through the next frame and a slider's field takes the
  * value; a hostile URL throws nothing, becomes no HTML and leaves nothing bad in the URL; a link naming a view other
- * than the primary one marks that view's regions on the full page.
+ * than the primary one marks that view's regions on the full page. Run in two files (contract-even, contract-odd), each
+ * half the chapters, so that the test workers share it.
  */
 import { afterEach, describe, expect, it } from 'vitest';
 import { CHAPTER_IDS } from '../../src/app/registry';
@@ -41,12 +41,17 @@ const HOSTILE_VALUES = [
 const LONG = 90_000;
 
 let mounted: TestMount | null = null;
-afterEach(() => {
-  mounted?.dispose();
-  mounted = null;
-});
 
-for (const id of CHAPTER_IDS) {
+/** The contract for the chapters of the registry whose index has the parity given (0: even, 1: odd). */
+export function describeContract(parity: 0 | 1): void {
+  afterEach(() => {
+    mounted?.dispose();
+    mounted = null;
+  });
+  for (const id of CHAPTER_IDS.filter((_, index) => index % 2 === parity)) describeChapter(id);
+}
+
+function describeChapter(id: string): void {
   describe(`contract: ${id} in a DOM`, () => {
     it(
       'every typed field keeps each key typed, and a slider’s field takes the value',
