@@ -21,7 +21,9 @@ const CHAPTER_VIEWS: [string, string][] = CHAPTER_METAS.map(({ id, meta }) => [
 async function settle(page: Page) {
   await page.waitForLoadState('networkidle');
   await page.waitForSelector('.chapter[data-state], .toc');
-  // Two animation frames so the on-demand render has drawn.
+  // Every formula typeset (those out of sight wait for the page to be idle), and two animation frames so that the
+  // on-demand render has drawn.
+  await page.waitForFunction(() => document.querySelector('[data-tex-pending]') === null);
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 }
 

@@ -8,7 +8,9 @@
  *   off the first frame's path) is typeset when it comes near, or once the page is idle with nothing playing, so
  *   that the whole page is soon complete for find-in-page, printing and screen readers.
  * - When the animation stops or is held on a frame, the formulas in sight are typeset with their last TeX at once:
- *   the page ends on the final numbers.
+ *   the page ends on the final numbers. Printing typesets them all first.
+ *
+ * A formula held back carries `data-tex-pending` (tools that capture the whole page wait for none).
  */
 import { addTexGate } from '../ui/texGates';
 
@@ -45,10 +47,18 @@ export function createTexGate(root: Element, playing: () => boolean): ChapterTex
   let openedAt = -Infinity;
   let idleHandle: number | null = null;
 
+  const hold = (target: HTMLElement, run: () => void) => {
+    held.set(target, run);
+    target.dataset.texPending = '';
+  };
   const typeset = (target: Element) => {
     const run = held.get(target);
     held.delete(target);
+    delete (target as HTMLElement).dataset.texPending;
     run?.();
+  };
+  const typesetAll = () => {
+    for (const target of [...held.keys()]) typeset(target);
   };
   const typesetInSight = () => {
     for (const target of [...held.keys()]) if (sight.get(target)) typeset(target);
@@ -57,7 +67,7 @@ export function createTexGate(root: Element, playing: () => boolean): ChapterTex
     if (idleHandle !== null || held.size === 0 || playing()) return;
     idleHandle = idle.request(() => {
       idleHandle = null;
-      if (!playing()) for (const target of [...held.keys()]) typeset(target);
+      if (!playing()) typesetAll();
     });
   };
   const observer = new IntersectionObserver(
@@ -77,14 +87,19 @@ export function createTexGate(root: Element, playing: () => boolean): ChapterTex
       if (!sight.has(target)) observer.observe(target);
       if (sight.get(target) === true && (open || !playing())) {
         held.delete(target);
+        delete target.dataset.texPending;
         return true;
       }
-      held.set(target, run);
+      hold(target, run);
       whenIdle();
       return false;
     },
-    drop: (target) => void held.delete(target),
+    drop(target) {
+      held.delete(target);
+      delete target.dataset.texPending;
+    },
   });
+  window.addEventListener('beforeprint', typesetAll);
 
   return {
     frame(now) {
@@ -100,6 +115,7 @@ export function createTexGate(root: Element, playing: () => boolean): ChapterTex
     },
     dispose() {
       remove();
+      window.removeEventListener('beforeprint', typesetAll);
       observer.disconnect();
       if (idleHandle !== null) idle.cancel(idleHandle);
       held.clear();

@@ -134,6 +134,19 @@ describe('the formulas’ gate', () => {
     expect(shown(away)).toBe('5');
   });
 
+  it('marks a formula held back with data-tex-pending, and printing typesets every one first', () => {
+    const a = formula();
+    const b = formula();
+    renderTex(a, '1');
+    renderTex(b, '2');
+    Sight.current!.report(a, false);
+    Sight.current!.report(b, false);
+    expect([a.hasAttribute('data-tex-pending'), b.hasAttribute('data-tex-pending')]).toEqual([true, true]);
+    window.dispatchEvent(new Event('beforeprint'));
+    expect([shown(a), shown(b)]).toEqual(['1', '2']);
+    expect(root.querySelectorAll('[data-tex-pending]')).toHaveLength(0);
+  });
+
   it('drops what it held when the formula is given the TeX it already shows', () => {
     const a = formula();
     renderTex(a, '1');
