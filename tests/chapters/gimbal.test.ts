@@ -360,9 +360,9 @@ describe('the quaternion path', () => {
     const q = orientationQuat({ x: 10, y: 20, z: 30 }, 'ZXY');
     const r = readBack(q, 'ZXY');
     expect(r.gimbalLock).toBe(false);
-    expect(r.angles.x).toBeCloseTo(10, 9);
-    expect(r.angles.y).toBeCloseTo(20, 9);
-    expect(r.angles.z).toBeCloseTo(30, 9);
+    expect(r.anglesDeg.x).toBeCloseTo(10, 9);
+    expect(r.anglesDeg.y).toBeCloseTo(20, 9);
+    expect(r.anglesDeg.z).toBeCloseTo(30, 9);
   });
 });
 
@@ -370,7 +370,7 @@ describe('drag to turn', () => {
   it('turns the pose about a world axis and reads the angles back to 0.01°', () => {
     const start = orientationQuat({ x: 0, y: 0, z: 0 }, 'XYZ');
     const turned = dragTurn(start, { x: 0, y: 2, z: 0 }, degToRad(40), 'XYZ')!;
-    expect(turned.angles).toEqual({ x: 0, y: 40, z: 0 });
+    expect(turned.anglesDeg).toEqual({ x: 0, y: 40, z: 0 });
     expect(dragTurn(start, { x: 0, y: 0, z: 0 }, 1, 'XYZ')).toBeNull();
     expect(dragTurn(start, { x: 1, y: 0, z: 0 }, 0, 'XYZ')).toBeNull();
   });
@@ -381,7 +381,7 @@ describe('drag to turn', () => {
         const start = orientationQuat({ x, y, z }, order);
         const turned = dragTurn(start, { x: 0.3, y: -0.5, z: 0.8 }, angle, order);
         if (!turned) return;
-        expect(angleBetween(orientationQuat(turned.angles, order), turned.q)).toBeLessThan(1e-3);
+        expect(angleBetween(orientationQuat(turned.anglesDeg, order), turned.q)).toBeLessThan(1e-3);
       }),
       RUNS,
     );
@@ -435,13 +435,13 @@ describe('the chapter model', () => {
   it('with the quaternion driving, the rig shows the angles read back from the slerp at t', () => {
     const model = gimbalModel(state({ drive: 'quat', t: 0.49 }));
     expectQuatClose(model.quat, pathAt(slerpPath({ x: 30, y: 90, z: 20 }, 'XYZ'), 0.49));
-    expect(model.shown).toEqual(model.readBack.angles);
+    expect(model.shown).toEqual(model.readBack.anglesDeg);
     expect(model.shown.x).toBeCloseTo(120, 9);
     expect(model.shown.y).toBeCloseTo(89.1, 9);
     expect(model.shown.z).toBeCloseTo(-70, 9);
     expect(model.status.state).toBe('near');
     // The sliders' angles stay the slerp's pose at t = 0.5.
-    expect(model.angles).toEqual({ x: 30, y: 90, z: 20 });
+    expect(model.anglesDeg).toEqual({ x: 30, y: 90, z: 20 });
   });
 
   it('keeps the path and its samples while only t changes (the slerp plays without resampling)', () => {

@@ -28,15 +28,15 @@ describe('the in-between at t', () => {
     // Three evenly spaced keys: t = 0.25 is u = ½ of the segment k₀ → k₁.
     const model = keyframes2dModel(state({ t: 0.25 }));
     expect(model.segment).toEqual({ index: 0, u: 0.5 });
-    expect(model.now).toEqual({ x: -4, y: -0.5, angle: 45 });
+    expect(model.now).toEqual({ x: -4, y: -0.5, angleDeg: 45 });
     // The second segment, from 90° to −45°, halfway at t = 0.75.
-    expect(keyframes2dModel(state({ t: 0.75 })).now.angle).toBe(22.5);
+    expect(keyframes2dModel(state({ t: 0.75 })).now.angleDeg).toBe(22.5);
   });
 
   it('takes u from the key times: t = 0.625 between keys at 0.25 and 1 is u = ½', () => {
     const model = keyframes2dModel(state({ times: [0, 0.25, 1], t: 0.625 }));
     expect(model.segment).toEqual({ index: 1, u: 0.5 });
-    expect(model.now.angle).toBe(22.5);
+    expect(model.now.angleDeg).toBe(22.5);
   });
 
   it('reads t as the URL writes it: 0.3333 is the key at 1/3', () => {
@@ -50,7 +50,7 @@ describe('the in-between at t', () => {
       t: 0.3333,
     });
     expect(keyframes2dModel(four).segment).toEqual({ index: 1, u: 0 });
-    expect(keyframes2dModel(four).now).toEqual({ x: 3, y: 0, angle: 30 });
+    expect(keyframes2dModel(four).now).toEqual({ x: 3, y: 0, angleDeg: 30 });
     expect(trackTime([0, 1 / 3, 1], 0.33335)).toBe(1 / 3);
     expect(trackTime([0, 1 / 3, 1], 0.3334)).toBe(0.3334);
   });
@@ -71,13 +71,15 @@ describe('the in-between at t', () => {
         const { index, u } = model.segment;
         const a = model.keys[index]!,
           b = model.keys[index + 1]!;
-        expect(model.now.angle).toBeCloseTo((1 - u) * a.angle + u * b.angle, 9);
+        expect(model.now.angleDeg).toBeCloseTo((1 - u) * a.angleDeg + u * b.angleDeg, 9);
         const sampled = sampleChannels(
           { times: model.times, keys: DEFAULTS.keys, interpolation: 'linear' },
           trackTime(model.times, t),
         );
         expect(
-          [model.now.x, model.now.y, model.now.angle].map((v, c) => v - sampled[c]!).every((d) => Math.abs(d) < 1e-9),
+          [model.now.x, model.now.y, model.now.angleDeg]
+            .map((v, c) => v - sampled[c]!)
+            .every((d) => Math.abs(d) < 1e-9),
         ).toBe(true);
       }),
     );
@@ -116,7 +118,7 @@ describe('track edits', () => {
   it('add a key at t with the value there, so the motion stays; it becomes the chosen key', () => {
     const s = state({ t: 0.25 });
     const model = keyframes2dModel(s);
-    const patch = addKeyPatch(s, [model.now.x, model.now.y, model.now.angle], keysSpec)!;
+    const patch = addKeyPatch(s, [model.now.x, model.now.y, model.now.angleDeg], keysSpec)!;
     expect(patch).toEqual({
       keys: [
         [-7, -4, 0],

@@ -49,12 +49,12 @@ describe('keyframes-2d', () => {
       const { model, sample } = await chapterCode<unknown, Keyframes2dModel>('keyframes-2d', query);
       const three = runThree(sample.three);
       expectNumbersClose(v2(three.p), [model.now.x, model.now.y]);
-      expect(Math.abs((three.theta as number) - model.now.angle)).toBeLessThan(1e-6);
-      expectQuat(quatOf(three.rotation), fromAxisAngle(Z, degToRad(model.now.angle)));
+      expect(Math.abs((three.theta as number) - model.now.angleDeg)).toBeLessThan(1e-6);
+      expectQuat(quatOf(three.rotation), fromAxisAngle(Z, degToRad(model.now.angleDeg)));
       const unity = runUnity(sample.unity);
       expectNumbersClose(v2(unity.p), [model.now.x, model.now.y]);
       expectVec(vecOf(unity.position), unityVector({ x: model.now.x, y: model.now.y, z: 0 }));
-      expectQuat(quatOf(unity.rotation), unityQuat(fromAxisAngle(Z, degToRad(model.now.angle))));
+      expectQuat(quatOf(unity.rotation), unityQuat(fromAxisAngle(Z, degToRad(model.now.angleDeg))));
     }
   });
 });
@@ -256,7 +256,7 @@ describe('gimbal', () => {
       const { model, sample } = await chapterCode<unknown, GimbalModel>('gimbal', query);
       const three = runThree(sample.three);
       expectSameRotation(quatOf(three.q), model.quat);
-      const back = model.readBack.angles;
+      const back = model.readBack.anglesDeg;
       const degrees = three.degrees as number[];
       // As the page shows them (2 decimals); in gimbal lock three.js's asin(m₁₃) turns the 1e-10 of a written
       // number into ~1e-5 rad of the middle angle, still far inside those decimals, so the close check is for the rest.

@@ -12,7 +12,7 @@ import type { CodeSample } from '../../ui/codeLens';
 import type { EulerModel, EulerState } from './model';
 
 export function eulerCode(model: EulerModel, state: EulerState): CodeSample {
-  const { angles } = model;
+  const { anglesDeg } = model;
   const compareNote = comment('euler.code.compare', { order: state.compare, product: matrixProduct(state.compare) });
   return {
     three: [
@@ -20,19 +20,19 @@ export function eulerCode(model: EulerModel, state: EulerState): CodeSample {
       '',
       THREE_DEG,
       threeOrderNote(state.order),
-      `const euler = ${jsEuler(angles, state.order)};`,
+      `const euler = ${jsEuler(anglesDeg, state.order)};`,
       'const matrix = new THREE.Matrix4().makeRotationFromEuler(euler);',
       compareNote,
-      `const compare = ${jsEuler(angles, state.compare)};`,
+      `const compare = ${jsEuler(anglesDeg, state.compare)};`,
       'const compareMatrix = new THREE.Matrix4().makeRotationFromEuler(compare);',
     ],
     unity: [
       UNITY_MIRROR_ANGLES,
       unityOrderNote(state.order),
-      csEulerDeclaration('rotation', angles, state.order),
+      csEulerDeclaration('rotation', anglesDeg, state.order),
       'Matrix4x4 matrix = Matrix4x4.Rotate(rotation);',
       compareNote,
-      csEulerDeclaration('compare', angles, state.compare),
+      csEulerDeclaration('compare', anglesDeg, state.compare),
       'Matrix4x4 compareMatrix = Matrix4x4.Rotate(compare);',
     ],
   };

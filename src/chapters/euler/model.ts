@@ -90,7 +90,7 @@ export function orientation(anglesDeg: EulerAngles, order: EulerOrder): Mat3 {
 }
 
 export interface EulerModel {
-  readonly angles: EulerAngles;
+  readonly anglesDeg: EulerAngles;
   /** The teapot's pose now (part way through a rotation while stepping). */
   readonly pose: Mat3;
   /** Faint copies at the poses passed on the way. */
@@ -115,7 +115,7 @@ export function eulerModel(state: EulerState): EulerModel {
   const matrix = orientation(anglesDeg, state.order);
   const compareMatrix = orientation(anglesDeg, state.compare);
   return {
-    angles: anglesDeg,
+    anglesDeg,
     pose: poseAfter(anglesDeg, state.order, completed, progress - completed),
     ghosts,
     matrix,

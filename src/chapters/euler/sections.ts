@@ -92,7 +92,7 @@ export function stepSection(kit: EulerKit): void {
         const axis = model.sequence[state.step - 1]!;
         const extrinsic = isExtrinsic(state.order);
         const label = extrinsic ? axis : axis.toUpperCase() + ['', '′', '″'][state.step - 1];
-        const angle = fmtDeg(model.angles[axis]);
+        const angle = fmtDeg(model.anglesDeg[axis]);
         status.textContent = t(extrinsic ? 'euler.step.world' : 'euler.step.body', {
           n: state.step,
           axis: label,

@@ -46,7 +46,7 @@ export default defineChapter({
     // Dragging the quaternion view turns the pose shown; the Euler angles read back from it then drive.
     const scene = createGimbalScene(kit.t, (axis, angle) => {
       const turned = dragTurn(kit.model.quat, axis, angle, kit.state.order);
-      if (turned) kit.input({ ...turned.angles, drive: 'euler' });
+      if (turned) kit.input({ ...turned.anglesDeg, drive: 'euler' });
     });
     kit.view({ element: scene.element, regions: scene.regions, dispose: () => scene.dispose() });
     sceneDraw(kit, scene);

@@ -77,7 +77,7 @@ export const lockCombination = (order: EulerOrder, sign: 1 | -1): LockCombinatio
 /** Everything the chapter shows, from its state (see gimbalModel). */
 export interface GimbalModel {
   /** The sliders' angles (degrees); the slerp's pose at t = 0.5 when the quaternion drives. */
-  readonly angles: EulerAngles;
+  readonly anglesDeg: EulerAngles;
   /** The angles the rig shows: the sliders', or those read back from the quaternion when it drives. */
   readonly shown: EulerAngles;
   /** The factor axes, outermost ring first: left, middle (the one that locks), right. */
@@ -108,7 +108,7 @@ export interface GimbalModel {
   readonly trace: readonly Vec3[];
   readonly largestStep: { readonly euler: number; readonly quaternion: number };
   /** The Euler angles read back from the pose shown (quatToEuler). */
-  readonly readBack: { readonly angles: EulerAngles; readonly gimbalLock: boolean };
+  readonly readBack: { readonly anglesDeg: EulerAngles; readonly gimbalLock: boolean };
 }
 
 interface PathParts {
@@ -143,11 +143,11 @@ export function gimbalModel(state: GimbalState): GimbalModel {
   const { path, samples, trace, largestStep: steps } = pathParts(anglesDeg, order);
   const quat = state.drive === 'quat' ? pathAt(path, state.t) : orientationQuat(anglesDeg, order);
   const back = readBack(quat, order);
-  const shown = state.drive === 'quat' ? back.angles : anglesDeg;
+  const shown = state.drive === 'quat' ? back.anglesDeg : anglesDeg;
   const status = lockStatus(shown, order);
   const combination = lockCombination(order, status.sign);
   return {
-    angles: anglesDeg,
+    anglesDeg,
     shown,
     axes: factorAxes(order),
     rigOrder: rigOrder(order),
@@ -181,7 +181,7 @@ export function publish(model: GimbalModel): Record<string, unknown> {
       ? { combination: form.combination, sign: form.sign, degrees: form.degrees, matrix: form.matrix }
       : null,
     quat: model.quat,
-    readBack: model.readBack.angles,
+    readBack: model.readBack.anglesDeg,
     jump: jump ? { after: jump.after, change: jump.change, leastOuterChange: jump.leastOuterChange } : null,
     largestStep: model.largestStep,
   };

@@ -52,9 +52,9 @@ export function slerpPath(anglesDeg: EulerAngles, order: EulerOrder): SlerpPath 
 export const pathAt = (path: SlerpPath, t: number): Quat => slerp(path.from, path.to, t);
 
 /** The Euler angles (degrees) read back from a quaternion, as quatToEuler gives them (middle in [−90°, 90°]). */
-export function readBack(q: Quat, order: EulerOrder): { angles: EulerAngles; gimbalLock: boolean } {
+export function readBack(q: Quat, order: EulerOrder): { anglesDeg: EulerAngles; gimbalLock: boolean } {
   const r = quatToEuler(q, order);
-  return { angles: anglesToDegrees(r.angles), gimbalLock: r.gimbalLock };
+  return { anglesDeg: anglesToDegrees(r.angles), gimbalLock: r.gimbalLock };
 }
 
 export interface PathSample {
@@ -69,7 +69,7 @@ export function samplePath(path: SlerpPath, order: EulerOrder, count: number): P
   return Array.from({ length: count }, (_, i) => {
     const t = i / (count - 1);
     const q = pathAt(path, t);
-    return { t, q, euler: readBack(q, order).angles };
+    return { t, q, euler: readBack(q, order).anglesDeg };
   });
 }
 
@@ -101,11 +101,11 @@ export function dragTurn(
   axis: Vec3,
   angle: number,
   order: EulerOrder,
-): { q: Quat; angles: EulerAngles } | null {
+): { q: Quat; anglesDeg: EulerAngles } | null {
   if (!(lengthVec3(axis) > 1e-12) || !(Math.abs(angle) > 1e-12)) return null;
   const turned = normalize(multiply(fromAxisAngle(axis, angle), q));
-  const a = readBack(turned, order).angles;
-  return { q: turned, angles: { x: round2(a.x), y: round2(a.y), z: round2(a.z) } };
+  const a = readBack(turned, order).anglesDeg;
+  return { q: turned, anglesDeg: { x: round2(a.x), y: round2(a.y), z: round2(a.z) } };
 }
 
 /** The world direction of the inner ring's axis for a pose q (its body axis), for the trace in the quaternion view. */

@@ -273,7 +273,7 @@ export function chartSection(kit: GimbalKit): void {
         readBack.gimbalLock && isExtrinsic(state.order) ? ` ${t('gimbal.quat.scipy', { angle: GREEK[axes[0]] })}` : '';
       setRead(
         ['', ...AXES.map(angleName)],
-        [[t('gimbal.quat.euler'), ...AXES.map((a) => fmtDeg(readBack.angles[a]))]],
+        [[t('gimbal.quat.euler'), ...AXES.map((a) => fmtDeg(readBack.anglesDeg[a]))]],
         t(readBack.gimbalLock ? 'gimbal.quat.readBackLocked' : 'gimbal.quat.readBack') + scipy,
       );
       chart.update(samples, state.drive === 'quat' ? state.t : null);

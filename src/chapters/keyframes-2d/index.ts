@@ -29,8 +29,8 @@ export default defineChapter({
     const figure = createPlaneFigure(t, {
       onChoose: (key) => kit.input({ key }),
       onMove: (index, x, y) => kit.input(keyPatch(kit.state, index, [x, y, kit.state.keys[index]![2]!], keysSpec)),
-      onTurn: (index, angle) =>
-        kit.input(keyPatch(kit.state, index, [...kit.state.keys[index]!.slice(0, 2), angle], keysSpec)),
+      onTurn: (index, angleDeg) =>
+        kit.input(keyPatch(kit.state, index, [...kit.state.keys[index]!.slice(0, 2), angleDeg], keysSpec)),
     });
     const timeline = createKeyTimeline(kit, t('keyframes-2d.timeline.label'));
     const view = el('div', { className: 'kf2d-view' }, figure.element, timeline.element);

@@ -60,9 +60,9 @@ export type Keyframes2dKit = KitOf<typeof params, Keyframes2dModel, Keyframes2dK
 export interface Pose2 {
   readonly x: number;
   readonly y: number;
-  readonly angle: number;
+  readonly angleDeg: number;
 }
-const pose = (values: readonly number[]): Pose2 => ({ x: values[0]!, y: values[1]!, angle: values[2]! });
+const pose = (values: readonly number[]): Pose2 => ({ x: values[0]!, y: values[1]!, angleDeg: values[2]! });
 
 /** Onion skins drawn at most: above this, every k-th frame. */
 export const MAX_ONION = 120;
@@ -129,7 +129,11 @@ export function keyframes2dModel(state: Keyframes2dState): Keyframes2dModel {
     segment,
     from,
     to,
-    now: { x: lerpScalar(from.x, to.x, u), y: lerpScalar(from.y, to.y, u), angle: lerpScalar(from.angle, to.angle, u) },
+    now: {
+      x: lerpScalar(from.x, to.x, u),
+      y: lerpScalar(from.y, to.y, u),
+      angleDeg: lerpScalar(from.angleDeg, to.angleDeg, u),
+    },
     frames,
     frame,
     onFrame: Math.abs(frames.times[frame]! - state.t) <= TIME_TOLERANCE,
@@ -146,7 +150,7 @@ export function publishKeyframes2d(model: Keyframes2dModel): Record<string, unkn
     segment: model.segment.index,
     u: model.segment.u,
     p: [model.now.x, model.now.y],
-    theta: model.now.angle,
+    theta: model.now.angleDeg,
     frame: model.frame,
     frames: model.frames.times.length,
     keyTimes: model.times,

@@ -18,7 +18,7 @@ export interface PlaneHandlers {
   /** Key `index` was pressed on (it becomes the chosen one). */
   readonly onChoose: (index: number) => void;
   readonly onMove: (index: number, x: number, y: number) => void;
-  readonly onTurn: (index: number, angle: number) => void;
+  readonly onTurn: (index: number, angleDeg: number) => void;
 }
 
 /** The outline of the shape, nose along +x, in plane units. */
@@ -47,13 +47,13 @@ const ANGLE_LIMIT = 720;
 const screen = (x: number, y: number): [number, number] => [x, -y];
 
 function outline(p: Pose2): string {
-  const a = degToRad(p.angle),
+  const a = degToRad(p.angleDeg),
     c = Math.cos(a),
     s = Math.sin(a);
   return pointsAttr(SHAPE.map(([x, y]) => screen(p.x + c * x - s * y, p.y + s * x + c * y)));
 }
 const knobAt = (p: Pose2): [number, number] =>
-  screen(p.x + STICK * Math.cos(degToRad(p.angle)), p.y + STICK * Math.sin(degToRad(p.angle)));
+  screen(p.x + STICK * Math.cos(degToRad(p.angleDeg)), p.y + STICK * Math.sin(degToRad(p.angleDeg)));
 
 /** The angle closest to `previous` that points the same way as `direction` (degrees): turning past 180° keeps counting. */
 function unwrap(previous: number, direction: number): number {
@@ -136,7 +136,7 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
       const direction = radToDeg(Math.atan2(point[1] - key.y, point[0] - key.x));
       handlers.onTurn(
         drag.index,
-        Math.min(ANGLE_LIMIT, Math.max(-ANGLE_LIMIT, Math.round(unwrap(key.angle, direction)))),
+        Math.min(ANGLE_LIMIT, Math.max(-ANGLE_LIMIT, Math.round(unwrap(key.angleDeg, direction)))),
       );
     }
   };
@@ -193,8 +193,8 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
         // The name sits behind the tail, away from the stick.
         marks.handles.label(
           [
-            centre[0] - NAME_BEHIND * Math.cos(degToRad(k.angle)),
-            centre[1] + NAME_BEHIND * Math.sin(degToRad(k.angle)),
+            centre[0] - NAME_BEHIND * Math.cos(degToRad(k.angleDeg)),
+            centre[1] + NAME_BEHIND * Math.sin(degToRad(k.angleDeg)),
           ],
           subscripted('k', i),
           'kf2d-key-name',

@@ -22,7 +22,7 @@ export function timeSection(kit: Keyframes2dKit): void {
       ns: 'keyframes-2d',
       step: 'Frame',
       spec: keysSpec,
-      current: () => [kit.model.now.x, kit.model.now.y, kit.model.now.angle],
+      current: () => [kit.model.now.x, kit.model.now.y, kit.model.now.angleDeg],
     });
     const where = el('p', { className: 'kf2d-readout', 'data-readout': 'segment' });
     const frame = el('p', { className: 'kf2d-readout', 'data-readout': 'frame' });
@@ -51,7 +51,7 @@ export function timeSection(kit: Keyframes2dKit): void {
       };
       frame.textContent = t(model.onFrame ? 'keyframes-2d.onFrame' : 'keyframes-2d.betweenFrames', vars);
       now.querySelector('[data-readout="p"]')!.textContent = `(${fmt(model.now.x)}, ${fmt(model.now.y)})`;
-      now.querySelector('[data-readout="theta"]')!.textContent = fmtDeg(model.now.angle);
+      now.querySelector('[data-readout="theta"]')!.textContent = fmtDeg(model.now.angleDeg);
     };
   });
 }
@@ -148,7 +148,7 @@ export function formulaSection(kit: Keyframes2dKit): void {
       const i = segment.index;
       renderTex(u, segmentTex(state.t, i, model.times[i]!, model.times[i + 1]!, segment.u));
       renderTex(p, lerpTex('p', i, segment.u, [from.x, from.y], [to.x, to.y], [now.x, now.y], plain('p-entry')));
-      renderTex(theta, lerpTex('\\theta', i, segment.u, [from.angle], [to.angle], [now.angle], degrees));
+      renderTex(theta, lerpTex('\\theta', i, segment.u, [from.angleDeg], [to.angleDeg], [now.angleDeg], degrees));
     };
   });
 }
