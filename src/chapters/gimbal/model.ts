@@ -78,7 +78,7 @@ export const lockCombination = (order: EulerOrder, sign: 1 | -1): LockCombinatio
 export interface GimbalModel {
   /** The sliders' angles (degrees); the slerp's pose at t = 0.5 when the quaternion drives. */
   readonly anglesDeg: EulerAngles;
-  /** The angles the rig shows: the sliders', or those read back from the quaternion when it drives. */
+  /** The angles the rig shows, degrees: the sliders', or those read back from the quaternion when it drives. */
   readonly shown: EulerAngles;
   /** The factor axes, outermost ring first: left, middle (the one that locks), right. */
   readonly axes: readonly [Axis, Axis, Axis];
