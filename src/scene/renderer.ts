@@ -3,7 +3,7 @@
  * the listeners a released renderer leaves on what it drew, and a dispose of every geometry, material, texture
  * and CSS2D label under a root.
  */
-import { WebGLRenderer, type Material, type Object3D, type Scene, type Texture } from 'three';
+import { InstancedMesh, WebGLRenderer, type Material, type Object3D, type Scene, type Texture } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 
 /** Sharper than this costs software renderers (and projectors) more than it shows. */
@@ -55,7 +55,7 @@ export function forgetRenderer(scene: Scene): void {
   });
 }
 
-/** Frees every geometry, material and texture under `root`, and removes CSS2D label elements. */
+/** Frees every geometry, material, texture and instance buffer under `root`, and removes CSS2D label elements. */
 export function disposeTree(root: Object3D): void {
   root.traverse((object) => {
     const mesh = object as Object3D & { geometry?: { dispose(): void }; material?: Material | Material[] };
@@ -66,6 +66,8 @@ export function disposeTree(root: Object3D): void {
         if ((value as Texture | null)?.isTexture) (value as Texture).dispose();
       material.dispose();
     }
+    // An instanced mesh's matrices are a buffer of their own, freed by its dispose.
+    if (object instanceof InstancedMesh) object.dispose();
     if (object instanceof CSS2DObject) object.element.remove();
   });
   root.clear();

@@ -13,7 +13,7 @@ import type { Quat } from '../../math/quaternion';
 import { addVec3, lengthVec3, scaleVec3, subVec3, type Vec3 } from '../../math/vector';
 import { anchorLabelsOutward } from '../../scene/labels';
 import { frameView, frameViewFacing } from '../../scene/framing';
-import { createDot, createRing, createTube } from '../../scene/markers';
+import { createDot, createDots, createRings, createTube } from '../../scene/markers';
 import {
   createArrow,
   createAxes,
@@ -185,14 +185,15 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
       for (const line of lines) gridGroup.add(createPolyline(line, palette.grid[axis], 'fine'));
     for (const line of grid.halfTurns) gridGroup.add(createPolyline(line, palette.other, 'fine'));
     // ±1, ±i, ±j, ±k where they land (the pole's own point is at infinity: the legend says so).
+    const shown: Vec3[] = [];
     for (const { name, placed } of grid.basis) {
       if (placed.kind !== 'finite') continue;
-      const dot = createDot(MARKERS.basis * size, ink);
-      setPosition(dot, placed.position);
+      shown.push(placed.position);
       const label = createLabel(name, 'slerp-basis');
       setPosition(label, placed.position);
-      gridGroup.add(dot, label);
+      gridGroup.add(label);
     }
+    if (shown.length > 0) gridGroup.add(createDots(shown, MARKERS.basis * size, ink));
   }
 
   /**
@@ -244,18 +245,12 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
     for (const line of picture.rest) pathGroup.add(createPolyline(line, palette.guide));
     for (const line of picture.otherArc) pathGroup.add(createTube(line, MARKERS.otherArc * size, palette.lock));
     for (const line of picture.arc) pathGroup.add(createTube(line, MARKERS.arc * size, role.s));
-    for (const tick of picture.slerpTicks) {
-      const dot = createDot(MARKERS.tick * size, role.s);
-      setPosition(dot, tick.position);
-      pathGroup.add(dot);
-    }
-    if (showNlerp) {
-      for (const tick of picture.nlerpTicks) {
-        const ring = createRing(MARKERS.ring * size, MARKERS.ringThickness * size, ink, tick.tangent);
-        setPosition(ring, tick.position);
-        pathGroup.add(ring);
-      }
-    }
+    // The ticks are one draw each kind (instanced): software WebGL pays per draw call in every frame of Play.
+    const slerpTicks = picture.slerpTicks.map((tick) => tick.position);
+    if (slerpTicks.length > 0) pathGroup.add(createDots(slerpTicks, MARKERS.tick * size, role.s));
+    const nlerpTicks = picture.nlerpTicks.map((tick) => ({ position: tick.position, direction: tick.tangent }));
+    if (showNlerp && nlerpTicks.length > 0)
+      pathGroup.add(createRings(nlerpTicks, MARKERS.ring * size, MARKERS.ringThickness * size, ink));
     // p, q, −p, −q: each name stands beyond its dot, away from the point at the other end of its arc
     // (p from the target, −p from the other representative), so that names of close points part.
     disposeTree(pointGroup);
