@@ -7,6 +7,7 @@
 import {
   AmbientLight,
   BufferGeometry,
+  Float32BufferAttribute,
   ConeGeometry,
   CustomBlending,
   CylinderGeometry,
@@ -15,6 +16,7 @@ import {
   HemisphereLight,
   Line,
   LineBasicMaterial,
+  LineSegments,
   Matrix4,
   Mesh,
   MeshBasicMaterial,
@@ -32,6 +34,8 @@ import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Mat3 } from '../math/matrix';
 import type { Quat, Vec3 } from '../math/quaternion';
@@ -182,6 +186,34 @@ export function createPolyline(points: readonly Vec3[], color: number, weight: '
   const width = scenePalette().width[weight];
   if (width <= 1) return new Line(lineGeometry(points), new LineBasicMaterial({ color }));
   return new Line2(wideLineGeometry(points), new LineMaterial({ color, linewidth: width }));
+}
+
+/**
+ * Several polylines of one colour and weight as one object, drawn at once (a reference grid's lines: one draw call,
+ * not one each, which software WebGL pays for in every frame). Each polyline is its own run of segments.
+ */
+export function createPolylines(
+  lines: readonly (readonly Vec3[])[],
+  color: number,
+  weight: 'line' | 'fine' = 'line',
+): LineSegments | LineSegments2 {
+  const ends: number[] = [];
+  for (const line of lines)
+    for (let i = 1; i < line.length; i++) {
+      const a = line[i - 1]!,
+        b = line[i]!;
+      ends.push(a.x, a.y, a.z, b.x, b.y, b.z);
+    }
+  const width = scenePalette().width[weight];
+  if (width <= 1) {
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new Float32BufferAttribute(ends, 3));
+    return new LineSegments(geometry, new LineBasicMaterial({ color }));
+  }
+  return new LineSegments2(
+    new LineSegmentsGeometry().setPositions(ends),
+    new LineMaterial({ color, linewidth: width }),
+  );
 }
 
 /** Replaces a polyline's points in place. */

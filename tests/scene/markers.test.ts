@@ -1,10 +1,12 @@
 /**
- * Markers drawn at once (scene/markers.ts): many dots or rings are one instanced mesh, each instance where
- * createDot or createRing would have put its own mesh, and disposeTree frees the instances' buffer too.
+ * Marks drawn at once: many dots or rings are one instanced mesh (scene/markers.ts), each instance where createDot
+ * or createRing would have put its own mesh, and disposeTree frees the instances' buffer too; many polylines of one
+ * colour are one set of line segments (scene/objects.ts).
  */
 import { Group, Matrix4, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { createDots, createRing, createRings } from '../../src/scene/markers';
+import { createPolylines } from '../../src/scene/objects';
 import { disposeTree } from '../../src/scene/renderer';
 
 /** What a Float32Array keeps of a unit rotation's entries (2⁻²⁴ ≈ 6e-8 each), with room for the decomposition. */
@@ -65,5 +67,35 @@ describe('instanced markers', () => {
     disposeTree(group);
     expect(freed.sort()).toEqual(['geometry', 'instances', 'material']);
     expect(group.children).toHaveLength(0);
+  });
+});
+
+describe('polylines drawn at once', () => {
+  it('are one set of segments: each polyline its own run, none joining the end of one to the start of the next', () => {
+    const a = [
+      { x: 0, y: 0, z: 0 },
+      { x: 1, y: 0, z: 0 },
+      { x: 1, y: 1, z: 0 },
+    ];
+    const b = [
+      { x: 5, y: 5, z: 5 },
+      { x: 6, y: 5, z: 5 },
+    ];
+    const lines = createPolylines([a, b, [{ x: 9, y: 9, z: 9 }]], 0x808080, 'fine');
+    const position = lines.geometry.getAttribute('position');
+    const ends = Array.from({ length: position.count }, (_, i) => [
+      position.getX(i),
+      position.getY(i),
+      position.getZ(i),
+    ]);
+    // Three segments: a's two and b's one; a single point draws none.
+    expect(ends).toEqual([
+      [0, 0, 0],
+      [1, 0, 0],
+      [1, 0, 0],
+      [1, 1, 0],
+      [5, 5, 5],
+      [6, 5, 5],
+    ]);
   });
 });

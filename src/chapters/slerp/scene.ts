@@ -18,7 +18,7 @@ import {
   createArrow,
   createAxes,
   createLabel,
-  createPolyline,
+  createPolylines,
   createTeapot,
   setPosition,
   setQuaternion,
@@ -181,9 +181,9 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
   function rebuildGrid(grid: ReferenceGrid) {
     disposeTree(gridGroup);
     // The grid stays behind the picture: fine lines, in quieter shades of the axis colours and a quiet grey.
-    for (const { axis, lines } of grid.axes)
-      for (const line of lines) gridGroup.add(createPolyline(line, palette.grid[axis], 'fine'));
-    for (const line of grid.halfTurns) gridGroup.add(createPolyline(line, palette.other, 'fine'));
+    // One object (one draw call) for each colour's lines.
+    for (const { axis, lines } of grid.axes) gridGroup.add(createPolylines(lines, palette.grid[axis], 'fine'));
+    gridGroup.add(createPolylines(grid.halfTurns, palette.other, 'fine'));
     // ±1, ±i, ±j, ±k where they land (the pole's own point is at infinity: the legend says so).
     const shown: Vec3[] = [];
     for (const { name, placed } of grid.basis) {
@@ -242,7 +242,7 @@ export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
 
   function rebuildPath(picture: SpherePicture, showNlerp: boolean) {
     disposeTree(pathGroup);
-    for (const line of picture.rest) pathGroup.add(createPolyline(line, palette.guide));
+    pathGroup.add(createPolylines(picture.rest, palette.guide));
     for (const line of picture.otherArc) pathGroup.add(createTube(line, MARKERS.otherArc * size, palette.lock));
     for (const line of picture.arc) pathGroup.add(createTube(line, MARKERS.arc * size, role.s));
     // The ticks are one draw each kind (instanced): software WebGL pays per draw call in every frame of Play.
