@@ -7,6 +7,7 @@
  */
 import { Raycaster, Vector2, Vector3 } from 'three';
 import { addVec3, dotVec3, lengthVec3, normalizeVec3, scaleVec3, subVec3, type Vec3 } from '../math/vector';
+import { listen } from '../ui/dom';
 import type { View } from './viewport';
 
 /** How far from the tip (CSS pixels) a press still grabs it: a fingertip's width. */
@@ -105,14 +106,10 @@ export function attachTipDrag(view: View, { tip, onDrag }: TipDragOptions): () =
     tipOnScreen();
   };
 
-  region.addEventListener('pointerdown', onDown, { capture: true });
-  region.addEventListener('pointermove', onMove);
-  region.addEventListener('pointerup', onUp);
-  region.addEventListener('pointercancel', onUp);
+  const stopPress = listen(region, { pointerdown: onDown }, { capture: true });
+  const stopDrag = listen(region, { pointermove: onMove, pointerup: onUp, pointercancel: onUp });
   return () => {
-    region.removeEventListener('pointerdown', onDown, { capture: true });
-    region.removeEventListener('pointermove', onMove);
-    region.removeEventListener('pointerup', onUp);
-    region.removeEventListener('pointercancel', onUp);
+    stopPress();
+    stopDrag();
   };
 }

@@ -41,12 +41,18 @@ export type Listeners = {
 
 /**
  * Adds each of `listeners` to `target`, in order, and returns what removes them all again (for a view's dispose):
- * the listeners a figure's drag takes are so listed once, not once to add and again to remove.
+ * the listeners a figure's drag takes are so listed once, not once to add and again to remove. `capture`: in the
+ * capture phase (before a child's own listener, e.g. OrbitControls' on a view's canvas).
  */
-export function listen(target: EventTarget, listeners: Listeners): () => void {
+export function listen(
+  target: EventTarget,
+  listeners: Listeners,
+  options?: { readonly capture?: boolean },
+): () => void {
   const entries = Object.entries(listeners) as [string, EventListener][];
-  for (const [type, listener] of entries) target.addEventListener(type, listener);
+  const capture = options?.capture ?? false;
+  for (const [type, listener] of entries) target.addEventListener(type, listener, { capture });
   return () => {
-    for (const [type, listener] of entries) target.removeEventListener(type, listener);
+    for (const [type, listener] of entries) target.removeEventListener(type, listener, { capture });
   };
 }

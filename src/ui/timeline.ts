@@ -23,7 +23,7 @@ import {
   type KeyframeState,
 } from '../app/track';
 import { stepTime } from '../math/keyframes';
-import { el } from './dom';
+import { el, listen } from './dom';
 import { fmt, roundShown } from './format';
 import { svg } from './svg';
 import './timeline.css';
@@ -352,10 +352,12 @@ export function createTimeline(options: TimelineOptions): Timeline {
   const onUp = () => {
     drag = null;
   };
-  root.addEventListener('pointerdown', onDown);
-  root.addEventListener('pointermove', onMove);
-  root.addEventListener('pointerup', onUp);
-  root.addEventListener('pointercancel', onUp);
+  const stopListening = listen(root, {
+    pointerdown: onDown,
+    pointermove: onMove,
+    pointerup: onUp,
+    pointercancel: onUp,
+  });
 
   const ticks = (list: readonly number[], y1: number, y2: number, cls: string) =>
     list.map((time) => svg('line', { x1: pct(time), x2: pct(time), y1, y2, class: cls }));
@@ -406,10 +408,7 @@ export function createTimeline(options: TimelineOptions): Timeline {
       );
     },
     dispose() {
-      root.removeEventListener('pointerdown', onDown);
-      root.removeEventListener('pointermove', onMove);
-      root.removeEventListener('pointerup', onUp);
-      root.removeEventListener('pointercancel', onUp);
+      stopListening();
       element.remove();
     },
   };

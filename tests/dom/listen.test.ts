@@ -20,4 +20,20 @@ describe('listen', () => {
     for (const type of ['pointerdown', 'pointerup', 'pointercancel']) target.dispatchEvent(new Event(type));
     expect(heard).toHaveLength(3);
   });
+
+  it('with capture, hears an event on a child before the child’s own listener, and is taken off as added', () => {
+    const parent = document.createElement('div');
+    const child = document.createElement('span');
+    parent.append(child);
+    document.body.append(parent);
+    const heard: string[] = [];
+    child.addEventListener('pointerdown', () => heard.push('child'));
+    const unlisten = listen(parent, { pointerdown: () => heard.push('parent') }, { capture: true });
+    child.dispatchEvent(new Event('pointerdown', { bubbles: true }));
+    expect(heard).toEqual(['parent', 'child']);
+    unlisten();
+    child.dispatchEvent(new Event('pointerdown', { bubbles: true }));
+    expect(heard).toEqual(['parent', 'child', 'child']);
+    parent.remove();
+  });
 });
