@@ -102,6 +102,8 @@ test('in lock the rig names the one line the outer and inner axes share, also wh
     await page.getByText('Controls').click();
     await expect(page.getByRole('button', { name: 'Drive into lock (β → 90°)' })).toBeVisible();
     // The drawer's content scrolls within it, with the wheel: the chart at the end can be reached, and the view stays.
+    // Its formulas are typeset first (those out of sight once the page is idle), so that its height holds still.
+    await expect(page.locator('.drawer-content [data-tex-pending]')).toHaveCount(0);
     await page.locator('.drawer-content').hover();
     await expect
       .poll(async () => {
@@ -115,6 +117,8 @@ test('in lock the rig names the one line the outer and inner axes share, also wh
     await expect
       .poll(
         async () => {
+          // Over the drawer each time (the wheel over the 3D view would zoom it instead).
+          await page.locator('.drawer-content').hover();
           await page.mouse.wheel(0, -150);
           return page.locator('.gimbal-chart').evaluate(
             (chart) =>
