@@ -16,13 +16,14 @@ import { createSegmented } from '../ui/segmented';
 import { createCodeLens } from '../ui/codeLens';
 import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapter';
 import { enumParam, numberSpec, parseParams, type Notice, type ParamSpec } from './params';
-import { formatCameras, parseCameras } from './cameras';
-import { camerasIn, type CameraHandle, type CameraPosition } from '../scene/cameraHub';
+import { chapterCameras } from './chapterCameras';
+import type { CameraPosition } from '../scene/cameraHub';
 import { boundControls } from './bindings';
 import { EditHistory } from './history';
 import { publishedState, rounded } from './publish';
 import { sameData } from './memo';
-import { ChapterPlayer, PLAY_SPEEDS, type PlaySpeed } from './player';
+import { ChapterPlayer } from './player';
+import { createPlayTools } from './playTools';
 import { nudged, pressParamPlay, runParamPlay, type ParamPlay, type ParamRange } from './play';
 import { createTexGate } from './texGate';
 
@@ -365,7 +366,14 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   };
 
   chapter.mount(kit as never);
-  if (paramPlay !== null || playFunction !== undefined) placePlayTools();
+  // Every Play gets a speed and a frame step: after the kit's Play button, or beside the view where the chapter plays
+  // from buttons of its own.
+  if (paramPlay !== null || playFunction !== undefined) {
+    const tools = createPlayTools(t, options.id, player, startPlay);
+    const playButton = root.querySelector('[data-action="play"]');
+    if (playButton) playButton.after(tools);
+    else kit.section('primary', null, (section) => void section.append(tools));
+  }
   const code = chapter.code as ((model: unknown, state: State) => ReturnType<NonNullable<Chapter['code']>>) | undefined;
   if (code)
     kit.section('figures', t('code.title'), (section) => {
@@ -374,32 +382,6 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       return (model, s) => lens.update(code(model, s));
     });
   redraw();
-
-  /**
-   * Every Play gets a speed (½×, 1×, 2×) and a step of one frame: after the kit's Play button, or beside the view
-   * where the chapter plays from buttons of its own.
-   */
-  function placePlayTools() {
-    const speed = createSegmented(
-      t('play.speed'),
-      PLAY_SPEEDS.map((value) => ({ value: String(value), label: value === 0.5 ? '½×' : `${value}×` })),
-      '1',
-      // The player keeps the speed (it paces what plays by it); nothing else reads it.
-      (value) => player.setSpeed(Number(value) as PlaySpeed),
-      `${options.id}-speed`,
-    );
-    const frameButton = el('button', {
-      type: 'button',
-      className: 'button',
-      'data-action': 'frame',
-      text: t('play.frame'),
-    });
-    frameButton.addEventListener('click', () => player.frame(startPlay));
-    const tools = el('div', { className: 'play-tools' }, speed.element, frameButton);
-    const playButton = root.querySelector('[data-action="play"]');
-    if (playButton) playButton.after(tools);
-    else kit.section('primary', null, (section) => void section.append(tools));
-  }
 
   // The full page shows every view; a link naming one (e.g. "open the full chapter" from an embed) is taken to it.
   if (!embed && viewOf() !== primaryView) {
@@ -427,35 +409,17 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   document.addEventListener('visibilitychange', onVisibility);
 
   // --- The 3D views' cameras: as the link gave them, and told back to the shell when the student moves one.
-  const handles = camerasIn(root);
-  const cameraViews = handles.flatMap((handle) => handle.views.map((view) => [handle, view] as const));
-  const parsedCameras = parseCameras(
-    options.camera,
-    cameraViews.map(([, view]) => view),
-  );
-  const setCameras = (positions: ReadonlyMap<string, CameraPosition>) => {
-    for (const [handle, view] of cameraViews) handle.setPosition(view, positions.get(view) ?? null);
-  };
-  if (parsedCameras.positions.size > 0) setCameras(parsedCameras.positions);
-  if (parsedCameras.rejected.length > 0)
-    options.onNotices(
-      parsedCameras.rejected.map((value) => ({ kind: 'invalid', name: 'cam', value, used: t('camera.default') })),
-    );
-  const openedCameras = parsedCameras.positions;
-  for (const handle of handles) cleanups.push(handle.onChange(() => options.onCamera()));
-  const cameraParam = (list: readonly (readonly [CameraHandle, string])[]) =>
-    formatCameras(
-      list.filter(([handle, view]) => !handle.isDefault(view)).map(([handle, view]) => [view, handle.position(view)]),
-    );
+  const cameras = chapterCameras(root, options.camera, t, options);
+  cleanups.push(() => cameras.dispose());
 
   const tParam = numberSpec(specs, 't');
-  const restore = (next: State, cameras: ReadonlyMap<string, CameraPosition>) => {
+  const restore = (next: State, positions: ReadonlyMap<string, CameraPosition>) => {
     player.stop();
     // A reset is a change the student can take back.
     history.record(snapshot(), editKeys, performance.now());
     update(next);
     edited();
-    setCameras(cameras);
+    cameras.set(positions);
     options.onCamera();
   };
 
@@ -469,12 +433,12 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       if (chapter.step) chapter.step(kit as never, direction);
       else if (tParam) nudge('t', direction / 20);
     },
-    reset: () => restore(opened, openedCameras),
+    reset: () => restore(opened, cameras.opened),
     resetDefaults() {
       const defaults = parseParams(specs, new URLSearchParams()).state as State;
       restore(withLocal({ ...defaults, view: state.view }), new Map());
     },
-    cameras: () => cameraParam(cameraViews),
+    cameras: () => cameras.param(),
     undo: () => travel(history.undo(snapshot())),
     redo: () => travel(history.redo(snapshot())),
     get canUndo() {

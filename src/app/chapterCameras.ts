@@ -1,0 +1,54 @@
+/**
+ * A mounted chapter's 3D cameras as the URL's `cam=` speaks of them: placed as the link gave them (an entry that
+ * names no view or holds no numbers is a notice), told back to the shell when the student moves one, and written
+ * back as `cam=` with the views still at their own start left out.
+ */
+import type { Translate } from '../i18n';
+import { camerasIn, type CameraPosition } from '../scene/cameraHub';
+import { formatCameras, parseCameras } from './cameras';
+import type { Notice } from './params';
+
+export interface ChapterCameras {
+  /** The positions the link gave, by view (R goes back to them). */
+  readonly opened: ReadonlyMap<string, CameraPosition>;
+  /** Puts each view's camera where `positions` says, and every other one at its own start. */
+  set(positions: ReadonlyMap<string, CameraPosition>): void;
+  /** `cam=` for the cameras now, or null when every one is at its own start. */
+  param(): string | null;
+  dispose(): void;
+}
+
+/** The cameras of the views under `root`, from the URL's `cam=` (`raw`). */
+export function chapterCameras(
+  root: HTMLElement,
+  raw: string | null,
+  t: Translate<string>,
+  events: { readonly onNotices: (notices: readonly Notice[]) => void; readonly onCamera: () => void },
+): ChapterCameras {
+  const handles = camerasIn(root);
+  const views = handles.flatMap((handle) => handle.views.map((view) => [handle, view] as const));
+  const parsed = parseCameras(
+    raw,
+    views.map(([, view]) => view),
+  );
+  const set = (positions: ReadonlyMap<string, CameraPosition>) => {
+    for (const [handle, view] of views) handle.setPosition(view, positions.get(view) ?? null);
+  };
+  if (parsed.positions.size > 0) set(parsed.positions);
+  if (parsed.rejected.length > 0)
+    events.onNotices(
+      parsed.rejected.map((value) => ({ kind: 'invalid', name: 'cam', value, used: t('camera.default') })),
+    );
+  const stops = handles.map((handle) => handle.onChange(() => events.onCamera()));
+  return {
+    opened: parsed.positions,
+    set,
+    param: () =>
+      formatCameras(
+        views
+          .filter(([handle, view]) => !handle.isDefault(view))
+          .map(([handle, view]) => [view, handle.position(view)]),
+      ),
+    dispose: () => stops.forEach((stop) => stop()),
+  };
+}
