@@ -1,6 +1,7 @@
 /**
- * The full page owns the renderer (src/scene/rendererHost.ts): a language switch and presenter mode re-mount the
- * chapter on the same WebGL context, and the language switch compiles no shader again.
+ * The full page owns the renderer (src/scene/rendererHost.ts): presenter mode re-mounts the chapter on the same
+ * WebGL context; the language switch changes the page in place (src/app/liveText.ts): the same chapter, the same
+ * canvas, no shader compiled, and what plays goes on.
  */
 import { test, expect, open, countWebGL, webglCounts } from './fixtures';
 
@@ -18,8 +19,28 @@ test('a language switch and presenter mode keep the WebGL context; the switch co
   expect(first.made).toBe(1);
   expect(first.compiles).toBeGreaterThan(0);
 
+  const marked = () =>
+    page.evaluate(() => {
+      const marks = window as unknown as { chapter?: Element; canvas?: Element };
+      return {
+        chapter: document.querySelector('.chapter') === marks.chapter,
+        canvas: document.querySelector('.viewport canvas') === marks.canvas,
+      };
+    });
+  await page.evaluate(() => {
+    Object.assign(window, {
+      chapter: document.querySelector('.chapter'),
+      canvas: document.querySelector('.viewport canvas'),
+    });
+  });
+  await page.keyboard.press('Space');
+  await expect(page.locator('.chapter-slerp')).toHaveAttribute('data-state', /"playing":true/);
   await page.selectOption('#lang-switch', 'ko');
   await expect(page.locator('h1')).toHaveText('4차원 단위 구 위의 slerp');
+  // The 3D view's own words too (its legend, written by the view's draw).
+  await expect(page.locator('.slerp-legend-title')).toHaveText(/[가-힣]/);
+  expect(await marked()).toEqual({ chapter: true, canvas: true });
+  await expect(page.locator('.chapter-slerp')).toHaveAttribute('data-state', /"playing":true/);
   await drawn();
   expect(await gl()).toEqual(first);
 

@@ -145,6 +145,8 @@ export function mountClassroom(options: ClassroomOptions): () => void {
     document.removeEventListener('keydown', onKey);
     stopHistory();
     help.close();
+    // The chapter may stay (the language switched in place): the tools go, for the new ones.
+    for (const element of [...tools, status, fallback, help.element]) element.remove();
   };
 }
 

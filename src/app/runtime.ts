@@ -9,7 +9,8 @@
  * → the draws that read a key set since the last frame → data-state (when it
  * says something new). What the player plays is in the state too (`playing`).
  */
-import { translatorWith, type Lang } from '../i18n';
+import type { Lang } from '../i18n';
+import { createLiveTranslator } from './liveText';
 import { el } from '../ui/dom';
 import { createLayout, panelSection } from '../ui/layout';
 import { createSegmented } from '../ui/segmented';
@@ -74,6 +75,11 @@ export interface MountedChapter {
   onEdit(listener: () => void): () => void;
   /** `cam=` for the cameras now (views at their own start left out), or null. */
   cameras(): string | null;
+  /**
+   * The language switch, in place: the chapter's texts in `lang` (`loadTexts`) and its title in it. The state, the
+   * edits to undo, what plays and the 3D views stay; every sentence is rewritten and everything redrawn at once.
+   */
+  setLanguage(lang: Lang, texts: Readonly<Record<string, string>>, title: string): void;
   dispose(): void;
 }
 
@@ -104,7 +110,9 @@ interface Redraw {
 
 export function mountChapter(chapter: Chapter, host: HTMLElement, options: MountOptions): MountedChapter {
   const { embed, reducedMotion } = options;
-  const t = translatorWith(options.lang, options.texts);
+  // A lookup that stays the same across a language switch (setLanguage): what captured it speaks the new language.
+  const live = createLiveTranslator(options.lang, options.texts);
+  const { t } = live;
   const specs = chapterParams(chapter);
   const urlKeys = new Set(specs.map((s) => s.key));
   const views = chapter.views as readonly ViewDef<State, string>[];
@@ -269,7 +277,9 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
 
   const kit: Kit<State, unknown, string> = {
     t,
-    lang: options.lang,
+    get lang() {
+      return live.lang;
+    },
     embed,
     present: options.present,
     reducedMotion,
@@ -301,7 +311,9 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       button.addEventListener('click', togglePlay);
       const draw = () => {
         const playing = player.playing !== null;
-        button.textContent = playing ? labels.pause : reducedMotion && labels.step ? labels.step : labels.play;
+        const label = playing ? labels.pause : reducedMotion && labels.step ? labels.step : labels.play;
+        // The labels were given at mount, maybe in the language before a switch.
+        button.textContent = live.again(label);
         button.setAttribute('aria-pressed', String(playing));
       };
       draw();
@@ -382,6 +394,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       return (model, s) => lens.update(code(model, s));
     });
   redraw();
+  live.settle();
 
   // The full page shows every view; a link naming one (e.g. "open the full chapter" from an embed) is taken to it.
   if (!embed && viewOf() !== primaryView) {
@@ -439,6 +452,15 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       restore(withLocal({ ...defaults, view: state.view }), new Map());
     },
     cameras: () => cameras.param(),
+    setLanguage(lang, texts, title) {
+      if (disposed || lang === live.lang) return;
+      live.switchTo(lang, texts, root);
+      layout.setTitle(title);
+      // Every draw runs with the new language now, in this frame: nothing is left half in the old one.
+      modelOf = null;
+      touched = null;
+      redraw();
+    },
     undo: () => travel(history.undo(snapshot())),
     redo: () => travel(history.redo(snapshot())),
     get canUndo() {

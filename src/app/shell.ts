@@ -27,6 +27,11 @@ const URL_WRITE_INTERVAL = 200;
 interface Mounted {
   dispose(): void;
   flushUrl(): void;
+  /**
+   * The page the address now names is this one in another language (the language switch): switched in place, and
+   * true; false when the address names another page (a link, the back button, presenter mode).
+   */
+  switchLanguage(route: Route, lang: Lang): Promise<boolean>;
 }
 
 export function startShell(root: HTMLElement): void {
@@ -39,21 +44,24 @@ export function startShell(root: HTMLElement): void {
 
   const render = async () => {
     const thisRender = ++generation;
-    mounted?.flushUrl();
-    mounted?.dispose();
-    mounted = null;
-
     const route = parseRoute(location.search, location.hash);
     const common = parseParams(COMMON_SPECS, route.params);
     const langRaw = route.params.get('lang');
     const langParsed = langRaw === null ? null : parseParams([LANG_SPEC], route.params);
-    const lang: Lang = chooseLang(
+    let lang: Lang = chooseLang(
       langParsed && langParsed.notices.length === 0 ? langRaw : null,
       navigator.languages ?? [],
     );
-    const t = translator(lang);
+    // The language switch keeps the chapter: its state, the edits to undo, what plays, its 3D views.
+    if (mounted && (await mounted.switchLanguage(route, lang))) return;
+    if (thisRender !== generation) return;
+    mounted?.flushUrl();
+    mounted?.dispose();
+    mounted = null;
+
+    let t = translator(lang);
     const { embed, present, play } = common.state;
-    const notices: Notice[] = [...common.notices, ...(langParsed?.notices ?? []).map((n) => ({ ...n, used: lang }))];
+    let notices: Notice[] = [...common.notices, ...(langParsed?.notices ?? []).map((n) => ({ ...n, used: lang }))];
 
     document.documentElement.lang = lang;
     document.documentElement.classList.toggle('embed', embed);
@@ -61,7 +69,8 @@ export function startShell(root: HTMLElement): void {
     document.title = t('app.title');
     clear(root);
 
-    if (!embed) root.append(header(t, lang, route, () => mounted?.flushUrl()));
+    let pageHeader = embed ? null : header(t, lang, route, () => mounted?.flushUrl());
+    if (pageHeader) root.append(pageHeader);
     const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
     const main = el('main', { id: 'main', className: 'app-main', tabIndex: -1 });
     root.append(noticeBox, main);
@@ -98,14 +107,15 @@ export function startShell(root: HTMLElement): void {
     const specs = chapterParams(chapter);
     const parsed = parseParams(specs, route.params);
     let state: Record<string, unknown> = { ...(parsed.state as Record<string, unknown>) };
-    showNotices(parsed.notices);
+    let chapterNotices: readonly Notice[] = parsed.notices;
+    showNotices(chapterNotices);
     document.title = `${entry.meta.title[lang]} · ${t('app.title')}`;
 
     const openFull = embed
       ? el('a', { className: 'open-full', target: '_blank', rel: 'noopener', text: t('embed.openFull') })
       : null;
     // Common parameters as used (invalid ones dropped), kept where they were given.
-    const commonUsed: [string, string][] = [];
+    let commonUsed: [string, string][] = [];
     if (embed) commonUsed.push(['embed', '1']);
     if (langRaw !== null && langParsed?.notices.length === 0) commonUsed.push(['lang', lang]);
     if (play) commonUsed.push(['play', '1']);
@@ -130,7 +140,8 @@ export function startShell(root: HTMLElement): void {
 
     const host = el('div', { className: 'chapter-host' });
     main.append(host);
-    if (!openFull) main.append(pager(t, lang, route, entry.id));
+    let pagerNav = openFull ? null : pager(t, lang, route, entry.id);
+    if (pagerNav) main.append(pagerNav);
     const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
     const chapterView = mountChapter(chapter, host, {
       id: entry.id,
@@ -151,28 +162,32 @@ export function startShell(root: HTMLElement): void {
         cameras = chapterView.cameras();
         urlWriter.schedule();
       },
-      onNotices: (extra) => showNotices([...parsed.notices, ...extra]),
+      onNotices: (extra) => showNotices((chapterNotices = [...parsed.notices, ...extra])),
     });
     // In the view's corner (the stage, where the tools are), so that an open drawer never covers it.
     if (openFull) chapterView.tools.after(openFull);
     // The cameras as applied (a rejected entry dropped), so that the URL says what is on screen.
     cameras = chapterView.cameras();
     writeUrl();
-    const closeClassroom = mountClassroom({
-      chapter: chapterView,
-      t,
-      embed,
-      present,
-      title: entry.meta.title[lang],
-      url: () => {
-        urlWriter.flush();
-        return location.href;
-      },
-      togglePresent: () => {
-        urlWriter.flush();
-        setCommonParam(root, 'present', present ? null : '1');
-      },
-    });
+    const classroom = () =>
+      mountClassroom({
+        chapter: chapterView,
+        t,
+        embed,
+        present,
+        title: entry.meta.title[lang],
+        url: () => {
+          urlWriter.flush();
+          return location.href;
+        },
+        togglePresent: () => {
+          urlWriter.flush();
+          setCommonParam(root, 'present', present ? null : '1');
+        },
+      });
+    let closeClassroom = classroom();
+    /** The address as this page wrote it, its language left out. */
+    const samePageAs = (other: Route) => pageKey(parseRouteOf(lastWritten ?? location.href)) === pageKey(other);
     mounted = {
       dispose() {
         urlWriter.cancel();
@@ -180,6 +195,46 @@ export function startShell(root: HTMLElement): void {
         chapterView.dispose();
       },
       flushUrl: () => urlWriter.flush(),
+      async switchLanguage(next, nextLang) {
+        if (nextLang === lang || !samePageAs(next)) return false;
+        const asked = generation;
+        let nextTexts: Readonly<Record<string, string>>;
+        try {
+          nextTexts = await loadTexts(chapter, nextLang);
+        } catch {
+          return false;
+        }
+        // Another change came while the texts loaded: it renders the page.
+        if (asked !== generation) return true;
+        lang = nextLang;
+        t = translator(lang);
+        document.documentElement.lang = lang;
+        document.title = `${entry.meta.title[lang]} · ${t('app.title')}`;
+        chapterView.setLanguage(lang, nextTexts, entry.meta.title[lang]);
+        if (pageHeader) {
+          const focused = pageHeader.contains(document.activeElement);
+          const replaced = header(t, lang, next, () => mounted?.flushUrl());
+          pageHeader.replaceWith(replaced);
+          pageHeader = replaced;
+          if (focused) replaced.querySelector<HTMLElement>('#lang-switch')?.focus();
+        }
+        if (pagerNav) {
+          const replaced = pager(t, lang, next, entry.id);
+          pagerNav.replaceWith(replaced);
+          pagerNav = replaced;
+        }
+        if (openFull) openFull.textContent = t('embed.openFull');
+        closeClassroom();
+        closeClassroom = classroom();
+        // The language is valid now (the switch chose it), and written in the URL.
+        notices = [...common.notices];
+        showNotices(chapterNotices);
+        commonUsed = [...commonUsed.filter(([key]) => key !== 'lang'), ['lang', lang]];
+        // The address says the language already. Not written now: a URL written just after so much of the page
+        // changed costs Chromium a whole layout on the spot (150–250 ms here), which the next frame does anyway.
+        lastWritten = location.href;
+        return true;
+      },
     };
   };
 
@@ -189,6 +244,16 @@ export function startShell(root: HTMLElement): void {
   root.addEventListener('quaternion-lab:rerender', () => void render());
   window.addEventListener('pagehide', () => mounted?.flushUrl());
   void render();
+}
+
+/** A route as the page it names: the chapter and every parameter but the language. */
+function pageKey(route: Route): string {
+  return JSON.stringify([route.chapterId, [...route.params].filter(([key]) => key !== 'lang').sort()]);
+}
+
+function parseRouteOf(href: string): Route {
+  const url = new URL(href, location.href);
+  return parseRoute(url.search, url.hash);
 }
 
 function chapterUrl(

@@ -13,7 +13,7 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
   'notice.invalid': '“{name}”에는 “{value}” 값을 쓸 수 없어, 대신 {used} 값을 보여 줍니다.',
   'notice.clamped': '“{name}” = {value}: 범위를 벗어난 값이므로 {used} 값으로 맞췄습니다.',
   'notice.normalized': '“{name}” 값이 단위 사원수가 아니어서 정규화했습니다. 정규화한 값: {used}.',
-  'notice.dismiss': '닫기',
+  'notice.dismiss': '알림 닫기',
   'chapter.lookFor': '눈여겨볼 점',
   'code.title': '코드로 보기',
   'code.engine': '엔진',

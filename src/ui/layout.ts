@@ -34,6 +34,8 @@ export interface ChapterLayout {
   readonly figures: HTMLElement;
   /** The chapter's tools (share, presenter mode, keys): under the title, or over the view's corner when embedded. */
   readonly tools: HTMLElement;
+  /** The chapter's title (the language switched in place); an embed shows none. */
+  setTitle(title: string): void;
 }
 
 export function createLayout(
@@ -47,6 +49,7 @@ export function createLayout(
   const figures = el('div', { className: 'chapter-figures' });
   const tools = el('div', { className: 'chapter-tools' });
   const stage = el('div', { className: 'chapter-stage' }, views);
+  const heading = el('h1', { text: title });
   const body = el('div', { className: 'chapter-body' }, stage);
 
   if (embed) {
@@ -57,14 +60,24 @@ export function createLayout(
   } else {
     stage.append(primary);
     body.append(el('div', { className: 'chapter-side' }, panel, figures));
-    const header = el('header', { className: 'chapter-header' }, el('h1', { text: title }), tools);
+    const header = el('header', { className: 'chapter-header' }, heading, tools);
     header.append(...intro.map((text) => el('p', { className: 'lead', text })));
     const lookFor = el('section', { className: 'chapter-prose' }, el('h2', { text: proseHeading }));
     lookFor.append(...prose.map((text) => el('p', { text })));
     root.append(header, body, lookFor);
   }
   host.append(root);
-  return { root, views, primary, panel, figures, tools };
+  return {
+    root,
+    views,
+    primary,
+    panel,
+    figures,
+    tools,
+    setTitle(text) {
+      heading.textContent = text;
+    },
+  };
 }
 
 /** A box of controls or formulas, with its title as a heading unless it has none. */

@@ -99,16 +99,33 @@ export function keyTrackControls(
 ): { element: HTMLElement; update(model: KeyTrackModel, state: KeyframeState, steps: readonly number[]): void } {
   const label = (name: string, vars?: Readonly<Record<string, string | number>>) => text(`${ns}.${name}`, vars);
   const controls = createTrackControls({
+    // Read when shown, so that they speak the language of the page then (it may switch in place).
     labels: {
-      prevKey: label('prevKey'),
-      nextKey: label('nextKey'),
-      prevStep: label(`prev${step}`),
-      nextStep: label(`next${step}`),
-      addKey: label('addKey'),
+      get prevKey() {
+        return label('prevKey');
+      },
+      get nextKey() {
+        return label('nextKey');
+      },
+      get prevStep() {
+        return label(`prev${step}`);
+      },
+      get nextStep() {
+        return label(`next${step}`);
+      },
+      get addKey() {
+        return label('addKey');
+      },
       removeKey: (key) => label('removeKey', { key }),
-      full: label('full', { max: spec.maxKeys }),
-      atKey: label('atKey'),
-      fewest: label('fewest', { min: spec.minKeys }),
+      get full() {
+        return label('full', { max: spec.maxKeys });
+      },
+      get atKey() {
+        return label('atKey');
+      },
+      get fewest() {
+        return label('fewest', { min: spec.minKeys });
+      },
     },
     play: kit.playButton({ play: label('play'), pause: label('pause'), step: label('step') }),
     onSeek: (time) => kit.input({ t: time }),

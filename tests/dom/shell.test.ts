@@ -79,11 +79,19 @@ describe('the shell in a DOM', () => {
     expect(root.querySelector('.chapter-header h1')?.textContent).toBe('오일러 변환');
     expect(root.querySelector('.chapter-panel .panel-section h2')?.textContent).toBe('오일러 각');
     const select = root.querySelector<HTMLSelectElement>('#lang-switch')!;
+    const chapter = root.querySelector('.chapter');
+    select.focus();
     select.value = 'en';
     select.dispatchEvent(new Event('change', { bubbles: true }));
     await until(() => root.querySelector('.chapter-header h1')?.textContent === 'Euler transforms', 'English');
     expect(document.documentElement.lang).toBe('en');
     expect(location.href).toContain('lang=en');
+    // In place: the same chapter, its panel in English, the header's links too, and the switch keeps the focus.
+    expect(root.querySelector('.chapter')).toBe(chapter);
+    expect(root.querySelector('.chapter-panel .panel-section h2')?.textContent).toBe('Euler angles');
+    expect(root.querySelector('.chapter-nav [aria-current="page"]')?.textContent).toBe('Euler transforms');
+    expect(document.activeElement?.id).toBe('lang-switch');
+    expect(root.querySelector('[data-action="present"]')?.textContent).toBe(en('tools.present'));
   });
 
   it('an invalid common parameter gets a notice and is rewritten', async () => {

@@ -231,6 +231,9 @@ export function createGimbalScene(t: Translate<GimbalKey>, onDrag: (axis: Vec3, 
       if (s.locked) {
         pointAlong(lostGroup, s.lostAxis);
         pointAlong(blockedGroup, s.blockedAxis);
+        // Written here, not only when made: a view not drawn yet keeps its label off the page, where a language
+        // switch in place would not find it.
+        blockedLabel.element.textContent = t('gimbal.scene.blocked');
         const [outer, , inner] = factorAxes(s.order);
         lostOuter.textContent = `${outer} · ${GREEK[outer]} ≡`;
         lostInner.textContent = `${inner} · ${GREEK[inner]}`;

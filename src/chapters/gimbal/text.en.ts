@@ -60,7 +60,7 @@ const en = {
   'gimbal.quat.idle':
     'The slerp turns the teapot by {span}° each side of this pose about the axis no ring can turn about, passing {closest} from the lock.',
   'gimbal.quat.q': 'q',
-  'gimbal.quat.euler': 'Euler',
+  'gimbal.quat.euler': 'Euler angles',
   'gimbal.quat.readBack': 'The Euler angles read back from q (quatToEuler):',
   'gimbal.quat.readBackLocked':
     'The Euler angles read back from q (quatToEuler reports gimbal lock and sets the innermost angle to 0):',

@@ -38,7 +38,7 @@ export function timeSection(kit: Keyframes3dKit): void {
       where,
       sample,
       el('p', { className: 'kf3d-readout' }, el('span', { text: 'p(t) = ' }), position),
-      el('p', { className: 'kf3d-readout' }, el('span', { text: `${t('keyframes-3d.angles')} ` }), angles),
+      el('p', { className: 'kf3d-readout' }, el('span', { text: t('keyframes-3d.angles') }), ' ', angles),
     );
     return (model, state) => {
       const { segment } = model;

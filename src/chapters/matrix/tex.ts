@@ -6,6 +6,7 @@ import { el } from '../../ui/dom';
 import { fmt, powerOfTen } from '../../ui/format';
 import { matrixTex, renderTex } from '../../ui/formula';
 import { productMatrixName, productMatrixSymbolsTex } from '../../ui/tex';
+import { wholeSentence } from '../../app/liveText';
 import type { Mat4 } from '../../math/matrix';
 import type { Quat } from '../../math/quaternion';
 import {
@@ -177,6 +178,7 @@ export function firstElementTex(q: Quat, expanded: number, unitForm: number): st
  * inline math (our own TeX and numbers only; never anything the user typed).
  */
 export function renderRich(target: HTMLElement, text: string): void {
+  wholeSentence(target, text, (translated) => renderRich(target, translated));
   target.replaceChildren();
   text.split('$').forEach((part, i) => {
     if (i % 2 === 0) {

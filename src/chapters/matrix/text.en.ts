@@ -121,7 +121,7 @@ const en = {
     'Here the lecture’s method divides by $4q_w = {divisor}$; the robust method never by less than 2.',
   'matrix.sweep.plotLabel': 'Plot: the error of each method against θ, from 90° to 180°, on logarithmic scales',
   'matrix.sweep.plotAngle': 'θ: each step ten times closer to 180°',
-  'matrix.sweep.plotError': 'error',
+  'matrix.sweep.plotError': 'Error',
   'matrix.sweep.plotNaN': 'no number',
   'matrix.sweep.plotVisible': 'shows in 4 decimals',
   'matrix.sweep.note':

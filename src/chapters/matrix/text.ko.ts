@@ -87,7 +87,7 @@ const ko: Texts<MatrixKey> = {
     '실패합니다. 나누는 수 $4q_w = {divisor}$의 값이 너무 작아서 나눗셈에서 오버플로가 일어납니다(NaN 또는 ∞).',
   'matrix.steps.truth': '강건한 방법으로 구한 올바른 값은 $4q_w^2 = {truth}$입니다.',
 
-  'matrix.robust.heading': '강건한 방법',
+  'matrix.robust.heading': '행렬 → 사원수: 강건한 방법',
   'matrix.robust.squares':
     '대각 성분만으로 네 제곱을 모두 구할 수 있습니다. 각 제곱 $4q_c^2$의 값은 1에 대각 성분 세 개를 더하거나 뺀 것입니다.',
   'matrix.robust.choice':

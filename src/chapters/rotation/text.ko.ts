@@ -77,7 +77,7 @@ const ko: Texts<RotationKey> = {
   'rotation.compare.same':
     '여기서는 rq와 qr이 같은 회전입니다(예: 두 회전의 축이 같은 직선). 이 두 회전은 순서를 바꿔도 우연히 결과가 같습니다.',
   'rotation.compare.hint': '“합성한 회전”에서 qr을 고르면 순서를 바꾼 곱과 비교할 수 있습니다.',
-  'rotation.cover.heading': '이중 피복',
+  'rotation.cover.heading': '이중 피복: q와 −q',
   'rotation.cover.flip': '회전축 −u에 대해 −θ만큼 돌리면 부호가 두 번 바뀌고, q에서 서로 상쇄됩니다.',
   'rotation.cover.neg': '−q도 p를 똑같이 돌립니다. (−q) p (−q)*에는 부호가 두 번 나오기 때문입니다.',
   'rotation.cover.away': '한 바퀴 떨어진 θ = {angle}에서는 q가 −q가 됩니다:',
