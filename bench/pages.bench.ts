@@ -16,6 +16,9 @@
  *   display's refresh rate; median (and 90th percentile) of the frames. Target ≤ 1.25×.
  * - Frame time while playing: each 3D chapter that plays, Space pressed (what plays is the chapter's Play: t, its
  *   steps, its drive), against the bare page turning its teapot every frame (`?spin=1`), measured as above.
+ * - Switch: the language switch (in place) and presenter mode (P, a re-mount on the same context) on each chapter's
+ *   full page, from the event to the end of the next frame painted after the page changed (a requestAnimationFrame,
+ *   then a task: the style, layout and paint of that frame are in it); median of SWITCHES each way. Target ≤ 100 ms.
  * - Idle: animation frames requested and main-thread task time (CDP Performance.getMetrics, TaskDuration) over 5 s
  *   untouched once settled, for each chapter's full page, for each chapter embedded in an iframe that is then
  *   hidden, and for the bare page as the floor. Target: 0 frames and at most 50 ms.
@@ -43,16 +46,17 @@ const VIEWPORT = { width: 1280, height: 800 };
 const QUICK = Boolean(process.env.BENCH_QUICK);
 // BENCH_ONLY=slerp,gimbal: only these chapters (while working on them; the tables then hold only them).
 const ONLY = (process.env.BENCH_ONLY ?? '').split(',').filter(Boolean);
-// BENCH_PARTS=playing,orbit: only these measurements (load, first, orbit, playing, idle); --write then refuses.
-const PARTS = new Set((process.env.BENCH_PARTS ?? 'load,first,orbit,playing,idle').split(',').filter(Boolean));
-const ALL_PARTS = ['load', 'first', 'orbit', 'playing', 'idle'].every((part) => PARTS.has(part));
+// BENCH_PARTS=playing,orbit: only these measurements (load, first, orbit, playing, switch, idle); --write then refuses.
+const PARTS = new Set((process.env.BENCH_PARTS ?? 'load,first,orbit,playing,switch,idle').split(',').filter(Boolean));
+const ALL_PARTS = ['load', 'first', 'orbit', 'playing', 'switch', 'idle'].every((part) => PARTS.has(part));
 const REPS = QUICK ? 1 : 5;
 const FRAME_RUNS = QUICK ? 1 : 2;
 const WARM_FRAMES = QUICK ? 2 : 5;
 const FRAMES = QUICK ? 5 : 30;
 const IDLE_MS = 5000;
+const SWITCHES = QUICK ? 1 : 3;
 const BUDGET = { home: 80, chapter: 300 }; // KiB, gzip
-const TARGET = { frame: 1.25, first: 1.5, idleFrames: 0, idleMs: 50 };
+const TARGET = { frame: 1.25, first: 1.5, switchMs: 100, idleFrames: 0, idleMs: 50 };
 
 const PROBE = readFileSync(new URL('./lib/page-probe.js', import.meta.url), 'utf8');
 const PAGES_ROOT = new URL('./pages/', import.meta.url).pathname;
@@ -244,6 +248,44 @@ async function chapterCanvas(page: Page): Promise<Canvas | null> {
   });
 }
 
+// ---- switch ------------------------------------------------------------------------------------------------------------
+
+/**
+ * The time (ms) from `act` (run in the page, at its start) until the next frame is painted after `changed()` holds:
+ * the language switched (`<html lang>`), or presenter mode's chapter mounted and drawn.
+ */
+async function timeSwitch(page: Page, act: string, changed: string): Promise<number> {
+  return page.evaluate<number>(`new Promise((resolve, reject) => {
+    const start = performance.now();
+    const painted = () => requestAnimationFrame(() => setTimeout(() => resolve(performance.now() - start), 0));
+    const poll = () => { if (performance.now() - start > 20000) reject(new Error('no switch in 20 s')); else if (${changed}) painted(); else setTimeout(poll, 0); };
+    ${act};
+    poll();
+  })`);
+}
+
+/** The language switch (to Korean and back) and P (on and off), SWITCHES times each way: their times in ms. */
+async function measureSwitch(page: Page, id: string): Promise<{ language: number[]; present: number[] }> {
+  const language: number[] = [];
+  const present: number[] = [];
+  const select = (lang: string) =>
+    `{ const s = document.querySelector('#lang-switch'); s.value = '${lang}'; s.dispatchEvent(new Event('change', { bubbles: true })); }`;
+  // P re-mounts: the new chapter, its state published and (a 3D one) its first frame drawn.
+  const pressP = `window.__old = document.querySelector('.chapter'); window.__drawn = __bench.drawnFrames; document.dispatchEvent(new KeyboardEvent('keydown', { key: 'p', code: 'KeyP', bubbles: true }))`;
+  const remounted = `(() => { const c = document.querySelector('.chapter-${id}[data-state]'); return c !== null && c !== window.__old && (${!is3d(id)} || __bench.drawnFrames > window.__drawn); })()`;
+  for (let i = 0; i < SWITCHES; i++) {
+    for (const lang of ['ko', 'en']) {
+      language.push(await timeSwitch(page, select(lang), `document.documentElement.lang === '${lang}'`));
+      await settle([page]);
+    }
+    for (let k = 0; k < 2; k++) {
+      present.push(await timeSwitch(page, pressP, remounted));
+      await settle([page]);
+    }
+  }
+  return { language, present };
+}
+
 // ---- idle --------------------------------------------------------------------------------------------------------------
 
 interface Idle {
@@ -429,6 +471,16 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
       }
     }
 
+    // The language switch and presenter mode, on each chapter's full page.
+    console.log('switch …');
+    const switches = new Map<string, { language: number[]; present: number[] }>();
+    for (const id of PARTS.has('switch') ? ids : []) {
+      const { context, page } = await openCold(browser, chapter(id));
+      await settle([page]);
+      switches.set(id, await measureSwitch(page, id));
+      await context.close();
+    }
+
     // Idle: full page, hidden iframe, and the bare page as the floor.
     console.log('idle …');
     const idles: [string, Idle][] = [];
@@ -530,6 +582,20 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
         `| ${id} | ${ms(median(a))} (${ms(quantile(a, 0.9))}) | ${ms(median(b))} (${ms(quantile(b, 0.9))}) | ${ratio.toFixed(2)} | ${ratio <= TARGET.frame ? 'met' : '**missed**'} |`,
       );
     }
+    out.push(
+      '',
+      `### Language switch and presenter mode (event → next frame painted; median of ${2 * SWITCHES} each)`,
+      '',
+      '| chapter | language switch (in place) | P, presenter mode on and off (re-mount) | target ≤ 100 ms |',
+      '|---|---:|---:|---|',
+      ...ids.map((id) => {
+        const sw = switches.get(id);
+        if (!sw) return `| ${id} | — | — | |`;
+        const [lang, pres] = [median(sw.language), median(sw.present)];
+        const met = (v: number) => (v <= TARGET.switchMs ? 'met' : '**missed**');
+        return `| ${id} | ${ms(lang, 0)} | ${ms(pres, 0)} | language ${met(lang)}, P ${met(pres)} |`;
+      }),
+    );
     out.push(
       '',
       `### Idle (${IDLE_MS / 1000} s untouched, once settled)`,
