@@ -2,7 +2,8 @@
  * A line plot over t in [0, 1] as SVG: axes with ticks at 0, ½ and 1, the
  * y ticks the caller gives, curves that break where a value is missing and
  * run off the top (clipped) where it is too large, a line at the current t
- * and a dot on each curve there. The chapter colours the curves by their
+ * and a dot on each curve there. The axes and curves are drawn again only when
+ * their data changes; the t line and the dots are the same elements, moved. The chapter colours the curves by their
  * classes; the base styles are `.line-plot` in src/app/styles.css.
  */
 import { nextId } from './dom';
@@ -96,6 +97,9 @@ export function createLinePlot({
   const scale = svg('g');
   const lines = svg('g', { 'clip-path': `url(#${clipId})` });
   const marks = svg('g');
+  const now = svg('line', { y1: M.top, y2: y0, class: 'plot-now' });
+  marks.append(now);
+  const dots: SVGCircleElement[] = [];
   element.append(fixed, scale, lines, marks);
 
   // The axis and the curves change with the data, not with t: drawn again only when they differ.
@@ -149,18 +153,30 @@ export function createLinePlot({
         );
       }
       drawn = { top, ticks, curves: state.curves };
+      // The t line and the dots move: their elements stay (nothing is made anew while t plays).
       const xt = n(x(state.t));
-      marks.replaceChildren(
-        svg('line', { x1: xt, y1: M.top, x2: xt, y2: y0, class: 'plot-now' }),
-        ...state.curves.flatMap((curve) =>
-          curve.now === null || curve.now === undefined || curve.now > top
-            ? []
-            : [svg('circle', { cx: xt, cy: n(y(curve.now)), r: 3.5, class: `plot-dot ${curve.className}` })],
-        ),
-      );
+      now.setAttribute('x1', xt);
+      now.setAttribute('x2', xt);
+      while (dots.length < state.curves.length) dots.push(marks.appendChild(svg('circle', { r: 3.5 })));
+      for (const dot of dots.splice(state.curves.length)) dot.remove();
+      state.curves.forEach((curve, i) => {
+        const dot = dots[i]!;
+        const value = curve.now ?? null;
+        const shown = value !== null && value <= top;
+        setIfChanged(dot, 'class', `plot-dot ${curve.className}`);
+        setIfChanged(dot, 'display', shown ? 'inline' : 'none');
+        if (shown) {
+          dot.setAttribute('cx', xt);
+          dot.setAttribute('cy', n(y(value)));
+        }
+      });
     },
   };
 }
+
+const setIfChanged = (element: Element, name: string, value: string) => {
+  if (element.getAttribute(name) !== value) element.setAttribute(name, value);
+};
 
 /** The runs of a curve between its gaps, as (x, value) points. */
 function pieces(curve: PlotCurve): [number, number][][] {

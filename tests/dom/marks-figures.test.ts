@@ -33,16 +33,27 @@ describe('figures keep their marks between redraws', () => {
     mounted = await mountForTest('slerp', 'p=0,0,0,1&q=0,0.7071068,0,0.7071068&t=0.5&show=nlerp,lerp');
     const m = mounted;
     await m.frame();
-    const now = m.find('.slerp-plot[data-plot="turn"] .plot-now');
-    const dot = m.find('.slerp-plot[data-plot="norm"] .plot-dot-lerp');
+    const now = m.find('.line-plot[data-plot="turn"] .plot-now');
+    const dot = m.find('.line-plot[data-plot="norm"] .plot-dot.plot-lerp');
     const [x, cy] = [now.getAttribute('x1'), dot.getAttribute('cy')];
     const keys = [...m.find('.plot-legend').children];
     expect(keys.map((key) => key.className)).toEqual(['plot-key key-slerp', 'plot-key key-nlerp', 'plot-key key-lerp']);
-    await keepsItsNodes(m, '.slerp-plot, .plot-legend', () => m.chapter.step(1));
-    expect(m.find('.slerp-plot[data-plot="turn"] .plot-now')).toBe(now);
+    await keepsItsNodes(m, '.chapter-slerp .line-plot, .plot-legend', () => m.chapter.step(1));
+    expect(m.find('.line-plot[data-plot="turn"] .plot-now')).toBe(now);
     expect(now.getAttribute('x1')).not.toBe(x);
     expect(dot.getAttribute('cy')).not.toBe(cy);
     expect([...m.find('.plot-legend').children]).toEqual(keys);
+  });
+
+  it('the euler-interpolation plots (the app’s line plot): the t line and the dots move, the same elements', async () => {
+    mounted = await mountForTest('euler-interpolation', 't=0.25');
+    const m = mounted;
+    await m.frame();
+    const now = m.find('.line-plot[data-plot="speed"] .plot-now');
+    const x = now.getAttribute('x1');
+    await keepsItsNodes(m, '.chapter-euler-interpolation .line-plot', () => m.chapter.step(1));
+    expect(m.find('.line-plot[data-plot="speed"] .plot-now')).toBe(now);
+    expect(now.getAttribute('x1')).not.toBe(x);
   });
 
   it('the complex plane: the triangle the construction has reached moves on as t plays, the same element', async () => {
