@@ -49,6 +49,15 @@ export interface MountOptions {
   readonly onCamera: () => void;
   /** Notices found after mount (a `cam=` entry that names no view, say). */
   readonly onNotices: (notices: readonly Notice[]) => void;
+  /** What the same chapter, mounted again in its own place (presenter mode), hands on (`carry`). */
+  readonly carried?: Carried;
+}
+
+/** The student's edits to undo and what R goes back to: kept when the chapter is mounted again in its own place. */
+export interface Carried {
+  readonly history: EditHistory<Record<string, unknown>>;
+  readonly opened: Readonly<Record<string, unknown>>;
+  readonly openedCameras: ReadonlyMap<string, CameraPosition>;
 }
 
 export interface MountedChapter {
@@ -80,6 +89,8 @@ export interface MountedChapter {
    * edits to undo, what plays and the 3D views stay; every sentence is rewritten and everything redrawn at once.
    */
   setLanguage(lang: Lang, texts: Readonly<Record<string, string>>, title: string): void;
+  /** For the same chapter mounted again in place of this one (presenter mode): see `MountOptions.carried`. */
+  carry(): Carried;
   dispose(): void;
 }
 
@@ -120,7 +131,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
 
   const withLocal = (base: State): State => (chapter.local ? { ...base, ...chapter.local(base as never) } : base);
   let state: State = withLocal({ ...options.state, playing: null });
-  const opened = state;
+  const opened = options.carried?.opened ?? state;
   let modelOf: { state: State; model: unknown } | null = null;
   const currentModel = () => {
     if (modelOf?.state !== state) modelOf = { state, model: chapter.model(state as never) };
@@ -180,7 +191,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   }
 
   // Undo: the URL's part of the state before each of the student's changes (the embed's view switch is not one).
-  const history = new EditHistory<State>({ limit: 100, mergeMs: 1000 });
+  const history = options.carried?.history ?? new EditHistory<State>({ limit: 100, mergeMs: 1000 });
   const editKeys = [...urlKeys].filter((key) => key !== 'view');
   const editListeners = new Set<() => void>();
   const edited = () => editListeners.forEach((listener) => listener());
@@ -425,6 +436,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const cameras = chapterCameras(root, options.camera, t, options);
   cleanups.push(() => cameras.dispose());
 
+  const openedCameras = () => options.carried?.openedCameras ?? cameras.opened;
   const tParam = numberSpec(specs, 't');
   const restore = (next: State, positions: ReadonlyMap<string, CameraPosition>) => {
     player.stop();
@@ -446,12 +458,13 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       if (chapter.step) chapter.step(kit as never, direction);
       else if (tParam) nudge('t', direction / 20);
     },
-    reset: () => restore(opened, cameras.opened),
+    reset: () => restore(opened, openedCameras()),
     resetDefaults() {
       const defaults = parseParams(specs, new URLSearchParams()).state as State;
       restore(withLocal({ ...defaults, view: state.view }), new Map());
     },
     cameras: () => cameras.param(),
+    carry: () => ({ history, opened, openedCameras: openedCameras() }),
     setLanguage(lang, texts, title) {
       if (disposed || lang === live.lang) return;
       live.switchTo(lang, texts, root);

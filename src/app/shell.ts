@@ -11,7 +11,7 @@ import { CHAPTERS, findChapter } from './catalog';
 import type { Chapter } from './chapter';
 import { boolParam, enumParam, parseParams, serializeParams, type Notice, type ParamSpec } from './params';
 import { thumbnailPath } from './registry';
-import { chapterParams, loadTexts, mountChapter } from './runtime';
+import { chapterParams, loadTexts, mountChapter, type Carried } from './runtime';
 import { createRendererHost, provideRendererHost } from '../scene/rendererHost';
 import { buildHash, commonPairs, parseRoute, shownChapterId, type Route } from './route';
 import { throttle } from './throttle';
@@ -32,6 +32,8 @@ interface Mounted {
    * true; false when the address names another page (a link, the back button, presenter mode).
    */
   switchLanguage(route: Route, lang: Lang): Promise<boolean>;
+  /** What the chapter hands on when the address names it again in another mode (presenter mode), else null. */
+  carriedTo(route: Route): Carried | null;
 }
 
 export function startShell(root: HTMLElement): void {
@@ -56,6 +58,7 @@ export function startShell(root: HTMLElement): void {
     if (mounted && (await mounted.switchLanguage(route, lang))) return;
     if (thisRender !== generation) return;
     mounted?.flushUrl();
+    const carried = mounted?.carriedTo(route) ?? undefined;
     mounted?.dispose();
     mounted = null;
 
@@ -163,6 +166,7 @@ export function startShell(root: HTMLElement): void {
         urlWriter.schedule();
       },
       onNotices: (extra) => showNotices((chapterNotices = [...parsed.notices, ...extra])),
+      carried,
     });
     // In the view's corner (the stage, where the tools are), so that an open drawer never covers it.
     if (openFull) chapterView.tools.after(openFull);
@@ -187,7 +191,8 @@ export function startShell(root: HTMLElement): void {
       });
     let closeClassroom = classroom();
     /** The address as this page wrote it, its language left out. */
-    const samePageAs = (other: Route) => pageKey(parseRouteOf(lastWritten ?? location.href)) === pageKey(other);
+    const samePageAs = (other: Route, modes: readonly string[] = ['lang']) =>
+      pageKey(parseRouteOf(lastWritten ?? location.href), modes) === pageKey(other, modes);
     mounted = {
       dispose() {
         urlWriter.cancel();
@@ -195,6 +200,7 @@ export function startShell(root: HTMLElement): void {
         chapterView.dispose();
       },
       flushUrl: () => urlWriter.flush(),
+      carriedTo: (next) => (samePageAs(next, ['lang', 'present']) ? chapterView.carry() : null),
       async switchLanguage(next, nextLang) {
         if (nextLang === lang || !samePageAs(next)) return false;
         const asked = generation;
@@ -246,9 +252,9 @@ export function startShell(root: HTMLElement): void {
   void render();
 }
 
-/** A route as the page it names: the chapter and every parameter but the language. */
-function pageKey(route: Route): string {
-  return JSON.stringify([route.chapterId, [...route.params].filter(([key]) => key !== 'lang').sort()]);
+/** A route as the page it names: the chapter and every parameter but those of `modes` (the language, …). */
+function pageKey(route: Route, modes: readonly string[]): string {
+  return JSON.stringify([route.chapterId, [...route.params].filter(([key]) => !modes.includes(key)).sort()]);
 }
 
 function parseRouteOf(href: string): Route {

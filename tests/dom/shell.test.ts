@@ -94,6 +94,34 @@ describe('the shell in a DOM', () => {
     expect(root.querySelector('[data-action="present"]')?.textContent).toBe(en('tools.present'));
   });
 
+  it('presenter mode mounts the chapter again, and the edits before it can still be undone; R goes to the link’s state', async () => {
+    await go('#/euler?x=10&lang=en', 'euler');
+    const slider = root.querySelector<HTMLInputElement>('input[type="range"][data-key="x"]')!;
+    slider.value = '35';
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+    const x = () => (JSON.parse(root.querySelector<HTMLElement>('.chapter')!.dataset.state!) as { x: number }).x;
+    await until(() => x() === 35, 'x = 35');
+    const before = root.querySelector('.chapter');
+    root.querySelector<HTMLButtonElement>('[data-action="present"]')!.click();
+    await until(
+      () => root.querySelector('.chapter[data-state]') !== before && root.querySelector('.chapter') !== null,
+      'P',
+    );
+    expect(document.documentElement.classList.contains('present')).toBe(true);
+    expect(x()).toBe(35);
+    const undo = root.querySelector<HTMLButtonElement>('[data-action="undo"]')!;
+    expect(undo.disabled).toBe(false);
+    undo.click();
+    await until(() => x() === 10, 'undone: x = 10');
+    root.querySelector<HTMLButtonElement>('[data-action="redo"]')!.click();
+    await until(() => x() === 35, 'redone: x = 35');
+    root.querySelector<HTMLButtonElement>('[data-action="present"]')!.click();
+    await until(() => !document.documentElement.classList.contains('present'), 'P off');
+    await until(() => root.querySelector('.chapter[data-state]') !== null, 'mounted');
+    document.dispatchEvent(new KeyboardEvent('keydown', { key: 'r', code: 'KeyR', bubbles: true }));
+    await until(() => x() === 10, 'R: the state the link opened');
+  });
+
   it('an invalid common parameter gets a notice and is rewritten', async () => {
     await go('#/euler?embed=2&lang=fr', 'euler');
     expect(notices()).toContain('embed');
