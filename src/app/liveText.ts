@@ -108,6 +108,8 @@ export function createLiveTranslator(lang: Lang, texts: Readonly<Record<string, 
         }
         if (node.nodeType !== Node.ELEMENT_NODE) return;
         const element = node as Element;
+        // A typeset formula is TeX, the same in both languages, and most of a chapter's nodes: not walked.
+        if (element.classList.contains('katex')) return;
         for (const name of WORDED_ATTRIBUTES) {
           const value = element.getAttribute(name);
           const translated = value === null ? null : translate(value);
@@ -126,7 +128,7 @@ export function createLiveTranslator(lang: Lang, texts: Readonly<Record<string, 
           }
           return;
         }
-        for (const child of [...element.childNodes]) visit(child);
+        for (let child = element.firstChild; child; child = child.nextSibling) visit(child);
       };
       visit(root);
       return rewritten;
