@@ -13,11 +13,11 @@ import type { Lang } from '../i18n';
 import { createLiveTranslator } from './liveText';
 import { el } from '../ui/dom';
 import { createLayout, panelSection } from '../ui/layout';
-import { createSegmented } from '../ui/segmented';
 import { createCodeLens } from '../ui/codeLens';
 import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapter';
 import { enumParam, numberSpec, parseParams, type Notice, type ParamSpec } from './params';
 import { chapterCameras } from './chapterCameras';
+import { createChapterViews } from './chapterViews';
 import type { CameraPosition } from '../scene/cameraHub';
 import { boundControls } from './bindings';
 import { EditHistory } from './history';
@@ -161,7 +161,6 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   let touched: Set<string> | null = null;
   let publishedJson = '';
   const cleanups: (() => void)[] = [];
-  const regions = new Map<string, HTMLElement[]>();
   let disposed = false;
 
   // --- The frame loop: one redraw per frame for any number of patches; the player's frames only while the view is seen.
@@ -241,32 +240,16 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   }
 
   // --- Views: embed mode shows the chosen one with a switch; the full page shows them all and marks the one named.
-  const primaryView = views[0]!;
-  const viewOf = () => views.find((v) => v.id === state.view) ?? primaryView;
-  const viewSwitch =
-    embed && views.length > 1
-      ? createSegmented(
-          t('embed.view'),
-          views.map((v) => ({ value: v.id, label: v.label(t, state) })),
-          viewOf().id,
-          (view) => update({ view }),
-          `${options.id}-view`,
-        )
-      : null;
-  if (viewSwitch) {
-    viewSwitch.element.classList.add('view-switch');
-    layout.tools.prepend(viewSwitch.element);
-  }
-  const shownRegions = (view: ViewDef<State, string>) => new Set(view.regions ?? [view.id]);
-  function showView() {
-    if (!embed) return;
-    const view = viewOf();
-    const shown = shownRegions(view);
-    for (const [id, elements] of regions) for (const element of elements) element.hidden = !shown.has(id);
-    root.dataset.view = view.id;
-    viewSwitch?.set(view.id);
-    viewSwitch?.relabel(views.map((v) => v.label(t, state)));
-  }
+  const chapterViews = createChapterViews({
+    id: options.id,
+    views,
+    embed,
+    t,
+    root,
+    tools: layout.tools,
+    state: () => state,
+    choose: (view) => update({ view }),
+  });
 
   function redraw() {
     dirty = false;
@@ -275,7 +258,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     touched = new Set();
     if (set?.size === 0) return;
     const model = currentModel();
-    showView();
+    chapterViews.show();
     for (const { draw, reads } of draws) if (!set || !reads || readsAny(reads, set)) draw(model, state);
     const json = JSON.stringify({
       ...publishedState(specs, state),
@@ -356,10 +339,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       if (dispose) cleanups.push(dispose);
       if (draw) addDraw(draw, reads);
     },
-    region(id, element) {
-      element.dataset.region = id;
-      regions.set(id, [...(regions.get(id) ?? []), element]);
-    },
+    region: (id, element) => chapterViews.region(id, element),
     section(
       area: Area,
       title: string | null,
@@ -408,11 +388,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   live.settle();
 
   // The full page shows every view; a link naming one (e.g. "open the full chapter" from an embed) is taken to it.
-  if (!embed && viewOf() !== primaryView) {
-    const named = [...shownRegions(viewOf())].flatMap((id) => regions.get(id) ?? []);
-    for (const element of named) element.classList.add('view-named');
-    named[0]?.scrollIntoView({ block: 'start' });
-  }
+  chapterViews.markNamed();
 
   // The view is seen (or not): the player's frames, and play=1 the first time.
   let autoplayed = false;

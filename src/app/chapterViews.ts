@@ -1,0 +1,72 @@
+/**
+ * A mounted chapter's views and their regions. Embedded, the chosen view's regions are shown, with a switch between
+ * the views when there are several; the full page shows every region, and a link naming a view other than the
+ * primary one marks that view's regions and is taken to them.
+ */
+import type { Translate } from '../i18n';
+import { createSegmented } from '../ui/segmented';
+import type { ViewDef } from './chapter';
+
+type State = Record<string, unknown>;
+
+export interface ChapterViews {
+  /** Marks `element` as a region of the view `id`. */
+  region(id: string, element: HTMLElement): void;
+  /** Embedded: shows the regions of the view the state names, and the switch says which (each redraw). */
+  show(): void;
+  /** The full page: marks the regions of the view a link named (not the primary one) and scrolls to them. */
+  markNamed(): void;
+}
+
+export function createChapterViews(options: {
+  readonly id: string;
+  readonly views: readonly ViewDef<State, string>[];
+  readonly embed: boolean;
+  readonly t: Translate<string>;
+  readonly root: HTMLElement;
+  /** Where the switch goes, first. */
+  readonly tools: HTMLElement;
+  readonly state: () => State;
+  readonly choose: (view: string) => void;
+}): ChapterViews {
+  const { views, embed, t, root, state } = options;
+  const regions = new Map<string, HTMLElement[]>();
+  const primaryView = views[0]!;
+  const viewOf = () => views.find((v) => v.id === state().view) ?? primaryView;
+  const shownRegions = (view: ViewDef<State, string>) => new Set(view.regions ?? [view.id]);
+  const viewSwitch =
+    embed && views.length > 1
+      ? createSegmented(
+          t('embed.view'),
+          views.map((v) => ({ value: v.id, label: v.label(t, state()) })),
+          viewOf().id,
+          options.choose,
+          `${options.id}-view`,
+        )
+      : null;
+  if (viewSwitch) {
+    viewSwitch.element.classList.add('view-switch');
+    options.tools.prepend(viewSwitch.element);
+  }
+  return {
+    region(id, element) {
+      element.dataset.region = id;
+      regions.set(id, [...(regions.get(id) ?? []), element]);
+    },
+    show() {
+      if (!embed) return;
+      const view = viewOf();
+      const shown = shownRegions(view);
+      for (const [id, elements] of regions) for (const element of elements) element.hidden = !shown.has(id);
+      root.dataset.view = view.id;
+      viewSwitch?.set(view.id);
+      viewSwitch?.relabel(views.map((v) => v.label(t, state())));
+    },
+    markNamed() {
+      if (embed || viewOf() === primaryView) return;
+      const named = [...shownRegions(viewOf())].flatMap((id) => regions.get(id) ?? []);
+      for (const element of named) element.classList.add('view-named');
+      named[0]?.scrollIntoView({ block: 'start' });
+    },
+  };
+}
