@@ -87,11 +87,17 @@ export function createLiveTranslator(lang: Lang, texts: Readonly<Record<string, 
       current = { lang: next, t: translatorWith(next, nextTexts) };
       lasting = new Map();
       recent = new Map();
+      // Each old sentence is looked up once, however often the page shows it.
+      const done = new Map<string, string | null>();
       const translate = (text: string): string | null => {
+        if (done.has(text)) return done.get(text)!;
         const source = old.lasting.get(text) ?? old.recent.get(text);
-        if (!source) return null;
-        const translated = current.t(source.key, source.vars);
-        (old.lasting.has(text) ? lasting : recent).set(translated, source);
+        let translated: string | null = null;
+        if (source) {
+          translated = current.t(source.key, source.vars);
+          (old.lasting.has(text) ? lasting : recent).set(translated, source);
+        }
+        done.set(text, translated);
         return translated;
       };
       // What the mount gave and the page no longer shows may be shown again (a message, a label that toggles).

@@ -112,7 +112,8 @@ export function startShell(root: HTMLElement): void {
     let state: Record<string, unknown> = { ...(parsed.state as Record<string, unknown>) };
     let chapterNotices: readonly Notice[] = parsed.notices;
     showNotices(chapterNotices);
-    document.title = `${entry.meta.title[lang]} · ${t('app.title')}`;
+    const showTitle = () => (document.title = `${entry.meta.title[lang]} · ${t('app.title')}`);
+    showTitle();
 
     const openFull = embed
       ? el('a', { className: 'open-full', target: '_blank', rel: 'noopener', text: t('embed.openFull') })
@@ -215,7 +216,7 @@ export function startShell(root: HTMLElement): void {
         lang = nextLang;
         t = translator(lang);
         document.documentElement.lang = lang;
-        document.title = `${entry.meta.title[lang]} · ${t('app.title')}`;
+        showTitle();
         chapterView.setLanguage(lang, nextTexts, entry.meta.title[lang]);
         if (pageHeader) {
           const focused = pageHeader.contains(document.activeElement);
