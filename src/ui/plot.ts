@@ -3,8 +3,9 @@
  * y ticks the caller gives, curves that break where a value is missing and
  * run off the top (clipped) where it is too large, a line at the current t
  * and a dot on each curve there. The axes and curves are drawn again only when
- * their data changes; the t line and the dots are the same elements, moved. The chapter colours the curves by their
- * classes; the base styles are `.line-plot` in src/app/styles.css.
+ * their data changes; the t line and the dots are the same elements, moved.
+ * The chapter colours the curves by their classes; the base styles are
+ * `.line-plot` in src/app/styles.css.
  */
 import { nextId } from './dom';
 import { n, pointsAttr, svg } from './svg';
