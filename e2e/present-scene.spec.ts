@@ -202,29 +202,40 @@ const hideOverlays = (page: Page) =>
     document.querySelectorAll<HTMLElement>('.viewport-views').forEach((e) => (e.style.visibility = 'hidden')),
   );
 
-test('gimbal in presenter mode: 20 px labels that read, and rings that clear the dark stage on their shadowed side', async ({
-  page,
-}) => {
-  await open(page, './#/gimbal?order=XYZ&x=30&y=90&z=20&present=1&lang=en');
-  await expect(page.locator('html')).toHaveClass(/present/);
-  // In lock the rig shows the middle ring's letter, the shared line's three lines (the outer and inner rings named
-  // there) and the blocked axis's note.
-  await expectReadableLabels(page, 'rig', 5);
-  await expectReadableLabels(page, 'quat', 3);
+// Opened in presenter mode, and switched to it in place with P (its scenes made again in the presenter's palette).
+for (const how of ['opened', 'switched with P'] as const)
+  test(`gimbal in presenter mode, ${how}: 20 px labels that read, and rings that clear the dark stage on their shadowed side`, async ({
+    page,
+  }) => {
+    const query = 'order=XYZ&x=30&y=90&z=20&lang=en';
+    if (how === 'opened') await open(page, `./#/gimbal?${query}&present=1`);
+    else {
+      await open(page, `./#/gimbal?${query}`);
+      await expect(page.locator('.viewport')).toHaveAttribute('data-gl', 'live');
+      await page.keyboard.press('p');
+    }
+    await expect(page.locator('html')).toHaveClass(/present/);
+    await expect(page.locator('.viewport')).toHaveAttribute('data-palette', 'present');
+    // In lock the rig shows the middle ring's letter, the shared line's three lines (the outer and inner rings named
+    // there) and the blocked axis's note.
+    await expectReadableLabels(page, 'rig', 5);
+    await expectReadableLabels(page, 'quat', 3);
 
-  const stage = await stageColour(page);
-  expect(stage).toEqual([0x1b, 0x21, 0x2c]);
-  const rig = (await page.locator('.viewport-view[data-view="rig"]').boundingBox())!;
-  await hideOverlays(page);
-  // The outer ring is x's (red), then y (green), then z (blue): each ring's every inner pixel, lit or shadowed.
-  for (const name of ['red', 'green', 'blue'] as const) {
-    await expect
-      .poll(async () => (await interiorContrasts(page, rig, hues[name], 0.25, stage)).length)
-      .toBeGreaterThan(300);
-    const contrasts = await interiorContrasts(page, rig, hues[name], 0.25, stage);
-    expect(Math.min(...contrasts), `darkest inner pixel of the ${name} ring`).toBeGreaterThanOrEqual(NON_TEXT_CONTRAST);
-  }
-});
+    const stage = await stageColour(page);
+    expect(stage).toEqual([0x1b, 0x21, 0x2c]);
+    const rig = (await page.locator('.viewport-view[data-view="rig"]').boundingBox())!;
+    await hideOverlays(page);
+    // The outer ring is x's (red), then y (green), then z (blue): each ring's every inner pixel, lit or shadowed.
+    for (const name of ['red', 'green', 'blue'] as const) {
+      await expect
+        .poll(async () => (await interiorContrasts(page, rig, hues[name], 0.25, stage)).length)
+        .toBeGreaterThan(300);
+      const contrasts = await interiorContrasts(page, rig, hues[name], 0.25, stage);
+      expect(Math.min(...contrasts), `darkest inner pixel of the ${name} ring`).toBeGreaterThanOrEqual(
+        NON_TEXT_CONTRAST,
+      );
+    }
+  });
 
 test("slerp in presenter mode: 20 px labels that read, and p's ghost teapot clearing the dark stage", async ({
   page,

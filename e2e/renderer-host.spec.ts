@@ -1,7 +1,7 @@
 /**
- * The full page owns the renderer (src/scene/rendererHost.ts): presenter mode re-mounts the chapter on the same
- * WebGL context; the language switch changes the page in place (src/app/liveText.ts): the same chapter, the same
- * canvas, no shader compiled, and what plays goes on.
+ * The page owns the renderer (src/scene/rendererHost.ts), and the language switch (src/app/liveText.ts) and
+ * presenter mode (src/app/chapterScenes.ts) change the page in place: the same chapter, the same canvas and WebGL
+ * context, no shader compiled, and what plays goes on.
  */
 import { test, expect, open, countWebGL, webglCounts } from './fixtures';
 
@@ -44,10 +44,41 @@ test('a language switch and presenter mode keep the WebGL context; the switch co
   await drawn();
   expect(await gl()).toEqual(first);
 
-  // Presenter mode draws its thicker lines with a material of its own: its program is the only one compiled.
+  // Presenter mode makes the 3D scenes again in place, in its palette: the same chapter and canvas, and no shader
+  // compiled (both palettes draw with the same materials; a wide line's width is a uniform). Play goes on.
+  for (const [present, palette] of [
+    [true, 'present'],
+    [false, 'light'],
+  ] as const) {
+    // A run takes a few seconds: started again once it has ended.
+    const state = page.locator('.chapter-slerp');
+    if (!/"playing":true/.test((await state.getAttribute('data-state')) ?? '')) await page.keyboard.press('Space');
+    await expect(state).toHaveAttribute('data-state', /"playing":true/);
+    await page.keyboard.press('p');
+    await expect(page.locator('html')).toHaveClass(present ? /present/ : /^(?!.*present)/);
+    expect(await state.getAttribute('data-state')).toMatch(/"playing":true/);
+    await expect(page.locator('.viewport')).toHaveAttribute('data-palette', palette);
+    await drawn();
+    expect(await marked()).toEqual({ chapter: true, canvas: true });
+    expect(await gl()).toEqual(first);
+  }
+});
+
+test('embedded, presenter mode keeps the chapter’s one context too, and compiles no shader', async ({ page }) => {
+  await page.addInitScript(countWebGL);
+  await open(page, './#/gimbal?embed=1&lang=en');
+  const viewport = page.locator('.viewport');
+  await expect(viewport).toHaveAttribute('data-gl', 'live');
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  const first = await webglCounts(page);
+  expect(first.made).toBe(1);
+  await page.evaluate(() => Object.assign(window, { canvas: document.querySelector('.viewport canvas') }));
   await page.keyboard.press('p');
-  await expect(page.locator('html')).toHaveClass(/present/);
-  await drawn();
-  expect((await gl()).made).toBe(1);
-  expect(await page.locator('.viewport canvas').count()).toBe(1);
+  await expect(viewport).toHaveAttribute('data-palette', 'present');
+  await expect(viewport).toHaveAttribute('data-gl', 'live');
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  expect(
+    await page.evaluate(() => document.querySelector('.viewport canvas') === (window as { canvas?: Element }).canvas),
+  ).toBe(true);
+  expect(await webglCounts(page)).toEqual(first);
 });

@@ -91,7 +91,7 @@ export interface Kit<S, M, K extends string> {
   readonly lang: Lang;
   /** embed=1: the chapter's view and a drawer of controls only. */
   readonly embed: boolean;
-  /** present=1: presenter (projector) mode. */
+  /** present=1: presenter (projector) mode, now (P switches it in place; `state.present` is the same). */
   readonly present: boolean;
   /** The user asked the system for reduced motion: no autoplay, no transitions. */
   readonly reducedMotion: boolean;
@@ -125,6 +125,17 @@ export interface Kit<S, M, K extends string> {
    * when embedded), how it redraws from the model, and its dispose on leaving.
    */
   view(parts: ViewParts, draw?: Draw<S, M>, reads?: Reads<S>): void;
+  /**
+   * A 3D view on the stage (or where `place` puts it), made by `make` in the palette of the mode in use. Presenter
+   * mode (P) makes it again in place: the new scene takes the old one's place, its regions and the page's WebGL
+   * context, each camera stays where the student left it, and `draw` draws it at once. Whatever reaches the scene
+   * later than `make` (a label it holds, a badge in one of its regions) is made or attached in `make`.
+   */
+  scene<V extends ViewParts>(
+    make: () => V,
+    draw?: (scene: V, model: M, state: S) => void,
+    options?: SceneOptions<S>,
+  ): void;
   /** Marks an element as a view's region: the full page shows it always, embed mode when its view is chosen. */
   region(id: string, element: HTMLElement): void;
   /** A box in an area, titled unless `title` is null; `build` fills it and may return how it redraws. */
@@ -173,6 +184,13 @@ export interface Kit<S, M, K extends string> {
     key: P,
     options: { readonly name: string; readonly modeKey?: ChoiceKey<S>; readonly patch?: (q: Quat) => Partial<S> },
   ): void;
+}
+
+export interface SceneOptions<S> {
+  /** What the draw reads (see `Reads`); `present` is set when presenter mode changes, and every draw runs then. */
+  readonly reads?: Reads<S>;
+  /** Puts the scene's element in the page the first time (default: on the stage, after what is there). */
+  readonly place?: (element: HTMLElement) => void;
 }
 
 /** A state worth starting from, as data: an id (its button's `data-<attribute>`), and what it changes. */

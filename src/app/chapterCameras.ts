@@ -4,7 +4,7 @@
  * back as `cam=` with the views still at their own start left out.
  */
 import type { Translate } from '../i18n';
-import { camerasIn, type CameraPosition } from '../scene/cameraHub';
+import { camerasIn, type CameraHandle, type CameraPosition } from '../scene/cameraHub';
 import { formatCameras, parseCameras } from './cameras';
 import type { Notice } from './params';
 
@@ -15,6 +15,8 @@ export interface ChapterCameras {
   set(positions: ReadonlyMap<string, CameraPosition>): void;
   /** `cam=` for the cameras now, or null when every one is at its own start. */
   param(): string | null;
+  /** Finds the views again, after a scene was made again in its place (presenter mode). */
+  rescan(): void;
   dispose(): void;
 }
 
@@ -25,8 +27,15 @@ export function chapterCameras(
   t: Translate<string>,
   events: { readonly onNotices: (notices: readonly Notice[]) => void; readonly onCamera: () => void },
 ): ChapterCameras {
-  const handles = camerasIn(root);
-  const views = handles.flatMap((handle) => handle.views.map((view) => [handle, view] as const));
+  let views: (readonly [CameraHandle, string])[] = [];
+  let stops: (() => void)[] = [];
+  const scan = () => {
+    for (const stop of stops) stop();
+    const handles = camerasIn(root);
+    views = handles.flatMap((handle) => handle.views.map((view) => [handle, view] as const));
+    stops = handles.map((handle) => handle.onChange(() => events.onCamera()));
+  };
+  scan();
   const parsed = parseCameras(
     raw,
     views.map(([, view]) => view),
@@ -39,7 +48,6 @@ export function chapterCameras(
     events.onNotices(
       parsed.rejected.map((value) => ({ kind: 'invalid', name: 'cam', value, used: t('camera.default') })),
     );
-  const stops = handles.map((handle) => handle.onChange(() => events.onCamera()));
   return {
     opened: parsed.positions,
     set,
@@ -49,6 +57,7 @@ export function chapterCameras(
           .filter(([handle, view]) => !handle.isDefault(view))
           .map(([handle, view]) => [view, handle.position(view)]),
       ),
+    rescan: scan,
     dispose: () => stops.forEach((stop) => stop()),
   };
 }

@@ -12,6 +12,8 @@ type State = Record<string, unknown>;
 export interface ChapterViews {
   /** Marks `element` as a region of the view `id`. */
   region(id: string, element: HTMLElement): void;
+  /** Puts `next` in place of the region `old` (a scene made again in presenter mode): its view, shown as it was. */
+  swap(old: HTMLElement, next: HTMLElement): void;
   /** Embedded: shows the regions of the view the state names, and the switch says which (each redraw). */
   show(): void;
   /** The full page: marks the regions of the view a link named (not the primary one) and scrolls to them. */
@@ -52,6 +54,16 @@ export function createChapterViews(options: {
     region(id, element) {
       element.dataset.region = id;
       regions.set(id, [...(regions.get(id) ?? []), element]);
+    },
+    swap(old, next) {
+      const id = old.dataset.region;
+      const elements = id === undefined ? undefined : regions.get(id);
+      const at = elements?.indexOf(old) ?? -1;
+      if (id === undefined || at < 0) return;
+      elements![at] = next;
+      next.dataset.region = id;
+      next.hidden = old.hidden;
+      next.classList.toggle('view-named', old.classList.contains('view-named'));
     },
     show() {
       if (!embed) return;

@@ -18,6 +18,7 @@ import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapte
 import { enumParam, numberSpec, parseParams, type Notice, type ParamSpec } from './params';
 import { chapterCameras } from './chapterCameras';
 import { createChapterViews } from './chapterViews';
+import { createChapterScenes } from './chapterScenes';
 import type { CameraPosition } from '../scene/cameraHub';
 import { boundControls } from './bindings';
 import { EditHistory } from './history';
@@ -89,7 +90,12 @@ export interface MountedChapter {
    * edits to undo, what plays and the 3D views stay; every sentence is rewritten and everything redrawn at once.
    */
   setLanguage(lang: Lang, texts: Readonly<Record<string, string>>, title: string): void;
-  /** For the same chapter mounted again in place of this one (presenter mode): see `MountOptions.carried`. */
+  /**
+   * Presenter mode, in place (the shell has set the page's class first): the 3D scenes are made again in its
+   * palette, and everything is redrawn at once. The state, the edits to undo, what plays and the cameras stay.
+   */
+  setPresent(present: boolean): void;
+  /** For the same chapter mounted again in place of this one (a link to it in another mode): see `MountOptions.carried`. */
   carry(): Carried;
   dispose(): void;
 }
@@ -130,7 +136,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const publish = chapter.publish as ((model: unknown, state: State) => Readonly<Record<string, unknown>>) | undefined;
 
   const withLocal = (base: State): State => (chapter.local ? { ...base, ...chapter.local(base as never) } : base);
-  let state: State = withLocal({ ...options.state, playing: null });
+  let state: State = withLocal({ ...options.state, playing: null, present: options.present });
   const opened = options.carried?.opened ?? state;
   let modelOf: { state: State; model: unknown } | null = null;
   const currentModel = () => {
@@ -250,6 +256,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     state: () => state,
     choose: (view) => update({ view }),
   });
+  const scenes = createChapterScenes(chapterViews);
 
   function redraw() {
     dirty = false;
@@ -275,7 +282,9 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       return live.lang;
     },
     embed,
-    present: options.present,
+    get present() {
+      return state.present as boolean;
+    },
     reducedMotion,
     get state() {
       return state;
@@ -338,6 +347,10 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       for (const [id, region] of Object.entries(parts)) kit.region(id, region);
       if (dispose) cleanups.push(dispose);
       if (draw) addDraw(draw, reads);
+    },
+    scene(make, draw, { reads, place = (element: HTMLElement) => layout.views.append(element) } = {}) {
+      const scene = scenes.add(make, place);
+      if (draw) addDraw((model, s) => draw(scene.current, model, s), reads);
     },
     region: (id, element) => chapterViews.region(id, element),
     section(
@@ -411,14 +424,15 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   // --- The 3D views' cameras: as the link gave them, and told back to the shell when the student moves one.
   const cameras = chapterCameras(root, options.camera, t, options);
   cleanups.push(() => cameras.dispose());
+  cleanups.push(() => scenes.dispose());
 
   const openedCameras = () => options.carried?.openedCameras ?? cameras.opened;
   const tParam = numberSpec(specs, 't');
   const restore = (next: State, positions: ReadonlyMap<string, CameraPosition>) => {
     player.stop();
-    // A reset is a change the student can take back.
+    // A reset is a change the student can take back. Presenter mode stays as it is.
     history.record(snapshot(), editKeys, performance.now());
-    update(next);
+    update({ ...next, present: state.present });
     edited();
     cameras.set(positions);
     options.onCamera();
@@ -441,6 +455,15 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     },
     cameras: () => cameras.param(),
     carry: () => ({ history, opened, openedCameras: openedCameras() }),
+    setPresent(present) {
+      if (disposed || present === state.present) return;
+      state = { ...state, present };
+      scenes.remake(() => {
+        touched = null;
+        redraw();
+      });
+      cameras.rescan();
+    },
     setLanguage(lang, texts, title) {
       if (disposed || lang === live.lang) return;
       live.switchTo(lang, texts, root);

@@ -28,21 +28,26 @@ interface Mounted {
   dispose(): void;
   flushUrl(): void;
   /**
-   * The page the address now names is this one in another language (the language switch): switched in place, and
-   * true; false when the address names another page (a link, the back button, presenter mode).
+   * The page the address now names is this one in another language or presenter mode (the language switch, P):
+   * switched in place, and true; false when the address names another page (a link, the back button).
    */
-  switchLanguage(route: Route, lang: Lang): Promise<boolean>;
-  /** What the chapter hands on when the address names it again in another mode (presenter mode), else null. */
+  switchModes(route: Route, lang: Lang, present: boolean): Promise<boolean>;
+  /** What the chapter hands on when the address names it again in another mode (its texts failed to load), else null. */
   carriedTo(route: Route): Carried | null;
 }
 
 export function startShell(root: HTMLElement): void {
   let mounted: Mounted | null = null;
   let generation = 0;
-  // The full page owns the WebGL renderer its chapters draw with: switching the language or presenter mode
-  // re-mounts the chapter on the same context, whose programs the new chapter finds compiled. An embed (one of
-  // many in a deck) leaves each chapter its own, which it gives back when scrolled away.
-  const rendererHost = createRendererHost();
+  // The page owns the WebGL renderer its chapters draw with: presenter mode makes a chapter's scenes again on the same
+  // context, whose programs they find compiled, and so does the next chapter opened. An embed (one of many in a
+  // deck) gives its context back when scrolled away.
+  const pageHost = createRendererHost();
+  const embedHost = createRendererHost({ keepWhileAway: false });
+  const releaseRenderers = () => {
+    pageHost.release();
+    embedHost.release();
+  };
 
   const render = async () => {
     const thisRender = ++generation;
@@ -54,8 +59,8 @@ export function startShell(root: HTMLElement): void {
       langParsed && langParsed.notices.length === 0 ? langRaw : null,
       navigator.languages ?? [],
     );
-    // The language switch keeps the chapter: its state, the edits to undo, what plays, its 3D views.
-    if (mounted && (await mounted.switchLanguage(route, lang))) return;
+    // The language switch and presenter mode keep the chapter: its state, the edits to undo, what plays, its views.
+    if (mounted && (await mounted.switchModes(route, lang, common.state.present))) return;
     if (thisRender !== generation) return;
     mounted?.flushUrl();
     const carried = mounted?.carriedTo(route) ?? undefined;
@@ -63,7 +68,8 @@ export function startShell(root: HTMLElement): void {
     mounted = null;
 
     let t = translator(lang);
-    const { embed, present, play } = common.state;
+    const { embed, play } = common.state;
+    let { present } = common.state;
     let notices: Notice[] = [...common.notices, ...(langParsed?.notices ?? []).map((n) => ({ ...n, used: lang }))];
 
     document.documentElement.lang = lang;
@@ -77,21 +83,21 @@ export function startShell(root: HTMLElement): void {
     const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
     const main = el('main', { id: 'main', className: 'app-main', tabIndex: -1 });
     root.append(noticeBox, main);
-    if (!embed) provideRendererHost(main, rendererHost);
+    provideRendererHost(main, embed ? embedHost : pageHost);
     const showNotices = (extra: readonly Notice[] = [], unknownChapter?: string) =>
       renderNotices(noticeBox, t, [...notices, ...extra], unknownChapter);
 
     const id = route.chapterId;
     const entry = id === null ? undefined : findChapter(id);
     if (!entry) {
-      rendererHost.release();
+      releaseRenderers();
       showNotices([], id === null ? undefined : id);
       main.append(tableOfContents(t, lang, route));
       return;
     }
 
     // A chapter without 3D views has no use for the context, nor for the last chapter's scenes kept for it.
-    if (entry.meta.kind !== '3d') rendererHost.release();
+    if (entry.meta.kind !== '3d') releaseRenderers();
     main.append(el('p', { className: 'loading', text: t('loading') }));
     let chapter: Chapter;
     let texts: Readonly<Record<string, string>>;
@@ -202,22 +208,39 @@ export function startShell(root: HTMLElement): void {
       },
       flushUrl: () => urlWriter.flush(),
       carriedTo: (next) => (samePageAs(next, ['lang', 'present']) ? chapterView.carry() : null),
-      async switchLanguage(next, nextLang) {
-        if (nextLang === lang || !samePageAs(next)) return false;
+      async switchModes(next, nextLang, nextPresent) {
+        if ((nextLang === lang && nextPresent === present) || !samePageAs(next, ['lang', 'present'])) return false;
         const asked = generation;
-        let nextTexts: Readonly<Record<string, string>>;
-        try {
-          nextTexts = await loadTexts(chapter, nextLang);
-        } catch {
-          return false;
-        }
+        let nextTexts: Readonly<Record<string, string>> | null = null;
+        if (nextLang !== lang)
+          try {
+            nextTexts = await loadTexts(chapter, nextLang);
+          } catch {
+            return false;
+          }
         // Another change came while the texts loaded: it renders the page.
         if (asked !== generation) return true;
-        lang = nextLang;
-        t = translator(lang);
-        document.documentElement.lang = lang;
-        showTitle();
-        chapterView.setLanguage(lang, nextTexts, entry.meta.title[lang]);
+        if (nextPresent !== present) {
+          present = nextPresent;
+          // The page's class first: the scenes made again read their palette from it.
+          document.documentElement.classList.toggle('present', present);
+          chapterView.setPresent(present);
+          commonUsed = commonUsed.filter(([key]) => key !== 'present');
+          if (present) commonUsed.push(['present', '1']);
+          notices = notices.filter((notice) => notice.name !== 'present');
+        }
+        if (nextTexts) {
+          lang = nextLang;
+          t = translator(lang);
+          document.documentElement.lang = lang;
+          showTitle();
+          chapterView.setLanguage(lang, nextTexts, entry.meta.title[lang]);
+          if (openFull) openFull.textContent = t('embed.openFull');
+          // The language is valid now (the switch chose it), and written in the URL.
+          notices = notices.filter((notice) => notice.name !== 'lang');
+          commonUsed = [...commonUsed.filter(([key]) => key !== 'lang'), ['lang', lang]];
+        }
+        // The header's and the pager's links keep both modes; the tools say which presenter mode is on.
         if (pageHeader) {
           const focused = pageHeader.contains(document.activeElement);
           const replaced = header(t, lang, next, () => mounted?.flushUrl());
@@ -230,14 +253,10 @@ export function startShell(root: HTMLElement): void {
           pagerNav.replaceWith(replaced);
           pagerNav = replaced;
         }
-        if (openFull) openFull.textContent = t('embed.openFull');
         closeClassroom();
         closeClassroom = classroom();
-        // The language is valid now (the switch chose it), and written in the URL.
-        notices = [...common.notices];
         showNotices(chapterNotices);
-        commonUsed = [...commonUsed.filter(([key]) => key !== 'lang'), ['lang', lang]];
-        // The address says the language already. Not written now: a URL written just after so much of the page
+        // The address says the modes already. Not written now: a URL written just after so much of the page
         // changed costs Chromium a whole layout on the spot (150–250 ms here), which the next frame does anyway.
         lastWritten = location.href;
         return true;

@@ -75,8 +75,9 @@ export function createCanvasContext(
       }
       renderer = null;
       replaceCanvas(bareCanvas());
-      if (host) host.giveBack(leaving ? () => scenes.forEach(disposeTree) : undefined);
-      else for (const scene of scenes) forgetRenderer(scene);
+      // A host that freed the renderer with it (an embed's, scrolled away) leaves the scenes to forget it, as an own one.
+      const freed = host ? host.giveBack(leaving ? () => scenes.forEach(disposeTree) : undefined) : true;
+      if (freed) for (const scene of scenes) forgetRenderer(scene);
       host = null;
     },
     drew() {

@@ -7,16 +7,12 @@
 import {
   AmbientLight,
   BufferGeometry,
-  Float32BufferAttribute,
   ConeGeometry,
   CustomBlending,
   CylinderGeometry,
   DirectionalLight,
   Group,
   HemisphereLight,
-  Line,
-  LineBasicMaterial,
-  LineSegments,
   Matrix4,
   Mesh,
   MeshBasicMaterial,
@@ -174,18 +170,17 @@ export function createAxes({ length = 1.4, suffix = '', radius = 0.015, upper = 
   return group;
 }
 
-/** A polyline: a plain WebGL line (one pixel wide) where the palette's lines are that thin, else a wide line. */
-export type Polyline = Line | Line2;
+/** A polyline: three.js's screen-space wide line, in both themes (see createPolyline). */
+export type Polyline = Line2;
 
 /**
- * A polyline through `points` (scene units), as wide as the palette's lines (or its `fine` ones, for a
- * reference grid): one pixel in the light theme (the cheap WebGL line), more in presenter mode (three.js's
- * screen-space wide line, which sets its own resolution from each view's viewport as it is drawn).
+ * A polyline through `points` (scene units), as wide as the palette's lines (or its `fine` ones, for a reference
+ * grid), in pixels: one in the light theme, more in presenter mode. Both themes draw it with the same material, its
+ * width a uniform, so that switching presenter mode in place compiles no shader (a plain WebGL line is one pixel
+ * only, and another program). It sets its own resolution from each view's viewport as it is drawn.
  */
 export function createPolyline(points: readonly Vec3[], color: number, weight: 'line' | 'fine' = 'line'): Polyline {
-  const width = scenePalette().width[weight];
-  if (width <= 1) return new Line(lineGeometry(points), new LineBasicMaterial({ color }));
-  return new Line2(wideLineGeometry(points), new LineMaterial({ color, linewidth: width }));
+  return new Line2(wideLineGeometry(points), lineMaterial(color, weight));
 }
 
 /**
@@ -196,7 +191,7 @@ export function createPolylines(
   lines: readonly (readonly Vec3[])[],
   color: number,
   weight: 'line' | 'fine' = 'line',
-): LineSegments | LineSegments2 {
+): LineSegments2 {
   const ends: number[] = [];
   for (const line of lines)
     for (let i = 1; i < line.length; i++) {
@@ -204,27 +199,17 @@ export function createPolylines(
         b = line[i]!;
       ends.push(a.x, a.y, a.z, b.x, b.y, b.z);
     }
-  const width = scenePalette().width[weight];
-  if (width <= 1) {
-    const geometry = new BufferGeometry();
-    geometry.setAttribute('position', new Float32BufferAttribute(ends, 3));
-    return new LineSegments(geometry, new LineBasicMaterial({ color }));
-  }
-  return new LineSegments2(
-    new LineSegmentsGeometry().setPositions(ends),
-    new LineMaterial({ color, linewidth: width }),
-  );
+  return new LineSegments2(new LineSegmentsGeometry().setPositions(ends), lineMaterial(color, weight));
 }
+
+const lineMaterial = (color: number, weight: 'line' | 'fine') =>
+  new LineMaterial({ color, linewidth: scenePalette().width[weight] });
 
 /** Replaces a polyline's points in place. */
 export function setPolylinePoints(line: Polyline, points: readonly Vec3[]): void {
   line.geometry.dispose();
-  if (line instanceof Line2) line.geometry = wideLineGeometry(points);
-  else line.geometry = lineGeometry(points);
+  line.geometry = wideLineGeometry(points);
 }
-
-const lineGeometry = (points: readonly Vec3[]) =>
-  new BufferGeometry().setFromPoints(points.map((p) => new Vector3(p.x, p.y, p.z)));
 
 /** A wide line needs two points at least: fewer draw nothing (a point twice, or the origin twice). */
 function wideLineGeometry(points: readonly Vec3[]): LineGeometry {

@@ -5,7 +5,9 @@
  * so that its materials that match find them compiled.
  *
  * A viewport asks `rendererHostFor(its element)` when it is first on screen: the nearest ancestor given a host by
- * `provideRendererHost`. Without one (an embed, a test page) it makes and frees a renderer of its own.
+ * `provideRendererHost`. Without one (a test page) it makes and frees a renderer of its own. An embed's host (one of
+ * many embeds in a deck) keeps the renderer only from one viewport to the next one made in its place (presenter
+ * mode): a viewport scrolled away gives the context back for good, as its own renderer would.
  */
 // Types only: the shell holds the host, and the table of contents must not load three.js (the viewport brings it).
 import type { WebGLRenderer } from 'three';
@@ -24,9 +26,16 @@ export interface RendererHost {
   /**
    * Given back by the viewport that borrowed it, with how to free its scenes when it leaves for good: that is done
    * only after the renderer next draws for another viewport (or at `release`), so that the programs the next
-   * chapter shares are not compiled again.
+   * chapter shares are not compiled again. Returns whether the renderer was freed with it (an embed's host, given it
+   * back by a viewport scrolled away): the scenes it drew are then the viewport's to forget.
    */
-  giveBack(free?: () => void): void;
+  giveBack(free?: () => void): boolean;
+  /**
+   * Whether a viewport made under the host now takes the renderer at once, before it is first reported on screen:
+   * always on the full page (it shows its chapter's view as it opens); in an embed, only in place of a viewport that
+   * held it and left (presenter mode).
+   */
+  readonly takesAtOnce: boolean;
   /** Told by a borrower that it drew a frame: what was retired before it can go now. */
   drew(): void;
   /** Frees the context (the page shows no 3D view for now, e.g. the table of contents). */
@@ -49,7 +58,15 @@ export function rendererHostFor(element: Element): RendererHost | null {
   return null;
 }
 
-export function createRendererHost(): RendererHost {
+export interface RendererHostOptions {
+  /**
+   * Kept while no viewport borrows it (the full page: one context for the page). False for an embed: kept only
+   * from a viewport that left to the next one made in its place.
+   */
+  readonly keepWhileAway?: boolean;
+}
+
+export function createRendererHost({ keepWhileAway = true }: RendererHostOptions = {}): RendererHost {
   let lent: (Lent & { out: boolean }) | null = null;
   /** How to free the scenes given back, run once the renderer has drawn something newer. */
   const retired: (() => void)[] = [];
@@ -58,7 +75,7 @@ export function createRendererHost(): RendererHost {
     for (const free of retired.splice(0)) free();
   };
 
-  return {
+  const host: RendererHost = {
     borrow(make) {
       if (lent?.out) return null;
       if (!lent || lent.renderer.getContext().isContextLost()) {
@@ -71,10 +88,18 @@ export function createRendererHost(): RendererHost {
       return lent;
     },
     giveBack(free) {
-      if (!lent) return;
+      if (!lent) return false;
       lent.out = false;
       lent.canvas.remove();
       if (free) retired.push(free);
+      else if (!keepWhileAway) {
+        host.release();
+        return true;
+      }
+      return false;
+    },
+    get takesAtOnce() {
+      return keepWhileAway || (lent !== null && !lent.out && retired.length > 0);
     },
     drew() {
       if (retired.length > 0) freeRetired();
@@ -87,4 +112,5 @@ export function createRendererHost(): RendererHost {
       lent = null;
     },
   };
+  return host;
 }

@@ -27,7 +27,10 @@ import { createCanvasContext } from './context';
 import { rendererHostFor } from './rendererHost';
 import { disposeTree } from './renderer';
 import { createResetButton } from './resetButton';
+import { presenting } from './palette';
 import './viewport.css';
+
+const palette = () => (presenting() ? 'present' : 'light');
 
 /** A view's scene is framed for at least this width/height ratio (see ViewSpec.minAspect). */
 const DEFAULT_MIN_ASPECT = 0.75;
@@ -91,7 +94,8 @@ interface Orbit {
 type ViewEntry = View & { labels: CSS2DRenderer; minAspect: number; orbit: Orbit | null };
 
 export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewport {
-  const element = el('div', { className: 'viewport', 'data-gl': 'released' });
+  // The palette its scenes are made in (presenter mode makes them again: see app/chapterScenes.ts).
+  const element = el('div', { className: 'viewport', 'data-gl': 'released', 'data-palette': palette() });
   /** The canvas is always there; it gets its context when the view is first seen (see takeContext). */
   const context = createCanvasContext(element, {
     lost() {
@@ -433,11 +437,12 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   };
   const intersection = new IntersectionObserver((entries) => setOnScreen(entries[entries.length - 1]!.isIntersecting));
   intersection.observe(element);
-  // A host's page (the full page) shows its chapter's view as it opens: the context is taken and the first frame
-  // drawn with the page's first layout, not a frame later when the observer first reports (it corrects this if the
-  // view is away). Once mounted: the element is in the host only then.
+  // The full page shows its chapter's view as it opens, and a viewport made in place of one on screen (presenter
+  // mode) shows at once too: the context is taken and the first frame drawn with the page's layout, not a frame
+  // later when the observer first reports (it corrects this if the view is away). Once mounted: the element is in
+  // the host only then.
   queueMicrotask(() => {
-    if (!onScreen && !disposed && rendererHostFor(element)) setOnScreen(true);
+    if (!onScreen && !disposed && rendererHostFor(element)?.takesAtOnce) setOnScreen(true);
   });
   const onVisibility = () => {
     updateActive();

@@ -39,6 +39,8 @@ export interface TestMount {
     options?: { readonly enter?: boolean },
   ): Promise<void>;
   click(selector: string): Promise<void>;
+  /** P, as the shell does it: the page's class, then the chapter switched in place. */
+  setPresent(present: boolean): void;
   dispose(): void;
 }
 
@@ -56,6 +58,8 @@ export async function mountForTest(
   const chapter = await loadChapter(chapterId);
   const texts = await loadTexts(chapter, lang);
   const parsed = parseParams(chapterParams(chapter), new URLSearchParams(query));
+  // The shell's class for presenter mode: the 3D scenes read their palette from it.
+  document.documentElement.classList.toggle('present', present);
   const host = document.createElement('main');
   document.body.append(host);
   const changes: Readonly<Record<string, unknown>>[] = [];
@@ -109,6 +113,10 @@ export async function mountForTest(
       }
       await frame();
     },
+    setPresent(present) {
+      document.documentElement.classList.toggle('present', present);
+      mounted.setPresent(present);
+    },
     async click(selector) {
       find(selector).click();
       await frame();
@@ -116,6 +124,7 @@ export async function mountForTest(
     dispose() {
       mounted.dispose();
       host.remove();
+      document.documentElement.classList.remove('present');
     },
   };
 }

@@ -42,8 +42,10 @@ beforeAll(async () => {
   const replaced = new Set<string>();
   const replaceState = history.replaceState.bind(history);
   history.replaceState = (data: unknown, unused: string, url?: string | URL | null) => {
+    const before = location.href;
     replaceState(data, unused, url);
-    replaced.add(location.href);
+    // The same address again fires nothing: a mark left for it would swallow a later link to it.
+    if (location.href !== before) replaced.add(location.href);
   };
   window.addEventListener('hashchange', (event) => {
     if (replaced.delete(event.newURL)) event.stopImmediatePropagation();
@@ -94,20 +96,32 @@ describe('the shell in a DOM', () => {
     expect(root.querySelector('[data-action="present"]')?.textContent).toBe(en('tools.present'));
   });
 
-  it('presenter mode mounts the chapter again, and the edits before it can still be undone; R goes to the link’s state', async () => {
+  it('presenter mode switches in place: the same chapter, its scene made again; the edits can be undone; R goes to the link’s state', async () => {
     await go('#/euler?x=10&lang=en', 'euler');
     const slider = root.querySelector<HTMLInputElement>('input[type="range"][data-key="x"]')!;
     slider.value = '35';
     slider.dispatchEvent(new Event('input', { bubbles: true }));
     const x = () => (JSON.parse(root.querySelector<HTMLElement>('.chapter')!.dataset.state!) as { x: number }).x;
     await until(() => x() === 35, 'x = 35');
-    const before = root.querySelector('.chapter');
+    const chapter = root.querySelector('.chapter');
+    const viewport = root.querySelector<HTMLElement>('.viewport')!;
+    expect(viewport.dataset.palette).toBe('light');
     root.querySelector<HTMLButtonElement>('[data-action="present"]')!.click();
-    await until(
-      () => root.querySelector('.chapter[data-state]') !== before && root.querySelector('.chapter') !== null,
-      'P',
-    );
-    expect(document.documentElement.classList.contains('present')).toBe(true);
+    await until(() => document.documentElement.classList.contains('present'), 'P');
+    expect(root.querySelector('.chapter')).toBe(chapter);
+    // The 3D views are made again in the presenter's palette, in the same place and regions.
+    const made = root.querySelector<HTMLElement>('.viewport')!;
+    expect(made).not.toBe(viewport);
+    expect(made.dataset.palette).toBe('present');
+    expect(made.isConnected && !viewport.isConnected).toBe(true);
+    expect([...root.querySelectorAll('.viewport-view')].map((view) => view.getAttribute('data-region'))).toEqual([
+      'main',
+      'compare',
+    ]);
+    expect(location.hash).toContain('present=1');
+    // The tools say presenter mode is on, and the header's links keep it.
+    expect(root.querySelector('[data-action="present"]')!.textContent).toBe(en('tools.presentOff'));
+    expect(root.querySelector<HTMLAnchorElement>('.chapter-nav a')!.getAttribute('href')).toContain('present=1');
     expect(x()).toBe(35);
     const undo = root.querySelector<HTMLButtonElement>('[data-action="undo"]')!;
     expect(undo.disabled).toBe(false);
@@ -117,9 +131,11 @@ describe('the shell in a DOM', () => {
     await until(() => x() === 35, 'redone: x = 35');
     root.querySelector<HTMLButtonElement>('[data-action="present"]')!.click();
     await until(() => !document.documentElement.classList.contains('present'), 'P off');
-    await until(() => root.querySelector('.chapter[data-state]') !== null, 'mounted');
+    expect(root.querySelector('.chapter')).toBe(chapter);
+    expect(root.querySelector<HTMLElement>('.viewport')!.dataset.palette).toBe('light');
     document.dispatchEvent(new KeyboardEvent('keydown', { key: 'r', code: 'KeyR', bubbles: true }));
     await until(() => x() === 10, 'R: the state the link opened');
+    console.log('HASH', location.hash);
   });
 
   it('an invalid common parameter gets a notice and is rewritten', async () => {
@@ -133,6 +149,7 @@ describe('the shell in a DOM', () => {
   });
 
   it('editing the hash by hand remounts the chapter with the new state', async () => {
+    console.log('HASH0', location.hash, document.documentElement.className);
     await go('#/euler?x=10&lang=en', 'euler');
     expect(root.querySelector<HTMLInputElement>('input.number-field[data-key="x"]')?.value).toBe('10.00');
     await go('#/euler?x=-20&order=YXZ&lang=en', 'euler');

@@ -63,35 +63,37 @@ export default defineChapter({
   publish,
   mount(kit) {
     const { t } = kit;
-    const scene = createEulerInterpolationScene(t);
-    kit.view(scene, (model) => {
-      const view = (m: Method, detail: string): MethodView => ({
-        matrix: model[m].pose.matrix,
-        tip: model[m].pose.tip,
-        name: t(`euler-interpolation.method.${m}`),
-        short: t(`euler-interpolation.short.${m}`),
-        detail,
-      });
-      const off = model.euler.offSlerp;
-      const { det, quat } = model.matrix.pose;
-      scene.update({
-        tracks: model.tracks,
-        shown: model.shown,
-        methods: {
-          euler: view(
-            'euler',
-            t('euler-interpolation.caption.off', { angle: off === null ? '—' : fmtDeg(radToDeg(off)) }),
-          ),
-          slerp: view('slerp', t('euler-interpolation.caption.speed', { speed: fmtDeg(radToDeg(model.keys.theta)) })),
-          // det M = … is notation, the same in every language.
-          matrix: view(
-            'matrix',
-            quat ? `det M = ${fmt(det)}` : t('euler-interpolation.caption.collapsed', { det: fmt(det) }),
-          ),
-        },
-        emptyText: t('euler-interpolation.empty'),
-      });
-    });
+    kit.scene(
+      () => createEulerInterpolationScene(t),
+      (scene, model) => {
+        const view = (m: Method, detail: string): MethodView => ({
+          matrix: model[m].pose.matrix,
+          tip: model[m].pose.tip,
+          name: t(`euler-interpolation.method.${m}`),
+          short: t(`euler-interpolation.short.${m}`),
+          detail,
+        });
+        const off = model.euler.offSlerp;
+        const { det, quat } = model.matrix.pose;
+        scene.update({
+          tracks: model.tracks,
+          shown: model.shown,
+          methods: {
+            euler: view(
+              'euler',
+              t('euler-interpolation.caption.off', { angle: off === null ? '—' : fmtDeg(radToDeg(off)) }),
+            ),
+            slerp: view('slerp', t('euler-interpolation.caption.speed', { speed: fmtDeg(radToDeg(model.keys.theta)) })),
+            // det M = … is notation, the same in every language.
+            matrix: view(
+              'matrix',
+              quat ? `det M = ${fmt(det)}` : t('euler-interpolation.caption.collapsed', { det: fmt(det) }),
+            ),
+          },
+          emptyText: t('euler-interpolation.empty'),
+        });
+      },
+    );
     tSection(kit);
     readoutSection(kit);
     keySection(kit);

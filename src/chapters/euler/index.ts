@@ -28,17 +28,18 @@ export default defineChapter({
   code: eulerCode,
   publish: (model) => ({ pose: model.pose, matrix: model.matrix, compareMatrix: model.compareMatrix }),
   mount(kit) {
-    const scene = createEulerScene(kit.t, kit.state.link);
-    kit.view({ element: scene.element, regions: scene.regions, dispose: () => scene.dispose() }, (model, state) =>
-      scene.update({
-        pose: model.pose,
-        ghosts: model.ghosts,
-        compare: model.compareMatrix,
-        order: state.order,
-        compareOrder: state.compare,
-        columns: state.columns,
-        linked: state.link,
-      }),
+    kit.scene(
+      () => createEulerScene(kit.t, kit.state.link),
+      (scene, model, state) =>
+        scene.update({
+          pose: model.pose,
+          ghosts: model.ghosts,
+          compare: model.compareMatrix,
+          order: state.order,
+          compareOrder: state.compare,
+          columns: state.columns,
+          linked: state.link,
+        }),
     );
     stepSection(kit);
     viewSection(kit);

@@ -44,13 +44,15 @@ export default defineChapter({
   publish: (model) => ({ ...publish(model), quatExact: exact(model.quat) }),
   mount(kit) {
     // Dragging the quaternion view turns the pose shown; the Euler angles read back from it then drive.
-    const scene = createGimbalScene(kit.t, (axis, angle) => {
-      const turned = dragTurn(kit.model.quat, axis, angle, kit.state.order);
-      if (turned) kit.input({ ...turned.anglesDeg, drive: 'euler' });
-    });
-    kit.view({ element: scene.element, regions: scene.regions, dispose: () => scene.dispose() });
-    sceneDraw(kit, scene);
-    lockBadge(kit, scene.regions.rig);
+    const badge = lockBadge(kit);
+    kit.scene(() => {
+      const scene = createGimbalScene(kit.t, (axis, angle) => {
+        const turned = dragTurn(kit.model.quat, axis, angle, kit.state.order);
+        if (turned) kit.input({ ...turned.anglesDeg, drive: 'euler' });
+      });
+      scene.regions.rig.append(badge);
+      return scene;
+    }, sceneDraw(kit));
     lockSection(kit);
     slerpSection(kit);
     rigSection(kit);

@@ -63,11 +63,10 @@ function texSetter(target: HTMLElement) {
   };
 }
 
-/** The badge over the rig: gimbal lock, or how near it is. */
-export function lockBadge(kit: GimbalKit, region: HTMLElement): void {
+/** The badge over the rig: gimbal lock, or how near it is (each scene made puts it in its rig view). */
+export function lockBadge(kit: GimbalKit): HTMLElement {
   const { t } = kit;
   const badge = el('p', { className: 'gimbal-badge', role: 'status', 'aria-live': 'polite', 'data-lock': 'free' });
-  region.append(badge);
   kit.draw(({ status, axes }) => {
     badge.dataset.lock = status.state;
     badge.hidden = status.state === 'free';
@@ -81,6 +80,7 @@ export function lockBadge(kit: GimbalKit, region: HTMLElement): void {
     // A live region: written only when it says something new, so that it is not announced again on every redraw.
     if (badge.textContent !== text) badge.textContent = text;
   });
+  return badge;
 }
 
 /** Beside the view (kept short, so that it stays in sight with the view): drive the middle ring into lock, and turn either outer ring. */
@@ -285,10 +285,12 @@ export function chartSection(kit: GimbalKit): void {
   });
 }
 
-/** The two 3D views, from the model: the rig with the angles it shows, and the teapot the quaternion turns. */
-export function sceneDraw(kit: GimbalKit, scene: GimbalScene): void {
+/** The two 3D views' draw, from the model: the rig with the angles it shows, and the teapot the quaternion turns. */
+export function sceneDraw(
+  kit: GimbalKit,
+): (scene: GimbalScene, model: GimbalKit['model'], state: GimbalKit['state']) => void {
   const { t } = kit;
-  kit.draw((model, state) =>
+  return (scene, model, state) =>
     scene.update({
       order: state.order,
       rings: model.rings,
@@ -301,6 +303,5 @@ export function sceneDraw(kit: GimbalKit, scene: GimbalScene): void {
         order: model.rigOrder,
       }),
       quatCaption: t('gimbal.view.quatCaption', { q: `q = ${fmtQuat(model.quat)}` }),
-    }),
-  );
+    });
 }

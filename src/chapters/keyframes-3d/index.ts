@@ -31,19 +31,20 @@ export default defineChapter({
   publish: publishKeyframes3d,
   mount(kit) {
     const { t } = kit;
-    const scene = createKeyframes3dScene(t);
-    kit.view({ element: scene.element, regions: { scene: scene.element }, dispose: scene.dispose }, (model, state) =>
-      scene.update({
-        curves: model.curves,
-        keys: model.keyPositions,
-        chosen: model.chosen,
-        now: model.now,
-        caption: t('keyframes-3d.scene.caption', {
-          samples: state.samples,
-          interp: t(`keyframes-3d.interp.${state.interp}`),
-          order: state.order,
+    kit.scene(
+      () => createKeyframes3dScene(t),
+      (scene, model, state) =>
+        scene.update({
+          curves: model.curves,
+          keys: model.keyPositions,
+          chosen: model.chosen,
+          now: model.now,
+          caption: t('keyframes-3d.scene.caption', {
+            samples: state.samples,
+            interp: t(`keyframes-3d.interp.${state.interp}`),
+            order: state.order,
+          }),
         }),
-      }),
     );
     // Embedded, the graphs are a view in the stage (each graph shows t as a line; the timeline goes with the teapots).
     graphsSection(kit);

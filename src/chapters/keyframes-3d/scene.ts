@@ -81,6 +81,7 @@ export function createKeyframes3dScene(t: Translate<Keyframes3dKey>) {
 
   return {
     element: viewport.element,
+    regions: { scene: viewport.element },
     update(s: Keyframes3dSceneState) {
       if (s.curves !== drawnCurves) {
         drawnCurves = s.curves;

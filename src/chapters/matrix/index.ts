@@ -60,9 +60,9 @@ export default defineChapter({
     const fromLink = linkPatch(kit.state.link);
     if (fromLink) kit.update(fromLink);
     linkNotice(kit);
-    const scene = createMatrixScene(kit.t);
-    kit.view({ element: scene.element, regions: { teapot: scene.element }, dispose: scene.dispose }, (model) =>
-      scene.update(model),
+    kit.scene(
+      () => createMatrixScene(kit.t),
+      (scene, model) => scene.update(model),
     );
     examplesSection(kit);
     rotationSection(kit);

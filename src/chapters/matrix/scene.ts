@@ -56,6 +56,7 @@ export function createMatrixScene(t: Translate<MatrixKey>) {
 
   return {
     element: viewport.element,
+    regions: { teapot: viewport.element },
     update(s: MatrixSceneState) {
       setRotationMatrix(teapot, s.rotation);
       axisArrow.visible = s.axis !== null;

@@ -32,26 +32,23 @@ export default defineChapter({
   mount(kit) {
     const { t } = kit;
     // The gizmo turns the chosen key.
-    const scene = createPipelineScene(t, (q) =>
-      kit.input(keyPatch(kit.state, kit.model.chosen, keyValues(q), keysSpec)),
+    // One region for both 3D views (the played teapot and the chosen key): they go together.
+    kit.scene(
+      () => createPipelineScene(t, (q) => kit.input(keyPatch(kit.state, kit.model.chosen, keyValues(q), keysSpec))),
+      (scene, model, state) =>
+        scene.update({
+          matrix: model.matrix,
+          lerped: state.mlerp ? model.lerped : null,
+          key: model.rows[model.chosen]!.given,
+          caption: `t = ${fmt(state.t)}`,
+          keyCaption: t('pipeline.key.caption', { key: subscripted('k', model.chosen) }),
+        }),
     );
     const timeline = createKeyTimeline(kit, t('pipeline.timeline.label'));
-    // One region for both 3D views (the played teapot and the chosen key): they go together.
-    kit.view({ element: scene.element, regions: { teapot: scene.element }, dispose: () => scene.dispose() });
     kit.view(
       { element: timeline.element, regions: { timeline: timeline.element }, dispose: () => timeline.dispose() },
       (model, state) => timeline.update(trackMarks(model, state.t, { frames: model.frames })),
     );
-    kit.draw((model, state) => {
-      const chosen = model.rows[model.chosen]!;
-      scene.update({
-        matrix: model.matrix,
-        lerped: state.mlerp ? model.lerped : null,
-        key: chosen.given,
-        caption: `t = ${fmt(state.t)}`,
-        keyCaption: t('pipeline.key.caption', { key: subscripted('k', model.chosen) }),
-      });
-    });
     timeSection(kit);
     interpolationSection(kit);
     keysSection(kit);

@@ -67,6 +67,7 @@ export function createPipelineScene(t: Translate<PipelineKey>, onRotateKey: (q: 
 
   return {
     element: viewport.element,
+    regions: { teapot: viewport.element },
     update(s: PipelineSceneState) {
       setRotationMatrix(teapot, s.matrix);
       // Side by side when the blend is shown, so that the squashed teapot does not hide the right one.

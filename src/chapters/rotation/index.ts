@@ -16,7 +16,7 @@ import { figures } from './figures';
 import { draggedAxis, params, publishRotation, rotationModel } from './model';
 import { playSweep } from './play';
 import { createRotationScene } from './scene';
-import { axisSection, secondSection, stageDraw, turnSection, vectorSection } from './sections';
+import { axisSection, dialDraw, secondSection, stageScene, turnSection, vectorSection } from './sections';
 import './style.css';
 
 export default defineChapter({
@@ -39,17 +39,18 @@ export default defineChapter({
   publish: publishRotation,
   mount(kit) {
     // Dragging the tip of u turns the axis; it lands exactly on ±x, ±y, ±z when close to one.
-    const scene = createRotationScene(kit.t, (tip) => {
-      const axis = draggedAxis(tip);
-      if (axis) kit.input({ axis });
-    });
     const dial = createDial(kit.t);
-    kit.view({
-      element: el('div', { className: 'rotation-views' }, scene.element, dial.element),
-      regions: { scene: scene.element, dial: dial.element },
-      dispose: () => scene.dispose(),
+    const views = el('div', { className: 'rotation-views' }, dial.element);
+    kit.view({ element: views, regions: { dial: dial.element } });
+    const scene = () =>
+      createRotationScene(kit.t, (tip) => {
+        const axis = draggedAxis(tip);
+        if (axis) kit.input({ axis });
+      });
+    kit.scene(scene, (s, model, state) => stageScene(kit, s, model, state), {
+      place: (element) => views.prepend(element),
     });
-    stageDraw(kit, scene, dial);
+    dialDraw(kit, dial);
     turnSection(kit);
     axisSection(kit);
     vectorSection(kit);

@@ -222,6 +222,7 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
 
   return {
     element: viewport.element,
+    regions: { scene: viewport.element },
     update(s: RotationSceneState) {
       if (s.picture !== shown) draw(s.picture);
       shown = s.picture;

@@ -73,14 +73,22 @@ export function turnSection(kit: RotationKit): void {
   });
 }
 
-/** The two views in the stage, from the model: the 3D picture with the teapot, and the half-angle dial with where θ stands. */
-export function stageDraw(kit: RotationKit, scene: RotationScene, dial: DialView): void {
-  const { t } = kit;
+/** The 3D picture with the teapot, from the model (the scene's draw). */
+export function stageScene(
+  kit: RotationKit,
+  scene: RotationScene,
+  model: RotationKit['model'],
+  state: RotationKit['state'],
+): void {
+  const name = !model.second ? 'q' : state.order;
+  scene.update({ picture: model.picture, caption: kit.t('rotation.caption', { name, q: fmtQuat(model.pose) }) });
+}
+
+/** The half-angle dial, with where θ stands. */
+export function dialDraw(kit: RotationKit, dial: DialView): void {
   kit.draw((model, state) => {
-    const name = !model.second ? 'q' : state.order;
-    scene.update({ picture: model.picture, caption: t('rotation.caption', { name, q: fmtQuat(model.pose) }) });
     const away = `${fmt(model.cover.away.angleDeg, 2)}°`;
-    dial.update(model.dial, state.angle, t(`rotation.cover.${model.cover.turn}`, { away }));
+    dial.update(model.dial, state.angle, kit.t(`rotation.cover.${model.cover.turn}`, { away }));
   });
 }
 

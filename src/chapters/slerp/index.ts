@@ -38,16 +38,8 @@ export default defineChapter({
   mount(kit) {
     // The views: the SVG great circle beside one 3D viewport (sphere above teapot). Dragging on the circle scrubs t.
     const circle = createCircleView(kit.t, (t) => kit.input({ t: roundShown(t) }));
-    const scene = createSlerpScene(kit.t, kit.present);
-    const dispose = () => {
-      circle.dispose();
-      scene.dispose();
-    };
-    kit.view({
-      element: el('div', { className: 'slerp-views' }, circle.element, scene.element),
-      regions: { circle: circle.element, ...scene.regions },
-      dispose,
-    });
+    const views = el('div', { className: 'slerp-views' }, circle.element);
+    kit.view({ element: views, regions: { circle: circle.element }, dispose: () => circle.dispose() });
     kit.draw((model, state) =>
       circle.update({
         path: model.path,
@@ -61,25 +53,28 @@ export default defineChapter({
         ],
       }),
     );
-    kit.draw((model, state) =>
-      scene.update({
-        grid: model.grid,
-        picture: model.picture,
-        sPlaced: model.sPlaced,
-        teapot: model.teapot,
-        p: model.path.p,
-        q: model.path.q,
-        showNlerp: model.showNlerp,
-        sphereCaption: kit.t('slerp.sphere.caption', { pole: model.poleText }),
-        frame: state.frame,
-        reframe: state.reframe,
-        legend: {
-          other: model.path.farSide ? (model.path.flipped ? 'q' : '−q') : null,
-          pole: model.centreText
-            ? kit.t('slerp.legend.pole', { pole: model.poleText, centre: model.centreText })
-            : kit.t('slerp.legend.poleValue', { value: fmtQuat(model.pole, 1) }),
-        },
-      }),
+    kit.scene(
+      () => createSlerpScene(kit.t),
+      (scene, model, state) =>
+        scene.update({
+          grid: model.grid,
+          picture: model.picture,
+          sPlaced: model.sPlaced,
+          teapot: model.teapot,
+          p: model.path.p,
+          q: model.path.q,
+          showNlerp: model.showNlerp,
+          sphereCaption: kit.t('slerp.sphere.caption', { pole: model.poleText }),
+          frame: state.frame,
+          reframe: state.reframe,
+          legend: {
+            other: model.path.farSide ? (model.path.flipped ? 'q' : '−q') : null,
+            pole: model.centreText
+              ? kit.t('slerp.legend.pole', { pole: model.poleText, centre: model.centreText })
+              : kit.t('slerp.legend.poleValue', { value: fmtQuat(model.pole, 1) }),
+          },
+        }),
+      { place: (element) => views.append(element) },
     );
     tSection(kit);
     keySection(kit);

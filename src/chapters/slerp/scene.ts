@@ -92,8 +92,8 @@ function framedRadius(picture: SpherePicture, frame: FrameName): number {
   return Math.max(fit.min, frame === 'arc' ? arcRadius : allRadius) * fit.room;
 }
 
-export function createSlerpScene(t: Translate<SlerpKey>, present: boolean) {
-  const palette = scenePalette(present);
+export function createSlerpScene(t: Translate<SlerpKey>) {
+  const palette = scenePalette();
   // nlerp's rings and the dots of ±1, ±i, ±j, ±k: dark marks on the light stage, light ones on the dark.
   const { ink, role } = palette;
   const viewport = createViewport(
