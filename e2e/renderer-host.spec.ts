@@ -13,7 +13,7 @@ test('a language switch and presenter mode keep the WebGL context; the switch co
     await expect(page.locator('.viewport')).toHaveAttribute('data-gl', 'live');
     await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   };
-  await open(page, './#/slerp?lang=en');
+  await open(page, './#/slerp?t=0&lang=en');
   await drawn();
   const first = await gl();
   expect(first.made).toBe(1);
@@ -50,9 +50,12 @@ test('a language switch and presenter mode keep the WebGL context; the switch co
     [true, 'present'],
     [false, 'light'],
   ] as const) {
-    // A run takes a few seconds: started again once it has ended.
+    // A run of t from 0 takes 4 s: stopped, t back at the link's 0 (R), and played again from there.
     const state = page.locator('.chapter-slerp');
-    if (!/"playing":true/.test((await state.getAttribute('data-state')) ?? '')) await page.keyboard.press('Space');
+    if (/"playing":true/.test((await state.getAttribute('data-state')) ?? '')) await page.keyboard.press('Space');
+    await page.keyboard.press('r');
+    await expect(state).toHaveAttribute('data-state', /"t":0,.*"playing":false/);
+    await page.keyboard.press('Space');
     await expect(state).toHaveAttribute('data-state', /"playing":true/);
     await page.keyboard.press('p');
     await expect(page.locator('html')).toHaveClass(present ? /present/ : /^(?!.*present)/);

@@ -5,7 +5,9 @@
  * drawn on: at least 3:1 (WCAG's contrast for the lines, rings and marks a picture is read by). The 3D
  * labels are HTML, coloured by the chapters' CSS and checked in the browser (e2e/present-scene.spec.ts).
  *
- * Switching presenter mode re-mounts the chapter, so a scene asks for its palette once, when it is made.
+ * A scene asks for its palette as it makes each object; presenter mode makes the chapter's scenes again in place
+ * (app/chapterScenes.ts). Both palettes must draw with the same materials (a colour, a width or an opacity is a
+ * uniform; a see-through tint stays see-through), so that the switch compiles no shader.
  * This file imports nothing: the tests read it in Node.
  */
 
