@@ -16,7 +16,7 @@
  *   display's refresh rate; median (and 90th percentile) of the frames. Target ≤ 1.25×.
  * - Frame time while playing: each 3D chapter that plays, Space pressed (what plays is the chapter's Play: t, its
  *   steps, its drive), against the bare page turning its teapot every frame (`?spin=1`), measured as above.
- * - Switch: the language switch (in place) and presenter mode (P, a re-mount on the same context) on each chapter's
+ * - Switch: the language switch and presenter mode (P: the 3D scenes made again on the same context), both in place, on each chapter's
  *   full page, from the event to the end of the next frame painted after the page changed (a requestAnimationFrame,
  *   then a task: the style, layout and paint of that frame are in it); median of SWITCHES each way. Target ≤ 100 ms.
  * - Idle: animation frames requested and main-thread task time (CDP Performance.getMetrics, TaskDuration) over 5 s
@@ -252,7 +252,7 @@ async function chapterCanvas(page: Page): Promise<Canvas | null> {
 
 /**
  * The time (ms) from `act` (run in the page, at its start) until the next frame is painted after `changed()` holds:
- * the language switched (`<html lang>`), or presenter mode's chapter mounted and drawn.
+ * the language switched (`<html lang>`), or presenter mode's class set and its scenes drawn.
  */
 async function timeSwitch(page: Page, act: string, changed: string): Promise<number> {
   return page.evaluate<number>(`new Promise((resolve, reject) => {
@@ -270,16 +270,16 @@ async function measureSwitch(page: Page, id: string): Promise<{ language: number
   const present: number[] = [];
   const select = (lang: string) =>
     `{ const s = document.querySelector('#lang-switch'); s.value = '${lang}'; s.dispatchEvent(new Event('change', { bubbles: true })); }`;
-  // P re-mounts: the new chapter, its state published and (a 3D one) its first frame drawn.
-  const pressP = `window.__old = document.querySelector('.chapter'); window.__drawn = __bench.drawnFrames; document.dispatchEvent(new KeyboardEvent('keydown', { key: 'p', code: 'KeyP', bubbles: true }))`;
-  const remounted = `(() => { const c = document.querySelector('.chapter-${id}[data-state]'); return c !== null && c !== window.__old && (${!is3d(id)} || __bench.drawnFrames > window.__drawn); })()`;
+  // P in place: the page's class switched and (a 3D chapter) its scenes made again in the new palette and drawn.
+  const pressP = `window.__was = document.documentElement.classList.contains('present'); window.__drawn = __bench.drawnFrames; document.dispatchEvent(new KeyboardEvent('keydown', { key: 'p', code: 'KeyP', bubbles: true }))`;
+  const switched = `(() => { const now = document.documentElement.classList.contains('present'); const palette = document.querySelector('.viewport')?.dataset.palette; return now !== window.__was && (${!is3d(id)} || (palette === (now ? 'present' : 'light') && __bench.drawnFrames > window.__drawn)); })()`;
   for (let i = 0; i < SWITCHES; i++) {
     for (const lang of ['ko', 'en']) {
       language.push(await timeSwitch(page, select(lang), `document.documentElement.lang === '${lang}'`));
       await settle([page]);
     }
     for (let k = 0; k < 2; k++) {
-      present.push(await timeSwitch(page, pressP, remounted));
+      present.push(await timeSwitch(page, pressP, switched));
       await settle([page]);
     }
   }
@@ -586,7 +586,7 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
       '',
       `### Language switch and presenter mode (event → next frame painted; median of ${2 * SWITCHES} each)`,
       '',
-      '| chapter | language switch (in place) | P, presenter mode on and off (re-mount) | target ≤ 100 ms |',
+      '| chapter | language switch (in place) | P, presenter mode on and off (in place) | target ≤ 100 ms |',
       '|---|---:|---:|---|',
       ...ids.map((id) => {
         const sw = switches.get(id);

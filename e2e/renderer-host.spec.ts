@@ -15,6 +15,8 @@ test('a language switch and presenter mode keep the WebGL context; the switch co
   };
   await open(page, './#/slerp?t=0&lang=en');
   await drawn();
+  // Both palettes' line programs are compiled once the page is idle after its first frame (renderer.ts).
+  await expect(page.locator('.viewport')).toHaveAttribute('data-lines', 'kept');
   const first = await gl();
   expect(first.made).toBe(1);
   expect(first.compiles).toBeGreaterThan(0);
@@ -45,7 +47,8 @@ test('a language switch and presenter mode keep the WebGL context; the switch co
   expect(await gl()).toEqual(first);
 
   // Presenter mode makes the 3D scenes again in place, in its palette: the same chapter and canvas, and no shader
-  // compiled (both palettes draw with the same materials; a wide line's width is a uniform). Play goes on.
+  // compiled (the palettes' materials differ only in uniforms, but for the lines, whose programs are kept). Play
+  // goes on.
   for (const [present, palette] of [
     [true, 'present'],
     [false, 'light'],
@@ -72,7 +75,7 @@ test('embedded, presenter mode keeps the chapter’s one context too, and compil
   await open(page, './#/gimbal?embed=1&lang=en');
   const viewport = page.locator('.viewport');
   await expect(viewport).toHaveAttribute('data-gl', 'live');
-  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  await expect(viewport).toHaveAttribute('data-lines', 'kept');
   const first = await webglCounts(page);
   expect(first.made).toBe(1);
   await page.evaluate(() => Object.assign(window, { canvas: document.querySelector('.viewport canvas') }));

@@ -220,27 +220,26 @@ export function startShell(root: HTMLElement): void {
           }
         // Another change came while the texts loaded: it renders the page.
         if (asked !== generation) return true;
-        if (nextPresent !== present) {
-          present = nextPresent;
-          // The page's class first: the scenes made again read their palette from it.
-          document.documentElement.classList.toggle('present', present);
-          chapterView.setPresent(present);
-          commonUsed = commonUsed.filter(([key]) => key !== 'present');
-          if (present) commonUsed.push(['present', '1']);
-          notices = notices.filter((notice) => notice.name !== 'present');
-        }
+        const presentChanged = nextPresent !== present;
+        present = nextPresent;
+        // The page's class first: the scenes made again read their palette from it.
+        document.documentElement.classList.toggle('present', present);
+        commonUsed = commonUsed.filter(([key]) => key !== 'present');
+        if (present) commonUsed.push(['present', '1']);
+        notices = notices.filter((notice) => notice.name !== 'present');
         if (nextTexts) {
           lang = nextLang;
           t = translator(lang);
           document.documentElement.lang = lang;
           showTitle();
-          chapterView.setLanguage(lang, nextTexts, entry.meta.title[lang]);
           if (openFull) openFull.textContent = t('embed.openFull');
           // The language is valid now (the switch chose it), and written in the URL.
           notices = notices.filter((notice) => notice.name !== 'lang');
           commonUsed = [...commonUsed.filter(([key]) => key !== 'lang'), ['lang', lang]];
         }
-        // The header's and the pager's links keep both modes; the tools say which presenter mode is on.
+        // The shell's parts before the chapter's: a chapter's draw that measures its layout (slerp frames its
+        // sphere) then lays out the page once, as it will be painted. The header's and the pager's links keep both
+        // modes; the tools say which presenter mode is on.
         if (pageHeader) {
           const focused = pageHeader.contains(document.activeElement);
           const replaced = header(t, lang, next, () => mounted?.flushUrl());
@@ -256,6 +255,8 @@ export function startShell(root: HTMLElement): void {
         closeClassroom();
         closeClassroom = classroom();
         showNotices(chapterNotices);
+        if (nextTexts) chapterView.setLanguage(lang, nextTexts, entry.meta.title[lang]);
+        if (presentChanged) chapterView.setPresent(present);
         // The address says the modes already. Not written now: a URL written just after so much of the page
         // changed costs Chromium a whole layout on the spot (150–250 ms here), which the next frame does anyway.
         lastWritten = location.href;

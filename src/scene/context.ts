@@ -4,9 +4,9 @@
  * context, or returns a borrowed one unharmed. Either way the viewport is left with a bare canvas, since a canvas
  * keeps its context for good.
  */
-import type { Scene, WebGLRenderer } from 'three';
+import type { Camera, Scene, WebGLRenderer } from 'three';
 import { el } from '../ui/dom';
-import { createRenderer, disposeTree, forgetRenderer } from './renderer';
+import { createRenderer, disposeTree, forgetRenderer, keepLinePrograms } from './renderer';
 import { rendererHostFor, type RendererHost } from './rendererHost';
 
 export interface CanvasContext {
@@ -21,11 +21,21 @@ export interface CanvasContext {
    * it has drawn again (their programs may serve the next chapter); an own renderer's scenes are the viewport's to free.
    */
   give(scenes: readonly Scene[], leaving: boolean): void;
-  /** The viewport drew a frame (a host frees what the last chapter left). */
-  drew(): void;
+  /**
+   * The viewport drew a frame (a host frees what the last chapter left). After the first, when the page is idle,
+   * the renderer compiles both palettes' line programs for scenes lit as `like`'s, and the viewport says
+   * `data-lines="kept"` (see keepLinePrograms).
+   */
+  drew(like: { readonly scene: Scene; readonly camera: Camera }): void;
 }
 
 /** The context of the viewport `element`, whose canvas it appends; `lost`/`restored` are told of the context. */
+/** Runs `callback` when the page is idle (soon, where the browser cannot say). */
+function idle(callback: () => void): void {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(callback);
+  else setTimeout(callback, 50);
+}
+
 export function createCanvasContext(
   element: HTMLElement,
   events: { readonly lost: () => void; readonly restored: () => void },
@@ -36,6 +46,8 @@ export function createCanvasContext(
   let renderer: WebGLRenderer | null = null;
   /** The host whose renderer is borrowed (null: an own one, or none). */
   let host: RendererHost | null = null;
+  /** The renderer whose line programs were asked for. */
+  let kept: WebGLRenderer | null = null;
 
   const replaceCanvas = (next: HTMLCanvasElement) => {
     canvas.replaceWith(next);
@@ -80,8 +92,14 @@ export function createCanvasContext(
       if (freed) for (const scene of scenes) forgetRenderer(scene);
       host = null;
     },
-    drew() {
+    drew(like) {
       host?.drew();
+      if (!renderer || kept === renderer) return;
+      const drawn = (kept = renderer);
+      idle(() => {
+        if (renderer === drawn)
+          void keepLinePrograms(drawn, like.scene, like.camera).then(() => (element.dataset.lines = 'kept'));
+      });
     },
   };
 }

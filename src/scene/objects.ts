@@ -7,12 +7,16 @@
 import {
   AmbientLight,
   BufferGeometry,
+  Float32BufferAttribute,
   ConeGeometry,
   CustomBlending,
   CylinderGeometry,
   DirectionalLight,
   Group,
   HemisphereLight,
+  Line,
+  LineBasicMaterial,
+  LineSegments,
   Matrix4,
   Mesh,
   MeshBasicMaterial,
@@ -60,8 +64,19 @@ export interface TeapotOptions {
 
 /** The Utah teapot, lid fitted, centred on the origin; a see-through one is a ghost (ghostMaterial). */
 export function createTeapot({ size = 0.8, color, opacity = 1 }: TeapotOptions = {}): Mesh {
-  const geometry = new TeapotGeometry(size, 8, true, true, true, true, true);
-  return bodyMesh(geometry, color ?? scenePalette().body.teapot, opacity);
+  return bodyMesh(teapotGeometry(size), color ?? scenePalette().body.teapot, opacity);
+}
+
+const tessellated = new Map<number, TeapotGeometry>();
+
+/**
+ * A teapot's geometry of `size`, its own to dispose: a copy of the one tessellated for that size, since a copy of the
+ * arrays costs a fraction of the tessellation, which presenter mode would otherwise pay again for every teapot.
+ */
+function teapotGeometry(size: number): BufferGeometry {
+  let made = tessellated.get(size);
+  if (!made) tessellated.set(size, (made = new TeapotGeometry(size, 8, true, true, true, true, true)));
+  return new BufferGeometry().copy(made);
 }
 
 /** Ghosts are drawn first of all: see ghostMaterial. */
@@ -170,17 +185,20 @@ export function createAxes({ length = 1.4, suffix = '', radius = 0.015, upper = 
   return group;
 }
 
-/** A polyline: three.js's screen-space wide line, in both themes (see createPolyline). */
-export type Polyline = Line2;
+/** A polyline: a plain WebGL line (one pixel wide) where the palette's lines are that thin, else a wide line. */
+export type Polyline = Line | Line2;
 
 /**
- * A polyline through `points` (scene units), as wide as the palette's lines (or its `fine` ones, for a reference
- * grid), in pixels: one in the light theme, more in presenter mode. Both themes draw it with the same material, its
- * width a uniform, so that switching presenter mode in place compiles no shader (a plain WebGL line is one pixel
- * only, and another program). It sets its own resolution from each view's viewport as it is drawn.
+ * A polyline through `points` (scene units), as wide as the palette's lines (or its `fine` ones, for a
+ * reference grid): one pixel in the light theme (the cheap WebGL line: a wide line in both themes made slerp's
+ * orbit frame four times slower in software WebGL), more in presenter mode (three.js's screen-space wide line,
+ * which sets its own resolution from each view's viewport as it is drawn). Each kind's program is kept compiled
+ * for both (`warmLinePrograms`), so that presenter mode switched in place compiles no shader.
  */
 export function createPolyline(points: readonly Vec3[], color: number, weight: 'line' | 'fine' = 'line'): Polyline {
-  return new Line2(wideLineGeometry(points), lineMaterial(color, weight));
+  const width = scenePalette().width[weight];
+  if (width <= 1) return new Line(lineGeometry(points), new LineBasicMaterial({ color }));
+  return new Line2(wideLineGeometry(points), new LineMaterial({ color, linewidth: width }));
 }
 
 /**
@@ -191,7 +209,7 @@ export function createPolylines(
   lines: readonly (readonly Vec3[])[],
   color: number,
   weight: 'line' | 'fine' = 'line',
-): LineSegments2 {
+): LineSegments | LineSegments2 {
   const ends: number[] = [];
   for (const line of lines)
     for (let i = 1; i < line.length; i++) {
@@ -199,22 +217,44 @@ export function createPolylines(
         b = line[i]!;
       ends.push(a.x, a.y, a.z, b.x, b.y, b.z);
     }
-  return new LineSegments2(new LineSegmentsGeometry().setPositions(ends), lineMaterial(color, weight));
+  const width = scenePalette().width[weight];
+  if (width <= 1) {
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new Float32BufferAttribute(ends, 3));
+    return new LineSegments(geometry, new LineBasicMaterial({ color }));
+  }
+  return new LineSegments2(
+    new LineSegmentsGeometry().setPositions(ends),
+    new LineMaterial({ color, linewidth: width }),
+  );
 }
-
-const lineMaterial = (color: number, weight: 'line' | 'fine') =>
-  new LineMaterial({ color, linewidth: scenePalette().width[weight] });
 
 /** Replaces a polyline's points in place. */
 export function setPolylinePoints(line: Polyline, points: readonly Vec3[]): void {
   line.geometry.dispose();
-  line.geometry = wideLineGeometry(points);
+  if (line instanceof Line2) line.geometry = wideLineGeometry(points);
+  else line.geometry = lineGeometry(points);
 }
+
+const lineGeometry = (points: readonly Vec3[]) =>
+  new BufferGeometry().setFromPoints(points.map((p) => new Vector3(p.x, p.y, p.z)));
 
 /** A wide line needs two points at least: fewer draw nothing (a point twice, or the origin twice). */
 function wideLineGeometry(points: readonly Vec3[]): LineGeometry {
   const at = points.length >= 2 ? points : [points[0] ?? { x: 0, y: 0, z: 0 }, points[0] ?? { x: 0, y: 0, z: 0 }];
   return new LineGeometry().setPositions(at.flatMap((p) => [p.x, p.y, p.z]));
+}
+
+/**
+ * One line of each kind the two palettes draw (a plain line, a wide line), for a renderer to compile and keep: a
+ * program stays while a material uses it, so the one presenter mode's scenes need is there when P makes them.
+ */
+export function linesOfBothPalettes(): Object3D[] {
+  const ends = [new Vector3(0, 0, 0), new Vector3(0, 0, 0)];
+  return [
+    new Line(new BufferGeometry().setFromPoints(ends), new LineBasicMaterial()),
+    new Line2(new LineGeometry().setPositions([0, 0, 0, 0, 0, 0]), new LineMaterial({ linewidth: 2 })),
+  ];
 }
 
 /** Orients an object by our row-major 3×3 rotation matrix. */
@@ -238,7 +278,7 @@ export function setPosition(object: Object3D, v: Vec3): void {
  * one tessellation.
  */
 export function createTeapots(count: number, { size = 0.8, color, opacity = 1 }: TeapotOptions = {}): Mesh[] {
-  const geometry = new TeapotGeometry(size, 8, true, true, true, true, true);
+  const geometry = teapotGeometry(size);
   const c = color ?? scenePalette().body.teapot;
   return Array.from({ length: count }, () => bodyMesh(geometry, c, opacity));
 }

@@ -6,8 +6,9 @@
  * labels are HTML, coloured by the chapters' CSS and checked in the browser (e2e/present-scene.spec.ts).
  *
  * A scene asks for its palette as it makes each object; presenter mode makes the chapter's scenes again in place
- * (app/chapterScenes.ts). Both palettes must draw with the same materials (a colour, a width or an opacity is a
- * uniform; a see-through tint stays see-through), so that the switch compiles no shader.
+ * (app/chapterScenes.ts). The palettes' materials must differ only in uniforms (a colour, an opacity, the glow; a
+ * see-through tint stays see-through), so that the switch compiles no shader; the lines' two kinds are kept
+ * compiled (scene/renderer.ts, keepLinePrograms).
  * This file imports nothing: the tests read it in Node.
  */
 

@@ -3,8 +3,9 @@
  * the listeners a released renderer leaves on what it drew, and a dispose of every geometry, material, texture
  * and CSS2D label under a root.
  */
-import { InstancedMesh, WebGLRenderer, type Material, type Object3D, type Scene, type Texture } from 'three';
+import { InstancedMesh, Scene, WebGLRenderer, type Camera, type Material, type Object3D, type Texture } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { linesOfBothPalettes } from './objects';
 
 /** Sharper than this costs software renderers (and projectors) more than it shows. */
 const MAX_PIXEL_RATIO = 2;
@@ -71,4 +72,22 @@ export function disposeTree(root: Object3D): void {
     if (object instanceof CSS2DObject) object.element.remove();
   });
   root.clear();
+}
+
+/** The renderers that keep a line of each palette's kind compiled, with the scene that holds them. */
+const keptLines = new WeakMap<WebGLRenderer, Scene>();
+
+/**
+ * Compiles, once per renderer and off the first frame's path, the programs of both palettes' lines (a plain line
+ * and a wide one) for scenes lit as `like`, and keeps them: presenter mode switched in place makes scenes whose
+ * lines are of the other kind, and finds their program compiled. Resolves when they are.
+ */
+export function keepLinePrograms(renderer: WebGLRenderer, like: Scene, camera: Camera): Promise<void> {
+  if (keptLines.has(renderer)) return Promise.resolve();
+  const lines = new Scene().add(...linesOfBothPalettes());
+  keptLines.set(renderer, lines);
+  return renderer.compileAsync(lines, camera, like).then(
+    () => undefined,
+    () => undefined,
+  );
 }

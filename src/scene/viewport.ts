@@ -14,7 +14,7 @@
  * "released", "lost" or "unavailable". The cameras are known to the shell
  * through cameraHub (`cam=`, the R key).
  */
-import { PerspectiveCamera, Scene, TOUCH, Vector3, type WebGLRenderer } from 'three';
+import { PerspectiveCamera, Scene, TOUCH, Vector2, Vector3, type WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Translate } from '../i18n';
@@ -349,7 +349,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     if (renderer && !contextLost) {
       render(renderer);
       frameCount += 1;
-      context.drew();
+      context.drew(views[0]!);
     }
     return false;
   }
@@ -389,9 +389,14 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       if (view.element.style.touchAction !== VIEW_TOUCH_ACTION) view.element.style.touchAction = VIEW_TOUCH_ACTION;
   }
 
+  const drawnSize = new Vector2();
   function sizeRenderer() {
     const { width, height } = element.getBoundingClientRect();
-    if (renderer && width > 0 && height > 0) renderer.setSize(width, height, false);
+    if (!renderer || width <= 0 || height <= 0) return;
+    // Setting a canvas's size, even to the one it has, makes its drawing buffer again (costly in software WebGL):
+    // a renderer lent from the viewport before (presenter mode) often has this size already.
+    renderer.getSize(drawnSize);
+    if (drawnSize.x !== width || drawnSize.y !== height) renderer.setSize(width, height, false);
   }
 
   /**

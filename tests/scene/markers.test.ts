@@ -82,27 +82,20 @@ describe('polylines drawn at once', () => {
       { x: 6, y: 5, z: 5 },
     ];
     const lines = createPolylines([a, b, [{ x: 9, y: 9, z: 9 }]], 0x808080, 'fine');
-    // A wide line draws one instance per segment, from its start to its end.
-    const start = lines.geometry.getAttribute('instanceStart');
-    const end = lines.geometry.getAttribute('instanceEnd');
-    const segments = Array.from({ length: start.count }, (_, i) => [
-      [start.getX(i), start.getY(i), start.getZ(i)],
-      [end.getX(i), end.getY(i), end.getZ(i)],
+    const position = lines.geometry.getAttribute('position');
+    const ends = Array.from({ length: position.count }, (_, i) => [
+      position.getX(i),
+      position.getY(i),
+      position.getZ(i),
     ]);
     // Three segments: a's two and b's one; a single point draws none.
-    expect(segments).toEqual([
-      [
-        [0, 0, 0],
-        [1, 0, 0],
-      ],
-      [
-        [1, 0, 0],
-        [1, 1, 0],
-      ],
-      [
-        [5, 5, 5],
-        [6, 5, 5],
-      ],
+    expect(ends).toEqual([
+      [0, 0, 0],
+      [1, 0, 0],
+      [1, 0, 0],
+      [1, 1, 0],
+      [5, 5, 5],
+      [6, 5, 5],
     ]);
   });
 });
