@@ -50,15 +50,6 @@ export interface MountOptions {
   readonly onCamera: () => void;
   /** Notices found after mount (a `cam=` entry that names no view, say). */
   readonly onNotices: (notices: readonly Notice[]) => void;
-  /** What the same chapter, mounted again in its own place (presenter mode), hands on (`carry`). */
-  readonly carried?: Carried;
-}
-
-/** The student's edits to undo and what R goes back to: kept when the chapter is mounted again in its own place. */
-export interface Carried {
-  readonly history: EditHistory<Record<string, unknown>>;
-  readonly opened: Readonly<Record<string, unknown>>;
-  readonly openedCameras: ReadonlyMap<string, CameraPosition>;
 }
 
 export interface MountedChapter {
@@ -95,8 +86,6 @@ export interface MountedChapter {
    * palette, and everything is redrawn at once. The state, the edits to undo, what plays and the cameras stay.
    */
   setPresent(present: boolean): void;
-  /** For the same chapter mounted again in place of this one (a link to it in another mode): see `MountOptions.carried`. */
-  carry(): Carried;
   dispose(): void;
 }
 
@@ -137,7 +126,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
 
   const withLocal = (base: State): State => (chapter.local ? { ...base, ...chapter.local(base as never) } : base);
   let state: State = withLocal({ ...options.state, playing: null, present: options.present });
-  const opened = options.carried?.opened ?? state;
+  const opened = state;
   let modelOf: { state: State; model: unknown } | null = null;
   const currentModel = () => {
     if (modelOf?.state !== state) modelOf = { state, model: chapter.model(state as never) };
@@ -196,7 +185,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   }
 
   // Undo: the URL's part of the state before each of the student's changes (the embed's view switch is not one).
-  const history = options.carried?.history ?? new EditHistory<State>({ limit: 100, mergeMs: 1000 });
+  const history = new EditHistory<State>({ limit: 100, mergeMs: 1000 });
   const editKeys = [...urlKeys].filter((key) => key !== 'view');
   const editListeners = new Set<() => void>();
   const edited = () => editListeners.forEach((listener) => listener());
@@ -426,7 +415,6 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   cleanups.push(() => cameras.dispose());
   cleanups.push(() => scenes.dispose());
 
-  const openedCameras = () => options.carried?.openedCameras ?? cameras.opened;
   const tParam = numberSpec(specs, 't');
   const restore = (next: State, positions: ReadonlyMap<string, CameraPosition>) => {
     player.stop();
@@ -448,13 +436,12 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       if (chapter.step) chapter.step(kit as never, direction);
       else if (tParam) nudge('t', direction / 20);
     },
-    reset: () => restore(opened, openedCameras()),
+    reset: () => restore(opened, cameras.opened),
     resetDefaults() {
       const defaults = parseParams(specs, new URLSearchParams()).state as State;
       restore(withLocal({ ...defaults, view: state.view }), new Map());
     },
     cameras: () => cameras.param(),
-    carry: () => ({ history, opened, openedCameras: openedCameras() }),
     setPresent(present) {
       if (disposed || present === state.present) return;
       state = { ...state, present };

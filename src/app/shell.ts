@@ -6,12 +6,12 @@
  * Flow: URL → parseRoute → parseParams (validated state + notices) → chapter.mount
  * → ctx.setState → serializeParams → history.replaceState.
  */
-import { chooseLang, translator, type Lang, type Translate } from '../i18n';
+import { chooseLang, loadShellTexts, translator, type Lang, type Translate } from '../i18n';
 import { CHAPTERS, findChapter } from './catalog';
 import type { Chapter } from './chapter';
 import { boolParam, enumParam, parseParams, serializeParams, type Notice, type ParamSpec } from './params';
 import { thumbnailPath } from './registry';
-import { chapterParams, loadTexts, mountChapter, type Carried } from './runtime';
+import { chapterParams, loadTexts, mountChapter } from './runtime';
 import { createRendererHost, provideRendererHost } from '../scene/rendererHost';
 import { buildHash, commonPairs, parseRoute, shownChapterId, type Route } from './route';
 import { throttle } from './throttle';
@@ -32,8 +32,6 @@ interface Mounted {
    * switched in place, and true; false when the address names another page (a link, the back button).
    */
   switchModes(route: Route, lang: Lang, present: boolean): Promise<boolean>;
-  /** What the chapter hands on when the address names it again in another mode (its texts failed to load), else null. */
-  carriedTo(route: Route): Carried | null;
 }
 
 export function startShell(root: HTMLElement): void {
@@ -59,11 +57,12 @@ export function startShell(root: HTMLElement): void {
       langParsed && langParsed.notices.length === 0 ? langRaw : null,
       navigator.languages ?? [],
     );
+    // Failing (offline, never fetched), the shell's words stay English.
+    await loadShellTexts(lang).catch(() => undefined);
     // The language switch and presenter mode keep the chapter: its state, the edits to undo, what plays, its views.
     if (mounted && (await mounted.switchModes(route, lang, common.state.present))) return;
     if (thisRender !== generation) return;
     mounted?.flushUrl();
-    const carried = mounted?.carriedTo(route) ?? undefined;
     mounted?.dispose();
     mounted = null;
 
@@ -173,7 +172,6 @@ export function startShell(root: HTMLElement): void {
         urlWriter.schedule();
       },
       onNotices: (extra) => showNotices((chapterNotices = [...parsed.notices, ...extra])),
-      carried,
     });
     // In the view's corner (the stage, where the tools are), so that an open drawer never covers it.
     if (openFull) chapterView.tools.after(openFull);
@@ -207,14 +205,13 @@ export function startShell(root: HTMLElement): void {
         chapterView.dispose();
       },
       flushUrl: () => urlWriter.flush(),
-      carriedTo: (next) => (samePageAs(next, ['lang', 'present']) ? chapterView.carry() : null),
       async switchModes(next, nextLang, nextPresent) {
         if ((nextLang === lang && nextPresent === present) || !samePageAs(next, ['lang', 'present'])) return false;
         const asked = generation;
         let nextTexts: Readonly<Record<string, string>> | null = null;
         if (nextLang !== lang)
           try {
-            nextTexts = await loadTexts(chapter, nextLang);
+            [nextTexts] = await Promise.all([loadTexts(chapter, nextLang), loadShellTexts(nextLang)]);
           } catch {
             return false;
           }

@@ -2,10 +2,10 @@
  * Language choice and lookup. `lang=` in the URL wins, else the browser's
  * preferred languages, else English. The shell's text is here; each chapter's
  * text is in its folder (text.en.ts, text.ko.ts) and is given to the
- * translator that chapter uses, so the first page carries no chapter's sentences.
+ * translator that chapter uses, so the first page carries no chapter's sentences. The shell's Korean is
+ * fetched when a page shows Korean (`loadShellTexts`), so that an English page carries no Korean sentence.
  */
 import { shellEn } from './shell.en';
-import { shellKo } from './shell.ko';
 
 export const LANGS = ['en', 'ko'] as const;
 export type Lang = (typeof LANGS)[number];
@@ -17,7 +17,12 @@ export type Translate<K extends string = never> = (
   vars?: Readonly<Record<string, string | number>>,
 ) => string;
 
-const SHELL: Record<Lang, Readonly<Record<string, string>>> = { en: shellEn, ko: shellKo };
+const SHELL: Partial<Record<Lang, Readonly<Record<string, string>>>> = { en: shellEn };
+
+/** The shell's text in `lang`, fetched the first time (English is always there): before a page shows `lang`. */
+export async function loadShellTexts(lang: Lang): Promise<void> {
+  if (lang === 'ko' && !SHELL.ko) SHELL.ko = (await import('./shell.ko')).shellKo;
+}
 
 /** Picks the language: an explicit `lang` parameter, else the first supported browser language, else English. */
 export function chooseLang(param: string | null, browserLanguages: readonly string[]): Lang {
@@ -43,7 +48,8 @@ export function translator<K extends string = never>(
 /** As `translator`, with the texts of `lang` alone (a chapter's, loaded for the language shown). */
 export function translatorWith<K extends string = never>(lang: Lang, own?: Readonly<Record<K, string>>): Translate<K> {
   const mine: Readonly<Record<string, string>> | undefined = own;
-  const shell = SHELL[lang];
+  // English until the language's own is loaded (the shell loads it before it shows the page).
+  const shell: Readonly<Record<string, string>> = SHELL[lang] ?? shellEn;
   return (key, vars) => {
     const text = mine?.[key] ?? shell[key] ?? key;
     if (!vars) return text;
