@@ -27,6 +27,7 @@ import {
   Quaternion,
   SrcAlphaFactor,
   Vector3,
+  type InterleavedBufferAttribute,
   type Object3D,
   type Scene,
 } from 'three';
@@ -229,11 +230,45 @@ export function createPolylines(
   );
 }
 
-/** Replaces a polyline's points in place. */
+/**
+ * Moves a polyline to `points`: written into its buffers when it has as many points as before (a trace that follows
+ * a path every frame allocates nothing), else given a new geometry.
+ */
 export function setPolylinePoints(line: Polyline, points: readonly Vec3[]): void {
+  if (line instanceof Line2) {
+    // A wide line's buffer holds each segment's two ends: (start xyz, end xyz) per segment.
+    const ends = line.geometry.getAttribute('instanceStart') as InterleavedBufferAttribute | undefined;
+    if (points.length >= 2 && ends && ends.data.array.length === (points.length - 1) * 6) {
+      const array = ends.data.array;
+      for (let i = 1; i < points.length; i++) {
+        const a = points[i - 1]!,
+          b = points[i]!,
+          at = (i - 1) * 6;
+        array[at] = a.x;
+        array[at + 1] = a.y;
+        array[at + 2] = a.z;
+        array[at + 3] = b.x;
+        array[at + 4] = b.y;
+        array[at + 5] = b.z;
+      }
+      ends.data.needsUpdate = true;
+      line.geometry.computeBoundingBox();
+      line.geometry.computeBoundingSphere();
+      return;
+    }
+    line.geometry.dispose();
+    line.geometry = wideLineGeometry(points);
+    return;
+  }
+  const position = line.geometry.getAttribute('position');
+  if (position.count === points.length) {
+    points.forEach((p, i) => position.setXYZ(i, p.x, p.y, p.z));
+    position.needsUpdate = true;
+    line.geometry.computeBoundingSphere();
+    return;
+  }
   line.geometry.dispose();
-  if (line instanceof Line2) line.geometry = wideLineGeometry(points);
-  else line.geometry = lineGeometry(points);
+  line.geometry = lineGeometry(points);
 }
 
 const lineGeometry = (points: readonly Vec3[]) =>

@@ -1,12 +1,14 @@
+// @vitest-environment happy-dom
 /**
  * Marks drawn at once: many dots or rings are one instanced mesh (scene/markers.ts), each instance where createDot
  * or createRing would have put its own mesh, and disposeTree frees the instances' buffer too; many polylines of one
- * colour are one set of line segments (scene/objects.ts).
+ * colour are one set of line segments (scene/objects.ts), and a polyline moved keeps its buffers.
  */
 import { Group, Matrix4, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { createDots, createRing, createRings } from '../../src/scene/markers';
-import { createPolylines } from '../../src/scene/objects';
+import { Line2 } from 'three/addons/lines/Line2.js';
+import { createPolyline, createPolylines, setPolylinePoints } from '../../src/scene/objects';
 import { disposeTree } from '../../src/scene/renderer';
 
 /** What a Float32Array keeps of a unit rotation's entries (2⁻²⁴ ≈ 6e-8 each), with room for the decomposition. */
@@ -98,4 +100,41 @@ describe('polylines drawn at once', () => {
       [6, 5, 5],
     ]);
   });
+});
+
+describe('a polyline moved to new points', () => {
+  const path = (shift: number) => [
+    { x: shift, y: 0, z: 0 },
+    { x: shift, y: 1, z: 0 },
+    { x: shift, y: 1, z: 1 },
+  ];
+  const ends = (line: ReturnType<typeof createPolyline>) => {
+    if (line instanceof Line2) {
+      const start = line.geometry.getAttribute('instanceStart');
+      const end = line.geometry.getAttribute('instanceEnd');
+      return Array.from({ length: start.count }, (_, i) => [start.getX(i), start.getY(i), start.getZ(i), end.getZ(i)]);
+    }
+    const position = line.geometry.getAttribute('position');
+    return Array.from({ length: position.count }, (_, i) => [position.getX(i), position.getY(i), position.getZ(i)]);
+  };
+
+  for (const present of [false, true])
+    it(`keeps its geometry when it has as many points (${present ? 'a wide line' : 'a plain line'}), else takes a new one`, () => {
+      document.documentElement.classList.toggle('present', present);
+      try {
+        const line = createPolyline(path(0), 0x808080);
+        expect(line instanceof Line2).toBe(present);
+        const geometry = line.geometry;
+        setPolylinePoints(line, path(2));
+        expect(line.geometry).toBe(geometry);
+        expect(ends(line)).toEqual(ends(createPolyline(path(2), 0x808080)));
+        // Its bounds follow, or the view would cull it where it was.
+        expect(line.geometry.boundingSphere!.center.x).toBeCloseTo(2);
+        setPolylinePoints(line, [...path(2), { x: 5, y: 5, z: 5 }]);
+        expect(line.geometry).not.toBe(geometry);
+        expect(ends(line)).toHaveLength(present ? 3 : 4);
+      } finally {
+        document.documentElement.classList.remove('present');
+      }
+    });
 });
