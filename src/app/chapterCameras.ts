@@ -15,6 +15,10 @@ export interface ChapterCameras {
   set(positions: ReadonlyMap<string, CameraPosition>): void;
   /** `cam=` for the cameras now, or null when every one is at its own start. */
   param(): string | null;
+  /** The positions of the cameras the student moved from their view's start, by view. */
+  moved(): ReadonlyMap<string, CameraPosition>;
+  /** Puts the cameras of the views `positions` names there, and leaves the others. */
+  place(positions: ReadonlyMap<string, CameraPosition>): void;
   /** Finds the views again, after a scene was made again in its place (presenter mode). */
   rescan(): void;
   dispose(): void;
@@ -48,15 +52,23 @@ export function chapterCameras(
     events.onNotices(
       parsed.rejected.map((value) => ({ kind: 'invalid', name: 'cam', value, used: t('camera.default') })),
     );
+  const moved = () =>
+    new Map(
+      views
+        .filter(([handle, view]) => !handle.isDefault(view))
+        .map(([handle, view]) => [view, handle.position(view)] as const),
+    );
   return {
     opened: parsed.positions,
     set,
-    param: () =>
-      formatCameras(
-        views
-          .filter(([handle, view]) => !handle.isDefault(view))
-          .map(([handle, view]) => [view, handle.position(view)]),
-      ),
+    param: () => formatCameras([...moved()]),
+    moved,
+    place(positions) {
+      for (const [handle, view] of views) {
+        const position = positions.get(view);
+        if (position) handle.setPosition(view, position);
+      }
+    },
     rescan: scan,
     dispose: () => stops.forEach((stop) => stop()),
   };

@@ -247,6 +247,13 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   });
   const scenes = createChapterScenes(chapterViews);
 
+  /** Every draw, now, in this frame (a switch of language or presenter mode leaves nothing half in the old one). */
+  function redrawAll() {
+    modelOf = null;
+    touched = null;
+    redraw();
+  }
+
   function redraw() {
     dirty = false;
     texGate.frame(performance.now());
@@ -444,21 +451,19 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     cameras: () => cameras.param(),
     setPresent(present) {
       if (disposed || present === state.present) return;
+      const moved = cameras.moved();
       state = { ...state, present };
-      scenes.remake(() => {
-        touched = null;
-        redraw();
-      });
+      scenes.remake();
+      redrawAll();
+      // After the draw: a chapter that frames its picture places its cameras as it draws.
       cameras.rescan();
+      cameras.place(moved);
     },
     setLanguage(lang, texts, title) {
       if (disposed || lang === live.lang) return;
       live.switchTo(lang, texts, root);
       layout.setTitle(title);
-      // Every draw runs with the new language now, in this frame: nothing is left half in the old one.
-      modelOf = null;
-      touched = null;
-      redraw();
+      redrawAll();
     },
     undo: () => travel(history.undo(snapshot())),
     redo: () => travel(history.redo(snapshot())),

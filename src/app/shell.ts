@@ -21,6 +21,8 @@ import { clear, el } from '../ui/dom';
 /** The shell's own parameters. `lang` has no fixed default: absent means "the browser's language". */
 const COMMON_SPECS = [boolParam('embed', false), boolParam('play', false), boolParam('present', false)] as const;
 const LANG_SPEC = enumParam('lang', ['en', 'ko'], 'en');
+/** The common parameters a page switches in place (the language switch, presenter mode). */
+const SWITCHED_IN_PLACE = ['lang', 'present'];
 /** URL writes while a slider is dragged: at most this often (ms). */
 const URL_WRITE_INTERVAL = 200;
 
@@ -195,9 +197,9 @@ export function startShell(root: HTMLElement): void {
         },
       });
     let closeClassroom = classroom();
-    /** The address as this page wrote it, its language left out. */
-    const samePageAs = (other: Route, modes: readonly string[] = ['lang']) =>
-      pageKey(parseRouteOf(lastWritten ?? location.href), modes) === pageKey(other, modes);
+    /** Whether `other` names the page as this page wrote its address, but for the language and presenter mode. */
+    const samePageAs = (other: Route) =>
+      pageKey(parseRouteOf(lastWritten ?? location.href), SWITCHED_IN_PLACE) === pageKey(other, SWITCHED_IN_PLACE);
     mounted = {
       dispose() {
         urlWriter.cancel();
@@ -206,7 +208,7 @@ export function startShell(root: HTMLElement): void {
       },
       flushUrl: () => urlWriter.flush(),
       async switchModes(next, nextLang, nextPresent) {
-        if ((nextLang === lang && nextPresent === present) || !samePageAs(next, ['lang', 'present'])) return false;
+        if ((nextLang === lang && nextPresent === present) || !samePageAs(next)) return false;
         const asked = generation;
         let nextTexts: Readonly<Record<string, string>> | null = null;
         if (nextLang !== lang)

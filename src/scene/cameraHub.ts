@@ -38,10 +38,9 @@ export function registerCameras(element: HTMLElement, handle: CameraHandle): voi
   handles.set(element, handle);
 }
 
-/** The camera handles of every viewport under `root` (itself included), in document order. */
-export function camerasIn(root: Element): CameraHandle[] {
-  const elements = [...(root.matches('[data-cameras]') ? [root] : []), ...root.querySelectorAll('[data-cameras]')];
-  return elements.flatMap((element) => {
+/** The camera handles of every viewport under `root`, in document order. */
+export function camerasIn(root: ParentNode): CameraHandle[] {
+  return [...root.querySelectorAll<HTMLElement>('[data-cameras]')].flatMap((element) => {
     const handle = handles.get(element);
     return handle ? [handle] : [];
   });

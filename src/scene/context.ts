@@ -29,13 +29,13 @@ export interface CanvasContext {
   drew(like: { readonly scene: Scene; readonly camera: Camera }): void;
 }
 
-/** The context of the viewport `element`, whose canvas it appends; `lost`/`restored` are told of the context. */
 /** Runs `callback` when the page is idle (soon, where the browser cannot say). */
 function idle(callback: () => void): void {
   if (typeof requestIdleCallback === 'function') requestIdleCallback(callback);
   else setTimeout(callback, 50);
 }
 
+/** The context of the viewport `element`, whose canvas it appends; `lost`/`restored` are told of the context. */
 export function createCanvasContext(
   element: HTMLElement,
   events: { readonly lost: () => void; readonly restored: () => void },

@@ -194,7 +194,7 @@ export type Polyline = Line | Line2;
  * reference grid): one pixel in the light theme (the cheap WebGL line: a wide line in both themes made slerp's
  * orbit frame four times slower in software WebGL), more in presenter mode (three.js's screen-space wide line,
  * which sets its own resolution from each view's viewport as it is drawn). Each kind's program is kept compiled
- * for both (`warmLinePrograms`), so that presenter mode switched in place compiles no shader.
+ * for both (`keepLinePrograms`, renderer.ts), so that presenter mode switched in place compiles no shader.
  */
 export function createPolyline(points: readonly Vec3[], color: number, weight: 'line' | 'fine' = 'line'): Polyline {
   const width = scenePalette().width[weight];
