@@ -258,6 +258,8 @@ export interface Chapter<
   readonly mount: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void;
   /** The state as engine code (three.js, Unity) for the code lens, from the same model the views draw. */
   readonly code?: (model: NoInfer<M>, state: NoInfer<StateOf<Ps> & L>) => CodeSample;
+  /** What `code` reads (see `Reads`): the code lens is written again only when one of these was set. */
+  readonly codeReads?: Reads<NoInfer<StateOf<Ps> & L>>;
   /**
    * What Play plays (Space and `kit.playButton`; the player stops it when it is playing): a number parameter
    * (`playParam`), or a function; `autoplay` when absent.

@@ -86,6 +86,8 @@ export interface MountedChapter {
    * palette, and everything is redrawn at once. The state, the edits to undo, what plays and the cameras stay.
    */
   setPresent(present: boolean): void;
+  /** Every draw, now, whatever it reads (the DOM tests compare it with what the declared reads redrew). */
+  redrawAll(): void;
   dispose(): void;
 }
 
@@ -387,12 +389,14 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     else kit.section('primary', null, (section) => void section.append(tools));
   }
   const code = chapter.code as ((model: unknown, state: State) => ReturnType<NonNullable<Chapter['code']>>) | undefined;
-  if (code)
-    kit.section('figures', t('code.title'), (section) => {
+  if (code) {
+    const lensSection = (section: HTMLElement) => {
       const lens = createCodeLens(t);
       section.append(lens.element);
-      return (model, s) => lens.update(code(model, s));
-    });
+      return (model: unknown, s: State) => lens.update(code(model, s));
+    };
+    kit.section('figures', t('code.title'), lensSection, { reads: chapter.codeReads });
+  }
   redraw();
   live.settle();
 
@@ -465,6 +469,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
       layout.setTitle(title);
       redrawAll();
     },
+    redrawAll,
     undo: () => travel(history.undo(snapshot())),
     redo: () => travel(history.redo(snapshot())),
     get canUndo() {

@@ -23,6 +23,7 @@ import { CameraHome, registerCameras, type CameraPosition } from './cameraHub';
 import { ContextLease, RenderScheduler } from './scheduler';
 import { addLights } from './objects';
 import { holdTouchesTakenByHandles } from './touch';
+import { registerViewport } from './viewports';
 import { createCanvasContext } from './context';
 import { rendererHostFor } from './rendererHost';
 import { disposeTree } from './renderer';
@@ -457,7 +458,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
   lease.setHidden(document.hidden);
   updateActive();
 
-  return {
+  return registerViewport({
     element,
     views,
     get available() {
@@ -494,5 +495,5 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
       }
       element.remove();
     },
-  };
+  });
 }

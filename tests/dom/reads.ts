@@ -1,0 +1,279 @@
+/**
+ * What a draw declares it reads (`Reads`, src/app/chapter.ts) is checked against what it draws: every chapter is
+ * driven through a seeded run of a student's actions (its buttons, sliders, typed fields, choices, the handles' keys,
+ * Play, ← / →, undo and R), and after each one the page and its 3D scenes must be exactly what they are once every
+ * draw runs again (`MountedChapter.redrawAll`). A draw that leaves out a key it reads, through the model or the
+ * state, leaves something stale that the full redraw changes, and the run says which action showed it.
+ */
+import { expect, it } from 'vitest';
+import type { Object3D } from 'three';
+import { viewportsIn } from '../../src/scene/viewports';
+import { mountForTest, type TestMount } from './mount';
+
+/** Actions per chapter: enough that each control is met several times in every chapter. */
+const ACTIONS = 40;
+/** Each action waits a frame and its typesetting; on a busy 2-core machine a run takes a few seconds. */
+const LONG = 90_000;
+
+/** A small seeded generator (mulberry32): the same run each time, a different one per chapter. */
+function seeded(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const seedOf = (id: string) => [...id].reduce((hash, char) => Math.imul(hash, 31) + char.charCodeAt(0), 7);
+
+// --- What the page shows: its DOM, and each 3D view's objects with what a frame would draw of them.
+
+const fixed = (value: number) => (Object.is(Math.round(value * 1e6), -0) ? 0 : Math.round(value * 1e6) / 1e6);
+const numbers = (values: ArrayLike<number>) => Array.from(values, fixed).join(',');
+
+/** A buffer's values, summed with weights: any change of a value shows, and a teapot's thousands stay one number. */
+function fingerprint(values: ArrayLike<number>): string {
+  let sum = 0;
+  for (let i = 0; i < values.length; i++) sum += values[i]! * ((i % 101) + 1);
+  return `${values.length}:${fixed(sum)}`;
+}
+
+interface Described {
+  readonly [key: string]: unknown;
+}
+
+function describeMaterial(material: unknown): Described {
+  const m = material as Record<string, unknown> & { color?: { getHexString(): string } };
+  const uniforms = (m.uniforms ?? {}) as Record<string, { value: unknown }>;
+  return {
+    type: m.type,
+    color: m.color?.getHexString(),
+    opacity: m.opacity,
+    visible: m.visible,
+    transparent: m.transparent,
+    linewidth: m.linewidth,
+    uniforms: Object.fromEntries(
+      Object.entries(uniforms).map(([name, { value }]) => {
+        const v = value as { toArray?: () => number[]; getHexString?: () => string } | number | boolean | null;
+        if (typeof v === 'number' || typeof v === 'boolean' || v === null) return [name, v];
+        if (v.getHexString) return [name, v.getHexString()];
+        if (v.toArray) return [name, numbers(v.toArray())];
+        return [name, typeof v];
+      }),
+    ),
+  };
+}
+
+function describeObject(object: Object3D): Described {
+  const o = object as Object3D & {
+    geometry?: {
+      attributes: Record<string, { array?: ArrayLike<number>; data?: { array: ArrayLike<number> } }>;
+      drawRange: { start: number; count: number };
+      instanceCount?: number;
+    };
+    material?: unknown;
+    count?: number;
+    instanceMatrix?: { array: ArrayLike<number> };
+    instanceColor?: { array: ArrayLike<number> } | null;
+    element?: HTMLElement;
+    isCSS2DObject?: boolean;
+  };
+  const geometry = o.geometry && {
+    drawRange: [o.geometry.drawRange.start, o.geometry.drawRange.count],
+    instanceCount: o.geometry.instanceCount,
+    attributes: Object.fromEntries(
+      Object.entries(o.geometry.attributes).map(([name, attribute]) => [
+        name,
+        fingerprint(attribute.array ?? attribute.data?.array ?? []),
+      ]),
+    ),
+  };
+  return {
+    type: o.type,
+    name: o.name,
+    visible: o.visible,
+    renderOrder: o.renderOrder,
+    matrix: numbers([...o.position.toArray(), ...o.quaternion.toArray(), ...o.scale.toArray()]),
+    material: Array.isArray(o.material) ? o.material.map(describeMaterial) : o.material && describeMaterial(o.material),
+    geometry,
+    instances: o.instanceMatrix && [o.count, fingerprint(o.instanceMatrix.array)],
+    instanceColors: o.instanceColor && fingerprint(o.instanceColor.array),
+    label: o.isCSS2DObject ? `${o.element?.className}|${o.element?.textContent}|${o.element?.hidden}` : undefined,
+  };
+}
+
+/** Every object of every view under `root`, and each view's camera. */
+function scenes(root: HTMLElement): Described[] {
+  return viewportsIn(root).flatMap((viewport) =>
+    viewport.views.flatMap((view) => {
+      const out: Described[] = [
+        { view: view.id, camera: numbers([...view.camera.position.toArray(), view.camera.fov, view.camera.zoom]) },
+      ];
+      view.scene.traverse((object) => out.push(describeObject(object)));
+      return out;
+    }),
+  );
+}
+
+/**
+ * Elements a student acts on: buttons, inputs and choices. (The figures' drag handles set what a typed field or a
+ * slider beside them sets too.)
+ */
+const isControl = (element: Element) =>
+  element instanceof HTMLButtonElement || element instanceof HTMLInputElement || element instanceof HTMLSelectElement;
+
+/** What one walk over the page finds: how it reads, and the controls a student can use now. */
+interface Walked {
+  readonly page: string[];
+  readonly controls: HTMLElement[];
+}
+
+/**
+ * The page as it reads: every element with its attributes and every text, a typeset formula as its TeX (KaTeX puts
+ * it in the MathML it writes; its thousands of spans follow from it). While something plays, formulas are left
+ * out: they are typeset a few times a second, on a clock of their own. The controls are those outside `[hidden]`
+ * and not disabled.
+ */
+function walk(root: HTMLElement, playing: boolean): Walked {
+  const page: string[] = [];
+  const controls: HTMLElement[] = [];
+  const visit = (element: Element, hidden: boolean) => {
+    let line = `<${element.tagName}`;
+    for (const { name, value } of element.attributes) {
+      if (!(playing && name === 'data-tex-pending')) line += ` ${name}=${value}`;
+    }
+    page.push(line);
+    const away = hidden || element.hasAttribute('hidden');
+    if (!away && isControl(element) && !(element as HTMLInputElement).disabled) controls.push(element as HTMLElement);
+    if (element.classList.contains('katex')) {
+      if (!playing) page.push(element.querySelector('annotation')?.textContent ?? '');
+      return;
+    }
+    for (let child = element.firstChild; child; child = child.nextSibling) {
+      if (child.nodeType === Node.TEXT_NODE) page.push(child.nodeValue ?? '');
+      else if (child.nodeType === Node.ELEMENT_NODE) visit(child as Element, away);
+    }
+  };
+  visit(root, false);
+  return { page, controls };
+}
+
+// --- What a student does.
+
+type Action = readonly [label: string, run: () => void | Promise<void>];
+
+const nameOf = (element: Element) => {
+  const action = element.getAttribute('data-action');
+  const label = (element.getAttribute('aria-label') ?? element.textContent ?? '').trim().slice(0, 40);
+  return `${element.tagName.toLowerCase()}${action ? `[${action}]` : ''} “${label}”`;
+};
+
+/** The kind of a control: an action's kind is chosen first, so that forty radio buttons do not crowd out a slider. */
+function kindOf(control: HTMLElement): string {
+  if (control instanceof HTMLInputElement) return control.type === 'radio' ? 'checkbox' : control.type;
+  return control.tagName;
+}
+
+/** What the student can do with one control. */
+function actionOn(m: TestMount, control: HTMLElement, random: () => number): Action {
+  const pick = <T>(items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
+  if (control instanceof HTMLSelectElement) {
+    return [
+      `choose in ${nameOf(control)}`,
+      () => {
+        control.selectedIndex = Math.floor(random() * control.options.length);
+        control.dispatchEvent(new Event('change', { bubbles: true }));
+      },
+    ];
+  }
+  if (control instanceof HTMLInputElement && control.type === 'range') {
+    return [
+      `slide ${nameOf(control)}`,
+      () => {
+        const min = Number(control.min);
+        const max = Number(control.max);
+        const step = Number(control.step) || (max - min) / 100;
+        control.value = String(min + Math.round((random() * (max - min)) / step) * step);
+        control.dispatchEvent(new Event('input', { bubbles: true }));
+        control.dispatchEvent(new Event('change', { bubbles: true }));
+      },
+    ];
+  }
+  if (control instanceof HTMLInputElement && (control.type === 'text' || control.type === 'number')) {
+    const range = control.closest('.slider-field')?.querySelector<HTMLInputElement>('input[type="range"]');
+    const [min, max] = range ? [Number(range.min), Number(range.max)] : [-1, 1];
+    const value = pick([String(Math.round((min + random() * (max - min)) * 100) / 100), String(min), '0']);
+    return [`type ${value} into ${nameOf(control)}`, () => m.type(control, value)];
+  }
+  return [`click ${nameOf(control)}`, () => control.click()];
+}
+
+/** One of the actions the page offers now (a control, or a key of the chapter's), chosen at random. */
+function anAction(m: TestMount, controls: readonly HTMLElement[], random: () => number): Action {
+  const { chapter } = m;
+  const pick = <T>(items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
+  const keys: Action[] = [
+    ['Ctrl+Z', () => chapter.undo()],
+    ['Ctrl+Shift+Z', () => chapter.redo()],
+    ['R', () => chapter.reset()],
+  ];
+  if (chapter.canStep) keys.push(['← / →', () => chapter.step(pick([1, -1] as const))]);
+  if (chapter.canPlay) keys.push(['Space', () => chapter.playPause()]);
+  const kinds = new Map<string, HTMLElement[]>();
+  for (const control of controls) kinds.set(kindOf(control), [...(kinds.get(kindOf(control)) ?? []), control]);
+  const groups = [...kinds.values()];
+  const group = Math.floor(random() * (groups.length + 1));
+  return group < groups.length ? actionOn(m, pick(groups[group]!), random) : pick(keys);
+}
+
+const isPlaying = (root: HTMLElement) =>
+  (JSON.parse(root.dataset.state ?? '{}') as { playing?: boolean }).playing === true;
+
+/** A frame (the runtime redraws in it), and the formulas held back typeset (with nothing playing they soon are). */
+async function settle(m: TestMount): Promise<void> {
+  await m.frame();
+  for (let i = 0; i < 20 && !isPlaying(m.root) && m.root.querySelector('[data-tex-pending]'); i++) {
+    await new Promise((resolve) => setTimeout(resolve, 20));
+    await m.frame();
+  }
+}
+
+/** The page and its scenes, and the controls in it. */
+function look(root: HTMLElement) {
+  const playing = isPlaying(root);
+  const { page, controls } = walk(root, playing);
+  return { seen: { page, scenes: scenes(root) }, controls };
+}
+
+/** `id`, mounted from `query`, through a seeded run of actions: after each, the page equals the one fully redrawn. */
+export function itDrawsWhatItReads(id: string, query = ''): void {
+  it(
+    `${id}${query ? `?${query}` : ''}: after each of ${ACTIONS} actions, the page is what a full redraw shows`,
+    async () => {
+      const random = seeded(seedOf(id + query));
+      const m = await mountForTest(id, query, { lang: 'en' });
+      try {
+        await settle(m);
+        let { controls } = look(m.root);
+        const done: string[] = [];
+        for (let i = 0; i < ACTIONS; i++) {
+          const [label, run] = anAction(m, controls, random);
+          done.push(label);
+          await run();
+          await settle(m);
+          const drawn = look(m.root).seen;
+          m.chapter.redrawAll();
+          const redrawn = look(m.root);
+          expect(drawn, `${id}: stale after ${done.join(' → ')}`).toEqual(redrawn.seen);
+          controls = redrawn.controls;
+        }
+      } finally {
+        m.dispose();
+      }
+    },
+    LONG,
+  );
+}
