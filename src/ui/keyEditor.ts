@@ -61,48 +61,60 @@ export function createKeyEditor({ t, name, labels, fields = [], onChoose, onValu
   let timeRange = '';
   let timeField: SliderField | null = null;
 
+  /** The last state given: a time slider kept while it had the focus is made afresh from it once the focus leaves. */
+  let latest: KeyEditorState | null = null;
+  let kept = false;
+
+  function update(state: KeyEditorState, focused: boolean) {
+    latest = state;
+    chosen = state.chosen;
+    if (state.keys.length !== count) {
+      count = state.keys.length;
+      const choices = state.keys.map((_, i) => ({ value: String(i), label: subscripted('k', i) }));
+      choice = createSegmented(labels.choose, choices, String(chosen), (v) => onChoose(Number(v)), name);
+      chooser.replaceChildren(choice.element);
+    }
+    choice?.set(String(chosen));
+    values.forEach((field, c) => field.set(state.keys[chosen]![c]!));
+
+    const { times } = state;
+    const last = times.length - 1;
+    const range =
+      chosen === 0 || chosen === last ? `end ${chosen === 0}` : `${chosen} ${times[chosen - 1]} ${times[chosen + 1]}`;
+    // The field being typed in stays, for the key it belongs to, until the focus leaves it.
+    kept = range !== timeRange && focused;
+    if (kept) return;
+    if (range !== timeRange) {
+      timeRange = range;
+      timeField = null;
+      if (chosen === 0 || chosen === last) {
+        timeBox.replaceChildren(
+          el('p', { className: 'hint', text: chosen === 0 ? labels.firstTime : labels.lastTime }),
+        );
+      } else {
+        const index = chosen;
+        const spec: SliderSpec = {
+          key: 'key-time',
+          label: labels.time(subscripted('k', index)),
+          min: roundShown(times[index - 1]! + KEY_GAP, TIME_DECIMALS),
+          max: roundShown(times[index + 1]! - KEY_GAP, TIME_DECIMALS),
+          step: KEY_GAP,
+          decimals: TIME_DECIMALS,
+        };
+        timeField = createSlider(spec, times[index]!, (v) => onTime(index, v), t);
+        timeBox.replaceChildren(timeField.element);
+      }
+    }
+    timeField?.set(times[chosen]!);
+  }
+  timeBox.addEventListener('focusout', (event) => {
+    if (kept && latest && !timeBox.contains(event.relatedTarget as Node | null)) update(latest, false);
+  });
+
   return {
     element,
     /** Where a chapter puts its own editor of the chosen key. */
     extra,
-    update(state: KeyEditorState) {
-      chosen = state.chosen;
-      if (state.keys.length !== count) {
-        count = state.keys.length;
-        const choices = state.keys.map((_, i) => ({ value: String(i), label: subscripted('k', i) }));
-        choice = createSegmented(labels.choose, choices, String(chosen), (v) => onChoose(Number(v)), name);
-        chooser.replaceChildren(choice.element);
-      }
-      choice?.set(String(chosen));
-      values.forEach((field, c) => field.set(state.keys[chosen]![c]!));
-
-      const { times } = state;
-      const last = times.length - 1;
-      const range =
-        chosen === 0 || chosen === last ? `end ${chosen === 0}` : `${chosen} ${times[chosen - 1]} ${times[chosen + 1]}`;
-      const focused = timeBox.contains(document.activeElement);
-      if (range !== timeRange && !focused) {
-        timeRange = range;
-        timeField = null;
-        if (chosen === 0 || chosen === last) {
-          timeBox.replaceChildren(
-            el('p', { className: 'hint', text: chosen === 0 ? labels.firstTime : labels.lastTime }),
-          );
-        } else {
-          const index = chosen;
-          const spec: SliderSpec = {
-            key: 'key-time',
-            label: labels.time(subscripted('k', index)),
-            min: roundShown(times[index - 1]! + KEY_GAP, TIME_DECIMALS),
-            max: roundShown(times[index + 1]! - KEY_GAP, TIME_DECIMALS),
-            step: KEY_GAP,
-            decimals: TIME_DECIMALS,
-          };
-          timeField = createSlider(spec, times[index]!, (v) => onTime(index, v), t);
-          timeBox.replaceChildren(timeField.element);
-        }
-      }
-      timeField?.set(times[chosen]!);
-    },
+    update: (state: KeyEditorState) => update(state, timeBox.contains(document.activeElement)),
   };
 }

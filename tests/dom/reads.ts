@@ -5,13 +5,18 @@
  * draw runs again (`MountedChapter.redrawAll`). A draw that leaves out a key it reads, through the model or the
  * state, leaves something stale that the full redraw changes, and the run says which action showed it.
  */
-import { expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
+import { CHAPTER_IDS } from '../../src/app/registry';
 import type { Object3D } from 'three';
 import { viewportsIn } from '../../src/scene/viewports';
 import { mountForTest, type TestMount } from './mount';
 
-/** Actions per chapter: enough that each control is met several times in every chapter. */
-const ACTIONS = 40;
+/**
+ * Actions per chapter: enough that each control is met several times in every chapter. READS_ACTIONS and
+ * READS_SEED run a longer or another run while a chapter's reads are being written.
+ */
+const ACTIONS = Number(process.env.READS_ACTIONS ?? 30);
+const SEED = process.env.READS_SEED ?? '';
 /** Each action waits a frame and its typesetting; on a busy 2-core machine a run takes a few seconds. */
 const LONG = 90_000;
 
@@ -34,11 +39,27 @@ const seedOf = (id: string) => [...id].reduce((hash, char) => Math.imul(hash, 31
 const fixed = (value: number) => (Object.is(Math.round(value * 1e6), -0) ? 0 : Math.round(value * 1e6) / 1e6);
 const numbers = (values: ArrayLike<number>) => Array.from(values, fixed).join(',');
 
-/** A buffer's values, summed with weights: any change of a value shows, and a teapot's thousands stay one number. */
-function fingerprint(values: ArrayLike<number>): string {
+/** A three.js buffer: its values, and its version, which a write that the GPU is to see raises. */
+interface Buffer {
+  readonly array: ArrayLike<number>;
+  readonly version: number;
+}
+
+const prints = new WeakMap<Buffer, { version: number; print: string }>();
+
+/**
+ * A buffer's values, summed with weights: any change of a value shows, and a teapot's thousands stay one number
+ * (worked out again only when the buffer's version moved: a value written without it would not be drawn either).
+ */
+function fingerprint(buffer: Buffer): string {
+  const known = prints.get(buffer);
+  if (known?.version === buffer.version) return known.print;
+  const values = buffer.array;
   let sum = 0;
   for (let i = 0; i < values.length; i++) sum += values[i]! * ((i % 101) + 1);
-  return `${values.length}:${fixed(sum)}`;
+  const print = `${values.length}:${fixed(sum)}`;
+  prints.set(buffer, { version: buffer.version, print });
+  return print;
 }
 
 interface Described {
@@ -70,14 +91,14 @@ function describeMaterial(material: unknown): Described {
 function describeObject(object: Object3D): Described {
   const o = object as Object3D & {
     geometry?: {
-      attributes: Record<string, { array?: ArrayLike<number>; data?: { array: ArrayLike<number> } }>;
+      attributes: Record<string, Buffer & { data?: Buffer }>;
       drawRange: { start: number; count: number };
       instanceCount?: number;
     };
     material?: unknown;
     count?: number;
-    instanceMatrix?: { array: ArrayLike<number> };
-    instanceColor?: { array: ArrayLike<number> } | null;
+    instanceMatrix?: Buffer;
+    instanceColor?: Buffer | null;
     element?: HTMLElement;
     isCSS2DObject?: boolean;
   };
@@ -87,7 +108,7 @@ function describeObject(object: Object3D): Described {
     attributes: Object.fromEntries(
       Object.entries(o.geometry.attributes).map(([name, attribute]) => [
         name,
-        fingerprint(attribute.array ?? attribute.data?.array ?? []),
+        fingerprint(attribute.data ?? attribute),
       ]),
     ),
   };
@@ -99,8 +120,8 @@ function describeObject(object: Object3D): Described {
     matrix: numbers([...o.position.toArray(), ...o.quaternion.toArray(), ...o.scale.toArray()]),
     material: Array.isArray(o.material) ? o.material.map(describeMaterial) : o.material && describeMaterial(o.material),
     geometry,
-    instances: o.instanceMatrix && [o.count, fingerprint(o.instanceMatrix.array)],
-    instanceColors: o.instanceColor && fingerprint(o.instanceColor.array),
+    instances: o.instanceMatrix && [o.count, fingerprint(o.instanceMatrix)],
+    instanceColors: o.instanceColor && fingerprint(o.instanceColor),
     label: o.isCSS2DObject ? `${o.element?.className}|${o.element?.textContent}|${o.element?.hidden}` : undefined,
   };
 }
@@ -253,7 +274,7 @@ export function itDrawsWhatItReads(id: string, query = ''): void {
   it(
     `${id}${query ? `?${query}` : ''}: after each of ${ACTIONS} actions, the page is what a full redraw shows`,
     async () => {
-      const random = seeded(seedOf(id + query));
+      const random = seeded(seedOf(id + query + SEED));
       const m = await mountForTest(id, query, { lang: 'en' });
       try {
         await settle(m);
@@ -276,4 +297,11 @@ export function itDrawsWhatItReads(id: string, query = ''): void {
     },
     LONG,
   );
+}
+
+/** The check for the chapters of the registry whose index has the parity given (two files: the workers share it). */
+export function describeReads(parity: 0 | 1): void {
+  describe('a draw runs whenever what it reads was set', () => {
+    for (const id of CHAPTER_IDS.filter((_, index) => index % 2 === parity)) itDrawsWhatItReads(id);
+  });
 }

@@ -114,7 +114,8 @@ export function productFigure(kit: AlgebraKit): void {
         verdict.dataset.commute = String(model.differing.length === 0);
       };
     },
-    { view: 'product', className: FIGURE },
+    // `a` and `b` through model.cell.term (the chosen cell's term is marked in the grid).
+    { view: 'product', className: FIGURE, reads: ['p', 'q', 'a', 'b'] },
   );
 }
 
@@ -151,7 +152,7 @@ export function matricesFigure(kit: AlgebraKit): void {
         same.textContent = t('algebra.matrices.same', { diff: fmtPow10(difference) });
       };
     },
-    { view: 'matrices', className: FIGURE },
+    { view: 'matrices', className: FIGURE, reads: ['p', 'q'] },
   );
 }
 
@@ -188,6 +189,6 @@ export function checksFigure(kit: AlgebraKit): void {
         normDiff.textContent = t('algebra.checks.normDiff', { diff: fmtPow10(model.normCheck.difference) });
       };
     },
-    { view: 'checks', className: FIGURE },
+    { view: 'checks', className: FIGURE, reads: ['p', 'q'] },
   );
 }

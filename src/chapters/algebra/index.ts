@@ -29,6 +29,7 @@ export default defineChapter({
   ],
   model: algebraModel,
   code: algebraCode,
+  codeReads: ['p', 'q'],
   publish: (model) => ({
     product: signedUnit(model.cell.product),
     rule: model.cell.product.rule,
@@ -51,10 +52,15 @@ export default defineChapter({
     const cycle = createCycleFigure(kit.t);
     const bars = createBarsFigure(kit.t);
     const figure = el('div', { className: 'algebra-main' }, cycle.element, bars.element);
-    kit.view({ element: figure, regions: { figure } }, (model) => {
-      cycle.update(model.cell);
-      bars.update(model);
-    });
+    kit.view(
+      { element: figure, regions: { figure } },
+      (model) => {
+        cycle.update(model.cell);
+        bars.update(model);
+      },
+      // The cycle draws the chosen cell (a, b); the bars draw p, q, pq and qp.
+      ['a', 'b', 'p', 'q'],
+    );
     tableSection(kit);
     operandsSection(kit);
     productFigure(kit);

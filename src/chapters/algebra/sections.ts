@@ -26,77 +26,95 @@ import { conjugateTex, normTex } from './tex';
 /** Beside the view: the 16 products of 1, i, j, k as one radio group (rows a, columns b), and a way to put them into p and q. */
 export function tableSection(kit: AlgebraKit): void {
   const { t } = kit;
-  kit.section('primary', t('algebra.table.heading'), (root) => {
-    const group = nextId('algebra-cell');
-    const columns = QUAT_UNITS.map((b) => el('th', { scope: 'col', text: b, 'data-b': b }));
-    const rows = QUAT_UNITS.map((a) => el('th', { scope: 'row', text: a, 'data-a': a }));
-    const cells = new Map<string, HTMLInputElement>();
-    const body = el('tbody');
-    QUAT_UNITS.forEach((a, i) => {
-      const row = el('tr', {}, rows[i]!);
-      kit.model.table[i]!.forEach((product, j) => {
-        const b = QUAT_UNITS[j]!;
-        const text = signedUnit(product);
-        const input = el('input', {
-          type: 'radio',
-          name: group,
-          value: `${a},${b}`,
-          'aria-label': t('algebra.table.cell', { a, b, product: text }),
-          'data-cell': `${a}${b}`,
+  kit.section(
+    'primary',
+    t('algebra.table.heading'),
+    (root) => {
+      const group = nextId('algebra-cell');
+      const columns = QUAT_UNITS.map((b) => el('th', { scope: 'col', text: b, 'data-b': b }));
+      const rows = QUAT_UNITS.map((a) => el('th', { scope: 'row', text: a, 'data-a': a }));
+      const cells = new Map<string, HTMLInputElement>();
+      const body = el('tbody');
+      QUAT_UNITS.forEach((a, i) => {
+        const row = el('tr', {}, rows[i]!);
+        kit.model.table[i]!.forEach((product, j) => {
+          const b = QUAT_UNITS[j]!;
+          const text = signedUnit(product);
+          const input = el('input', {
+            type: 'radio',
+            name: group,
+            value: `${a},${b}`,
+            'aria-label': t('algebra.table.cell', { a, b, product: text }),
+            'data-cell': `${a}${b}`,
+          });
+          input.addEventListener('change', () => {
+            if (input.checked) kit.input({ a, b });
+          });
+          cells.set(`${a}${b}`, input);
+          row.append(
+            el(
+              'td',
+              { 'data-sign': product.sign > 0 ? 'plus' : 'minus' },
+              el('label', { className: 'algebra-cell' }, input, el('span', { text })),
+            ),
+          );
         });
-        input.addEventListener('change', () => {
-          if (input.checked) kit.input({ a, b });
-        });
-        cells.set(`${a}${b}`, input);
-        row.append(
-          el(
-            'td',
-            { 'data-sign': product.sign > 0 ? 'plus' : 'minus' },
-            el('label', { className: 'algebra-cell' }, input, el('span', { text })),
-          ),
-        );
+        body.append(row);
       });
-      body.append(row);
-    });
-    const table = el(
-      'table',
-      { className: 'algebra-table' },
-      el('thead', {}, el('tr', {}, el('th', { className: 'corner', text: 'a·b' }), ...columns)),
-      body,
-    );
-    const use = el('button', {
-      type: 'button',
-      className: 'button',
-      text: t('algebra.table.use'),
-      'data-action': 'use-cell',
-    });
-    use.addEventListener('click', () => kit.input({ p: unitQuaternion(kit.state.a), q: unitQuaternion(kit.state.b) }));
-    root.append(
-      el('fieldset', { className: 'algebra-table-group' }, el('legend', { text: t('algebra.table.legend') }), table),
-      el('div', { className: 'panel-row' }, use),
-      el('p', { className: 'hint', text: t('algebra.table.useHint') }),
-    );
-    return (_model, state) => {
-      cells.get(`${state.a}${state.b}`)!.checked = true;
-      columns.forEach((th, j) => th.classList.toggle('chosen', QUAT_UNITS[j] === state.b));
-      rows.forEach((th, i) => th.classList.toggle('chosen', QUAT_UNITS[i] === state.a));
-    };
-  });
+      const table = el(
+        'table',
+        { className: 'algebra-table' },
+        el('thead', {}, el('tr', {}, el('th', { className: 'corner', text: 'a·b' }), ...columns)),
+        body,
+      );
+      const use = el('button', {
+        type: 'button',
+        className: 'button',
+        text: t('algebra.table.use'),
+        'data-action': 'use-cell',
+      });
+      use.addEventListener('click', () =>
+        kit.input({ p: unitQuaternion(kit.state.a), q: unitQuaternion(kit.state.b) }),
+      );
+      root.append(
+        el('fieldset', { className: 'algebra-table-group' }, el('legend', { text: t('algebra.table.legend') }), table),
+        el('div', { className: 'panel-row' }, use),
+        el('p', { className: 'hint', text: t('algebra.table.useHint') }),
+      );
+      return (_model, state) => {
+        cells.get(`${state.a}${state.b}`)!.checked = true;
+        columns.forEach((th, j) => th.classList.toggle('chosen', QUAT_UNITS[j] === state.b));
+        rows.forEach((th, i) => th.classList.toggle('chosen', QUAT_UNITS[i] === state.a));
+      };
+    },
+    { reads: ['a', 'b'] },
+  );
 }
 
 /** p and q: four fields each (any numbers, Apply or Enter), their conjugate and magnitude, normalize; and swapping them. */
 export function operandsSection(kit: AlgebraKit): void {
   const { t } = kit;
-  kit.section('panel', t('algebra.input.heading'), (root) => {
-    root.append(el('p', { className: 'hint', text: t('algebra.input.hint') }));
-    const cards = OPERANDS.map((key) => operandCard(kit, key));
-    const swap = el('button', { type: 'button', className: 'button', text: t('algebra.swap'), 'data-action': 'swap' });
-    swap.addEventListener('click', () => kit.input({ p: kit.state.q, q: kit.state.p }));
-    root.append(...cards.map((card) => card.element), el('div', { className: 'panel-row' }, swap));
-    return (model, state) => {
-      for (const card of cards) card.draw(model, state);
-    };
-  });
+  kit.section(
+    'panel',
+    t('algebra.input.heading'),
+    (root) => {
+      root.append(el('p', { className: 'hint', text: t('algebra.input.hint') }));
+      const cards = OPERANDS.map((key) => operandCard(kit, key));
+      const swap = el('button', {
+        type: 'button',
+        className: 'button',
+        text: t('algebra.swap'),
+        'data-action': 'swap',
+      });
+      swap.addEventListener('click', () => kit.input({ p: kit.state.q, q: kit.state.p }));
+      root.append(...cards.map((card) => card.element), el('div', { className: 'panel-row' }, swap));
+      return (model, state) => {
+        for (const card of cards) card.draw(model, state);
+      };
+    },
+    // A card also compares state[key] with what its editor shows (`shown`), which only a change of p or q sets.
+    { reads: ['p', 'q'] },
+  );
 }
 
 /** One quaternion's editor and what the chapter says about it. */

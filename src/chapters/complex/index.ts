@@ -26,6 +26,7 @@ export default defineChapter({
   ],
   model: complexModel,
   code: complexCode,
+  codeReads: ['p', 'angle', 'r'],
   publish: publishComplex,
   mount(kit) {
     // Dragging p or q: the plane keeps its size while a handle is held, and fits what it shows once it is let go.
@@ -35,8 +36,11 @@ export default defineChapter({
       moveQ: (at) => kit.input(qFromDrag(at, kit.state)),
       end: () => kit.update({ hold: null }),
     });
-    kit.view({ element: plane.element, regions: { plane: plane.element }, dispose: () => plane.dispose() }, (model) =>
-      plane.update(model),
+    kit.view(
+      { element: plane.element, regions: { plane: plane.element }, dispose: () => plane.dispose() },
+      (model) => plane.update(model),
+      // `t` through model.between (the construction's triangle), `hold` through model.extent (the plane's size).
+      ['p', 'angle', 'r', 't', 'hold'],
     );
     constructionSection(kit);
     pointSection(kit);

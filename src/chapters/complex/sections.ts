@@ -6,6 +6,7 @@
  * length r are not plain numeric state keys (a pair, an optional number), so
  * they are bound by `numberFields`, a small generator over the specs below.
  */
+import type { Reads } from '../../app/chapter';
 import { createSlider } from '../../ui/slider';
 import { createToggles } from '../../ui/toggles';
 import { el } from '../../ui/dom';
@@ -29,6 +30,8 @@ interface NumberFieldSpec {
   readonly step: number;
   readonly decimals: number;
   readonly read: (state: ComplexState) => number;
+  /** The state keys `read` reads. */
+  readonly reads: Reads<ComplexState>;
   readonly write: (value: number, state: ComplexState) => Partial<ComplexState>;
 }
 
@@ -40,6 +43,7 @@ const pointPart = (index: 0 | 1, key: string, label: ComplexKey): NumberFieldSpe
   step: 0.01,
   decimals: POINT_DECIMALS,
   read: (state) => pointOf(state)[index]!,
+  reads: ['p'],
   write: (value, state) => ({ p: pointOf(state).map((part, i) => (i === index ? value : part)) }),
 });
 
@@ -52,6 +56,7 @@ const LENGTH_FIELD: NumberFieldSpec = {
   step: 0.01,
   decimals: 4,
   read: (state) => state.r ?? 1,
+  reads: ['r'],
   write: (value) => ({ r: value }),
 };
 
@@ -65,7 +70,7 @@ function numberFields(kit: ComplexKit, container: HTMLElement, specs: readonly N
       kit.t,
     );
     container.append(field.element);
-    kit.draw((_model, state) => field.set(spec.read(state)));
+    kit.draw((_model, state) => field.set(spec.read(state)), spec.reads);
     return field.element;
   });
 }
@@ -119,24 +124,29 @@ export function pointSection(kit: ComplexKit): void {
 /** q by its angle, and on request by its length too (then it leaves the unit circle). */
 export function turnSection(kit: ComplexKit): void {
   const { t } = kit;
-  kit.section('panel', t('complex.q.section'), (root) => {
-    kit.sliders(root, [{ key: 'angle', label: t('complex.q.angle'), step: 1, unit: '°' }]);
-    root.append(el('p', { className: 'hint', text: t('complex.q.hint') }));
-    // The free length is r being given: switched on at length 1, off by leaving r out.
-    const free = createToggles(
-      t('complex.q.free'),
-      [{ value: 'on', label: t('complex.q.free'), hint: t('complex.q.freeHint') }],
-      kit.state.r === null ? [] : ['on'],
-      (values) => kit.input({ r: values.includes('on') ? 1 : null }),
-      'complex-free',
-    );
-    // The label says it; a legend with the same words would be read twice.
-    free.element.querySelector('legend')?.classList.add('visually-hidden');
-    root.append(free.element);
-    const [length] = numberFields(kit, root, [LENGTH_FIELD]);
-    return (_model, state) => {
-      free.set(state.r === null ? [] : ['on']);
-      length!.hidden = state.r === null;
-    };
-  });
+  kit.section(
+    'panel',
+    t('complex.q.section'),
+    (root) => {
+      kit.sliders(root, [{ key: 'angle', label: t('complex.q.angle'), step: 1, unit: '°' }]);
+      root.append(el('p', { className: 'hint', text: t('complex.q.hint') }));
+      // The free length is r being given: switched on at length 1, off by leaving r out.
+      const free = createToggles(
+        t('complex.q.free'),
+        [{ value: 'on', label: t('complex.q.free'), hint: t('complex.q.freeHint') }],
+        kit.state.r === null ? [] : ['on'],
+        (values) => kit.input({ r: values.includes('on') ? 1 : null }),
+        'complex-free',
+      );
+      // The label says it; a legend with the same words would be read twice.
+      free.element.querySelector('legend')?.classList.add('visually-hidden');
+      root.append(free.element);
+      const [length] = numberFields(kit, root, [LENGTH_FIELD]);
+      return (_model, state) => {
+        free.set(state.r === null ? [] : ['on']);
+        length!.hidden = state.r === null;
+      };
+    },
+    { reads: ['r'] },
+  );
 }

@@ -127,41 +127,48 @@ export function plotsSection(kit: EulerInterpolationKit): void {
         });
       };
     },
-    { view: 'plots', className: 'ei-plots-section' },
+    // The curves from the keys (order, from, to), their dots at t, the plot's top and the curves shown from `show`.
+    { view: 'plots', className: 'ei-plots-section', reads: ['order', 'from', 'to', 't', 'show'] },
   );
 }
 
 /** The three formulas at t: the angles lerped, slerp with the lecture's coefficients, the matrices blended and det M. */
 export function formulasSection(kit: EulerInterpolationKit): void {
   const { t } = kit;
-  kit.section('figures', t('euler-interpolation.formulas.section'), (root) => {
-    const block = (method: Method | 'nearest') => {
-      const text = el('p', { className: 'ei-formula-text' });
-      const formula = el('div', { className: 'formula', 'data-formula': method });
-      const box = el('div', { className: 'ei-formula', 'data-method': method }, text, formula);
-      root.append(box);
-      return { box, text, formula };
-    };
-    const euler = block('euler');
-    const slerp = block('slerp');
-    const matrix = block('matrix');
-    const nearest = block('nearest');
-    euler.text.textContent = t('euler-interpolation.formulas.euler');
-    slerp.text.textContent = t('euler-interpolation.formulas.slerp');
-    matrix.text.textContent = t('euler-interpolation.formulas.matrix');
-    return (model, state) => {
-      renderTex(euler.formula, eulerTex(model.keys, model.euler.pose, state.t));
-      renderTex(slerp.formula, slerpTex(model.keys, model.slerp.pose));
-      renderTex(matrix.formula, matrixTex(model.matrix.pose, model.keys.theta, state.t));
-      const { nearest: rotation } = model.matrix.pose;
-      nearest.text.textContent = t(
-        rotation ? 'euler-interpolation.formulas.nearest' : 'euler-interpolation.formulas.collapsed',
-      );
-      nearest.formula.hidden = rotation === null;
-      if (rotation) renderTex(nearest.formula, nearestTex(rotation, model.matrix.pose.quat!));
-      euler.box.hidden = !model.shown.euler;
-      slerp.box.hidden = !model.shown.slerp;
-      matrix.box.hidden = nearest.box.hidden = !model.shown.matrix;
-    };
-  });
+  kit.section(
+    'figures',
+    t('euler-interpolation.formulas.section'),
+    (root) => {
+      const block = (method: Method | 'nearest') => {
+        const text = el('p', { className: 'ei-formula-text' });
+        const formula = el('div', { className: 'formula', 'data-formula': method });
+        const box = el('div', { className: 'ei-formula', 'data-method': method }, text, formula);
+        root.append(box);
+        return { box, text, formula };
+      };
+      const euler = block('euler');
+      const slerp = block('slerp');
+      const matrix = block('matrix');
+      const nearest = block('nearest');
+      euler.text.textContent = t('euler-interpolation.formulas.euler');
+      slerp.text.textContent = t('euler-interpolation.formulas.slerp');
+      matrix.text.textContent = t('euler-interpolation.formulas.matrix');
+      return (model, state) => {
+        renderTex(euler.formula, eulerTex(model.keys, model.euler.pose, state.t));
+        renderTex(slerp.formula, slerpTex(model.keys, model.slerp.pose));
+        renderTex(matrix.formula, matrixTex(model.matrix.pose, model.keys.theta, state.t));
+        const { nearest: rotation } = model.matrix.pose;
+        nearest.text.textContent = t(
+          rotation ? 'euler-interpolation.formulas.nearest' : 'euler-interpolation.formulas.collapsed',
+        );
+        nearest.formula.hidden = rotation === null;
+        if (rotation) renderTex(nearest.formula, nearestTex(rotation, model.matrix.pose.quat!));
+        euler.box.hidden = !model.shown.euler;
+        slerp.box.hidden = !model.shown.slerp;
+        matrix.box.hidden = nearest.box.hidden = !model.shown.matrix;
+      };
+    },
+    // The poses at t from the keys (order, from, to); the boxes shown with `show` (model.shown).
+    { reads: ['order', 'from', 'to', 't', 'show'] },
+  );
 }

@@ -60,6 +60,7 @@ export default defineChapter({
   ],
   model: eulerInterpolationModel,
   code: eulerInterpolationCode,
+  codeReads: ['order', 'from', 'to', 't'],
   publish,
   mount(kit) {
     const { t } = kit;
@@ -93,6 +94,8 @@ export default defineChapter({
           emptyText: t('euler-interpolation.empty'),
         });
       },
+      // The keys and the paths from order, from and to; the poses at t; which teapots are shown (`show`).
+      { reads: ['order', 'from', 'to', 't', 'show'] },
     );
     tSection(kit);
     readoutSection(kit);

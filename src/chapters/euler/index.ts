@@ -26,6 +26,8 @@ export default defineChapter({
   ],
   model: eulerModel,
   code: eulerCode,
+  // The angles and both orders.
+  codeReads: ['x', 'y', 'z', 'order', 'compare'],
   publish: (model) => ({ pose: model.pose, matrix: model.matrix, compareMatrix: model.compareMatrix }),
   mount(kit) {
     kit.scene(
@@ -40,6 +42,9 @@ export default defineChapter({
           columns: state.columns,
           linked: state.link,
         }),
+      // The pose through the angles, the order, the step and the animation's progress; the faint copies through the
+      // trail too; the comparison teapot through the angles and its order.
+      { reads: ['x', 'y', 'z', 'order', 'step', 'progress', 'trail', 'compare', 'columns', 'link'] },
     );
     stepSection(kit);
     viewSection(kit);

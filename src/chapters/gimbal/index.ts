@@ -40,19 +40,26 @@ export default defineChapter({
   ],
   model: gimbalModel,
   code: gimbalCode,
+  // order, drive and t directly; x, y, z (and order) through model.path; all six through model.shown.
+  codeReads: ['order', 'x', 'y', 'z', 'drive', 't'],
   // quatExact: the pose's quaternion unrounded, so that `npm run soak` can hold its unit norm to 1e-12 while it plays.
   publish: (model) => ({ ...publish(model), quatExact: exact(model.quat) }),
   mount(kit) {
     // Dragging the quaternion view turns the pose shown; the Euler angles read back from it then drive.
     const badge = lockBadge(kit);
-    kit.scene(() => {
-      const scene = createGimbalScene(kit.t, (axis, angle) => {
-        const turned = dragTurn(kit.model.quat, axis, angle, kit.state.order);
-        if (turned) kit.input({ ...turned.anglesDeg, drive: 'euler' });
-      });
-      scene.regions.rig.append(badge);
-      return scene;
-    }, sceneDraw(kit));
+    kit.scene(
+      () => {
+        const scene = createGimbalScene(kit.t, (axis, angle) => {
+          const turned = dragTurn(kit.model.quat, axis, angle, kit.state.order);
+          if (turned) kit.input({ ...turned.anglesDeg, drive: 'euler' });
+        });
+        scene.regions.rig.append(badge);
+        return scene;
+      },
+      sceneDraw(kit),
+      // order and drive directly; the rings, quat, lock, ring axes and trace from the pose shown: all six keys.
+      { reads: ['order', 'x', 'y', 'z', 'drive', 't'] },
+    );
     lockSection(kit);
     slerpSection(kit);
     rigSection(kit);

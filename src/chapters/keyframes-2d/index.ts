@@ -23,6 +23,8 @@ export default defineChapter({
   views: [{ id: 'plane', label: (t) => t('keyframes-2d.view.plane') }],
   model: keyframes2dModel,
   code: keyframes2dCode,
+  // The current segment's keys and its u (keys, times, t), and t.
+  codeReads: ['keys', 'times', 't'],
   publish: publishKeyframes2d,
   mount(kit) {
     const { t } = kit;
@@ -38,10 +40,16 @@ export default defineChapter({
       figure.dispose();
       timeline.dispose();
     };
-    kit.view({ element: view, regions: { plane: view }, dispose }, (model, state) => {
-      figure.update(model, state.onion);
-      timeline.update(trackMarks(model, state.t, { frames: model.frames.times }));
-    });
+    kit.view(
+      { element: view, regions: { plane: view }, dispose },
+      (model, state) => {
+        figure.update(model, state.onion);
+        timeline.update(trackMarks(model, state.t, { frames: model.frames.times }));
+      },
+      // Every key of the state: the keys and the segment at t (keys, times, t), the in-between frames (and fps,
+      // duration), the onion skins and the chosen key.
+      ['keys', 'times', 't', 'fps', 'duration', 'onion', 'key'],
+    );
     timeSection(kit);
     keysSection(kit);
     framesSection(kit);

@@ -28,6 +28,8 @@ export default defineChapter({
   ],
   model: keyframes3dModel,
   code: keyframes3dCode,
+  // The segment and its u from keys, times and t; its form from interp; the rotation in `order`.
+  codeReads: ['keys', 'times', 'interp', 'order', 't'],
   publish: publishKeyframes3d,
   mount(kit) {
     const { t } = kit;
@@ -45,6 +47,9 @@ export default defineChapter({
             order: state.order,
           }),
         }),
+      // The path and the samples from the track (keys, times, interp, order, samples), the chosen key (`key`), the
+      // teapot at t.
+      { reads: ['keys', 'times', 'interp', 'order', 'samples', 'key', 't'] },
     );
     // Embedded, the graphs are a view in the stage (each graph shows t as a line; the timeline goes with the teapots).
     graphsSection(kit);
@@ -52,6 +57,8 @@ export default defineChapter({
     kit.view(
       { element: timeline.element, regions: { timeline: timeline.element }, dispose: () => timeline.dispose() },
       (model, state) => timeline.update(trackMarks(model, state.t, { samples: model.curves.sampleTimes })),
+      // The key times (keys, times), the segment at t, the chosen key (keys, key) and the sampled times (`samples`).
+      ['keys', 'times', 'key', 't', 'samples'],
     );
     timeSection(kit);
     samplingSection(kit);

@@ -78,7 +78,7 @@ export function quatToMatrixFigure(kit: MatrixKit): void {
         sign.element.hidden = !(model.q.w < 0);
       };
     },
-    { view: 'matrix', className: FIGURE },
+    { view: 'matrix', className: FIGURE, reads: ['q', 'entry'] },
   );
 }
 
@@ -183,7 +183,8 @@ export function lectureFigure(kit: MatrixKit): void {
         if (s.status !== 'ok') truth.set(t('matrix.steps.truth', { truth: numTex(4 * model.robust.result.w ** 2) }));
       };
     },
-    { view: 'steps', className: FIGURE },
+    // What is converted (model.source) is the typed matrix's nearest rotation when m is one, else the matrix of q.
+    { view: 'steps', className: FIGURE, reads: ['q', 'm'] },
   );
 }
 
@@ -243,7 +244,8 @@ export function robustFigure(kit: MatrixKit): void {
         result.set(resultTex(r.result, Math.hypot(r.result.x, r.result.y, r.result.z, r.result.w), 'robust-q'));
       };
     },
-    { view: 'robust', className: FIGURE },
+    // As the lecture's steps: model.source3 from m or q.
+    { view: 'robust', className: FIGURE, reads: ['q', 'm'] },
   );
 }
 
@@ -285,6 +287,6 @@ export function derivationFigure(kit: MatrixKit): void {
         first.set(firstElementTex(model.q, d.first.expanded, d.first.unitForm));
       };
     },
-    { view: 'derivation', className: FIGURE },
+    { view: 'derivation', className: FIGURE, reads: ['q'] },
   );
 }

@@ -33,6 +33,8 @@ export default defineChapter({
   ],
   model: matrixModel,
   code: matrixCode,
+  // A typed matrix in use (m) is shown as its rotation; else q is.
+  codeReads: ['q', 'm'],
   // ← / →: the sweep towards (or away from) the half turn, 5° at a time.
   step: (kit, direction) => kit.nudge('sweep', 5 * direction),
   publish: (model) => ({
@@ -63,6 +65,8 @@ export default defineChapter({
     kit.scene(
       () => createMatrixScene(kit.t),
       (scene, model) => scene.update(model),
+      // The rotation, its axis and angle: all of q.
+      { reads: ['q'] },
     );
     examplesSection(kit);
     rotationSection(kit);

@@ -64,80 +64,90 @@ export function rotationSection(kit: MatrixKit): void {
 /** Nine typed numbers, checked as a rotation on Apply; what is wrong is said, and the last rotation stays. */
 export function typedMatrixSection(kit: MatrixKit): void {
   const { t } = kit;
-  kit.section('panel', t('matrix.typed.heading'), (root) => {
-    const form = el('form', { className: 'matrix-typed', noValidate: true });
-    const grid = el('div', { className: 'matrix-typed-grid', role: 'group', 'aria-label': t('matrix.typed.heading') });
-    const fields = ENTRIES.map((rc) => {
-      const id = nextId(`matrix-m${rc}`);
-      const input = el('input', {
-        type: 'text',
-        id,
-        inputMode: 'decimal',
-        className: 'number-field',
-        autocomplete: 'off',
-        spellcheck: false,
-        'data-entry': rc,
-        'aria-label': t('matrix.typed.entry', { row: rc[0]!, col: rc[1]! }),
+  kit.section(
+    'panel',
+    t('matrix.typed.heading'),
+    (root) => {
+      const form = el('form', { className: 'matrix-typed', noValidate: true });
+      const grid = el('div', {
+        className: 'matrix-typed-grid',
+        role: 'group',
+        'aria-label': t('matrix.typed.heading'),
       });
-      grid.append(
-        el(
-          'span',
-          { className: 'matrix-typed-cell' },
-          el('label', { for: id, text: entryName(rc), 'aria-hidden': 'true' }),
-          input,
-          // A phone's decimal keypad has no minus key; the matrix is applied with its button, as typed.
-          createSignFlip(input, t, () => undefined),
-        ),
-      );
-      return input;
-    });
-    const apply = el('button', {
-      type: 'submit',
-      className: 'button primary',
-      text: t('matrix.typed.apply'),
-      'data-action': 'apply-matrix',
-    });
-    const reset = el('button', {
-      type: 'button',
-      className: 'button',
-      text: t('matrix.typed.reset'),
-      'data-action': 'reset-matrix',
-    });
-    const message = el('p', { className: 'typed-message', 'aria-live': 'polite' });
-    form.append(grid, el('div', { className: 'panel-row' }, apply, reset));
-    root.append(el('p', { className: 'hint', text: t('matrix.typed.hint') }), form, message);
-    form.addEventListener('submit', (event) => {
-      event.preventDefault();
-      kit.input(typedPatch(parseTypedMatrix(fields.map((f) => f.value))));
-    });
-    reset.addEventListener('click', () => kit.input({ typedNote: null, typedFields: [...kit.model.source3] }));
+      const fields = ENTRIES.map((rc) => {
+        const id = nextId(`matrix-m${rc}`);
+        const input = el('input', {
+          type: 'text',
+          id,
+          inputMode: 'decimal',
+          className: 'number-field',
+          autocomplete: 'off',
+          spellcheck: false,
+          'data-entry': rc,
+          'aria-label': t('matrix.typed.entry', { row: rc[0]!, col: rc[1]! }),
+        });
+        grid.append(
+          el(
+            'span',
+            { className: 'matrix-typed-cell' },
+            el('label', { for: id, text: entryName(rc), 'aria-hidden': 'true' }),
+            input,
+            // A phone's decimal keypad has no minus key; the matrix is applied with its button, as typed.
+            createSignFlip(input, t, () => undefined),
+          ),
+        );
+        return input;
+      });
+      const apply = el('button', {
+        type: 'submit',
+        className: 'button primary',
+        text: t('matrix.typed.apply'),
+        'data-action': 'apply-matrix',
+      });
+      const reset = el('button', {
+        type: 'button',
+        className: 'button',
+        text: t('matrix.typed.reset'),
+        'data-action': 'reset-matrix',
+      });
+      const message = el('p', { className: 'typed-message', 'aria-live': 'polite' });
+      form.append(grid, el('div', { className: 'panel-row' }, apply, reset));
+      root.append(el('p', { className: 'hint', text: t('matrix.typed.hint') }), form, message);
+      form.addEventListener('submit', (event) => {
+        event.preventDefault();
+        kit.input(typedPatch(parseTypedMatrix(fields.map((f) => f.value))));
+      });
+      reset.addEventListener('click', () => kit.input({ typedNote: null, typedFields: [...kit.model.source3] }));
 
-    // A field being typed in is not rewritten; it shows the new number when it is left.
-    const pending = new Map<HTMLInputElement, string>();
-    for (const field of fields) {
-      field.addEventListener('input', () => pending.delete(field));
-      field.addEventListener('blur', () => {
-        const text = pending.get(field);
-        pending.delete(field);
-        if (text !== undefined) field.value = text;
-      });
-    }
-    let filled: readonly number[] | null = null;
-    return (_model, state) => {
-      if (state.typedFields !== filled) {
-        filled = state.typedFields;
-        fields.forEach((field, k) => {
-          const text = formatUrlNumber(state.typedFields[k]!, MATRIX_DECIMALS);
-          if (document.activeElement === field) pending.set(field, text);
-          else field.value = text;
+      // A field being typed in is not rewritten; it shows the new number when it is left.
+      const pending = new Map<HTMLInputElement, string>();
+      for (const field of fields) {
+        field.addEventListener('input', () => pending.delete(field));
+        field.addEventListener('blur', () => {
+          const text = pending.get(field);
+          pending.delete(field);
+          if (text !== undefined) field.value = text;
         });
       }
-      const note = state.typedNote && noteMessage(t, state.typedNote);
-      message.textContent = note?.text ?? '';
-      if (note) message.dataset.kind = note.kind;
-      else delete message.dataset.kind;
-    };
-  });
+      let filled: readonly number[] | null = null;
+      return (_model, state) => {
+        if (state.typedFields !== filled) {
+          filled = state.typedFields;
+          fields.forEach((field, k) => {
+            const text = formatUrlNumber(state.typedFields[k]!, MATRIX_DECIMALS);
+            if (document.activeElement === field) pending.set(field, text);
+            else field.value = text;
+          });
+        }
+        const note = state.typedNote && noteMessage(t, state.typedNote);
+        message.textContent = note?.text ?? '';
+        if (note) message.dataset.kind = note.kind;
+        else delete message.dataset.kind;
+      };
+    },
+    // Focus is read only when typedFields is new: a field in focus then gets its number on blur (its listener).
+    { reads: ['typedFields', 'typedNote'] },
+  );
 }
 
 /** Over the view: the link's matrix m was not a rotation, so q is shown instead (it stays until the chapter is left). */

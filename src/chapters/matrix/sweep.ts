@@ -325,6 +325,7 @@ export function sweepFigure(kit: MatrixKit): void {
         plot.update(curve, at);
       };
     },
-    { view: 'sweep', className: 'matrix-figure' },
+    // model.sweep: its point at the angle, and its curve for the axis and the decimals.
+    { view: 'sweep', className: 'matrix-figure', reads: ['sweep', 'about', 'digits'] },
   );
 }

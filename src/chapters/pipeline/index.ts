@@ -28,6 +28,8 @@ export default defineChapter({
   ],
   model: pipelineModel,
   code: pipelineCode,
+  // The current segment's keys (keys, times, t), as slerp or squad (interp).
+  codeReads: ['keys', 'times', 't', 'interp'],
   publish: publishPipeline,
   mount(kit) {
     const { t } = kit;
@@ -43,11 +45,16 @@ export default defineChapter({
           caption: `t = ${fmt(state.t)}`,
           keyCaption: t('pipeline.key.caption', { key: subscripted('k', model.chosen) }),
         }),
+      // q(t)'s matrix from keys, times, interp and t (the blend of the key matrices from all but interp); the chosen
+      // key from keys and key.
+      { reads: ['keys', 'times', 'interp', 't', 'key', 'mlerp'] },
     );
     const timeline = createKeyTimeline(kit, t('pipeline.timeline.label'));
     kit.view(
       { element: timeline.element, regions: { timeline: timeline.element }, dispose: () => timeline.dispose() },
       (model, state) => timeline.update(trackMarks(model, state.t, { frames: model.frames })),
+      // The key times (keys, times), the segment at t, the chosen key (keys, key); the frames are fixed.
+      ['keys', 'times', 't', 'key'],
     );
     timeSection(kit);
     interpolationSection(kit);

@@ -24,132 +24,160 @@ export const keyValues = (q: Quat): number[] => [q.x, q.y, q.z, q.w];
 /** Beside the view: t, Play, the steps by key and by frame, a key in at t or the chosen one out, q(t), and the starting points. */
 export function timeSection(kit: PipelineKit): void {
   const { t } = kit;
-  kit.section('primary', t('pipeline.time'), (root) => {
-    kit.sliders(root, [{ key: 't', label: t('pipeline.t'), step: 0.001 }]);
-    const controls = keyTrackControls(kit, t as (key: string) => string, {
-      ns: 'pipeline',
-      step: 'Frame',
-      spec: keysSpec,
-      current: () => keyValues(kit.model.q),
-    });
-    const where = el('p', { className: 'pipe-readout', 'data-readout': 'segment' });
-    const q = el('output', { 'data-readout': 'q' });
-    const presets = el(
-      'div',
-      { className: 'panel-row pipe-presets' },
-      el('span', { className: 'hint', text: t('pipeline.presets') }),
-    );
-    presets.append(
-      ...kit.presets(
-        PRESETS.map((preset) => ({ id: preset.id, patch: { keys: preset.keys, times: null, t: 0, key: 0 } })),
-        { label: (preset) => t(`pipeline.preset.${preset.id}`) },
-      ),
-    );
-    root.append(
-      controls.element,
-      where,
-      el('p', { className: 'pipe-readout' }, el('span', { text: 'q(t) = ' }), q),
-      presets,
-    );
-    return (model, state) => {
-      controls.update(model, state, model.frames);
-      const { segment } = model;
-      where.textContent = t('pipeline.where', {
-        from: subscripted('k', segment.index),
-        to: subscripted('k', segment.index + 1),
-        u: fmt(segment.u),
+  kit.section(
+    'primary',
+    t('pipeline.time'),
+    (root) => {
+      kit.sliders(root, [{ key: 't', label: t('pipeline.t'), step: 0.001 }]);
+      const controls = keyTrackControls(kit, t as (key: string) => string, {
+        ns: 'pipeline',
+        step: 'Frame',
+        spec: keysSpec,
+        current: () => keyValues(kit.model.q),
       });
-      q.textContent = fmtQuat(model.q);
-    };
-  });
+      const where = el('p', { className: 'pipe-readout', 'data-readout': 'segment' });
+      const q = el('output', { 'data-readout': 'q' });
+      const presets = el(
+        'div',
+        { className: 'panel-row pipe-presets' },
+        el('span', { className: 'hint', text: t('pipeline.presets') }),
+      );
+      presets.append(
+        ...kit.presets(
+          PRESETS.map((preset) => ({ id: preset.id, patch: { keys: preset.keys, times: null, t: 0, key: 0 } })),
+          { label: (preset) => t(`pipeline.preset.${preset.id}`) },
+        ),
+      );
+      root.append(
+        controls.element,
+        where,
+        el('p', { className: 'pipe-readout' }, el('span', { text: 'q(t) = ' }), q),
+        presets,
+      );
+      return (model, state) => {
+        controls.update(model, state, model.frames);
+        const { segment } = model;
+        where.textContent = t('pipeline.where', {
+          from: subscripted('k', segment.index),
+          to: subscripted('k', segment.index + 1),
+          u: fmt(segment.u),
+        });
+        q.textContent = fmtQuat(model.q);
+      };
+    },
+    // The track's buttons: t, the key times, addBlock, the number of keys and the chosen one (keys, times, t, key);
+    // q(t) by slerp or squad (interp).
+    { reads: ['keys', 'times', 't', 'key', 'interp'] },
+  );
 }
 
 /** slerp (the lecture's) or squad. */
 export function interpolationSection(kit: PipelineKit): void {
   const { t } = kit;
-  kit.section('panel', t('pipeline.interp'), (root) => {
-    kit.choice(
-      root,
-      'interp',
-      t('pipeline.interp'),
-      INTERPOLATIONS.map((value) => ({ value, label: value, title: t(`pipeline.interp.${value}`) })),
-      { legendHidden: true },
-    );
-    const hint = el('p', { className: 'hint' });
-    root.append(hint);
-    return (_model, state) => {
-      hint.textContent = t(`pipeline.interp.${state.interp}`);
-    };
-  });
+  kit.section(
+    'panel',
+    t('pipeline.interp'),
+    (root) => {
+      kit.choice(
+        root,
+        'interp',
+        t('pipeline.interp'),
+        INTERPOLATIONS.map((value) => ({ value, label: value, title: t(`pipeline.interp.${value}`) })),
+        { legendHidden: true },
+      );
+      const hint = el('p', { className: 'hint' });
+      root.append(hint);
+      return (_model, state) => {
+        hint.textContent = t(`pipeline.interp.${state.interp}`);
+      };
+    },
+    { reads: ['interp'] },
+  );
 }
 
 /** The chosen key: by Euler angles, axis and angle, or components (or the gizmo in the view), and its time. */
 export function keysSection(kit: PipelineKit): void {
   const { t } = kit;
-  kit.section('panel', t('pipeline.keys'), (root) => {
-    const editor = createKeyEditor({
-      t,
-      name: 'pipeline-key',
-      labels: {
-        choose: t('pipeline.choose'),
-        time: (key) => t('pipeline.keyTime', { key }),
-        firstTime: t('pipeline.firstTime'),
-        lastTime: t('pipeline.lastTime'),
-      },
-      onChoose: (key) => kit.input({ key }),
-      onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
-    });
-    // One quaternion editor for the chosen key, made again when another key is chosen (its legend names the key).
-    let shown: { index: number; value: readonly number[]; editor: ReturnType<typeof createQuatEditor> } | null = null;
-    const spacing = keySpacing(kit, t as (key: string) => string, 'pipeline');
-    root.append(editor.element, el('p', { className: 'hint', text: t('pipeline.gizmoHint') }), spacing.element);
-    return (model, state) => {
-      editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
-      const index = model.chosen,
-        value = state.keys[index]!;
-      if (shown?.index !== index) {
-        const quatEditor = createQuatEditor({
-          name: subscripted('q', index),
-          value: model.rows[index]!.given,
-          t,
-          mode: state.mode,
-          onMode: (mode) => kit.input({ mode }),
-          onChange: (q) => {
-            const patch = keyPatch(kit.state, index, keyValues(q), keysSpec);
-            if (shown) shown.value = patch.keys[index]!;
-            kit.input(patch);
-          },
-        });
-        shown = { index, value, editor: quatEditor };
-        editor.extra.replaceChildren(quatEditor.element);
-      } else if (shown.value !== value) {
-        // A value from elsewhere (the gizmo, a preset, a new key): the editor shows it, keeping its own note otherwise.
-        shown.value = value;
-        shown.editor.set(model.rows[index]!.given);
-      }
-      spacing.update(model.times, state.times !== null);
-    };
-  });
+  kit.section(
+    'panel',
+    t('pipeline.keys'),
+    (root) => {
+      const editor = createKeyEditor({
+        t,
+        name: 'pipeline-key',
+        labels: {
+          choose: t('pipeline.choose'),
+          time: (key) => t('pipeline.keyTime', { key }),
+          firstTime: t('pipeline.firstTime'),
+          lastTime: t('pipeline.lastTime'),
+        },
+        onChoose: (key) => kit.input({ key }),
+        onTime: (index, time) => kit.input(keyTimePatch(kit.state, index, time)),
+      });
+      // One quaternion editor for the chosen key, made again when another key is chosen (its legend names the key).
+      let shown: { index: number; value: readonly number[]; editor: ReturnType<typeof createQuatEditor> } | null = null;
+      const spacing = keySpacing(kit, t as (key: string) => string, 'pipeline');
+      root.append(editor.element, el('p', { className: 'hint', text: t('pipeline.gizmoHint') }), spacing.element);
+      return (model, state) => {
+        editor.update({ keys: state.keys, times: model.times, chosen: model.chosen });
+        const index = model.chosen,
+          value = state.keys[index]!;
+        if (shown?.index !== index) {
+          const quatEditor = createQuatEditor({
+            name: subscripted('q', index),
+            value: model.rows[index]!.given,
+            t,
+            mode: state.mode,
+            onMode: (mode) => kit.input({ mode }),
+            onChange: (q) => {
+              const patch = keyPatch(kit.state, index, keyValues(q), keysSpec);
+              if (shown) shown.value = patch.keys[index]!;
+              kit.input(patch);
+            },
+          });
+          shown = { index, value, editor: quatEditor };
+          editor.extra.replaceChildren(quatEditor.element);
+        } else if (shown.value !== value) {
+          // A value from elsewhere (the gizmo, a preset, a new key): the editor shows it, keeping its own note
+          // otherwise.
+          shown.value = value;
+          shown.editor.set(model.rows[index]!.given);
+        }
+        spacing.update(model.times, state.times !== null);
+      };
+    },
+    // `mode` is read when a quaternion editor is made.
+    { reads: ['keys', 'times', 'key', 'mode'] },
+  );
 }
 
 /** Why the recipe blends quaternions and not matrices: the blend of two rotation matrices is no rotation. */
 export function compareSection(kit: PipelineKit): void {
   const { t } = kit;
-  kit.section('panel', t('pipeline.compare'), (root) => {
-    kit.checkbox(root, 'mlerp', t('pipeline.compare.toggle'));
-    const formula = el('div', { className: 'formula', 'data-formula': 'lerped' });
-    const note = el('p', { className: 'pipe-readout', 'data-readout': 'lerped' });
-    root.append(formula, note);
-    return (model, state) => {
-      formula.hidden = note.hidden = !state.mlerp;
-      if (!state.mlerp) return;
-      renderTex(formula, lerpedTex(model));
-      note.textContent = t(model.lerpedDeterminant < 1 - 5e-5 ? 'pipeline.compare.shrinks' : 'pipeline.compare.same', {
-        det: fmt(model.lerpedDeterminant),
-        right: fmt(model.determinant),
-      });
-    };
-  });
+  kit.section(
+    'panel',
+    t('pipeline.compare'),
+    (root) => {
+      kit.checkbox(root, 'mlerp', t('pipeline.compare.toggle'));
+      const formula = el('div', { className: 'formula', 'data-formula': 'lerped' });
+      const note = el('p', { className: 'pipe-readout', 'data-readout': 'lerped' });
+      root.append(formula, note);
+      return (model, state) => {
+        formula.hidden = note.hidden = !state.mlerp;
+        if (!state.mlerp) return;
+        renderTex(formula, lerpedTex(model));
+        note.textContent = t(
+          model.lerpedDeterminant < 1 - 5e-5 ? 'pipeline.compare.shrinks' : 'pipeline.compare.same',
+          {
+            det: fmt(model.lerpedDeterminant),
+            right: fmt(model.determinant),
+          },
+        );
+      };
+    },
+    // The blend of the key matrices at the segment's u (keys, times, t); q(t)'s determinant (and interp).
+    { reads: ['mlerp', 'keys', 'times', 't', 'interp'] },
+  );
 }
 
 /** Speeds over the segment in degrees per second of the playback. */
@@ -239,6 +267,7 @@ export function stepsSection(kit: PipelineKit): void {
         det.textContent = t('pipeline.determinant', { det: fmt(model.determinant) });
       };
     },
-    { view: 'steps', className: 'pipe-steps-section' },
+    // The key rows (keys, times), the segment at t, q(t) by slerp or squad (interp), its speeds and matrix.
+    { view: 'steps', className: 'pipe-steps-section', reads: ['keys', 'times', 't', 'interp'] },
   );
 }

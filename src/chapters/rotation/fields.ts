@@ -110,17 +110,21 @@ export function vectorFields(kit: RotationKit, container: HTMLElement, spec: Vec
   });
 
   let drawn: Vec3 | null = null;
-  kit.draw((_model, state) => {
-    const v = state[spec.key];
-    if (v === drawn) return;
-    // A vector from elsewhere (a drag, a preset, a link, an undo) is shown, and a message about an older entry goes.
-    if (v !== sent) {
-      error.textContent = '';
-      typed.clear();
-      group.settle();
-    }
-    show(v);
-    drawn = v;
-  });
+  kit.draw(
+    (_model, state) => {
+      const v = state[spec.key];
+      if (v === drawn) return;
+      // A vector from elsewhere (a drag, a preset, a link, an undo) is shown, and a message about an older entry goes.
+      if (v !== sent) {
+        error.textContent = '';
+        typed.clear();
+        group.settle();
+      }
+      show(v);
+      drawn = v;
+    },
+    // The vector alone: the draw does nothing unless it changed (`drawn`), so focus, `sent` and `typed` need no key.
+    [spec.key],
+  );
   return fieldset;
 }

@@ -40,7 +40,7 @@ function qFigure(kit: RotationKit): HTMLElement {
         renderTex(tex, rotationTex(model.rotation, Q_NAMES));
       };
     },
-    { view: 'qdef', className: FIGURE },
+    { view: 'qdef', className: FIGURE, reads: ['axis', 'angle'] },
   );
 }
 
@@ -64,7 +64,8 @@ function productFigure(kit: RotationKit): HTMLElement {
         onAxis.hidden = model.sweep.radius > 1e-9 * model.picture.extent;
       };
     },
-    { view: 'product', className: FIGURE },
+    // q p q* from q (axis, angle) and p; the circle p sweeps about u.
+    { view: 'product', className: FIGURE, reads: ['axis', 'angle', 'p'] },
   );
 }
 
@@ -157,7 +158,8 @@ function composeFigure(kit: RotationKit): HTMLElement {
           : t('rotation.compare.differ', { apart: fmtDeg(second.apart) });
       };
     },
-    { view: 'compose', className: FIGURE },
+    // model.second: r (raxis, rangle) after q (axis, angle), applied to p.
+    { view: 'compose', className: FIGURE, reads: ['axis', 'angle', 'p', 'raxis', 'rangle', 'order'] },
   );
 }
 
@@ -194,6 +196,7 @@ function coverFigure(kit: RotationKit): HTMLElement {
         });
       };
     },
-    { view: 'cover', className: FIGURE },
+    // model.cover: (−u, −θ), −q and q read back from axis and angle; −q turning p.
+    { view: 'cover', className: FIGURE, reads: ['axis', 'angle', 'p'] },
   );
 }

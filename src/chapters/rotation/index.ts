@@ -36,6 +36,8 @@ export default defineChapter({
   ],
   model: rotationModel,
   code: rotationCode,
+  // u and θ make q, p is turned, and r (raxis, rangle) with the order makes the second part.
+  codeReads: ['axis', 'angle', 'p', 'raxis', 'rangle', 'order'],
   publish: publishRotation,
   mount(kit) {
     // Dragging the tip of u turns the axis; it lands exactly on ±x, ±y, ±z when close to one.
@@ -48,6 +50,8 @@ export default defineChapter({
         if (axis) kit.input({ axis });
       });
     kit.scene(scene, (s, model, state) => stageScene(kit, s, model, state), {
+      // The picture and its caption: q (axis, angle) turning p, then r (raxis, rangle) in the product `order`.
+      reads: ['axis', 'angle', 'p', 'raxis', 'rangle', 'order'],
       place: (element) => views.prepend(element),
     });
     dialDraw(kit, dial);

@@ -34,24 +34,29 @@ export default defineChapter({
   local: slerpLocal,
   model: slerpModel,
   code: slerpCode,
+  // state.p, state.q, state.t, and `long` through model.path (its long way, p·q, e₂) and model.point.
+  codeReads: ['p', 'q', 't', 'long'],
   publish: publishSlerp,
   mount(kit) {
     // The views: the SVG great circle beside one 3D viewport (sphere above teapot). Dragging on the circle scrubs t.
     const circle = createCircleView(kit.t, (t) => kit.input({ t: roundShown(t) }));
     const views = el('div', { className: 'slerp-views' }, circle.element);
     kit.view({ element: views, regions: { circle: circle.element }, dispose: () => circle.dispose() });
-    kit.draw((model, state) =>
-      circle.update({
-        path: model.path,
-        point: model.point,
-        ticks: model.ticks,
-        showNlerp: model.showNlerp,
-        showLerp: model.showLerp,
-        legend: [
-          `φ = ${fmtDeg(model.phiDeg)}   t = ${fmt(state.t)}`,
-          `l₁ = ${fmt(model.point.l1)}   l₂ = ${fmt(model.point.l2)}`,
-        ],
-      }),
+    kit.draw(
+      (model, state) =>
+        circle.update({
+          path: model.path,
+          point: model.point,
+          ticks: model.ticks,
+          showNlerp: model.showNlerp,
+          showLerp: model.showLerp,
+          legend: [
+            `φ = ${fmtDeg(model.phiDeg)}   t = ${fmt(state.t)}`,
+            `l₁ = ${fmt(model.point.l1)}   l₂ = ${fmt(model.point.l2)}`,
+          ],
+        }),
+      // p, q and `long` through model.path, .ticks and .point (with t); `show` through showNlerp and showLerp.
+      ['p', 'q', 'long', 't', 'show'],
     );
     kit.scene(
       () => createSlerpScene(kit.t),
@@ -74,7 +79,13 @@ export default defineChapter({
               : kit.t('slerp.legend.poleValue', { value: fmtQuat(model.pole, 1) }),
           },
         }),
-      { place: (element) => views.append(element) },
+      {
+        // p, q and `long` through the path and picture; `pole` through the pole, grid and picture (p and q too, for
+        // `auto`); t through sPlaced and teapot; `show` through showNlerp. The camera is aimed from measured sizes, but
+        // only when the picture, frame or reframe changes: the same keys.
+        reads: ['p', 'q', 'long', 't', 'pole', 'show', 'frame', 'reframe'],
+        place: (element) => views.append(element),
+      },
     );
     tSection(kit);
     keySection(kit);

@@ -269,6 +269,8 @@ export function warmupSection(kit: SlerpKit): void {
         next.textContent = t(w.step === '3' ? 'slerp.warm.again' : 'slerp.warm.next');
       };
     },
-    { view: 'warmup', className: 'slerp-warm' },
+    // model.warmup from `warm` and `warmangle`; the pole's names and value (model.pole) from `pole`, and p and q
+    // for `auto`.
+    { view: 'warmup', className: 'slerp-warm', reads: ['warm', 'warmangle', 'pole', 'p', 'q'] },
   );
 }
