@@ -254,6 +254,11 @@ export interface Chapter<
   readonly model: (state: NoInfer<StateOf<Ps> & L>) => M;
   /** What `data-state` carries beside the state (numbers are rounded to the 4 decimals shown unless wrapped in `exact`). */
   readonly publish?: (model: NoInfer<M>, state: NoInfer<StateOf<Ps> & L>) => Readonly<Record<string, unknown>>;
+  /**
+   * The keys beside the URL's that `publish` reads (see `Reads`; the chapter's `local` ones): `data-state` is built
+   * again only when one of these, a URL key or `playing` was set. Undefined: whenever anything was set.
+   */
+  readonly publishReads?: Reads<NoInfer<StateOf<Ps> & L>>;
   /** Builds the chapter's views and sections. */
   readonly mount: (kit: NoInfer<Kit<StateOf<Ps> & L, M, K>>) => void;
   /** The state as engine code (three.js, Unity) for the code lens, from the same model the views draw. */

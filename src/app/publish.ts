@@ -33,3 +33,31 @@ export function rounded(value: unknown): unknown {
     return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, rounded(v)]));
   return value;
 }
+
+/** A chapter's `publish`: what `data-state` carries beside the state, from the model. */
+type Publish = (model: unknown, state: State) => Readonly<Record<string, unknown>>;
+
+/**
+ * Writes `data-state` on `root`: the URL's state, whether something plays, and what `publish` gives. It is built
+ * again only in a frame where one of the URL's keys, `playing` or a key in `reads` (the other keys `publish` reads;
+ * undefined: any key) was set, and written only when it says something new, so that its observers (the tests) see
+ * a change only then.
+ */
+export function createStatePublisher(
+  root: HTMLElement,
+  specs: readonly ParamSpec[],
+  publish: Publish | undefined,
+  reads: readonly string[] | undefined,
+): (model: unknown, state: State, set: ReadonlySet<string> | null) => void {
+  const held = reads && new Set([...specs.map((spec) => spec.key), 'playing', ...reads]);
+  let json = '';
+  return (model, state, set) => {
+    if (set && held && ![...set].some((key) => held.has(key))) return;
+    const next = JSON.stringify({
+      ...publishedState(specs, state),
+      playing: state.playing !== null,
+      ...(rounded(publish?.(model, state) ?? {}) as State),
+    });
+    if (next !== json) root.dataset.state = json = next;
+  };
+}

@@ -22,7 +22,7 @@ import { createChapterScenes } from './chapterScenes';
 import type { CameraPosition } from '../scene/cameraHub';
 import { boundControls } from './bindings';
 import { EditHistory } from './history';
-import { publishedState, rounded } from './publish';
+import { createStatePublisher } from './publish';
 import { sameData } from './memo';
 import { ChapterPlayer } from './player';
 import { createPlayTools } from './playTools';
@@ -124,7 +124,6 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
   const specs = chapterParams(chapter);
   const urlKeys = new Set(specs.map((s) => s.key));
   const views = chapter.views as readonly ViewDef<State, string>[];
-  const publish = chapter.publish as ((model: unknown, state: State) => Readonly<Record<string, unknown>>) | undefined;
 
   const withLocal = (base: State): State => (chapter.local ? { ...base, ...chapter.local(base as never) } : base);
   let state: State = withLocal({ ...options.state, playing: null, present: options.present });
@@ -145,6 +144,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     t,
   });
   const { root } = layout;
+  const publishState = createStatePublisher(root, specs, chapter.publish as never, chapter.publishReads);
   // For tools and tests, as data-state is: the views a link may name, primary first.
   root.dataset.views = views.map((v) => v.id).join(' ');
   const stage = root.querySelector<HTMLElement>('.chapter-stage')!;
@@ -156,7 +156,6 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     draws.push({ draw, reads: reads ? new Set(reads) : null });
   /** The keys set since the last redraw (null: draw everything, as at mount). */
   let touched: Set<string> | null = null;
-  let publishedJson = '';
   const cleanups: (() => void)[] = [];
   let disposed = false;
 
@@ -265,13 +264,7 @@ export function mountChapter(chapter: Chapter, host: HTMLElement, options: Mount
     const model = currentModel();
     chapterViews.show();
     for (const { draw, reads } of draws) if (!set || !reads || readsAny(reads, set)) draw(model, state);
-    const json = JSON.stringify({
-      ...publishedState(specs, state),
-      playing: state.playing !== null,
-      ...(rounded(publish?.(model, state) ?? {}) as State),
-    });
-    // Observers of data-state (the tests) see a change only when it says something new.
-    if (json !== publishedJson) root.dataset.state = publishedJson = json;
+    publishState(model, state, set);
   }
 
   const kit: Kit<State, unknown, string> = {

@@ -28,6 +28,8 @@ export default defineChapter({
   code: complexCode,
   codeReads: ['p', 'angle', 'r'],
   publish: publishComplex,
+  // The plane's extent is held while a handle is dragged.
+  publishReads: ['hold'],
   mount(kit) {
     // Dragging p or q: the plane keeps its size while a handle is held, and fits what it shows once it is let go.
     const plane = createPlane(kit.t, {

@@ -29,6 +29,8 @@ export default defineChapter({
   // The angles and both orders.
   codeReads: ['x', 'y', 'z', 'order', 'compare'],
   publish: (model) => ({ pose: model.pose, matrix: model.matrix, compareMatrix: model.compareMatrix }),
+  // The pose follows a step animation's progress.
+  publishReads: ['progress'],
   mount(kit) {
     kit.scene(
       () => createEulerScene(kit.t, kit.state.link),

@@ -37,6 +37,8 @@ export default defineChapter({
   codeReads: ['q', 'm'],
   // ← / →: the sweep towards (or away from) the half turn, 5° at a time.
   step: (kit, direction) => kit.nudge('sweep', 5 * direction),
+  // The model reads the URL's keys only: what is typed in the matrix's fields (local) is not published.
+  publishReads: [],
   publish: (model) => ({
     matrix: model.matrix,
     typed: model.typed,

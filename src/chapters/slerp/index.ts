@@ -37,6 +37,8 @@ export default defineChapter({
   // state.p, state.q, state.t, and `long` through model.path (its long way, p·q, e₂) and model.point.
   codeReads: ['p', 'q', 't', 'long'],
   publish: publishSlerp,
+  // Nothing of the camera's framing (`reframe`) is published.
+  publishReads: [],
   mount(kit) {
     // The views: the SVG great circle beside one 3D viewport (sphere above teapot). Dragging on the circle scrubs t.
     const circle = createCircleView(kit.t, (t) => kit.input({ t: roundShown(t) }));
