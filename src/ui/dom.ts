@@ -23,6 +23,22 @@ export function el<K extends keyof HTMLElementTagNameMap>(
   return element;
 }
 
+/**
+ * A field for a typed number, the one kind the app has (decimal keyboard, no autocomplete or spell check), with
+ * `props` for what names it (its `data-*`, `aria-*`, value).
+ */
+export function numberField(id: string, props: Props = {}): HTMLInputElement {
+  return el('input', {
+    type: 'text',
+    id,
+    inputMode: 'decimal',
+    className: 'number-field',
+    autocomplete: 'off',
+    spellcheck: false,
+    ...props,
+  });
+}
+
 export function clear(element: Element): void {
   element.replaceChildren();
 }

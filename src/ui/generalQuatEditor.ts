@@ -13,7 +13,7 @@ import { typedNumber } from '../app/exact';
 import { formatUrlNumber, type Range } from '../app/params';
 import { QUAT_COMPONENTS } from '../math/algebra';
 import type { Quat } from '../math/quaternion';
-import { el, nextId } from './dom';
+import { el, nextId, numberField } from './dom';
 import { fmtQuat } from './format';
 import { createSignFlip } from './slider';
 import { typedGroup } from './typedGroup';
@@ -57,16 +57,7 @@ export function createGeneralQuatEditor({
   });
 
   const fields = QUAT_COMPONENTS.map((component) => {
-    const input = el('input', {
-      type: 'text',
-      id: `${id}-${component}`,
-      inputMode: 'decimal',
-      className: 'number-field',
-      autocomplete: 'off',
-      spellcheck: false,
-      'data-component': component,
-      'aria-describedby': message.id,
-    });
+    const input = numberField(`${id}-${component}`, { 'data-component': component, 'aria-describedby': message.id });
     const label = `${name}_${component}`;
     // ± counts as typing in the field: the four apply together, as typed ones do.
     const flip =

@@ -12,7 +12,7 @@ import { typedNumber } from '../app/exact';
 import { anglesToDegrees, anglesToRadians, eulerToQuat, quatToEuler } from '../math/euler';
 import { degToRad, radToDeg } from '../math/vector';
 import { fromAxisAngle, norm, quat, toAxisAngle, type Quat } from '../math/quaternion';
-import { el, nextId } from './dom';
+import { el, nextId, numberField } from './dom';
 import { fmt } from './format';
 import { createSegmented } from './segmented';
 import { createSignFlip, createSliders, eulerAngleSliderSpecs } from './slider';
@@ -194,15 +194,7 @@ function eulerDegrees(q: Quat) {
 
 /** A labelled field for any real number, with its ± (the fields apply together, so ± counts as typing in it). */
 function numberInput(id: string, label: string, t: Translate, key?: string) {
-  const input = el('input', {
-    type: 'text',
-    id,
-    inputMode: 'decimal',
-    className: 'number-field',
-    autocomplete: 'off',
-    spellcheck: false,
-    'data-component': key ?? '',
-  });
+  const input = numberField(id, { 'data-component': key ?? '' });
   const flip = createSignFlip(input, t, () => input.dispatchEvent(new Event('input', { bubbles: true })));
   const wrap = el(
     'span',

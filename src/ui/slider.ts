@@ -8,7 +8,7 @@
 import type { Translate } from '../i18n';
 import { parseTyped } from '../app/exact';
 import { EULER_ANGLE_RANGE } from '../app/params';
-import { el, nextId } from './dom';
+import { el, nextId, numberField } from './dom';
 import { fmt } from './format';
 import './slider.css';
 
@@ -51,16 +51,7 @@ export function createSlider(
     'aria-label': spec.label,
     'data-key': spec.key,
   });
-  const number = el('input', {
-    type: 'text',
-    id,
-    inputMode: 'decimal',
-    className: 'number-field',
-    value: fmt(initial, decimals),
-    'data-key': spec.key,
-    autocomplete: 'off',
-    spellcheck: false,
-  });
+  const number = numberField(id, { value: fmt(initial, decimals), 'data-key': spec.key });
   const error = el('span', { className: 'field-error', id: `${id}-error`, 'aria-live': 'polite' });
   number.setAttribute('aria-describedby', error.id);
   const label = el('label', { for: id, text: spec.label });

@@ -7,7 +7,7 @@
  */
 import { formatUrlNumber } from '../../app/params';
 import type { Translate } from '../../i18n';
-import { el, nextId } from '../../ui/dom';
+import { el, nextId, numberField } from '../../ui/dom';
 import { fmt, fmtPow10 } from '../../ui/format';
 import { createSignFlip } from '../../ui/slider';
 import {
@@ -76,13 +76,7 @@ export function typedMatrixSection(kit: MatrixKit): void {
       });
       const fields = ENTRIES.map((rc) => {
         const id = nextId(`matrix-m${rc}`);
-        const input = el('input', {
-          type: 'text',
-          id,
-          inputMode: 'decimal',
-          className: 'number-field',
-          autocomplete: 'off',
-          spellcheck: false,
+        const input = numberField(id, {
           'data-entry': rc,
           'aria-label': t('matrix.typed.entry', { row: rc[0]!, col: rc[1]! }),
         });

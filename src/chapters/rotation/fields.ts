@@ -10,7 +10,7 @@
  */
 import { typedNumber } from '../../app/exact';
 import type { Vec3 } from '../../math/quaternion';
-import { el, nextId } from '../../ui/dom';
+import { el, nextId, numberField } from '../../ui/dom';
 import { fmt, fmtVec } from '../../ui/format';
 import { createSignFlip } from '../../ui/slider';
 import { typedGroup } from '../../ui/typedGroup';
@@ -36,17 +36,7 @@ export function vectorFields(kit: RotationKit, container: HTMLElement, spec: Vec
     'data-error': spec.key,
   });
   const inputs = COMPONENTS.map((c) =>
-    el('input', {
-      type: 'text',
-      id: `${id}-${c}`,
-      inputMode: 'decimal',
-      className: 'number-field',
-      autocomplete: 'off',
-      spellcheck: false,
-      'data-vector': spec.key,
-      'data-component': c,
-      'aria-describedby': error.id,
-    }),
+    numberField(`${id}-${c}`, { 'data-vector': spec.key, 'data-component': c, 'aria-describedby': error.id }),
   );
   const fieldset = el(
     'fieldset',
