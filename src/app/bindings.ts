@@ -86,11 +86,12 @@ export function boundControls(
       container.append(editor.element);
       host.draw(
         (_model, s) => {
+          if (modeKey) editor.setMode(s[modeKey] as QuatEditMode);
           if (s[key] === shown) return;
           shown = s[key] as Quat;
           editor.set(shown);
         },
-        [key],
+        modeKey ? [key, modeKey] : [key],
       );
     },
     toggles(container, key, legend, toggleSpecs) {

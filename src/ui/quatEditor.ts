@@ -36,6 +36,8 @@ export interface QuatEditor {
   readonly element: HTMLElement;
   /** Shows a new value (from elsewhere) without calling onChange. */
   set(q: Quat): void;
+  /** Shows a way of editing chosen elsewhere (an undo, R) without calling onMode. */
+  setMode(mode: QuatEditMode): void;
 }
 
 export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onMode }: QuatEditorOptions): QuatEditor {
@@ -183,6 +185,10 @@ export function createQuatEditor({ name, value, onChange, t, mode = 'euler', onM
       axisGroup.settle();
       componentGroup.settle();
       refresh('none');
+    },
+    setMode(m) {
+      modes.set(m);
+      showMode(m);
     },
   };
 }

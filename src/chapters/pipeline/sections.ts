@@ -137,16 +137,19 @@ export function keysSection(kit: PipelineKit): void {
           });
           shown = { index, value, editor: quatEditor };
           editor.extra.replaceChildren(quatEditor.element);
-        } else if (shown.value !== value) {
-          // A value from elsewhere (the gizmo, a preset, a new key): the editor shows it, keeping its own note
-          // otherwise.
-          shown.value = value;
-          shown.editor.set(model.rows[index]!.given);
+        } else {
+          // The way of editing, as undo or R may have set it.
+          shown.editor.setMode(state.mode);
+          if (shown.value !== value) {
+            // A value from elsewhere (the gizmo, a preset, a new key): the editor shows it, keeping its own note
+            // otherwise.
+            shown.value = value;
+            shown.editor.set(model.rows[index]!.given);
+          }
         }
         spacing.update(model.times, state.times !== null);
       };
     },
-    // `mode` is read when a quaternion editor is made.
     { reads: ['keys', 'times', 'key', 'mode'] },
   );
 }
