@@ -192,9 +192,21 @@ const nameOf = (element: Element) => {
   return `${element.tagName.toLowerCase()}${action ? `[${action}]` : ''} “${label}”`;
 };
 
-/** The kind of a control: an action's kind is chosen first, so that forty radio buttons do not crowd out a slider. */
+/**
+ * The kind of a control: an action's kind is chosen first, so that a chapter's many ± buttons, or a choice of twelve
+ * orders, do not crowd out its one checkbox. A button is of its action's kind (or its preset's, or its words'), a
+ * radio of its group's, a checkbox its own; the typed fields, the sliders and the selects are a kind each.
+ */
 function kindOf(control: HTMLElement): string {
-  if (control instanceof HTMLInputElement) return control.type === 'radio' ? 'checkbox' : control.type;
+  if (control instanceof HTMLInputElement) {
+    if (control.type === 'radio') return `radio ${control.name}`;
+    if (control.type === 'checkbox') return `checkbox ${control.name || control.id}`;
+    return control.type;
+  }
+  if (control instanceof HTMLButtonElement) {
+    const named = Object.entries(control.dataset)[0];
+    return `button ${named ? named.join('=') : (control.textContent ?? '')}`;
+  }
   return control.tagName;
 }
 
@@ -299,9 +311,9 @@ export function itDrawsWhatItReads(id: string, query = ''): void {
   );
 }
 
-/** The check for the chapters of the registry whose index has the parity given (two files: the workers share it). */
-export function describeReads(parity: 0 | 1): void {
+/** The check for every third chapter of the registry from `first` (three files of about equal length: the workers share them). */
+export function describeReads(first: 0 | 1 | 2): void {
   describe('a draw runs whenever what it reads was set', () => {
-    for (const id of CHAPTER_IDS.filter((_, index) => index % 2 === parity)) itDrawsWhatItReads(id);
+    for (const id of CHAPTER_IDS.filter((_, index) => index % 3 === first)) itDrawsWhatItReads(id);
   });
 }

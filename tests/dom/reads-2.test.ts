@@ -1,0 +1,5 @@
+// @vitest-environment happy-dom
+/** Every draw against what it declares it reads (reads.ts): every third chapter of the registry, from index 2. */
+import { describeReads } from './reads';
+
+describeReads(2);

@@ -1,5 +1,0 @@
-// @vitest-environment happy-dom
-/** Every draw against what it declares it reads (reads.ts), for the chapters at even places in the registry. */
-import { describeReads } from './reads';
-
-describeReads(0);
