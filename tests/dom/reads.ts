@@ -146,6 +146,12 @@ function scenes(root: HTMLElement): Described[] {
 const isControl = (element: Element) =>
   element instanceof HTMLButtonElement || element instanceof HTMLInputElement || element instanceof HTMLSelectElement;
 
+/** Whether `element` is where a formula is typeset: held back by the gate, or showing KaTeX's output. */
+const isFormula = (element: Element) =>
+  element.hasAttribute('data-tex-pending') ||
+  (element.firstElementChild?.classList.contains('katex') ?? false) ||
+  (element.firstElementChild?.classList.contains('katex-display') ?? false);
+
 /** What one walk over the page finds: how it reads, and the controls a student can use now. */
 interface Walked {
   readonly page: string[];
@@ -162,15 +168,19 @@ function walk(root: HTMLElement, playing: boolean): Walked {
   const page: string[] = [];
   const controls: HTMLElement[] = [];
   const visit = (element: Element, hidden: boolean) => {
-    let line = `<${element.tagName}`;
-    for (const { name, value } of element.attributes) {
-      if (!(playing && name === 'data-tex-pending')) line += ` ${name}=${value}`;
+    // While something plays, a formula's target is left out whole: typeset or held, it may be typeset by the next
+    // redraw (and get its tabindex then), whatever it reads.
+    if (playing && isFormula(element)) {
+      page.push(`<${element.tagName} formula>`);
+      return;
     }
+    let line = `<${element.tagName}`;
+    for (const { name, value } of element.attributes) line += ` ${name}=${value}`;
     page.push(line);
     const away = hidden || element.hasAttribute('hidden');
     if (!away && isControl(element) && !(element as HTMLInputElement).disabled) controls.push(element as HTMLElement);
     if (element.classList.contains('katex')) {
-      if (!playing) page.push(element.querySelector('annotation')?.textContent ?? '');
+      page.push(element.querySelector('annotation')?.textContent ?? '');
       return;
     }
     for (let child = element.firstChild; child; child = child.nextSibling) {
