@@ -64,6 +64,12 @@ export type Draw<S, M> = (model: M, state: S) => void;
  */
 export type Reads<S> = readonly ((keyof S & string) | 'playing')[];
 
+/** Whether one of the keys `reads` names is among the keys set (no array made: it runs every frame). */
+export function readsAny(reads: ReadonlySet<string>, set: ReadonlySet<string>): boolean {
+  for (const key of reads) if (set.has(key)) return true;
+  return false;
+}
+
 /** Keys of the state whose value is a number (what a bound slider can set). */
 export type NumberKey<S> = { [P in keyof S]: S[P] extends number ? P : never }[keyof S] & string;
 /** Keys of the state whose value is a string union (what a bound choice can set). */

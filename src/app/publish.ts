@@ -1,8 +1,10 @@
 /**
  * What `data-state` carries: the URL's state as the URL writes it, and a chapter's published numbers rounded to
- * the 4 decimals shown, unless wrapped in `exact`. Pure, so that models can mark a value without the runtime.
+ * the 4 decimals shown, unless wrapped in `exact`. Free of the runtime, so that models can mark a value; the runtime
+ * writes it with `createStatePublisher`.
  */
 import { roundShown } from '../ui/format';
+import { readsAny } from './chapter';
 import { publishParam, type ParamSpec } from './params';
 
 type State = Record<string, unknown>;
@@ -52,7 +54,7 @@ export function createStatePublisher(
   const held = reads && new Set([...specs.map((spec) => spec.key), 'playing', ...reads]);
   let json = '';
   return (model, state, set) => {
-    if (set && held && ![...set].some((key) => held.has(key))) return;
+    if (set && held && !readsAny(held, set)) return;
     const next = JSON.stringify({
       ...publishedState(specs, state),
       playing: state.playing !== null,

@@ -14,7 +14,7 @@ import { createLiveTranslator } from './liveText';
 import { el } from '../ui/dom';
 import { createLayout, panelSection } from '../ui/layout';
 import { createCodeLens } from '../ui/codeLens';
-import type { Area, Chapter, Draw, Kit, SectionOptions, ViewDef } from './chapter';
+import { readsAny, type Area, type Chapter, type Draw, type Kit, type SectionOptions, type ViewDef } from './chapter';
 import { enumParam, numberSpec, parseParams, type Notice, type ParamSpec } from './params';
 import { chapterCameras } from './chapterCameras';
 import { createChapterViews } from './chapterViews';
@@ -103,12 +103,6 @@ export function chapterParams(chapter: Chapter): readonly ParamSpec[] {
 }
 
 type State = Record<string, unknown>;
-
-/** Whether a draw that reads `reads` has one of them among the keys set (no array made: it runs every frame). */
-function readsAny(reads: ReadonlySet<string>, set: ReadonlySet<string>): boolean {
-  for (const key of reads) if (set.has(key)) return true;
-  return false;
-}
 
 /** A registered draw and the keys it reads (null: it runs whenever anything was set). */
 interface Redraw {

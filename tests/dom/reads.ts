@@ -9,6 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { CHAPTER_IDS } from '../../src/app/registry';
 import type { Object3D } from 'three';
 import { viewportsIn } from '../../src/scene/viewports';
+import { rng } from '../math/helpers';
 import { mountForTest, type TestMount } from './mount';
 
 /**
@@ -20,17 +21,9 @@ const SEED = process.env.READS_SEED ?? '';
 /** Each action waits a frame and its typesetting; on a busy 2-core machine a run takes a few seconds. */
 const LONG = 90_000;
 
-/** A small seeded generator (mulberry32): the same run each time, a different one per chapter. */
-function seeded(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** A chapter's seed: the same run each time, a different one per chapter. */
+/** One of `items`, chosen by `random`. */
+const pick = <T>(random: () => number, items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
 
 const seedOf = (id: string) => [...id].reduce((hash, char) => Math.imul(hash, 31) + char.charCodeAt(0), 7);
 
@@ -222,7 +215,6 @@ function kindOf(control: HTMLElement): string {
 
 /** What the student can do with one control. */
 function actionOn(m: TestMount, control: HTMLElement, random: () => number): Action {
-  const pick = <T>(items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
   if (control instanceof HTMLSelectElement) {
     return [
       `choose in ${nameOf(control)}`,
@@ -248,7 +240,7 @@ function actionOn(m: TestMount, control: HTMLElement, random: () => number): Act
   if (control instanceof HTMLInputElement && (control.type === 'text' || control.type === 'number')) {
     const range = control.closest('.slider-field')?.querySelector<HTMLInputElement>('input[type="range"]');
     const [min, max] = range ? [Number(range.min), Number(range.max)] : [-1, 1];
-    const value = pick([String(Math.round((min + random() * (max - min)) * 100) / 100), String(min), '0']);
+    const value = pick(random, [String(Math.round((min + random() * (max - min)) * 100) / 100), String(min), '0']);
     return [`type ${value} into ${nameOf(control)}`, () => m.type(control, value)];
   }
   return [`click ${nameOf(control)}`, () => control.click()];
@@ -257,19 +249,18 @@ function actionOn(m: TestMount, control: HTMLElement, random: () => number): Act
 /** One of the actions the page offers now (a control, or a key of the chapter's), chosen at random. */
 function anAction(m: TestMount, controls: readonly HTMLElement[], random: () => number): Action {
   const { chapter } = m;
-  const pick = <T>(items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
   const keys: Action[] = [
     ['Ctrl+Z', () => chapter.undo()],
     ['Ctrl+Shift+Z', () => chapter.redo()],
     ['R', () => chapter.reset()],
   ];
-  if (chapter.canStep) keys.push(['← / →', () => chapter.step(pick([1, -1] as const))]);
+  if (chapter.canStep) keys.push(['← / →', () => chapter.step(pick(random, [1, -1] as const))]);
   if (chapter.canPlay) keys.push(['Space', () => chapter.playPause()]);
   const kinds = new Map<string, HTMLElement[]>();
   for (const control of controls) kinds.set(kindOf(control), [...(kinds.get(kindOf(control)) ?? []), control]);
   const groups = [...kinds.values()];
   const group = Math.floor(random() * (groups.length + 1));
-  return group < groups.length ? actionOn(m, pick(groups[group]!), random) : pick(keys);
+  return group < groups.length ? actionOn(m, pick(random, groups[group]!), random) : pick(random, keys);
 }
 
 const isPlaying = (root: HTMLElement) =>
@@ -296,7 +287,7 @@ export function itDrawsWhatItReads(id: string, query = ''): void {
   it(
     `${id}${query ? `?${query}` : ''}: after each of ${ACTIONS} actions, the page is what a full redraw shows`,
     async () => {
-      const random = seeded(seedOf(id + query + SEED));
+      const random = rng(seedOf(id + query + SEED));
       const m = await mountForTest(id, query, { lang: 'en' });
       try {
         await settle(m);

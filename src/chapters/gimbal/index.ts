@@ -11,7 +11,7 @@
 import { defineChapter } from '../../app/chapter';
 import { gimbalCode } from './code';
 import { exact } from '../../app/publish';
-import { dragTurn, gimbalModel, params, publish } from './model';
+import { POSE_KEYS, dragTurn, gimbalModel, params, publish } from './model';
 import { autoplay } from './play';
 import { createGimbalScene } from './scene';
 import {
@@ -41,7 +41,7 @@ export default defineChapter({
   model: gimbalModel,
   code: gimbalCode,
   // order, drive and t directly; x, y, z (and order) through model.path; all six through model.shown.
-  codeReads: ['order', 'x', 'y', 'z', 'drive', 't'],
+  codeReads: POSE_KEYS,
   // quatExact: the pose's quaternion unrounded, so that `npm run soak` can hold its unit norm to 1e-12 while it plays.
   publish: (model) => ({ ...publish(model), quatExact: exact(model.quat) }),
   mount(kit) {
@@ -57,8 +57,8 @@ export default defineChapter({
         return scene;
       },
       sceneDraw(kit),
-      // order and drive directly; the rings, quat, lock, ring axes and trace from the pose shown: all six keys.
-      { reads: ['order', 'x', 'y', 'z', 'drive', 't'] },
+      // order and drive directly; the rings, quat, lock, ring axes and trace from the pose shown.
+      { reads: POSE_KEYS },
     );
     lockSection(kit);
     slerpSection(kit);

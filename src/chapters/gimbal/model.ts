@@ -62,6 +62,11 @@ export const params = [
   numberParam('t', { default: 0, min: 0, max: 1, decimals: 4 }),
 ] as const;
 export type GimbalState = StateOf<typeof params>;
+/**
+ * What the pose shown is derived from: the angles, or the quaternion at t on the slerp path when it drives (the
+ * order, drive and t with them). A draw that shows the pose, or anything derived from it, reads these.
+ */
+export const POSE_KEYS = ['order', 'x', 'y', 'z', 'drive', 't'] as const;
 export type GimbalKit = KitOf<typeof params, GimbalModel, GimbalKey>;
 
 /** Samples of the path in the chart (every 0.5° of the quaternion's turn). */

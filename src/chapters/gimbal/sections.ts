@@ -12,6 +12,7 @@ import { createPathChart } from './chart';
 import {
   GREEK,
   NEAR_LOCK_DEGREES,
+  POSE_KEYS,
   PROBE_DEGREES,
   SLERP_SPAN_DEGREES,
   TURN_DEGREES,
@@ -81,8 +82,8 @@ export function lockBadge(kit: GimbalKit): HTMLElement {
       // A live region: written only when it says something new, so that it is not announced again on every redraw.
       if (badge.textContent !== text) badge.textContent = text;
     },
-    // model.status from the pose shown (the angles, or the quaternion at t when it drives); model.axes from order.
-    ['order', 'x', 'y', 'z', 'drive', 't'],
+    // model.status from the pose shown; model.axes from order.
+    POSE_KEYS,
   );
   return badge;
 }
@@ -114,7 +115,7 @@ export function lockSection(kit: GimbalKit): void {
       };
     },
     // What plays (kit.player.playing), state.drive and the middle angle; innerTurn and status from the pose shown.
-    { reads: ['order', 'x', 'y', 'z', 'drive', 't', 'playing'] },
+    { reads: [...POSE_KEYS, 'playing'] },
   );
 }
 
@@ -183,8 +184,8 @@ export function rigSection(kit: GimbalKit): void {
             : t('gimbal.lock.notYet', { outer: left, inner: right, angle: GREEK[middle] });
       };
     },
-    // shown, status, form and combination: the pose shown (the angles, or the quaternion at t when it drives).
-    { reads: ['order', 'x', 'y', 'z', 'drive', 't'] },
+    // shown, status, form and combination: the pose shown.
+    { reads: POSE_KEYS },
   );
 }
 
@@ -232,8 +233,8 @@ export function angleSection(kit: GimbalKit): void {
         }
       };
     },
-    // status, shown and jump: the pose shown (the angles, or the quaternion at t when it drives).
-    { reads: ['order', 'x', 'y', 'z', 'drive', 't'] },
+    // status, shown and jump: the pose shown.
+    { reads: POSE_KEYS },
   );
 }
 
@@ -249,8 +250,8 @@ export function matrixSection(kit: GimbalKit): void {
       root.append(formula, el('p', { className: 'hint', text: t('gimbal.matrixHint') }));
       return (model) => setTex(productTex(model.factors, model.matrix));
     },
-    // factors and matrix: the pose shown (the angles, or the quaternion at t when it drives).
-    { reads: ['order', 'x', 'y', 'z', 'drive', 't'] },
+    // factors and matrix: the pose shown.
+    { reads: POSE_KEYS },
   );
 }
 
@@ -282,8 +283,8 @@ export function collapsedSection(kit: GimbalKit): void {
             });
       };
     },
-    // form, shown and combination: the pose shown (the angles, or the quaternion at t when it drives).
-    { reads: ['order', 'x', 'y', 'z', 'drive', 't'] },
+    // form, shown and combination: the pose shown.
+    { reads: POSE_KEYS },
   );
 }
 
@@ -332,7 +333,7 @@ export function chartSection(kit: GimbalKit): void {
       };
     },
     // drive, order and t directly; path, samples, largestStep from x, y, z; quat and readBack from all six.
-    { reads: ['order', 'x', 'y', 'z', 'drive', 't'] },
+    { reads: POSE_KEYS },
   );
 }
 
