@@ -109,15 +109,10 @@ test('scrubbing along the arc of the circle sets t · Play draws frames and Paus
     await expect.poll(async () => (await hashParams(page)).get('frame')).toBe('all');
     await expect(whole).toHaveAttribute('aria-pressed', 'true');
     await expect(page.getByRole('button', { name: 'Frame the p–q arc' })).toHaveAttribute('aria-pressed', 'false');
-    expect((await sphere.locator('.slerp-basis').allTextContents()).sort()).toEqual([
-      '1',
-      'j',
-      'k',
-      '−1',
-      '−i',
-      '−j',
-      '−k',
-    ]);
+    // The names are placed when the view draws its next frame, after the buttons have redrawn.
+    await expect
+      .poll(async () => (await sphere.locator('.slerp-basis').allTextContents()).sort())
+      .toEqual(['1', 'j', 'k', '−1', '−i', '−j', '−k']);
     await expect(sphere.locator('[data-legend="sphere"] li[data-key="pole"]')).toHaveText('i → ∞, −i at the centre');
     await expect
       .poll(async () => {
