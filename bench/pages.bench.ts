@@ -354,7 +354,8 @@ export async function runPageBenchmarks(argv: readonly string[] = process.argv):
   await buildBenchPages(dist);
   const server = await serveSite(dist, PORT);
   stopOnSignal(server);
-  const launch = chromiumLaunchOptions();
+  // The full browser, as the README's figures have always been measured; the tests drive the headless shell.
+  const launch = chromiumLaunchOptions('full');
   const browser = await chromium.launch(launch);
   const out: string[] = [];
   try {

@@ -1,7 +1,12 @@
 /**
- * Which Chromium the tests drive: CHROMIUM_PATH when set, else Debian's
- * /usr/bin/chromium when present, else Playwright's own (after
- * `npx playwright install chromium` on a laptop).
+ * Which Chromium the tests drive: CHROMIUM_PATH when set, else Debian's headless shell
+ * (/usr/lib/chromium/chromium-headless-shell, `apt-get install chromium-headless-shell`) when present, else Debian's
+ * full browser (/usr/bin/chromium), else Playwright's own (after `npx playwright install chromium`).
+ *
+ * The headless shell is the same Blink, V8 and SwiftShader as the full browser without a browser window around the
+ * page: the full browser's own process (tabs, address bar, window) cost a third of the browser tests' CPU here, on
+ * the two cores the pages share. It is also what Playwright itself runs headless. The page benchmark asks for the
+ * full browser, whose figures the README has always given.
  */
 import { existsSync } from 'node:fs';
 import type { LaunchOptions } from '@playwright/test';
@@ -41,11 +46,25 @@ export const PLAYWRIGHT_DISABLED_FEATURES = [
  */
 const OMNIBOX_POPUP_FEATURES = ['WebUIOmniboxPopup', 'WebUIOmniboxAimPopup'];
 
-export function chromiumLaunchOptions(): LaunchOptions {
-  const executablePath =
-    process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+export const DEBIAN_HEADLESS_SHELL = '/usr/lib/chromium/chromium-headless-shell';
+export const DEBIAN_CHROMIUM = '/usr/bin/chromium';
+
+/** The Chromium to launch: `full` skips the headless shell (the benchmark, and the check of the switches below). */
+export function chromiumPath(kind: 'any' | 'full' = 'any'): string | undefined {
+  if (process.env.CHROMIUM_PATH) return process.env.CHROMIUM_PATH;
+  if (kind === 'any' && existsSync(DEBIAN_HEADLESS_SHELL)) return DEBIAN_HEADLESS_SHELL;
+  return existsSync(DEBIAN_CHROMIUM) ? DEBIAN_CHROMIUM : undefined;
+}
+
+/**
+ * The launch options of every Playwright run here. The shell gets the same switches as the full browser: the features
+ * are the same ones, and e2e/browser-flags.spec.ts checks in the full browser that they are all off.
+ */
+export function chromiumLaunchOptions(kind: 'any' | 'full' = 'any'): LaunchOptions {
+  const executablePath = chromiumPath(kind);
   return {
-    ...(executablePath ? { executablePath } : {}),
+    // Playwright's own full browser, not its headless shell, where `full` is asked for and no system one is there.
+    ...(executablePath ? { executablePath } : kind === 'full' ? { channel: 'chromium' } : {}),
     args: [
       '--no-sandbox',
       '--disable-background-networking',
