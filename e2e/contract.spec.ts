@@ -87,10 +87,11 @@ async function englishSentences(page: Page): Promise<string[]> {
 
 /**
  * Cycles of the leak test. The counts are exact, so one leaked context, observer or listener a cycle shows
- * after the first cycle: `npm test` runs 5 to stay quick; `npm run test:leaks` (which CI runs after it)
- * runs the full 50, where a leak would also reach Chromium's limit of 16 live WebGL contexts.
+ * after the first cycle, and a second one catches what only a chapter entered again leaks: `npm test` runs 2 to stay
+ * quick; `npm run test:leaks` (which CI runs after it) runs the full 50, where a leak would also reach Chromium's
+ * limit of 16 live WebGL contexts.
  */
-const LEAK_CYCLES = Number(process.env.LEAK_CYCLES) || 5;
+const LEAK_CYCLES = Number(process.env.LEAK_CYCLES) || 2;
 
 for (const id of CHAPTER_IDS) {
   test.describe(`contract: ${id}`, () => {
