@@ -212,6 +212,21 @@ describe('algebra in a DOM', () => {
     expect(m.find('[data-formula="norm-check"] .pq-norm').textContent).toBe('6.0000');
     expect(m.find('[data-formula="norm-check"] .pnqn').textContent).toBe('6.0000');
     expect(m.find('[data-norm="pq"]').textContent).toBe('‖pq‖ = 6.0000');
+    // The two sides of each check differ only in the last bits, and the sentence says they agree up to rounding.
+    for (const check of ['norm', 'conjugate'] as const) {
+      const [before, after] = m.text(`algebra.checks.${check}Diff`, { diff: '@' }).split('@');
+      // Not "the two sides differ by 8.88×10⁻¹⁶", which reads as a failed check.
+      expect(before).toMatch(/agree up to rounding/);
+      const sentence = m.find(`[data-check="${check}"]`).textContent;
+      expect(sentence.startsWith(before!) && sentence.endsWith(after!), sentence).toBe(true);
+      const diff = Number(
+        sentence
+          .slice(before!.length, sentence.length - after!.length)
+          .replace('×10', 'e')
+          .replace(/[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]/g, (c) => '-0123456789'['⁻⁰¹²³⁴⁵⁶⁷⁸⁹'.indexOf(c)]!),
+      );
+      expect(diff).toBeLessThan(1e-12);
+    }
 
     await click(m, '[data-action="normalize-p"]');
     const n = Math.sqrt(6);

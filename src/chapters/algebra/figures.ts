@@ -168,6 +168,8 @@ export function checksFigure(kit: AlgebraKit): void {
       const sameOrder = text();
       const norm = formulaBox('norm-check');
       const normDiff = text();
+      conjugateDiff.dataset.check = 'conjugate';
+      normDiff.dataset.check = 'norm';
       root.append(
         text(t('algebra.checks.conjugate')),
         conjugate,

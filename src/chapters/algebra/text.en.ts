@@ -55,17 +55,19 @@ const en = {
     'Each component of pq is a linear combination of p_x, p_y, p_z, p_w, and also of q_x, q_y, q_z, q_w. So pq is a 4×4 matrix made of q times the column p, and also a 4×4 matrix made of p times the column q.',
   'algebra.matrices.right': 'M_q is built from the components of q and multiplies the column p:',
   'algebra.matrices.left': 'N_p is built from the components of p and multiplies the column q:',
-  'algebra.matrices.same': 'Both are the pq of eq. (11.8): the largest difference among the three is {diff}.',
+  'algebra.matrices.same':
+    'Both are the pq of eq. (11.8): the three agree up to rounding (the largest difference among them is {diff}).',
 
   'algebra.checks.heading': 'Conjugate and magnitude of a product',
   'algebra.checks.conjugate':
     'The conjugate of a product is the product of the conjugates in the opposite order. Each side computed on its own:',
-  'algebra.checks.conjugateDiff': 'The two sides differ by at most {diff}.',
+  'algebra.checks.conjugateDiff':
+    'The two sides agree up to rounding: they differ by at most {diff}, in the last bits of the floating-point arithmetic.',
   'algebra.checks.sameOrder': 'Keeping the order does not work: p*q* differs from (pq)* by up to {diff}.',
   'algebra.checks.sameOrderHolds': 'Here p*q* is (pq)* too, only because pq = qp.',
   'algebra.checks.norm': 'The magnitude of a product is the product of the magnitudes. Each side computed on its own:',
   'algebra.checks.normDiff':
-    'The two sides differ by {diff}. So a product of unit quaternions is a unit quaternion again, which is what lets unit quaternions stand for rotations.',
+    'The two sides agree up to rounding (they differ by {diff}, in the last bits of the floating-point arithmetic). So a product of unit quaternions is a unit quaternion again, which is what lets unit quaternions stand for rotations.',
 
   'algebra.prose1':
     'Walk around the cycle: ij, jk and ki each step with the arrows and give the third unit with a plus sign. Now pick ji: the same step backwards gives −k. That one sign is why pq and qp differ.',

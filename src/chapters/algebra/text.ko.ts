@@ -56,16 +56,18 @@ const ko: Texts<AlgebraKey> = {
     'pq의 각 성분은 p_x, p_y, p_z, p_w의 일차결합이고, q_x, q_y, q_z, q_w의 일차결합이기도 합니다. 그래서 pq는 q로 만든 4×4 행렬과 열벡터 p의 곱이며, p로 만든 4×4 행렬과 열벡터 q의 곱이기도 합니다.',
   'algebra.matrices.right': 'M_q는 q의 성분으로 만든 행렬이며, 열벡터 p에 곱합니다:',
   'algebra.matrices.left': 'N_p는 p의 성분으로 만든 행렬이며, 열벡터 q에 곱합니다:',
-  'algebra.matrices.same': '둘 다 식 (11.8)의 pq와 같습니다. 세 결과 사이의 최대 차이는 {diff}입니다.',
+  'algebra.matrices.same':
+    '둘 다 식 (11.8)의 pq와 같습니다. 세 결과는 반올림 오차 안에서 일치하며, 그 사이의 최대 차이는 {diff}입니다.',
 
   'algebra.checks.heading': '곱의 켤레와 크기',
   'algebra.checks.conjugate': '곱의 켤레는 켤레들을 반대 순서로 곱한 것입니다. 양변을 따로 계산하면:',
-  'algebra.checks.conjugateDiff': '양변의 차이는 최대 {diff}입니다.',
+  'algebra.checks.conjugateDiff':
+    '양변은 반올림 오차 안에서 일치합니다. 부동소수점 연산의 마지막 자릿수에서 생긴 차이는 최대 {diff}입니다.',
   'algebra.checks.sameOrder': '순서를 그대로 두면 성립하지 않습니다. p*q*와 (pq)*의 차이는 최대 {diff}입니다.',
   'algebra.checks.sameOrderHolds': '여기서는 p*q*도 (pq)*와 같은데, pq = qp이기 때문일 뿐입니다.',
   'algebra.checks.norm': '곱의 크기는 크기의 곱입니다. 양변을 따로 계산하면:',
   'algebra.checks.normDiff':
-    '양변의 차이는 {diff}입니다. 따라서 단위 사원수끼리의 곱은 다시 단위 사원수이고, 덕분에 단위 사원수로 회전을 나타낼 수 있습니다.',
+    '양변은 반올림 오차 안에서 일치합니다. 부동소수점 연산의 마지막 자릿수에서 생긴 차이는 {diff}입니다. 따라서 단위 사원수끼리의 곱은 다시 단위 사원수이고, 덕분에 단위 사원수로 회전을 나타낼 수 있습니다.',
 
   'algebra.prose1':
     '원을 따라 돌아 보십시오. ij와 jk, ki는 모두 화살표 방향으로 한 걸음 가므로 나머지 단위에 + 부호가 붙습니다. 이제 ji를 고르면 같은 걸음을 거꾸로 가므로 −k가 됩니다. 이 부호 하나 때문에 pq와 qp가 달라집니다.',
