@@ -49,6 +49,15 @@ export function texNumber(value: number, className = 'm-entry', index?: number):
   return `\\htmlClass{${className}${index === undefined ? '' : ` i-${index}`}}{${fmt(value)}}`;
 }
 
+/**
+ * An angle in degrees (2 decimals) as the argument of sin or cos: `90.00^\circ`, or `(-90.00^\circ)` when it is
+ * negative, so that cos −90° cannot be read as −cos 90°.
+ */
+export function trigArgTex(degrees: number): string {
+  const text = `${fmt(degrees, 2)}^\\circ`;
+  return degrees < 0 && text.startsWith('-') ? `(${text})` : text;
+}
+
 export interface MatrixTexOptions {
   readonly rows: number;
   readonly cols: number;

@@ -123,6 +123,10 @@ describe('complex in a DOM', () => {
     expect(entries(m, 'mv-entry')).toEqual(expected);
     now = await url(m);
     expect([now.get('p'), now.get('angle')]).toEqual(['3,-4', '-120']);
+    // A negative angle is written in parentheses: cos(−120°), not cos −120°; and half of it in the bridge.
+    const tex = (name: string) => m.find(`[data-formula="${name}"] annotation`).textContent;
+    expect(tex('product')).toContain('(\\cos (-120.00^\\circ) + \\sin (-120.00^\\circ)\\, i)');
+    expect(tex('bridge')).toContain('\\sin (-60.00^\\circ),\\ \\cos (-60.00^\\circ)');
 
     const kept = (value: string) => m.text('field.keptValue', { value });
     for (const [typed, message] of [

@@ -9,7 +9,7 @@
  */
 import type { Complex } from '../../math/complex';
 import { fmt } from '../../ui/format';
-import { matrixTex, texNumber } from '../../ui/formula';
+import { matrixTex, texNumber, trigArgTex } from '../../ui/formula';
 import type { ComplexModel } from './model';
 
 /** A number as a factor: negative ones in parentheses. */
@@ -18,7 +18,6 @@ const factor = (v: number) => (fmt(v).startsWith('-') ? `(${fmt(v)})` : fmt(v));
 const times = (a: number, b: number) => `${factor(a)} \\cdot ${factor(b)}`;
 /** "a·b − c·d" or "a·b + c·d". */
 const sum = (first: string, sign: '+' | '-', second: string) => `${first} ${sign} ${second}`;
-const deg = (v: number) => `${fmt(v, 2)}^\\circ`;
 
 /** re + im·i as TeX, the imaginary part after a minus when it is negative as shown; each part tagged when `className` is given. */
 export function complexTex({ re, im }: Complex, className?: string): string {
@@ -47,7 +46,7 @@ const aligned = (lines: readonly string[]) => `\\begin{aligned} ${lines.join(' \
  */
 export function productTex(m: ComplexModel): string {
   const p = complexTex(m.p);
-  const angle = deg(m.angleDeg);
+  const angle = trigArgTex(m.angleDeg);
   const worked = workedParts(m);
   const r = m.free ? 'r' : '';
   return aligned([
@@ -89,7 +88,7 @@ export const UNITS_TEX = aligned([
 
 /** θ about z as the lecture's unit quaternion, and q p q* for p = (x, y, 0) with the live numbers. */
 export function bridgeTex(m: ComplexModel): string {
-  const half = deg(m.angleDeg / 2);
+  const half = trigArgTex(m.angleDeg / 2);
   const { quat, turned } = m.bridge;
   const components = (values: readonly number[]) => values.map((v) => texNumber(v, 'b-entry')).join(',\\ ');
   return aligned([

@@ -7,7 +7,7 @@
  */
 import type { Quat, Vec3 } from '../../math/quaternion';
 import { fmt } from '../../ui/format';
-import { texNumber } from '../../ui/formula';
+import { texNumber, trigArgTex } from '../../ui/formula';
 import type { AxisAngleRotation, Composition, Cover, RotationModel } from './model';
 
 /** The mark for the rotated vector inside (p′, 0): the highlight the matrix figures use. */
@@ -27,11 +27,6 @@ export function quatTex(q: Quat, cls: string, markVector = false): string {
 }
 
 /** An angle in degrees as an argument: "60.00^\circ", "(-60.00^\circ)". */
-const argTex = (degrees: number) => {
-  const text = `${fmt(degrees, 2)}^\\circ`;
-  return degrees < 0 && text.startsWith('-') ? `(${text})` : text;
-};
-
 /** An angle in degrees, 2 decimals, tagged like the other numbers. */
 const degreesTex = (degrees: number, cls: string) => `\\htmlClass{${cls}}{${fmt(degrees, 2)}}^\\circ`;
 
@@ -62,11 +57,11 @@ export function rotationTex(rotation: AxisAngleRotation, n: RotationNames): stri
   const unitLine = axis.wasUnit
     ? `${n.unit} &= ${vecTex(axis.unit, `${n.cls}u`)}`
     : `${n.unit} &= \\frac{${n.axis}}{\\lVert ${n.axis} \\rVert} = \\frac{${vecTex(axis.raw, `${n.cls}raw`)}}{${texNumber(axis.length, `${n.cls}-length`)}} = ${vecTex(axis.unit, `${n.cls}u`)}`;
-  const half = argTex(rotation.halfDeg);
+  const half = trigArgTex(rotation.halfDeg);
   return [
     '\\begin{aligned}',
     `${unitLine} \\\\`,
-    `${n.angle}/2 &= ${argTex(rotation.angleDeg)}/2 = ${degreesTex(rotation.halfDeg, `${n.cls}-half`)} \\\\`,
+    `${n.angle}/2 &= ${trigArgTex(rotation.angleDeg)}/2 = ${degreesTex(rotation.halfDeg, `${n.cls}-half`)} \\\\`,
     `${n.quat} &= \\left(\\sin\\frac{${n.angle}}{2}\\,${n.unit},\\ \\cos\\frac{${n.angle}}{2}\\right) = \\left(\\sin ${half}\\,${n.unit},\\ \\cos ${half}\\right) \\\\`,
     `&= \\left(${texNumber(rotation.sinHalf, `${n.cls}-sin`)}\\,${n.unit},\\ ${texNumber(rotation.cosHalf, `${n.cls}-cos`)}\\right) = ${quatTex(rotation.q, n.cls)}`,
     '\\end{aligned}',
@@ -106,7 +101,7 @@ export function productOfTwoTex(second: Composition): string {
 /** (−u, −θ) gives the same q: the signs, then the numbers. */
 export function flipTex(c: Cover): string {
   const { flipped } = c;
-  const half = argTex(flipped.halfDeg);
+  const half = trigArgTex(flipped.halfDeg);
   return [
     '\\begin{aligned}',
     `\\mathbf q_{(-\\mathbf u,\\,-\\theta)} &= \\left(\\sin\\frac{-\\theta}{2}\\,(-\\mathbf u),\\ \\cos\\frac{-\\theta}{2}\\right) = \\left(\\sin\\frac{\\theta}{2}\\,\\mathbf u,\\ \\cos\\frac{\\theta}{2}\\right) \\\\`,
@@ -125,6 +120,6 @@ export function negTex(c: Cover): string {
 /** q a full turn away: (sin((θ ± 360°)/2)·u, cos((θ ± 360°)/2)) = −q. */
 export function awayTex(c: Cover): string {
   const { away } = c;
-  const half = argTex(away.halfDeg);
+  const half = trigArgTex(away.halfDeg);
   return `\\left(\\sin ${half}\\,\\mathbf u,\\ \\cos ${half}\\right) = ${quatTex(away.q, 'away')} = -\\mathbf q`;
 }
