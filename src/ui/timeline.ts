@@ -295,6 +295,8 @@ export interface Timeline {
 /** Scrubbing within this many pixels of a key lands on the key. */
 const SNAP_PIXELS = 7;
 const TRACK_Y = 24;
+/** The invisible target around each key's dot: 44 px across, the least a finger can aim at. */
+export const KEY_TARGET_RADIUS = 22;
 const pct = (t: number) => `${(100 * Math.min(1, Math.max(0, t))).toFixed(3)}%`;
 
 /**
@@ -411,8 +413,14 @@ export function createTimeline(options: TimelineOptions): Timeline {
           const cls = `timeline-key${inSegment ? ' in-segment' : ''}${i === marks.chosen ? ' chosen' : ''}`;
           return [
             svg('circle', { cx: pct(time), cy: TRACK_Y, r: 7, class: cls, 'data-key': i, 'data-time': fmt(time) }),
-            // A bigger, invisible target around each dot, for fingers.
-            svg('circle', { cx: pct(time), cy: TRACK_Y, r: 14, class: 'timeline-key-target', 'data-key': i }),
+            // A bigger, invisible target around each dot: 44 px across, a finger's width.
+            svg('circle', {
+              cx: pct(time),
+              cy: TRACK_Y,
+              r: KEY_TARGET_RADIUS,
+              class: 'timeline-key-target',
+              'data-key': i,
+            }),
             svg('text', {
               x: pct(time),
               y: TRACK_Y + 23,

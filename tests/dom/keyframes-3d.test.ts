@@ -69,14 +69,29 @@ describe('keyframes-3d in a DOM', () => {
     expect(readout(m, 'position')).toBe('(-1.0000, 1.5000, 0.5000)');
   });
 
+  it('a reload of t=0.1667 is the second sample itself, as the step left it', async () => {
+    mounted = await mountForTest('keyframes-3d', 't=0.1667');
+    const reloaded = await state(mounted);
+    expect(reloaded.now).toEqual(reloaded.samplePoses[1]);
+    expect(readout(mounted, 'segment')).toBe(mounted.text('keyframes-3d.where', { from: 'k₀', to: 'k₁', u: '0.5000' }));
+  });
+
   it('N samples: on the timeline, on every graph and as the teapots; stepping goes from sample to sample', async () => {
     mounted = await mountForTest('keyframes-3d', '');
     const m = mounted;
     expect(count(m, '.timeline-sample')).toBe(7);
     expect(count(m, 'svg.kf3d-graph[data-channel="ax"] .graph-sample')).toBe(7);
+    // Each key on the timeline takes a finger: its target is 44 px across (the timeline is drawn in CSS pixels).
+    const targets = [...m.root.querySelectorAll('.timeline svg:not([viewBox]) .timeline-key-target')];
+    expect(targets).toHaveLength(4);
+    for (const target of targets) expect(2 * Number(target.getAttribute('r'))).toBeGreaterThanOrEqual(44);
     await press(m.root, 'next-step', 'Next sample');
     expect((await state(m)).t).toBe(0.1667);
     expect(readout(m, 'sample')).toBe(m.text('keyframes-3d.onSample', { n: 2, count: 7 }));
+    // The URL writes 1/6 as 0.1667, but the pose is the sample's own: halfway from k₀ to k₁, exactly the second teapot.
+    const onSample = await state(m);
+    expect(readout(m, 'segment')).toBe(m.text('keyframes-3d.where', { from: 'k₀', to: 'k₁', u: '0.5000' }));
+    expect(onSample.now).toEqual(onSample.samplePoses[1]);
 
     await stepperButton(m, 'samples-more', 'One sample more');
     expect((await url(m)).get('samples')).toBe('8');

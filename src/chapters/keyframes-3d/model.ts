@@ -153,7 +153,8 @@ export interface Keyframes3dModel {
 export function keyframes3dModel(state: Keyframes3dState): Keyframes3dModel {
   const curves = trackCurves(state.keys, state.times, state.interp, state.order, state.samples);
   const { times } = curves;
-  const at = trackTime(times, state.t);
+  // At a key, or at a sample (1/6 is written 0.1667), the track is read at that time itself.
+  const at = trackTime([...times, ...curves.sampleTimes], state.t);
   const segment = segmentAt(times, at);
   const i = segment.index;
   const from = state.keys[i]!,
