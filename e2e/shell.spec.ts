@@ -69,3 +69,20 @@ test('present=1 switches to the dark presenter theme and links keep it', async (
   expect(background).toBe('rgb(11, 13, 18)');
   expect(await page.locator('.brand').getAttribute('href')).toContain('present=1');
 });
+
+test('the first Tab stop skips the header: Enter on it moves the focus to the chapter, and the next Tab is inside it', async ({
+  page,
+}) => {
+  await open(page, './#/rotation?lang=en');
+  await page.locator('.chapter-rotation[data-state]').waitFor();
+  await page.keyboard.press('Tab');
+  const skip = page.getByRole('link', { name: 'Skip to the chapter' });
+  await expect(skip).toBeFocused();
+  await expect(skip).toBeInViewport();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('main#main')).toBeFocused();
+  expect(page.url()).toContain('#/rotation');
+  await page.keyboard.press('Tab');
+  expect(await page.evaluate(() => document.activeElement?.closest('.app-header') === null)).toBe(true);
+  expect(await page.evaluate(() => document.activeElement?.closest('main') !== null)).toBe(true);
+});

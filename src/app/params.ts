@@ -18,7 +18,8 @@ export function evenTimes(count: number): number[] {
   return Array.from({ length: count }, (_, i) => (count > 1 ? i / (count - 1) : 0));
 }
 
-export type NoticeKind = 'invalid' | 'clamped' | 'normalized';
+/** `invalidDefault`: an invalid value replaced by a default too long to spell out (a track's keys): named, not written. */
+export type NoticeKind = 'invalid' | 'invalidDefault' | 'clamped' | 'normalized';
 /** A value from the URL that could not be used as given. `value` is the raw text, shortened; never inserted as HTML. */
 export interface Notice {
   readonly kind: NoticeKind;
@@ -298,7 +299,14 @@ export function parseParams<Ps extends readonly ParamSpec[]>(
     state[spec.key] = parsed.value;
     if (parsed.notice) {
       const shown = raw.length > MAX_ECHO ? `${raw.slice(0, MAX_ECHO)}…` : raw;
-      notices.push({ kind: parsed.notice, name: spec.key, value: shown, used: usedText(spec, parsed.value, state) });
+      const used = usedText(spec, parsed.value, state);
+      const named = parsed.notice === 'invalid' && used.length > MAX_ECHO && isDefault(spec, parsed.value);
+      notices.push({
+        kind: named ? 'invalidDefault' : parsed.notice,
+        name: spec.key,
+        value: shown,
+        used: named ? '' : used,
+      });
     }
   }
   return { state: state as StateOf<Ps>, notices };

@@ -79,10 +79,10 @@ export function startShell(root: HTMLElement): void {
     document.title = t('app.title');
     clear(root);
 
-    let pageHeader = embed ? null : header(t, lang, route, () => mounted?.flushUrl());
-    if (pageHeader) root.append(pageHeader);
-    const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
     const main = el('main', { id: 'main', className: 'app-main', tabIndex: -1 });
+    let pageHeader = embed ? null : header(t, lang, route, () => mounted?.flushUrl());
+    if (pageHeader) root.append(skipLink(t, route, main), pageHeader);
+    const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
     root.append(noticeBox, main);
     provideRendererHost(main, embed ? embedHost : pageHost);
     const showNotices = (extra: readonly Notice[] = [], unknownChapter?: string) =>
@@ -344,6 +344,23 @@ function header(t: Translate, lang: Lang, route: Route, flushUrl: () => void): H
     nav,
     el('label', { className: 'lang' }, el('span', { className: 'visually-hidden', text: t('nav.language') }), select),
   );
+}
+
+/**
+ * The page's first Tab stop, shown when focused: past the header's links to the chapter (or the contents). The hash
+ * is the route, so it moves the focus itself instead of following `#main`.
+ */
+function skipLink(t: Translate, route: Route, main: HTMLElement): HTMLElement {
+  const link = el('a', {
+    className: 'skip-link',
+    href: '#main',
+    text: t(route.chapterId === null ? 'skip.contents' : 'skip.chapter'),
+  });
+  link.addEventListener('click', (event) => {
+    event.preventDefault();
+    main.focus();
+  });
+  return link;
 }
 
 /**

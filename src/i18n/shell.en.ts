@@ -2,6 +2,8 @@
 export const shellEn = {
   'app.title': 'Quaternion Lab',
   'app.tagline': '3D rotation you can touch: Euler angles, quaternions, slerp and gimbal lock.',
+  'skip.chapter': 'Skip to the chapter',
+  'skip.contents': 'Skip to the contents',
   'nav.contents': 'Contents',
   'nav.language': 'Language',
   'toc.heading': 'Chapters',
@@ -9,6 +11,7 @@ export const shellEn = {
     'Each chapter follows one part of the lecture. Drag, type, and share the link: the address keeps what is on screen.',
   'notice.unknownChapter': 'There is no chapter called “{id}”. Here are the chapters that exist.',
   'notice.invalid': '“{name}” could not use “{value}”; showing {used} instead.',
+  'notice.invalidDefault': '“{name}” could not use “{value}”; showing the default {name} instead.',
   'notice.clamped': '“{name}” = {value} is out of range; clamped to {used}.',
   'notice.normalized': '“{name}” was not a unit quaternion; normalized to {used}.',
   'notice.dismiss': 'Dismiss',

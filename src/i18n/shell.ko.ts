@@ -4,6 +4,8 @@ import type { shellEn } from './shell.en';
 export const shellKo: Record<keyof typeof shellEn, string> = {
   'app.title': '사원수 실험실 (Quaternion Lab)',
   'app.tagline': '직접 돌려 보며 배우는 3차원 회전: 오일러 각, 사원수(쿼터니언), 구면 선형 보간, 짐벌 락.',
+  'skip.chapter': '단원 본문으로 건너뛰기',
+  'skip.contents': '목차로 건너뛰기',
   'nav.contents': '목차',
   'nav.language': '언어',
   'toc.heading': '단원',
@@ -11,6 +13,7 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
     '각 단원은 강의의 한 부분을 따라갑니다. 드래그하고, 값을 입력하고, 링크를 공유해 보십시오. 주소에 화면 상태가 그대로 담깁니다.',
   'notice.unknownChapter': '이름이 “{id}”인 단원은 없습니다. 있는 단원은 아래와 같습니다.',
   'notice.invalid': '“{name}”에는 “{value}” 값을 쓸 수 없어, 대신 {used} 값을 보여 줍니다.',
+  'notice.invalidDefault': '“{name}”에는 “{value}” 값을 쓸 수 없어, 대신 기본값을 보여 줍니다.',
   'notice.clamped': '“{name}” = {value}: 범위를 벗어난 값이므로 {used} 값으로 맞췄습니다.',
   'notice.normalized': '“{name}” 값이 단위 사원수가 아니어서 정규화했습니다. 정규화한 값: {used}.',
   'notice.dismiss': '알림 닫기',

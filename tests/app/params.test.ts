@@ -16,6 +16,7 @@ import {
   vec3Param,
 } from '../../src/app/params';
 import { quat } from '../../src/math/quaternion';
+import { params as kf3dParams } from '../../src/chapters/keyframes-3d/model';
 
 const specs = [
   enumParam('order', ['xyz', 'XYZ', 'yxz'], 'xyz'),
@@ -208,6 +209,16 @@ describe('keyframes, times and the other kinds the later chapters use', () => {
         bad,
       ).toEqual(['invalid']);
     }
+  });
+
+  it('names a default too long to spell out (a chapter’s four keys) instead of writing its numbers', () => {
+    const { state, notices } = parseParams(kf3dParams, new URLSearchParams('keys=junk'));
+    expect(state.keys).toEqual(kf3dParams[0].default);
+    expect(notices).toEqual([{ kind: 'invalidDefault', name: 'keys', value: 'junk', used: '' }]);
+    // A short default is still written out.
+    expect(parseParams(kf3dParams, new URLSearchParams('order=junk')).notices).toEqual([
+      { kind: 'invalid', name: 'order', value: 'junk', used: 'xyz' },
+    ]);
   });
 
   it('takes times that fit the keys, and falls back to even spacing with a notice that spells it out', () => {

@@ -70,6 +70,15 @@ describe('the shell in a DOM', () => {
     expect(hashParams().has('y')).toBe(false);
   });
 
+  it('junk keys in a link: the notice names the default keys instead of writing out their numbers', async () => {
+    await go('#/keyframes-3d?keys=junk&lang=en', 'keyframes-3d');
+    expect(notices()).toContain(en('notice.invalidDefault', { name: 'keys', value: 'junk' }));
+    expect(notices()).not.toMatch(/-3,0,0/);
+    await go('#/?lang=ko', null);
+    await go('#/keyframes-3d?keys=junk&lang=ko', 'keyframes-3d');
+    expect(notices()).toContain(translator('ko')('notice.invalidDefault', { name: 'keys', value: 'junk' }));
+  });
+
   it('an unknown chapter shows the contents and a notice', async () => {
     await go('#/no-such-chapter?lang=en', null);
     expect(notices()).toContain('no-such-chapter');
