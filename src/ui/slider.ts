@@ -12,6 +12,12 @@ import { el, nextId, numberField } from './dom';
 import { fmt } from './format';
 import './slider.css';
 
+/**
+ * The arrow-key step of every t slider (t from 0 to 1): a hundredth of the way, so that a key press moves what is
+ * shown. PageUp and PageDown are the deck's, not the slider's; a finer t is typed in the field.
+ */
+export const T_SLIDER_STEP = 0.01;
+
 export interface SliderSpec<K extends string = string> {
   readonly key: K;
   readonly label: string;

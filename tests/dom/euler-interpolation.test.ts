@@ -249,12 +249,12 @@ describe('euler-interpolation in a DOM', () => {
     // Here the lerped angles are a plain turn about y: the Euler lerp is slerp.
     expect(cells('euler')[1]).toBe('0.00°');
     expect((await m().state<State>()).matrix.q).toBeNull();
-    // A step of t later (→ on the slider: its step, 0.001) the blend is a (squashed) rotation again.
-    expect(tRange().step).toBe('0.001');
-    await setT(0.501);
+    // One arrow key later (the slider's step, 0.01) the blend is a rotation again, squashed to det = (1 − 2t)².
+    expect(tRange().step).toBe('0.01');
+    await setT(0.51);
     const later = await m().state<State>();
     expect(later.matrix.q).not.toBeNull();
-    expect(later.matrix.det).toBeLessThan(1e-5);
+    expect(later.matrix.det).toBeCloseTo((1 - 2 * 0.51) ** 2, 9);
   });
 
   it('typing a key’s angle moves that key and the URL; a bad entry is refused and the last good value stays', async () => {

@@ -139,6 +139,8 @@ describe('pipeline in a DOM', () => {
     expect(spread(slerp.speeds)).toBeLessThan(1e-6);
     expect(readout('speed')).toMatch(pattern(m().text('pipeline.speed.constant')));
     expect(readout('speed')).toContain('at every sample, constant');
+    // The second the speed is per: Play's whole length and its frame rate, written beside it.
+    expect(readout('playback')).toBe(m().text('pipeline.playback', { seconds: 4, rate: 30 }));
 
     await check('squad');
     expect((await url()).get('interp')).toBe('squad');

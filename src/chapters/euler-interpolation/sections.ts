@@ -10,7 +10,7 @@ import { dot } from '../../math/quaternion';
 import { radToDeg } from '../../math/vector';
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat, fmtVec } from '../../ui/format';
-import { createSlider, eulerAngleSliderSpecs } from '../../ui/slider';
+import { T_SLIDER_STEP, createSlider, eulerAngleSliderSpecs } from '../../ui/slider';
 import {
   METHODS,
   PRESETS,
@@ -34,7 +34,7 @@ export function tSection(kit: EulerInterpolationKit): void {
     'primary',
     null,
     (root) => {
-      kit.sliders(root, [{ key: 't', label: t('euler-interpolation.t.label'), step: 0.001 }]);
+      kit.sliders(root, [{ key: 't', label: t('euler-interpolation.t.label'), step: T_SLIDER_STEP }]);
       const play = kit.playButton({
         play: t('euler-interpolation.play'),
         pause: t('euler-interpolation.pause'),

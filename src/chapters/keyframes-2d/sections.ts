@@ -12,6 +12,7 @@ import { keySpacing, keyTrackControls } from '../../ui/timeline';
 import { keyTimePatch, keyValuePatch, subscripted } from '../../app/track';
 import { degrees, lerpTex, plain, segmentTex } from '../../ui/trackTex';
 import { EXTENT, keysSpec, type Keyframes2dKit } from './model';
+import { T_SLIDER_STEP } from '../../ui/slider';
 
 /** Beside the view: t, Play, the steps by key and by frame, a key in at t or the chosen one out, and where t is. */
 export function timeSection(kit: Keyframes2dKit): void {
@@ -20,7 +21,7 @@ export function timeSection(kit: Keyframes2dKit): void {
     'primary',
     t('keyframes-2d.time'),
     (root) => {
-      kit.sliders(root, [{ key: 't', label: t('keyframes-2d.t'), step: 0.001 }]);
+      kit.sliders(root, [{ key: 't', label: t('keyframes-2d.t'), step: T_SLIDER_STEP }]);
       const controls = keyTrackControls(kit, t as (key: string) => string, {
         ns: 'keyframes-2d',
         step: 'Frame',

@@ -17,6 +17,7 @@ import { segmentTex } from '../../ui/trackTex';
 import { createChannelGraphs } from './graphs';
 import { CHANNELS, INTERPOLATIONS, keysSpec, params, type Keyframes3dKit } from './model';
 import { rotationTex, segmentPoseTex, weightsTex } from './tex';
+import { T_SLIDER_STEP } from '../../ui/slider';
 
 /** Beside the view: t, Play, the steps by key and by sample, a key in at t or the chosen one out, and the pose at t. */
 export function timeSection(kit: Keyframes3dKit): void {
@@ -25,7 +26,7 @@ export function timeSection(kit: Keyframes3dKit): void {
     'primary',
     t('keyframes-3d.time'),
     (root) => {
-      kit.sliders(root, [{ key: 't', label: t('keyframes-3d.t'), step: 0.001 }]);
+      kit.sliders(root, [{ key: 't', label: t('keyframes-3d.t'), step: T_SLIDER_STEP }]);
       const controls = keyTrackControls(kit, t as (key: string) => string, {
         ns: 'keyframes-3d',
         step: 'Sample',

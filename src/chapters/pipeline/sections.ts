@@ -15,8 +15,17 @@ import { createQuatEditor } from '../../ui/quatEditor';
 import { keySpacing, keyTrackControls } from '../../ui/timeline';
 import { keyPatch, keyTimePatch, subscripted } from '../../app/track';
 import { segmentTex } from '../../ui/trackTex';
-import { INTERPOLATIONS, PLAY_SECONDS, PRESETS, keysSpec, type PipelineKit, type PipelineModel } from './model';
+import {
+  FRAME_RATE,
+  INTERPOLATIONS,
+  PLAY_SECONDS,
+  PRESETS,
+  keysSpec,
+  type PipelineKit,
+  type PipelineModel,
+} from './model';
 import { lerpedTex, matrixStepTex, slerpTex, squadTex } from './tex';
+import { T_SLIDER_STEP } from '../../ui/slider';
 
 /** A key as the state keeps it: x, y, z, w. */
 export const keyValues = (q: Quat): number[] => [q.x, q.y, q.z, q.w];
@@ -28,7 +37,7 @@ export function timeSection(kit: PipelineKit): void {
     'primary',
     t('pipeline.time'),
     (root) => {
-      kit.sliders(root, [{ key: 't', label: t('pipeline.t'), step: 0.001 }]);
+      kit.sliders(root, [{ key: 't', label: t('pipeline.t'), step: T_SLIDER_STEP }]);
       const controls = keyTrackControls(kit, t as (key: string) => string, {
         ns: 'pipeline',
         step: 'Frame',
@@ -207,6 +216,12 @@ export function stepsSection(kit: PipelineKit): void {
       const u = el('div', { className: 'formula', 'data-formula': 'u' });
       const step2 = el('div', { className: 'formula', 'data-formula': 'interpolated' });
       const speed = el('p', { className: 'pipe-readout', 'data-readout': 'speed' });
+      // The seconds and the frames the speeds are per: Play's length is fixed, so it is written once.
+      const playback = el('p', {
+        className: 'pipe-readout',
+        'data-readout': 'playback',
+        text: t('pipeline.playback', { seconds: PLAY_SECONDS, rate: FRAME_RATE }),
+      });
       const step3 = el('div', { className: 'formula', 'data-formula': 'matrix' });
       const det = el('p', { className: 'pipe-readout', 'data-readout': 'determinant' });
       const heading = (key: 'pipeline.step1' | 'pipeline.step2' | 'pipeline.step3') =>
@@ -216,7 +231,7 @@ export function stepsSection(kit: PipelineKit): void {
           'ol',
           { className: 'pipe-steps' },
           el('li', {}, heading('pipeline.step1'), el('div', { className: 'pipe-table-wrap' }, table), flips),
-          el('li', {}, heading('pipeline.step2'), u, step2, speed),
+          el('li', {}, heading('pipeline.step2'), u, step2, playback, speed),
           el('li', {}, heading('pipeline.step3'), step3, det),
         ),
       );

@@ -52,6 +52,7 @@ const en = {
     'Its determinant is {det}, less than 1: the blend is no rotation, and the grey teapot shrinks and squashes. The matrix of the slerped quaternion has determinant {right}.',
   'pipeline.compare.same':
     'Here its determinant is {det}: at a key the blend is that key’s rotation, and between keys that hardly differ it is so nearly a rotation that four decimals cannot tell them apart. Move t into a segment to see the determinant shrink.',
+  'pipeline.playback': 'Play takes {seconds} s over the whole track, t from 0 to 1, at {rate} frames per second.',
   'pipeline.speed.constant':
     'Angular speed over this segment: {speed} per second at every sample, constant, as slerp promises.',
   'pipeline.speed.varies':

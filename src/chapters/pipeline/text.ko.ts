@@ -53,6 +53,7 @@ const ko: Texts<PipelineKey> = {
     '이 행렬의 행렬식은 {det}이므로 1보다 작습니다. 보간한 행렬은 회전 행렬이 아니어서 회색 주전자가 줄어들고 찌그러집니다. slerp한 사원수의 행렬은 행렬식이 {right}입니다.',
   'pipeline.compare.same':
     '여기서는 행렬식이 {det}입니다. t가 키프레임 위에 있으면 보간한 행렬은 그 키프레임의 회전 행렬 그대로이고, 두 키프레임이 거의 같으면 소수점 4자리로는 회전 행렬과 구별되지 않을 만큼 가깝습니다. t를 구간 안쪽으로 옮기면 행렬식이 줄어드는 것을 볼 수 있습니다.',
+  'pipeline.playback': '재생은 전체 트랙(t = 0에서 1까지)을 {seconds}초 동안, 초당 {rate}프레임으로 보여 줍니다.',
   'pipeline.speed.constant':
     '이 구간의 각속도는 모든 표본에서 초당 {speed}이며 일정합니다. slerp가 약속하는 대로입니다.',
   'pipeline.speed.varies':

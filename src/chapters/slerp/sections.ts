@@ -8,6 +8,7 @@
 import { el } from '../../ui/dom';
 import { fmt, fmtDeg, fmtQuat } from '../../ui/format';
 import { COMPARISONS, FRAMES, POLES, PRESETS, presetPatch, type Preset, type SlerpKit } from './model';
+import { T_SLIDER_STEP } from '../../ui/slider';
 
 /** Buttons that start from presets (p, q, t and the way). */
 export function presetButtons(kit: SlerpKit, presets: readonly Preset[]): HTMLButtonElement[] {
@@ -25,7 +26,7 @@ export function tSection(kit: SlerpKit): void {
     'primary',
     null,
     (root) => {
-      kit.sliders(root, [{ key: 't', label: t('slerp.t.label'), step: 0.001 }]);
+      kit.sliders(root, [{ key: 't', label: t('slerp.t.label'), step: T_SLIDER_STEP }]);
       const play = kit.playButton({ play: t('slerp.play'), pause: t('slerp.pause'), step: t('slerp.step') });
       const s = el('output', { className: 'slerp-readout', 'data-readout': 's' });
       const coefficients = el('p', { className: 'slerp-readout-line', 'data-readout': 'coefficients' });
