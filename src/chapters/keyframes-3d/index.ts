@@ -29,7 +29,8 @@ export default defineChapter({
   model: keyframes3dModel,
   code: keyframes3dCode,
   // The segment and its u from keys, times and t; its form from interp; the rotation in `order`.
-  codeReads: ['keys', 'times', 'interp', 'order', 't'],
+  // `samples`: a t on a sample is read at the sample's own time.
+  codeReads: ['keys', 'times', 'interp', 'order', 't', 'samples'],
   publish: publishKeyframes3d,
   mount(kit) {
     const { t } = kit;

@@ -234,7 +234,8 @@ export function formulaSection(kit: Keyframes3dKit): void {
         renderTex(rotation, rotationTex(model));
       };
     },
-    // The segment and its form at t from the track (keys, times, interp); the rotation's factors in `order`.
-    { reads: ['keys', 'times', 'interp', 'order', 't'] },
+    // The segment and its form at t from the track (keys, times, interp; a t on a sample is read at the sample's own
+    // time, so `samples` too); the rotation's factors in `order`.
+    { reads: ['keys', 'times', 'interp', 'order', 't', 'samples'] },
   );
 }
