@@ -300,7 +300,9 @@ export function parseParams<Ps extends readonly ParamSpec[]>(
     if (parsed.notice) {
       const shown = raw.length > MAX_ECHO ? `${raw.slice(0, MAX_ECHO)}…` : raw;
       const used = usedText(spec, parsed.value, state);
-      const named = parsed.notice === 'invalid' && used.length > MAX_ECHO && isDefault(spec, parsed.value);
+      // Even key times are still spelled out: they are what the track now does.
+      const named =
+        parsed.notice === 'invalid' && spec.kind !== 'times' && used.length > MAX_ECHO && isDefault(spec, parsed.value);
       notices.push({
         kind: named ? 'invalidDefault' : parsed.notice,
         name: spec.key,
