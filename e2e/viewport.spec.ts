@@ -1,4 +1,4 @@
-import { test, expect, open, matrixEntries } from './fixtures';
+import { test, expect, open, matrixEntries, chapterState, hashParams } from './fixtures';
 import { SLIDE_MATRIX } from '../tests/helpers/lecture';
 
 const LECTURE = './#/euler?order=xyz&x=45&y=60&z=-45&lang=en';
@@ -43,4 +43,46 @@ test('a lost WebGL context shows a message and the view recovers when it is rest
     return !document.querySelector('canvas')!.getContext('webgl2')!.isContextLost();
   });
   expect(drawn).toBe(true);
+});
+
+test('a 3D view reached with the keyboard orbits with the arrows and zooms with + and −; a drag leaves the focus where it was', async ({
+  page,
+}) => {
+  await open(page, LECTURE);
+  const view = page.locator('.viewport-view[data-orbit-keys]').first();
+  await expect(view).toHaveAccessibleDescription(/arrow keys turn the camera/);
+  const camera = async () => (await view.getAttribute('data-camera'))!.split(',').map(Number);
+  const distance = async () => Math.hypot(...(await camera()));
+  const before = await camera();
+  await page.keyboard.press('Tab');
+  await view.focus();
+  // The ring shows where the keys go.
+  expect(await view.evaluate((e) => getComputedStyle(e).outlineStyle)).toBe('solid');
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(camera).not.toEqual(before);
+  expect(await distance()).toBeCloseTo(Math.hypot(...before), 2);
+  await expect.poll(async () => (await hashParams(page)).get('cam')).not.toBeNull();
+  // The arrows were the view's: the chapter did not step.
+  expect((await chapterState<{ step: number }>(page)).step).toBe(3);
+  const far = await distance();
+  await page.keyboard.press('+');
+  await expect.poll(distance).toBeCloseTo(far * 0.85, 2);
+  await page.keyboard.press('Shift+Slash');
+  await expect(page.getByRole('dialog', { name: 'Keyboard shortcuts' })).toContainText(
+    'turn the camera round the scene',
+  );
+  await page.keyboard.press('Escape');
+
+  // A drag with the mouse turns the view without taking the focus: ← then steps the chapter.
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  const box = (await view.boundingBox())!;
+  const turned = await camera();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(camera).not.toEqual(turned);
+  expect(await page.evaluate(() => document.activeElement === document.body)).toBe(true);
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(async () => (await chapterState<{ step: number }>(page)).step).toBe(2);
 });

@@ -138,6 +138,9 @@ export function mountClassroom(options: ClassroomOptions): () => void {
         return options.togglePresent;
       case 'help':
         return () => help.toggle();
+      case 'orbit':
+        // The focused 3D view's own keys (scene/orbitKeys.ts); keyAction never names them.
+        return null;
     }
   };
   document.addEventListener('keydown', onKey);
@@ -152,7 +155,11 @@ export function mountClassroom(options: ClassroomOptions): () => void {
 
 /** The overlay that lists the keys (a modal dialog: Escape and its button close it, focus comes back). */
 function keysDialog({ chapter, t }: ClassroomOptions) {
-  const has = { play: chapter.canPlay, step: chapter.canStep };
+  const has = {
+    play: chapter.canPlay,
+    step: chapter.canStep,
+    orbit: chapter.root.querySelector('[data-orbit-keys]') !== null,
+  };
   const list = el('dl', { className: 'keys-list' });
   for (const { keys, what, needs } of KEY_TABLE)
     if (!needs || has[needs]) list.append(el('dt', {}, el('kbd', { text: keys })), el('dd', { text: t(what) }));
@@ -236,5 +243,8 @@ function activatesOnSpace(target: Element | null): boolean {
 function usesArrows(target: Element | null): boolean {
   if (!target) return false;
   if (target instanceof HTMLInputElement) return target.type === 'range' || target.type === 'radio';
-  return target.matches('[role="slider"], [role="radiogroup"], [role="tab"], [role="listbox"], [role="menu"]');
+  // A focused 3D view orbits with the arrows (scene/orbitKeys.ts).
+  return target.matches(
+    '[role="slider"], [role="radiogroup"], [role="tab"], [role="listbox"], [role="menu"], [data-orbit-keys]',
+  );
 }

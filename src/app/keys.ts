@@ -5,7 +5,8 @@
  */
 import type { ShellKey } from '../i18n';
 
-export type KeyAction = 'play' | 'step' | 'undo' | 'redo' | 'reset' | 'present' | 'help' | 'escape' | 'deck';
+/** `orbit` is the focused 3D view's own (scene/orbitKeys.ts): the classroom leaves those keys to it. */
+export type KeyAction = 'play' | 'step' | 'orbit' | 'undo' | 'redo' | 'reset' | 'present' | 'help' | 'escape' | 'deck';
 
 export interface KeyBinding {
   readonly action: KeyAction;
@@ -13,14 +14,15 @@ export interface KeyBinding {
   readonly keys: string;
   /** What they do, in the page's language. */
   readonly what: ShellKey;
-  /** Listed only where the chapter has something to play, or to step. */
-  readonly needs?: 'play' | 'step';
+  /** Listed only where the chapter has something to play, to step, or a 3D view to orbit. */
+  readonly needs?: 'play' | 'step' | 'orbit';
 }
 
 /** In the order the overlay lists them. */
 export const KEY_TABLE: readonly KeyBinding[] = [
   { action: 'play', keys: 'Space', what: 'keys.play', needs: 'play' },
   { action: 'step', keys: '← / →', what: 'keys.step', needs: 'step' },
+  { action: 'orbit', keys: '← → ↑ ↓ / + −', what: 'keys.orbit', needs: 'orbit' },
   { action: 'undo', keys: 'Ctrl+Z / Ctrl+Shift+Z', what: 'keys.undo' },
   { action: 'reset', keys: 'R', what: 'keys.reset' },
   { action: 'present', keys: 'P', what: 'keys.present' },

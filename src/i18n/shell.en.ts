@@ -33,6 +33,7 @@ export const shellEn = {
   'code.unity.eulerOwn': 'Quaternion.Euler turns about z, then x, then y (fixed axes): this app’s order {order}.',
   'code.unity.eulerComposed':
     'Quaternion.Euler has one order only (z, then x, then y); for {order} ({product}) the three turns are multiplied with AngleAxis, the rightmost acting first.',
+  'view.orbitKeys': 'With the focus on it, the arrow keys turn the camera, and + and − zoom.',
   'view.resetCamera': 'Reset camera',
   'field.flipSign': 'Change sign',
   'tools.copyLink': 'Copy link',
@@ -57,6 +58,7 @@ export const shellEn = {
   'keys.reset': 'Back to the state this chapter was opened with, camera included',
   'keys.present': 'Presenter mode on or off',
   'keys.help': 'Show or hide this list',
+  'keys.orbit': 'On a 3D view reached with Tab: turn the camera round the scene, zoom in and out',
   'keys.escape': 'Leave the control in use; in a slide deck, hand the keys back to the deck',
   'keys.forward': 'In a slide deck: go to the previous or next slide',
   'keys.close': 'Close',

@@ -6,13 +6,11 @@
  * its renderer, own or a host's; renderer.ts makes the renderer and frees
  * scenes; orbitLink.ts makes some views' orbits move together).
  *
- * On a phone a vertical swipe over a view scrolls the page; a sideways drag
- * or two fingers orbit (pinching zooms), and each orbitable view has a reset
- * button in its corner. The WebGL context is held only while the viewport is
- * on screen (ContextLease), so that a deck of many embedded chapters stays
- * under the browser's limit; `data-gl` on the element says "live",
- * "released", "lost" or "unavailable". The cameras are known to the shell
- * through cameraHub (`cam=`, the R key).
+ * On a phone a vertical swipe over a view scrolls the page; a sideways drag or two fingers orbit (pinching
+ * zooms); each orbitable view has a reset button in its corner, and orbits with the keys when focused
+ * (orbitKeys.ts). The WebGL context is held only while the viewport is on screen (ContextLease), so that a deck
+ * of many embedded chapters stays under the browser's limit; `data-gl` on the element says "live", "released",
+ * "lost" or "unavailable". The cameras are known to the shell through cameraHub (`cam=`, the R key).
  */
 import { PerspectiveCamera, Scene, TOUCH, Vector2, Vector3, type WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -28,6 +26,7 @@ import { createCanvasContext } from './context';
 import { rendererHostFor } from './rendererHost';
 import { disposeTree } from './renderer';
 import { createResetButton } from './resetButton';
+import { orbitWithKeys } from './orbitKeys';
 import { presenting } from './palette';
 import './viewport.css';
 
@@ -239,6 +238,7 @@ export function createViewport(specs: readonly ViewSpec[], t: Translate): Viewpo
     listen(orbit.reset, 'click', () => {
       if (!orbit.home.isHome(offsetOf(controls))) resetCamera(view);
     });
+    orbitWithKeys(region, controls, t('view.orbitKeys'), listen);
     cameraChanged(view);
   }
 
