@@ -239,11 +239,17 @@ describe('dragging', () => {
     expect(angleFromDrag({ x: Math.cos(30 * DEG), y: Math.sin(30 * DEG) }, 710)).toBe(720);
   });
 
-  it('q’s length (only when it may leave the unit circle): its distance, in steps of 0.05, in [0.05, 5]', () => {
-    expect(lengthFromDrag({ x: 1.2, y: 1.6 })).toBe(2);
-    expect(lengthFromDrag({ x: 0.001, y: 0 })).toBe(0.05);
-    expect(lengthFromDrag({ x: 30, y: 0 })).toBe(5);
-    expect(qFromDrag({ x: 0, y: 2 }, { angle: 0, r: null })).toEqual({ angle: 90 });
-    expect(qFromDrag({ x: 0, y: 2 }, { angle: 0, r: 1 })).toEqual({ angle: 90, r: 2 });
+  it('q’s length (only when it may leave the unit circle): in steps of 0.05, or a grid point’s own, in [0.05, 5]', () => {
+    expect(lengthFromDrag({ x: 1.2, y: 1.6 }, 3)).toBe(2);
+    expect(lengthFromDrag({ x: 0.001, y: 0 }, 3)).toBe(0.05);
+    expect(lengthFromDrag({ x: 30, y: 0 }, 3)).toBe(5);
+    // Onto 1 + i (or near it, on the plane's 0.05 grid): √2 as the URL writes it, not 1.4.
+    expect(lengthFromDrag({ x: 1, y: 1 }, 3)).toBe(1.414214);
+    expect(lengthFromDrag({ x: 1.01, y: 0.99 }, 3)).toBe(1.414214);
+    // Between grid points the pointer is nearer a step of 0.05.
+    expect(lengthFromDrag({ x: 1.37, y: 0.37 }, 3)).toBe(1.4);
+    expect(qFromDrag({ x: 0, y: 2 }, { angle: 0, r: null }, 3)).toEqual({ angle: 90 });
+    expect(qFromDrag({ x: 0, y: 2 }, { angle: 0, r: 1 }, 3)).toEqual({ angle: 90, r: 2 });
+    expect(qFromDrag({ x: 1, y: 1 }, { angle: 0, r: 1 }, 3)).toEqual({ angle: 45, r: 1.414214 });
   });
 });

@@ -35,7 +35,7 @@ export default defineChapter({
     const plane = createPlane(kit.t, {
       start: () => kit.update({ hold: kit.model.extent }),
       moveP: (at) => kit.input({ p: pointFromDrag(at, kit.model.extent) }),
-      moveQ: (at) => kit.input(qFromDrag(at, kit.state)),
+      moveQ: (at) => kit.input(qFromDrag(at, kit.state, kit.model.extent)),
       end: () => kit.update({ hold: null }),
     });
     kit.view(

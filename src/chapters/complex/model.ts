@@ -128,21 +128,28 @@ export function angleFromDrag(at: Vec2, currentDeg: number): number {
   return clamp(Math.round(currentDeg + radToDeg(turn)), ANGLE_RANGE);
 }
 
-/** |q| from where a free q is dragged to: its distance from 0, in steps of LENGTH_SNAP, in [LENGTH_SNAP, 5]. */
-export function lengthFromDrag(at: Vec2): number {
-  return clamp(snap(Math.hypot(at.x, at.y), LENGTH_SNAP, LENGTH_RANGE.decimals), {
-    min: LENGTH_SNAP,
-    max: LENGTH_RANGE.max,
-  });
+/**
+ * |q| from where a free q is dragged to, in [LENGTH_SNAP, 5]: its distance from 0 in steps of LENGTH_SNAP, or the
+ * exact length of the grid point the pointer snaps to (as p does on this plane), whichever is nearer the pointer.
+ * So q dragged onto 1 + i is √2 long, not 1.4.
+ */
+export function lengthFromDrag(at: Vec2, extent: number): number {
+  const distance = Math.hypot(at.x, at.y);
+  const [x, y] = pointFromDrag(at, extent);
+  const stepped = snap(distance, LENGTH_SNAP, LENGTH_RANGE.decimals);
+  const gridPoint = roundShown(Math.hypot(x, y), LENGTH_RANGE.decimals);
+  const length = Math.abs(gridPoint - distance) < Math.abs(stepped - distance) ? gridPoint : stepped;
+  return clamp(length, { min: LENGTH_SNAP, max: LENGTH_RANGE.max });
 }
 
 /** The change a drag of q makes: its angle, and its length too when q may leave the unit circle. */
 export function qFromDrag(
   at: Vec2,
   state: Pick<ComplexState, 'angle' | 'r'>,
+  extent: number,
 ): Pick<ComplexState, 'angle'> & Partial<Pick<ComplexState, 'r'>> {
   const angle = angleFromDrag(at, state.angle);
-  return state.r === null ? { angle } : { angle, r: lengthFromDrag(at) };
+  return state.r === null ? { angle } : { angle, r: lengthFromDrag(at, extent) };
 }
 
 /**
