@@ -81,7 +81,7 @@ export function startShell(root: HTMLElement): void {
 
     const main = el('main', { id: 'main', className: 'app-main', tabIndex: -1 });
     let pageHeader = embed ? null : header(t, lang, route, () => mounted?.flushUrl());
-    if (pageHeader) root.append(skipLink(t, route, main), pageHeader);
+    if (pageHeader) root.append(pageHeader);
     const noticeBox = el('div', { className: 'notices', role: 'status', 'aria-live': 'polite' });
     root.append(noticeBox, main);
     provideRendererHost(main, embed ? embedHost : pageHost);
@@ -340,6 +340,8 @@ function header(t: Translate, lang: Lang, route: Route, flushUrl: () => void): H
   return el(
     'header',
     { className: 'app-header' },
+    // First, so that the header made again in another language carries it too.
+    skipLink(t, route),
     el('a', { className: 'brand', href: linkTo(null, route), text: t('app.title') }),
     nav,
     el('label', { className: 'lang' }, el('span', { className: 'visually-hidden', text: t('nav.language') }), select),
@@ -348,9 +350,9 @@ function header(t: Translate, lang: Lang, route: Route, flushUrl: () => void): H
 
 /**
  * The page's first Tab stop, shown when focused: past the header's links to the chapter (or the contents). The hash
- * is the route, so it moves the focus itself instead of following `#main`.
+ * is the route, so it moves the focus to main itself instead of following `#main`.
  */
-function skipLink(t: Translate, route: Route, main: HTMLElement): HTMLElement {
+function skipLink(t: Translate, route: Route): HTMLElement {
   const link = el('a', {
     className: 'skip-link',
     href: '#main',
@@ -358,7 +360,7 @@ function skipLink(t: Translate, route: Route, main: HTMLElement): HTMLElement {
   });
   link.addEventListener('click', (event) => {
     event.preventDefault();
-    main.focus();
+    document.getElementById('main')?.focus();
   });
   return link;
 }
