@@ -45,7 +45,7 @@ test('a lost WebGL context shows a message and the view recovers when it is rest
   expect(drawn).toBe(true);
 });
 
-test('a 3D view reached with the keyboard orbits with the arrows and zooms with + and −; a drag leaves the focus where it was', async ({
+test('a 3D view reached with the keyboard orbits with the arrows and zooms with + and −; a drag does not keep the focus', async ({
   page,
 }) => {
   await open(page, LECTURE);
@@ -73,7 +73,7 @@ test('a 3D view reached with the keyboard orbits with the arrows and zooms with 
   );
   await page.keyboard.press('Escape');
 
-  // A drag with the mouse turns the view without taking the focus: ← then steps the chapter.
+  // A drag with the mouse turns the view and leaves the focus on the page: ← then steps the chapter.
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   const box = (await view.boundingBox())!;
   const turned = await camera();

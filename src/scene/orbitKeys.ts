@@ -74,12 +74,14 @@ type Listen = <K extends keyof HTMLElementEventMap>(
   target: HTMLElement,
   type: K,
   listener: (event: HTMLElementEventMap[K]) => void,
+  options?: AddEventListenerOptions,
 ) => void;
 
 /**
  * Makes an orbitable view a Tab stop whose keys turn and zoom its camera, told to `controls` as a gesture (start,
  * change, end), so that the camera's URL and reset button follow as after a drag. A drag with the mouse or a finger
- * orbits without taking the keyboard focus (no focus on mousedown), so ← / → keep stepping the chapter after it.
+ * orbits without keeping the keyboard focus (a press focuses the view, and it lets go), so ← / → keep stepping the
+ * chapter after it.
  */
 export function orbitWithKeys(region: HTMLElement, controls: OrbitControls, hint: string, listen: Listen): void {
   region.tabIndex = 0;
@@ -88,7 +90,15 @@ export function orbitWithKeys(region: HTMLElement, controls: OrbitControls, hint
   const description = el('span', { className: 'visually-hidden', id: nextId('orbit-keys'), text: hint });
   region.append(description);
   region.setAttribute('aria-describedby', description.id);
-  listen(region, 'mousedown', (event) => event.preventDefault());
+  // A press gives the view the focus, as a press on any focusable element does; it is let go at once, to the page
+  // (or the frame, which then has the keys) as a press on plain content leaves it.
+  let pressed = false;
+  listen(region, 'pointerdown', () => (pressed = true), { capture: true });
+  listen(region, 'pointerup', () => (pressed = false));
+  listen(region, 'pointercancel', () => (pressed = false));
+  listen(region, 'focus', () => {
+    if (pressed) region.blur();
+  });
   listen(region, 'keydown', (event) => {
     const move = event.ctrlKey || event.metaKey || event.altKey ? null : orbitKeyMove(event.key);
     if (!move || !controls.enabled) return;
