@@ -167,8 +167,22 @@ describe('rotation in a DOM: q and p′', () => {
 });
 
 describe('rotation in a DOM: two rotations, and the double cover', () => {
+  it('r’s own default axis is z: on the chapter’s opening q and p, qr and rq both move p off p′', async () => {
+    const m = await mount('');
+    labelled(m, '[data-control="rotation-second"]', 'Turn again by r after q').click();
+    await m.frame();
+    const pPrime = (await m.state<RotationState>()).pPrime;
+    for (const order of ['rq: q first, then r', 'qr: r first, then q']) {
+      labelled(m, '[data-control="rotation-order"]', order).click();
+      await m.frame();
+      const { result } = await m.state<RotationState>();
+      expect(Math.hypot(...result.map((v, i) => v - pPrime[i]!)), order).toBeGreaterThan(0.5);
+    }
+  });
+
   it('a second rotation r composes to rq; the swapped qr is another rotation; a reload keeps it all', async () => {
-    let m = await mount(EXAMPLE);
+    // r about x, as the worked numbers below have it.
+    let m = await mount(`${EXAMPLE}&raxis=1,0,0`);
     expect(m.find('[data-region="compose"]').textContent).toContain(m.text('rotation.compose.none'));
     labelled(m, '[data-control="rotation-second"]', 'Turn again by r after q').click();
     await m.frame();

@@ -40,7 +40,8 @@ export const params = [
   numberParam('angle', { default: 90, ...ROTATION_ANGLE_RANGE }),
   // A zero p does not move under any rotation and sweeps no circle: refused like a zero axis.
   vec3Param('p', { x: 1, y: 0, z: 0 }, { nonZero: true, range: P_RANGE }),
-  vec3Param('raxis', { x: 1, y: 0, z: 0 }, { nonZero: true }),
+  // About z, not x: r about x would leave the default p = x̂ where it is, and p″ would fall on p′.
+  vec3Param('raxis', { x: 0, y: 0, z: 1 }, { nonZero: true }),
   /** Absent: no second rotation. Once there is one it is always written, even at 0. */
   numberParam('rangle', { default: null, ...ROTATION_ANGLE_RANGE }),
   enumParam('order', ORDERS, 'rq'),
