@@ -6,6 +6,7 @@
  * the tip of u, Tab between the axis fields, the slider's keys, what the embed shows) stays in e2e/rotation.spec.ts.
  */
 import { describe, expect, it } from 'vitest';
+import { viewportsIn } from '../../src/scene/viewports';
 import { oneMountAtATime, stateNow, type TestMount } from './mount';
 import { reloadQuery, urlParams } from '../helpers/chapter-url';
 import { countAnimationFrames, fakePlayClock, frames, passInBackground } from '../helpers/play-clock';
@@ -167,6 +168,27 @@ describe('rotation in a DOM: q and p′', () => {
 });
 
 describe('rotation in a DOM: two rotations, and the double cover', () => {
+  it('r’s arc in the 3D view is named θᵣ, only while there is an r', async () => {
+    const m = await mount('');
+    const visibleLabels = () =>
+      viewportsIn(m.root).flatMap((viewport) =>
+        viewport.views.flatMap((view) => {
+          const found: string[] = [];
+          view.scene.traverse((object) => {
+            const element = (object as { element?: HTMLElement }).element;
+            if ((object as { isCSS2DObject?: boolean }).isCSS2DObject && object.visible && element)
+              found.push(element.textContent ?? '');
+          });
+          return found;
+        }),
+      );
+    expect(visibleLabels()).not.toContain('θᵣ');
+    labelled(m, '[data-control="rotation-second"]', 'Turn again by r after q').click();
+    await m.frame();
+    expect(visibleLabels().filter((text) => text === 'θᵣ')).toHaveLength(1);
+    expect(visibleLabels()).toContain('θ');
+  });
+
   it('r’s own default axis is z: on the chapter’s opening q and p, qr and rq both move p off p′', async () => {
     const m = await mount('');
     labelled(m, '[data-control="rotation-second"]', 'Turn again by r after q').click();

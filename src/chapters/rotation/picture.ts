@@ -19,6 +19,8 @@ export interface PictureLeg {
   /** Where the leg starts and ends. */
   readonly from: Vec3;
   readonly to: Vec3;
+  /** Halfway along the arc, where its angle is named. */
+  readonly mid: Vec3;
 }
 
 export type ArrowRole = 'p' | 'mid' | 'end' | 'otherMid' | 'otherEnd';
@@ -74,6 +76,7 @@ function leg(style: PictureLeg['style'], by: PictureLeg['by'], axis: Vec3, from:
     ring: flat ? [] : sweepArc(circle, 0, 2 * Math.PI),
     from,
     to: pointOnSweep(circle, angle),
+    mid: pointOnSweep(circle, angle / 2),
   };
 }
 

@@ -174,6 +174,13 @@ export function createRotationScene(t: Translate<RotationKey>, onAxisDrag: (dire
     );
     // The radii to the start and the end of the arc: the angle swept, at the centre of the circle.
     polyline([leg.from, circle.centre, leg.to], lineColor, `spokes${index}`);
+    // r's arc is named θᵣ beside it, so that the θ of q's marker nearby is not read as its angle.
+    if (main && leg.by === 'r' && leg.angle !== 0)
+      label(
+        'θᵣ',
+        'rotation-label-r-angle',
+        addVec3(leg.mid, scaleVec3(unit(subVec3(leg.mid, circle.centre)), 0.16 * extent)),
+      );
   }
 
   function draw(picture: Picture) {
