@@ -88,8 +88,14 @@ export function createKeyEditor({ t, name, labels, fields = [], onChoose, onValu
       timeRange = range;
       timeField = null;
       if (chosen === 0 || chosen === last) {
+        // Where the other keys have their time slider: the time's name and why it does not move.
         timeBox.replaceChildren(
-          el('p', { className: 'hint', text: chosen === 0 ? labels.firstTime : labels.lastTime }),
+          el(
+            'div',
+            { className: 'slider-field key-time-fixed' },
+            el('span', { className: 'key-time-name', text: labels.time(subscripted('k', chosen)) }),
+            el('p', { className: 'hint', text: chosen === 0 ? labels.firstTime : labels.lastTime }),
+          ),
         );
       } else {
         const index = chosen;

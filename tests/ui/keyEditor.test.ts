@@ -53,4 +53,13 @@ describe('the key editor’s time field', () => {
     expect([timeRange(element).min, timeRange(element).max]).toEqual(['0.3001', '0.9999']);
     expect(timeText(element).value).toBe('0.6000');
   });
+
+  it('at the first or the last key, names the time where the slider would be and says why it stays', () => {
+    const { element, update } = editor();
+    update({ keys, times: [0, 0.3, 0.6, 1], chosen: 0 });
+    expect(timeRange(element)).toBeNull();
+    expect(element.querySelector('.key-time')!.textContent).toBe('Time of k₀first');
+    update({ keys, times: [0, 0.3, 0.6, 1], chosen: 3 });
+    expect(element.querySelector('.key-time')!.textContent).toBe('Time of k₃last');
+  });
 });
