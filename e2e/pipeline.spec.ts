@@ -27,3 +27,15 @@ test('a key set by dragging the gizmo across the key’s teapot stays a unit qua
   const turned = (await state(page)).keys[0]!;
   expect(Math.hypot(...turned)).toBeCloseTo(1, 5);
 });
+
+test('the matrix-blend checkbox sits beside its label’s first line, not alone above it', async ({ page }) => {
+  await open(page, './#/pipeline?lang=en');
+  const checkbox = page.getByRole('checkbox', { name: /Show the key matrices/ });
+  const label = page.locator(`label[for="${await checkbox.getAttribute('id')}"]`);
+  const box = (await checkbox.boundingBox())!;
+  const text = (await label.boundingBox())!;
+  const lineHeight = await label.evaluate((e) => parseFloat(getComputedStyle(e).lineHeight));
+  expect(box.x + box.width).toBeLessThanOrEqual(text.x);
+  expect(box.y).toBeGreaterThanOrEqual(text.y - 2);
+  expect(box.y + box.height).toBeLessThanOrEqual(text.y + lineHeight + 2);
+});
