@@ -92,7 +92,7 @@ export function createKeyEditor({ t, name, labels, fields = [], onChoose, onValu
         timeBox.replaceChildren(
           el(
             'div',
-            { className: 'slider-field key-time-fixed' },
+            { className: 'key-time-fixed' },
             el('span', { className: 'key-time-name', text: labels.time(subscripted('k', chosen)) }),
             el('p', { className: 'hint', text: chosen === 0 ? labels.firstTime : labels.lastTime }),
           ),
