@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { test, expect, open, chapterState } from './fixtures';
+import { test, expect, open, chapterState, seriousAxeViolations } from './fixtures';
 
 // What every chapter is checked for is the contract spec's. The pipeline chapter's numbers (the three steps at a key
 // and between keys, slerp's constant speed against squad, the negated key, the blend of matrices, keys typed in the
@@ -38,4 +38,17 @@ test('the matrix-blend checkbox sits beside its label’s first line, not alone 
   expect(box.x + box.width).toBeLessThanOrEqual(text.x);
   expect(box.y).toBeGreaterThanOrEqual(text.y - 2);
   expect(box.y + box.height).toBeLessThanOrEqual(text.y + lineHeight + 2);
+});
+
+test('on a phone, where the keys table scrolls sideways, axe finds no serious violation, in English and Korean', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  for (const lang of ['en', 'ko']) {
+    await open(page, `./#/pipeline?lang=${lang}`);
+    await page.locator(`html[lang="${lang}"] .chapter-pipeline[data-state]`).waitFor();
+    const wrap = page.locator('.pipe-table-wrap');
+    expect(await wrap.evaluate((e) => e.scrollWidth > e.clientWidth), 'the table scrolls').toBe(true);
+    expect(await seriousAxeViolations(page), lang).toEqual([]);
+  }
 });

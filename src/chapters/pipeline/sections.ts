@@ -230,7 +230,18 @@ export function stepsSection(kit: PipelineKit): void {
         el(
           'ol',
           { className: 'pipe-steps' },
-          el('li', {}, heading('pipeline.step1'), el('div', { className: 'pipe-table-wrap' }, table), flips),
+          el(
+            'li',
+            {},
+            heading('pipeline.step1'),
+            // It scrolls sideways on a narrow screen: a Tab stop, named, so that the keyboard can scroll it too.
+            el(
+              'div',
+              { className: 'pipe-table-wrap', tabIndex: 0, role: 'region', 'aria-label': t('pipeline.step1') },
+              table,
+            ),
+            flips,
+          ),
           el('li', {}, heading('pipeline.step2'), u, step2, playback, speed),
           el('li', {}, heading('pipeline.step3'), step3, det),
         ),
