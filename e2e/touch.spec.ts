@@ -180,6 +180,28 @@ test('a 2D figure: a swipe away from the handles scrolls the page, a handle drag
   await swipe(cdp, beside, { x: beside.x + 50, y: beside.y });
   await expect.poll(async () => (await keys())[2]![0]).toBeGreaterThan(start[2]![0]!);
   expect(await scrollY(page)).toBe(still);
+
+  // Every handle takes a finger 21 px from its middle, each way: a reach 44 px across, on a plane this small.
+  await placeAt(page, plane, 100);
+  for (const handle of await page.locator('.kf2d-centre, .kf2d-knob').all()) {
+    const r = await handle.evaluate((element) => element.getBoundingClientRect().toJSON() as DOMRect);
+    const [cx, cy] = [r.x + r.width / 2, r.y + r.height / 2];
+    for (const [dx, dy] of [
+      [21, 0],
+      [-21, 0],
+      [0, 21],
+      [0, -21],
+    ] as const) {
+      const hit = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.closest('[data-drag]') !== null, [
+        cx + dx,
+        cy + dy,
+      ] as const);
+      expect(
+        hit,
+        `${await handle.getAttribute('class')} ${dx},${dy}: ${await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.getAttribute('class') ?? '', [cx + dx, cy + dy] as const)}`,
+      ).toBe(true);
+    }
+  }
 });
 
 test('the slerp circle, scrubbed anywhere: a swipe up from it scrolls the page and leaves t, a tap on the arc sets t, a sideways drag scrubs it', async ({

@@ -41,6 +41,8 @@ const MARGIN = 1.2;
  * are 12 to 14 px across): under half the stick, so that the two handles of a key never overlap.
  */
 const HANDLE_REACH = 1.2;
+/** The least reach, in screen pixels, however small the plane is drawn: 44 px across, a finger's width. */
+const HANDLE_REACH_PX = 22;
 const ANGLE_LIMIT = 720;
 
 /** Screen coordinates (y down) of a point of the plane. */
@@ -70,6 +72,19 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
     'aria-label': t('keyframes-2d.plane.label'),
     preserveAspectRatio: 'xMidYMid meet',
   });
+  // The reach in the plane's units: HANDLE_REACH, or more where the plane is drawn small (a phone), kept as it is
+  // resized; the circles drawn already follow at once.
+  let reach = HANDLE_REACH;
+  const resizes =
+    typeof ResizeObserver === 'undefined'
+      ? null
+      : new ResizeObserver(([entry]) => {
+          const side = Math.min(entry!.contentRect.width, entry!.contentRect.height);
+          if (!(side > 0)) return;
+          reach = Math.max(HANDLE_REACH, (HANDLE_REACH_PX * 2 * extent) / side);
+          for (const circle of root.querySelectorAll('.kf2d-reach')) circle.setAttribute('r', String(reach));
+        });
+  resizes?.observe(root);
   const grid = svg('g', { class: 'kf2d-grid' });
   for (let v = -EXTENT; v <= EXTENT; v += 2) {
     grid.append(svg('line', { x1: v, x2: v, y1: -EXTENT, y2: EXTENT, class: v === 0 ? 'axis-line' : 'grid-line' }));
@@ -185,8 +200,8 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
         const knob = knobAt(k);
         const chosen = i === next.chosen ? ' chosen' : '';
         // A fingertip's reach around each handle (CSS shows them to coarse pointers only), under the handles.
-        marks.handles.dot(centre, HANDLE_REACH, 'kf2d-reach', { 'data-drag': 'move', 'data-key': i });
-        marks.handles.dot(knob, HANDLE_REACH, 'kf2d-reach', { 'data-drag': 'turn', 'data-key': i });
+        marks.handles.dot(centre, reach, 'kf2d-reach', { 'data-drag': 'move', 'data-key': i });
+        marks.handles.dot(knob, reach, 'kf2d-reach', { 'data-drag': 'turn', 'data-key': i });
         marks.handles.line(centre, knob, `kf2d-stick${chosen}`);
         marks.handles.dot(centre, 0.38, `kf2d-centre${chosen}`, { 'data-drag': 'move', 'data-key': i });
         marks.handles.dot(knob, 0.42, `kf2d-knob${chosen}`, { 'data-drag': 'turn', 'data-key': i });
@@ -204,6 +219,7 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
     },
     dispose() {
       unlisten();
+      resizes?.disconnect();
       element.remove();
     },
   };
