@@ -218,6 +218,35 @@ test.describe('share', () => {
     await expect.poll(async () => (await hashParams(page)).get('cam')).toBe(cam);
   });
 
+  test('copy embed code offers the dark palette (chosen already in presenter mode) and other sizes', async ({
+    page,
+    context,
+  }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    await open(page, './#/slerp?t=0.25&present=1&lang=en');
+    // Dark (the presenter palette) is chosen already in presenter mode.
+    const choice = page.getByRole('combobox', { name: 'What the embed code frames: palette and size' });
+    await expect(choice.locator('option:checked')).toHaveText('Dark, 960 × 540');
+    await choice.selectOption({ label: 'Dark, 640 × 400' });
+    await page.getByRole('button', { name: 'Copy embed code' }).click();
+    const snippet = await page.evaluate(() => navigator.clipboard.readText());
+    expect(snippet).toContain('width="640" height="400"');
+    const src = /src="([^"]*)"/.exec(snippet)![1]!.replace(/&amp;/g, '&');
+    expect(new URLSearchParams(src.slice(src.indexOf('?') + 1)).get('present')).toBe('1');
+    // The frame opens in the presenter palette.
+    await page.goto('about:blank');
+    await open(page, src);
+    await expect(page.locator('html')).toHaveClass(/\bembed\b/);
+    await expect(page.locator('html')).toHaveClass(/\bpresent\b/);
+    // Light again: no present=1 in the frame's link.
+    await open(page, './#/slerp?t=0.25&present=1&lang=en');
+    await page
+      .getByRole('combobox', { name: 'What the embed code frames: palette and size' })
+      .selectOption({ label: 'Light, 960 × 540' });
+    await page.getByRole('button', { name: 'Copy embed code' }).click();
+    await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).not.toContain('present=1');
+  });
+
   test('a cam= that names no view or holds no numbers is reported and left out', async ({ page }) => {
     await open(page, './#/euler?lang=en&cam=main,1,NaN,2,rig,1,2,3');
     // An entry runs to the next word that is not a number: "main,1", "NaN,2" and "rig,1,2,3".

@@ -13,7 +13,7 @@ import { copyText } from '../ui/clipboard';
 import { el } from '../ui/dom';
 import { KEY_TABLE, keyAction } from './keys';
 import type { MountedChapter } from './runtime';
-import { embedSnippet } from './share';
+import { EMBED_SIZES, embedSnippet, type EmbedOptions } from './share';
 
 export interface ClassroomOptions {
   readonly chapter: MountedChapter;
@@ -64,6 +64,7 @@ export function mountClassroom(options: ClassroomOptions): () => void {
   showHistory();
   const stopHistory = chapter.onEdit(showHistory);
 
+  const embedChoice = embedOptions(t, options.present);
   const tools: HTMLElement[] = [];
   if (embed) {
     if (document.fullscreenEnabled) tools.push(fullscreenButton(t));
@@ -73,8 +74,13 @@ export function mountClassroom(options: ClassroomOptions): () => void {
       button(
         t('tools.copyEmbed'),
         'copy-embed',
-        () => void copy(embedSnippet(options.url(), `${options.title} · ${t('app.title')}`), t('tools.embedCopied')),
+        () =>
+          void copy(
+            embedSnippet(options.url(), `${options.title} · ${t('app.title')}`, embedChoice.options()),
+            t('tools.embedCopied'),
+          ),
       ),
+      embedChoice.element,
       button(t(options.present ? 'tools.presentOff' : 'tools.present'), 'present', options.togglePresent),
       button(t('tools.reset'), 'reset-defaults', () => chapter.resetDefaults()),
       undo,
@@ -150,6 +156,36 @@ export function mountClassroom(options: ClassroomOptions): () => void {
     help.close();
     // The chapter may stay (the language switched in place): the tools go, for the new ones.
     for (const element of [...tools, status, fallback, help.element]) element.remove();
+  };
+}
+
+/**
+ * How the copied embed code frames the chapter: light or dark (the presenter palette in the frame, for dark slides;
+ * dark when the page is in presenter mode), and the frame's size.
+ */
+function embedOptions(t: Translate, present: boolean) {
+  // One compact choice, palette and size together: the tools stay on one line in presenter mode at 1280 px.
+  const choices = (['light', 'dark'] as const).flatMap((palette) =>
+    EMBED_SIZES.map((size) => ({ palette, size, value: `${palette} ${size.width}x${size.height}` })),
+  );
+  const select = el('select', {
+    className: 'tool-select',
+    'data-action': 'embed-options',
+    'aria-label': t('tools.embedOptions'),
+  });
+  for (const choice of choices)
+    select.append(
+      el('option', {
+        value: choice.value,
+        text: t(choice.palette === 'dark' ? 'tools.embedDark' : 'tools.embedLight', {
+          size: `${choice.size.width} × ${choice.size.height}`,
+        }),
+        selected: choice.palette === (present ? 'dark' : 'light') && choice.size === EMBED_SIZES[0],
+      }),
+    );
+  return {
+    element: select,
+    options: (): EmbedOptions => choices.find((c) => c.value === select.value) ?? choices[0]!,
   };
 }
 

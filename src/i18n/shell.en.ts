@@ -39,6 +39,9 @@ export const shellEn = {
   'tools.copyLink': 'Copy link',
   'tools.copyEmbed': 'Copy embed code',
   'tools.linkCopied': 'Link copied: it opens this exact view.',
+  'tools.embedOptions': 'What the embed code frames: palette and size',
+  'tools.embedLight': 'Light, {size}',
+  'tools.embedDark': 'Dark, {size}',
   'tools.embedCopied': 'Embed code copied: paste it into a slide or a course page.',
   'tools.copyFailed':
     'This page may not use the clipboard. The text is selected below: copy it with Ctrl+C (⌘C on a Mac).',

@@ -42,6 +42,9 @@ export const shellKo: Record<keyof typeof shellEn, string> = {
   'tools.copyLink': '링크 복사하기',
   'tools.copyEmbed': '삽입 코드 복사하기',
   'tools.linkCopied': '링크를 복사했습니다. 지금 보이는 화면 그대로 열립니다.',
+  'tools.embedOptions': '삽입 코드의 색 구성과 크기',
+  'tools.embedLight': '밝게, {size}',
+  'tools.embedDark': '어둡게, {size}',
   'tools.embedCopied': '삽입 코드를 복사했습니다. 슬라이드나 강의 페이지에 붙여 넣으십시오.',
   'tools.copyFailed':
     '이 페이지에서는 클립보드를 쓸 수 없습니다. 아래에 선택된 글을 Ctrl+C(Mac에서는 ⌘C)로 복사하십시오.',

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { embedSnippet, embedUrl } from '../../src/app/share';
+import { EMBED_SIZES, embedSnippet, embedUrl } from '../../src/app/share';
 import { parseRoute } from '../../src/app/route';
 
 describe('share', () => {
@@ -20,5 +20,16 @@ describe('share', () => {
         'title="Euler &quot;transforms&quot; &lt;1&gt;" loading="lazy" allowfullscreen ' +
         'allow="clipboard-write; fullscreen" style="border: 0; max-width: 100%"></iframe>',
     );
+  });
+
+  it('frames it dark, the presenter palette, when asked, and at the size asked for', () => {
+    const url = embedUrl('https://lab.example/?present=1#/slerp?t=0.25&present=1', 'dark');
+    expect(Object.fromEntries(parseRoute(new URL(url).search, new URL(url).hash).params)).toEqual({
+      t: '0.25',
+      embed: '1',
+      present: '1',
+    });
+    const snippet = embedSnippet('https://lab.example/#/euler', 'Euler', { palette: 'dark', size: EMBED_SIZES[2] });
+    expect(snippet).toContain('src="https://lab.example/#/euler?embed=1&amp;present=1" width="640" height="400"');
   });
 });
