@@ -11,6 +11,9 @@ import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { anglesToRadians, eulerToQuat } from '../../src/math/euler';
 import { dot, negate } from '../../src/math/quaternion';
 import { fmt, fmtQuat } from '../../src/ui/format';
+import type { Material, Mesh, Object3D } from 'three';
+import { PATH_RENDER_ORDER } from '../../src/chapters/euler-interpolation/scene';
+import { viewportsIn } from '../../src/scene/viewports';
 import { mountForTest, type TestMount } from './mount';
 import { texEntries } from './tex';
 import { f4 } from '../helpers/lecture';
@@ -213,6 +216,26 @@ describe('euler-interpolation in a DOM', () => {
       m().text('euler-interpolation.keys.flipped', { dot: fmt(dot(p, q)), q: fmtQuat(negate(q)) }),
     );
     expect(sign.textContent).toContain('slerp heads for −q');
+
+    // The spout's 20° path lies behind the teapot: every view draws it over the body, and p and q are named outward
+    // from the body's middle, past their dots, not on its lid.
+    for (const view of viewportsIn(m().root)[0]!.views) {
+      const marks: Object3D[] = [];
+      const labels: Object3D[] = [];
+      view.scene.traverse((o) => {
+        if ((o as Mesh).material && o.renderOrder === PATH_RENDER_ORDER) marks.push(o);
+        if ((o as { element?: HTMLElement }).element?.classList.contains('ei-label')) labels.push(o);
+      });
+      expect(marks.length, view.id).toBeGreaterThan(2);
+      for (const mark of marks) expect(((mark as Mesh).material as Material).depthTest, view.id).toBe(false);
+      expect(labels, view.id).toHaveLength(2);
+      for (const label of labels) {
+        const siblings = label.parent!.children;
+        const dot = siblings[siblings.indexOf(label) - 1]!;
+        expect(label.position.length(), view.id).toBeCloseTo(dot.position.length() + 0.2, 9);
+        expect(label.position.clone().normalize().dot(dot.position.clone().normalize()), view.id).toBeCloseTo(1, 9);
+      }
+    }
     expect(text('[data-formula="slerp"] .katex-mathml annotation')).toContain('(-\\mathbf q)');
     // The turn from p to q is about a tilted axis here, so the blend's columns are out of square too.
     const shape = m().find('[data-readout="matrix-shape"]');

@@ -6,7 +6,7 @@
  * matrix regions slerp's path, a thin line, for comparison. The three teapots share
  * one geometry, and orbiting one region turns the other two cameras with it.
  */
-import { Group } from 'three';
+import { Group, type Material } from 'three';
 import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
 import type { Vec3 } from '../../math/vector';
@@ -30,6 +30,10 @@ import type { EulerInterpolationKey } from './text.en';
 
 const PATH_RADIUS = 0.016;
 const DOT_RADIUS = 0.045;
+/** How far past the spout's tip p's and q's names sit, outward from the teapot's middle. */
+const LABEL_OUT = 0.2;
+/** After the teapot (0): the path, its dots and slerp's line are drawn over it, without the depth test. */
+export const PATH_RENDER_ORDER = 2;
 const NOW_RADIUS = 0.06;
 /** Tips closer than this (scene units) are one point: a tube needs distinct points to find its direction. */
 const SAME_POINT = 1e-9;
@@ -133,10 +137,19 @@ export function createEulerInterpolationScene(t: Translate<EulerInterpolationKey
       ] as const) {
         const dot = createDot(DOT_RADIUS, palette.role[role]);
         setPosition(dot, tip);
+        // Outward from the teapot's middle, past the spout's tip: straight up put p and q on its lid.
         const label = createLabel(role, `ei-label ei-label-${role}`);
-        label.position.set(tip.x, tip.y + 0.16, tip.z);
+        const out = Math.hypot(tip.x, tip.y, tip.z) || 1;
+        label.position.set(tip.x * (1 + LABEL_OUT / out), tip.y * (1 + LABEL_OUT / out), tip.z * (1 + LABEL_OUT / out));
         paths.add(dot, label);
       }
+      // The spout's path is drawn over the teapot: a short path (170° → −170° turns it 20°) lies behind the body.
+      paths.traverse((object) => {
+        const { material } = object as { material?: Material };
+        if (!material) return;
+        material.depthTest = false;
+        object.renderOrder = PATH_RENDER_ORDER;
+      });
     }
   }
 
