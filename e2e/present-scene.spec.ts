@@ -154,7 +154,7 @@ function hueAndChroma(r: number, g: number, b: number): { hue: number; chroma: n
 }
 
 /** A hue range (degrees, may wrap past 360) and the least chroma that counts: the stage's own tint has 0.07. */
-const hues = { red: [345, 15], green: [100, 160], blue: [195, 240], purple: [260, 320] } as const;
+const hues = { red: [345, 15], gold: [35, 60], green: [100, 160], blue: [195, 240], purple: [260, 320] } as const;
 
 /**
  * The canvas alone in `box` (the HTML over it hidden): the contrast against the stage of every pixel of `hue`
@@ -254,4 +254,17 @@ test("slerp in presenter mode: 20 px labels that read, and p's ghost teapot clea
     .toBeGreaterThan(300);
   const contrasts = await interiorContrasts(page, left, hues.purple, 0.12, stage);
   expect(Math.min(...contrasts), "darkest inner pixel of p's ghost").toBeGreaterThanOrEqual(NON_TEXT_CONTRAST);
+});
+
+test('euler in presenter mode: the gold teapot clears the dark stage on its shadowed side too', async ({ page }) => {
+  await open(page, './#/euler?present=1&lang=en');
+  await expect(page.locator('.viewport')).toHaveAttribute('data-palette', 'present');
+  const stage = await stageColour(page);
+  const view = (await page.locator('.viewport-view[data-view="main"]').boundingBox())!;
+  await hideOverlays(page);
+  await expect
+    .poll(async () => (await interiorContrasts(page, view, hues.gold, 0.25, stage)).length)
+    .toBeGreaterThan(300);
+  const contrasts = await interiorContrasts(page, view, hues.gold, 0.25, stage);
+  expect(Math.min(...contrasts), 'darkest inner pixel of the gold teapot').toBeGreaterThanOrEqual(NON_TEXT_CONTRAST);
 });

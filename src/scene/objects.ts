@@ -89,10 +89,20 @@ function bodyMesh(geometry: BufferGeometry, color: number, opacity: number): Mes
   return mesh;
 }
 
-/** The material of solid things in every view; a see-through one (opacity below 1) is a ghost's (ghostMaterial). */
+/**
+ * The material of solid things in every view; a see-through one (opacity below 1) is a ghost's (ghostMaterial).
+ * It glows as the palette says, as the marks do: on the dark stage the gold teapot's shadowed side was 2:1 against
+ * it (the glow is a uniform, 0 on the page: no other shader to compile).
+ */
 export function surfaceMaterial(color: number, opacity = 1): MeshStandardMaterial | MeshLambertMaterial {
   if (opacity < 1) return ghostMaterial(color, opacity);
-  return new MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.1 });
+  return new MeshStandardMaterial({
+    color,
+    roughness: 0.45,
+    metalness: 0.1,
+    emissive: color,
+    emissiveIntensity: scenePalette().glow,
+  });
 }
 
 /**
