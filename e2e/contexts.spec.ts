@@ -8,7 +8,7 @@
  */
 import type { Frame, Page } from '@playwright/test';
 import { CHAPTERS_3D } from '../scripts/lib/metas';
-import { test, expect } from './fixtures';
+import { test, expect, open } from './fixtures';
 
 test.use({ viewport: { width: 800, height: 600 } });
 
@@ -163,4 +163,30 @@ test('a deck of 20 embedded chapters: every frame in view draws, at most 16 WebG
   const { most } = await mostLiveAtOnce(page);
   expect(most, 'WebGL contexts live at once').toBeLessThanOrEqual(CHROMIUM_LIMIT);
   expect(evictions).toEqual([]);
+});
+
+test('in a 320×240 frame the view switch is one select on one line above the view, and it switches', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 320, height: 240 });
+  for (const [id, second] of [
+    ['slerp', 'Circle'],
+    ['rotation', 'q p q*'],
+    ['algebra', 'pq and qp'],
+  ] as const) {
+    await open(page, `./#/${id}?embed=1&lang=en`);
+    await page.locator(`.chapter-${id}[data-state]`).waitFor();
+    await expect(page.locator('.view-switch')).toBeHidden();
+    const compact = page.getByRole('combobox', { name: 'View' });
+    await expect(compact).toBeVisible();
+    // The tools are one row: no taller than its tallest control.
+    const tools = (await page.locator('.chapter-tools').boundingBox())!;
+    expect(tools.height, id).toBeLessThanOrEqual(34);
+    const before = await page.locator('.chapter').getAttribute('data-view');
+    await compact.selectOption({ label: second });
+    await expect(page.locator('.chapter')).not.toHaveAttribute('data-view', before!);
+    const view = await page.locator('.chapter').getAttribute('data-view');
+    expect(await compact.inputValue(), id).toBe(view);
+    expect(await page.locator('.view-switch input:checked').getAttribute('value'), id).toBe(view);
+  }
 });

@@ -4,6 +4,7 @@
  * primary one marks that view's regions and is taken to them.
  */
 import type { Translate } from '../i18n';
+import { el } from '../ui/dom';
 import { createSegmented } from '../ui/segmented';
 import type { ViewDef } from './chapter';
 
@@ -46,9 +47,22 @@ export function createChapterViews(options: {
           `${options.id}-view`,
         )
       : null;
-  if (viewSwitch) {
+  // In a tiny frame the choices would wrap over the view: the same switch as one select (CSS shows one of the two).
+  const compactSwitch = viewSwitch
+    ? el(
+        'select',
+        {
+          className: 'view-switch-compact',
+          'aria-label': t('embed.view'),
+          'data-control': `${options.id}-view-compact`,
+        },
+        ...views.map((v) => el('option', { value: v.id, text: v.label(t, state()), selected: v === viewOf() })),
+      )
+    : null;
+  compactSwitch?.addEventListener('change', () => options.choose(compactSwitch.value));
+  if (viewSwitch && compactSwitch) {
     viewSwitch.element.classList.add('view-switch');
-    options.tools.prepend(viewSwitch.element);
+    options.tools.prepend(viewSwitch.element, compactSwitch);
   }
   return {
     region(id, element) {
@@ -73,6 +87,10 @@ export function createChapterViews(options: {
       root.dataset.view = view.id;
       viewSwitch?.set(view.id);
       viewSwitch?.relabel(views.map((v) => v.label(t, state())));
+      if (compactSwitch) {
+        compactSwitch.value = view.id;
+        views.forEach((v, i) => (compactSwitch.options[i]!.text = v.label(t, state())));
+      }
     },
     markNamed() {
       if (embed || viewOf() === primaryView) return;

@@ -356,5 +356,17 @@ describe('rotation in a DOM: embedded', () => {
     expect(region('dial').hidden).toBe(false);
     expect(region('compose').hidden).toBe(true);
     expect((await hash(m)).has('view')).toBe(false);
+
+    // The same switch as one select, for a tiny frame: it follows the choices, and choosing in it switches too.
+    const compact = m.find<HTMLSelectElement>('select.view-switch-compact');
+    expect(compact.getAttribute('aria-label')).toBe(m.text('embed.view'));
+    expect([...compact.options].map((o) => o.text)).toEqual(['Rotation', 'q p q*', 'rq and qr', 'Double cover']);
+    expect(compact.value).toBe('rotation');
+    compact.value = 'cover';
+    compact.dispatchEvent(new Event('change'));
+    await m.frame();
+    expect((await hash(m)).get('view')).toBe('cover');
+    expect(region('scene').hidden).toBe(true);
+    expect(m.find<HTMLInputElement>('.view-switch input:checked').value).toBe('cover');
   });
 });
