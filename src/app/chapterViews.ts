@@ -85,12 +85,16 @@ export function createChapterViews(options: {
       const shown = shownRegions(view);
       for (const [id, elements] of regions) for (const element of elements) element.hidden = !shown.has(id);
       root.dataset.view = view.id;
-      viewSwitch?.set(view.id);
-      viewSwitch?.relabel(views.map((v) => v.label(t, state())));
-      if (compactSwitch) {
-        compactSwitch.value = view.id;
-        views.forEach((v, i) => (compactSwitch.options[i]!.text = v.label(t, state())));
-      }
+      if (!viewSwitch || !compactSwitch) return;
+      const labels = views.map((v) => v.label(t, state()));
+      viewSwitch.set(view.id);
+      viewSwitch.relabel(labels);
+      // At each redraw: written only when it says something new, as the switch's own labels are.
+      if (compactSwitch.value !== view.id) compactSwitch.value = view.id;
+      labels.forEach((label, i) => {
+        const option = compactSwitch.options[i]!;
+        if (option.text !== label) option.text = label;
+      });
     },
     markNamed() {
       if (embed || viewOf() === primaryView) return;

@@ -28,6 +28,7 @@ import {
   SrcAlphaFactor,
   Vector3,
   type InterleavedBufferAttribute,
+  type Material,
   type Object3D,
   type Scene,
 } from 'three';
@@ -164,6 +165,20 @@ export function createArrow(direction: Vec3, length: number, color: number, radi
   group.add(shaft, head);
   pointAlong(group, direction);
   return group;
+}
+
+/**
+ * Draws `object` and everything in it over the scene, without the depth test, after what has a lower `order` (the
+ * solid things are 0): a mark that must stay in sight where a body would hide it. Its materials must be its own
+ * (each mark here makes its own).
+ */
+export function drawOver(object: Object3D, order: number): void {
+  object.traverse((part) => {
+    const { material } = part as { material?: Material | Material[] };
+    if (!material) return;
+    for (const m of Array.isArray(material) ? material : [material]) m.depthTest = false;
+    part.renderOrder = order;
+  });
 }
 
 /** Turns an object whose own +y is its length so that it points along `direction`. */

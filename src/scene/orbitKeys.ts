@@ -52,7 +52,8 @@ export function applyOrbitKey(
   move: OrbitKeyMove,
   { minDistance = 0, maxDistance = Infinity }: { minDistance?: number; maxDistance?: number } = {},
 ): void {
-  const offset = camera.position.clone().sub(target).applyQuaternion(upToY(camera));
+  const toY = upToY(camera);
+  const offset = camera.position.clone().sub(target).applyQuaternion(toY);
   const spherical = new Spherical().setFromVector3(offset);
   if (move.kind === 'turn') {
     spherical.theta += move.azimuth;
@@ -60,7 +61,7 @@ export function applyOrbitKey(
   } else {
     spherical.radius = Math.min(maxDistance, Math.max(minDistance, spherical.radius * move.factor));
   }
-  offset.setFromSpherical(spherical).applyQuaternion(upToY(camera).invert());
+  offset.setFromSpherical(spherical).applyQuaternion(toY.invert());
   camera.position.copy(target).add(offset);
   camera.lookAt(target);
 }

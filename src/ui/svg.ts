@@ -6,6 +6,9 @@ import { nextId } from './dom';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
+/** Half of 44 px, the least target a finger can aim at: the radius of a 2D figure's handle or key reach, in CSS px. */
+export const FINGER_RADIUS_PX = 22;
+
 type Attrs = Record<string, string | number | undefined>;
 
 export function svg<K extends keyof SVGElementTagNameMap>(

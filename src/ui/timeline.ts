@@ -25,7 +25,7 @@ import {
 import { stepTime } from '../math/keyframes';
 import { el, listen } from './dom';
 import { fmt, roundShown } from './format';
-import { svg } from './svg';
+import { FINGER_RADIUS_PX, svg } from './svg';
 import './timeline.css';
 
 /** The texts of the track's buttons, in the chapter's language. */
@@ -295,8 +295,6 @@ export interface Timeline {
 /** Scrubbing within this many pixels of a key lands on the key. */
 const SNAP_PIXELS = 7;
 const TRACK_Y = 24;
-/** The invisible target around each key's dot: 44 px across, the least a finger can aim at. */
-export const KEY_TARGET_RADIUS = 22;
 const pct = (t: number) => `${(100 * Math.min(1, Math.max(0, t))).toFixed(3)}%`;
 
 /**
@@ -417,7 +415,7 @@ export function createTimeline(options: TimelineOptions): Timeline {
             svg('circle', {
               cx: pct(time),
               cy: TRACK_Y,
-              r: KEY_TARGET_RADIUS,
+              r: FINGER_RADIUS_PX,
               class: 'timeline-key-target',
               'data-key': i,
             }),

@@ -6,10 +6,10 @@
  * matrix regions slerp's path, a thin line, for comparison. The three teapots share
  * one geometry, and orbiting one region turns the other two cameras with it.
  */
-import { Group, type Material } from 'three';
+import { Group } from 'three';
 import type { Translate } from '../../i18n';
 import type { Mat3 } from '../../math/matrix';
-import type { Vec3 } from '../../math/vector';
+import { lengthVec3, scaleVec3, type Vec3 } from '../../math/vector';
 import { anchorLabelsOutward } from '../../scene/labels';
 import { createDot, createTube } from '../../scene/markers';
 import {
@@ -17,6 +17,7 @@ import {
   createLabel,
   createPolyline,
   createTeapots,
+  drawOver,
   setLinearMatrix,
   setPosition,
 } from '../../scene/objects';
@@ -139,17 +140,11 @@ export function createEulerInterpolationScene(t: Translate<EulerInterpolationKey
         setPosition(dot, tip);
         // Outward from the teapot's middle, past the spout's tip: straight up put p and q on its lid.
         const label = createLabel(role, `ei-label ei-label-${role}`);
-        const out = Math.hypot(tip.x, tip.y, tip.z) || 1;
-        label.position.set(tip.x * (1 + LABEL_OUT / out), tip.y * (1 + LABEL_OUT / out), tip.z * (1 + LABEL_OUT / out));
+        setPosition(label, scaleVec3(tip, 1 + LABEL_OUT / (lengthVec3(tip) || 1)));
         paths.add(dot, label);
       }
       // The spout's path is drawn over the teapot: a short path (170° → −170° turns it 20°) lies behind the body.
-      paths.traverse((object) => {
-        const { material } = object as { material?: Material };
-        if (!material) return;
-        material.depthTest = false;
-        object.renderOrder = PATH_RENDER_ORDER;
-      });
+      drawOver(paths, PATH_RENDER_ORDER);
     }
   }
 

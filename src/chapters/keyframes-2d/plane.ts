@@ -9,7 +9,7 @@ import type { Translate } from '../../i18n';
 import { degToRad, radToDeg } from '../../math/vector';
 import { listen } from '../../ui/dom';
 import { createMarks } from '../../ui/marks';
-import { n, pointsAttr, svg } from '../../ui/svg';
+import { FINGER_RADIUS_PX, n, pointsAttr, svg } from '../../ui/svg';
 import { subscripted } from '../../app/track';
 import { EXTENT, type Keyframes2dModel, type Pose2 } from './model';
 import type { Keyframes2dKey } from './text.en';
@@ -41,8 +41,6 @@ const MARGIN = 1.2;
  * are 12 to 14 px across): under half the stick, so that the two handles of a key never overlap.
  */
 const HANDLE_REACH = 1.2;
-/** The least reach, in screen pixels, however small the plane is drawn: 44 px across, a finger's width. */
-const HANDLE_REACH_PX = 22;
 const ANGLE_LIMIT = 720;
 
 /** Screen coordinates (y down) of a point of the plane. */
@@ -72,8 +70,8 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
     'aria-label': t('keyframes-2d.plane.label'),
     preserveAspectRatio: 'xMidYMid meet',
   });
-  // The reach in the plane's units: HANDLE_REACH, or more where the plane is drawn small (a phone), kept as it is
-  // resized; the circles drawn already follow at once.
+  // The reach in the plane's units: HANDLE_REACH, or more where the plane is drawn so small (a phone) that it would be
+  // under FINGER_RADIUS_PX on screen; kept as the plane is resized, and the circles drawn already follow at once.
   let reach = HANDLE_REACH;
   const resizes =
     typeof ResizeObserver === 'undefined'
@@ -81,7 +79,7 @@ export function createPlaneFigure(t: Translate<Keyframes2dKey>, handlers: PlaneH
       : new ResizeObserver(([entry]) => {
           const side = Math.min(entry!.contentRect.width, entry!.contentRect.height);
           if (!(side > 0)) return;
-          reach = Math.max(HANDLE_REACH, (HANDLE_REACH_PX * 2 * extent) / side);
+          reach = Math.max(HANDLE_REACH, (FINGER_RADIUS_PX * 2 * extent) / side);
           for (const circle of root.querySelectorAll('.kf2d-reach')) circle.setAttribute('r', String(reach));
         });
   resizes?.observe(root);
